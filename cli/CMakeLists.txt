@@ -1,0 +1,7 @@
+# cli: the one roadrig binary (build/bin/roadrig) and its subcommands.
+add_executable(roadrig main.cc commands.cc case_command.cc)
+target_include_directories(roadrig PRIVATE ${ROADRIG_SOURCE_ROOT})
+target_compile_definitions(roadrig PRIVATE
+  ROADRIG_VERSION="${PROJECT_VERSION}+${ROADRIG_GIT_VERSION}"
+  ROADRIG_SOURCE_DIR="${ROADRIG_SOURCE_ROOT}")
+target_link_libraries(roadrig PRIVATE roadrig_runner roadrig_plant_config CLI11::CLI11)

@@ -1,0 +1,108 @@
+// `roadrig case NAME`: runs one of the paper's cases (MODEL.md 12.1) in process and prints the
+// section-9 metrics.
+
+#include <chrono>
+#include <cstdio>
+#include <map>
+#include <memory>
+#include <string>
+
+#include "cli/commands.h"
+#include "plant/config/vehicle_params.h"
+#include "plant/core/model.h"
+#include "runner/cases.h"
+#include "runner/simulate.h"
+
+namespace roadrig::cli {
+
+namespace {
+
+struct CaseArgs {
+  std::string name = "step";
+  std::string vehicle;
+  std::string integrator = "rk4";
+  double step_ms = 0.5;
+};
+
+void PrintMetrics(const plant::Metrics& m) {
+  const std::pair<const char*, double> rows[] = {
+      {"max_roll_deg", m.max_roll_deg},
+      {"max_pitch_deg", m.max_pitch_deg},
+      {"yaw_end_deg", m.yaw_end_deg},
+      {"max_abs_yaw_deg", m.max_abs_yaw_deg},
+      {"max_yaw_rate_deg_per_s", m.max_yaw_rate_deg_per_s},
+      {"max_ay_m_per_s2", m.max_ay_m_per_s2},
+      {"max_az_m_per_s2", m.max_az_m_per_s2},
+      {"max_v_m_per_s", m.max_v_m_per_s},
+      {"max_abs_y_m", m.max_abs_y_m},
+      {"y_end_m", m.y_end_m},
+      {"min_fz_n", m.min_fz_n},
+  };
+  std::printf("%-26s %s\n", "metric", "value");
+  for (const auto& [name, value] : rows) std::printf("%-26s %.6f\n", name, value);
+}
+
+int RunCase(const CaseArgs& args) {
+  const std::string vehicle_file = args.vehicle.empty() ? DefaultVehicleFile() : args.vehicle;
+  const plant::VehicleParams params = plant::LoadVehicleParams(vehicle_file);
+  const auto definition = runner::PaperCase(args.name, params.lf_m + params.lr_m);
+  if (!definition) {
+    std::fprintf(stderr, "roadrig: error: case: unknown case '%s'\n", args.name.c_str());
+    return kExitUsage;
+  }
+  plant::ModelError model_error;
+  const auto model = plant::Model::Create(params, definition->speed_mps, &model_error);
+  if (!model) {
+    std::fprintf(stderr, "roadrig: error: %s: %s: %s\n", vehicle_file.c_str(),
+                 model_error.key.c_str(), model_error.reason.c_str());
+    return kExitUsage;
+  }
+  const std::map<std::string, runner::IntegratorKind> kinds = {
+      {"rk4", runner::IntegratorKind::kRk4},
+      {"cvode-adams", runner::IntegratorKind::kCvodeAdams},
+      {"cvode-bdf", runner::IntegratorKind::kCvodeBdf}};
+  runner::SimulationOptions options;
+  options.integrator = kinds.at(args.integrator);
+  options.step_s = args.step_ms * 1e-3;
+  options.keep_trace = false;
+  const runner::ProfileInputs inputs(definition->steering, definition->road);
+
+  const auto start = std::chrono::steady_clock::now();
+  const runner::SimulationResult result =
+      runner::Simulate(*model, inputs, definition->duration_s, options);
+  const double wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!result.ok) {
+    std::fprintf(stderr, "roadrig: failed: case %s: %s\n", args.name.c_str(),
+                 result.error.c_str());
+    return kExitFailed;
+  }
+  std::printf("case %s: %.3f s at %.4g m/s, %s, step %.4g ms, vehicle %s\n", args.name.c_str(),
+              definition->duration_s, definition->speed_mps, args.integrator.c_str(),
+              args.step_ms, vehicle_file.c_str());
+  PrintMetrics(result.metrics);
+  std::printf("wall time %.4f s (%.0fx real time)\n", wall_s, definition->duration_s / wall_s);
+  return kExitDone;
+}
+
+}  // namespace
+
+void RegisterCaseCommand(CLI::App& app, CommandRegistry* registry) {
+  auto args = std::make_shared<CaseArgs>();
+  CLI::App* sub = app.add_subcommand(
+      "case", "Run one of the paper's cases of MODEL.md 12.1 in process and print its metrics");
+  sub->add_option("name", args->name, "case id")
+      ->check(CLI::IsMember(runner::PaperCaseNames()))
+      ->capture_default_str();
+  sub->add_option("--vehicle", args->vehicle, "vehicle parameter file (YAML)")
+      ->check(CLI::ExistingFile);
+  sub->add_option("--integrator", args->integrator, "rk4, cvode-adams or cvode-bdf")
+      ->check(CLI::IsMember({"rk4", "cvode-adams", "cvode-bdf"}))
+      ->capture_default_str();
+  sub->add_option("--step-ms", args->step_ms, "RK4 step / CVODE metric grid [ms]")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  registry->Add(sub, [args] { return RunCase(*args); });
+}
+
+}  // namespace roadrig::cli

@@ -1,0 +1,38 @@
+#pragma once
+// Subcommands of the roadrig binary. Each registers its options on the CLI11 app and the action
+// to run once parsing succeeded.
+
+#include <functional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+namespace roadrig::cli {
+
+inline constexpr int kExitDone = 0;
+inline constexpr int kExitFailed = 1;
+inline constexpr int kExitUsage = 2;
+
+/// The action of the subcommand that was chosen on the command line.
+class CommandRegistry {
+ public:
+  void Add(CLI::App* sub, std::function<int()> action);
+  /// Runs the chosen subcommand's action; its return value is the exit code.
+  int Run() const;
+
+ private:
+  struct Entry {
+    CLI::App* sub;
+    std::function<int()> action;
+  };
+  std::vector<Entry> entries_;
+};
+
+/// The default vehicle parameter file (scenarios/vehicles/paper_table1.yaml): relative to the
+/// working directory when it exists there, else in the source tree the binary was built from.
+std::string DefaultVehicleFile();
+
+/// `roadrig case NAME`: one of the paper's runs of MODEL.md 12.1, in process, with its metrics.
+void RegisterCaseCommand(CLI::App& app, CommandRegistry* registry);
+
+}  // namespace roadrig::cli

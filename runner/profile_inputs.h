@@ -1,0 +1,39 @@
+#pragma once
+// Analytic plant inputs from the road and driver profile libraries (MODEL.md 8): the adapter
+// that lets an integrator evaluate the profiles at its own stage times (agreement class A).
+
+#include <variant>
+
+#include "driver/core/steering.h"
+#include "plant/integrator/input_source.h"
+#include "road/core/pit.h"
+
+namespace roadrig::runner {
+
+/// No steering input: delta = 0.
+struct NoSteer {};
+using Steering = std::variant<NoSteer, driver::StepSteer, driver::SineSteer,
+                              driver::DoubleSineSteer>;
+
+/// Smooth road: u = ud = 0 (MODEL.md 8.1).
+struct SmoothRoad {};
+using Road = std::variant<SmoothRoad, road::PitRoad>;
+
+/// Steering angle of a profile at t.
+double SteeringAngle(const Steering& steering, double t_s);
+/// Road under the four wheels at t.
+road::WheelRoad RoadAt(const Road& road, double t_s);
+
+/// InputSource evaluating the analytic profiles; breakpoints are those of both profiles.
+class ProfileInputs final : public plant::InputSource {
+ public:
+  ProfileInputs(Steering steering, Road road);
+  void Evaluate(double t, plant::Inputs* out) const override;
+  double NextBreakpoint(double t) const override;
+
+ private:
+  Steering steering_;
+  Road road_;
+};
+
+}  // namespace roadrig::runner

@@ -1,0 +1,81 @@
+#include "runner/simulate.h"
+
+#include <cmath>
+#include <memory>
+
+#include "plant/integrator/rk4.h"
+
+namespace roadrig::runner {
+
+namespace {
+
+class RunObserver final : public plant::StepObserver {
+ public:
+  RunObserver(long long stride, bool keep, std::vector<TraceRow>* rows)
+      : stride_(stride), keep_(keep), rows_(rows) {}
+  void OnSample(const plant::StepSample& s) override {
+    metrics_.Add(s.x, s.outputs);
+    if (keep_ && s.index % stride_ == 0) rows_->push_back({s.t_s, s.x, s.inputs, s.outputs});
+  }
+  plant::Metrics metrics() const { return metrics_.metrics(); }
+
+ private:
+  long long stride_;
+  bool keep_;
+  std::vector<TraceRow>* rows_;
+  plant::MetricsAccumulator metrics_;
+};
+
+}  // namespace
+
+long long WholeSteps(double span_s, double step_s) {
+  if (!(step_s > 0.0) || !(span_s >= 0.0)) return -1;
+  const double ratio = span_s / step_s;
+  const double rounded = std::round(ratio);
+  if (std::abs(ratio - rounded) > 1e-9 * std::max(1.0, ratio)) return -1;
+  return static_cast<long long>(rounded);
+}
+
+SimulationResult Simulate(const plant::Model& model, const plant::InputSource& inputs,
+                          double duration_s, const SimulationOptions& options,
+                          const plant::StateVector& x0) {
+  SimulationResult result;
+  const long long steps = WholeSteps(duration_s, options.step_s);
+  const long long stride = WholeSteps(options.output_interval_s, options.step_s);
+  if (steps < 0) {
+    result.error = "duration is not a whole number of steps";
+    return result;
+  }
+  if (stride <= 0) {
+    result.error = "output interval is not a whole number of steps";
+    return result;
+  }
+  std::unique_ptr<plant::Integrator> integrator;
+  if (options.integrator == IntegratorKind::kRk4) {
+    integrator = std::make_unique<plant::Rk4Integrator>(model, inputs, options.step_s);
+  } else {
+    plant::CvodeOptions cv = options.cvode;
+    cv.grid_step_s = options.step_s;
+    cv.method = options.integrator == IntegratorKind::kCvodeBdf ? plant::CvodeOptions::Method::kBdf
+                                                                : plant::CvodeOptions::Method::kAdams;
+    auto cvode = std::make_unique<plant::CvodeIntegrator>(model, inputs, cv);
+    if (!cvode->ok()) {
+      result.error = cvode->error();
+      return result;
+    }
+    integrator = std::move(cvode);
+  }
+  if (options.keep_trace) result.trace.reserve(static_cast<std::size_t>(steps / stride + 1));
+  RunObserver observer(stride, options.keep_trace, &result.trace);
+  if (!integrator->Reset(x0) || !integrator->AdvanceTo(steps, &observer)) {
+    result.error = integrator->error();
+    return result;
+  }
+  integrator->Observe(&observer);
+  result.metrics = observer.metrics();
+  result.final_state = integrator->state();
+  result.ok = true;
+  return result;
+}
+
+}  // namespace roadrig::runner

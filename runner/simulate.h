@@ -1,0 +1,50 @@
+#pragma once
+// In-process simulation of one run: model, input source, integrator, metrics and trace rows.
+
+#include <string>
+#include <vector>
+
+#include "plant/core/metrics.h"
+#include "plant/core/model.h"
+#include "plant/integrator/cvode.h"
+#include "plant/integrator/input_source.h"
+
+namespace roadrig::runner {
+
+enum class IntegratorKind { kRk4, kCvodeAdams, kCvodeBdf };
+
+/// How to integrate a run.
+struct SimulationOptions {
+  IntegratorKind integrator = IntegratorKind::kRk4;
+  double step_s = 0.5e-3;              ///< RK4 step, or the CVODE metric grid
+  double output_interval_s = 0.01;     ///< trace row spacing; a multiple of step_s
+  plant::CvodeOptions cvode;           ///< CVODE settings (its grid is step_s)
+  bool keep_trace = true;              ///< collect the rows in memory
+};
+
+/// One trace row (MODEL.md Appendix B): state, inputs and outputs at t.
+struct TraceRow {
+  double t_s = 0.0;
+  plant::StateVector x;
+  plant::Inputs inputs;
+  plant::Outputs outputs;
+};
+
+struct SimulationResult {
+  bool ok = false;
+  std::string error;
+  plant::Metrics metrics;            ///< over every grid point from 0 to T_end inclusive
+  std::vector<TraceRow> trace;       ///< rows at the output interval, 0 to T_end inclusive
+  plant::StateVector final_state;
+};
+
+/// Integrates from x0 (zero by default) over [0, duration_s].
+SimulationResult Simulate(const plant::Model& model, const plant::InputSource& inputs,
+                          double duration_s, const SimulationOptions& options,
+                          const plant::StateVector& x0 = plant::StateVector::Zero());
+
+/// The integer number of steps of `step_s` in `span_s`, or -1 when it is not a whole number
+/// (to 1e-9 relative).
+long long WholeSteps(double span_s, double step_s);
+
+}  // namespace roadrig::runner
