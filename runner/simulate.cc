@@ -26,6 +26,58 @@ class RunObserver final : public plant::StepObserver {
   plant::MetricsAccumulator metrics_;
 };
 
+std::unique_ptr<plant::Integrator> MakeIntegrator(const plant::Model& model,
+                                                 const plant::InputSource& inputs,
+                                                 const SimulationOptions& options,
+                                                 std::string* error) {
+  if (options.integrator == IntegratorKind::kRk4) {
+    return std::make_unique<plant::Rk4Integrator>(model, inputs, options.step_s);
+  }
+  plant::CvodeOptions cv = options.cvode;
+  cv.grid_step_s = options.step_s;
+  cv.method = options.integrator == IntegratorKind::kCvodeBdf
+                  ? plant::CvodeOptions::Method::kBdf
+                  : plant::CvodeOptions::Method::kAdams;
+  auto cvode = std::make_unique<plant::CvodeIntegrator>(model, inputs, cv);
+  if (!cvode->ok()) {
+    *error = cvode->error();
+    return nullptr;
+  }
+  return cvode;
+}
+
+// Runs `advance` (which drives the integrator to `steps`) with the metrics and trace observer.
+template <class Advance>
+SimulationResult Run(const plant::Model& model, const plant::InputSource& inputs,
+                     double duration_s, const SimulationOptions& options,
+                     const plant::StateVector& x0, Advance advance) {
+  SimulationResult result;
+  const long long steps = WholeSteps(duration_s, options.step_s);
+  const long long stride = WholeSteps(options.output_interval_s, options.step_s);
+  if (steps < 0) {
+    result.error = "duration is not a whole number of steps";
+    return result;
+  }
+  if (stride <= 0) {
+    result.error = "output interval is not a whole number of steps";
+    return result;
+  }
+  std::unique_ptr<plant::Integrator> integrator =
+      MakeIntegrator(model, inputs, options, &result.error);
+  if (!integrator) return result;
+  if (options.keep_trace) result.trace.reserve(static_cast<std::size_t>(steps / stride + 1));
+  RunObserver observer(stride, options.keep_trace, &result.trace);
+  if (!integrator->Reset(x0) || !advance(*integrator, steps, &observer)) {
+    result.error = integrator->error();
+    return result;
+  }
+  integrator->Observe(&observer);
+  result.metrics = observer.metrics();
+  result.final_state = integrator->state();
+  result.ok = true;
+  return result;
+}
+
 }  // namespace
 
 long long WholeSteps(double span_s, double step_s) {
@@ -39,43 +91,41 @@ long long WholeSteps(double span_s, double step_s) {
 SimulationResult Simulate(const plant::Model& model, const plant::InputSource& inputs,
                           double duration_s, const SimulationOptions& options,
                           const plant::StateVector& x0) {
-  SimulationResult result;
-  const long long steps = WholeSteps(duration_s, options.step_s);
-  const long long stride = WholeSteps(options.output_interval_s, options.step_s);
-  if (steps < 0) {
-    result.error = "duration is not a whole number of steps";
+  return Run(model, inputs, duration_s, options, x0,
+             [](plant::Integrator& integrator, long long steps, plant::StepObserver* observer) {
+               return integrator.AdvanceTo(steps, observer);
+             });
+}
+
+SimulationResult SimulateSampled(const plant::Model& model, const plant::InputSource& profiles,
+                                 double duration_s, double exchange_step_s,
+                                 const SimulationOptions& options, const plant::StateVector& x0) {
+  const long long per_exchange = WholeSteps(exchange_step_s, options.step_s);
+  if (per_exchange <= 0) {
+    SimulationResult result;
+    result.error = "exchange step is not a whole number of integration steps";
     return result;
   }
-  if (stride <= 0) {
-    result.error = "output interval is not a whole number of steps";
-    return result;
-  }
-  std::unique_ptr<plant::Integrator> integrator;
-  if (options.integrator == IntegratorKind::kRk4) {
-    integrator = std::make_unique<plant::Rk4Integrator>(model, inputs, options.step_s);
-  } else {
-    plant::CvodeOptions cv = options.cvode;
-    cv.grid_step_s = options.step_s;
-    cv.method = options.integrator == IntegratorKind::kCvodeBdf ? plant::CvodeOptions::Method::kBdf
-                                                                : plant::CvodeOptions::Method::kAdams;
-    auto cvode = std::make_unique<plant::CvodeIntegrator>(model, inputs, cv);
-    if (!cvode->ok()) {
-      result.error = cvode->error();
-      return result;
-    }
-    integrator = std::move(cvode);
-  }
-  if (options.keep_trace) result.trace.reserve(static_cast<std::size_t>(steps / stride + 1));
-  RunObserver observer(stride, options.keep_trace, &result.trace);
-  if (!integrator->Reset(x0) || !integrator->AdvanceTo(steps, &observer)) {
-    result.error = integrator->error();
-    return result;
-  }
-  integrator->Observe(&observer);
-  result.metrics = observer.metrics();
-  result.final_state = integrator->state();
-  result.ok = true;
-  return result;
+  plant::ExchangeInputs exchange;
+  // The samples a road and a driver process would publish for step k, at t_k = (k m) h.
+  auto sample_at = [&](long long k) {
+    plant::Inputs in;
+    profiles.Evaluate(plant::GridTime(k * per_exchange, options.step_s), &in);
+    return plant::InputSample{in.delta_rad, in.u_m, in.ud_m_per_s};
+  };
+  return Run(model, exchange, duration_s, options, x0,
+             [&](plant::Integrator& integrator, long long steps, plant::StepObserver* observer) {
+               plant::InputSample next = sample_at(0);
+               for (long long k = 0; k * per_exchange < steps; ++k) {
+                 const plant::InputSample current = next;
+                 next = sample_at(k + 1);
+                 exchange.SetInterval(plant::GridTime(k * per_exchange, options.step_s),
+                                      plant::GridTime((k + 1) * per_exchange, options.step_s),
+                                      current, next);
+                 if (!integrator.AdvanceTo((k + 1) * per_exchange, observer)) return false;
+               }
+               return true;
+             });
 }
 
 }  // namespace roadrig::runner

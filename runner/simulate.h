@@ -43,6 +43,14 @@ SimulationResult Simulate(const plant::Model& model, const plant::InputSource& i
                           double duration_s, const SimulationOptions& options,
                           const plant::StateVector& x0 = plant::StateVector::Zero());
 
+/// Integrates under the exchange contract of MODEL.md 10 (class C): the analytic `profiles` are
+/// sampled once per exchange step at t_k = k h_x (h_x a whole multiple of options.step_s), and the
+/// plant sees only those samples through plant::ExchangeInputs, as a distributed run does.
+SimulationResult SimulateSampled(const plant::Model& model, const plant::InputSource& profiles,
+                                 double duration_s, double exchange_step_s,
+                                 const SimulationOptions& options,
+                                 const plant::StateVector& x0 = plant::StateVector::Zero());
+
 /// The integer number of steps of `step_s` in `span_s`, or -1 when it is not a whole number
 /// (to 1e-9 relative).
 long long WholeSteps(double span_s, double step_s);

@@ -1,0 +1,20 @@
+# The roadrig binary: exit codes and messages for good and bad input.
+set(ROADRIG_BIN $<TARGET_FILE:roadrig>)
+set(CLI_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
+add_test(NAME cli.case_step_prints_metrics
+         COMMAND ${CMAKE_COMMAND} -DBIN=${ROADRIG_BIN} -DEXPECT_CODE=0
+                 "-DEXPECT_OUT=max_roll_deg +1\\.0604" -DARGS=case|step
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+add_test(NAME cli.bad_vehicle_file_exits_2
+         COMMAND ${CMAKE_COMMAND} -DBIN=${ROADRIG_BIN} -DEXPECT_CODE=2
+                 "-DEXPECT_ERR=negative_mass.yaml: m1_kg: must be > 0"
+                 -DARGS=case|step|--vehicle|${CLI_DATA}/negative_mass.yaml
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+add_test(NAME cli.unknown_key_exits_2
+         COMMAND ${CMAKE_COMMAND} -DBIN=${ROADRIG_BIN} -DEXPECT_CODE=2
+                 "-DEXPECT_ERR=unknown_key.yaml: kf_n_per_mm: unknown key"
+                 -DARGS=case|step|--vehicle|${CLI_DATA}/unknown_key.yaml
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+add_test(NAME cli.bad_usage_exits_2
+         COMMAND ${CMAKE_COMMAND} -DBIN=${ROADRIG_BIN} -DEXPECT_CODE=2 -DARGS=case|nosuchcase
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)

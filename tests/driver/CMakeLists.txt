@@ -1,0 +1,1 @@
+roadrig_test(driver_steering_test steering_test.cc)

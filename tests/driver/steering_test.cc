@@ -1,0 +1,45 @@
+// MODEL.md 8.4: steering profiles.
+
+#include "driver/core/steering.h"
+
+#include <cmath>
+#include <numbers>
+
+#include <gtest/gtest.h>
+
+namespace roadrig::driver {
+namespace {
+
+TEST(StepSteer, RampThenHold) {
+  const StepSteer p{0.02, 0.5, 0.15};
+  EXPECT_EQ(StepSteerAngle(p, 0.0), 0.0);
+  EXPECT_EQ(StepSteerAngle(p, 0.5), 0.0);
+  EXPECT_DOUBLE_EQ(StepSteerAngle(p, 0.575), 0.01);
+  EXPECT_EQ(StepSteerAngle(p, 0.65), 0.02);
+  EXPECT_EQ(StepSteerAngle(p, 5.0), 0.02);
+  EXPECT_DOUBLE_EQ(NextBreakpoint(p, 0.0), 0.5);
+  EXPECT_DOUBLE_EQ(NextBreakpoint(p, 0.5), 0.65);
+  EXPECT_TRUE(std::isinf(NextBreakpoint(p, 0.65)));
+}
+
+TEST(SineSteer, OnePeriod) {
+  const SineSteer p{0.035, 0.5, 2.0};
+  EXPECT_EQ(SineSteerAngle(p, 0.4), 0.0);
+  EXPECT_DOUBLE_EQ(SineSteerAngle(p, 1.0), 0.035);
+  EXPECT_DOUBLE_EQ(SineSteerAngle(p, 2.0), -0.035);
+  EXPECT_NEAR(SineSteerAngle(p, 2.5), 0.0, 1e-17);
+  EXPECT_EQ(SineSteerAngle(p, 2.6), 0.0);
+}
+
+TEST(DoubleSineSteer, SineHoldMirroredSine) {
+  const DoubleSineSteer p{{0.035, 0.5, 2.0}, 1.0};
+  EXPECT_DOUBLE_EQ(DoubleSineSteerAngle(p, 1.0), 0.035);
+  EXPECT_NEAR(DoubleSineSteerAngle(p, 3.0), 0.0, 1e-17);  // the hold
+  EXPECT_DOUBLE_EQ(DoubleSineSteerAngle(p, 4.0), -0.035);  // mirrored: starts to the right
+  EXPECT_DOUBLE_EQ(DoubleSineSteerAngle(p, 5.0), 0.035);
+  EXPECT_EQ(DoubleSineSteerAngle(p, 6.0), 0.0);
+  EXPECT_DOUBLE_EQ(NextBreakpoint(p, 2.5), 3.5);
+}
+
+}  // namespace
+}  // namespace roadrig::driver

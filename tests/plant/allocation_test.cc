@@ -1,0 +1,80 @@
+// A plant step allocates nothing (STYLE.md: "one test asserts a step makes no heap allocation").
+// The global operator new of this binary counts the allocations made while a step runs.
+
+#include <atomic>
+#include <functional>
+#include <cstdlib>
+#include <new>
+
+#include <gtest/gtest.h>
+
+#include "plant/core/metrics.h"
+#include "plant/integrator/rk4.h"
+#include "runner/cases.h"
+#include "tests/plant/test_support.h"
+
+namespace {
+std::atomic<long> g_allocations{0};
+std::atomic<bool> g_counting{false};
+int* volatile g_sink = nullptr;  // keeps the probe allocation from being optimized away
+}  // namespace
+
+void* operator new(std::size_t size) {
+  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;  // NOLINT
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }                // NOLINT
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }   // NOLINT
+
+namespace roadrig::plant {
+namespace {
+
+class MetricsObserver final : public StepObserver {
+ public:
+  void OnSample(const StepSample& s) override { metrics.Add(s.x, s.outputs); }
+  MetricsAccumulator metrics;
+};
+
+long CountAllocations(const std::function<void()>& work) {
+  g_allocations = 0;
+  g_counting = true;
+  work();
+  g_counting = false;
+  return g_allocations.load();
+}
+
+TEST(Allocation, CountingWorks) {
+  // The counter sees an allocation when there is one: the check below cannot pass vacuously.
+  EXPECT_GE(CountAllocations([] {
+              g_sink = new int(3);
+              delete g_sink;
+            }),
+            1);
+}
+
+TEST(Allocation, PlantStepsAllocateNothing) {
+  const VehicleParams p = testing::PaperParams();
+  for (const std::string name : {"step", "pit"}) {
+    const auto c = runner::PaperCase(name, p.lf_m + p.lr_m);
+    const Model m = testing::MakeModel(p, c->speed_mps);
+    const runner::ProfileInputs inputs(c->steering, c->road);
+    Rk4Integrator rk4(m, inputs, 0.5e-3);
+    rk4.Reset(StateVector::Zero());
+    MetricsObserver observer;
+    StateVector xdot;
+    Outputs out;
+    Inputs in;
+    const long count = CountAllocations([&] {
+      ASSERT_TRUE(rk4.AdvanceTo(4000, &observer));  // 2 s, through the input changes
+      inputs.Evaluate(1.0, &in);
+      CalcTimeDerivatives(m, rk4.state(), in, &xdot);
+      CalcOutputs(m, rk4.state(), in, &out);
+    });
+    EXPECT_EQ(count, 0) << name;
+    EXPECT_EQ(observer.metrics.metrics().samples, 4000);
+  }
+}
+
+}  // namespace
+}  // namespace roadrig::plant

@@ -1,0 +1,124 @@
+// MODEL.md 11.8: the Calspan tyre table and the properties of its curves.
+
+#include "plant/core/tyre.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "tests/plant/test_support.h"
+
+namespace roadrig::plant {
+namespace {
+
+using testing::kRadPerDeg;
+using testing::ParsePrinted;
+
+struct TyreCase {
+  const char* fz;
+  double alpha_deg;
+  double eps_deg;
+  const char* c;
+  const char* abar;
+  const char* fy;
+  const char* mz;
+};
+
+// MODEL.md 11.8, baseline coefficients (mu = 0.85, cgam = 1.0, tp0 = 0.03).
+const TyreCase kTable[] = {
+    {"3000", 2, 0, "29897.306980", "0.409426261", "908.033499", "-20.167926"},
+    {"3000", -2, 0, "29897.306980", "-0.409426261", "-908.033499", "20.167926"},
+    {"2000", 5, 0, "24146.449503", "1.242670939", "1358.300431", "-12.738604"},
+    {"3000", 10, 0, "29897.306980", "2.067334067", "2473.377775", "-4.752112"},
+    {"2625.926786", 1, 1, "28080.848780", "0.219598900", "500.980528", "-11.706082"},
+    {"3000", 2, -3, "29897.306980", "0.409426261", "750.953867", "-20.167926"},
+};
+
+TEST(CalspanTyre, MatchesTheTableOfModel11_8) {
+  const TyreParams tyre = testing::PaperParams().tyre;
+  for (const TyreCase& row : kTable) {
+    SCOPED_TRACE(std::string("Fz ") + row.fz + " alpha " + std::to_string(row.alpha_deg));
+    // The row printed as 2625.926786 is the static front load itself: use its exact value (C
+    // changes by 5.4 N/rad per N, so the printed rounding of Fz alone would move C by 3e-6).
+    const double fz = std::string(row.fz) == "2625.926786"
+                          ? testing::MakeModel(testing::PaperParams(), 30.0).derived().fz0_front_n
+                          : std::stod(row.fz);
+    const TyreForces f = CalspanTyre(tyre, fz, std::tan(row.alpha_deg * kRadPerDeg),
+                                     row.eps_deg * kRadPerDeg);
+    // Tolerance: half a unit of the last printed digit (the table is rounding-limited).
+    for (const auto& [got, text] : {std::pair{f.c_n_per_rad, row.c}, std::pair{f.abar, row.abar},
+                                    std::pair{f.fy_n, row.fy}, std::pair{f.mz_n_m, row.mz}}) {
+      const testing::Printed want = ParsePrinted(text);
+      EXPECT_NEAR(got, want.value, want.rounding + 1e-12 * std::abs(want.value)) << text;
+    }
+  }
+}
+
+TEST(CalspanTyre, AirborneWheelCarriesNothing) {
+  const TyreParams tyre = testing::PaperParams().tyre;
+  for (const double fz : {0.0, -100.0}) {
+    const TyreForces f = CalspanTyre(tyre, fz, std::tan(2.0 * kRadPerDeg), 0.05);
+    EXPECT_EQ(f.fy_n, 0.0);
+    EXPECT_EQ(f.mz_n_m, 0.0);
+  }
+}
+
+TEST(CalspanTyre, NoFrictionMeansNoLateralForce) {
+  TyreParams tyre = testing::PaperParams().tyre;
+  tyre.mu0 = 0.0;  // the guard of MODEL.md 7.4 (used by the energy test 11.5)
+  const TyreForces f = CalspanTyre(tyre, 3000.0, std::tan(5.0 * kRadPerDeg), 0.02);
+  EXPECT_EQ(f.fy_n, 0.0);
+  EXPECT_EQ(f.mz_n_m, 0.0);
+}
+
+TEST(CalspanTyre, LateralForceIsClampedToMuFz) {
+  const TyreParams tyre = testing::PaperParams().tyre;
+  // Full sliding plus a large inclination: slip force mu Fz, camber thrust on top, clamped.
+  const TyreForces f = CalspanTyre(tyre, 3000.0, std::tan(30.0 * kRadPerDeg), 0.1);
+  EXPECT_DOUBLE_EQ(f.fy_n, 0.85 * 3000.0);
+  EXPECT_EQ(f.mz_n_m, 0.0);  // |lambda| >= 1
+}
+
+TEST(SaturationCurve, IsOddAndReachesOneWithZeroSlopeAtThree) {
+  EXPECT_DOUBLE_EQ(SaturationCurve(3.0), 1.0);
+  EXPECT_DOUBLE_EQ(SaturationCurve(-3.0), -1.0);
+  EXPECT_DOUBLE_EQ(SaturationCurve(7.0), 1.0);
+  // f'(3) = 0, by central difference (exact slope is 1 - 2|a|/3 + a^2/9 = 0 at 3).
+  const double h = 1e-5;
+  EXPECT_NEAR((SaturationCurve(3.0 - h) - SaturationCurve(3.0 - 3 * h)) / (2 * h), 0.0, 1e-9);
+  // Slope 1 at the origin: Fy = C tan(alpha) for small slip.
+  EXPECT_NEAR(SaturationCurve(1e-6) / 1e-6, 1.0, 1e-6);
+  for (const double a : {0.1, 0.7, 1.9, 2.99, 4.0}) EXPECT_EQ(SaturationCurve(-a), -SaturationCurve(a));
+}
+
+TEST(CorneringStiffness, PeakAndZeroAsModel11_8) {
+  const TyreParams tyre = testing::PaperParams().tyre;
+  // Peak at Fz = A2/2 = 4511.03 N with C = 33161.91 N/rad; zero at 9326.93 N.
+  const double peak_fz = tyre.a2_n / 2.0;
+  EXPECT_NEAR(peak_fz, 4511.03, 0.005);
+  EXPECT_NEAR(CorneringStiffness(tyre, peak_fz), 33161.91, 0.005);
+  EXPECT_LT(CorneringStiffness(tyre, peak_fz + 1.0), CorneringStiffness(tyre, peak_fz));
+  EXPECT_LT(CorneringStiffness(tyre, peak_fz - 1.0), CorneringStiffness(tyre, peak_fz));
+  EXPECT_GT(CorneringStiffness(tyre, 9326.92), 0.0);
+  EXPECT_EQ(CorneringStiffness(tyre, 9326.94), 0.0);
+  EXPECT_EQ(CorneringStiffness(tyre, 20000.0), 0.0);  // clamped at 0
+}
+
+TEST(CalspanTyre, FullSlidingSlipAngleAtStaticLoads) {
+  const VehicleParams p = testing::PaperParams();
+  const Model model = testing::MakeModel(p, 30.0);
+  // tan(alpha_sl) = 3 mu Fz / C: 13.41 deg front, 12.59 deg rear (MODEL.md 11.8).
+  for (const auto& [fz, want] : {std::pair{model.derived().fz0_front_n, 13.41},
+                                 std::pair{model.derived().fz0_rear_n, 12.59}}) {
+    const double c = CorneringStiffness(p.tyre, fz);
+    const double alpha_sl = std::atan(3.0 * 0.85 * fz / c) * testing::kDegPerRad;
+    EXPECT_NEAR(alpha_sl, want, 0.005);
+    // And the curve saturates exactly there.
+    const TyreForces at = CalspanTyre(p.tyre, fz, 3.0 * 0.85 * fz / c, 0.0);
+    EXPECT_NEAR(at.abar, 3.0, 1e-12);
+    EXPECT_NEAR(at.fy_n, 0.85 * fz, 1e-9);
+  }
+}
+
+}  // namespace
+}  // namespace roadrig::plant

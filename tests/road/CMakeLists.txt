@@ -1,0 +1,1 @@
+roadrig_test(road_pit_test pit_test.cc)
