@@ -73,13 +73,12 @@ int RunCase(const CaseArgs& args) {
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!result.ok) {
-    std::fprintf(stderr, "roadrig: failed: case %s: %s\n", args.name.c_str(),
-                 result.error.c_str());
+    std::fprintf(stderr, "roadrig: failed: case %s: %s\n", args.name.c_str(), result.error.c_str());
     return kExitFailed;
   }
   std::printf("case %s: %.3f s at %.4g m/s, %s, step %.4g ms, vehicle %s\n", args.name.c_str(),
-              definition->duration_s, definition->speed_mps, args.integrator.c_str(),
-              args.step_ms, vehicle_file.c_str());
+              definition->duration_s, definition->speed_mps, args.integrator.c_str(), args.step_ms,
+              vehicle_file.c_str());
   PrintMetrics(result.metrics);
   std::printf("wall time %.4f s (%.0fx real time)\n", wall_s, definition->duration_s / wall_s);
   return kExitDone;

@@ -2,10 +2,9 @@
 // Subcommands of the roadrig binary. Each registers its options on the CLI11 app and the action
 // to run once parsing succeeded.
 
+#include <CLI/CLI.hpp>
 #include <functional>
 #include <string>
-
-#include <CLI/CLI.hpp>
 
 namespace roadrig::cli {
 

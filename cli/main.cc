@@ -1,10 +1,9 @@
 // roadrig: the one binary, with subcommands. Exit codes: 0 done, 1 failed, 2 bad input or usage.
 
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
 #include <string>
-
-#include <CLI/CLI.hpp>
 
 #include "cli/commands.h"
 #include "plant/config/config_error.h"

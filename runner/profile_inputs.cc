@@ -19,12 +19,11 @@ Overloaded(Ts...) -> Overloaded<Ts...>;
 
 double SteeringAngle(const Steering& steering, double t) {
   return std::visit(
-      Overloaded{[](const NoSteer&) { return 0.0; },
-                 [t](const driver::StepSteer& p) { return driver::StepSteerAngle(p, t); },
-                 [t](const driver::SineSteer& p) { return driver::SineSteerAngle(p, t); },
-                 [t](const driver::DoubleSineSteer& p) {
-                   return driver::DoubleSineSteerAngle(p, t);
-                 }},
+      Overloaded{
+          [](const NoSteer&) { return 0.0; },
+          [t](const driver::StepSteer& p) { return driver::StepSteerAngle(p, t); },
+          [t](const driver::SineSteer& p) { return driver::SineSteerAngle(p, t); },
+          [t](const driver::DoubleSineSteer& p) { return driver::DoubleSineSteerAngle(p, t); }},
       steering);
 }
 
@@ -45,14 +44,14 @@ void ProfileInputs::Evaluate(double t, plant::Inputs* out) const {
 }
 
 double ProfileInputs::NextBreakpoint(double t) const {
-  const double steer = std::visit(
-      Overloaded{[](const NoSteer&) { return kInf; },
-                 [t](const auto& p) { return driver::NextBreakpoint(p, t); }},
-      steering_);
-  const double road = std::visit(
-      Overloaded{[](const SmoothRoad&) { return kInf; },
-                 [t](const road::PitRoad& p) { return road::NextPitBreakpoint(p, t); }},
-      road_);
+  const double steer =
+      std::visit(Overloaded{[](const NoSteer&) { return kInf; },
+                            [t](const auto& p) { return driver::NextBreakpoint(p, t); }},
+                 steering_);
+  const double road =
+      std::visit(Overloaded{[](const SmoothRoad&) { return kInf; },
+                            [t](const road::PitRoad& p) { return road::NextPitBreakpoint(p, t); }},
+                 road_);
   return std::min(steer, road);
 }
 

@@ -12,8 +12,8 @@ namespace roadrig::runner {
 
 /// No steering input: delta = 0.
 struct NoSteer {};
-using Steering = std::variant<NoSteer, driver::StepSteer, driver::SineSteer,
-                              driver::DoubleSineSteer>;
+using Steering =
+    std::variant<NoSteer, driver::StepSteer, driver::SineSteer, driver::DoubleSineSteer>;
 
 /// Smooth road: u = ud = 0 (MODEL.md 8.1).
 struct SmoothRoad {};

@@ -17,6 +17,7 @@ class RunObserver final : public plant::StepObserver {
     metrics_.Add(s.x, s.outputs);
     if (keep_ && s.index % stride_ == 0) rows_->push_back({s.t_s, s.x, s.inputs, s.outputs});
   }
+  bool NeedsSlipAngles(std::int64_t index) const override { return keep_ && index % stride_ == 0; }
   plant::Metrics metrics() const { return metrics_.metrics(); }
 
  private:
@@ -27,17 +28,16 @@ class RunObserver final : public plant::StepObserver {
 };
 
 std::unique_ptr<plant::Integrator> MakeIntegrator(const plant::Model& model,
-                                                 const plant::InputSource& inputs,
-                                                 const SimulationOptions& options,
-                                                 std::string* error) {
+                                                  const plant::InputSource& inputs,
+                                                  const SimulationOptions& options,
+                                                  std::string* error) {
   if (options.integrator == IntegratorKind::kRk4) {
     return std::make_unique<plant::Rk4Integrator>(model, inputs, options.step_s);
   }
   plant::CvodeOptions cv = options.cvode;
   cv.grid_step_s = options.step_s;
-  cv.method = options.integrator == IntegratorKind::kCvodeBdf
-                  ? plant::CvodeOptions::Method::kBdf
-                  : plant::CvodeOptions::Method::kAdams;
+  cv.method = options.integrator == IntegratorKind::kCvodeBdf ? plant::CvodeOptions::Method::kBdf
+                                                              : plant::CvodeOptions::Method::kAdams;
   auto cvode = std::make_unique<plant::CvodeIntegrator>(model, inputs, cv);
   if (!cvode->ok()) {
     *error = cvode->error();
@@ -48,9 +48,9 @@ std::unique_ptr<plant::Integrator> MakeIntegrator(const plant::Model& model,
 
 // Runs `advance` (which drives the integrator to `steps`) with the metrics and trace observer.
 template <class Advance>
-SimulationResult Run(const plant::Model& model, const plant::InputSource& inputs,
-                     double duration_s, const SimulationOptions& options,
-                     const plant::StateVector& x0, Advance advance) {
+SimulationResult Run(const plant::Model& model, const plant::InputSource& inputs, double duration_s,
+                     const SimulationOptions& options, const plant::StateVector& x0,
+                     Advance advance) {
   SimulationResult result;
   const long long steps = WholeSteps(duration_s, options.step_s);
   const long long stride = WholeSteps(options.output_interval_s, options.step_s);

@@ -16,10 +16,10 @@ enum class IntegratorKind { kRk4, kCvodeAdams, kCvodeBdf };
 /// How to integrate a run.
 struct SimulationOptions {
   IntegratorKind integrator = IntegratorKind::kRk4;
-  double step_s = 0.5e-3;              ///< RK4 step, or the CVODE metric grid
-  double output_interval_s = 0.01;     ///< trace row spacing; a multiple of step_s
-  plant::CvodeOptions cvode;           ///< CVODE settings (its grid is step_s)
-  bool keep_trace = true;              ///< collect the rows in memory
+  double step_s = 0.5e-3;           ///< RK4 step, or the CVODE metric grid
+  double output_interval_s = 0.01;  ///< trace row spacing; a multiple of step_s
+  plant::CvodeOptions cvode;        ///< CVODE settings (its grid is step_s)
+  bool keep_trace = true;           ///< collect the rows in memory
 };
 
 /// One trace row (MODEL.md Appendix B): state, inputs and outputs at t.
@@ -33,8 +33,8 @@ struct TraceRow {
 struct SimulationResult {
   bool ok = false;
   std::string error;
-  plant::Metrics metrics;            ///< over every grid point from 0 to T_end inclusive
-  std::vector<TraceRow> trace;       ///< rows at the output interval, 0 to T_end inclusive
+  plant::Metrics metrics;       ///< over every grid point from 0 to T_end inclusive
+  std::vector<TraceRow> trace;  ///< rows at the output interval, 0 to T_end inclusive
   plant::StateVector final_state;
 };
 

@@ -28,8 +28,10 @@ constexpr double kDegToRad = std::numbers::pi / 180.0;
 // MODEL.md 3.1: 1 lbf = 4.4482216152605 N exactly as written there.
 constexpr double kLbfToN = 4.4482216152605;
 
-#define ROADRIG_FIELD(key, member, to_si, rule) \
-  Field { key, [](VehicleParams& p) -> double& { return p.member; }, to_si, rule }
+#define ROADRIG_FIELD(key, member, to_si, rule)                            \
+  Field {                                                                  \
+    key, [](VehicleParams& p) -> double& { return p.member; }, to_si, rule \
+  }
 
 const Field kFields[] = {
     ROADRIG_FIELD("ms_kg", ms_kg, 1.0, Rule::kPositive),
@@ -82,8 +84,8 @@ const Field kFields[] = {
 
 /// Keys with an alternative spelling in other units: a file gives exactly one of the two.
 struct Alternative {
-  const char* key;       // the key in kFields
-  const char* alt_key;   // the alternative
+  const char* key;      // the key in kFields
+  const char* alt_key;  // the alternative
   double alt_to_si;
 };
 const Alternative kAlternatives[] = {

@@ -2,10 +2,10 @@
 // Loading and validation of vehicle parameter files (MODEL.md 3.1, Table P), kept outside
 // plant/core so that the core depends on Eigen only.
 
+#include <yaml-cpp/yaml.h>
+
 #include <string>
 #include <vector>
-
-#include <yaml-cpp/yaml.h>
 
 #include "plant/config/config_error.h"
 #include "plant/core/params.h"

@@ -1,10 +1,9 @@
 #include "plant/core/model.h"
 
+#include <Eigen/Cholesky>
 #include <algorithm>
 #include <array>
 #include <cmath>
-
-#include <Eigen/Cholesky>
 
 #include "plant/core/tyre.h"
 
@@ -16,6 +15,7 @@ namespace roadrig::plant {
 
 struct ModelAccess {
   static const double (&BlockInverse(const Model& m))[4][4] { return m.block_inverse_; }
+  static const Model::Coefficients& Coef(const Model& m) { return m.coef_; }
 };
 
 namespace {
@@ -48,19 +48,26 @@ void AddTyreForces(const VehicleParams& p, const DerivedQuantities& d, const Whe
 }
 
 /// Tangent of the slip angle alpha = delta_i - atan2(vy, vx) (MODEL.md 7.2), computed
-/// algebraically as (tan(delta) - q)/(1 + tan(delta) q) with q = vy/vx: the identity holds for
-/// any vx != 0 (tan has period pi), and it avoids tan(atan2()) in the RHS (PERFORMANCE_NOTES.md).
+/// algebraically: tan(delta - atan(q)) = (tan(delta) - q)/(1 + tan(delta) q) with q = vy/vx,
+/// written with one division as (tan(delta) vx - vy)/(vx + tan(delta) vy). The identity holds for
+/// any vx (tan has period pi, and scaling both terms by vx changes nothing), and it avoids
+/// tan(atan2()) in the RHS (PERFORMANCE_NOTES.md). Only vx = vy = 0 (a wheel at rest) is left to
+/// the library, where atan2(0, 0) = 0.
 inline double TanSlip(double tan_delta, double vy, double vx, double delta) {
-  if (vx == 0.0) return std::tan(delta - std::atan2(vy, vx));
-  const double q = vy / vx;
-  return (tan_delta - q) / (1.0 + tan_delta * q);
+  const double den = vx + tan_delta * vy;
+  if (den == 0.0) return std::tan(delta - std::atan2(vy, vx));
+  return (tan_delta * vx - vy) / den;
 }
 
-template <bool kWithOutputs>
+// How much of Outputs an evaluation fills.
+enum class Detail { kNone, kCore, kFull };
+
+template <Detail kDetail>
 void Evaluate(const Model& model, const StateVector& x, const Inputs& in, GeneralizedVector* fout,
               StateVector* xdot, Outputs* out) {
   const VehicleParams& p = model.params();
   const DerivedQuantities& d = model.derived();
+  const auto& c = ModelAccess::Coef(model);
   const double speed = model.speed_mps();
   const double half_tf = 0.5 * p.tf_m;
   const double half_tr = 0.5 * p.tr_m;
@@ -75,8 +82,9 @@ void Evaluate(const Model& model, const StateVector& x, const Inputs& in, Genera
   const double s2 = z2 - z + p.lf_m * theta - half_tf * phi;
   const double sd1 = z1d - zd + p.lf_m * thetad + half_tf * phid;
   const double sd2 = z2d - zd + p.lf_m * thetad - half_tf * phid;
-  const double theta_b = d.rho_b * (s2 - s1) / p.lpp_m;
-  const double p_bar = p.ktf_n_m_per_rad * theta_b * d.rho_b / p.lpp_m;
+  const double warp = s2 - s1;
+  const double theta_b = c.arb_ratio * warp;
+  const double p_bar = c.arb_gain * theta_b;
   const double p1 = d.k_wf_n_per_m * s1 + d.c_wf_n_s_per_m * sd1 - p_bar;
   const double p2 = d.k_wf_n_per_m * s2 + d.c_wf_n_s_per_m * sd2 + p_bar;
 
@@ -94,12 +102,11 @@ void Evaluate(const Model& model, const StateVector& x, const Inputs& in, Genera
 
   // 6.3 (i) suspension, (ii) gravity in roll, (iii) speed-dependent inertial terms.
   GeneralizedVector f;
-  f[0] = -(d.mt_kg * speed) * r;
+  f[0] = -c.mt_v * r;
   f[1] = (p1 + p2) + rear_sum;
-  f[2] = half_tf * (p2 - p1) + rear_moment + (p.ms_kg * p.g_m_per_s2 * d.h_s_m) * phi +
-         (p.ms_kg * d.h_s_m * speed) * r;
+  f[2] = half_tf * (p2 - p1) + rear_moment + c.roll_gravity * phi + c.ms_hs_v * r;
   f[3] = -p.lf_m * (p1 + p2) + p.lr_m * rear_sum;
-  f[4] = -(d.e_u_kg_m * speed) * r;
+  f[4] = -c.e_u_v * r;
   f[5] = -p1;
   f[6] = -p2;
   f[7] = -rear_sum;
@@ -117,8 +124,8 @@ void Evaluate(const Model& model, const StateVector& x, const Inputs& in, Genera
 
   // 5.7 and 7.2 contact velocities and slip; 7.5 inclinations.
   const double delta = in.delta_rad;
-  const double sin_delta = std::sin(delta);
-  const double cos_delta = std::cos(delta);
+  double sin_delta = 0.0, cos_delta = 1.0;
+  ::sincos(delta, &sin_delta, &cos_delta);  // one libm call for both (glibc; same values)
   const double tan_delta = sin_delta / cos_delta;
   const double vy_f = v + p.lf_m * r;
   const double vy_r = v - p.lr_m * r;
@@ -154,8 +161,8 @@ void Evaluate(const Model& model, const StateVector& x, const Inputs& in, Genera
     wb[row] = ((bi[row][0] * fb[0] + bi[row][1] * fb[1]) + bi[row][2] * fb[2]) + bi[row][3] * fb[3];
   }
   StateVector& dx = *xdot;
-  const double sin_psi = std::sin(psi);
-  const double cos_psi = std::cos(psi);
+  double sin_psi = 0.0, cos_psi = 1.0;
+  ::sincos(psi, &sin_psi, &cos_psi);
   dx[kY] = speed * sin_psi + v * cos_psi;
   dx[kZ] = zd;
   dx[kPhi] = phid;
@@ -166,24 +173,24 @@ void Evaluate(const Model& model, const StateVector& x, const Inputs& in, Genera
   dx[kZ3] = z3d;
   dx[kGam] = gamd;
   dx[kV] = wb[0];
-  dx[kZd] = f[1] / p.ms_kg;
+  dx[kZd] = f[1] * c.inv_ms;
   dx[kPhid] = wb[1];
   dx[kThetad] = wb[2];
   dx[kR] = wb[3];
-  dx[kZ1d] = f[5] / p.m1_kg;
-  dx[kZ2d] = f[6] / p.m2_kg;
-  dx[kZ3d] = f[7] / p.m3_kg;
-  dx[kGamd] = f[8] / p.iax_kg_m2;
+  dx[kZ1d] = f[5] * c.inv_m1;
+  dx[kZ2d] = f[6] * c.inv_m2;
+  dx[kZ3d] = f[7] * c.inv_m3;
+  dx[kGamd] = f[8] * c.inv_iax;
   dx[kX] = speed * cos_psi - v * sin_psi;
 
-  if constexpr (kWithOutputs) {
+  if constexpr (kDetail != Detail::kNone) {
     Outputs& o = *out;
     o.vd = dx[kV];
     o.ay = dx[kV] + speed * r;
     o.phidd = dx[kPhid];
     o.ay_s = o.ay - d.h_s_m * o.phidd;
     o.az = dx[kZd];
-    o.beta_rad = std::atan2(v, speed);
+    if constexpr (kDetail == Detail::kFull) o.beta_rad = std::atan2(v, speed);
     o.s1_m = s1;
     o.s2_m = s2;
     o.delta3_m = delta3;
@@ -194,7 +201,9 @@ void Evaluate(const Model& model, const StateVector& x, const Inputs& in, Genera
       o.xi_m[i] = xi[i];
       o.fz_n[i] = fz[i];
       o.fy_n[i] = fy[i];
-      o.alpha_rad[i] = (i < 2 ? delta : 0.0) - std::atan2(vy[i], vx[i]);
+      if constexpr (kDetail == Detail::kFull) {
+        o.alpha_rad[i] = (i < 2 ? delta : 0.0) - std::atan2(vy[i], vx[i]);
+      }
       o.abar[i] = tyre[i].abar;
       o.mz_n_m[i] = mz[i];
       o.eps_rad[i] = eps[i];
@@ -203,14 +212,49 @@ void Evaluate(const Model& model, const StateVector& x, const Inputs& in, Genera
 }
 
 bool AllFinite(const VehicleParams& p) {
-  const double values[] = {
-      p.ms_kg, p.m1_kg, p.m2_kg, p.m3_kg, p.ix_kg_m2, p.iy_kg_m2, p.iz_kg_m2, p.ixy_kg_m2,
-      p.ixz_kg_m2, p.iyz_kg_m2, p.iax_kg_m2, p.hcg_m, p.hf_m, p.hr_m, p.lf_m, p.lr_m, p.tf_m,
-      p.tr_m, p.ts_m, p.tw_m, p.lp_m, p.lpp_m, p.tk_m, p.td_m, p.omega_rad, p.kf_n_per_m,
-      p.kr_n_per_m, p.cf_n_s_per_m, p.cr_n_s_per_m, p.ktf_n_m_per_rad, p.kt_n_per_m,
-      p.ct_n_s_per_m, p.g_m_per_s2, p.camber0_rad, p.kcf, p.steering_ratio,
-      p.tyre.a0_n_per_rad, p.tyre.a1_per_rad, p.tyre.a2_n, p.tyre.mu0, p.tyre.sn,
-      p.tyre.cgam_per_rad, p.tyre.tp0_m};
+  const double values[] = {p.ms_kg,
+                           p.m1_kg,
+                           p.m2_kg,
+                           p.m3_kg,
+                           p.ix_kg_m2,
+                           p.iy_kg_m2,
+                           p.iz_kg_m2,
+                           p.ixy_kg_m2,
+                           p.ixz_kg_m2,
+                           p.iyz_kg_m2,
+                           p.iax_kg_m2,
+                           p.hcg_m,
+                           p.hf_m,
+                           p.hr_m,
+                           p.lf_m,
+                           p.lr_m,
+                           p.tf_m,
+                           p.tr_m,
+                           p.ts_m,
+                           p.tw_m,
+                           p.lp_m,
+                           p.lpp_m,
+                           p.tk_m,
+                           p.td_m,
+                           p.omega_rad,
+                           p.kf_n_per_m,
+                           p.kr_n_per_m,
+                           p.cf_n_s_per_m,
+                           p.cr_n_s_per_m,
+                           p.ktf_n_m_per_rad,
+                           p.kt_n_per_m,
+                           p.ct_n_s_per_m,
+                           p.g_m_per_s2,
+                           p.camber0_rad,
+                           p.kcf,
+                           p.steering_ratio,
+                           p.tyre.a0_n_per_rad,
+                           p.tyre.a1_per_rad,
+                           p.tyre.a2_n,
+                           p.tyre.mu0,
+                           p.tyre.sn,
+                           p.tyre.cgam_per_rad,
+                           p.tyre.tp0_m};
   return std::all_of(std::begin(values), std::end(values),
                      [](double value) { return std::isfinite(value); });
 }
@@ -253,14 +297,27 @@ std::optional<Model> Model::Create(const VehicleParams& p, double speed_mps, Mod
   d.kappa_f = 2.0 * p.hf_m / p.tf_m;
   d.mt_kg = p.ms_kg + p.m1_kg + p.m2_kg + p.m3_kg;
   d.e_u_kg_m = (p.m1_kg + p.m2_kg) * p.lf_m - p.m3_kg * p.lr_m;
-  d.izp_kg_m2 = (p.m1_kg + p.m2_kg) * (p.lf_m * p.lf_m + p.tf_m * p.tf_m / 4.0) +
-                p.m3_kg * p.lr_m * p.lr_m;
+  d.izp_kg_m2 =
+      (p.m1_kg + p.m2_kg) * (p.lf_m * p.lf_m + p.tf_m * p.tf_m / 4.0) + p.m3_kg * p.lr_m * p.lr_m;
   d.ixs_kg_m2 = p.ix_kg_m2 + p.ms_kg * d.h_s_m * d.h_s_m;
   d.fz0_front_n = p.ms_kg * p.g_m_per_s2 * p.lr_m / (2.0 * d.wheelbase_m) + p.m1_kg * p.g_m_per_s2;
   d.fz0_rear_n =
       p.ms_kg * p.g_m_per_s2 * p.lf_m / (2.0 * d.wheelbase_m) + p.m3_kg * p.g_m_per_s2 / 2.0;
   d.cr_eff_n_s_per_m = p.cr_n_s_per_m * std::cos(p.omega_rad) * std::cos(p.omega_rad);
   d.mu = p.tyre.sn * p.tyre.mu0;
+
+  Coefficients& c = m.coef_;
+  c.mt_v = d.mt_kg * speed_mps;
+  c.roll_gravity = p.ms_kg * p.g_m_per_s2 * d.h_s_m;
+  c.ms_hs_v = p.ms_kg * d.h_s_m * speed_mps;
+  c.e_u_v = d.e_u_kg_m * speed_mps;
+  c.arb_ratio = d.rho_b / p.lpp_m;
+  c.arb_gain = p.ktf_n_m_per_rad * d.rho_b / p.lpp_m;
+  c.inv_ms = 1.0 / p.ms_kg;
+  c.inv_m1 = 1.0 / p.m1_kg;
+  c.inv_m2 = 1.0 / p.m2_kg;
+  c.inv_m3 = 1.0 / p.m3_kg;
+  c.inv_iax = 1.0 / p.iax_kg_m2;
 
   // MODEL.md 6.2: the constant symmetric mass matrix, in the order of w.
   MassMatrix& mm = m.mass_;
@@ -307,22 +364,26 @@ std::optional<Model> Model::Create(const VehicleParams& p, double speed_mps, Mod
 
 void CalcGeneralizedForces(const Model& model, const StateVector& x, const Inputs& inputs,
                            GeneralizedVector* f) {
-  Evaluate<false>(model, x, inputs, f, nullptr, nullptr);
+  Evaluate<Detail::kNone>(model, x, inputs, f, nullptr, nullptr);
 }
 
 void CalcTimeDerivatives(const Model& model, const StateVector& x, const Inputs& inputs,
                          StateVector* xdot) {
-  Evaluate<false>(model, x, inputs, nullptr, xdot, nullptr);
+  Evaluate<Detail::kNone>(model, x, inputs, nullptr, xdot, nullptr);
 }
 
 void CalcOutputs(const Model& model, const StateVector& x, const Inputs& inputs, Outputs* out) {
   StateVector xdot;
-  Evaluate<true>(model, x, inputs, nullptr, &xdot, out);
+  Evaluate<Detail::kFull>(model, x, inputs, nullptr, &xdot, out);
 }
 
 void CalcTimeDerivativesAndOutputs(const Model& model, const StateVector& x, const Inputs& inputs,
-                                   StateVector* xdot, Outputs* out) {
-  Evaluate<true>(model, x, inputs, nullptr, xdot, out);
+                                   StateVector* xdot, Outputs* out, bool slip_angles) {
+  if (slip_angles) {
+    Evaluate<Detail::kFull>(model, x, inputs, nullptr, xdot, out);
+  } else {
+    Evaluate<Detail::kCore>(model, x, inputs, nullptr, xdot, out);
+  }
 }
 
 }  // namespace roadrig::plant

@@ -4,10 +4,9 @@
 // mjModel/mjData and Drake's DoCalcTimeDerivatives: the model holds only constants; time, state
 // and inputs are passed in; nothing is allocated, logged or thrown after Model::Create.
 
+#include <Eigen/Core>
 #include <optional>
 #include <string>
-
-#include <Eigen/Core>
 
 #include "plant/core/params.h"
 #include "plant/core/state.h"
@@ -16,23 +15,23 @@ namespace roadrig::plant {
 
 /// Quantities derived from Table P (MODEL.md 3.2). Computed by Model::Create, never typed in.
 struct DerivedQuantities {
-  double wheelbase_m = 0.0;         ///< L = lf + lr
-  double h_rc_m = 0.0;              ///< roll-axis height at the CG station
-  double h_s_m = 0.0;               ///< sprung-CG height above the roll axis
-  double motion_ratio = 0.0;        ///< MR = ts/tw
-  double k_wf_n_per_m = 0.0;        ///< wheel-referred front spring rate kf MR^2
-  double c_wf_n_s_per_m = 0.0;      ///< wheel-referred front damper rate cf MR^2
-  double rho_b = 0.0;               ///< ARB drop-link motion ratio
-  double k_b_n_per_m = 0.0;         ///< ARB wheel-pair warp rate ktf (rho_b/lpp)^2
-  double kappa_f = 0.0;             ///< front jacking coefficient 2 hf/tf
-  double mt_kg = 0.0;               ///< total mass
-  double e_u_kg_m = 0.0;            ///< first moment of the unsprung masses about O
-  double izp_kg_m2 = 0.0;           ///< yaw inertia of the unsprung masses about O (D11)
-  double ixs_kg_m2 = 0.0;           ///< sprung roll inertia about the roll axis
-  double fz0_front_n = 0.0;         ///< static load on each front tyre
-  double fz0_rear_n = 0.0;          ///< static load on each rear tyre
-  double cr_eff_n_s_per_m = 0.0;    ///< effective vertical rear damping cr cos(omega)^2 (D9)
-  double mu = 0.0;                  ///< tyre friction sn*mu0
+  double wheelbase_m = 0.0;       ///< L = lf + lr
+  double h_rc_m = 0.0;            ///< roll-axis height at the CG station
+  double h_s_m = 0.0;             ///< sprung-CG height above the roll axis
+  double motion_ratio = 0.0;      ///< MR = ts/tw
+  double k_wf_n_per_m = 0.0;      ///< wheel-referred front spring rate kf MR^2
+  double c_wf_n_s_per_m = 0.0;    ///< wheel-referred front damper rate cf MR^2
+  double rho_b = 0.0;             ///< ARB drop-link motion ratio
+  double k_b_n_per_m = 0.0;       ///< ARB wheel-pair warp rate ktf (rho_b/lpp)^2
+  double kappa_f = 0.0;           ///< front jacking coefficient 2 hf/tf
+  double mt_kg = 0.0;             ///< total mass
+  double e_u_kg_m = 0.0;          ///< first moment of the unsprung masses about O
+  double izp_kg_m2 = 0.0;         ///< yaw inertia of the unsprung masses about O (D11)
+  double ixs_kg_m2 = 0.0;         ///< sprung roll inertia about the roll axis
+  double fz0_front_n = 0.0;       ///< static load on each front tyre
+  double fz0_rear_n = 0.0;        ///< static load on each rear tyre
+  double cr_eff_n_s_per_m = 0.0;  ///< effective vertical rear damping cr cos(omega)^2 (D9)
+  double mu = 0.0;                ///< tyre friction sn*mu0
 };
 
 /// Why a parameter set cannot make a model. `key` names the parameter (the VehicleParams member,
@@ -76,6 +75,17 @@ class Model {
   double speed_mps_ = 0.0;
   MassMatrix mass_ = MassMatrix::Zero();
   GeneralizedVector q_tyre0_ = GeneralizedVector::Zero();
+  // Products of constants that every evaluation needs, formed once (MODEL.md 5.3, 6.3).
+  struct Coefficients {
+    double mt_v = 0.0;          // Mt V
+    double roll_gravity = 0.0;  // ms g h_s
+    double ms_hs_v = 0.0;       // ms h_s V
+    double e_u_v = 0.0;         // e_u V
+    double arb_ratio = 0.0;     // rho_b / lpp
+    double arb_gain = 0.0;      // ktf rho_b / lpp
+    double inv_ms = 0.0, inv_m1 = 0.0, inv_m2 = 0.0, inv_m3 = 0.0, inv_iax = 0.0;
+  };
+  Coefficients coef_;
   // Inverse of the coupled block of M (v, phi, theta, r), row-major, and reciprocals of the
   // decoupled diagonal entries (z, z1, z2, z3, gam). Together they are M^-1 (MODEL.md 6.4).
   double block_inverse_[4][4] = {};
@@ -94,7 +104,9 @@ void CalcTimeDerivatives(const Model& model, const StateVector& x, const Inputs&
 void CalcOutputs(const Model& model, const StateVector& x, const Inputs& inputs, Outputs* out);
 
 /// Both of the above from one RHS evaluation (what an integrator uses at an observed step).
+/// With slip_angles = false, Outputs::alpha_rad and Outputs::beta_rad are left as they were: they
+/// cost five atan2 calls, a third of an evaluation, and the metrics do not need them.
 void CalcTimeDerivativesAndOutputs(const Model& model, const StateVector& x, const Inputs& inputs,
-                                   StateVector* xdot, Outputs* out);
+                                   StateVector* xdot, Outputs* out, bool slip_angles = true);
 
 }  // namespace roadrig::plant

@@ -1,10 +1,9 @@
 #pragma once
 // State, inputs and outputs of the 9-DOF plant (MODEL.md 4 and 9).
 
+#include <Eigen/Core>
 #include <array>
 #include <cstddef>
-
-#include <Eigen/Core>
 
 namespace roadrig::plant {
 
@@ -12,25 +11,25 @@ namespace roadrig::plant {
 /// longitudinal position X as the 19th entry (MODEL.md 4 and 10: integrated beside the 18 states,
 /// never fed back). Positions in m, angles in rad, rates in m/s and rad/s.
 enum StateIndex : int {
-  kY = 0,   ///< global lateral position of O (the vehicle deviation)
-  kZ,       ///< sprung-CG heave from static equilibrium, up positive
-  kPhi,     ///< roll, right side down positive
-  kTheta,   ///< pitch, nose down positive
-  kPsi,     ///< yaw (heading), left positive
-  kZ1,      ///< front-right wheel vertical displacement
-  kZ2,      ///< front-left wheel vertical displacement
-  kZ3,      ///< rear-axle heave
-  kGam,     ///< rear-axle roll, same sense as phi
-  kV,       ///< lateral velocity of O in frame H (quasi-velocity, D2)
+  kY = 0,  ///< global lateral position of O (the vehicle deviation)
+  kZ,      ///< sprung-CG heave from static equilibrium, up positive
+  kPhi,    ///< roll, right side down positive
+  kTheta,  ///< pitch, nose down positive
+  kPsi,    ///< yaw (heading), left positive
+  kZ1,     ///< front-right wheel vertical displacement
+  kZ2,     ///< front-left wheel vertical displacement
+  kZ3,     ///< rear-axle heave
+  kGam,    ///< rear-axle roll, same sense as phi
+  kV,      ///< lateral velocity of O in frame H (quasi-velocity, D2)
   kZd,
   kPhid,
   kThetad,
-  kR,       ///< yaw rate
+  kR,  ///< yaw rate
   kZ1d,
   kZ2d,
   kZ3d,
   kGamd,
-  kX,       ///< auxiliary: global longitudinal position of O
+  kX,  ///< auxiliary: global longitudinal position of O
   kNumStates
 };
 
@@ -76,32 +75,32 @@ using WheelArray = std::array<double, kNumWheels>;
 /// Inputs of the plant at one instant (MODEL.md 8): road-wheel steer angle and the road elevation
 /// and its time derivative under each wheel.
 struct Inputs {
-  double delta_rad = 0.0;          ///< road-wheel angle, both front wheels, left positive
-  WheelArray u_m{};                ///< road elevation under wheel i, up positive
-  WheelArray ud_m_per_s{};         ///< d(u_i)/dt, analytic (never a finite difference)
+  double delta_rad = 0.0;   ///< road-wheel angle, both front wheels, left positive
+  WheelArray u_m{};         ///< road elevation under wheel i, up positive
+  WheelArray ud_m_per_s{};  ///< d(u_i)/dt, analytic (never a finite difference)
 };
 
 /// The signals of MODEL.md 9 at one instant, computed from the state and from the accelerations
 /// of the same right-hand-side evaluation.
 struct Outputs {
-  double vd = 0.0;                 ///< d(v)/dt [m/s^2]
-  double ay = 0.0;                 ///< a_y = vd + V r, lateral acceleration of O in H [m/s^2]
-  double ay_s = 0.0;               ///< a_y - h_s phidd, lateral acceleration of the sprung CG
-  double az = 0.0;                 ///< zdd, vertical acceleration of the sprung CG [m/s^2]
-  double phidd = 0.0;              ///< roll acceleration [rad/s^2]
-  double beta_rad = 0.0;           ///< sideslip at O, atan2(v, V)
-  double s1_m = 0.0;               ///< front-right suspension travel, bump positive
-  double s2_m = 0.0;               ///< front-left suspension travel
-  double delta3_m = 0.0;           ///< rear-right spring compression
-  double delta4_m = 0.0;           ///< rear-left spring compression
-  double theta_b_rad = 0.0;        ///< anti-roll-bar twist
-  WheelArray xi_m{};               ///< tyre deflections, compression positive
-  WheelArray fz_n{};               ///< normal loads
-  WheelArray fy_n{};               ///< wheel-frame lateral forces, camber thrust included
-  WheelArray alpha_rad{};          ///< slip angles (sign of MODEL.md 2.1)
-  WheelArray abar{};               ///< normalized slips
-  WheelArray mz_n_m{};             ///< aligning moments
-  WheelArray eps_rad{};            ///< wheel inclinations
+  double vd = 0.0;           ///< d(v)/dt [m/s^2]
+  double ay = 0.0;           ///< a_y = vd + V r, lateral acceleration of O in H [m/s^2]
+  double ay_s = 0.0;         ///< a_y - h_s phidd, lateral acceleration of the sprung CG
+  double az = 0.0;           ///< zdd, vertical acceleration of the sprung CG [m/s^2]
+  double phidd = 0.0;        ///< roll acceleration [rad/s^2]
+  double beta_rad = 0.0;     ///< sideslip at O, atan2(v, V) (see CalcTimeDerivativesAndOutputs)
+  double s1_m = 0.0;         ///< front-right suspension travel, bump positive
+  double s2_m = 0.0;         ///< front-left suspension travel
+  double delta3_m = 0.0;     ///< rear-right spring compression
+  double delta4_m = 0.0;     ///< rear-left spring compression
+  double theta_b_rad = 0.0;  ///< anti-roll-bar twist
+  WheelArray xi_m{};         ///< tyre deflections, compression positive
+  WheelArray fz_n{};         ///< normal loads
+  WheelArray fy_n{};         ///< wheel-frame lateral forces, camber thrust included
+  WheelArray alpha_rad{};    ///< slip angles (sign of MODEL.md 2.1)
+  WheelArray abar{};         ///< normalized slips
+  WheelArray mz_n_m{};       ///< aligning moments
+  WheelArray eps_rad{};      ///< wheel inclinations
 };
 
 }  // namespace roadrig::plant

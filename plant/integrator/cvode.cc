@@ -1,16 +1,16 @@
 #include "plant/integrator/cvode.h"
 
-#include <algorithm>
-#include <cmath>
-#include <cstdlib>
-#include <limits>
-
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <limits>
 
 namespace roadrig::plant {
 
@@ -37,14 +37,14 @@ struct CvodeIntegrator::Impl {
   SUNNonlinearSolver nonlinear_solver = nullptr;
   void* mem = nullptr;
 
-  std::int64_t n = 0;           // grid index of the state in `x`
+  std::int64_t n = 0;  // grid index of the state in `x`
   StateVector x = StateVector::Zero();
-  double t_reached = 0.0;       // last time the solver was stopped (start of the current piece)
-  double stop = 0.0;            // current stop time
+  double t_reached = 0.0;  // last time the solver was stopped (start of the current piece)
+  double stop = 0.0;       // current stop time
   bool stop_is_breakpoint = false;
   double left_limit_from = std::numeric_limits<double>::infinity();
   std::string error;
-  std::string solver_message;   // last message of the CVODE error handler
+  std::string solver_message;  // last message of the CVODE error handler
   Inputs in;
   Outputs out;
   StateVector xdot;
@@ -72,9 +72,10 @@ struct CvodeIntegrator::Impl {
     auto* self = static_cast<Impl*>(user);
     const Eigen::Map<const StateVector> state(N_VGetArrayPointer(yv));
     // At the end of a piece that stops at an input breakpoint, take the left limit.
-    const double te = t >= self->left_limit_from
-                          ? std::nextafter(self->left_limit_from, -std::numeric_limits<double>::infinity())
-                          : t;
+    const double te =
+        t >= self->left_limit_from
+            ? std::nextafter(self->left_limit_from, -std::numeric_limits<double>::infinity())
+            : t;
     self->inputs.Evaluate(te, &self->in);
     CalcTimeDerivatives(self->model, state, self->in, &self->xdot);
     if (!self->xdot.allFinite()) return 1;  // recoverable: CVODE retries with a smaller step
@@ -95,7 +96,8 @@ struct CvodeIntegrator::Impl {
     const bool adams = options.method == CvodeOptions::Method::kAdams;
     mem = CVodeCreate(adams ? CV_ADAMS : CV_BDF, ctx);
     if (mem == nullptr) return Fail("CVodeCreate returned null");
-    if (!Check(CVodeSetErrHandlerFn(mem, &ErrorHandler, this), "CVodeSetErrHandlerFn")) return false;
+    if (!Check(CVodeSetErrHandlerFn(mem, &ErrorHandler, this), "CVodeSetErrHandlerFn"))
+      return false;
     N_VConst(0.0, y);
     if (!Check(CVodeInit(mem, &Rhs, 0.0, y), "CVodeInit")) return false;
     if (!Check(CVodeSetUserData(mem, this), "CVodeSetUserData")) return false;
@@ -143,7 +145,7 @@ struct CvodeIntegrator::Impl {
   void ObserveAt(StepObserver* observer) {
     const double t = GridTime(n, options.grid_step_s);
     inputs.Evaluate(t, &in);
-    CalcTimeDerivativesAndOutputs(model, x, in, &xdot, &out);
+    CalcTimeDerivativesAndOutputs(model, x, in, &xdot, &out, observer->NeedsSlipAngles(n));
     observer->OnSample(StepSample{n, t, x, in, out});
   }
 

@@ -48,8 +48,8 @@ class CvodeIntegrator final : public Integrator {
   const std::string& error() const override;
 
   /// Internal steps and RHS evaluations so far (CVodeGetNumSteps, CVodeGetNumRhsEvals).
-  long num_steps() const;       // NOLINT(google-runtime-int)
-  long num_rhs_evals() const;   // NOLINT(google-runtime-int)
+  long num_steps() const;      // NOLINT(google-runtime-int)
+  long num_rhs_evals() const;  // NOLINT(google-runtime-int)
 
  private:
   struct Impl;

@@ -27,6 +27,9 @@ class StepObserver {
  public:
   virtual ~StepObserver() = default;
   virtual void OnSample(const StepSample& sample) = 0;
+  /// Whether the sample at `index` needs the slip angles and sideslip (Outputs::alpha_rad,
+  /// beta_rad). An observer that only takes metrics says no and saves their cost.
+  virtual bool NeedsSlipAngles(std::int64_t /*index*/) const { return true; }
 };
 
 /// A plant integrator bound to one model and one input source.

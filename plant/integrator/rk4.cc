@@ -22,7 +22,7 @@ void Rk4Integrator::Step(StepObserver* observer) {
 
   inputs_.Evaluate(t0, &in_);
   if (observer != nullptr) {
-    CalcTimeDerivativesAndOutputs(model_, x_, in_, &k1_, &out_);
+    CalcTimeDerivativesAndOutputs(model_, x_, in_, &k1_, &out_, observer->NeedsSlipAngles(n_));
     observer->OnSample(StepSample{n_, t0, x_, in_, out_});
   } else {
     CalcTimeDerivatives(model_, x_, in_, &k1_);
@@ -53,7 +53,7 @@ bool Rk4Integrator::AdvanceTo(std::int64_t index, StepObserver* observer) {
 void Rk4Integrator::Observe(StepObserver* observer) {
   if (observer == nullptr) return;
   inputs_.Evaluate(GridTime(n_, h_), &in_);
-  CalcTimeDerivativesAndOutputs(model_, x_, in_, &k1_, &out_);
+  CalcTimeDerivativesAndOutputs(model_, x_, in_, &k1_, &out_, observer->NeedsSlipAngles(n_));
   observer->OnSample(StepSample{n_, GridTime(n_, h_), x_, in_, out_});
 }
 

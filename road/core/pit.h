@@ -31,9 +31,9 @@ enum class PitSide { kRight, kLeft, kBoth };
 struct PitRoad {
   PitGeometry geometry;
   PitSide side = PitSide::kRight;
-  double entry_time_s = 0.0;   ///< t_p: the front wheels reach the pit start
-  double speed_mps = 0.0;      ///< V
-  double wheelbase_m = 0.0;    ///< L = lf + lr: the rear wheels follow the front track by L
+  double entry_time_s = 0.0;  ///< t_p: the front wheels reach the pit start
+  double speed_mps = 0.0;     ///< V
+  double wheelbase_m = 0.0;   ///< L = lf + lr: the rear wheels follow the front track by L
 };
 
 /// u and ud of every wheel at time t. s = V (t - t_p) (subtract, then multiply; normative), the

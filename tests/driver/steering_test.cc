@@ -2,10 +2,10 @@
 
 #include "driver/core/steering.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <numbers>
-
-#include <gtest/gtest.h>
 
 namespace roadrig::driver {
 namespace {
@@ -34,7 +34,7 @@ TEST(SineSteer, OnePeriod) {
 TEST(DoubleSineSteer, SineHoldMirroredSine) {
   const DoubleSineSteer p{{0.035, 0.5, 2.0}, 1.0};
   EXPECT_DOUBLE_EQ(DoubleSineSteerAngle(p, 1.0), 0.035);
-  EXPECT_NEAR(DoubleSineSteerAngle(p, 3.0), 0.0, 1e-17);  // the hold
+  EXPECT_NEAR(DoubleSineSteerAngle(p, 3.0), 0.0, 1e-17);   // the hold
   EXPECT_DOUBLE_EQ(DoubleSineSteerAngle(p, 4.0), -0.035);  // mirrored: starts to the right
   EXPECT_DOUBLE_EQ(DoubleSineSteerAngle(p, 5.0), 0.035);
   EXPECT_EQ(DoubleSineSteerAngle(p, 6.0), 0.0);

@@ -1,12 +1,12 @@
 // A plant step allocates nothing (STYLE.md: "one test asserts a step makes no heap allocation").
 // The global operator new of this binary counts the allocations made while a step runs.
 
-#include <atomic>
-#include <functional>
-#include <cstdlib>
-#include <new>
-
 #include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <functional>
+#include <new>
 
 #include "plant/core/metrics.h"
 #include "plant/integrator/rk4.h"
@@ -24,8 +24,8 @@ void* operator new(std::size_t size) {
   if (void* p = std::malloc(size == 0 ? 1 : size)) return p;  // NOLINT
   throw std::bad_alloc();
 }
-void operator delete(void* p) noexcept { std::free(p); }                // NOLINT
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }   // NOLINT
+void operator delete(void* p) noexcept { std::free(p); }               // NOLINT
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }  // NOLINT
 
 namespace roadrig::plant {
 namespace {

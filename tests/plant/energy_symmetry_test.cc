@@ -1,9 +1,9 @@
 // MODEL.md 11.5 (e): energy conservation of the undamped, frictionless model at rest;
 // 11.6 (f): mirror symmetry of left and right manoeuvres.
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "plant/integrator/rk4.h"
 #include "runner/cases.h"

@@ -2,12 +2,12 @@
 // contract (class C) and the integrators' promises (no evaluation past the target, failures
 // reported).
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "plant/integrator/cvode.h"
 #include "plant/integrator/rk4.h"
@@ -66,10 +66,10 @@ TEST(Rk4, FourthOrderConvergence) {
 
 // Per-column scale-relative deviation between two traces on the same grid.
 struct Deviation {
-  double positions = 0.0;        // Y, z, phi, theta, psi, z1, z2, z3, gam, X
-  double body_rates = 0.0;       // v, zd, phid, thetad, r
-  double wheel_rates = 0.0;      // z1d, z2d, z3d, gamd
-  double loads_forces = 0.0;     // Fz, Fy, a_y, a_z
+  double positions = 0.0;     // Y, z, phi, theta, psi, z1, z2, z3, gam, X
+  double body_rates = 0.0;    // v, zd, phid, thetad, r
+  double wheel_rates = 0.0;   // z1d, z2d, z3d, gamd
+  double loads_forces = 0.0;  // Fz, Fy, a_y, a_z
 };
 
 Deviation Compare(const runner::SimulationResult& a, const runner::SimulationResult& ref) {
@@ -101,7 +101,8 @@ Deviation Compare(const runner::SimulationResult& a, const runner::SimulationRes
   return d;
 }
 
-class CvodeClassB : public ::testing::TestWithParam<std::tuple<std::string, runner::IntegratorKind>> {};
+class CvodeClassB
+    : public ::testing::TestWithParam<std::tuple<std::string, runner::IntegratorKind>> {};
 
 TEST_P(CvodeClassB, AgreesWithRk4) {
   const auto& [name, kind] = GetParam();
@@ -128,20 +129,23 @@ TEST_P(CvodeClassB, AgreesWithRk4) {
   EXPECT_NEAR(cv.metrics.max_roll_deg / rk4.metrics.max_roll_deg, 1.0, 1e-4);
   EXPECT_EQ(cv.metrics.samples, rk4.metrics.samples);
   char figures[160];
-  std::snprintf(figures, sizeof figures, "positions %.2e body rates %.2e wheel rates %.2e loads %.2e",
-                d.positions, d.body_rates, d.wheel_rates, d.loads_forces);
+  std::snprintf(figures, sizeof figures,
+                "positions %.2e body rates %.2e wheel rates %.2e loads %.2e", d.positions,
+                d.body_rates, d.wheel_rates, d.loads_forces);
   RecordProperty("deviation_of_scale", figures);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Scenarios, CvodeClassB,
-    ::testing::Combine(::testing::Values("step", "lc", "pit"),
-                       ::testing::Values(runner::IntegratorKind::kCvodeAdams,
-                                         runner::IntegratorKind::kCvodeBdf)),
-    [](const auto& param_info) {
-      return std::get<0>(param_info.param) +
-             (std::get<1>(param_info.param) == runner::IntegratorKind::kCvodeBdf ? "_bdf" : "_adams");
-    });
+INSTANTIATE_TEST_SUITE_P(Scenarios, CvodeClassB,
+                         ::testing::Combine(::testing::Values("step", "lc", "pit"),
+                                            ::testing::Values(runner::IntegratorKind::kCvodeAdams,
+                                                              runner::IntegratorKind::kCvodeBdf)),
+                         [](const auto& param_info) {
+                           return std::get<0>(param_info.param) +
+                                  (std::get<1>(param_info.param) ==
+                                           runner::IntegratorKind::kCvodeBdf
+                                       ? "_bdf"
+                                       : "_adams");
+                         });
 
 TEST(ExchangeInputs, ReproducesTheSamplesAtBothEndsBitForBit) {
   ExchangeInputs ex;
@@ -201,7 +205,9 @@ TEST(ExchangeContract, SampledRunsMeetClassC) {
     EXPECT_LT(d.body_rates, 1e-4);
     EXPECT_LT(d.wheel_rates, 1e-3);
     EXPECT_LT(d.loads_forces, 1e-3);
-    const auto rel = [](double x, double y) { return std::abs(x - y) / std::max(std::abs(y), 1e-300); };
+    const auto rel = [](double x, double y) {
+      return std::abs(x - y) / std::max(std::abs(y), 1e-300);
+    };
     EXPECT_LT(rel(sampled.metrics.max_roll_deg, analytic.metrics.max_roll_deg), 5e-4);
     EXPECT_LT(rel(sampled.metrics.max_ay_m_per_s2, analytic.metrics.max_ay_m_per_s2), 5e-4);
     EXPECT_LT(rel(sampled.metrics.min_fz_n, analytic.metrics.min_fz_n), 5e-4);
@@ -236,7 +242,8 @@ TEST(Integrators, NeverEvaluateTheInputsPastTheTarget) {
   Rk4Integrator rk4(c.model, spy, 0.5e-3);
   CvodeIntegrator cvode(c.model, spy, CvodeOptions{});
   ASSERT_TRUE(cvode.ok()) << cvode.error();
-  for (Integrator* integrator : {static_cast<Integrator*>(&rk4), static_cast<Integrator*>(&cvode)}) {
+  for (Integrator* integrator :
+       {static_cast<Integrator*>(&rk4), static_cast<Integrator*>(&cvode)}) {
     integrator->Reset(StateVector::Zero());
     for (std::int64_t k = 1; k <= 3000; ++k) {  // exchange steps of 1 ms, through the pit
       spy.latest = -1.0;

@@ -1,14 +1,14 @@
 // MODEL.md 11.2 (b): the seven ride frequencies of the undamped ride sub-model, and the 18x18
 // eigenvalues of the full linearization at 30 m/s, both from the real RHS.
 
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <complex>
 #include <numbers>
 #include <vector>
-
-#include <Eigen/Eigenvalues>
-#include <gtest/gtest.h>
 
 #include "plant/core/model.h"
 #include "tests/plant/test_support.h"
@@ -17,8 +17,7 @@ namespace roadrig::plant {
 namespace {
 
 // Ride frequencies [Hz] of MODEL.md 11.2, ascending.
-const double kRideHz[7] = {1.050963, 1.417167, 1.450284, 8.872250,
-                           10.955778, 11.411232, 11.820104};
+const double kRideHz[7] = {1.050963, 1.417167, 1.450284, 8.872250, 10.955778, 11.411232, 11.820104};
 
 TEST(RideFrequencies, MatchModel11_2) {
   VehicleParams p = testing::PaperParams();
@@ -49,7 +48,8 @@ TEST(RideFrequencies, MatchModel11_2) {
   const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::Matrix<double, 7, 7>> solver(k_sym, m_rr);
   ASSERT_EQ(solver.info(), Eigen::Success);
   std::vector<double> hz;
-  for (int i = 0; i < 7; ++i) hz.push_back(std::sqrt(solver.eigenvalues()[i]) / (2.0 * std::numbers::pi));
+  for (int i = 0; i < 7; ++i)
+    hz.push_back(std::sqrt(solver.eigenvalues()[i]) / (2.0 * std::numbers::pi));
   std::sort(hz.begin(), hz.end());
   for (int i = 0; i < 7; ++i) {
     // 1e-5 relative: the tolerance MODEL.md gives for a central finite-difference Jacobian.
@@ -82,9 +82,8 @@ TEST(FullLinearization, EigenvaluesAt30mpsMatchModel11_2) {
   std::vector<std::complex<double>> got(solver.eigenvalues().data(),
                                         solver.eigenvalues().data() + n);
   const std::complex<double> want[] = {
-      {-2.86357, 1.48557}, {-2.02388, 6.44048},  {-2.90050, 8.60457},
-      {-2.20657, 9.26063}, {-9.48834, 54.69136}, {-20.14224, 64.36847},
-      {-20.22553, 68.02815}, {-24.42220, 68.52428}};
+      {-2.86357, 1.48557},  {-2.02388, 6.44048},   {-2.90050, 8.60457},   {-2.20657, 9.26063},
+      {-9.48834, 54.69136}, {-20.14224, 64.36847}, {-20.22553, 68.02815}, {-24.42220, 68.52428}};
   int zeros = 0;
   for (const auto& l : got) zeros += std::abs(l) < 1e-6 ? 1 : 0;
   EXPECT_EQ(zeros, 2) << "Y and psi are integrators";

@@ -2,12 +2,12 @@
 // tyre reference; 11.1: static equilibrium and rigid-body invariance.
 
 #include "plant/core/model.h"
-#include "plant/core/tyre.h"
-
-#include <cmath>
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
+#include "plant/core/tyre.h"
 #include "plant/integrator/rk4.h"
 #include "runner/profile_inputs.h"
 #include "tests/plant/test_support.h"
@@ -70,7 +70,7 @@ TEST(MassMatrix, MatchesModel6_2AndAppendixA) {
 TEST(StaticTyreReference, MatchesModel6_3v) {
   const Model m = testing::MakeModel(testing::PaperParams(), 30.0);
   const GeneralizedVector& q0 = m.q_tyre0();
-  const char* want[9] = {"0", "32.52139", "0", "-42.27781", "0",
+  const char* want[9] = {"0",          "32.52139",   "0",          "-42.27781", "0",
                          "2609.66609", "2609.66609", "4567.95643", "0"};
   for (int k = 0; k < 9; ++k) ExpectPrinted(q0[k], want[k]);
 }
@@ -175,8 +175,8 @@ TEST(RigidBodyInvariance, HeaveRollAndPitchLoadNoSuspension) {
   pitch[kZ1] = pitch[kZ2] = -p.lf_m * e;
   pitch[kZ3] = p.lr_m * e;
   const double roll_gravity = p.ms_kg * p.g_m_per_s2 * m.derived().h_s_m;
-  for (const auto& [name, q] : {std::pair{"heave", heave}, std::pair{"roll", roll},
-                                std::pair{"pitch", pitch}}) {
+  for (const auto& [name, q] :
+       {std::pair{"heave", heave}, std::pair{"roll", roll}, std::pair{"pitch", pitch}}) {
     SCOPED_TRACE(name);
     // The same motion as displacements and as rates.
     StateVector rates = StateVector::Zero();

@@ -1,9 +1,9 @@
 // MODEL.md 11.3 (c): steady-state yaw-rate gain against the linear bicycle model, with the
 // Richardson case; 11.4 (d): roll angle and load transfer per lateral acceleration.
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "plant/core/tyre.h"
 #include "runner/profile_inputs.h"
@@ -24,7 +24,7 @@ VehicleParams PureCalspan() {
 }
 
 struct SteadyState {
-  double gain;          // r(T_end)/delta0 [1/s]
+  double gain;  // r(T_end)/delta0 [1/s]
   runner::TraceRow end;
 };
 
@@ -89,9 +89,9 @@ TEST(BicycleModel, RichardsonExtrapolationRemovesTheFirstOrderTerm) {
 
 // Closed form of MODEL.md 11.4, computed from the parameters.
 struct RollClosedForm {
-  double phi_per_ay;       // rad per m/s^2
+  double phi_per_ay;  // rad per m/s^2
   double gam_per_ay;
-  double front_transfer;   // N per m/s^2
+  double front_transfer;  // N per m/s^2
   double rear_transfer;
 };
 
@@ -108,8 +108,9 @@ RollClosedForm ClosedForm(const Model& m) {
   const double fyr = (p.lf_m * d.mt_kg - d.e_u_kg_m) / d.wheelbase_m;
   const double ms_hs = p.ms_kg * d.h_s_m;
   RollClosedForm c;
-  c.phi_per_ay = (ms_hs + kf_s * p.hf_m * fyf / (kf_t + kf_s) + kr_s * p.hr_m * fyr / (kr_t + kr_s)) /
-                 (series(kf_s, kf_t) + series(kr_s, kr_t) - ms_hs * p.g_m_per_s2);
+  c.phi_per_ay =
+      (ms_hs + kf_s * p.hf_m * fyf / (kf_t + kf_s) + kr_s * p.hr_m * fyr / (kr_t + kr_s)) /
+      (series(kf_s, kf_t) + series(kr_s, kr_t) - ms_hs * p.g_m_per_s2);
   c.gam_per_ay = (kr_s * c.phi_per_ay + p.hr_m * fyr) / (kr_t + kr_s);
   c.front_transfer =
       p.kt_n_per_m * (p.tf_m / 2.0) * (kf_s * c.phi_per_ay + p.hf_m * fyf) / (kf_t + kf_s);

@@ -2,10 +2,10 @@
 // Shared helpers of the plant tests: the paper's parameter file, models, printed-value
 // tolerances.
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "plant/config/vehicle_params.h"
 #include "plant/core/model.h"

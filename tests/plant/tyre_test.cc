@@ -2,9 +2,9 @@
 
 #include "plant/core/tyre.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "tests/plant/test_support.h"
 
@@ -43,8 +43,8 @@ TEST(CalspanTyre, MatchesTheTableOfModel11_8) {
     const double fz = std::string(row.fz) == "2625.926786"
                           ? testing::MakeModel(testing::PaperParams(), 30.0).derived().fz0_front_n
                           : std::stod(row.fz);
-    const TyreForces f = CalspanTyre(tyre, fz, std::tan(row.alpha_deg * kRadPerDeg),
-                                     row.eps_deg * kRadPerDeg);
+    const TyreForces f =
+        CalspanTyre(tyre, fz, std::tan(row.alpha_deg * kRadPerDeg), row.eps_deg * kRadPerDeg);
     // Tolerance: half a unit of the last printed digit (the table is rounding-limited).
     for (const auto& [got, text] : {std::pair{f.c_n_per_rad, row.c}, std::pair{f.abar, row.abar},
                                     std::pair{f.fy_n, row.fy}, std::pair{f.mz_n_m, row.mz}}) {
@@ -88,7 +88,8 @@ TEST(SaturationCurve, IsOddAndReachesOneWithZeroSlopeAtThree) {
   EXPECT_NEAR((SaturationCurve(3.0 - h) - SaturationCurve(3.0 - 3 * h)) / (2 * h), 0.0, 1e-9);
   // Slope 1 at the origin: Fy = C tan(alpha) for small slip.
   EXPECT_NEAR(SaturationCurve(1e-6) / 1e-6, 1.0, 1e-6);
-  for (const double a : {0.1, 0.7, 1.9, 2.99, 4.0}) EXPECT_EQ(SaturationCurve(-a), -SaturationCurve(a));
+  for (const double a : {0.1, 0.7, 1.9, 2.99, 4.0})
+    EXPECT_EQ(SaturationCurve(-a), -SaturationCurve(a));
 }
 
 TEST(CorneringStiffness, PeakAndZeroAsModel11_8) {

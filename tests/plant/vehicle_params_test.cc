@@ -3,14 +3,13 @@
 
 #include "plant/config/vehicle_params.h"
 
+#include <gtest/gtest.h>
+#include <unistd.h>
+
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
-
-#include <unistd.h>
-
-#include <gtest/gtest.h>
 
 #include "tests/plant/test_support.h"
 
@@ -154,7 +153,8 @@ TEST(VehicleParams, MissingFileAndBadYaml) {
     EXPECT_NE(e.reason().find("cannot open"), std::string::npos);
   }
   const std::string path = (std::filesystem::temp_directory_path() /
-                            ("roadrig_bad_yaml_" + std::to_string(::getpid()) + ".yaml")).string();
+                            ("roadrig_bad_yaml_" + std::to_string(::getpid()) + ".yaml"))
+                               .string();
   {
     std::ofstream out(path);
     out << "ms_kg: [850\nm1_kg: 40\n";
