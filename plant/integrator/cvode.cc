@@ -216,14 +216,13 @@ const std::string& CvodeIntegrator::error() const { return impl_->error; }
 
 long CvodeIntegrator::num_steps() const {  // NOLINT(google-runtime-int)
   long count = 0;                          // NOLINT(google-runtime-int)
-  CVodeGetNumSteps(impl_->mem, &count);
-  return count;
+  return impl_->mem != nullptr && CVodeGetNumSteps(impl_->mem, &count) == CV_SUCCESS ? count : -1;
 }
 
 long CvodeIntegrator::num_rhs_evals() const {  // NOLINT(google-runtime-int)
   long count = 0;                              // NOLINT(google-runtime-int)
-  CVodeGetNumRhsEvals(impl_->mem, &count);
-  return count;
+  return impl_->mem != nullptr && CVodeGetNumRhsEvals(impl_->mem, &count) == CV_SUCCESS ? count
+                                                                                        : -1;
 }
 
 }  // namespace roadrig::plant

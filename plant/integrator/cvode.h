@@ -47,7 +47,8 @@ class CvodeIntegrator final : public Integrator {
   const StateVector& state() const override;
   const std::string& error() const override;
 
-  /// Internal steps and RHS evaluations so far (CVodeGetNumSteps, CVodeGetNumRhsEvals).
+  /// Internal steps and RHS evaluations so far (CVodeGetNumSteps, CVodeGetNumRhsEvals); -1 when
+  /// the solver cannot say.
   long num_steps() const;      // NOLINT(google-runtime-int)
   long num_rhs_evals() const;  // NOLINT(google-runtime-int)
 

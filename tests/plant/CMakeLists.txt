@@ -8,3 +8,6 @@ roadrig_test(plant_integrator_test integrator_test.cc)
 roadrig_test(plant_config_test vehicle_params_test.cc)
 # Counts heap allocations through a replaced global operator new: its own binary.
 roadrig_test(plant_allocation_test allocation_test.cc)
+add_test(NAME plant.core_depends_on_eigen_only
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${ROADRIG_SOURCE_ROOT}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/core_dependencies.cmake)

@@ -251,6 +251,9 @@ TEST(Integrators, NeverEvaluateTheInputsPastTheTarget) {
       ASSERT_LE(spy.latest, GridTime(2 * k, 0.5e-3)) << "step " << k;
     }
   }
+  // CVODE took internal steps of its own, several per exchange step near the pit edges.
+  EXPECT_GT(cvode.num_steps(), 100);
+  EXPECT_GE(cvode.num_rhs_evals(), cvode.num_steps());
 }
 
 class NanInputs final : public InputSource {
