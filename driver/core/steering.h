@@ -2,6 +2,9 @@
 // Open-loop steering profiles of MODEL.md 8.4: road-wheel angle delta(t) [rad], left positive.
 // Pure functions of time.
 
+#include <string>
+#include <vector>
+
 namespace roadrig::driver {
 
 /// Step steer (ISO 7401 style): a linear ramp from 0 to delta0 on [t0, t0 + ramp], then held.
@@ -32,5 +35,17 @@ struct DoubleSineSteer {
 };
 double DoubleSineSteerAngle(const DoubleSineSteer& p, double t_s);
 double NextBreakpoint(const DoubleSineSteer& p, double t_s);
+
+/// A steering trace (t, delta) from a file: linear between samples, held before the first and
+/// after the last. Times strictly increasing.
+struct TraceSteer {
+  std::vector<double> t_s;
+  std::vector<double> delta_rad;
+};
+/// Checks a trace: two samples or more, finite, times strictly increasing. Empty when usable.
+std::string CheckTrace(const TraceSteer& p);
+double TraceSteerAngle(const TraceSteer& p, double t_s);
+/// The next sample time after t (every sample is a kink), or +inf.
+double NextBreakpoint(const TraceSteer& p, double t_s);
 
 }  // namespace roadrig::driver

@@ -1,3 +1,3 @@
 # road/core: road profile generators (MODEL.md 8). Pure: the standard library only.
-add_library(roadrig_road_core STATIC pit.cc)
+add_library(roadrig_road_core STATIC pit.cc random_road.cc profile_road.cc)
 target_include_directories(roadrig_road_core PUBLIC ${ROADRIG_SOURCE_ROOT})

@@ -24,12 +24,23 @@ double PitSlope(const PitGeometry& pit, double s) {
 
 WheelRoad EvaluatePitRoad(const PitRoad& road, double t) {
   WheelRoad out;
-  const double s = road.speed_mps * (t - road.entry_time_s);
-  const double s_rear = s - road.wheelbase_m;
-  const double u_front = PitProfile(road.geometry, s);
-  const double ud_front = road.speed_mps * PitSlope(road.geometry, s);
-  const double u_rear = PitProfile(road.geometry, s_rear);
-  const double ud_rear = road.speed_mps * PitSlope(road.geometry, s_rear);
+  double u_front = 0.0, ud_front = 0.0, u_rear = 0.0, ud_rear = 0.0;
+  if (road.time_literal) {
+    // The profile in time: U(t - t_p), the rear delayed by L/V.
+    const double tau = t - road.entry_time_s;
+    const double tau_rear = tau - road.wheelbase_m / road.speed_mps;
+    u_front = PitProfile(road.geometry, tau);
+    ud_front = PitSlope(road.geometry, tau);
+    u_rear = PitProfile(road.geometry, tau_rear);
+    ud_rear = PitSlope(road.geometry, tau_rear);
+  } else {
+    const double s = road.speed_mps * (t - road.entry_time_s);
+    const double s_rear = s - road.wheelbase_m;
+    u_front = PitProfile(road.geometry, s);
+    ud_front = road.speed_mps * PitSlope(road.geometry, s);
+    u_rear = PitProfile(road.geometry, s_rear);
+    ud_rear = road.speed_mps * PitSlope(road.geometry, s_rear);
+  }
   const bool right = road.side != PitSide::kLeft;
   const bool left = road.side != PitSide::kRight;
   if (right) {
@@ -54,7 +65,9 @@ double NextPitBreakpoint(const PitRoad& road, double t) {
   if (!(road.speed_mps > 0.0)) return next;
   for (const double offset : {0.0, road.wheelbase_m}) {
     for (const double s : points) {
-      const double tb = road.entry_time_s + (s + offset) / road.speed_mps;
+      const double tb = road.time_literal
+                            ? road.entry_time_s + s + offset / road.speed_mps
+                            : road.entry_time_s + (s + offset) / road.speed_mps;
       if (tb > t && tb < next) next = tb;
     }
   }
