@@ -34,6 +34,10 @@ struct PitRoad {
   double entry_time_s = 0.0;  ///< t_p: the front wheels reach the pit start
   double speed_mps = 0.0;     ///< V
   double wheelbase_m = 0.0;   ///< L = lf + lr: the rear wheels follow the front track by L
+  /// The time-literal variant of [P-Eq 29] (MODEL.md 8.2): the geometry is read in seconds
+  /// (ramp_m as a ramp duration, flat_m as a flat duration), u = U(t - t_p) at every speed, the
+  /// rear wheels delayed by L/V. Not used for any reference value.
+  bool time_literal = false;
 };
 
 /// u and ud of every wheel at time t. s = V (t - t_p) (subtract, then multiply; normative), the
