@@ -11,18 +11,23 @@ namespace {
 
 class RunObserver final : public plant::StepObserver {
  public:
-  RunObserver(long long stride, bool keep, std::vector<TraceRow>* rows)
-      : stride_(stride), keep_(keep), rows_(rows) {}
+  RunObserver(long long stride, const SimulationOptions& options, std::vector<TraceRow>* rows)
+      : stride_(stride), keep_(options.keep_trace), on_row_(options.on_row), rows_(rows) {}
   void OnSample(const plant::StepSample& s) override {
     metrics_.Add(s.x, s.outputs);
-    if (keep_ && s.index % stride_ == 0) rows_->push_back({s.t_s, s.x, s.inputs, s.outputs});
+    if (s.index % stride_ != 0) return;
+    if (keep_) rows_->push_back({s.t_s, s.x, s.inputs, s.outputs});
+    if (on_row_) on_row_(s);
   }
-  bool NeedsSlipAngles(std::int64_t index) const override { return keep_ && index % stride_ == 0; }
+  bool NeedsSlipAngles(std::int64_t index) const override {
+    return (keep_ || on_row_) && index % stride_ == 0;
+  }
   plant::Metrics metrics() const { return metrics_.metrics(); }
 
  private:
   long long stride_;
   bool keep_;
+  const std::function<void(const plant::StepSample&)>& on_row_;
   std::vector<TraceRow>* rows_;
   plant::MetricsAccumulator metrics_;
 };
@@ -66,7 +71,7 @@ SimulationResult Run(const plant::Model& model, const plant::InputSource& inputs
       MakeIntegrator(model, inputs, options, &result.error);
   if (!integrator) return result;
   if (options.keep_trace) result.trace.reserve(static_cast<std::size_t>(steps / stride + 1));
-  RunObserver observer(stride, options.keep_trace, &result.trace);
+  RunObserver observer(stride, options, &result.trace);
   if (!integrator->Reset(x0) || !advance(*integrator, steps, &observer)) {
     result.error = integrator->error();
     return result;
@@ -97,7 +102,14 @@ SimulationResult Simulate(const plant::Model& model, const plant::InputSource& i
              });
 }
 
-SimulationResult SimulateSampled(const plant::Model& model, const plant::InputSource& profiles,
+plant::InputSample ProfileSampler::Sample(long long /*k*/, double t_k,
+                                          const plant::StateVector& /*state*/) {
+  plant::Inputs in;
+  profiles_.Evaluate(t_k, &in);
+  return plant::InputSample{in.delta_rad, in.u_m, in.ud_m_per_s};
+}
+
+SimulationResult SimulateSampled(const plant::Model& model, ExchangeSource& source,
                                  double duration_s, double exchange_step_s,
                                  const SimulationOptions& options, const plant::StateVector& x0) {
   const long long per_exchange = WholeSteps(exchange_step_s, options.step_s);
@@ -107,25 +119,27 @@ SimulationResult SimulateSampled(const plant::Model& model, const plant::InputSo
     return result;
   }
   plant::ExchangeInputs exchange;
-  // The samples a road and a driver process would publish for step k, at t_k = (k m) h.
-  auto sample_at = [&](long long k) {
-    plant::Inputs in;
-    profiles.Evaluate(plant::GridTime(k * per_exchange, options.step_s), &in);
-    return plant::InputSample{in.delta_rad, in.u_m, in.ud_m_per_s};
-  };
+  auto time_of = [&](long long k) { return plant::GridTime(k * per_exchange, options.step_s); };
   return Run(model, exchange, duration_s, options, x0,
              [&](plant::Integrator& integrator, long long steps, plant::StepObserver* observer) {
-               plant::InputSample next = sample_at(0);
+               // Communicate, then compute: the samples of both ends of [t_k, t_k+1], then the
+               // integration over it.
+               plant::InputSample next = source.Sample(0, time_of(0), x0);
                for (long long k = 0; k * per_exchange < steps; ++k) {
                  const plant::InputSample current = next;
-                 next = sample_at(k + 1);
-                 exchange.SetInterval(plant::GridTime(k * per_exchange, options.step_s),
-                                      plant::GridTime((k + 1) * per_exchange, options.step_s),
-                                      current, next);
+                 next = source.Sample(k + 1, time_of(k + 1), integrator.state());
+                 exchange.SetInterval(time_of(k), time_of(k + 1), current, next);
                  if (!integrator.AdvanceTo((k + 1) * per_exchange, observer)) return false;
                }
                return true;
              });
+}
+
+SimulationResult SimulateSampled(const plant::Model& model, const plant::InputSource& profiles,
+                                 double duration_s, double exchange_step_s,
+                                 const SimulationOptions& options, const plant::StateVector& x0) {
+  ProfileSampler sampler(profiles);
+  return SimulateSampled(model, sampler, duration_s, exchange_step_s, options, x0);
 }
 
 }  // namespace roadrig::runner

@@ -1,6 +1,7 @@
 #pragma once
 // In-process simulation of one run: model, input source, integrator, metrics and trace rows.
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,9 @@ struct SimulationOptions {
   double output_interval_s = 0.01;  ///< trace row spacing; a multiple of step_s
   plant::CvodeOptions cvode;        ///< CVODE settings (its grid is step_s)
   bool keep_trace = true;           ///< collect the rows in memory
+  /// Called with every output row as it is reached (for streaming a trace to a file); may be
+  /// empty. The sample's references are valid during the call only.
+  std::function<void(const plant::StepSample&)> on_row;
 };
 
 /// One trace row (MODEL.md Appendix B): state, inputs and outputs at t.
@@ -43,9 +47,36 @@ SimulationResult Simulate(const plant::Model& model, const plant::InputSource& i
                           double duration_s, const SimulationOptions& options,
                           const plant::StateVector& x0 = plant::StateVector::Zero());
 
-/// Integrates under the exchange contract of MODEL.md 10 (class C): the analytic `profiles` are
-/// sampled once per exchange step at t_k = k h_x (h_x a whole multiple of options.step_s), and the
-/// plant sees only those samples through plant::ExchangeInputs, as a distributed run does.
+/// Producer of the exchange-step samples of MODEL.md 10 in an in-process run: what the road and
+/// driver processes publish in a distributed one.
+class ExchangeSource {
+ public:
+  virtual ~ExchangeSource() = default;
+  /// Sample k at t_k. `latest_state` is the newest plant state a driver can have seen: x_0 for
+  /// k = 0 and 1, x_{k-1} after (one exchange step of transport delay; MODEL.md 10).
+  virtual plant::InputSample Sample(long long k, double t_k,
+                                    const plant::StateVector& latest_state) = 0;
+};
+
+/// Samples analytic profiles at the exchange instants (open-loop road and driver).
+class ProfileSampler final : public ExchangeSource {
+ public:
+  explicit ProfileSampler(const plant::InputSource& profiles) : profiles_(profiles) {}
+  plant::InputSample Sample(long long k, double t_k, const plant::StateVector& state) override;
+
+ private:
+  const plant::InputSource& profiles_;
+};
+
+/// Integrates under the exchange contract of MODEL.md 10 (class C): `source` gives one sample per
+/// exchange step at t_k = k h_x (h_x a whole multiple of options.step_s), and the plant sees only
+/// those samples through plant::ExchangeInputs, as a distributed run does.
+SimulationResult SimulateSampled(const plant::Model& model, ExchangeSource& source,
+                                 double duration_s, double exchange_step_s,
+                                 const SimulationOptions& options,
+                                 const plant::StateVector& x0 = plant::StateVector::Zero());
+
+/// The same with open-loop analytic profiles sampled at the exchange instants.
 SimulationResult SimulateSampled(const plant::Model& model, const plant::InputSource& profiles,
                                  double duration_s, double exchange_step_s,
                                  const SimulationOptions& options,

@@ -305,6 +305,9 @@ std::optional<Model> Model::Create(const VehicleParams& p, double speed_mps, Mod
       p.ms_kg * p.g_m_per_s2 * p.lf_m / (2.0 * d.wheelbase_m) + p.m3_kg * p.g_m_per_s2 / 2.0;
   d.cr_eff_n_s_per_m = p.cr_n_s_per_m * std::cos(p.omega_rad) * std::cos(p.omega_rad);
   d.mu = p.tyre.sn * p.tyre.mu0;
+  // Axle weights over axle cornering stiffnesses (two tyres each, at the static loads).
+  d.understeer_rad_per_g = d.fz0_front_n / CorneringStiffness(p.tyre, d.fz0_front_n) -
+                           d.fz0_rear_n / CorneringStiffness(p.tyre, d.fz0_rear_n);
 
   Coefficients& c = m.coef_;
   c.mt_v = d.mt_kg * speed_mps;

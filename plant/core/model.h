@@ -32,6 +32,7 @@ struct DerivedQuantities {
   double fz0_rear_n = 0.0;        ///< static load on each rear tyre
   double cr_eff_n_s_per_m = 0.0;  ///< effective vertical rear damping cr cos(omega)^2 (D9)
   double mu = 0.0;                ///< tyre friction sn*mu0
+  double understeer_rad_per_g = 0.0;  ///< K_us = Wf/Cf - Wr/Cr at the static loads (MODEL.md 3.2)
 };
 
 /// Why a parameter set cannot make a model. `key` names the parameter (the VehicleParams member,

@@ -44,6 +44,7 @@ TEST(DerivedQuantities, MatchModel3_2) {
   const TyreParams& t = m.params().tyre;
   ExpectPrinted(CorneringStiffness(t, d.fz0_front_n), "28080.849");
   ExpectPrinted(CorneringStiffness(t, d.fz0_rear_n), "26070.301");
+  ExpectPrinted(d.understeer_rad_per_g, "0.00590465");
 }
 
 TEST(MassMatrix, MatchesModel6_2AndAppendixA) {

@@ -1,0 +1,100 @@
+#include "driver/core/path_follower.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace roadrig::driver {
+
+std::string CheckPath(const Path& path) {
+  if (path.x_m.size() < 2) return "a path needs at least two points";
+  if (path.y_m.size() != path.x_m.size()) return "X and Y columns differ in length";
+  for (std::size_t i = 0; i < path.x_m.size(); ++i) {
+    if (!std::isfinite(path.x_m[i]) || !std::isfinite(path.y_m[i])) {
+      return "point " + std::to_string(i + 1) + " is not finite";
+    }
+    if (i > 0 && !(path.x_m[i] > path.x_m[i - 1])) {
+      return "point " + std::to_string(i + 1) + ": X must increase strictly";
+    }
+  }
+  return {};
+}
+
+double PathY(const Path& path, double x) {
+  if (x <= path.x_m.front()) return path.y_m.front();
+  if (x >= path.x_m.back()) return path.y_m.back();
+  const auto upper = std::upper_bound(path.x_m.begin(), path.x_m.end(), x);
+  const auto i = static_cast<std::size_t>(upper - path.x_m.begin()) - 1;
+  const double w = (x - path.x_m[i]) / (path.x_m[i + 1] - path.x_m[i]);
+  return (1.0 - w) * path.y_m[i] + w * path.y_m[i + 1];
+}
+
+Track Iso3888Track(double b) {
+  // MODEL.md 8.4 (ISO 3888-1): section lengths and lane widths.
+  const double offset = 3.5;
+  const double s1 = 15, s2 = 30, s3 = 25, s4 = 25, s5 = 15, s6 = 15;
+  Track track;
+  const double x1 = s1, x2 = x1 + s2, x3 = x2 + s3, x4 = x3 + s4, x5 = x4 + s5, x6 = x5 + s6;
+  track.gates = {{0.0, x1, 0.0, 1.1 * b + 0.25},
+                 {x2, x3, offset, 1.2 * b + 0.25},
+                 {x4, x5, 0.0, 1.3 * b + 0.25},
+                 {x5, x6, 0.0, 1.3 * b + 0.25}};
+  track.length_m = x6;
+  // Target path through the lane centres, half-cosine transitions in sections 2 and 4, sampled
+  // every 0.05 m (and extended 200 m straight beyond the end).
+  const double dx = 0.05;
+  const auto n = static_cast<int>(std::lround(x6 / dx));
+  for (int i = 0; i <= n; ++i) {
+    const double x = i * dx;
+    double y = 0.0;
+    if (x >= x1 && x < x2) {
+      y = offset * 0.5 * (1.0 - std::cos(std::numbers::pi * (x - x1) / s2));
+    } else if (x >= x2 && x < x3) {
+      y = offset;
+    } else if (x >= x3 && x < x4) {
+      y = offset * 0.5 * (1.0 + std::cos(std::numbers::pi * (x - x3) / s4));
+    }
+    track.centre_path.x_m.push_back(x);
+    track.centre_path.y_m.push_back(y);
+  }
+  track.centre_path.x_m.push_back(x6 + 200.0);
+  track.centre_path.y_m.push_back(0.0);
+  return track;
+}
+
+double GateViolation(const Track& track, const Footprint& f, double x, double y, double psi) {
+  const double c = std::cos(psi), s = std::sin(psi);
+  const double along[2] = {f.front_m, -f.rear_m};
+  const double across[2] = {f.half_width_m, -f.half_width_m};
+  double worst = 0.0;
+  for (const double a : along) {
+    for (const double w : across) {
+      const double cx = x + a * c - w * s;
+      const double cy = y + a * s + w * c;
+      for (const LaneGate& g : track.gates) {
+        if (cx < g.x_begin_m || cx > g.x_end_m) continue;
+        const double half = g.width_m / 2.0;
+        worst = std::max(worst, std::abs(cy - g.y_centre_m) - half);
+      }
+    }
+  }
+  return worst;
+}
+
+double PathFollowerCommand(const PathFollowerParams& p, const Path& path,
+                           const VehicleObservation& v) {
+  const double look = std::max(p.min_preview_m, p.speed_mps * p.preview_s);
+  // Aim point on the path, look-ahead ahead of O along the heading.
+  const double ax = v.x_m + look * std::cos(v.psi_rad);
+  const double ay = PathY(path, ax);
+  // The aim point in the vehicle frame.
+  const double dx = ax - v.x_m, dy = ay - v.y_m;
+  const double lateral = -dx * std::sin(v.psi_rad) + dy * std::cos(v.psi_rad);
+  const double distance2 = dx * dx + dy * dy;
+  // Pure pursuit: the arc through O and the aim point, tangent to the heading.
+  const double curvature = 2.0 * lateral / distance2;
+  const double gain = p.wheelbase_m + p.understeer_rad_per_g * p.speed_mps * p.speed_mps / p.g_m_per_s2;
+  return std::clamp(curvature * gain, -p.max_delta_rad, p.max_delta_rad);
+}
+
+}  // namespace roadrig::driver

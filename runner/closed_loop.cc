@@ -1,0 +1,36 @@
+#include "runner/closed_loop.h"
+
+#include <utility>
+
+namespace roadrig::runner {
+
+driver::PathFollowerParams FollowerFor(const plant::Model& model, double preview_s,
+                                       double min_preview_m, double max_delta_rad) {
+  driver::PathFollowerParams p;
+  p.speed_mps = model.speed_mps();
+  p.preview_s = preview_s;
+  p.min_preview_m = min_preview_m;
+  p.wheelbase_m = model.derived().wheelbase_m;
+  p.understeer_rad_per_g = model.derived().understeer_rad_per_g;
+  p.g_m_per_s2 = model.params().g_m_per_s2;
+  p.max_delta_rad = max_delta_rad;
+  return p;
+}
+
+driver::VehicleObservation Observe(const plant::StateVector& x) {
+  return {x[plant::kX], x[plant::kY], x[plant::kPsi]};
+}
+
+ClosedLoopSource::ClosedLoopSource(const plant::InputSource& road,
+                                   driver::PathFollowerParams params, const driver::Path& path)
+    : road_(road), params_(std::move(params)), path_(path) {}
+
+plant::InputSample ClosedLoopSource::Sample(long long /*k*/, double t_k,
+                                            const plant::StateVector& state) {
+  plant::Inputs in;
+  road_.Evaluate(t_k, &in);
+  const double delta = driver::PathFollowerCommand(params_, path_, Observe(state));
+  return plant::InputSample{delta, in.u_m, in.ud_m_per_s};
+}
+
+}  // namespace roadrig::runner
