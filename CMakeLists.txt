@@ -32,6 +32,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(SUNDIALS 6.4 REQUIRED)
+find_package(OpenSSL REQUIRED)
 
 # Source tree root on the include path: includes read "plant/core/model.h".
 set(ROADRIG_SOURCE_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
@@ -47,6 +48,7 @@ endif()
 add_subdirectory(plant)
 add_subdirectory(road)
 add_subdirectory(driver)
+add_subdirectory(monitor)
 add_subdirectory(runner)
 add_subdirectory(cli)
 

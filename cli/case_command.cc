@@ -8,6 +8,7 @@
 #include <string>
 
 #include "cli/commands.h"
+#include "cli/progress.h"
 #include "plant/config/vehicle_params.h"
 #include "plant/core/model.h"
 #include "runner/cases.h"
@@ -23,24 +24,6 @@ struct CaseArgs {
   std::string integrator = "rk4";
   double step_ms = 0.5;
 };
-
-void PrintMetrics(const plant::Metrics& m) {
-  const std::pair<const char*, double> rows[] = {
-      {"max_roll_deg", m.max_roll_deg},
-      {"max_pitch_deg", m.max_pitch_deg},
-      {"yaw_end_deg", m.yaw_end_deg},
-      {"max_abs_yaw_deg", m.max_abs_yaw_deg},
-      {"max_yaw_rate_deg_per_s", m.max_yaw_rate_deg_per_s},
-      {"max_ay_m_per_s2", m.max_ay_m_per_s2},
-      {"max_az_m_per_s2", m.max_az_m_per_s2},
-      {"max_v_m_per_s", m.max_v_m_per_s},
-      {"max_abs_y_m", m.max_abs_y_m},
-      {"y_end_m", m.y_end_m},
-      {"min_fz_n", m.min_fz_n},
-  };
-  std::printf("%-26s %s\n", "metric", "value");
-  for (const auto& [name, value] : rows) std::printf("%-26s %.6f\n", name, value);
-}
 
 int RunCase(const CaseArgs& args) {
   const std::string vehicle_file = args.vehicle.empty() ? DefaultVehicleFile() : args.vehicle;
@@ -79,7 +62,7 @@ int RunCase(const CaseArgs& args) {
   std::printf("case %s: %.3f s at %.4g m/s, %s, step %.4g ms, vehicle %s\n", args.name.c_str(),
               definition->duration_s, definition->speed_mps, args.integrator.c_str(), args.step_ms,
               vehicle_file.c_str());
-  PrintMetrics(result.metrics);
+  PrintMetricsTable(result.metrics);
   std::printf("wall time %.4f s (%.0fx real time)\n", wall_s, definition->duration_s / wall_s);
   return kExitDone;
 }

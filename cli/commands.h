@@ -31,6 +31,9 @@ class CommandRegistry {
 /// working directory when it exists there, else in the source tree the binary was built from.
 std::string DefaultVehicleFile();
 
+/// `roadrig run SCENARIO`: one scenario in process (trace.csv, summary.json, metrics).
+void RegisterRunCommand(CLI::App& app, CommandRegistry* registry);
+
 /// `roadrig case NAME`: one of the paper's runs of MODEL.md 12.1, in process, with its metrics.
 void RegisterCaseCommand(CLI::App& app, CommandRegistry* registry);
 

@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string(ROADRIG_VERSION));
   roadrig::cli::CommandRegistry registry;
+  roadrig::cli::RegisterRunCommand(app, &registry);
   roadrig::cli::RegisterCaseCommand(app, &registry);
   try {
     app.parse(argc, argv);

@@ -23,14 +23,18 @@ double SteeringAngle(const Steering& steering, double t) {
           [](const NoSteer&) { return 0.0; },
           [t](const driver::StepSteer& p) { return driver::StepSteerAngle(p, t); },
           [t](const driver::SineSteer& p) { return driver::SineSteerAngle(p, t); },
-          [t](const driver::DoubleSineSteer& p) { return driver::DoubleSineSteerAngle(p, t); }},
+          [t](const driver::DoubleSineSteer& p) { return driver::DoubleSineSteerAngle(p, t); },
+          [t](const driver::TraceSteer& p) { return driver::TraceSteerAngle(p, t); }},
       steering);
 }
 
 road::WheelRoad RoadAt(const Road& road, double t) {
-  return std::visit(Overloaded{[](const SmoothRoad&) { return road::WheelRoad{}; },
-                               [t](const road::PitRoad& p) { return road::EvaluatePitRoad(p, t); }},
-                    road);
+  return std::visit(
+      Overloaded{[](const SmoothRoad&) { return road::WheelRoad{}; },
+                 [t](const road::PitRoad& p) { return road::EvaluatePitRoad(p, t); },
+                 [t](const std::shared_ptr<const road::RandomRoad>& p) { return p->At(t); },
+                 [t](const std::shared_ptr<const road::ProfileRoad>& p) { return p->At(t); }},
+      road);
 }
 
 ProfileInputs::ProfileInputs(Steering steering, Road road)
@@ -50,7 +54,10 @@ double ProfileInputs::NextBreakpoint(double t) const {
                  steering_);
   const double road =
       std::visit(Overloaded{[](const SmoothRoad&) { return kInf; },
-                            [t](const road::PitRoad& p) { return road::NextPitBreakpoint(p, t); }},
+                            [t](const road::PitRoad& p) { return road::NextPitBreakpoint(p, t); },
+                            // Smooth (random) or C1 (Hermite) in time: no jump of ud to stop at.
+                            [](const std::shared_ptr<const road::RandomRoad>&) { return kInf; },
+                            [](const std::shared_ptr<const road::ProfileRoad>&) { return kInf; }},
                  road_);
   return std::min(steer, road);
 }

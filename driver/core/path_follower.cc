@@ -93,7 +93,8 @@ double PathFollowerCommand(const PathFollowerParams& p, const Path& path,
   const double distance2 = dx * dx + dy * dy;
   // Pure pursuit: the arc through O and the aim point, tangent to the heading.
   const double curvature = 2.0 * lateral / distance2;
-  const double gain = p.wheelbase_m + p.understeer_rad_per_g * p.speed_mps * p.speed_mps / p.g_m_per_s2;
+  const double gain =
+      p.wheelbase_m + p.understeer_rad_per_g * p.speed_mps * p.speed_mps / p.g_m_per_s2;
   return std::clamp(curvature * gain, -p.max_delta_rad, p.max_delta_rad);
 }
 

@@ -68,7 +68,7 @@ struct PathFollowerParams {
   double wheelbase_m = 0.0;           ///< L of the bicycle model
   double understeer_rad_per_g = 0.0;  ///< K_us of the bicycle model (MODEL.md 3.2)
   double g_m_per_s2 = 9.81;
-  double max_delta_rad = 0.0;         ///< road-wheel angle limit (> 0)
+  double max_delta_rad = 0.0;  ///< road-wheel angle limit (> 0)
 };
 
 /// Road-wheel angle [rad] that steers O onto the arc through the aim point on the path (pure

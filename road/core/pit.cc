@@ -65,9 +65,8 @@ double NextPitBreakpoint(const PitRoad& road, double t) {
   if (!(road.speed_mps > 0.0)) return next;
   for (const double offset : {0.0, road.wheelbase_m}) {
     for (const double s : points) {
-      const double tb = road.time_literal
-                            ? road.entry_time_s + s + offset / road.speed_mps
-                            : road.entry_time_s + (s + offset) / road.speed_mps;
+      const double tb = road.time_literal ? road.entry_time_s + s + offset / road.speed_mps
+                                          : road.entry_time_s + (s + offset) / road.speed_mps;
       if (tb > t && tb < next) next = tb;
     }
   }

@@ -39,8 +39,8 @@ struct RandomRoadSpec {
   int bands = 100;
   double n_min_per_m = 0.01;
   double n_max_per_m = 10.0;
-  double n0_per_m = 0.1;        ///< reference spatial frequency of the PSD
-  double waviness = 2.0;        ///< w of Gd(n) = Gd(n0) (n/n0)^-w
+  double n0_per_m = 0.1;  ///< reference spatial frequency of the PSD
+  double waviness = 2.0;  ///< w of Gd(n) = Gd(n0) (n/n0)^-w
 };
 
 /// One harmonic: spatial frequency [cycles/m], amplitude [m].

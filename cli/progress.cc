@@ -1,0 +1,45 @@
+#include "cli/progress.h"
+
+#include <cstdio>
+
+#include "runner/run.h"
+
+namespace roadrig::cli {
+
+Progress::Progress(double total_s, bool enabled)
+    : total_s_(total_s),
+      enabled_(enabled),
+      start_(std::chrono::steady_clock::now()),
+      last_(start_) {}
+
+void Progress::Update(double t_s) {
+  if (!enabled_) return;
+  const auto now = std::chrono::steady_clock::now();
+  if (now - start_ < std::chrono::seconds(1) || now - last_ < std::chrono::milliseconds(100)) {
+    return;
+  }
+  last_ = now;
+  shown_ = true;
+  const double fraction = total_s_ > 0.0 ? t_s / total_s_ : 1.0;
+  const int width = 40;
+  const int filled = static_cast<int>(fraction * width);
+  std::fprintf(stderr, "\r[");
+  for (int i = 0; i < width; ++i) std::fputc(i < filled ? '#' : ' ', stderr);
+  std::fprintf(stderr, "] %5.1f%%  t = %.2f / %.2f s", 100.0 * fraction, t_s, total_s_);
+  std::fflush(stderr);
+}
+
+void Progress::Finish() {
+  if (!shown_) return;
+  std::fprintf(stderr, "\r%80s\r", "");
+  std::fflush(stderr);
+}
+
+void PrintMetricsTable(const plant::Metrics& metrics) {
+  std::printf("%-26s %s\n", "metric", "value");
+  for (const auto& [name, value] : runner::MetricRows(metrics)) {
+    std::printf("%-26s %.6f\n", name.c_str(), value);
+  }
+}
+
+}  // namespace roadrig::cli

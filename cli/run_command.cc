@@ -1,0 +1,103 @@
+// `roadrig run SCENARIO`: one scenario in process; trace.csv, summary.json and the metrics table.
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cli/commands.h"
+#include "cli/progress.h"
+#include "monitor/core/trace_writer.h"
+#include "runner/run.h"
+#include "runner/scenario.h"
+
+namespace roadrig::cli {
+
+namespace {
+
+struct RunArgs {
+  std::string scenario;
+  std::string out;
+  std::vector<std::string> overrides;
+  std::string inputs;
+  bool quiet = false;
+};
+
+int RunScenarioCommand(const RunArgs& args) {
+  std::vector<std::string> overrides = args.overrides;
+  if (!args.inputs.empty()) overrides.push_back("inputs=" + args.inputs);  // the flag wins
+  const runner::Scenario scenario = runner::LoadScenario(args.scenario, overrides);
+  const plant::Model model = runner::MakeModel(scenario);
+  const std::string out = args.out.empty() ? "results/" + scenario.name : args.out;
+  std::filesystem::create_directories(out);
+  const std::string trace_path = out + "/trace.csv";
+  monitor::TraceWriter trace;
+  std::string error;
+  if (!trace.Open(trace_path, false, &error)) {
+    std::fprintf(stderr, "roadrig: failed: %s\n", error.c_str());
+    return kExitFailed;
+  }
+  Progress progress(scenario.duration_s, !args.quiet && ::isatty(STDERR_FILENO) == 1);
+  const auto start = std::chrono::steady_clock::now();
+  bool write_ok = true;
+  const runner::SimulationResult result =
+      runner::RunScenario(scenario, model, [&](const plant::StepSample& s) {
+        write_ok = trace.Write(runner::TraceRowValues(s)) && write_ok;
+        progress.Update(s.t_s);
+      });
+  const double wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  progress.Finish();
+  if (!trace.Close(&error) || !write_ok) {
+    std::fprintf(stderr, "roadrig: failed: %s\n",
+                 error.empty() ? trace_path.c_str() : error.c_str());
+    return kExitFailed;
+  }
+  if (!result.ok) {
+    std::fprintf(stderr, "roadrig: failed: %s: %s (the trace up to there is in %s)\n",
+                 args.scenario.c_str(), result.error.c_str(), trace_path.c_str());
+    return kExitFailed;
+  }
+  const std::string summary_path = out + "/summary.json";
+  {
+    std::ofstream summary(summary_path);
+    summary << runner::SummaryJson(scenario, result.metrics, runner::Sha256OfFile(trace_path));
+    if (!summary) {
+      std::fprintf(stderr, "roadrig: failed: cannot write %s\n", summary_path.c_str());
+      return kExitFailed;
+    }
+  }
+  if (!args.quiet) {
+    std::printf("%s: %.6g s at %.6g m/s, %s inputs, %.4g s wall (%.0fx real time)\n",
+                scenario.name.c_str(), scenario.duration_s, scenario.speed_mps,
+                scenario.closed_loop                             ? "closed-loop"
+                : scenario.inputs == runner::InputMode::kSampled ? "sampled"
+                                                                 : "analytic",
+                wall_s, scenario.duration_s / wall_s);
+    PrintMetricsTable(result.metrics);
+  }
+  std::printf("results: %s %s\n", trace_path.c_str(), summary_path.c_str());
+  return kExitDone;
+}
+
+}  // namespace
+
+void RegisterRunCommand(CLI::App& app, CommandRegistry* registry) {
+  auto args = std::make_shared<RunArgs>();
+  CLI::App* sub = app.add_subcommand("run", "Run one scenario in process");
+  sub->add_option("scenario", args->scenario, "scenario file (YAML)")->required();
+  sub->add_option("--out", args->out, "output folder (default results/NAME)");
+  sub->add_option("--set", args->overrides, "override a key of the resolved scenario: KEY=VALUE")
+      ->take_all();
+  sub->add_option("--inputs", args->inputs, "sampled (exchange contract) or analytic")
+      ->check(CLI::IsMember({"sampled", "analytic"}));
+  sub->add_flag("--quiet", args->quiet, "print only where the results are");
+  registry->Add(sub, [args] { return RunScenarioCommand(*args); });
+}
+
+}  // namespace roadrig::cli

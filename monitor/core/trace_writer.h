@@ -1,0 +1,44 @@
+#pragma once
+// The trace file of MODEL.md Appendix B: one header line, one row per output interval, numbers
+// with 17 significant digits so that a trace round-trips exactly. The one writer of trace.csv,
+// for the in-process runner and the monitor alike.
+
+#include <array>
+#include <cstdio>
+#include <string>
+
+namespace roadrig::monitor {
+
+/// Columns of trace.csv, in the order of Appendix B.
+inline constexpr int kTraceColumns = 46;
+extern const std::array<const char*, kTraceColumns> kTraceHeader;
+using TraceValues = std::array<double, kTraceColumns>;
+
+/// Writes trace.csv. Rows are flushed as written when `flush_rows` is set, so that a process
+/// killed mid-run leaves a file that parses and is a prefix of the full trace.
+class TraceWriter {
+ public:
+  TraceWriter() = default;
+  ~TraceWriter();
+  TraceWriter(const TraceWriter&) = delete;
+  TraceWriter& operator=(const TraceWriter&) = delete;
+
+  /// Creates `path` and writes the header. False with `error` set when it cannot.
+  bool Open(const std::string& path, bool flush_rows, std::string* error);
+  /// Appends one row.
+  bool Write(const TraceValues& row);
+  /// Flushes and closes; false with `error` when the data did not reach the file.
+  bool Close(std::string* error);
+  long long rows() const { return rows_; }
+
+ private:
+  std::FILE* file_ = nullptr;
+  bool flush_rows_ = false;
+  long long rows_ = 0;
+  std::string path_;
+};
+
+/// Formats one double as trace.csv does (%.17g).
+std::string FormatDouble(double value);
+
+}  // namespace roadrig::monitor

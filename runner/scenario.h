@@ -1,0 +1,79 @@
+#pragma once
+// Scenario files (scenarios/README.md): one run's vehicle, speed, duration, inputs and
+// integration, with units in the key names, resolved (file references inlined, defaults filled,
+// --set overrides applied) and validated once at load.
+
+#include <yaml-cpp/yaml.h>
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "driver/core/path_follower.h"
+#include "plant/core/model.h"
+#include "runner/profile_inputs.h"
+#include "runner/simulate.h"
+
+namespace roadrig::runner {
+
+/// How the plant sees its inputs (MODEL.md 10).
+enum class InputMode {
+  kSampled,   ///< the exchange contract: samples per exchange step (class C); the default
+  kAnalytic,  ///< profiles evaluated at the integrator's stage times (class A with RK4)
+};
+
+/// The closed-loop driver of a scenario.
+struct ClosedLoopSpec {
+  driver::Path path;
+  std::string path_name;         ///< "iso3888" or the path file
+  double vehicle_width_m = 0.0;  ///< for the ISO 3888-1 lane widths and the lane check
+  double preview_s = 0.0;
+  double min_preview_m = 0.0;
+  double max_delta_rad = 0.0;
+  std::optional<driver::Track> track;  ///< the gates, for the built-in ISO 3888-1 path
+};
+
+/// A resolved, validated scenario.
+struct Scenario {
+  std::string name;
+  std::string file;     ///< where it was read from
+  YAML::Node resolved;  ///< the whole scenario as run (vehicle inlined, defaults in)
+  plant::VehicleParams vehicle;
+  double speed_mps = 0.0;
+  double duration_s = 0.0;
+  IntegratorKind integrator = IntegratorKind::kRk4;
+  double integration_step_s = 0.0;
+  double exchange_step_s = 0.0;
+  double output_interval_s = 0.0;
+  InputMode inputs = InputMode::kSampled;
+  std::uint64_t seed = 1;
+  Steering steering;  ///< open-loop steering (NoSteer when closed loop)
+  std::optional<ClosedLoopSpec> closed_loop;
+  Road road;
+
+  long long steps() const;           ///< integration steps in the run
+  long long exchange_steps() const;  ///< exchange steps N = T_end / h_x
+};
+
+/// Loads SCENARIO, applies `overrides` ("KEY=VALUE", KEY a dotted path of the resolved scenario,
+/// VALUE in YAML), and validates. Throws config::ConfigError naming the file (or the --set) and
+/// the key for a missing or broken file, an unknown key, a wrong type, a value out of range, or
+/// steps that do not divide each other.
+Scenario LoadScenario(const std::string& path, const std::vector<std::string>& overrides = {});
+
+/// The same from a parsed tree; relative file names are resolved against `base_dir`.
+Scenario ResolveScenario(YAML::Node root, const std::string& source, const std::string& base_dir,
+                         const std::vector<std::string>& overrides = {});
+
+/// The model of a scenario (its vehicle at its speed).
+plant::Model MakeModel(const Scenario& scenario);
+
+/// A reproducible description of `node` (sorted keys, numbers as %.17g) and its SHA-256, the
+/// parameter hash of a run.
+std::string CanonicalJson(const YAML::Node& node);
+std::string Sha256Hex(const std::string& bytes);
+
+}  // namespace roadrig::runner
