@@ -18,3 +18,18 @@ add_test(NAME cli.unknown_key_exits_2
 add_test(NAME cli.bad_usage_exits_2
          COMMAND ${CMAKE_COMMAND} -DBIN=${ROADRIG_BIN} -DEXPECT_CODE=2 -DARGS=case|nosuchcase
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+set(RUN_OUT ${CMAKE_CURRENT_BINARY_DIR}/run_step)
+add_test(NAME cli.run_writes_trace_and_summary
+         COMMAND ${CMAKE_COMMAND} -DBIN=${ROADRIG_BIN} -DEXPECT_CODE=0 -DEXPECT_OUT=results:
+                 -DARGS=run|${ROADRIG_SOURCE_ROOT}/scenarios/paper/step.yaml|--out|${RUN_OUT}
+                 -DEXPECT_FILES=${RUN_OUT}/trace.csv|${RUN_OUT}/summary.json
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+add_test(NAME cli.run_bad_set_exits_2
+         COMMAND ${CMAKE_COMMAND} -DBIN=${ROADRIG_BIN} -DEXPECT_CODE=2
+                 "-DEXPECT_ERR=vehicle.kf_n_per_m: must be >= 0"
+                 -DARGS=run|${ROADRIG_SOURCE_ROOT}/scenarios/paper/step.yaml|--set|vehicle.kf_n_per_m=-1|--out|${RUN_OUT}_bad
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+add_test(NAME cli.run_missing_scenario_exits_2
+         COMMAND ${CMAKE_COMMAND} -DBIN=${ROADRIG_BIN} -DEXPECT_CODE=2 "-DEXPECT_ERR=no such file"
+                 -DARGS=run|/nonexistent/scenario.yaml
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)

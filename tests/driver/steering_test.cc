@@ -43,3 +43,21 @@ TEST(DoubleSineSteer, SineHoldMirroredSine) {
 
 }  // namespace
 }  // namespace roadrig::driver
+
+namespace roadrig::driver {
+namespace {
+
+TEST(TraceSteer, LinearBetweenSamplesHeldOutside) {
+  const TraceSteer p{{0.0, 1.0, 3.0}, {0.0, 0.1, -0.1}};
+  ASSERT_EQ(CheckTrace(p), "");
+  EXPECT_EQ(TraceSteerAngle(p, -1.0), 0.0);
+  EXPECT_DOUBLE_EQ(TraceSteerAngle(p, 0.5), 0.05);
+  EXPECT_DOUBLE_EQ(TraceSteerAngle(p, 2.0), 0.0);
+  EXPECT_EQ(TraceSteerAngle(p, 9.0), -0.1);
+  EXPECT_EQ(NextBreakpoint(p, 0.5), 1.0);
+  EXPECT_TRUE(std::isinf(NextBreakpoint(p, 3.0)));
+  EXPECT_NE(CheckTrace({{0.0, 0.0}, {0.0, 1.0}}).find("increase"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace roadrig::driver

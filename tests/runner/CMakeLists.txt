@@ -1,1 +1,1 @@
-
+roadrig_test(runner_scenario_test scenario_test.cc)
