@@ -34,6 +34,9 @@ std::string DefaultVehicleFile();
 /// `roadrig run SCENARIO`: one scenario in process (trace.csv, summary.json, metrics).
 void RegisterRunCommand(CLI::App& app, CommandRegistry* registry);
 
+/// `roadrig sweep SWEEPFILE` and `roadrig sweep merge DIR...`.
+void RegisterSweepCommand(CLI::App& app, CommandRegistry* registry);
+
 /// `roadrig case NAME`: one of the paper's runs of MODEL.md 12.1, in process, with its metrics.
 void RegisterCaseCommand(CLI::App& app, CommandRegistry* registry);
 

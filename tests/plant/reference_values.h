@@ -124,5 +124,4 @@ inline std::vector<double> MetricValues(const Metrics& m) {
           m.min_fz_n};
 }
 
-
 }  // namespace roadrig::plant

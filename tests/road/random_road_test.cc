@@ -3,9 +3,9 @@
 
 #include "road/core/random_road.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "road/core/profile_road.h"
 
@@ -68,8 +68,8 @@ TEST(RandomRoad, SlopeIsTheDerivativeAndTheRearFollowsByTheWheelbase) {
   const RandomRoad road(RandomRoadSpec{}, 25.0, 2.8);
   for (const double s : {3.0, 17.5, 40.0}) {
     const double e = 1e-6;
-    EXPECT_NEAR(road.Slope(true, s), (road.Height(true, s + e) - road.Height(true, s - e)) / (2 * e),
-                1e-6);
+    EXPECT_NEAR(road.Slope(true, s),
+                (road.Height(true, s + e) - road.Height(true, s - e)) / (2 * e), 1e-6);
     double h = 0.0, d = 0.0;
     road.HeightAndSlope(true, s, &h, &d);
     EXPECT_NEAR(h, road.Height(true, s), 1e-15);

@@ -3,16 +3,15 @@
 
 #include "runner/scenario.h"
 
+#include <gtest/gtest.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <map>
-
-#include <unistd.h>
-
-#include <gtest/gtest.h>
 
 #include "monitor/core/trace_writer.h"
 #include "plant/config/config_error.h"
@@ -62,7 +61,9 @@ void CheckSampleStates(InputMode mode) {
   }
 }
 
-TEST(PaperScenarios, SampleStatesClassAWithAnalyticInputs) { CheckSampleStates(InputMode::kAnalytic); }
+TEST(PaperScenarios, SampleStatesClassAWithAnalyticInputs) {
+  CheckSampleStates(InputMode::kAnalytic);
+}
 TEST(PaperScenarios, SampleStatesClassCWithTheExchangeContract) {
   CheckSampleStates(InputMode::kSampled);
 }
@@ -299,8 +300,8 @@ TEST(FileProfiles, MeasuredRoadReproducesThePit) {
     out << "s_m,left_m,right_m\n";
     for (int i = 0; i <= 1000; ++i) {
       const double s = -10.0 + 0.05 * i;
-      out << monitor::FormatDouble(s + entry_m) << ",0," << monitor::FormatDouble(road::PitProfile(pit, s))
-          << "\n";
+      out << monitor::FormatDouble(s + entry_m) << ",0,"
+          << monitor::FormatDouble(road::PitProfile(pit, s)) << "\n";
     }
   }
   const plant::Metrics reference = RunFile(Paper("pit")).metrics;

@@ -1,0 +1,148 @@
+// `roadrig sweep SWEEPFILE` and `roadrig sweep merge DIR...`: parameter sweeps in process.
+
+#include <yaml-cpp/yaml.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "cli/commands.h"
+#include "plant/config/config_error.h"
+#include "runner/sweep.h"
+
+namespace roadrig::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct SweepArgs {
+  std::string file;
+  int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  std::string shard = "1/1";
+  std::string out;
+  std::vector<std::string> overrides;
+  std::vector<std::string> merge_dirs;
+  std::string merge_out;
+};
+
+bool WriteFile(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  return static_cast<bool>(out);
+}
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw config::ConfigError(path, "", "cannot read");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+int RunSweep(const SweepArgs& args) {
+  if (args.file.empty()) {
+    std::fprintf(stderr, "roadrig: error: sweep: give a SWEEPFILE (or: sweep merge DIR...)\n");
+    return kExitUsage;
+  }
+  int shard = 0, shards = 0;
+  char rest = 0;
+  if (std::sscanf(args.shard.c_str(), "%d/%d%c", &shard, &shards, &rest) != 2 || shards < 1 ||
+      shard < 1 || shard > shards) {
+    std::fprintf(stderr, "roadrig: error: --shard: '%s' is not I/N with 1 <= I <= N\n",
+                 args.shard.c_str());
+    return kExitUsage;
+  }
+  if (args.jobs < 1) {
+    std::fprintf(stderr, "roadrig: error: --jobs must be >= 1\n");
+    return kExitUsage;
+  }
+  const runner::SweepFile sweep = runner::LoadSweep(args.file);
+  const std::vector<runner::SweepCase> all = runner::EnumerateCases(sweep, args.overrides);
+  const std::vector<runner::SweepCase> mine = runner::ShardCases(all, shard, shards);
+  const std::string out = args.out.empty() ? "results/sweep_" + sweep.name : args.out;
+  fs::create_directories(out + "/runs");
+  int threads_used = 0;
+  std::printf("sweep %s: %zu of %zu cases (shard %d/%d) on %d jobs\n", sweep.name.c_str(),
+              mine.size(), all.size(), shard, shards, args.jobs);
+  std::fflush(stdout);
+  const std::vector<runner::CaseResult> results = runner::RunCases(mine, args.jobs, &threads_used);
+  int failed = 0;
+  for (const runner::CaseResult& r : results) {
+    if (!r.ok) {
+      ++failed;
+      std::fprintf(stderr, "roadrig: case %s failed: %s\n", r.c.id.c_str(), r.error.c_str());
+      continue;
+    }
+    fs::create_directories(out + "/runs/" + r.c.id);
+    if (!WriteFile(out + "/runs/" + r.c.id + "/summary.json", r.summary_json)) ++failed;
+  }
+  const bool table_ok = WriteFile(out + "/results.csv", runner::ResultsCsv(results));
+  std::ostringstream info;
+  info << "{\n  \"name\": \"" << sweep.name << "\",\n  \"cases_total\": " << all.size()
+       << ",\n  \"cases_run\": " << results.size() << ",\n  \"shard\": \"" << shard << "/" << shards
+       << "\",\n  \"jobs\": " << args.jobs << ",\n  \"threads_used\": " << threads_used
+       << ",\n  \"failed\": " << failed << "\n}\n";
+  WriteFile(out + "/sweep.json", info.str());
+  std::printf("results: %s/results.csv (%d threads ran cases, %d failed)\n", out.c_str(),
+              threads_used, failed);
+  return failed == 0 && table_ok ? kExitDone : kExitFailed;
+}
+
+int MergeSweep(const SweepArgs& args) {
+  std::vector<std::string> tables;
+  long long total = -1;
+  for (const std::string& dir : args.merge_dirs) {
+    const YAML::Node info = YAML::Load(ReadFile(dir + "/sweep.json"));
+    const long long t = info["cases_total"].as<long long>();
+    if (total >= 0 && t != total) {
+      throw config::ConfigError(dir + "/sweep.json", "cases_total", "shards of different sweeps");
+    }
+    total = t;
+    tables.push_back(ReadFile(dir + "/results.csv"));
+  }
+  std::string merged;
+  try {
+    merged = runner::MergeResults(tables, static_cast<int>(total));
+  } catch (const std::runtime_error& e) {
+    std::fprintf(stderr, "roadrig: error: sweep merge: %s\n", e.what());
+    return kExitUsage;
+  }
+  fs::create_directories(args.merge_out + "/runs");
+  for (const std::string& dir : args.merge_dirs) {
+    if (!fs::exists(dir + "/runs")) continue;
+    for (const auto& run : fs::directory_iterator(dir + "/runs")) {
+      fs::copy(run.path(), args.merge_out + "/runs/" + run.path().filename().string(),
+               fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+    }
+  }
+  WriteFile(args.merge_out + "/results.csv", merged);
+  std::printf("results: %s/results.csv (%lld cases from %zu shards)\n", args.merge_out.c_str(),
+              total, args.merge_dirs.size());
+  return kExitDone;
+}
+
+}  // namespace
+
+void RegisterSweepCommand(CLI::App& app, CommandRegistry* registry) {
+  auto args = std::make_shared<SweepArgs>();
+  CLI::App* sub = app.add_subcommand("sweep", "Run a parameter sweep (MODEL.md 12.2) in process");
+  sub->add_option("sweepfile", args->file, "sweep file (YAML)");
+  sub->add_option("--jobs", args->jobs, "threads")->capture_default_str();
+  sub->add_option("--shard", args->shard, "run every N-th case from the I-th: I/N")
+      ->capture_default_str();
+  sub->add_option("--out", args->out, "output folder (default results/sweep_NAME)");
+  sub->add_option("--set", args->overrides, "override a key of every case: KEY=VALUE")->take_all();
+  CLI::App* merge = sub->add_subcommand("merge", "Join the results of shards into one table");
+  merge->add_option("dirs", args->merge_dirs, "shard output folders")->required();
+  merge->add_option("--out", args->merge_out, "output folder")->required();
+  registry->Add(merge, [args] { return MergeSweep(*args); });
+  registry->Add(sub, [args] { return RunSweep(*args); });
+}
+
+}  // namespace roadrig::cli
