@@ -5,11 +5,13 @@
 namespace roadrig::runner {
 
 driver::PathFollowerParams FollowerFor(const plant::Model& model, double preview_s,
-                                       double min_preview_m, double max_delta_rad) {
+                                       double bandwidth_rad_per_s, double damping,
+                                       double max_delta_rad) {
   driver::PathFollowerParams p;
   p.speed_mps = model.speed_mps();
   p.preview_s = preview_s;
-  p.min_preview_m = min_preview_m;
+  p.bandwidth_rad_per_s = bandwidth_rad_per_s;
+  p.damping = damping;
   p.wheelbase_m = model.derived().wheelbase_m;
   p.understeer_rad_per_g = model.derived().understeer_rad_per_g;
   p.g_m_per_s2 = model.params().g_m_per_s2;

@@ -9,9 +9,10 @@
 namespace roadrig::runner {
 
 /// The follower's tuning for `model`: its speed, wheelbase and understeer gradient, with the
-/// given preview and steering limit.
+/// given preview, error loop and steering limit.
 driver::PathFollowerParams FollowerFor(const plant::Model& model, double preview_s,
-                                       double min_preview_m, double max_delta_rad);
+                                       double bandwidth_rad_per_s, double damping,
+                                       double max_delta_rad);
 
 /// What the driver sees of a plant state.
 driver::VehicleObservation Observe(const plant::StateVector& x);

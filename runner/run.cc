@@ -21,7 +21,8 @@ SimulationResult RunScenario(const Scenario& s, const plant::Model& model,
   if (s.closed_loop) {
     const ClosedLoopSpec& c = *s.closed_loop;
     ClosedLoopSource source(
-        profiles, FollowerFor(model, c.preview_s, c.min_preview_m, c.max_delta_rad), c.path);
+        profiles,
+        FollowerFor(model, c.preview_s, c.bandwidth_rad_per_s, c.damping, c.max_delta_rad), c.path);
     return SimulateSampled(model, source, s.duration_s, s.exchange_step_s, options);
   }
   if (s.inputs == InputMode::kAnalytic) return Simulate(model, profiles, s.duration_s, options);

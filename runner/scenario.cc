@@ -264,7 +264,8 @@ Steering ReadSteering(MapReader& r, const Scenario& s, std::optional<ClosedLoopS
   ClosedLoopSpec spec;
   spec.vehicle_width_m = r.Positive("vehicle_width_m");
   spec.preview_s = r.Positive("preview_s");
-  spec.min_preview_m = r.NonNegative("min_preview_m");
+  spec.bandwidth_rad_per_s = r.Positive("bandwidth_rad_per_s");
+  spec.damping = r.Positive("damping");
   spec.max_delta_rad = r.Positive("max_delta_deg") * kDegToRad;
   const std::string path = r.String("path");
   if (path == "iso3888") {

@@ -31,7 +31,8 @@ struct ClosedLoopSpec {
   std::string path_name;         ///< "iso3888" or the path file
   double vehicle_width_m = 0.0;  ///< for the ISO 3888-1 lane widths and the lane check
   double preview_s = 0.0;
-  double min_preview_m = 0.0;
+  double bandwidth_rad_per_s = 0.0;
+  double damping = 0.0;
   double max_delta_rad = 0.0;
   std::optional<driver::Track> track;  ///< the gates, for the built-in ISO 3888-1 path
 };

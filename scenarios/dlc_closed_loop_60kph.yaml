@@ -15,8 +15,9 @@ steering:
   type: path_follower
   path: iso3888
   vehicle_width_m: 1.70     # b of MODEL.md 8.4 (assumption)
-  preview_s: 1.0
-  min_preview_m: 5.0
-  max_delta_deg: 20
+  preview_s: 0.15          # curvature feed-forward taken V*0.15 s ahead
+  bandwidth_rad_per_s: 2.2 # lateral-error loop: natural frequency
+  damping: 2.5             # and damping ratio (overdamped: no weave)
+  max_delta_deg: 20        # road-wheel angle limit
 road:
   type: smooth

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace roadrig::driver {
@@ -66,7 +67,7 @@ double GateViolation(const Track& track, const Footprint& f, double x, double y,
   const double c = std::cos(psi), s = std::sin(psi);
   const double along[2] = {f.front_m, -f.rear_m};
   const double across[2] = {f.half_width_m, -f.half_width_m};
-  double worst = 0.0;
+  double worst = -std::numeric_limits<double>::infinity();
   for (const double a : along) {
     for (const double w : across) {
       const double cx = x + a * c - w * s;
@@ -81,20 +82,27 @@ double GateViolation(const Track& track, const Footprint& f, double x, double y,
   return worst;
 }
 
+double PathCurvature(const Path& path, double x) {
+  const double h = 0.5;
+  const double y0 = PathY(path, x - h), y1 = PathY(path, x), y2 = PathY(path, x + h);
+  const double slope = (y2 - y0) / (2.0 * h);
+  const double second = (y2 - 2.0 * y1 + y0) / (h * h);
+  return second / std::pow(1.0 + slope * slope, 1.5);
+}
+
 double PathFollowerCommand(const PathFollowerParams& p, const Path& path,
                            const VehicleObservation& v) {
-  const double look = std::max(p.min_preview_m, p.speed_mps * p.preview_s);
-  // Aim point on the path, look-ahead ahead of O along the heading.
-  const double ax = v.x_m + look * std::cos(v.psi_rad);
-  const double ay = PathY(path, ax);
-  // The aim point in the vehicle frame.
-  const double dx = ax - v.x_m, dy = ay - v.y_m;
-  const double lateral = -dx * std::sin(v.psi_rad) + dy * std::cos(v.psi_rad);
-  const double distance2 = dx * dx + dy * dy;
-  // Pure pursuit: the arc through O and the aim point, tangent to the heading.
-  const double curvature = 2.0 * lateral / distance2;
-  const double gain =
-      p.wheelbase_m + p.understeer_rad_per_g * p.speed_mps * p.speed_mps / p.g_m_per_s2;
+  const double speed = p.speed_mps;
+  // Errors of O against the path at its own X: lateral (left positive) and heading.
+  const double h = 0.25;
+  const double path_heading =
+      std::atan((PathY(path, v.x_m + h) - PathY(path, v.x_m - h)) / (2 * h));
+  const double e_y = (PathY(path, v.x_m) - v.y_m) * std::cos(path_heading);
+  const double e_psi = path_heading - v.psi_rad;
+  const double w = p.bandwidth_rad_per_s;
+  const double curvature = PathCurvature(path, v.x_m + speed * p.preview_s) +
+                           (w * w / (speed * speed)) * e_y + (2.0 * p.damping * w / speed) * e_psi;
+  const double gain = p.wheelbase_m + p.understeer_rad_per_g * speed * speed / p.g_m_per_s2;
   return std::clamp(curvature * gain, -p.max_delta_rad, p.max_delta_rad);
 }
 

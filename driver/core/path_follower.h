@@ -48,8 +48,9 @@ struct Footprint {
   double half_width_m;
 };
 
-/// How far [m] the footprint at (X, Y, psi) reaches outside the gates it is in (0 when inside or
-/// in no gate). Corners are checked, which is exact for the straight lanes of a track.
+/// How far [m] the footprint at (X, Y, psi) reaches outside the gates it is in: positive outside,
+/// negative (the margin) inside, -inf in no gate. Corners are checked, which is exact for the
+/// straight lanes of a track.
 double GateViolation(const Track& track, const Footprint& footprint, double x_m, double y_m,
                      double psi_rad);
 
@@ -63,16 +64,24 @@ struct VehicleObservation {
 /// Tuning of the path follower.
 struct PathFollowerParams {
   double speed_mps = 0.0;             ///< the (constant) forward speed
-  double preview_s = 0.0;             ///< look-ahead time: the aim point is V*preview ahead
-  double min_preview_m = 0.0;         ///< look-ahead distance at least this
+  double preview_s = 0.0;             ///< the path's curvature is taken V*preview ahead
+  double bandwidth_rad_per_s = 0.0;   ///< natural frequency of the lateral-error loop
+  double damping = 0.0;               ///< damping ratio of the lateral-error loop
   double wheelbase_m = 0.0;           ///< L of the bicycle model
   double understeer_rad_per_g = 0.0;  ///< K_us of the bicycle model (MODEL.md 3.2)
   double g_m_per_s2 = 9.81;
   double max_delta_rad = 0.0;  ///< road-wheel angle limit (> 0)
 };
 
-/// Road-wheel angle [rad] that steers O onto the arc through the aim point on the path (pure
-/// pursuit), with the bicycle model's steady-state gain delta = kappa (L + K_us V^2 / g).
+/// Curvature of the path at X [1/m], from its slope and second derivative (central differences
+/// over 0.5 m of the sampled path).
+double PathCurvature(const Path& path, double x_m);
+
+/// Road-wheel angle [rad]: a preview driver. The curvature it asks for is the path's curvature
+/// V*preview ahead (feed-forward, which makes up for the lag of the yaw response) plus a
+/// second-order correction of the lateral and heading errors,
+///   kappa = kappa_path(X + V tp) + (w^2/V^2) e_y + (2 zeta w / V) e_psi,
+/// turned into a steer angle by the bicycle model's steady-state gain L + K_us V^2/g.
 double PathFollowerCommand(const PathFollowerParams& params, const Path& path,
                            const VehicleObservation& vehicle);
 

@@ -1,2 +1,3 @@
 roadrig_test(runner_scenario_test scenario_test.cc)
 roadrig_test(runner_sweep_test sweep_test.cc)
+roadrig_test(runner_closed_loop_test closed_loop_test.cc)

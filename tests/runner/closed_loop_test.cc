@@ -1,0 +1,92 @@
+// The closed-loop driver on the ISO 3888-1 double lane change (MODEL.md 8.4): the whole vehicle
+// (width b, axle to axle) stays inside the lanes at 60 km/h with the Table P vehicle, seeing the
+// state one exchange step late (MODEL.md 10); and the highest entry speed, in 5 km/h steps, at
+// which it still does with the same tuning.
+
+#include "runner/closed_loop.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "monitor/core/trace_writer.h"
+#include "runner/run.h"
+#include "runner/scenario.h"
+#include "tests/plant/test_support.h"
+
+namespace roadrig::runner {
+namespace {
+
+const std::string kScenario = testing::SourcePath("scenarios/dlc_closed_loop_60kph.yaml");
+
+struct LaneResult {
+  double worst_m = -std::numeric_limits<double>::infinity();  // > 0: outside a lane
+  double max_ay = 0.0;
+  double end_x = 0.0;
+};
+
+// Drives the shipped closed-loop scenario at `speed_kph`, checking the footprint every 1 ms.
+LaneResult Drive(double speed_kph) {
+  const double speed = speed_kph / 3.6;
+  const Scenario s = LoadScenario(
+      kScenario, {"speed_mps=" + monitor::FormatDouble(speed), "output_interval_ms=1",
+                  // long enough to leave the track at any of the speeds tried
+                  "duration_s=" + monitor::FormatDouble(std::ceil(135.0 / speed * 100.0) / 100.0)});
+  const plant::Model model = MakeModel(s);
+  const driver::Track& track = *s.closed_loop->track;
+  const driver::Footprint footprint{s.vehicle.lf_m, s.vehicle.lr_m,
+                                    s.closed_loop->vehicle_width_m / 2.0};
+  LaneResult result;
+  const SimulationResult r = RunScenario(s, model, [&](const plant::StepSample& x) {
+    result.worst_m = std::max(
+        result.worst_m,
+        driver::GateViolation(track, footprint, x.x[plant::kX], x.x[plant::kY], x.x[plant::kPsi]));
+    result.max_ay = std::max(result.max_ay, std::abs(x.outputs.ay));
+    result.end_x = x.x[plant::kX];
+  });
+  EXPECT_TRUE(r.ok) << r.error;
+  return result;
+}
+
+TEST(ClosedLoopDriver, StaysInsideTheIso3888LanesAt60kph) {
+  const LaneResult r = Drive(60.0);
+  EXPECT_GT(r.end_x, 125.0) << "the run must cover the whole track";
+  // Inside every gate, with a margin: the footprint's worst corner stays 0.1 m clear.
+  EXPECT_LT(r.worst_m, -0.1) << "worst corner " << r.worst_m << " m (max a_y " << r.max_ay << ")";
+}
+
+TEST(ClosedLoopDriver, HighestEntrySpeedIn5kphSteps) {
+  double highest = 0.0;
+  for (double kph = 60.0; kph <= 80.0; kph += 5.0) {
+    const LaneResult r = Drive(kph);
+    std::printf("%4.0f km/h: worst corner %+.3f m, max a_y %.2f m/s^2\n", kph, r.worst_m, r.max_ay);
+    if (r.worst_m > 0.0) break;
+    highest = kph;
+  }
+  RecordProperty("highest_entry_speed_kph", std::to_string(static_cast<int>(highest)));
+  std::printf("highest entry speed inside the lanes: %.0f km/h\n", highest);
+  EXPECT_GE(highest, 60.0);
+  // MODEL.md 8.4: at 80 km/h the return lane asks for more grip than mu = 0.85 gives.
+  EXPECT_LT(highest, 80.0);
+}
+
+TEST(ClosedLoopDriver, AnswersTheInitialStateTwiceThenOneStepLate) {
+  const Scenario s = LoadScenario(kScenario);
+  const plant::Model model = MakeModel(s);
+  const ProfileInputs road{NoSteer{}, SmoothRoad{}};
+  const ClosedLoopSpec& c = *s.closed_loop;
+  ClosedLoopSource source(
+      road, FollowerFor(model, c.preview_s, c.bandwidth_rad_per_s, c.damping, c.max_delta_rad),
+      c.path);
+  plant::StateVector x0 = plant::StateVector::Zero();
+  x0[plant::kY] = 0.3;  // off the path: the driver answers with a non-zero angle
+  const double d0 = source.Sample(0, 0.0, x0).delta_rad;
+  const double d1 = source.Sample(1, 0.001, x0).delta_rad;
+  EXPECT_EQ(d0, d1);   // delta_0 = delta_1 = g(x_0)
+  EXPECT_LT(d0, 0.0);  // left of the path: steer right
+}
+
+}  // namespace
+}  // namespace roadrig::runner
