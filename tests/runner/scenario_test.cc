@@ -231,8 +231,8 @@ TEST(BadScenario, ClosedLoopCannotBeAnalytic) {
       [](YAML::Node& n) {
         n["inputs"] = "analytic";
         n["steering"] = YAML::Load(
-            "{type: path_follower, path: iso3888, vehicle_width_m: 1.7, preview_s: 1, "
-            "min_preview_m: 5, max_delta_deg: 20}");
+            "{type: path_follower, path: iso3888, vehicle_width_m: 1.7, preview_s: 0.15, "
+            "bandwidth_rad_per_s: 2.2, damping: 2.5, max_delta_deg: 20}");
       },
       "inputs", "closed-loop");
 }
