@@ -1,1 +1,2 @@
 roadrig_test(driver_steering_test steering_test.cc)
+roadrig_test(driver_path_follower_test path_follower_test.cc)
