@@ -33,9 +33,12 @@ struct Context {
   std::string base_dir;
 
   [[noreturn]] void Fail(const std::string& key, const std::string& reason) const {
-    const auto it = overridden.find(key);
-    if (it != overridden.end())
-      throw ConfigError(file + " (--set " + it->second + ")", key, reason);
+    // The --set that put this value (or a mapping above it) there.
+    for (const auto& [set_key, text] : overridden) {
+      if (key == set_key || key.rfind(set_key + ".", 0) == 0) {
+        throw ConfigError(file + " (--set " + text + ")", key, reason);
+      }
+    }
     throw ConfigError(file, key, reason);
   }
 };

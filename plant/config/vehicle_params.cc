@@ -1,6 +1,7 @@
 #include "plant/config/vehicle_params.h"
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <numbers>
 #include <set>
@@ -115,12 +116,18 @@ double ReadNumber(const YAML::Node& node, const std::string& source, const std::
   return value;
 }
 
+std::string Show(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.17g", v);
+  return text;
+}
+
 void CheckRule(Rule rule, double file_value, const std::string& source, const std::string& key) {
   if (rule == Rule::kPositive && !(file_value > 0.0)) {
-    throw ConfigError(source, key, "must be > 0, got " + std::to_string(file_value));
+    throw ConfigError(source, key, "must be > 0, got " + Show(file_value));
   }
   if (rule == Rule::kNonNegative && !(file_value >= 0.0)) {
-    throw ConfigError(source, key, "must be >= 0, got " + std::to_string(file_value));
+    throw ConfigError(source, key, "must be >= 0, got " + Show(file_value));
   }
 }
 

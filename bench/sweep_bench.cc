@@ -1,0 +1,33 @@
+// The whole paper sweep of MODEL.md 12.2 (5 sweeps x 5 values x 3 scenarios = 75 runs) with one
+// and with two threads: wall time, runs per second, and (from the two in the same run) the
+// parallel efficiency t(1 job) / (2 t(2 jobs)).
+
+#include <string>
+
+#include <benchmark/benchmark.h>
+
+#include "runner/sweep.h"
+
+namespace roadrig {
+namespace {
+
+void BM_PaperSweep(benchmark::State& state) {
+  const runner::SweepFile sweep =
+      runner::LoadSweep(std::string(ROADRIG_SOURCE_DIR) + "/scenarios/sweeps/paper.yaml");
+  const std::vector<runner::SweepCase> cases = runner::EnumerateCases(sweep);
+  const int jobs = static_cast<int>(state.range(0));
+  for (auto _ : state) {
+    const std::vector<runner::CaseResult> results = runner::RunCases(cases, jobs);
+    benchmark::DoNotOptimize(results.data());
+  }
+  state.counters["runs_per_s"] = benchmark::Counter(
+      static_cast<double>(cases.size()) * static_cast<double>(state.iterations()),
+      benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_PaperSweep)->ArgName("jobs")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+}  // namespace
+}  // namespace roadrig
+
+BENCHMARK_MAIN();
