@@ -14,6 +14,7 @@
 
 #include "plant/config/config_error.h"
 #include "plant/config/vehicle_params.h"
+#include "plant/config/yaml_file.h"
 #include "road/core/profile_road.h"
 #include "road/core/random_road.h"
 
@@ -466,11 +467,7 @@ Scenario ResolveScenario(YAML::Node root, const std::string& source, const std::
   if (vehicle.IsScalar()) {
     const fs::path p = fs::path(base_dir) / vehicle.Scalar();
     if (!fs::exists(p)) ctx.Fail("vehicle", "no such file: " + p.string());
-    try {
-      s.resolved["vehicle"] = YAML::LoadFile(p.string());
-    } catch (const YAML::Exception& e) {
-      throw ConfigError(p.string(), "", std::string("YAML syntax error: ") + e.what());
-    }
+    s.resolved["vehicle"] = config::LoadYamlFile(p.string());
   }
   for (const std::string& text : overrides) ApplyOverride(s.resolved, text, &ctx);
 
@@ -530,12 +527,7 @@ Scenario ResolveScenario(YAML::Node root, const std::string& source, const std::
 
 Scenario LoadScenario(const std::string& path, const std::vector<std::string>& overrides) {
   if (!fs::exists(path)) throw ConfigError(path, "", "no such file");
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    throw ConfigError(path, "", std::string("YAML syntax error: ") + e.what());
-  }
+  const YAML::Node root = config::LoadYamlFile(path);
   return ResolveScenario(root, path, fs::path(path).parent_path().string(), overrides);
 }
 

@@ -12,6 +12,7 @@
 
 #include "monitor/core/trace_writer.h"
 #include "plant/config/config_error.h"
+#include "plant/config/yaml_file.h"
 #include "runner/run.h"
 #include "runner/scenario.h"
 
@@ -76,12 +77,7 @@ std::vector<std::string> ScenarioList(const YAML::Node& node, const std::string&
 
 SweepFile LoadSweep(const std::string& path) {
   if (!fs::exists(path)) throw ConfigError(path, "", "no such file");
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    throw ConfigError(path, "", std::string("YAML syntax error: ") + e.what());
-  }
+  const YAML::Node root = config::LoadYamlFile(path);
   if (!root.IsMap()) throw ConfigError(path, "", "expected a mapping");
   CheckKeys(root, {"name", "description", "scenarios", "set", "sweeps"}, path, "");
   SweepFile s;

@@ -5,30 +5,13 @@
 #include <limits>
 #include <numbers>
 
+#include "driver/core/table.h"
+
 namespace roadrig::driver {
 
-std::string CheckPath(const Path& path) {
-  if (path.x_m.size() < 2) return "a path needs at least two points";
-  if (path.y_m.size() != path.x_m.size()) return "X and Y columns differ in length";
-  for (std::size_t i = 0; i < path.x_m.size(); ++i) {
-    if (!std::isfinite(path.x_m[i]) || !std::isfinite(path.y_m[i])) {
-      return "point " + std::to_string(i + 1) + " is not finite";
-    }
-    if (i > 0 && !(path.x_m[i] > path.x_m[i - 1])) {
-      return "point " + std::to_string(i + 1) + ": X must increase strictly";
-    }
-  }
-  return {};
-}
+std::string CheckPath(const Path& path) { return CheckTable(path.x_m, path.y_m, "point", "X"); }
 
-double PathY(const Path& path, double x) {
-  if (x <= path.x_m.front()) return path.y_m.front();
-  if (x >= path.x_m.back()) return path.y_m.back();
-  const auto upper = std::upper_bound(path.x_m.begin(), path.x_m.end(), x);
-  const auto i = static_cast<std::size_t>(upper - path.x_m.begin()) - 1;
-  const double w = (x - path.x_m[i]) / (path.x_m[i + 1] - path.x_m[i]);
-  return (1.0 - w) * path.y_m[i] + w * path.y_m[i + 1];
-}
+double PathY(const Path& path, double x) { return Interpolate(path.x_m, path.y_m, x); }
 
 Track Iso3888Track(double b) {
   // MODEL.md 8.4 (ISO 3888-1): section lengths and lane widths.

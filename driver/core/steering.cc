@@ -5,6 +5,8 @@
 #include <limits>
 #include <numbers>
 
+#include "driver/core/table.h"
+
 namespace roadrig::driver {
 
 namespace {
@@ -53,27 +55,10 @@ double NextBreakpoint(const DoubleSineSteer& p, double t) {
 }
 
 std::string CheckTrace(const TraceSteer& p) {
-  if (p.t_s.size() < 2) return "a steering trace needs at least two samples";
-  if (p.delta_rad.size() != p.t_s.size()) return "time and angle columns differ in length";
-  for (std::size_t i = 0; i < p.t_s.size(); ++i) {
-    if (!std::isfinite(p.t_s[i]) || !std::isfinite(p.delta_rad[i])) {
-      return "sample " + std::to_string(i + 1) + " is not finite";
-    }
-    if (i > 0 && !(p.t_s[i] > p.t_s[i - 1])) {
-      return "sample " + std::to_string(i + 1) + ": time must increase strictly";
-    }
-  }
-  return {};
+  return CheckTable(p.t_s, p.delta_rad, "sample", "time");
 }
 
-double TraceSteerAngle(const TraceSteer& p, double t) {
-  if (t <= p.t_s.front()) return p.delta_rad.front();
-  if (t >= p.t_s.back()) return p.delta_rad.back();
-  const auto upper = std::upper_bound(p.t_s.begin(), p.t_s.end(), t);
-  const auto i = static_cast<std::size_t>(upper - p.t_s.begin()) - 1;
-  const double w = (t - p.t_s[i]) / (p.t_s[i + 1] - p.t_s[i]);
-  return (1.0 - w) * p.delta_rad[i] + w * p.delta_rad[i + 1];
-}
+double TraceSteerAngle(const TraceSteer& p, double t) { return Interpolate(p.t_s, p.delta_rad, t); }
 
 double NextBreakpoint(const TraceSteer& p, double t) {
   const auto upper = std::upper_bound(p.t_s.begin(), p.t_s.end(), t);

@@ -2,11 +2,10 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <numbers>
 #include <set>
-#include <sstream>
 
+#include "plant/config/yaml_file.h"
 #include "plant/core/model.h"
 
 namespace roadrig::plant {
@@ -209,17 +208,7 @@ void ValidateVehicleParams(const VehicleParams& p, const std::string& source) {
 }
 
 VehicleParams LoadVehicleParams(const std::string& path) {
-  std::ifstream file(path);
-  if (!file) throw ConfigError(path, "", "cannot open the file");
-  std::stringstream text;
-  text << file.rdbuf();
-  YAML::Node node;
-  try {
-    node = YAML::Load(text.str());
-  } catch (const YAML::Exception& e) {
-    throw ConfigError(path, "", std::string("YAML syntax error: ") + e.what());
-  }
-  return ParseVehicleParams(node, path);
+  return ParseVehicleParams(config::LoadYamlFile(path), path);
 }
 
 }  // namespace roadrig::plant

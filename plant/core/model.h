@@ -15,23 +15,23 @@ namespace roadrig::plant {
 
 /// Quantities derived from Table P (MODEL.md 3.2). Computed by Model::Create, never typed in.
 struct DerivedQuantities {
-  double wheelbase_m = 0.0;       ///< L = lf + lr
-  double h_rc_m = 0.0;            ///< roll-axis height at the CG station
-  double h_s_m = 0.0;             ///< sprung-CG height above the roll axis
-  double motion_ratio = 0.0;      ///< MR = ts/tw
-  double k_wf_n_per_m = 0.0;      ///< wheel-referred front spring rate kf MR^2
-  double c_wf_n_s_per_m = 0.0;    ///< wheel-referred front damper rate cf MR^2
-  double rho_b = 0.0;             ///< ARB drop-link motion ratio
-  double k_b_n_per_m = 0.0;       ///< ARB wheel-pair warp rate ktf (rho_b/lpp)^2
-  double kappa_f = 0.0;           ///< front jacking coefficient 2 hf/tf
-  double mt_kg = 0.0;             ///< total mass
-  double e_u_kg_m = 0.0;          ///< first moment of the unsprung masses about O
-  double izp_kg_m2 = 0.0;         ///< yaw inertia of the unsprung masses about O (D11)
-  double ixs_kg_m2 = 0.0;         ///< sprung roll inertia about the roll axis
-  double fz0_front_n = 0.0;       ///< static load on each front tyre
-  double fz0_rear_n = 0.0;        ///< static load on each rear tyre
-  double cr_eff_n_s_per_m = 0.0;  ///< effective vertical rear damping cr cos(omega)^2 (D9)
-  double mu = 0.0;                ///< tyre friction sn*mu0
+  double wheelbase_m = 0.0;           ///< L = lf + lr
+  double h_rc_m = 0.0;                ///< roll-axis height at the CG station
+  double h_s_m = 0.0;                 ///< sprung-CG height above the roll axis
+  double motion_ratio = 0.0;          ///< MR = ts/tw
+  double k_wf_n_per_m = 0.0;          ///< wheel-referred front spring rate kf MR^2
+  double c_wf_n_s_per_m = 0.0;        ///< wheel-referred front damper rate cf MR^2
+  double rho_b = 0.0;                 ///< ARB drop-link motion ratio
+  double k_b_n_per_m = 0.0;           ///< ARB wheel-pair warp rate ktf (rho_b/lpp)^2
+  double kappa_f = 0.0;               ///< front jacking coefficient 2 hf/tf
+  double mt_kg = 0.0;                 ///< total mass
+  double e_u_kg_m = 0.0;              ///< first moment of the unsprung masses about O
+  double izp_kg_m2 = 0.0;             ///< yaw inertia of the unsprung masses about O (D11)
+  double ixs_kg_m2 = 0.0;             ///< sprung roll inertia about the roll axis
+  double fz0_front_n = 0.0;           ///< static load on each front tyre
+  double fz0_rear_n = 0.0;            ///< static load on each rear tyre
+  double cr_eff_n_s_per_m = 0.0;      ///< effective vertical rear damping cr cos(omega)^2 (D9)
+  double mu = 0.0;                    ///< tyre friction sn*mu0
   double understeer_rad_per_g = 0.0;  ///< K_us = Wf/Cf - Wr/Cr at the static loads (MODEL.md 3.2)
 };
 

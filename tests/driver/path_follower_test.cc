@@ -3,10 +3,10 @@
 
 #include "driver/core/path_follower.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <numbers>
-
-#include <gtest/gtest.h>
 
 namespace roadrig::driver {
 namespace {
@@ -44,14 +44,21 @@ TEST(GateViolation, InsideOutsideAndBetweenGates) {
   EXPECT_LT(GateViolation(t, f, 57.5, 3.5, 0.0), 0.0);           // centred in lane 3
 }
 
-TEST(PathCurvature, OfACircleAndOfAStraight) {
+// A circle of `radius` turning left from the origin, sampled every 0.1 m for |x| <= half.
+Path Circle(double radius, double half) {
   Path circle;
-  const double radius = 50.0;
-  for (int i = 0; i <= 400; ++i) {
-    const double x = -20.0 + 0.1 * i;
+  const auto n = static_cast<int>(std::lround(2 * half / 0.1));
+  for (int i = 0; i <= n; ++i) {
+    const double x = -half + 0.1 * i;
     circle.x_m.push_back(x);
     circle.y_m.push_back(radius - std::sqrt(radius * radius - x * x));
   }
+  return circle;
+}
+
+TEST(PathCurvature, OfACircleAndOfAStraight) {
+  const double radius = 50.0;
+  const Path circle = Circle(radius, 20.0);
   EXPECT_NEAR(PathCurvature(circle, 0.0), 1.0 / radius, 1e-4);
   EXPECT_NEAR(PathCurvature(Path{{0, 100}, {1, 1}}, 50.0), 0.0, 1e-15);
 }
@@ -67,17 +74,12 @@ TEST(PathFollower, SteersTowardsThePathAndRespectsTheLimit) {
   p.understeer_rad_per_g = 0.0059;
   p.max_delta_rad = 0.1;
   EXPECT_EQ(PathFollowerCommand(p, straight, {0.0, 0.0, 0.0}), 0.0);
-  EXPECT_GT(PathFollowerCommand(p, straight, {0.0, -0.5, 0.0}), 0.0);  // right of it: steer left
-  EXPECT_LT(PathFollowerCommand(p, straight, {0.0, 0.0, 0.05}), 0.0);  // heading left: steer right
+  EXPECT_GT(PathFollowerCommand(p, straight, {0.0, -0.5, 0.0}), 0.0);   // right of it: steer left
+  EXPECT_LT(PathFollowerCommand(p, straight, {0.0, 0.0, 0.05}), 0.0);   // heading left: steer right
   EXPECT_EQ(PathFollowerCommand(p, straight, {0.0, -50.0, 0.0}), 0.1);  // clamped
   // On a circle with no error, the command is the bicycle model's steady-state angle.
-  Path circle;
   const double radius = 100.0;
-  for (int i = 0; i <= 1000; ++i) {
-    const double x = -50.0 + 0.1 * i;
-    circle.x_m.push_back(x);
-    circle.y_m.push_back(radius - std::sqrt(radius * radius - x * x));
-  }
+  const Path circle = Circle(radius, 50.0);
   const double want = (2.8 + 0.0059 * 400.0 / 9.81) / radius;
   EXPECT_NEAR(PathFollowerCommand(p, circle, {0.0, 0.0, 0.0}), want, 0.02 * want);
 }
