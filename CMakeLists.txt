@@ -45,6 +45,7 @@ if(NOT ROADRIG_GIT_VERSION)
   set(ROADRIG_GIT_VERSION "unknown")
 endif()
 
+add_subdirectory(idl)
 add_subdirectory(plant)
 add_subdirectory(road)
 add_subdirectory(driver)

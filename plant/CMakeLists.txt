@@ -1,3 +1,4 @@
 add_subdirectory(core)
 add_subdirectory(config)
 add_subdirectory(integrator)
+add_subdirectory(node)

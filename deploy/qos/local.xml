@@ -1,0 +1,105 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- roadrig QoS, local profile: every process on one machine. Shared memory plus UDPv4 restricted
+     to the loopback interface (plain RTPS over UDP stays available to other DDS implementations
+     and tools on the machine). Loaded explicitly by file; never as DEFAULT_FASTRTPS_PROFILES.xml. -->
+<dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
+  <profiles>
+    <transport_descriptors>
+      <transport_descriptor>
+        <transport_id>roadrig_shm</transport_id>
+        <type>SHM</type>
+      </transport_descriptor>
+      <transport_descriptor>
+        <transport_id>roadrig_udp_loopback</transport_id>
+        <type>UDPv4</type>
+        <interfaceWhiteList>
+          <address>127.0.0.1</address>
+        </interfaceWhiteList>
+      </transport_descriptor>
+    </transport_descriptors>
+
+    <participant profile_name="roadrig_participant">
+      <rtps>
+        <userTransports>
+          <transport_id>roadrig_shm</transport_id>
+          <transport_id>roadrig_udp_loopback</transport_id>
+        </userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <builtin>
+          <discovery_config>
+            <!-- A vanished participant is dropped after 2 s instead of the default 20 s. -->
+            <leaseDuration><sec>2</sec></leaseDuration>
+            <leaseAnnouncement><nanosec>500000000</nanosec></leaseAnnouncement>
+          </discovery_config>
+        </builtin>
+      </rtps>
+    </participant>
+
+    <!-- Lockstep data (road, driver, state): reliable, every sample kept within bounded limits so
+         that a full reader blocks the writer (back-pressure), fast heartbeats so that one lost
+         packet costs milliseconds, not seconds; writer liveliness with a 200 ms lease. -->
+    <data_writer profile_name="roadrig_lockstep_writer">
+      <qos>
+        <reliability>
+          <kind>RELIABLE</kind>
+          <max_blocking_time><sec>5</sec></max_blocking_time>
+        </reliability>
+        <liveliness>
+          <kind>AUTOMATIC</kind>
+          <lease_duration><nanosec>200000000</nanosec></lease_duration>
+          <announcement_period><nanosec>50000000</nanosec></announcement_period>
+        </liveliness>
+      </qos>
+      <topic>
+        <historyQos><kind>KEEP_ALL</kind></historyQos>
+        <resourceLimitsQos>
+          <max_samples>256</max_samples>
+          <max_instances>1</max_instances>
+          <max_samples_per_instance>256</max_samples_per_instance>
+          <allocated_samples>256</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <times>
+        <heartbeatPeriod><nanosec>10000000</nanosec></heartbeatPeriod>
+      </times>
+    </data_writer>
+    <data_reader profile_name="roadrig_lockstep_reader">
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <liveliness>
+          <kind>AUTOMATIC</kind>
+          <lease_duration><nanosec>200000000</nanosec></lease_duration>
+        </liveliness>
+      </qos>
+      <topic>
+        <historyQos><kind>KEEP_ALL</kind></historyQos>
+        <resourceLimitsQos>
+          <max_samples>256</max_samples>
+          <max_instances>1</max_instances>
+          <max_samples_per_instance>256</max_samples_per_instance>
+          <allocated_samples>256</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+    </data_reader>
+
+    <!-- Run control and metrics: late joiners get the last value. -->
+    <data_writer profile_name="roadrig_control_writer">
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+      </qos>
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+      </topic>
+    </data_writer>
+    <data_reader profile_name="roadrig_control_reader">
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+      </qos>
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+      </topic>
+    </data_reader>
+  </profiles>
+</dds>

@@ -1,0 +1,23 @@
+#pragma once
+// The common header of every roadrig topic (idl/roadrig.idl): run id, exchange step, simulation
+// time in integer nanoseconds, source role.
+
+#include <cstdint>
+#include <string>
+
+#include "idl/roadrig.h"
+
+namespace roadrig::msg {
+
+/// Longest run id (it must fit CommonHeader::run_id with its terminating NUL).
+inline constexpr std::size_t kMaxRunIdLength = 31;
+
+/// A header for step k of an exchange grid of `exchange_step_ns`. Simulation time is k times the
+/// step, in integer nanoseconds: never accumulated. `run_id` longer than kMaxRunIdLength is cut.
+CommonHeader MakeHeader(const std::string& run_id, std::uint64_t step,
+                        std::int64_t exchange_step_ns, std::uint32_t source_id);
+
+/// The run id of a header.
+std::string RunId(const CommonHeader& header);
+
+}  // namespace roadrig::msg

@@ -1,0 +1,13 @@
+#pragma once
+// The monitor process's adapters: the state topic into a trace row.
+
+#include "idl/roadrig.h"
+#include "monitor/core/trace_writer.h"
+
+namespace roadrig::monitor_node {
+
+/// The trace row (MODEL.md Appendix B) of a state sample; `t_s` is the simulation time of its
+/// step as the plant computes it. Bit for bit the row `roadrig run` writes for the same sample.
+monitor::TraceValues ToTraceValues(const msg::VehicleState& state, double t_s);
+
+}  // namespace roadrig::monitor_node

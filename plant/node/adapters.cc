@@ -1,0 +1,47 @@
+#include "plant/node/adapters.h"
+
+namespace roadrig::plant_node {
+
+msg::VehicleState ToVehicleState(const plant::StepSample& s, const msg::CommonHeader& header) {
+  msg::VehicleState v;
+  v.header(header);
+  std::array<double, 19> state{};
+  for (int i = 0; i < plant::kNumStates; ++i) state[static_cast<std::size_t>(i)] = s.x[i];
+  v.state(state);
+  v.delta_rad(s.inputs.delta_rad);
+  v.u_m(s.inputs.u_m);
+  v.ay_m_per_s2(s.outputs.ay);
+  v.ay_s_m_per_s2(s.outputs.ay_s);
+  v.az_m_per_s2(s.outputs.az);
+  v.fz_n(s.outputs.fz_n);
+  v.fy_n(s.outputs.fy_n);
+  v.alpha_rad(s.outputs.alpha_rad);
+  v.mz_n_m(s.outputs.mz_n_m);
+  v.s1_m(s.outputs.s1_m);
+  v.s2_m(s.outputs.s2_m);
+  return v;
+}
+
+msg::RunMetrics ToRunMetrics(const plant::Metrics& m, const msg::CommonHeader& header) {
+  msg::RunMetrics r;
+  r.header(header);
+  r.max_roll_deg(m.max_roll_deg);
+  r.max_pitch_deg(m.max_pitch_deg);
+  r.yaw_end_deg(m.yaw_end_deg);
+  r.max_abs_yaw_deg(m.max_abs_yaw_deg);
+  r.max_yaw_rate_deg_per_s(m.max_yaw_rate_deg_per_s);
+  r.max_ay_m_per_s2(m.max_ay_m_per_s2);
+  r.max_az_m_per_s2(m.max_az_m_per_s2);
+  r.max_v_m_per_s(m.max_v_m_per_s);
+  r.max_abs_y_m(m.max_abs_y_m);
+  r.y_end_m(m.y_end_m);
+  r.min_fz_n(m.min_fz_n);
+  r.samples(m.samples);
+  return r;
+}
+
+plant::InputSample ToInputSample(const msg::RoadSample& road, const msg::DriverCommand& driver) {
+  return plant::InputSample{driver.delta_rad(), road.u_m(), road.ud_m_per_s()};
+}
+
+}  // namespace roadrig::plant_node

@@ -1,0 +1,21 @@
+#pragma once
+// The plant process's adapters between the topic types (idl/) and the plant core.
+
+#include "idl/roadrig.h"
+#include "plant/core/metrics.h"
+#include "plant/integrator/input_source.h"
+#include "plant/integrator/integrator.h"
+
+namespace roadrig::plant_node {
+
+/// The state topic of an observed sample: the state, the inputs it used and the outputs of
+/// MODEL.md Appendix B, copied bit for bit.
+msg::VehicleState ToVehicleState(const plant::StepSample& sample, const msg::CommonHeader& header);
+
+/// The end-of-run metrics topic.
+msg::RunMetrics ToRunMetrics(const plant::Metrics& metrics, const msg::CommonHeader& header);
+
+/// The exchange sample of step k from the road and driver topics of step k (MODEL.md 10).
+plant::InputSample ToInputSample(const msg::RoadSample& road, const msg::DriverCommand& driver);
+
+}  // namespace roadrig::plant_node

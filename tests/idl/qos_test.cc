@@ -1,0 +1,69 @@
+// The QoS profiles of deploy/qos load and say what the runtime relies on. Each test runs in its
+// own process (gtest_discover_tests), so the two files, which use the same profile names, never
+// meet in one profile manager.
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+#include <string>
+
+#include "tests/plant/test_support.h"
+
+namespace roadrig {
+namespace {
+
+using eprosima::fastdds::dds::DataReaderQos;
+using eprosima::fastdds::dds::DataWriterQos;
+using eprosima::fastdds::dds::DomainParticipant;
+using eprosima::fastdds::dds::DomainParticipantFactory;
+using eprosima::fastdds::dds::DomainParticipantQos;
+using eprosima::fastrtps::types::ReturnCode_t;
+
+void CheckProfileFile(const std::string& name) {
+  ::setenv("SKIP_DEFAULT_XML", "1", 1);  // no stray DEFAULT_FASTRTPS_PROFILES.xml (DDS_NOTES.md)
+  auto* factory = DomainParticipantFactory::get_instance();
+  ASSERT_EQ(factory->load_XML_profiles_file(testing::SourcePath("deploy/qos/" + name)),
+            ReturnCode_t::RETCODE_OK);
+  DomainParticipantQos pqos;
+  ASSERT_EQ(factory->get_participant_qos_from_profile("roadrig_participant", pqos),
+            ReturnCode_t::RETCODE_OK);
+  EXPECT_FALSE(pqos.transport().use_builtin_transports);
+  EXPECT_EQ(pqos.wire_protocol().builtin.discovery_config.leaseDuration.seconds, 2);
+  // A participant of its own (domain from the pid, as Fast DDS's tests do) to read the endpoint
+  // profiles through.
+  const int domain = 100 + static_cast<int>(::getpid() % 100);
+  DomainParticipant* p = factory->create_participant_with_profile(domain, "roadrig_participant");
+  ASSERT_NE(p, nullptr);
+  auto* pub = p->create_publisher(eprosima::fastdds::dds::PUBLISHER_QOS_DEFAULT);
+  auto* sub = p->create_subscriber(eprosima::fastdds::dds::SUBSCRIBER_QOS_DEFAULT);
+  DataWriterQos w;
+  ASSERT_EQ(pub->get_datawriter_qos_from_profile("roadrig_lockstep_writer", w),
+            ReturnCode_t::RETCODE_OK);
+  EXPECT_EQ(w.reliability().kind, eprosima::fastdds::dds::RELIABLE_RELIABILITY_QOS);
+  EXPECT_EQ(w.history().kind, eprosima::fastdds::dds::KEEP_ALL_HISTORY_QOS);
+  EXPECT_EQ(w.liveliness().lease_duration.nanosec, 200000000u);
+  EXPECT_EQ(w.reliable_writer_qos().times.heartbeatPeriod.nanosec, 10000000u);
+  // max_samples >= max_instances * max_samples_per_instance (DDS_NOTES.md).
+  EXPECT_GE(w.resource_limits().max_samples,
+            w.resource_limits().max_instances * w.resource_limits().max_samples_per_instance);
+  DataReaderQos r;
+  ASSERT_EQ(sub->get_datareader_qos_from_profile("roadrig_control_reader", r),
+            ReturnCode_t::RETCODE_OK);
+  EXPECT_EQ(r.durability().kind, eprosima::fastdds::dds::TRANSIENT_LOCAL_DURABILITY_QOS);
+  EXPECT_EQ(r.history().depth, 1);
+  p->delete_contained_entities();
+  factory->delete_participant(p);
+}
+
+TEST(QosProfiles, LocalLoads) { CheckProfileFile("local.xml"); }
+TEST(QosProfiles, LabLoads) { CheckProfileFile("lab.xml"); }
+
+}  // namespace
+}  // namespace roadrig
