@@ -3,3 +3,5 @@ target_link_libraries(idl_adapters_test PRIVATE roadrig_plant_node roadrig_monit
                       roadrig_road_node roadrig_driver_node)
 roadrig_test(idl_qos_test qos_test.cc)
 target_link_libraries(idl_qos_test PRIVATE roadrig_types)
+roadrig_test(idl_transport_test transport_test.cc)
+target_link_libraries(idl_transport_test PRIVATE roadrig_transport roadrig_msg)

@@ -1,0 +1,133 @@
+#pragma once
+// The DDS edge shared by every node: one participant per process from the project's QoS file,
+// the run id as a DDS partition (runs on one domain neither see nor slow each other), topic
+// names behind one prefix, and typed writers and readers that block on WaitSets, never spin.
+// Lifecycle of STYLE.md: Create (configure: every entity made here, failing loudly), use, and
+// the destructor deletes what was made.
+
+#include <chrono>
+#include <fastdds/dds/core/condition/GuardCondition.hpp>
+#include <fastdds/dds/core/condition/WaitSet.hpp>
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <memory>
+#include <string>
+
+#include "idl/roadrigPubSubTypes.h"
+
+namespace roadrig::transport {
+
+/// Where a topic lives: its name under the prefix and the QoS profiles of its endpoints.
+template <class T>
+struct TopicTraits;
+
+#define ROADRIG_TOPIC(Type, topic_name, writer_profile, reader_profile) \
+  template <>                                                           \
+  struct TopicTraits<msg::Type> {                                       \
+    using PubSubType = msg::Type##PubSubType;                           \
+    static constexpr const char* kName = topic_name;                    \
+    static constexpr const char* kWriterProfile = writer_profile;       \
+    static constexpr const char* kReaderProfile = reader_profile;       \
+  };
+ROADRIG_TOPIC(RoadSample, "road", "roadrig_lockstep_writer", "roadrig_lockstep_reader")
+ROADRIG_TOPIC(DriverCommand, "driver", "roadrig_lockstep_writer", "roadrig_lockstep_reader")
+ROADRIG_TOPIC(VehicleState, "state", "roadrig_lockstep_writer", "roadrig_lockstep_reader")
+ROADRIG_TOPIC(RunControl, "control", "roadrig_control_writer", "roadrig_control_reader")
+ROADRIG_TOPIC(RunMetrics, "metrics", "roadrig_control_writer", "roadrig_control_reader")
+ROADRIG_TOPIC(ProcessStatus, "status", "roadrig_control_writer", "roadrig_control_reader")
+#undef ROADRIG_TOPIC
+
+/// How a process joins the bus.
+struct BusOptions {
+  int domain_id = 0;   ///< 0 to 232
+  std::string run_id;  ///< the partition; at most 31 characters
+  std::string topic_prefix = "roadrig";
+  std::string qos_file;          ///< deploy/qos/local.xml or lab.xml
+  std::string participant_name;  ///< shown to discovery tools
+};
+
+/// The partition of a run.
+std::string RunPartition(const std::string& run_id);
+
+/// One process's participant, publisher and subscriber in the partition of its run.
+class Bus {
+ public:
+  /// Loads the QoS file, creates the participant and the partitioned publisher and subscriber.
+  /// nullptr with `error` naming what failed.
+  static std::unique_ptr<Bus> Create(const BusOptions& options, std::string* error);
+  ~Bus();
+  Bus(const Bus&) = delete;
+  Bus& operator=(const Bus&) = delete;
+
+  const BusOptions& options() const { return options_; }
+  eprosima::fastdds::dds::DomainParticipant* participant() { return participant_; }
+  eprosima::fastdds::dds::Publisher* publisher() { return publisher_; }
+  eprosima::fastdds::dds::Subscriber* subscriber() { return subscriber_; }
+  /// The topic of T, registered once; nullptr with `error` on failure.
+  template <class T>
+  eprosima::fastdds::dds::Topic* TopicOf(std::string* error);
+
+ private:
+  explicit Bus(BusOptions options) : options_(std::move(options)) {}
+  eprosima::fastdds::dds::Topic* FindOrCreateTopic(const std::string& name,
+                                                   eprosima::fastdds::dds::TopicDataType* type,
+                                                   std::string* error);
+  BusOptions options_;
+  eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
+  eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
+  eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+};
+
+/// A typed writer of T on its topic.
+template <class T>
+class Writer {
+ public:
+  static std::unique_ptr<Writer> Create(Bus* bus, std::string* error);
+  ~Writer();
+  /// Publishes; with the lockstep profile a full reader blocks this call (back-pressure).
+  bool Write(const T& sample);
+  /// Readers matched right now.
+  int matched() const;
+  /// Blocks (on a WaitSet, no polling) until at least `count` readers are matched, or `timeout`.
+  bool WaitForReaders(int count, std::chrono::milliseconds timeout);
+  /// Waits until every matched reader acknowledged what was written (the flush before exit).
+  bool Flush(std::chrono::milliseconds timeout);
+
+ private:
+  Writer() = default;
+  Bus* bus_ = nullptr;
+  eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
+};
+
+/// A typed reader of T with a WaitSet on data arrival and a guard condition to wake it.
+template <class T>
+class Reader {
+ public:
+  static std::unique_ptr<Reader> Create(Bus* bus, std::string* error);
+  ~Reader();
+  /// Takes the next sample if one is there (never blocks).
+  bool TryTake(T* sample);
+  /// Blocks until a sample is there, Wake() is called, or `timeout` passes. True with a sample.
+  bool Take(T* sample, std::chrono::milliseconds timeout);
+  /// Wakes a thread blocked in Take (from a signal-watching thread, say).
+  void Wake();
+  int matched() const;
+  /// Writers alive right now (liveliness).
+  int alive_writers() const;
+
+ private:
+  Reader() = default;
+  Bus* bus_ = nullptr;
+  eprosima::fastdds::dds::DataReader* reader_ = nullptr;
+  eprosima::fastdds::dds::WaitSet waitset_;
+  eprosima::fastdds::dds::GuardCondition wake_;
+};
+
+}  // namespace roadrig::transport
+
+#include "idl/transport_impl.h"

@@ -1,0 +1,157 @@
+#pragma once
+// Template definitions of idl/transport.h.
+
+#include <fastdds/dds/core/status/LivelinessChangedStatus.hpp>
+#include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
+#include <fastdds/dds/core/status/SubscriptionMatchedStatus.hpp>
+
+namespace roadrig::transport {
+
+template <class T>
+eprosima::fastdds::dds::Topic* Bus::TopicOf(std::string* error) {
+  using Traits = TopicTraits<T>;
+  return FindOrCreateTopic(options_.topic_prefix + "/" + Traits::kName,
+                           new typename Traits::PubSubType(), error);
+}
+
+template <class T>
+std::unique_ptr<Writer<T>> Writer<T>::Create(Bus* bus, std::string* error) {
+  eprosima::fastdds::dds::Topic* topic = bus->TopicOf<T>(error);
+  if (topic == nullptr) return nullptr;
+  std::unique_ptr<Writer> w(new Writer());
+  w->bus_ = bus;
+  w->writer_ =
+      bus->publisher()->create_datawriter_with_profile(topic, TopicTraits<T>::kWriterProfile);
+  if (w->writer_ == nullptr) {
+    *error = std::string("cannot create the writer of ") + topic->get_name() + " (profile " +
+             TopicTraits<T>::kWriterProfile + ")";
+    return nullptr;
+  }
+  return w;
+}
+
+template <class T>
+Writer<T>::~Writer() {
+  if (writer_ != nullptr) bus_->publisher()->delete_datawriter(writer_);
+}
+
+template <class T>
+bool Writer<T>::Write(const T& sample) {
+  T copy = sample;  // the DDS API takes a non-const pointer
+  return writer_->write(&copy);
+}
+
+template <class T>
+int Writer<T>::matched() const {
+  eprosima::fastdds::dds::PublicationMatchedStatus status;
+  writer_->get_publication_matched_status(status);
+  return status.current_count;
+}
+
+// A Duration_t from a std::chrono duration.
+inline eprosima::fastrtps::Duration_t ToDuration(std::chrono::nanoseconds d) {
+  const auto ns = d.count() < 0 ? 0 : d.count();
+  return eprosima::fastrtps::Duration_t(static_cast<int32_t>(ns / 1000000000),
+                                        static_cast<uint32_t>(ns % 1000000000));
+}
+
+template <class T>
+bool Writer<T>::WaitForReaders(int count, std::chrono::milliseconds timeout) {
+  eprosima::fastdds::dds::WaitSet waitset;
+  auto& condition = writer_->get_statuscondition();
+  condition.set_enabled_statuses(eprosima::fastdds::dds::StatusMask::publication_matched());
+  waitset.attach_condition(condition);
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  bool ok = matched() >= count;
+  while (!ok) {
+    const auto left = deadline - std::chrono::steady_clock::now();
+    if (left <= std::chrono::nanoseconds::zero()) break;
+    eprosima::fastdds::dds::ConditionSeq active;
+    waitset.wait(active, ToDuration(left));
+    ok = matched() >= count;
+  }
+  waitset.detach_condition(condition);
+  return ok;
+}
+
+template <class T>
+bool Writer<T>::Flush(std::chrono::milliseconds timeout) {
+  return writer_->wait_for_acknowledgments(ToDuration(timeout)) ==
+         eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
+}
+
+template <class T>
+std::unique_ptr<Reader<T>> Reader<T>::Create(Bus* bus, std::string* error) {
+  eprosima::fastdds::dds::Topic* topic = bus->TopicOf<T>(error);
+  if (topic == nullptr) return nullptr;
+  std::unique_ptr<Reader> r(new Reader());
+  r->bus_ = bus;
+  r->reader_ =
+      bus->subscriber()->create_datareader_with_profile(topic, TopicTraits<T>::kReaderProfile);
+  if (r->reader_ == nullptr) {
+    *error = std::string("cannot create the reader of ") + topic->get_name() + " (profile " +
+             TopicTraits<T>::kReaderProfile + ")";
+    return nullptr;
+  }
+  r->reader_->get_statuscondition().set_enabled_statuses(
+      eprosima::fastdds::dds::StatusMask::data_available());
+  r->waitset_.attach_condition(r->reader_->get_statuscondition());
+  r->waitset_.attach_condition(r->wake_);
+  return r;
+}
+
+template <class T>
+Reader<T>::~Reader() {
+  if (reader_ != nullptr) {
+    waitset_.detach_condition(reader_->get_statuscondition());
+    waitset_.detach_condition(wake_);
+    bus_->subscriber()->delete_datareader(reader_);
+  }
+}
+
+template <class T>
+bool Reader<T>::TryTake(T* sample) {
+  eprosima::fastdds::dds::SampleInfo info;
+  while (reader_->take_next_sample(sample, &info) ==
+         eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+    if (info.valid_data) return true;  // skip disposal and unregistration notices
+  }
+  return false;
+}
+
+template <class T>
+bool Reader<T>::Take(T* sample, std::chrono::milliseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  for (;;) {
+    if (TryTake(sample)) return true;
+    const auto left = deadline - std::chrono::steady_clock::now();
+    if (left <= std::chrono::nanoseconds::zero()) return false;
+    eprosima::fastdds::dds::ConditionSeq active;
+    waitset_.wait(active, ToDuration(left));
+    if (wake_.get_trigger_value()) {
+      wake_.set_trigger_value(false);
+      return TryTake(sample);
+    }
+  }
+}
+
+template <class T>
+void Reader<T>::Wake() {
+  wake_.set_trigger_value(true);
+}
+
+template <class T>
+int Reader<T>::matched() const {
+  eprosima::fastdds::dds::SubscriptionMatchedStatus status;
+  reader_->get_subscription_matched_status(status);
+  return status.current_count;
+}
+
+template <class T>
+int Reader<T>::alive_writers() const {
+  eprosima::fastdds::dds::LivelinessChangedStatus status;
+  reader_->get_liveliness_changed_status(status);
+  return status.alive_count;
+}
+
+}  // namespace roadrig::transport
