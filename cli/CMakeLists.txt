@@ -1,7 +1,8 @@
 # cli: the one roadrig binary (build/bin/roadrig) and its subcommands.
-add_executable(roadrig main.cc commands.cc case_command.cc run_command.cc progress.cc sweep_command.cc)
+add_executable(roadrig main.cc commands.cc case_command.cc run_command.cc progress.cc sweep_command.cc node_commands.cc)
 target_include_directories(roadrig PRIVATE ${ROADRIG_SOURCE_ROOT})
 target_compile_definitions(roadrig PRIVATE
   ROADRIG_VERSION="${PROJECT_VERSION}+${ROADRIG_GIT_VERSION}"
   ROADRIG_SOURCE_DIR="${ROADRIG_SOURCE_ROOT}")
-target_link_libraries(roadrig PRIVATE roadrig_runner roadrig_plant_config CLI11::CLI11)
+target_link_libraries(roadrig PRIVATE roadrig_runner roadrig_plant_config roadrig_plant_node
+  roadrig_road_node roadrig_driver_node roadrig_monitor_node CLI11::CLI11)

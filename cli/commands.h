@@ -37,6 +37,9 @@ void RegisterRunCommand(CLI::App& app, CommandRegistry* registry);
 /// `roadrig sweep SWEEPFILE` and `roadrig sweep merge DIR...`.
 void RegisterSweepCommand(CLI::App& app, CommandRegistry* registry);
 
+/// `roadrig plant|road|driver|monitor SCENARIO` and `roadrig launch SCENARIO`.
+void RegisterNodeCommands(CLI::App& app, CommandRegistry* registry);
+
 /// `roadrig case NAME`: one of the paper's runs of MODEL.md 12.1, in process, with its metrics.
 void RegisterCaseCommand(CLI::App& app, CommandRegistry* registry);
 

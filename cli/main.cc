@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   roadrig::cli::CommandRegistry registry;
   roadrig::cli::RegisterRunCommand(app, &registry);
   roadrig::cli::RegisterSweepCommand(app, &registry);
+  roadrig::cli::RegisterNodeCommands(app, &registry);
   roadrig::cli::RegisterCaseCommand(app, &registry);
   try {
     app.parse(argc, argv);

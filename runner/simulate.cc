@@ -113,9 +113,11 @@ SimulationResult SimulateSampled(const plant::Model& model, ExchangeSource& sour
                                  double duration_s, double exchange_step_s,
                                  const SimulationOptions& options, const plant::StateVector& x0) {
   const long long per_exchange = WholeSteps(exchange_step_s, options.step_s);
-  if (per_exchange <= 0) {
+  const long long exchanges = WholeSteps(duration_s, exchange_step_s);
+  if (per_exchange <= 0 || exchanges < 0) {
     SimulationResult result;
-    result.error = "exchange step is not a whole number of integration steps";
+    result.error = per_exchange <= 0 ? "exchange step is not a whole number of integration steps"
+                                     : "duration is not a whole number of exchange steps";
     return result;
   }
   plant::ExchangeInputs exchange;
@@ -128,6 +130,7 @@ SimulationResult SimulateSampled(const plant::Model& model, ExchangeSource& sour
                for (long long k = 0; k * per_exchange < steps; ++k) {
                  const plant::InputSample current = next;
                  next = source.Sample(k + 1, time_of(k + 1), integrator.state());
+                 if (!source.ok()) return false;
                  exchange.SetInterval(time_of(k), time_of(k + 1), current, next);
                  if (!integrator.AdvanceTo((k + 1) * per_exchange, observer)) return false;
                }

@@ -56,6 +56,9 @@ class ExchangeSource {
   /// k = 0 and 1, x_{k-1} after (one exchange step of transport delay; MODEL.md 10).
   virtual plant::InputSample Sample(long long k, double t_k,
                                     const plant::StateVector& latest_state) = 0;
+  /// False once the source could not deliver a sample (a peer vanished, a bad sample): the run
+  /// stops there, it never advances on stale or missing data.
+  virtual bool ok() const { return true; }
 };
 
 /// Samples analytic profiles at the exchange instants (open-loop road and driver).

@@ -40,6 +40,10 @@
          packet costs milliseconds, not seconds; writer liveliness with a 200 ms lease. -->
     <data_writer profile_name="roadrig_lockstep_writer">
       <qos>
+        <!-- Data sharing off: Fast DDS enables it by default for unkeyed types on one host, and
+             its listener thread was seen spinning at 100 % CPU after its peer left. Shared
+             memory transport stays on (faster here for small samples, DDS_NOTES.md). -->
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability>
           <kind>RELIABLE</kind>
           <max_blocking_time><sec>5</sec></max_blocking_time>
@@ -53,10 +57,10 @@
       <topic>
         <historyQos><kind>KEEP_ALL</kind></historyQos>
         <resourceLimitsQos>
-          <max_samples>256</max_samples>
+          <max_samples>1024</max_samples>
           <max_instances>1</max_instances>
-          <max_samples_per_instance>256</max_samples_per_instance>
-          <allocated_samples>256</allocated_samples>
+          <max_samples_per_instance>1024</max_samples_per_instance>
+          <allocated_samples>1024</allocated_samples>
         </resourceLimitsQos>
       </topic>
       <times>
@@ -65,6 +69,10 @@
     </data_writer>
     <data_reader profile_name="roadrig_lockstep_reader">
       <qos>
+        <!-- Data sharing off: Fast DDS enables it by default for unkeyed types on one host, and
+             its listener thread was seen spinning at 100 % CPU after its peer left. Shared
+             memory transport stays on (faster here for small samples, DDS_NOTES.md). -->
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <liveliness>
           <kind>AUTOMATIC</kind>
@@ -74,10 +82,10 @@
       <topic>
         <historyQos><kind>KEEP_ALL</kind></historyQos>
         <resourceLimitsQos>
-          <max_samples>256</max_samples>
+          <max_samples>1024</max_samples>
           <max_instances>1</max_instances>
-          <max_samples_per_instance>256</max_samples_per_instance>
-          <allocated_samples>256</allocated_samples>
+          <max_samples_per_instance>1024</max_samples_per_instance>
+          <allocated_samples>1024</allocated_samples>
         </resourceLimitsQos>
       </topic>
     </data_reader>
@@ -85,6 +93,10 @@
     <!-- Run control and metrics: late joiners get the last value. -->
     <data_writer profile_name="roadrig_control_writer">
       <qos>
+        <!-- Data sharing off: Fast DDS enables it by default for unkeyed types on one host, and
+             its listener thread was seen spinning at 100 % CPU after its peer left. Shared
+             memory transport stays on (faster here for small samples, DDS_NOTES.md). -->
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
@@ -94,11 +106,16 @@
     </data_writer>
     <data_reader profile_name="roadrig_control_reader">
       <qos>
+        <!-- Data sharing off: Fast DDS enables it by default for unkeyed types on one host, and
+             its listener thread was seen spinning at 100 % CPU after its peer left. Shared
+             memory transport stays on (faster here for small samples, DDS_NOTES.md). -->
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <!-- one reader hears every process: room for the last value of each -->
+        <historyQos><kind>KEEP_LAST</kind><depth>32</depth></historyQos>
       </topic>
     </data_reader>
   </profiles>

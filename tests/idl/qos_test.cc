@@ -57,7 +57,7 @@ void CheckProfileFile(const std::string& name) {
   ASSERT_EQ(sub->get_datareader_qos_from_profile("roadrig_control_reader", r),
             ReturnCode_t::RETCODE_OK);
   EXPECT_EQ(r.durability().kind, eprosima::fastdds::dds::TRANSIENT_LOCAL_DURABILITY_QOS);
-  EXPECT_EQ(r.history().depth, 1);
+  EXPECT_EQ(r.history().depth, 32);
   p->delete_contained_entities();
   factory->delete_participant(p);
 }

@@ -1,0 +1,278 @@
+// The distributed runtime's subcommands: `roadrig road|driver|plant|monitor SCENARIO` (one
+// process each) and `roadrig launch SCENARIO` (all four, their exit codes and logs collected).
+
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "cli/commands.h"
+#include "driver/core/path_follower.h"
+#include "driver/node/driver_node.h"
+#include "monitor/node/monitor_node.h"
+#include "plant/config/config_error.h"
+#include "plant/node/plant_node.h"
+#include "road/node/road_node.h"
+#include "runner/closed_loop.h"
+#include "runner/run.h"
+#include "runner/scenario.h"
+
+namespace roadrig::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct NodeArgs {
+  std::string scenario;
+  std::vector<std::string> overrides;
+  node::NodeOptions options;
+  std::string out;  // monitor and launch
+};
+
+void AddNodeOptions(CLI::App* sub, NodeArgs* a) {
+  sub->add_option("scenario", a->scenario, "scenario file (YAML)")->required();
+  sub->add_option("--set", a->overrides, "override a key of the scenario: KEY=VALUE")->take_all();
+  sub->add_option("--domain", a->options.domain_id, "DDS domain id (0-232)")
+      ->check(CLI::Range(0, 232))
+      ->capture_default_str();
+  sub->add_option("--run-id", a->options.run_id, "run id: the DDS partition of the run")
+      ->capture_default_str();
+  sub->add_option("--prefix", a->options.topic_prefix, "topic name prefix")->capture_default_str();
+  sub->add_option("--qos", a->options.qos_file, "QoS profile file (default deploy/qos/local.xml)");
+  sub->add_option("--barrier-timeout-s", a->options.barrier_timeout_s,
+                  "how long to wait for the peers at start")
+      ->capture_default_str();
+  sub->add_option("--peer-timeout-s", a->options.peer_timeout_s,
+                  "how long a step may wait for a peer's sample")
+      ->capture_default_str();
+}
+
+std::string DefaultQos() {
+  const std::string relative = "deploy/qos/local.xml";
+  if (fs::exists(relative)) return relative;
+  return std::string(ROADRIG_SOURCE_DIR) + "/" + relative;
+}
+
+// The scenario as every process loads it, checked for a distributed run.
+struct Loaded {
+  runner::Scenario scenario;
+  std::string hash;
+  node::ExchangeGrid grid;
+};
+
+Loaded Load(NodeArgs* a) {
+  if (a->options.qos_file.empty()) a->options.qos_file = DefaultQos();
+  Loaded l{runner::LoadScenario(a->scenario, a->overrides), "", {}};
+  const runner::Scenario& s = l.scenario;
+  if (s.inputs == runner::InputMode::kAnalytic && !s.closed_loop) {
+    throw config::ConfigError(a->scenario, "inputs",
+                              "a distributed run exchanges samples: only 'sampled' applies");
+  }
+  l.hash = runner::Sha256Hex(runner::CanonicalJson(s.resolved));
+  l.grid.steps = static_cast<std::uint64_t>(s.exchange_steps());
+  l.grid.integration_per_exchange = runner::WholeSteps(s.exchange_step_s, s.integration_step_s);
+  l.grid.integration_step_s = s.integration_step_s;
+  l.grid.exchange_step_ns = std::llround(s.exchange_step_s * 1e9);
+  return l;
+}
+
+int Plant(NodeArgs* a) {
+  const Loaded l = Load(a);
+  const plant::Model model = runner::MakeModel(l.scenario);
+  plant_node::PlantRun run;
+  run.model = &model;
+  run.duration_s = l.scenario.duration_s;
+  run.exchange_step_s = l.scenario.exchange_step_s;
+  run.integration.integrator = l.scenario.integrator;
+  run.integration.step_s = l.scenario.integration_step_s;
+  run.integration.output_interval_s = l.scenario.output_interval_s;
+  run.integration.keep_trace = false;
+  run.parameter_hash = l.hash;
+  return plant_node::RunPlantNode(a->options, run);
+}
+
+int Road(NodeArgs* a) {
+  const Loaded l = Load(a);
+  const runner::Road road = l.scenario.road;
+  return road_node::RunRoadNode(a->options, l.grid, l.hash,
+                                [&road](double t) { return runner::RoadAt(road, t); });
+}
+
+int Driver(NodeArgs* a) {
+  const Loaded l = Load(a);
+  const runner::Scenario& s = l.scenario;
+  std::array<double, 19> x0{};  // MODEL.md 4: x(0) = 0
+  if (!s.closed_loop) {
+    const runner::Steering steering = s.steering;
+    return driver_node::RunDriverNode(
+        a->options, l.grid, l.hash, s.vehicle.steering_ratio,
+        [&steering](double t) { return runner::SteeringAngle(steering, t); }, nullptr, x0);
+  }
+  const plant::Model model = runner::MakeModel(s);
+  const runner::ClosedLoopSpec& c = *s.closed_loop;
+  const driver::PathFollowerParams params =
+      runner::FollowerFor(model, c.preview_s, c.bandwidth_rad_per_s, c.damping, c.max_delta_rad);
+  return driver_node::RunDriverNode(
+      a->options, l.grid, l.hash, s.vehicle.steering_ratio, nullptr,
+      [&](const std::array<double, 19>& x) {
+        return driver::PathFollowerCommand(params, c.path,
+                                           {x[plant::kX], x[plant::kY], x[plant::kPsi]});
+      },
+      x0);
+}
+
+int Monitor(NodeArgs* a) {
+  const Loaded l = Load(a);
+  const std::string out = a->out.empty() ? "results/" + l.scenario.name : a->out;
+  fs::create_directories(out);
+  monitor_node::MonitorRun run;
+  run.grid = l.grid;
+  run.parameter_hash = l.hash;
+  run.exchange_steps_per_row =
+      runner::WholeSteps(l.scenario.output_interval_s, l.scenario.exchange_step_s);
+  run.trace_path = out + "/trace.csv";
+  run.sha256_of_file = runner::Sha256OfFile;
+  run.summary = [&](const msg::RunMetrics& m, const std::string& sha) {
+    plant::Metrics metrics;
+    metrics.max_roll_deg = m.max_roll_deg();
+    metrics.max_pitch_deg = m.max_pitch_deg();
+    metrics.yaw_end_deg = m.yaw_end_deg();
+    metrics.max_abs_yaw_deg = m.max_abs_yaw_deg();
+    metrics.max_yaw_rate_deg_per_s = m.max_yaw_rate_deg_per_s();
+    metrics.max_ay_m_per_s2 = m.max_ay_m_per_s2();
+    metrics.max_az_m_per_s2 = m.max_az_m_per_s2();
+    metrics.max_v_m_per_s = m.max_v_m_per_s();
+    metrics.max_abs_y_m = m.max_abs_y_m();
+    metrics.y_end_m = m.y_end_m();
+    metrics.min_fz_n = m.min_fz_n();
+    metrics.samples = m.samples();
+    std::ofstream summary(out + "/summary.json");
+    summary << runner::SummaryJson(l.scenario, metrics, sha);
+    return static_cast<bool>(summary);
+  };
+  return monitor_node::RunMonitorNode(a->options, run);
+}
+
+// ---- launch ----
+
+std::vector<pid_t> g_children;
+extern "C" void ForwardStop(int /*signal*/) {
+  for (const pid_t pid : g_children) ::kill(pid, SIGTERM);
+}
+
+pid_t Spawn(const std::vector<std::string>& argv, const std::string& log) {
+  const pid_t pid = ::fork();
+  if (pid != 0) return pid;
+  const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (fd >= 0) {
+    ::dup2(fd, STDOUT_FILENO);
+    ::dup2(fd, STDERR_FILENO);
+    ::close(fd);
+  }
+  std::vector<char*> args;
+  for (const std::string& s : argv) args.push_back(const_cast<char*>(s.c_str()));
+  args.push_back(nullptr);
+  ::execv(args[0], args.data());
+  std::fprintf(stderr, "roadrig launch: cannot start %s: %s\n", args[0], std::strerror(errno));
+  ::_exit(127);
+}
+
+int Launch(NodeArgs* a) {
+  const Loaded l = Load(a);  // refuse a bad scenario before starting anything
+  const std::string out = a->out.empty() ? "results/" + l.scenario.name : a->out;
+  fs::create_directories(out + "/logs");
+  const std::string exe = fs::read_symlink("/proc/self/exe").string();
+  std::vector<std::string> common = {a->scenario};
+  for (const std::string& s : a->overrides) {
+    common.push_back("--set");
+    common.push_back(s);
+  }
+  for (const std::string& s :
+       {std::string("--domain"), std::to_string(a->options.domain_id), std::string("--run-id"),
+        a->options.run_id, std::string("--prefix"), a->options.topic_prefix, std::string("--qos"),
+        a->options.qos_file, std::string("--barrier-timeout-s"),
+        std::to_string(a->options.barrier_timeout_s), std::string("--peer-timeout-s"),
+        std::to_string(a->options.peer_timeout_s)}) {
+    common.push_back(s);
+  }
+  struct sigaction action {};
+  action.sa_handler = &ForwardStop;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+  const std::vector<std::string> roles = {"monitor", "plant", "road", "driver"};
+  std::vector<pid_t> pids;
+  for (const std::string& role : roles) {
+    std::vector<std::string> argv = {exe, role};
+    argv.insert(argv.end(), common.begin(), common.end());
+    if (role == "monitor") {
+      argv.push_back("--out");
+      argv.push_back(out);
+    }
+    pids.push_back(Spawn(argv, out + "/logs/" + role + ".log"));
+    g_children.push_back(pids.back());
+  }
+  int failed = 0;
+  std::vector<int> codes(roles.size(), -1);
+  for (std::size_t done = 0; done < roles.size();) {
+    int status = 0;
+    const pid_t pid = ::waitpid(-1, &status, 0);
+    if (pid < 0) {
+      if (errno == EINTR) continue;
+      break;
+    }
+    for (std::size_t i = 0; i < pids.size(); ++i) {
+      if (pids[i] != pid) continue;
+      codes[i] = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+      if (codes[i] != 0) ++failed;
+      ++done;
+    }
+  }
+  for (std::size_t i = 0; i < roles.size(); ++i) {
+    std::printf("%-8s exit %d  (log %s/logs/%s.log)\n", roles[i].c_str(), codes[i], out.c_str(),
+                roles[i].c_str());
+  }
+  if (failed != 0) return kExitFailed;
+  std::printf("results: %s/trace.csv %s/summary.json\n", out.c_str(), out.c_str());
+  return kExitDone;
+}
+
+}  // namespace
+
+void RegisterNodeCommands(CLI::App& app, CommandRegistry* registry) {
+  struct Role {
+    const char* name;
+    const char* help;
+    int (*run)(NodeArgs*);
+  };
+  const Role roles[] = {
+      {"plant", "The plant process: owns the clock, integrates in lockstep", &Plant},
+      {"road", "The road process: publishes the road under the wheels per exchange step", &Road},
+      {"driver", "The driver process: the steering profile or the closed-loop driver", &Driver},
+      {"monitor", "The monitor process: records trace.csv and summary.json", &Monitor},
+      {"launch", "Start the four processes of a distributed run and collect them", &Launch},
+  };
+  for (const Role& role : roles) {
+    auto args = std::make_shared<NodeArgs>();
+    CLI::App* sub = app.add_subcommand(role.name, role.help);
+    AddNodeOptions(sub, args.get());
+    if (std::string(role.name) == "monitor" || std::string(role.name) == "launch") {
+      sub->add_option("--out", args->out, "output folder (default results/NAME)");
+    }
+    registry->Add(sub, [args, run = role.run] { return run(args.get()); });
+  }
+}
+
+}  // namespace roadrig::cli

@@ -1,0 +1,135 @@
+#include "idl/node_common.h"
+
+#include <csignal>
+#include <cstring>
+
+#include "idl/header.h"
+
+namespace roadrig::node {
+
+namespace {
+std::atomic<bool> g_stop{false};
+extern "C" void OnStopSignal(int /*signal*/) { g_stop.store(true); }
+}  // namespace
+
+void InstallStopHandlers() {
+  struct sigaction action {};
+  action.sa_handler = &OnStopSignal;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+}
+
+bool StopRequested() { return g_stop.load(); }
+
+const char* RoleName(std::uint32_t role) {
+  switch (role) {
+    case msg::kRolePlant:
+      return "plant";
+    case msg::kRoleRoad:
+      return "road";
+    case msg::kRoleDriver:
+      return "driver";
+    case msg::kRoleMonitor:
+      return "monitor";
+    default:
+      return "unknown";
+  }
+}
+
+std::unique_ptr<Control> Control::Create(transport::Bus* bus, std::uint32_t role,
+                                         const std::string& parameter_hash,
+                                         std::uint64_t exchange_steps,
+                                         std::int64_t exchange_step_ns, std::uint32_t reads,
+                                         std::string* error) {
+  std::unique_ptr<Control> c(new Control());
+  c->reads_ = reads;
+  c->role_ = role;
+  c->hash_ = parameter_hash;
+  c->steps_ = exchange_steps;
+  c->step_ns_ = exchange_step_ns;
+  c->run_id_ = bus->options().run_id;
+  c->writer_ = transport::Writer<msg::RunControl>::Create(bus, error);
+  c->reader_ = transport::Reader<msg::RunControl>::Create(bus, error);
+  if (!c->writer_ || !c->reader_) return nullptr;
+  return c;
+}
+
+bool Control::Announce(Command command) {
+  msg::RunControl m;
+  m.header(msg::MakeHeader(run_id_, 0, step_ns_, role_));
+  m.command(command);
+  std::array<char, 65> hash{};
+  std::memcpy(hash.data(), hash_.data(), std::min<std::size_t>(hash_.size(), 64));
+  m.parameter_hash_sha256(hash);
+  m.exchange_steps(steps_);
+  m.exchange_step_ns(step_ns_);
+  m.reads(reads_);
+  last_[role_] = command;
+  const bool written = writer_->Write(m);
+  // The last words of a process must reach the peers before its participant goes.
+  if (command == kEnd || command == kAbort) writer_->Flush(std::chrono::seconds(1));
+  return written;
+}
+
+bool Control::Pump(std::chrono::milliseconds timeout, std::string* error) {
+  msg::RunControl m;
+  bool first = true;
+  while (first ? reader_->Take(&m, timeout) : reader_->TryTake(&m)) {
+    first = false;
+    const std::uint32_t from = m.header().source_id();
+    const std::string hash(m.parameter_hash_sha256().data(),
+                           strnlen(m.parameter_hash_sha256().data(), 65));
+    if (hash != hash_) {
+      *error = std::string("the ") + RoleName(from) +
+               " runs another scenario: its parameter hash " + hash + ", ours " + hash_;
+      return false;
+    }
+    if (m.command() == kAbort) {
+      *error = std::string("the ") + RoleName(from) + " aborted the run";
+      return false;
+    }
+    reads_of_[from] = m.reads();
+    std::uint32_t& last = last_[from];
+    last = std::max(last, m.command());
+  }
+  return true;
+}
+
+int Control::Readers(std::uint32_t mask) const {
+  int n = 0;
+  for (const auto& [role, reads] : reads_of_) n += (reads & mask) != 0 ? 1 : 0;
+  return n;
+}
+
+std::uint32_t Control::Last(std::uint32_t role) const {
+  const auto it = last_.find(role);
+  return it == last_.end() ? 0 : it->second;
+}
+
+bool Control::WaitFor(std::initializer_list<std::uint32_t> roles, Command command,
+                      std::chrono::milliseconds timeout, std::string* error) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  for (;;) {
+    bool all = true;
+    for (const std::uint32_t r : roles) all = all && Last(r) >= command;
+    if (all) return true;
+    const auto left = deadline - std::chrono::steady_clock::now();
+    if (left <= std::chrono::nanoseconds::zero() || StopRequested()) {
+      std::string missing;
+      for (const std::uint32_t r : roles) {
+        if (Last(r) < command) missing += std::string(missing.empty() ? "" : ", ") + RoleName(r);
+      }
+      *error = StopRequested() ? "stopped while waiting for " + missing
+                               : "timed out waiting for " + missing;
+      return false;
+    }
+    if (!Pump(std::min(std::chrono::duration_cast<std::chrono::milliseconds>(left),
+                       std::chrono::milliseconds(250)),
+              error)) {
+      return false;
+    }
+  }
+}
+
+}  // namespace roadrig::node

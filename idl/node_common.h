@@ -1,0 +1,77 @@
+#pragma once
+// What the four processes share beyond the transport: their command-line options, the stop flag
+// of SIGINT/SIGTERM, and the run-control channel (ready, start, end, abort) with the
+// start-up barrier's checks.
+
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <string>
+
+#include "idl/transport.h"
+
+namespace roadrig::node {
+
+/// Options every process takes (flags of `roadrig road|driver|plant|monitor`).
+struct NodeOptions {
+  int domain_id = 0;
+  std::string run_id = "run";
+  std::string topic_prefix = "roadrig";
+  std::string qos_file;             ///< default: deploy/qos/local.xml of the source tree
+  double barrier_timeout_s = 30.0;  ///< how long to wait for the peers at start
+  double peer_timeout_s = 5.0;      ///< how long a step may wait for a live peer's sample
+};
+
+/// Run-control commands (RunControl::command).
+enum Command : std::uint32_t { kReady = 1, kStart = 2, kEnd = 3, kAbort = 4 };
+
+/// Installs handlers that set the stop flag on SIGINT and SIGTERM.
+void InstallStopHandlers();
+/// True once a stop was asked for.
+bool StopRequested();
+
+/// The role names of the processes, for messages: "plant", "road", "driver", "monitor".
+const char* RoleName(std::uint32_t role);
+
+/// One process's view of the control topic.
+class Control {
+ public:
+  /// `reads`: the msg::kReads* bits of the topics this process reads.
+  static std::unique_ptr<Control> Create(transport::Bus* bus, std::uint32_t role,
+                                         const std::string& parameter_hash,
+                                         std::uint64_t exchange_steps,
+                                         std::int64_t exchange_step_ns, std::uint32_t reads,
+                                         std::string* error);
+  /// Publishes `command` for this process.
+  bool Announce(Command command);
+  /// Reads control messages for up to `timeout`; false (with error) when a peer announced a run
+  /// with another parameter hash, or aborted.
+  bool Pump(std::chrono::milliseconds timeout, std::string* error);
+  /// The last command heard from `role` (0 when none).
+  std::uint32_t Last(std::uint32_t role) const;
+  /// Waits until every role in `roles` announced `command` (or a later one). On a timeout the
+  /// error names the processes that are missing.
+  bool WaitFor(std::initializer_list<std::uint32_t> roles, Command command,
+               std::chrono::milliseconds timeout, std::string* error);
+  /// How many processes heard so far read any of the topics in `mask`.
+  int Readers(std::uint32_t mask) const;
+  /// Wakes a thread blocked in Pump or WaitFor.
+  void Wake() { reader_->Wake(); }
+
+ private:
+  Control() = default;
+  std::uint32_t role_ = 0;
+  std::string hash_;
+  std::uint64_t steps_ = 0;
+  std::int64_t step_ns_ = 0;
+  std::string run_id_;
+  std::unique_ptr<transport::Writer<msg::RunControl>> writer_;
+  std::unique_ptr<transport::Reader<msg::RunControl>> reader_;
+  std::map<std::uint32_t, std::uint32_t> last_;
+  std::map<std::uint32_t, std::uint32_t> reads_of_;
+  std::uint32_t reads_ = 0;
+};
+
+}  // namespace roadrig::node

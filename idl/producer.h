@@ -1,0 +1,119 @@
+#pragma once
+// The lifecycle the road and driver processes share: ready, the plant's start, publish every
+// exchange step (blocking on the reader's back-pressure, never spinning), then the plant's end.
+
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "idl/node_common.h"
+
+namespace roadrig::node {
+
+/// The exchange grid of a run, as the plant computes it: step k at GridTime(k * m, h).
+struct ExchangeGrid {
+  std::uint64_t steps = 0;                 ///< N
+  long long integration_per_exchange = 0;  ///< m
+  double integration_step_s = 0.0;         ///< h
+  std::int64_t exchange_step_ns = 0;
+  double Time(std::uint64_t k) const {
+    return static_cast<double>(static_cast<long long>(k) * integration_per_exchange) *
+           integration_step_s;
+  }
+};
+
+/// Keeps an open-loop producer inside a bounded window ahead of the plant: step j is published
+/// only once the plant has published the state of step j - window. The plant takes its inputs
+/// by step and leaves the rest in the DDS history, so this window, not the history size, is what
+/// bounds how far a producer runs ahead (MODEL.md 10: "open-loop producers may run ahead inside a
+/// bounded window"). Reads the state topic; blocks on its WaitSet.
+class Pacer {
+ public:
+  static std::unique_ptr<Pacer> Create(transport::Bus* bus, std::uint64_t window,
+                                       std::string* error) {
+    std::unique_ptr<Pacer> p(new Pacer());
+    p->window_ = window;
+    p->states_ = transport::Reader<msg::VehicleState>::Create(bus, error);
+    if (!p->states_) return nullptr;
+    return p;
+  }
+  /// Blocks until step j may be published; false with `error` on a stop or a silent plant.
+  template <class W>
+  bool Allow(std::uint64_t j, transport::Writer<W>* watched, double timeout_s, std::string* error) {
+    Drain();
+    const auto start = std::chrono::steady_clock::now();
+    while (j > window_ && (!seen_ || latest_ + window_ < j)) {
+      if (StopRequested()) {
+        *error = "stopped";
+        return false;
+      }
+      if (watched->matched() == 0) {
+        *error = "the plant vanished (its reader is gone)";
+        return false;
+      }
+      if (std::chrono::steady_clock::now() - start > std::chrono::duration<double>(timeout_s)) {
+        *error = "the plant made no progress for " + std::to_string(timeout_s) + " s (step " +
+                 std::to_string(j) + ")";
+        return false;
+      }
+      msg::VehicleState s;
+      if (states_->Take(&s, std::chrono::milliseconds(100))) Note(s);
+      Drain();
+    }
+    return true;
+  }
+
+ private:
+  Pacer() = default;
+  void Note(const msg::VehicleState& s) {
+    latest_ = seen_ ? std::max(latest_, s.header().step()) : s.header().step();
+    seen_ = true;
+  }
+  void Drain() {
+    msg::VehicleState s;
+    while (states_->TryTake(&s)) Note(s);
+  }
+  std::unique_ptr<transport::Reader<msg::VehicleState>> states_;
+  std::uint64_t window_ = 0;
+  std::uint64_t latest_ = 0;
+  bool seen_ = false;
+};
+
+/// Exchange steps an open-loop producer may run ahead of the plant.
+inline constexpr std::uint64_t kProducerWindow = 256;
+
+/// Publishes `sample` through `writer`, retrying while the plant is alive and no stop was asked;
+/// false with `error` when the plant is gone.
+template <class T>
+bool PublishBlocking(transport::Writer<T>* writer, const T& sample, std::string* error) {
+  while (!writer->Write(sample)) {
+    if (StopRequested()) {
+      *error = "stopped";
+      return false;
+    }
+    if (writer->matched() == 0) {
+      *error = "the plant vanished (its reader is gone)";
+      return false;
+    }
+  }
+  return true;
+}
+
+/// Waits for the plant's end of run, watching that it is still there. `watched` is any writer of
+/// this process that the plant reads.
+template <class T>
+bool AwaitEnd(Control* control, transport::Writer<T>* watched, std::string* error) {
+  for (;;) {
+    if (!control->WaitFor({msg::kRolePlant}, kEnd, std::chrono::milliseconds(500), error)) {
+      if (error->rfind("timed out", 0) != 0) return false;  // stop, abort or a foreign hash
+      if (watched->matched() == 0) {
+        *error = "the plant vanished before the end of the run";
+        return false;
+      }
+      continue;
+    }
+    return true;
+  }
+}
+
+}  // namespace roadrig::node
