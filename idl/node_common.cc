@@ -80,6 +80,8 @@ bool Control::Pump(std::chrono::milliseconds timeout, std::string* error) {
     const std::uint32_t from = m.header().source_id();
     const std::string hash(m.parameter_hash_sha256().data(),
                            strnlen(m.parameter_hash_sha256().data(), 65));
+    // The plant judges every peer; a peer judges only the plant (whose run it joins).
+    if (hash != hash_ && role_ != msg::kRolePlant && from != msg::kRolePlant) continue;
     if (hash != hash_) {
       *error = std::string("the ") + RoleName(from) +
                " runs another scenario: its parameter hash " + hash + ", ours " + hash_;

@@ -46,7 +46,8 @@
         <data_sharing><kind>OFF</kind></data_sharing>
         <reliability>
           <kind>RELIABLE</kind>
-          <max_blocking_time><sec>5</sec></max_blocking_time>
+          <!-- short: the callers retry, checking their peers' liveliness in between -->
+          <max_blocking_time><nanosec>100000000</nanosec></max_blocking_time>
         </reliability>
         <liveliness>
           <kind>AUTOMATIC</kind>

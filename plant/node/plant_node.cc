@@ -62,6 +62,9 @@ class TopicSource final : public runner::ExchangeSource {
     // Back-pressure from a slow monitor blocks here; a write that times out is tried again while
     // the readers are there.
     while (!state_->Write(v)) {
+      // A reader that died holds the history until its participant's lease ends; a vanished
+      // input peer is found sooner by its liveliness.
+      if (PeerVanished(step)) return;
       if (node::StopRequested() || state_->matched() == 0) {
         error_ = "cannot publish the state of step " + std::to_string(step) +
                  (state_->matched() == 0 ? ": its readers are gone" : "");
@@ -104,18 +107,7 @@ class TopicSource final : public runner::ExchangeSource {
       }
       // A vanished peer ends the run, named: its writer's liveliness (200 ms lease, DDS_NOTES.md)
       // is lost, or its participant is gone.
-      road_alive_ = road_alive_ || road_->alive_writers() > 0;
-      driver_alive_ = driver_alive_ || driver_->alive_writers() > 0;
-      if (!have_road && road_alive_ && road_->alive_writers() == 0) {
-        error_ = "the road process vanished (its writer lost liveliness) at step " +
-                 std::to_string(step);
-        return false;
-      }
-      if (!have_driver && driver_alive_ && driver_->alive_writers() == 0) {
-        error_ = "the driver process vanished (its writer lost liveliness) at step " +
-                 std::to_string(step);
-        return false;
-      }
+      if (PeerVanished(step)) return false;
       if (std::chrono::steady_clock::now() - last_progress > timeout) {
         error_ = std::string("no ") + (have_road ? "driver" : "road") + " sample for step " +
                  std::to_string(step) + " within " + std::to_string(options_.peer_timeout_s) + " s";
@@ -137,6 +129,19 @@ class TopicSource final : public runner::ExchangeSource {
         }
       }
     }
+  }
+
+  // A road or driver whose writer lost liveliness (200 ms lease, DDS_NOTES.md) after it was alive.
+  bool PeerVanished(std::uint64_t step) {
+    road_alive_ = road_alive_ || road_->alive_writers() > 0;
+    driver_alive_ = driver_alive_ || driver_->alive_writers() > 0;
+    const char* gone = road_alive_ && road_->alive_writers() == 0       ? "road"
+                       : driver_alive_ && driver_->alive_writers() == 0 ? "driver"
+                                                                        : nullptr;
+    if (gone == nullptr) return false;
+    error_ = std::string("the ") + gone +
+             " process vanished (its writer lost liveliness) at step " + std::to_string(step);
+    return true;
   }
 
   const plant::Model& model_;
