@@ -80,15 +80,31 @@ bool Control::Pump(std::chrono::milliseconds timeout, std::string* error) {
     const std::uint32_t from = m.header().source_id();
     const std::string hash(m.parameter_hash_sha256().data(),
                            strnlen(m.parameter_hash_sha256().data(), 65));
-    // The plant judges every peer; a peer judges only the plant (whose run it joins).
-    if (hash != hash_ && role_ != msg::kRolePlant && from != msg::kRolePlant) continue;
     if (hash != hash_) {
-      *error = std::string("the ") + RoleName(from) +
-               " runs another scenario: its parameter hash " + hash + ", ours " + hash_;
+      const std::string mismatch = std::string("the ") + RoleName(from) +
+                                   " runs another scenario: its parameter hash " + hash +
+                                   ", ours " + hash_;
+      if (role_ != msg::kRolePlant) {
+        // A peer leaves the judgement to the plant (it sees every peer's ready, kept for late
+        // joiners) and waits for its abort, which then names both hashes here too.
+        if (from == msg::kRolePlant) mismatch_ = mismatch;
+        if (from == msg::kRolePlant && m.command() == kAbort) {
+          *error = mismatch;
+          return false;
+        }
+        continue;
+      }
+      // The plant refuses the run. First every process heard so far must match its control
+      // writer, or the abort could leave with the plant, unread.
+      last_[from] = std::max(last_[from], m.command());
+      writer_->WaitForReaders(static_cast<int>(last_.size()) - 1, std::chrono::seconds(2));
+      Announce(kAbort);
+      *error = mismatch;
       return false;
     }
     if (m.command() == kAbort) {
-      *error = std::string("the ") + RoleName(from) + " aborted the run";
+      *error =
+          mismatch_.empty() ? std::string("the ") + RoleName(from) + " aborted the run" : mismatch_;
       return false;
     }
     reads_of_[from] = m.reads();

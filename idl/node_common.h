@@ -72,6 +72,7 @@ class Control {
   std::map<std::uint32_t, std::uint32_t> last_;
   std::map<std::uint32_t, std::uint32_t> reads_of_;
   std::uint32_t reads_ = 0;
+  std::string mismatch_;  // a plant of another scenario, heard by a peer
 };
 
 }  // namespace roadrig::node
