@@ -413,9 +413,14 @@ void Canonical(const YAML::Node& node, std::string* out) {
       *out += text;
       return;
     }
-    if (!text.empty() && text.find_first_not_of("0123456789") == std::string::npos) {
-      *out += text;  // a whole number, exactly as written (seeds need all 64 bits)
-      return;
+    if (!text.empty() && text.size() <= 20 &&
+        text.find_first_not_of("0123456789") == std::string::npos) {
+      // A whole number, all 64 bits kept (seeds), written without leading zeros.
+      try {
+        *out += std::to_string(std::stoull(text));
+        return;
+      } catch (const std::exception&) {
+      }
     }
     try {
       const double v = node.as<double>();

@@ -166,6 +166,12 @@ std::vector<SweepCase> EnumerateCases(const SweepFile& sweep,
         c.scenario = LoadScenario(file, c.overrides).name;  // validates the case
         c.index = static_cast<int>(cases.size());
         c.id = c.scenario + "-" + spec.name + "-" + std::to_string(flat + 1);
+        for (const SweepCase& other : cases) {
+          if (other.id == c.id) {
+            throw ConfigError(sweep.file, "scenarios",
+                              "two cases would be named " + c.id + ": scenario names must differ");
+          }
+        }
         cases.push_back(std::move(c));
       }
     }
@@ -245,7 +251,12 @@ std::string MergeResults(const std::vector<std::string>& tables, int total) {
     if (line != header) throw std::runtime_error("results tables with different columns");
     while (std::getline(in, line)) {
       if (line.empty()) continue;
-      const int index = std::stoi(line.substr(0, line.find(',')));
+      int index = -1;
+      try {
+        index = std::stoi(line.substr(0, line.find(',')));
+      } catch (const std::exception&) {
+        throw std::runtime_error("a row that is not a case: '" + line.substr(0, 40) + "'");
+      }
       if (index < 0 || index >= total) {
         throw std::runtime_error("case " + std::to_string(index) + " is not a case of this sweep");
       }

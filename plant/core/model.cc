@@ -266,7 +266,7 @@ std::optional<Model> Model::Create(const VehicleParams& p, double speed_mps, Mod
     if (error != nullptr) *error = ModelError{key, reason};
     return std::nullopt;
   };
-  if (!AllFinite(p)) return fail("parameters", "a value is not finite");
+  if (!AllFinite(p)) return fail("vehicle", "a parameter is not finite");
   if (!std::isfinite(speed_mps) || speed_mps < 0.0) return fail("speed_mps", "must be >= 0");
   // Divisors of the model: a zero here would put inf/NaN into every evaluation.
   if (!(p.ms_kg > 0.0)) return fail("ms_kg", "must be > 0");
@@ -278,7 +278,7 @@ std::optional<Model> Model::Create(const VehicleParams& p, double speed_mps, Mod
   if (!(p.lpp_m > 0.0)) return fail("lpp_m", "must be > 0");
   if (!(p.tf_m > 0.0)) return fail("tf_m", "must be > 0");
   if (!(p.lf_m + p.lr_m > 0.0)) return fail("lf_m", "wheelbase lf + lr must be > 0");
-  if (!(p.tyre.a2_n > 0.0)) return fail("a2", "Calspan A2 must be > 0");
+  if (!(p.tyre.a2_n > 0.0)) return fail("a2_lbf", "Calspan A2 must be > 0");
 
   Model m;
   m.params_ = p;

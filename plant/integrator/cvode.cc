@@ -163,7 +163,9 @@ struct CvodeIntegrator::Impl {
           error += " (t = " + std::to_string(tret) + " s)";
           return false;
         }
-        if (flag == CV_TSTOP_RETURN) {
+        // At tout == tstop SUNDIALS before 6.6.1 may return CV_SUCCESS instead of
+        // CV_TSTOP_RETURN: reaching the stop time is what counts.
+        if (flag == CV_TSTOP_RETURN || tret >= stop) {
           t_reached = stop;
           if (stop_is_breakpoint) {
             // Restart at the breakpoint: the inputs are not smooth there (MODEL.md 10).
@@ -192,11 +194,14 @@ bool CvodeIntegrator::ok() const { return impl_->error.empty(); }
 double CvodeIntegrator::grid_step_s() const { return impl_->options.grid_step_s; }
 
 bool CvodeIntegrator::Reset(const StateVector& x0) {
-  if (!ok()) return false;
+  // A failure of an earlier run does not stick; only a solver that could not be built does.
+  if (impl_->mem == nullptr) return false;
+  impl_->error.clear();
   Impl& s = *impl_;
   s.n = 0;
   s.x = x0;
   s.t_reached = 0.0;
+  s.solver_message.clear();
   Eigen::Map<StateVector>(N_VGetArrayPointer(s.y)) = x0;
   return s.Check(CVodeReInit(s.mem, 0.0, s.y), "CVodeReInit");
 }

@@ -94,8 +94,10 @@ TEST(ProfileRoad, HermiteInterpolationIsConsistent) {
   const ProfileRoad road(p, 10.0, 1.0, 0.0);
   double h = 0.0, d = 0.0;
   road.HeightAndSlope(true, 2.5, &h, &d);
-  EXPECT_NEAR(h, 0.01 * 2.5 * 2.5, 1e-15 + 2e-3);  // cubic Hermite on parabola: close
-  EXPECT_NEAR(d, 0.02 * 2.5, 5e-3);
+  // Between interior knots the three-point slopes are exact for a parabola, so the cubic
+  // Hermite reproduces it to rounding.
+  EXPECT_NEAR(h, 0.01 * 2.5 * 2.5, 1e-15);
+  EXPECT_NEAR(d, 0.02 * 2.5, 1e-14);
   road.HeightAndSlope(false, 2.5, &h, &d);
   EXPECT_NEAR(h, -0.05, 1e-15);  // a straight line is exact
   EXPECT_NEAR(d, -0.02, 1e-15);

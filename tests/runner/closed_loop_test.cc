@@ -72,20 +72,42 @@ TEST(ClosedLoopDriver, HighestEntrySpeedIn5kphSteps) {
   EXPECT_LT(highest, 80.0);
 }
 
+// Records the state each sample was computed from, around the closed-loop source.
+class RecordingSource final : public ExchangeSource {
+ public:
+  explicit RecordingSource(ExchangeSource& inner) : inner_(inner) {}
+  plant::InputSample Sample(long long k, double t_k, const plant::StateVector& state) override {
+    seen_x.push_back(state[plant::kX]);
+    return inner_.Sample(k, t_k, state);
+  }
+  std::vector<double> seen_x;  // X of the state sample k was computed from
+
+ private:
+  ExchangeSource& inner_;
+};
+
 TEST(ClosedLoopDriver, AnswersTheInitialStateTwiceThenOneStepLate) {
-  const Scenario s = LoadScenario(kScenario);
+  const Scenario s = LoadScenario(kScenario, {"duration_s=0.1"});
   const plant::Model model = MakeModel(s);
   const ProfileInputs road{NoSteer{}, SmoothRoad{}};
   const ClosedLoopSpec& c = *s.closed_loop;
   ClosedLoopSource source(
       road, FollowerFor(model, c.preview_s, c.bandwidth_rad_per_s, c.damping, c.max_delta_rad),
       c.path);
-  plant::StateVector x0 = plant::StateVector::Zero();
-  x0[plant::kY] = 0.3;  // off the path: the driver answers with a non-zero angle
-  const double d0 = source.Sample(0, 0.0, x0).delta_rad;
-  const double d1 = source.Sample(1, 0.001, x0).delta_rad;
-  EXPECT_EQ(d0, d1);   // delta_0 = delta_1 = g(x_0)
-  EXPECT_LT(d0, 0.0);  // left of the path: steer right
+  RecordingSource recording(source);
+  SimulationOptions options;
+  const SimulationResult r =
+      SimulateSampled(model, recording, s.duration_s, s.exchange_step_s, options);
+  ASSERT_TRUE(r.ok) << r.error;
+  ASSERT_EQ(recording.seen_x.size(), 101u);  // samples 0..N of N = 100 exchange steps
+  // delta_0 and delta_1 from x_0; delta_k from x_k-1 after: X of x_k-1 is V (k-1) h_x.
+  EXPECT_EQ(recording.seen_x[0], 0.0);
+  EXPECT_EQ(recording.seen_x[1], 0.0);
+  for (std::size_t k = 2; k < recording.seen_x.size(); ++k) {
+    EXPECT_NEAR(recording.seen_x[k], s.speed_mps * static_cast<double>(k - 1) * s.exchange_step_s,
+                1e-9)
+        << "sample " << k;
+  }
 }
 
 }  // namespace
