@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # Distributed runs with real processes over real Fast DDS, compared with `roadrig run`.
-# usage: distributed_test.sh BIN SOURCE_DIR WORK DOMAIN MODE SCENARIO
+# usage: distributed_test.sh BIN SOURCE_DIR WORK DOMAIN MODE SCENARIO [FOREIGN_ROAD]
 # Every process this script starts is stopped by it (trap), each call has its own domain id and
 # run ids, so that tests can run in parallel.
 set -euo pipefail
-BIN=$1 SRC=$2 WORK=$3 DOMAIN=$4 MODE=$5 SCENARIO=$6
+BIN=$1 SRC=$2 WORK=$3 DOMAIN=$4 MODE=$5 SCENARIO=$6 FOREIGN=${7:-}
 export SKIP_DEFAULT_XML=1
 rm -rf "$WORK"
 mkdir -p "$WORK"
@@ -104,6 +104,18 @@ case "$MODE" in
     head -n "$rows" "$WORK/inproc/trace.csv" | cmp - "$WORK/dist/trace.csv" \
       || fail "the partial trace is not a prefix of the full one"
     awk -F, 'NF != 46 { exit 1 }' "$WORK/dist/trace.csv" || fail "a row of the partial trace is broken" ;;
+  foreign_road)
+    # The road replaced by a publisher of another profile (a pit) that joins the same run: the
+    # plant's trace follows the topic, row for row the in-process run with that road.
+    PIT='road={type: pit, side: right, entry_s: 0.50037, depth_m: 0.05, ramp_m: 1.5, flat_m: 4.5}'
+    "$BIN" run "$SCENARIO" --set "$PIT" --out "$WORK/inproc_pit" --quiet > /dev/null
+    node plant; node driver; node monitor --out "$WORK/dist"
+    "$FOREIGN" "$SCENARIO" "$PIT" "$DOMAIN" "$RUN" "$QOS" > "$WORK/foreign_road.log" 2>&1 &
+    pids+=($!)
+    for p in "${pids[@]}"; do wait "$p" || fail "a process failed"; done
+    pids=()
+    cmp "$WORK/inproc_pit/trace.csv" "$WORK/dist/trace.csv" || fail "the trace does not follow the topic"
+    cmp -s "$WORK/inproc/trace.csv" "$WORK/dist/trace.csv" && fail "the plant ignored the topic" ;;
   *) fail "unknown mode $MODE" ;;
 esac
 echo "PASS $MODE $(basename "$SCENARIO")"
