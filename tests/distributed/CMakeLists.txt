@@ -27,3 +27,7 @@ distributed_test(two_runs_one_domain 181 two_runs ${SC}/paper/step.yaml)
 distributed_test(different_hash_refused 182 hash ${SC}/paper/step.yaml)
 distributed_test(driver_killed 183 kill_driver ${SC}/paper/random_C.yaml)
 distributed_test(foreign_road_followed 184 foreign_road ${SC}/paper/step.yaml)
+# Timing-sensitive or machine-loading tests run alone: the CPU hog would starve a test running
+# beside it, and the kill test measures how fast a vanished peer is noticed.
+set_tests_properties(distributed.pit_under_cpu_hog distributed.driver_killed
+                     distributed.two_runs_one_domain PROPERTIES RUN_SERIAL TRUE)
