@@ -12,6 +12,13 @@ std::atomic<bool> g_stop{false};
 extern "C" void OnStopSignal(int /*signal*/) { g_stop.store(true); }
 }  // namespace
 
+std::unique_ptr<transport::Bus> JoinBus(const NodeOptions& options,
+                                        const std::string& participant_name, std::string* error) {
+  return transport::Bus::Create(
+      {options.domain_id, options.run_id, options.topic_prefix, options.qos_file, participant_name},
+      error);
+}
+
 void InstallStopHandlers() {
   struct sigaction action {};
   action.sa_handler = &OnStopSignal;

@@ -27,6 +27,10 @@ struct NodeOptions {
 /// Run-control commands (RunControl::command).
 enum Command : std::uint32_t { kReady = 1, kStart = 2, kEnd = 3, kAbort = 4 };
 
+/// The bus of the run in `options`, joined as `participant_name`.
+std::unique_ptr<transport::Bus> JoinBus(const NodeOptions& options,
+                                        const std::string& participant_name, std::string* error);
+
 /// Installs handlers that set the stop flag on SIGINT and SIGTERM.
 void InstallStopHandlers();
 /// True once a stop was asked for.

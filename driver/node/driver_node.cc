@@ -20,9 +20,7 @@ int RunDriverNode(const node::NodeOptions& options, const node::ExchangeGrid& gr
                   const std::array<double, 19>& initial_state) {
   node::InstallStopHandlers();
   std::string error;
-  auto bus = transport::Bus::Create(
-      {options.domain_id, options.run_id, options.topic_prefix, options.qos_file, "roadrig driver"},
-      &error);
+  auto bus = node::JoinBus(options, "roadrig driver", &error);
   if (!bus) return Fail(error);
   auto control = node::Control::Create(bus.get(), msg::kRoleDriver, parameter_hash, grid.steps,
                                        grid.exchange_step_ns, msg::kReadsState, &error);

@@ -18,9 +18,7 @@ int Fail(const std::string& what) {
 int RunMonitorNode(const node::NodeOptions& options, const MonitorRun& run) {
   node::InstallStopHandlers();
   std::string error;
-  auto bus = transport::Bus::Create({options.domain_id, options.run_id, options.topic_prefix,
-                                     options.qos_file, "roadrig monitor"},
-                                    &error);
+  auto bus = node::JoinBus(options, "roadrig monitor", &error);
   if (!bus) return Fail(error);
   auto control = node::Control::Create(bus.get(), msg::kRoleMonitor, run.parameter_hash,
                                        run.grid.steps, run.grid.exchange_step_ns,

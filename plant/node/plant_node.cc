@@ -170,9 +170,7 @@ int RunPlantNode(const node::NodeOptions& options, const PlantRun& run) {
   const long long steps = runner::WholeSteps(run.duration_s, run.exchange_step_s);
   const auto step_ns = static_cast<std::int64_t>(std::llround(run.exchange_step_s * 1e9));
   std::string error;
-  auto bus = transport::Bus::Create(
-      {options.domain_id, options.run_id, options.topic_prefix, options.qos_file, "roadrig plant"},
-      &error);
+  auto bus = node::JoinBus(options, "roadrig plant", &error);
   if (!bus) return Fail(error);
   auto control = node::Control::Create(bus.get(), msg::kRolePlant, run.parameter_hash,
                                        static_cast<std::uint64_t>(steps), step_ns,

@@ -19,9 +19,7 @@ int RunRoadNode(const node::NodeOptions& options, const node::ExchangeGrid& grid
                 const std::function<road::WheelRoad(double t_s)>& profile) {
   node::InstallStopHandlers();
   std::string error;
-  auto bus = transport::Bus::Create(
-      {options.domain_id, options.run_id, options.topic_prefix, options.qos_file, "roadrig road"},
-      &error);
+  auto bus = node::JoinBus(options, "roadrig road", &error);
   if (!bus) return Fail(error);
   auto control = node::Control::Create(bus.get(), msg::kRoleRoad, parameter_hash, grid.steps,
                                        grid.exchange_step_ns, msg::kReadsState, &error);
