@@ -202,6 +202,7 @@ int RunPlantNode(const node::NodeOptions& options, const PlantRun& run) {
   }
   control->Announce(node::kStart);
 
+  const auto loop_start = std::chrono::steady_clock::now();
   TopicSource source(*run.model, options, step_ns, state.get(), road.get(), driver.get());
   const runner::SimulationResult result = runner::SimulateSampled(
       *run.model, source, run.duration_s, run.exchange_step_s, run.integration);
@@ -218,7 +219,11 @@ int RunPlantNode(const node::NodeOptions& options, const PlantRun& run) {
   control->Announce(node::kEnd);
   // Let the peers hear the end before the participant goes.
   control->Pump(200ms, &error);
-  std::printf("roadrig plant: run %s done, %lld exchange steps\n", options.run_id.c_str(), steps);
+  const double loop_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - loop_start).count();
+  std::printf(
+      "roadrig plant: run %s done, %lld exchange steps, lockstep loop %.3f s (%.0f steps/s)\n",
+      options.run_id.c_str(), steps, loop_s, static_cast<double>(steps) / loop_s);
   return 0;
 }
 

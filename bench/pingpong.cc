@@ -1,0 +1,72 @@
+// A plain Fast DDS round trip between two processes, through the project's transport and QoS
+// (the lockstep profile): the limit of one round trip per step that a closed loop cannot beat.
+// usage: pingpong ping|pong DOMAIN RUN_ID QOS [ROUNDS]. `ping` prints the round-trip times.
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "idl/header.h"
+#include "idl/transport.h"
+
+int main(int argc, char** argv) {
+  using namespace roadrig;
+  using namespace std::chrono_literals;
+  if (argc < 5) {
+    std::fprintf(stderr, "usage: pingpong ping|pong DOMAIN RUN_ID QOS [ROUNDS]\n");
+    return 2;
+  }
+  const std::string mode = argv[1];
+  const int rounds = argc > 5 ? std::atoi(argv[5]) : 5000;
+  std::string error;
+  auto bus =
+      transport::Bus::Create({std::atoi(argv[2]), argv[3], "pingpong", argv[4], mode}, &error);
+  if (!bus) {
+    std::fprintf(stderr, "pingpong: %s\n", error.c_str());
+    return 1;
+  }
+  // ping writes "road" samples and reads "driver" samples; pong the other way round.
+  auto out_road =
+      mode == "ping" ? transport::Writer<msg::RoadSample>::Create(bus.get(), &error) : nullptr;
+  auto in_road =
+      mode == "pong" ? transport::Reader<msg::RoadSample>::Create(bus.get(), &error) : nullptr;
+  auto out_cmd =
+      mode == "pong" ? transport::Writer<msg::DriverCommand>::Create(bus.get(), &error) : nullptr;
+  auto in_cmd =
+      mode == "ping" ? transport::Reader<msg::DriverCommand>::Create(bus.get(), &error) : nullptr;
+  if (mode == "pong") {
+    if (!out_cmd->WaitForReaders(1, 30s)) return 1;
+    msg::RoadSample s;
+    for (int i = 0; i < rounds; ++i) {
+      if (!in_road->Take(&s, 30s)) return 1;
+      msg::DriverCommand c;
+      c.header(s.header());
+      out_cmd->Write(c);
+    }
+    out_cmd->Flush(2s);
+    return 0;
+  }
+  if (!out_road->WaitForReaders(1, 30s)) return 1;
+  std::vector<double> us;
+  us.reserve(static_cast<std::size_t>(rounds));
+  msg::RoadSample s;
+  msg::DriverCommand c;
+  for (int i = 0; i < rounds; ++i) {
+    s.header(msg::MakeHeader(argv[3], static_cast<std::uint64_t>(i), 1000000, msg::kRoleRoad));
+    const auto start = std::chrono::steady_clock::now();
+    out_road->Write(s);
+    if (!in_cmd->Take(&c, 30s)) return 1;
+    us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start)
+                     .count());
+  }
+  std::sort(us.begin(), us.end());
+  double sum = 0.0;
+  for (const double u : us) sum += u;
+  std::printf("round trips %d: mean %.1f us, p50 %.1f us, p99 %.1f us, max %.1f us\n", rounds,
+              sum / rounds, us[us.size() / 2], us[us.size() * 99 / 100], us.back());
+  std::printf("round trips per second (1 / mean): %.0f\n", 1e6 / (sum / rounds));
+  return 0;
+}
