@@ -82,6 +82,7 @@ case "$MODE" in
   kill_driver)
     # The driver killed mid-run: the plant names it within 1 s, every process exits, and the trace
     # written so far is a valid prefix of the in-process one.
+    shm_before=$(ls /dev/shm 2>/dev/null | sort)
     node plant; node road; node driver; node monitor --out "$WORK/dist"
     driver=${pids[2]}
     for i in $(seq 1 100); do  # until the run is under way (rows in the trace)
@@ -103,7 +104,12 @@ case "$MODE" in
     rows=$(wc -l < "$WORK/dist/trace.csv")
     head -n "$rows" "$WORK/inproc/trace.csv" | cmp - "$WORK/dist/trace.csv" \
       || fail "the partial trace is not a prefix of the full one"
-    awk -F, 'NF != 46 { exit 1 }' "$WORK/dist/trace.csv" || fail "a row of the partial trace is broken" ;;
+    awk -F, 'NF != 46 { exit 1 }' "$WORK/dist/trace.csv" || fail "a row of the partial trace is broken"
+    # The killed process leaves its shared-memory segments behind (DDS_NOTES.md): remove the ones
+    # this test made that no live process maps.
+    for f in $(comm -13 <(echo "$shm_before") <(ls /dev/shm 2>/dev/null | sort)); do
+      grep -qs "/dev/shm/$f" /proc/[0-9]*/maps || rm -f "/dev/shm/$f"
+    done ;;
   foreign_road)
     # The road replaced by a publisher of another profile (a pit) that joins the same run: the
     # plant's trace follows the topic, row for row the in-process run with that road.
