@@ -22,6 +22,7 @@
 #include "driver/node/driver_node.h"
 #include "monitor/node/monitor_node.h"
 #include "plant/config/config_error.h"
+#include "plant/node/adapters.h"
 #include "plant/node/plant_node.h"
 #include "road/node/road_node.h"
 #include "runner/closed_loop.h"
@@ -145,21 +146,8 @@ int Monitor(NodeArgs* a) {
   run.trace_path = out + "/trace.csv";
   run.sha256_of_file = runner::Sha256OfFile;
   run.summary = [&](const msg::RunMetrics& m, const std::string& sha) {
-    plant::Metrics metrics;
-    metrics.max_roll_deg = m.max_roll_deg();
-    metrics.max_pitch_deg = m.max_pitch_deg();
-    metrics.yaw_end_deg = m.yaw_end_deg();
-    metrics.max_abs_yaw_deg = m.max_abs_yaw_deg();
-    metrics.max_yaw_rate_deg_per_s = m.max_yaw_rate_deg_per_s();
-    metrics.max_ay_m_per_s2 = m.max_ay_m_per_s2();
-    metrics.max_az_m_per_s2 = m.max_az_m_per_s2();
-    metrics.max_v_m_per_s = m.max_v_m_per_s();
-    metrics.max_abs_y_m = m.max_abs_y_m();
-    metrics.y_end_m = m.y_end_m();
-    metrics.min_fz_n = m.min_fz_n();
-    metrics.samples = m.samples();
     std::ofstream summary(out + "/summary.json");
-    summary << runner::SummaryJson(l.scenario, metrics, sha);
+    summary << runner::SummaryJson(l.scenario, plant_node::FromRunMetrics(m), sha);
     return static_cast<bool>(summary);
   };
   return monitor_node::RunMonitorNode(a->options, run);

@@ -61,8 +61,6 @@ class Control {
                std::chrono::milliseconds timeout, std::string* error);
   /// How many processes heard so far read any of the topics in `mask`.
   int Readers(std::uint32_t mask) const;
-  /// Wakes a thread blocked in Pump or WaitFor.
-  void Wake() { reader_->Wake(); }
 
  private:
   Control() = default;

@@ -40,6 +40,23 @@ msg::RunMetrics ToRunMetrics(const plant::Metrics& m, const msg::CommonHeader& h
   return r;
 }
 
+plant::Metrics FromRunMetrics(const msg::RunMetrics& r) {
+  plant::Metrics m;
+  m.max_roll_deg = r.max_roll_deg();
+  m.max_pitch_deg = r.max_pitch_deg();
+  m.yaw_end_deg = r.yaw_end_deg();
+  m.max_abs_yaw_deg = r.max_abs_yaw_deg();
+  m.max_yaw_rate_deg_per_s = r.max_yaw_rate_deg_per_s();
+  m.max_ay_m_per_s2 = r.max_ay_m_per_s2();
+  m.max_az_m_per_s2 = r.max_az_m_per_s2();
+  m.max_v_m_per_s = r.max_v_m_per_s();
+  m.max_abs_y_m = r.max_abs_y_m();
+  m.y_end_m = r.y_end_m();
+  m.min_fz_n = r.min_fz_n();
+  m.samples = r.samples();
+  return m;
+}
+
 plant::InputSample ToInputSample(const msg::RoadSample& road, const msg::DriverCommand& driver) {
   return plant::InputSample{driver.delta_rad(), road.u_m(), road.ud_m_per_s()};
 }

@@ -15,6 +15,9 @@ msg::VehicleState ToVehicleState(const plant::StepSample& sample, const msg::Com
 /// The end-of-run metrics topic.
 msg::RunMetrics ToRunMetrics(const plant::Metrics& metrics, const msg::CommonHeader& header);
 
+/// The metrics of the end-of-run topic (the inverse of ToRunMetrics), for the monitor's summary.
+plant::Metrics FromRunMetrics(const msg::RunMetrics& metrics);
+
 /// The exchange sample of step k from the road and driver topics of step k (MODEL.md 10).
 plant::InputSample ToInputSample(const msg::RoadSample& road, const msg::DriverCommand& driver);
 

@@ -79,16 +79,16 @@ TEST(Adapters, RoadAndDriverTopicsGiveTheExchangeSampleBitForBit) {
   EXPECT_EQ(r.header().step(), 7u);
 }
 
-TEST(Adapters, MetricsTopic) {
-  plant::Metrics m;
-  m.max_roll_deg = 2.6264971;
-  m.min_fz_n = 1135.74;
-  m.samples = 10001;
-  const msg::RunMetrics r = ThroughCdr<msg::RunMetricsPubSubType>(
-      plant_node::ToRunMetrics(m, msg::MakeHeader("t", 5000, 1000000, msg::kRolePlant)));
-  EXPECT_EQ(r.max_roll_deg(), m.max_roll_deg);
-  EXPECT_EQ(r.min_fz_n(), m.min_fz_n);
-  EXPECT_EQ(r.samples(), 10001);
+TEST(Adapters, MetricsTopicRoundTripsEveryMetricBitForBit) {
+  // The metrics of a real run (every field distinct and non-trivial) through CDR and back: the
+  // monitor's summary.json must equal the one of `roadrig run`.
+  const runner::Scenario s = runner::LoadScenario(testing::SourcePath("scenarios/paper/pit.yaml"));
+  const plant::Model model = runner::MakeModel(s);
+  const plant::Metrics m = runner::RunScenario(s, model, nullptr).metrics;
+  const plant::Metrics back = plant_node::FromRunMetrics(ThroughCdr<msg::RunMetricsPubSubType>(
+      plant_node::ToRunMetrics(m, msg::MakeHeader("t", 5000, 1000000, msg::kRolePlant))));
+  EXPECT_EQ(runner::SummaryJson(s, back, ""), runner::SummaryJson(s, m, ""));
+  EXPECT_EQ(back.samples, m.samples);
 }
 
 }  // namespace
