@@ -74,8 +74,11 @@ bool Control::Announce(Command command) {
   m.reads(reads_);
   last_[role_] = command;
   const bool written = writer_->Write(m);
-  // The last words of a process must reach the peers before its participant goes.
-  if (command == kEnd || command == kAbort) writer_->Flush(std::chrono::seconds(1));
+  // The last words of a process must reach the peers before its participant goes. An abort
+  // often follows a dead peer, whose reader stays matched (and never acknowledges) until its
+  // participant's lease ends: a short flush there, or the exit would wait the whole timeout.
+  if (command == kEnd) writer_->Flush(std::chrono::seconds(1));
+  if (command == kAbort) writer_->Flush(std::chrono::milliseconds(250));
   return written;
 }
 

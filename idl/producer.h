@@ -47,8 +47,12 @@ class Pacer {
         *error = "stopped";
         return false;
       }
-      if (watched->matched() == 0) {
-        *error = "the plant vanished (its reader is gone)";
+      // The plant's state writer lost liveliness (200 ms lease) after it was alive, or its
+      // reader left with its participant.
+      plant_alive_ = plant_alive_ || states_->alive_writers() > 0;
+      if (watched->matched() == 0 || (plant_alive_ && states_->alive_writers() == 0)) {
+        *error = watched->matched() == 0 ? "the plant vanished (its reader is gone)"
+                                         : "the plant vanished (its state writer lost liveliness)";
         return false;
       }
       if (std::chrono::steady_clock::now() - start > std::chrono::duration<double>(timeout_s)) {
@@ -77,6 +81,7 @@ class Pacer {
   std::uint64_t window_ = 0;
   std::uint64_t latest_ = 0;
   bool seen_ = false;
+  bool plant_alive_ = false;
 };
 
 /// Exchange steps an open-loop producer may run ahead of the plant.

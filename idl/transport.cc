@@ -55,9 +55,38 @@ std::unique_ptr<Bus> Bus::Create(const BusOptions& options, std::string* error) 
 }
 
 Bus::~Bus() {
+  {
+    std::lock_guard<std::mutex> lock(keep_mutex_);
+    keep_stop_ = true;
+  }
+  keep_wake_.notify_all();
+  if (keeper_.joinable()) keeper_.join();
   if (participant_ == nullptr) return;
   participant_->delete_contained_entities();
   dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+}
+
+void Bus::KeepAlive(dds::DataWriter* writer, std::chrono::nanoseconds lease) {
+  std::lock_guard<std::mutex> lock(keep_mutex_);
+  kept_.push_back(writer);
+  const std::chrono::nanoseconds period = lease / 4;
+  if (keep_period_.count() == 0 || period < keep_period_) keep_period_ = period;
+  if (!keeper_.joinable()) keeper_ = std::thread([this] { KeepLoop(); });
+  keep_wake_.notify_all();
+}
+
+void Bus::Forget(dds::DataWriter* writer) {
+  std::lock_guard<std::mutex> lock(keep_mutex_);
+  std::erase(kept_, writer);
+}
+
+void Bus::KeepLoop() {
+  std::unique_lock<std::mutex> lock(keep_mutex_);
+  while (!keep_stop_) {
+    // Under the lock, so that Forget (before a writer is deleted) waits for this round.
+    for (dds::DataWriter* w : kept_) w->assert_liveliness();
+    keep_wake_.wait_for(lock, keep_period_, [this] { return keep_stop_; });
+  }
 }
 
 dds::Topic* Bus::FindOrCreateTopic(const std::string& name, dds::TopicDataType* type,

@@ -6,6 +6,7 @@
 // the destructor deletes what was made.
 
 #include <chrono>
+#include <condition_variable>
 #include <fastdds/dds/core/condition/GuardCondition.hpp>
 #include <fastdds/dds/core/condition/WaitSet.hpp>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
@@ -16,7 +17,10 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <memory>
+#include <mutex>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include "idl/roadrigPubSubTypes.h"
 
@@ -72,8 +76,16 @@ class Bus {
   template <class T>
   eprosima::fastdds::dds::Topic* TopicOf(std::string* error);
 
+  /// Asserts the liveliness of `writer` (MANUAL_BY_TOPIC) every quarter of `lease` from the
+  /// bus's keeper thread until Forget, so that a process blocked on its peers stays alive and
+  /// one that dies or hangs is reported within the lease. The thread sleeps on a condition
+  /// variable between rounds.
+  void KeepAlive(eprosima::fastdds::dds::DataWriter* writer, std::chrono::nanoseconds lease);
+  void Forget(eprosima::fastdds::dds::DataWriter* writer);
+
  private:
   explicit Bus(BusOptions options) : options_(std::move(options)) {}
+  void KeepLoop();
   eprosima::fastdds::dds::Topic* FindOrCreateTopic(const std::string& name,
                                                    eprosima::fastdds::dds::TopicDataType* type,
                                                    std::string* error);
@@ -81,6 +93,12 @@ class Bus {
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  std::mutex keep_mutex_;
+  std::condition_variable keep_wake_;
+  std::vector<eprosima::fastdds::dds::DataWriter*> kept_;
+  std::chrono::nanoseconds keep_period_{0};
+  bool keep_stop_ = false;
+  std::thread keeper_;
 };
 
 /// A typed writer of T on its topic.

@@ -27,12 +27,21 @@ std::unique_ptr<Writer<T>> Writer<T>::Create(Bus* bus, std::string* error) {
              TopicTraits<T>::kWriterProfile + ")";
     return nullptr;
   }
+  const auto& liveliness = w->writer_->get_qos().liveliness();
+  if (liveliness.kind == eprosima::fastdds::dds::MANUAL_BY_TOPIC_LIVELINESS_QOS &&
+      liveliness.lease_duration != eprosima::fastrtps::c_TimeInfinite) {
+    const auto lease = std::chrono::seconds(liveliness.lease_duration.seconds) +
+                       std::chrono::nanoseconds(liveliness.lease_duration.nanosec);
+    bus->KeepAlive(w->writer_, lease);
+  }
   return w;
 }
 
 template <class T>
 Writer<T>::~Writer() {
-  if (writer_ != nullptr) bus_->publisher()->delete_datawriter(writer_);
+  if (writer_ == nullptr) return;
+  bus_->Forget(writer_);
+  bus_->publisher()->delete_datawriter(writer_);
 }
 
 template <class T>

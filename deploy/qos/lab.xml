@@ -45,10 +45,13 @@
           <!-- short: the callers retry, checking their peers' liveliness in between -->
           <max_blocking_time><nanosec>100000000</nanosec></max_blocking_time>
         </reliability>
+        <!-- Manual by topic, asserted by each process's keeper thread every 50 ms
+             (idl/transport.h). AUTOMATIC was measured not to work here: any live participant's
+             automatic assertion kept a SIGKILLed peer's writer alive until the participant lease
+             (2 s); MANUAL_BY_TOPIC on both ends reported the death after 180-200 ms. -->
         <liveliness>
-          <kind>AUTOMATIC</kind>
+          <kind>MANUAL_BY_TOPIC</kind>
           <lease_duration><nanosec>200000000</nanosec></lease_duration>
-          <announcement_period><nanosec>50000000</nanosec></announcement_period>
         </liveliness>
       </qos>
       <topic>
@@ -71,8 +74,9 @@
              memory transport stays on (faster here for small samples, DDS_NOTES.md). -->
         <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
+        <!-- must be MANUAL_BY_TOPIC here too, see the writer -->
         <liveliness>
-          <kind>AUTOMATIC</kind>
+          <kind>MANUAL_BY_TOPIC</kind>
           <lease_duration><nanosec>200000000</nanosec></lease_duration>
         </liveliness>
       </qos>

@@ -189,16 +189,18 @@ int RunPlantNode(const node::NodeOptions& options, const PlantRun& run) {
           ? control->WaitFor({msg::kRoleRoad, msg::kRoleDriver, msg::kRoleMonitor}, node::kReady,
                              barrier, &error)
           : control->WaitFor({msg::kRoleRoad, msg::kRoleDriver}, node::kReady, barrier, &error);
-  if (!ok) {
+  // The error first (the moment it is known), then the abort, whose flush takes a moment.
+  const auto abort = [&control](const std::string& what) {
+    const int code = Fail(what);
     control->Announce(node::kAbort);
-    return Fail("start-up barrier: " + error);
-  }
+    return code;
+  };
+  if (!ok) return abort("start-up barrier: " + error);
   // Every process that reads the state topic must be matched before the first state goes out.
   const int state_readers = control->Readers(msg::kReadsState);
   if (!state->WaitForReaders(state_readers, barrier)) {
-    control->Announce(node::kAbort);
-    return Fail("start-up barrier: " + std::to_string(state->matched()) + " of " +
-                std::to_string(state_readers) + " readers of the state topic matched");
+    return abort("start-up barrier: " + std::to_string(state->matched()) + " of " +
+                 std::to_string(state_readers) + " readers of the state topic matched");
   }
   control->Announce(node::kStart);
 
@@ -207,8 +209,7 @@ int RunPlantNode(const node::NodeOptions& options, const PlantRun& run) {
   const runner::SimulationResult result = runner::SimulateSampled(
       *run.model, source, run.duration_s, run.exchange_step_s, run.integration);
   if (!source.error().empty() || !result.ok) {
-    control->Announce(node::kAbort);
-    return Fail(!source.error().empty() ? source.error() : result.error);
+    return abort(!source.error().empty() ? source.error() : result.error);
   }
   source.PublishFinal(static_cast<std::uint64_t>(steps), result.final_state);
   metrics->Write(ToRunMetrics(

@@ -91,14 +91,21 @@ case "$MODE" in
     done
     kill -9 "$driver"
     killed=$(date +%s.%N)
+    for i in $(seq 1 250); do  # the plant's error, looked for every 20 ms
+      grep -q "failed" "$WORK/plant.log" && break
+      sleep 0.02
+    done
+    named=$(date +%s.%N)
     wait "${pids[0]}" && fail "the plant exited 0 after its driver was killed"
     ended=$(date +%s.%N)
+    noticed=$(awk -v a="$killed" -v b="$named" 'BEGIN { printf "%.3f", b - a }')
     elapsed=$(awk -v a="$killed" -v b="$ended" 'BEGIN { printf "%.3f", b - a }')
-    echo "plant stopped $elapsed s after the kill"
+    echo "plant named the driver $noticed s after the kill and exited after $elapsed s"
     grep -q "driver" "$WORK/plant.log" || fail "the plant's error does not name the driver"
-    # The bound is 1 s; measured here: the participant lease (2 s) decides, not the
-    # 200 ms writer liveliness (see the README). Checked against the lease with a margin.
-    awk -v e="$elapsed" 'BEGIN { exit !(e < 4.0) }' || fail "the plant took $elapsed s to notice"
+    # The bound is 1 s: the driver's writer liveliness (200 ms lease) decides; measured
+    # 0.21 s to the error and 0.56 s to the exit (a short flush of the abort in between).
+    awk -v e="$noticed" 'BEGIN { exit !(e < 1.0) }' || fail "the plant took $noticed s to notice"
+    awk -v e="$elapsed" 'BEGIN { exit !(e < 3.0) }' || fail "the plant took $elapsed s to exit"
     for p in "${pids[1]}" "${pids[3]}"; do wait "$p" && true; done
     pids=()
     rows=$(wc -l < "$WORK/dist/trace.csv")
