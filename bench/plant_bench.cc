@@ -11,8 +11,8 @@
 #include "plant/config/vehicle_params.h"
 #include "plant/core/metrics.h"
 #include "plant/integrator/rk4.h"
+#include "plant/integrator/simulate.h"
 #include "runner/cases.h"
-#include "runner/simulate.h"
 
 namespace roadrig {
 namespace {
@@ -101,14 +101,14 @@ void BM_Rk4Step(benchmark::State& state) {
 }
 BENCHMARK(BM_Rk4Step);
 
-void RunStepSteer(benchmark::State& state, runner::IntegratorKind kind) {
+void RunStepSteer(benchmark::State& state, plant::IntegratorKind kind) {
   const Fixture& f = Get();
-  runner::SimulationOptions options;
+  plant::SimulationOptions options;
   options.integrator = kind;
   options.keep_trace = false;
   for (auto _ : state) {
-    const runner::SimulationResult r =
-        runner::Simulate(f.model, f.inputs, f.step.duration_s, options);
+    const plant::SimulationResult r =
+        plant::Simulate(f.model, f.inputs, f.step.duration_s, options);
     if (!r.ok) state.SkipWithError(r.error.c_str());
     benchmark::DoNotOptimize(r.metrics);
   }
@@ -118,17 +118,17 @@ void RunStepSteer(benchmark::State& state, runner::IntegratorKind kind) {
 }
 
 void BM_StepSteer6s_Rk4_0p5ms(benchmark::State& state) {
-  RunStepSteer(state, runner::IntegratorKind::kRk4);
+  RunStepSteer(state, plant::IntegratorKind::kRk4);
 }
 BENCHMARK(BM_StepSteer6s_Rk4_0p5ms)->Unit(benchmark::kMillisecond);
 
 void BM_StepSteer6s_CvodeAdams(benchmark::State& state) {
-  RunStepSteer(state, runner::IntegratorKind::kCvodeAdams);
+  RunStepSteer(state, plant::IntegratorKind::kCvodeAdams);
 }
 BENCHMARK(BM_StepSteer6s_CvodeAdams)->Unit(benchmark::kMillisecond);
 
 void BM_StepSteer6s_CvodeBdf(benchmark::State& state) {
-  RunStepSteer(state, runner::IntegratorKind::kCvodeBdf);
+  RunStepSteer(state, plant::IntegratorKind::kCvodeBdf);
 }
 BENCHMARK(BM_StepSteer6s_CvodeBdf)->Unit(benchmark::kMillisecond);
 

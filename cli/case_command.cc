@@ -11,8 +11,8 @@
 #include "cli/progress.h"
 #include "plant/config/vehicle_params.h"
 #include "plant/core/model.h"
+#include "plant/integrator/simulate.h"
 #include "runner/cases.h"
-#include "runner/simulate.h"
 
 namespace roadrig::cli {
 
@@ -40,19 +40,19 @@ int RunCase(const CaseArgs& args) {
                  model_error.key.c_str(), model_error.reason.c_str());
     return kExitUsage;
   }
-  const std::map<std::string, runner::IntegratorKind> kinds = {
-      {"rk4", runner::IntegratorKind::kRk4},
-      {"cvode-adams", runner::IntegratorKind::kCvodeAdams},
-      {"cvode-bdf", runner::IntegratorKind::kCvodeBdf}};
-  runner::SimulationOptions options;
+  const std::map<std::string, plant::IntegratorKind> kinds = {
+      {"rk4", plant::IntegratorKind::kRk4},
+      {"cvode-adams", plant::IntegratorKind::kCvodeAdams},
+      {"cvode-bdf", plant::IntegratorKind::kCvodeBdf}};
+  plant::SimulationOptions options;
   options.integrator = kinds.at(args.integrator);
   options.step_s = args.step_ms * 1e-3;
   options.keep_trace = false;
   const runner::ProfileInputs inputs(definition->steering, definition->road);
 
   const auto start = std::chrono::steady_clock::now();
-  const runner::SimulationResult result =
-      runner::Simulate(*model, inputs, definition->duration_s, options);
+  const plant::SimulationResult result =
+      plant::Simulate(*model, inputs, definition->duration_s, options);
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!result.ok) {

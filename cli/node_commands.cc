@@ -83,7 +83,7 @@ Loaded Load(NodeArgs* a) {
   }
   l.hash = runner::Sha256Hex(runner::CanonicalJson(s.resolved));
   l.grid.steps = static_cast<std::uint64_t>(s.exchange_steps());
-  l.grid.integration_per_exchange = runner::WholeSteps(s.exchange_step_s, s.integration_step_s);
+  l.grid.integration_per_exchange = plant::WholeSteps(s.exchange_step_s, s.integration_step_s);
   l.grid.integration_step_s = s.integration_step_s;
   l.grid.exchange_step_ns = std::llround(s.exchange_step_s * 1e9);
   return l;
@@ -142,7 +142,7 @@ int Monitor(NodeArgs* a) {
   run.grid = l.grid;
   run.parameter_hash = l.hash;
   run.exchange_steps_per_row =
-      runner::WholeSteps(l.scenario.output_interval_s, l.scenario.exchange_step_s);
+      plant::WholeSteps(l.scenario.output_interval_s, l.scenario.exchange_step_s);
   run.trace_path = out + "/trace.csv";
   run.sha256_of_file = runner::Sha256OfFile;
   run.summary = [&](const msg::RunMetrics& m, const std::string& sha) {

@@ -45,7 +45,7 @@ int RunScenarioCommand(const RunArgs& args) {
   Progress progress(scenario.duration_s, !args.quiet && ::isatty(STDERR_FILENO) == 1);
   const auto start = std::chrono::steady_clock::now();
   bool write_ok = true;
-  const runner::SimulationResult result =
+  const plant::SimulationResult result =
       runner::RunScenario(scenario, model, [&](const plant::StepSample& s) {
         write_ok = trace.Write(runner::TraceRowValues(s)) && write_ok;
         progress.Update(s.t_s);

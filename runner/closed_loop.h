@@ -4,7 +4,7 @@
 
 #include "driver/core/path_follower.h"
 #include "plant/core/model.h"
-#include "runner/simulate.h"
+#include "plant/integrator/simulate.h"
 
 namespace roadrig::runner {
 
@@ -18,7 +18,7 @@ driver::PathFollowerParams FollowerFor(const plant::Model& model, double preview
 driver::VehicleObservation Observe(const plant::StateVector& x);
 
 /// ExchangeSource of a closed-loop run: delta_k = g(x_{k-1}) (and delta_0 = delta_1 = g(x_0)).
-class ClosedLoopSource final : public ExchangeSource {
+class ClosedLoopSource final : public plant::ExchangeSource {
  public:
   /// `road` supplies u and ud (its delta is ignored); both arguments must outlive the source.
   ClosedLoopSource(const plant::InputSource& road, driver::PathFollowerParams params,

@@ -8,10 +8,10 @@
 
 namespace roadrig::runner {
 
-SimulationResult RunScenario(const Scenario& s, const plant::Model& model,
-                             const std::function<void(const plant::StepSample&)>& on_row,
-                             bool keep_trace) {
-  SimulationOptions options;
+plant::SimulationResult RunScenario(const Scenario& s, const plant::Model& model,
+                                    const std::function<void(const plant::StepSample&)>& on_row,
+                                    bool keep_trace) {
+  plant::SimulationOptions options;
   options.integrator = s.integrator;
   options.step_s = s.integration_step_s;
   options.output_interval_s = s.output_interval_s;
@@ -23,10 +23,11 @@ SimulationResult RunScenario(const Scenario& s, const plant::Model& model,
     ClosedLoopSource source(
         profiles,
         FollowerFor(model, c.preview_s, c.bandwidth_rad_per_s, c.damping, c.max_delta_rad), c.path);
-    return SimulateSampled(model, source, s.duration_s, s.exchange_step_s, options);
+    return plant::SimulateSampled(model, source, s.duration_s, s.exchange_step_s, options);
   }
-  if (s.inputs == InputMode::kAnalytic) return Simulate(model, profiles, s.duration_s, options);
-  return SimulateSampled(model, profiles, s.duration_s, s.exchange_step_s, options);
+  if (s.inputs == InputMode::kAnalytic)
+    return plant::Simulate(model, profiles, s.duration_s, options);
+  return plant::SimulateSampled(model, profiles, s.duration_s, s.exchange_step_s, options);
 }
 
 monitor::TraceValues TraceRowValues(const plant::StepSample& s) {

@@ -8,16 +8,16 @@
 
 #include "monitor/core/trace_writer.h"
 #include "plant/core/metrics.h"
+#include "plant/integrator/simulate.h"
 #include "runner/scenario.h"
-#include "runner/simulate.h"
 
 namespace roadrig::runner {
 
 /// Runs `scenario` on `model` (MakeModel(scenario)). `on_row` sees every output row; with
 /// keep_trace the rows are also returned.
-SimulationResult RunScenario(const Scenario& scenario, const plant::Model& model,
-                             const std::function<void(const plant::StepSample&)>& on_row,
-                             bool keep_trace = false);
+plant::SimulationResult RunScenario(const Scenario& scenario, const plant::Model& model,
+                                    const std::function<void(const plant::StepSample&)>& on_row,
+                                    bool keep_trace = false);
 
 /// The values of one trace row (MODEL.md Appendix B) from an observed sample.
 monitor::TraceValues TraceRowValues(const plant::StepSample& sample);

@@ -341,7 +341,7 @@ Road ReadRoad(MapReader& r, const Scenario& s, const Context& ctx) {
 // An integer ratio of two step lengths, or the failure naming `key`.
 long long Ratio(double big, double small, const Context& ctx, const std::string& key,
                 const std::string& what) {
-  const long long n = WholeSteps(big, small);
+  const long long n = plant::WholeSteps(big, small);
   if (n <= 0) ctx.Fail(key, what);
   return n;
 }
@@ -436,8 +436,10 @@ void Canonical(const YAML::Node& node, std::string* out) {
 
 }  // namespace
 
-long long Scenario::steps() const { return WholeSteps(duration_s, integration_step_s); }
-long long Scenario::exchange_steps() const { return WholeSteps(duration_s, exchange_step_s); }
+long long Scenario::steps() const { return plant::WholeSteps(duration_s, integration_step_s); }
+long long Scenario::exchange_steps() const {
+  return plant::WholeSteps(duration_s, exchange_step_s);
+}
 
 std::string CanonicalJson(const YAML::Node& node) {
   std::string out;
@@ -493,9 +495,9 @@ Scenario ResolveScenario(YAML::Node root, const std::string& source, const std::
   s.duration_s = top.Positive("duration_s");
   const std::string integrator =
       top.Choice("integrator", {"rk4", "cvode-adams", "cvode-bdf"}, std::string("rk4"));
-  s.integrator = integrator == "rk4"           ? IntegratorKind::kRk4
-                 : integrator == "cvode-adams" ? IntegratorKind::kCvodeAdams
-                                               : IntegratorKind::kCvodeBdf;
+  s.integrator = integrator == "rk4"           ? plant::IntegratorKind::kRk4
+                 : integrator == "cvode-adams" ? plant::IntegratorKind::kCvodeAdams
+                                               : plant::IntegratorKind::kCvodeBdf;
   s.integration_step_s = top.NumberOr("integration_step_ms", 0.5) * 1e-3;
   s.exchange_step_s = top.NumberOr("exchange_step_ms", 1.0) * 1e-3;
   s.output_interval_s = top.NumberOr("output_interval_ms", 10.0) * 1e-3;

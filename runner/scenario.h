@@ -14,8 +14,8 @@
 
 #include "driver/core/path_follower.h"
 #include "plant/core/model.h"
+#include "plant/integrator/simulate.h"
 #include "runner/profile_inputs.h"
-#include "runner/simulate.h"
 
 namespace roadrig::runner {
 
@@ -45,7 +45,7 @@ struct Scenario {
   plant::VehicleParams vehicle;
   double speed_mps = 0.0;
   double duration_s = 0.0;
-  IntegratorKind integrator = IntegratorKind::kRk4;
+  plant::IntegratorKind integrator = plant::IntegratorKind::kRk4;
   double integration_step_s = 0.0;
   double exchange_step_s = 0.0;
   double output_interval_s = 0.0;

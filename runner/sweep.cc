@@ -199,7 +199,7 @@ std::vector<CaseResult> RunCases(const std::vector<SweepCase>& cases, int jobs, 
       try {
         const Scenario s = LoadScenario(r.c.scenario_file, r.c.overrides);
         const plant::Model model = MakeModel(s);
-        const SimulationResult sim = RunScenario(s, model, nullptr);
+        const plant::SimulationResult sim = RunScenario(s, model, nullptr);
         r.ok = sim.ok;
         r.error = sim.error;
         r.metrics = sim.metrics;

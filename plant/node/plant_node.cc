@@ -16,7 +16,7 @@ using namespace std::chrono_literals;
 
 // The exchange source of the distributed plant: publishes the state it has reached, then blocks
 // for the road and driver samples of the step it is asked for.
-class TopicSource final : public runner::ExchangeSource {
+class TopicSource final : public plant::ExchangeSource {
  public:
   TopicSource(const plant::Model& model, const node::NodeOptions& options,
               std::int64_t exchange_step_ns, transport::Writer<msg::VehicleState>* state,
@@ -167,7 +167,7 @@ int Fail(const std::string& what) {
 
 int RunPlantNode(const node::NodeOptions& options, const PlantRun& run) {
   node::InstallStopHandlers();
-  const long long steps = runner::WholeSteps(run.duration_s, run.exchange_step_s);
+  const long long steps = plant::WholeSteps(run.duration_s, run.exchange_step_s);
   const auto step_ns = static_cast<std::int64_t>(std::llround(run.exchange_step_s * 1e9));
   std::string error;
   auto bus = node::JoinBus(options, "roadrig plant", &error);
@@ -206,7 +206,7 @@ int RunPlantNode(const node::NodeOptions& options, const PlantRun& run) {
 
   const auto loop_start = std::chrono::steady_clock::now();
   TopicSource source(*run.model, options, step_ns, state.get(), road.get(), driver.get());
-  const runner::SimulationResult result = runner::SimulateSampled(
+  const plant::SimulationResult result = plant::SimulateSampled(
       *run.model, source, run.duration_s, run.exchange_step_s, run.integration);
   if (!source.error().empty() || !result.ok) {
     return abort(!source.error().empty() ? source.error() : result.error);

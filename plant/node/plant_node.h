@@ -7,7 +7,7 @@
 
 #include "idl/node_common.h"
 #include "plant/core/model.h"
-#include "runner/simulate.h"
+#include "plant/integrator/simulate.h"
 
 namespace roadrig::plant_node {
 
@@ -17,7 +17,7 @@ struct PlantRun {
   const plant::Model* model = nullptr;
   double duration_s = 0.0;
   double exchange_step_s = 0.0;
-  runner::SimulationOptions integration;  ///< integrator, step, output interval
+  plant::SimulationOptions integration;  ///< integrator, step, output interval
   std::string parameter_hash;
   bool wait_for_monitor = true;
 };

@@ -25,7 +25,7 @@ int main(int argc, char** argv) {
   node::ExchangeGrid grid;
   grid.steps = static_cast<std::uint64_t>(joined.exchange_steps());
   grid.integration_per_exchange =
-      runner::WholeSteps(joined.exchange_step_s, joined.integration_step_s);
+      plant::WholeSteps(joined.exchange_step_s, joined.integration_step_s);
   grid.integration_step_s = joined.integration_step_s;
   grid.exchange_step_ns = std::llround(joined.exchange_step_s * 1e9);
   const runner::Road road = other.road;

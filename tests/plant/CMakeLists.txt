@@ -12,3 +12,6 @@ add_test(NAME plant.core_depends_on_eigen_only
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${ROADRIG_SOURCE_ROOT}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/core_dependencies.cmake)
 roadrig_test(plant_node_step_buffer_test node_step_buffer_test.cc)
+add_test(NAME plant.node_links_no_road_or_driver
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${ROADRIG_SOURCE_ROOT}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/node_dependencies.cmake)

@@ -6,9 +6,9 @@
 #include <cmath>
 
 #include "plant/integrator/rk4.h"
+#include "plant/integrator/simulate.h"
 #include "runner/cases.h"
 #include "runner/profile_inputs.h"
-#include "runner/simulate.h"
 #include "tests/plant/test_support.h"
 
 namespace roadrig::plant {
@@ -88,14 +88,14 @@ StateVector Mirror(const StateVector& x) {
   return m;
 }
 
-runner::SimulationResult StepRun(const VehicleParams& p, double delta_deg) {
+plant::SimulationResult StepRun(const VehicleParams& p, double delta_deg) {
   const Model m = testing::MakeModel(p, 30.0);
   const runner::ProfileInputs in{driver::StepSteer{delta_deg * kRadPerDeg, 0.5, 0.15},
                                  runner::SmoothRoad{}};
-  return runner::Simulate(m, in, 4.0, runner::SimulationOptions{});
+  return plant::Simulate(m, in, 4.0, plant::SimulationOptions{});
 }
 
-void ExpectMirrored(const runner::SimulationResult& a, const runner::SimulationResult& b) {
+void ExpectMirrored(const plant::SimulationResult& a, const plant::SimulationResult& b) {
   ASSERT_TRUE(a.ok && b.ok);
   ASSERT_EQ(a.trace.size(), b.trace.size());
   double worst = 0.0;
@@ -121,8 +121,8 @@ TEST(MirrorSymmetry, RightAndLeftPits) {
   road::PitRoad right = std::get<road::PitRoad>(pit->road);
   road::PitRoad left = right;
   left.side = road::PitSide::kLeft;
-  const auto a = runner::Simulate(m, runner::ProfileInputs{runner::NoSteer{}, right}, 5.0, {});
-  const auto b = runner::Simulate(m, runner::ProfileInputs{runner::NoSteer{}, left}, 5.0, {});
+  const auto a = plant::Simulate(m, runner::ProfileInputs{runner::NoSteer{}, right}, 5.0, {});
+  const auto b = plant::Simulate(m, runner::ProfileInputs{runner::NoSteer{}, left}, 5.0, {});
   ExpectMirrored(a, b);
 }
 

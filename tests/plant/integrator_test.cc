@@ -11,8 +11,8 @@
 
 #include "plant/integrator/cvode.h"
 #include "plant/integrator/rk4.h"
+#include "plant/integrator/simulate.h"
 #include "runner/cases.h"
-#include "runner/simulate.h"
 #include "tests/plant/test_support.h"
 
 namespace roadrig::plant {
@@ -72,7 +72,7 @@ struct Deviation {
   double loads_forces = 0.0;  // Fz, Fy, a_y, a_z
 };
 
-Deviation Compare(const runner::SimulationResult& a, const runner::SimulationResult& ref) {
+Deviation Compare(const plant::SimulationResult& a, const plant::SimulationResult& ref) {
   EXPECT_EQ(a.trace.size(), ref.trace.size());
   Deviation d;
   auto column = [&](auto get, double* worst) {
@@ -84,33 +84,33 @@ Deviation Compare(const runner::SimulationResult& a, const runner::SimulationRes
     }
   };
   for (const int s : {kY, kZ, kPhi, kTheta, kPsi, kZ1, kZ2, kZ3, kGam, kX}) {
-    column([s](const runner::TraceRow& r) { return r.x[s]; }, &d.positions);
+    column([s](const plant::TraceRow& r) { return r.x[s]; }, &d.positions);
   }
   for (const int s : {kV, kZd, kPhid, kThetad, kR}) {
-    column([s](const runner::TraceRow& r) { return r.x[s]; }, &d.body_rates);
+    column([s](const plant::TraceRow& r) { return r.x[s]; }, &d.body_rates);
   }
   for (const int s : {kZ1d, kZ2d, kZ3d, kGamd}) {
-    column([s](const runner::TraceRow& r) { return r.x[s]; }, &d.wheel_rates);
+    column([s](const plant::TraceRow& r) { return r.x[s]; }, &d.wheel_rates);
   }
   for (int i = 0; i < kNumWheels; ++i) {
-    column([i](const runner::TraceRow& r) { return r.outputs.fz_n[i]; }, &d.loads_forces);
-    column([i](const runner::TraceRow& r) { return r.outputs.fy_n[i]; }, &d.loads_forces);
+    column([i](const plant::TraceRow& r) { return r.outputs.fz_n[i]; }, &d.loads_forces);
+    column([i](const plant::TraceRow& r) { return r.outputs.fy_n[i]; }, &d.loads_forces);
   }
-  column([](const runner::TraceRow& r) { return r.outputs.ay; }, &d.loads_forces);
-  column([](const runner::TraceRow& r) { return r.outputs.az; }, &d.loads_forces);
+  column([](const plant::TraceRow& r) { return r.outputs.ay; }, &d.loads_forces);
+  column([](const plant::TraceRow& r) { return r.outputs.az; }, &d.loads_forces);
   return d;
 }
 
 class CvodeClassB
-    : public ::testing::TestWithParam<std::tuple<std::string, runner::IntegratorKind>> {};
+    : public ::testing::TestWithParam<std::tuple<std::string, plant::IntegratorKind>> {};
 
 TEST_P(CvodeClassB, AgreesWithRk4) {
   const auto& [name, kind] = GetParam();
   const Case c = MakeCase(name);
-  const runner::SimulationResult rk4 = runner::Simulate(c.model, c.inputs, c.duration_s, {});
-  runner::SimulationOptions options;
+  const plant::SimulationResult rk4 = plant::Simulate(c.model, c.inputs, c.duration_s, {});
+  plant::SimulationOptions options;
   options.integrator = kind;
-  const runner::SimulationResult cv = runner::Simulate(c.model, c.inputs, c.duration_s, options);
+  const plant::SimulationResult cv = plant::Simulate(c.model, c.inputs, c.duration_s, options);
   ASSERT_TRUE(cv.ok) << cv.error;
   const Deviation d = Compare(cv, rk4);
   // Class B of MODEL.md 10. RK4 stands in for the reference (it agrees with it to 1e-9).
@@ -137,12 +137,11 @@ TEST_P(CvodeClassB, AgreesWithRk4) {
 
 INSTANTIATE_TEST_SUITE_P(Scenarios, CvodeClassB,
                          ::testing::Combine(::testing::Values("step", "lc", "pit"),
-                                            ::testing::Values(runner::IntegratorKind::kCvodeAdams,
-                                                              runner::IntegratorKind::kCvodeBdf)),
+                                            ::testing::Values(plant::IntegratorKind::kCvodeAdams,
+                                                              plant::IntegratorKind::kCvodeBdf)),
                          [](const auto& param_info) {
                            return std::get<0>(param_info.param) +
-                                  (std::get<1>(param_info.param) ==
-                                           runner::IntegratorKind::kCvodeBdf
+                                  (std::get<1>(param_info.param) == plant::IntegratorKind::kCvodeBdf
                                        ? "_bdf"
                                        : "_adams");
                          });
@@ -196,9 +195,9 @@ TEST(ExchangeContract, SampledRunsMeetClassC) {
   for (const std::string name : {"step", "lc", "pit"}) {
     SCOPED_TRACE(name);
     const Case c = MakeCase(name);
-    const runner::SimulationResult analytic = runner::Simulate(c.model, c.inputs, c.duration_s, {});
-    const runner::SimulationResult sampled =
-        runner::SimulateSampled(c.model, c.inputs, c.duration_s, 1e-3, {});
+    const plant::SimulationResult analytic = plant::Simulate(c.model, c.inputs, c.duration_s, {});
+    const plant::SimulationResult sampled =
+        plant::SimulateSampled(c.model, c.inputs, c.duration_s, 1e-3, {});
     ASSERT_TRUE(sampled.ok) << sampled.error;
     const Deviation d = Compare(sampled, analytic);
     EXPECT_LT(d.positions, 1e-4);

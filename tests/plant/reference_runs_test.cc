@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "plant/integrator/simulate.h"
 #include "runner/cases.h"
-#include "runner/simulate.h"
 #include "tests/plant/reference_values.h"
 #include "tests/plant/test_support.h"
 
@@ -19,28 +19,28 @@ namespace {
 
 using testing::ParsePrinted;
 
-runner::SimulationResult RunCase(const std::string& name) {
+plant::SimulationResult RunCase(const std::string& name) {
   const VehicleParams p = testing::PaperParams();
   const auto c = runner::PaperCase(name, p.lf_m + p.lr_m);
   const Model m = testing::MakeModel(p, c->speed_mps);
   const runner::ProfileInputs inputs(c->steering, c->road);
-  runner::SimulationResult r = runner::Simulate(m, inputs, c->duration_s, {});
+  plant::SimulationResult r = plant::Simulate(m, inputs, c->duration_s, {});
   EXPECT_TRUE(r.ok) << r.error;
   return r;
 }
 
 TEST(ReferenceRuns, SampleStatesOfModel12_3) {
-  std::map<std::string, runner::SimulationResult> runs;
+  std::map<std::string, plant::SimulationResult> runs;
   for (const SampleRow& row : kSamples) {
     if (runs.count(row.scenario) == 0) runs[row.scenario] = RunCase(row.scenario);
-    const runner::SimulationResult& run = runs[row.scenario];
+    const plant::SimulationResult& run = runs[row.scenario];
     const auto index = static_cast<std::size_t>(std::lround(row.t / 0.01));
     ASSERT_LT(index, run.trace.size());
-    const runner::TraceRow& got = run.trace[index];
+    const plant::TraceRow& got = run.trace[index];
     ASSERT_DOUBLE_EQ(got.t_s, row.t);
     for (int col = 0; col < 10; ++col) {
       double scale = 0.0;
-      for (const runner::TraceRow& r : run.trace) scale = std::max(scale, std::abs(Signal(r, col)));
+      for (const plant::TraceRow& r : run.trace) scale = std::max(scale, std::abs(Signal(r, col)));
       const testing::Printed want = ParsePrinted(row.values[col]);
       // Class A: 1e-9 of the signal's scale (MODEL.md 10), plus the rounding of the print.
       EXPECT_NEAR(Signal(got, col), want.value, 1e-9 * scale + want.rounding)
@@ -51,7 +51,7 @@ TEST(ReferenceRuns, SampleStatesOfModel12_3) {
 
 TEST(ReferenceRuns, MetricsOfModel12_3) {
   for (const MetricsRow& row : kMetrics) {
-    const runner::SimulationResult run = RunCase(row.scenario);
+    const plant::SimulationResult run = RunCase(row.scenario);
     const std::vector<double> got = MetricValues(run.metrics);
     // Every 0.5 ms step from 0 to T_end inclusive.
     const auto c = runner::PaperCase(row.scenario, 2.8);

@@ -5,12 +5,12 @@
 #include <vector>
 
 #include "plant/core/metrics.h"
-#include "runner/simulate.h"
+#include "plant/integrator/simulate.h"
 
 namespace roadrig::plant {
 
 // Signals of the sample-state table: Y, z, phi, theta, psi, v, r, a_y, Fz_1, Fy_1.
-inline double Signal(const runner::TraceRow& row, int column) {
+inline double Signal(const plant::TraceRow& row, int column) {
   switch (column) {
     case 0:
       return row.x[kY];

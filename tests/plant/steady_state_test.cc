@@ -6,8 +6,8 @@
 #include <cmath>
 
 #include "plant/core/tyre.h"
+#include "plant/integrator/simulate.h"
 #include "runner/profile_inputs.h"
-#include "runner/simulate.h"
 #include "tests/plant/test_support.h"
 
 namespace roadrig::plant {
@@ -25,16 +25,16 @@ VehicleParams PureCalspan() {
 
 struct SteadyState {
   double gain;  // r(T_end)/delta0 [1/s]
-  runner::TraceRow end;
+  plant::TraceRow end;
 };
 
 SteadyState RunStep(const VehicleParams& p, double speed, double delta0_deg, double t_end) {
   const Model m = testing::MakeModel(p, speed);
   const runner::ProfileInputs inputs{driver::StepSteer{delta0_deg * kRadPerDeg, 0.1, 0.15},
                                      runner::SmoothRoad{}};
-  runner::SimulationOptions options;
+  plant::SimulationOptions options;
   options.output_interval_s = 0.5e-3 * 200;
-  const runner::SimulationResult r = runner::Simulate(m, inputs, t_end, options);
+  const plant::SimulationResult r = plant::Simulate(m, inputs, t_end, options);
   EXPECT_TRUE(r.ok) << r.error;
   return {r.final_state[kR] / (delta0_deg * kRadPerDeg), r.trace.back()};
 }
@@ -136,7 +136,7 @@ TEST(RollPerG, SimulatedSteadyStateMatchesTheClosedForm) {
     SCOPED_TRACE("V " + std::to_string(c.speed));
     const Model m = testing::MakeModel(p, c.speed);
     const RollClosedForm want = ClosedForm(m);
-    const runner::TraceRow end = RunStep(p, c.speed, c.delta_deg, c.t_end).end;
+    const plant::TraceRow end = RunStep(p, c.speed, c.delta_deg, c.t_end).end;
     const double ay = end.outputs.ay;
     // 1e-4 relative on phi/a_y, 1e-3 on the load transfers (MODEL.md 11.4).
     EXPECT_NEAR(end.x[kPhi] / ay / want.phi_per_ay, 1.0, 1e-4);

@@ -39,7 +39,7 @@ LaneResult Drive(double speed_kph) {
   const driver::Footprint footprint{s.vehicle.lf_m, s.vehicle.lr_m,
                                     s.closed_loop->vehicle_width_m / 2.0};
   LaneResult result;
-  const SimulationResult r = RunScenario(s, model, [&](const plant::StepSample& x) {
+  const plant::SimulationResult r = RunScenario(s, model, [&](const plant::StepSample& x) {
     result.worst_m = std::max(
         result.worst_m,
         driver::GateViolation(track, footprint, x.x[plant::kX], x.x[plant::kY], x.x[plant::kPsi]));
@@ -73,9 +73,9 @@ TEST(ClosedLoopDriver, HighestEntrySpeedIn5kphSteps) {
 }
 
 // Records the state each sample was computed from, around the closed-loop source.
-class RecordingSource final : public ExchangeSource {
+class RecordingSource final : public plant::ExchangeSource {
  public:
-  explicit RecordingSource(ExchangeSource& inner) : inner_(inner) {}
+  explicit RecordingSource(plant::ExchangeSource& inner) : inner_(inner) {}
   plant::InputSample Sample(long long k, double t_k, const plant::StateVector& state) override {
     seen_x.push_back(state[plant::kX]);
     return inner_.Sample(k, t_k, state);
@@ -83,7 +83,7 @@ class RecordingSource final : public ExchangeSource {
   std::vector<double> seen_x;  // X of the state sample k was computed from
 
  private:
-  ExchangeSource& inner_;
+  plant::ExchangeSource& inner_;
 };
 
 TEST(ClosedLoopDriver, AnswersTheInitialStateTwiceThenOneStepLate) {
@@ -95,9 +95,9 @@ TEST(ClosedLoopDriver, AnswersTheInitialStateTwiceThenOneStepLate) {
       road, FollowerFor(model, c.preview_s, c.bandwidth_rad_per_s, c.damping, c.max_delta_rad),
       c.path);
   RecordingSource recording(source);
-  SimulationOptions options;
-  const SimulationResult r =
-      SimulateSampled(model, recording, s.duration_s, s.exchange_step_s, options);
+  plant::SimulationOptions options;
+  const plant::SimulationResult r =
+      plant::SimulateSampled(model, recording, s.duration_s, s.exchange_step_s, options);
   ASSERT_TRUE(r.ok) << r.error;
   ASSERT_EQ(recording.seen_x.size(), 101u);  // samples 0..N of N = 100 exchange steps
   // delta_0 and delta_1 from x_0; delta_k from x_k-1 after: X of x_k-1 is V (k-1) h_x.

@@ -29,28 +29,30 @@ std::string Paper(const std::string& name) {
   return testing::SourcePath("scenarios/paper/" + name + ".yaml");
 }
 
-SimulationResult RunFile(const std::string& file, const std::vector<std::string>& overrides = {}) {
+plant::SimulationResult RunFile(const std::string& file,
+                                const std::vector<std::string>& overrides = {}) {
   const Scenario s = LoadScenario(file, overrides);
   const plant::Model m = MakeModel(s);
-  SimulationResult r = RunScenario(s, m, nullptr, /*keep_trace=*/true);
+  plant::SimulationResult r = RunScenario(s, m, nullptr, /*keep_trace=*/true);
   EXPECT_TRUE(r.ok) << r.error;
   return r;
 }
 
 void CheckSampleStates(InputMode mode) {
-  std::map<std::string, SimulationResult> runs;
+  std::map<std::string, plant::SimulationResult> runs;
   for (const plant::SampleRow& row : plant::kSamples) {
     if (runs.count(row.scenario) == 0) {
       runs[row.scenario] = RunFile(
           Paper(row.scenario),
           {std::string("inputs=") + (mode == InputMode::kAnalytic ? "analytic" : "sampled")});
     }
-    const SimulationResult& run = runs[row.scenario];
+    const plant::SimulationResult& run = runs[row.scenario];
     const auto index = static_cast<std::size_t>(std::lround(row.t / 0.01));
     ASSERT_LT(index, run.trace.size());
     for (int col = 0; col < 10; ++col) {
       double scale = 0.0;
-      for (const TraceRow& r : run.trace) scale = std::max(scale, std::abs(plant::Signal(r, col)));
+      for (const plant::TraceRow& r : run.trace)
+        scale = std::max(scale, std::abs(plant::Signal(r, col)));
       const testing::Printed want = testing::ParsePrinted(row.values[col]);
       // Class A (MODEL.md 10): 1e-9 of scale. Class C: 1e-4 of scale on positions, angles and
       // body rates (columns 0-6), 1e-3 on what depends directly on the inputs (a_y, Fz, Fy).
@@ -103,7 +105,7 @@ TEST(PaperScenarios, RandomRoadsAsModel12_3) {
 }
 
 TEST(PaperScenarios, NoneStaysAtRest) {
-  const SimulationResult r = RunFile(Paper("none"));
+  const plant::SimulationResult r = RunFile(Paper("none"));
   EXPECT_LT(r.final_state.head<plant::kNumDynamicStates>().cwiseAbs().maxCoeff(), 1e-12);
 }
 

@@ -10,7 +10,7 @@
 #include "plant/integrator/cvode.h"
 #include "plant/integrator/input_source.h"
 
-namespace roadrig::runner {
+namespace roadrig::plant {
 
 enum class IntegratorKind { kRk4, kCvodeAdams, kCvodeBdf };
 
@@ -89,4 +89,4 @@ SimulationResult SimulateSampled(const plant::Model& model, const plant::InputSo
 /// (to 1e-9 relative).
 long long WholeSteps(double span_s, double step_s);
 
-}  // namespace roadrig::runner
+}  // namespace roadrig::plant

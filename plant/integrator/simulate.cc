@@ -1,11 +1,11 @@
-#include "runner/simulate.h"
+#include "plant/integrator/simulate.h"
 
 #include <cmath>
 #include <memory>
 
 #include "plant/integrator/rk4.h"
 
-namespace roadrig::runner {
+namespace roadrig::plant {
 
 namespace {
 
@@ -145,4 +145,4 @@ SimulationResult SimulateSampled(const plant::Model& model, const plant::InputSo
   return SimulateSampled(model, sampler, duration_s, exchange_step_s, options, x0);
 }
 
-}  // namespace roadrig::runner
+}  // namespace roadrig::plant
