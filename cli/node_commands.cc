@@ -144,6 +144,7 @@ int Monitor(NodeArgs* a) {
   run.exchange_steps_per_row =
       plant::WholeSteps(l.scenario.output_interval_s, l.scenario.exchange_step_s);
   run.trace_path = out + "/trace.csv";
+  run.status_path = out + "/status.json";
   run.sha256_of_file = runner::Sha256OfFile;
   run.summary = [&](const msg::RunMetrics& m, const std::string& sha) {
     std::ofstream summary(out + "/summary.json");
@@ -233,7 +234,8 @@ int Launch(NodeArgs* a) {
                 roles[i].c_str());
   }
   if (failed != 0) return kExitFailed;
-  std::printf("results: %s/trace.csv %s/summary.json\n", out.c_str(), out.c_str());
+  std::printf("results: %s/trace.csv %s/summary.json (process status: %s/status.json)\n",
+              out.c_str(), out.c_str(), out.c_str());
   return kExitDone;
 }
 

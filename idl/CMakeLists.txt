@@ -28,6 +28,6 @@ target_include_directories(roadrig_msg PUBLIC ${ROADRIG_SOURCE_ROOT})
 target_link_libraries(roadrig_msg PUBLIC roadrig_types)
 
 # The DDS edge shared by the nodes: participant, partition per run, typed writers and readers.
-add_library(roadrig_transport STATIC transport.cc node_common.cc)
+add_library(roadrig_transport STATIC transport.cc node_common.cc status.cc)
 target_include_directories(roadrig_transport PUBLIC ${ROADRIG_SOURCE_ROOT})
 target_link_libraries(roadrig_transport PUBLIC roadrig_msg)

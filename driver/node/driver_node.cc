@@ -4,6 +4,7 @@
 
 #include "driver/node/adapters.h"
 #include "idl/header.h"
+#include "idl/status.h"
 
 namespace roadrig::driver_node {
 
@@ -33,10 +34,18 @@ int RunDriverNode(const node::NodeOptions& options, const node::ExchangeGrid& gr
   } else {
     pacer = node::Pacer::Create(bus.get(), node::kProducerWindow, &error);
   }
-  if (!control || !writer || (closed_loop ? !states : !pacer)) return Fail(error);
+  auto status =
+      node::StatusReporter::Create(bus.get(), msg::kRoleDriver, grid.exchange_step_ns, &error);
+  if (!control || !writer || (closed_loop ? !states : !pacer) || !status) return Fail(error);
+  const auto failed = [&status](const std::string& what) {
+    status->Set(node::kStatusFailed);
+    return Fail(what);
+  };
   control->Announce(node::kReady);
+  status->Set(node::kStatusReady);
   const auto barrier = std::chrono::milliseconds(std::llround(options.barrier_timeout_s * 1000));
-  if (!control->WaitFor({msg::kRolePlant}, node::kStart, barrier, &error)) return Fail(error);
+  if (!control->WaitFor({msg::kRolePlant}, node::kStart, barrier, &error)) return failed(error);
+  status->Set(node::kStatusRunning);
   auto publish = [&](std::uint64_t k, double delta) {
     return node::PublishBlocking(
         writer.get(),
@@ -47,38 +56,53 @@ int RunDriverNode(const node::NodeOptions& options, const node::ExchangeGrid& gr
   };
   if (open_loop) {
     for (std::uint64_t k = 0; k <= grid.steps; ++k) {
-      if (!pacer->Allow(k, writer.get(), options.peer_timeout_s, &error)) return Fail(error);
-      if (!publish(k, open_loop(grid.Time(k)))) return Fail(error);
+      if (!pacer->Allow(k, writer.get(), options.peer_timeout_s, &error)) return failed(error);
+      status->BeginStep();
+      const double delta = open_loop(grid.Time(k));
+      status->EndStep(k);
+      if (!publish(k, delta)) return failed(error);
     }
     pacer.reset();  // all published: stop reading the state topic
   } else {
     // The initial state answered twice, then one exchange step of transport delay.
     const double first = closed_loop(initial_state);
-    if (!publish(0, first) || !publish(1, first)) return Fail(error);
+    if (!publish(0, first) || !publish(1, first)) return failed(error);
+    bool plant_alive = false;
     const auto timeout = std::chrono::duration<double>(options.peer_timeout_s);
     for (std::uint64_t k = 1; k < grid.steps;) {
       msg::VehicleState x;
       const auto start = std::chrono::steady_clock::now();
       bool got = false;
       while (!got) {
-        if (node::StopRequested()) return Fail("stopped");
+        if (node::StopRequested()) return failed("stopped");
         got = states->Take(&x, std::chrono::milliseconds(100));
+        // The plant's state writer lost liveliness (200 ms lease) after it was alive.
+        plant_alive = plant_alive || states->alive_writers() > 0;
+        if (!got && plant_alive && states->alive_writers() == 0) {
+          return failed("the plant vanished (its state writer lost liveliness) at step " +
+                        std::to_string(k));
+        }
         if (!got && std::chrono::steady_clock::now() - start > timeout) {
-          return Fail("no state for step " + std::to_string(k) + " within " +
-                      std::to_string(options.peer_timeout_s) + " s");
+          return failed("no state for step " + std::to_string(k) + " within " +
+                        std::to_string(options.peer_timeout_s) + " s");
         }
       }
       if (x.header().step() < k) continue;  // state 0: already answered
       if (x.header().step() != k) {
-        return Fail("state of step " + std::to_string(x.header().step()) + " while waiting for " +
-                    std::to_string(k));
+        return failed("state of step " + std::to_string(x.header().step()) + " while waiting for " +
+                      std::to_string(k));
       }
-      if (!publish(k + 1, closed_loop(x.state()))) return Fail(error);
+      status->BeginStep();
+      const double delta = closed_loop(x.state());
+      status->EndStep(k + 1);
+      if (!publish(k + 1, delta)) return failed(error);
       ++k;
     }
     states.reset();
   }
-  if (!node::AwaitEnd(control.get(), writer.get(), &error)) return Fail(error);
+  status->Set(node::kStatusDone, grid.steps + 1);
+  status->Flush();
+  if (!node::AwaitEnd(control.get(), writer.get(), &error)) return failed(error);
   return 0;
 }
 

@@ -16,6 +16,8 @@ struct MonitorRun {
   std::string parameter_hash;
   long long exchange_steps_per_row = 1;  ///< output interval / exchange step
   std::string trace_path;
+  /// Where the last status of every process goes (status.json beside the trace).
+  std::string status_path;
   /// Writes the summary from the plant's metrics and the trace's SHA-256; false on failure.
   std::function<bool(const msg::RunMetrics& metrics, const std::string& trace_sha256)> summary;
   std::function<std::string(const std::string& path)> sha256_of_file;

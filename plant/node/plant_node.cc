@@ -5,6 +5,7 @@
 #include <cstdlib>
 
 #include "idl/header.h"
+#include "idl/status.h"
 #include "plant/node/adapters.h"
 #include "plant/node/step_buffer.h"
 
@@ -21,13 +22,14 @@ class TopicSource final : public plant::ExchangeSource {
   TopicSource(const plant::Model& model, const node::NodeOptions& options,
               std::int64_t exchange_step_ns, transport::Writer<msg::VehicleState>* state,
               transport::Reader<msg::RoadSample>* road,
-              transport::Reader<msg::DriverCommand>* driver)
+              transport::Reader<msg::DriverCommand>* driver, node::StatusReporter* status)
       : model_(model),
         options_(options),
         step_ns_(exchange_step_ns),
         state_(state),
         road_(road),
         driver_(driver),
+        status_(status),
         roads_(4096),
         drivers_(4096) {}
 
@@ -35,12 +37,15 @@ class TopicSource final : public plant::ExchangeSource {
                             const plant::StateVector& latest) override {
     if (!error_.empty()) return last_;
     const auto step = static_cast<std::uint64_t>(k);
+    // The integration since the last sample is this process's compute time of a step.
+    if (k >= 1) status_->EndStep(step);
     // Communicate first: the state of step k - 1 (the closed-loop driver answers it with k).
     if (k >= 1) PublishState(step - 1, latest);
     if (!Await(step)) return last_;
     last_ = ToInputSample(*roads_.Get(step), *drivers_.Get(step));
     roads_.ReleaseBefore(step);
     drivers_.ReleaseBefore(step);
+    status_->BeginStep();
     return last_;
   }
 
@@ -150,6 +155,7 @@ class TopicSource final : public plant::ExchangeSource {
   transport::Writer<msg::VehicleState>* state_;
   transport::Reader<msg::RoadSample>* road_;
   transport::Reader<msg::DriverCommand>* driver_;
+  node::StatusReporter* status_;
   StepBuffer<msg::RoadSample> roads_;
   StepBuffer<msg::DriverCommand> drivers_;
   plant::InputSample last_;
@@ -179,10 +185,12 @@ int RunPlantNode(const node::NodeOptions& options, const PlantRun& run) {
   auto metrics = transport::Writer<msg::RunMetrics>::Create(bus.get(), &error);
   auto road = transport::Reader<msg::RoadSample>::Create(bus.get(), &error);
   auto driver = transport::Reader<msg::DriverCommand>::Create(bus.get(), &error);
-  if (!control || !state || !metrics || !road || !driver) return Fail(error);
+  auto status = node::StatusReporter::Create(bus.get(), msg::kRolePlant, step_ns, &error);
+  if (!control || !state || !metrics || !road || !driver || !status) return Fail(error);
 
   // Start-up barrier: every peer ready with our parameter hash, in any start order.
   control->Announce(node::kReady);
+  status->Set(node::kStatusReady);
   const auto barrier = std::chrono::milliseconds(std::llround(options.barrier_timeout_s * 1000));
   const bool ok =
       run.wait_for_monitor
@@ -190,8 +198,9 @@ int RunPlantNode(const node::NodeOptions& options, const PlantRun& run) {
                              barrier, &error)
           : control->WaitFor({msg::kRoleRoad, msg::kRoleDriver}, node::kReady, barrier, &error);
   // The error first (the moment it is known), then the abort, whose flush takes a moment.
-  const auto abort = [&control](const std::string& what) {
+  const auto abort = [&control, &status](const std::string& what) {
     const int code = Fail(what);
+    status->Set(node::kStatusFailed);
     control->Announce(node::kAbort);
     return code;
   };
@@ -203,20 +212,26 @@ int RunPlantNode(const node::NodeOptions& options, const PlantRun& run) {
                  std::to_string(state_readers) + " readers of the state topic matched");
   }
   control->Announce(node::kStart);
+  status->Set(node::kStatusRunning);
 
   const auto loop_start = std::chrono::steady_clock::now();
-  TopicSource source(*run.model, options, step_ns, state.get(), road.get(), driver.get());
+  TopicSource source(*run.model, options, step_ns, state.get(), road.get(), driver.get(),
+                     status.get());
   const plant::SimulationResult result = plant::SimulateSampled(
       *run.model, source, run.duration_s, run.exchange_step_s, run.integration);
   if (!source.error().empty() || !result.ok) {
     return abort(!source.error().empty() ? source.error() : result.error);
   }
+  status->EndStep(static_cast<std::uint64_t>(steps));  // the last step's integration
   source.PublishFinal(static_cast<std::uint64_t>(steps), result.final_state);
   metrics->Write(ToRunMetrics(
       result.metrics, msg::MakeHeader(options.run_id, static_cast<std::uint64_t>(steps), step_ns,
                                       msg::kRolePlant)));
   state->Flush(5s);
   metrics->Flush(5s);
+  // Done (every state of 0..N published) before the end, so the monitor hears it first.
+  status->Set(node::kStatusDone, static_cast<std::uint64_t>(steps) + 1);
+  status->Flush();
   control->Announce(node::kEnd);
   // Let the peers hear the end before the participant goes.
   control->Pump(200ms, &error);

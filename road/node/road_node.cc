@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "idl/header.h"
+#include "idl/status.h"
 #include "road/node/adapters.h"
 
 namespace roadrig::road_node {
@@ -25,19 +26,31 @@ int RunRoadNode(const node::NodeOptions& options, const node::ExchangeGrid& grid
                                        grid.exchange_step_ns, msg::kReadsState, &error);
   auto writer = transport::Writer<msg::RoadSample>::Create(bus.get(), &error);
   auto pacer = node::Pacer::Create(bus.get(), node::kProducerWindow, &error);
-  if (!control || !writer || !pacer) return Fail(error);
+  auto status =
+      node::StatusReporter::Create(bus.get(), msg::kRoleRoad, grid.exchange_step_ns, &error);
+  if (!control || !writer || !pacer || !status) return Fail(error);
+  const auto failed = [&status](const std::string& what) {
+    status->Set(node::kStatusFailed);
+    return Fail(what);
+  };
   control->Announce(node::kReady);
+  status->Set(node::kStatusReady);
   const auto barrier = std::chrono::milliseconds(std::llround(options.barrier_timeout_s * 1000));
-  if (!control->WaitFor({msg::kRolePlant}, node::kStart, barrier, &error)) return Fail(error);
+  if (!control->WaitFor({msg::kRolePlant}, node::kStart, barrier, &error)) return failed(error);
+  status->Set(node::kStatusRunning);
   for (std::uint64_t k = 0; k <= grid.steps; ++k) {
-    if (!pacer->Allow(k, writer.get(), options.peer_timeout_s, &error)) return Fail(error);
+    if (!pacer->Allow(k, writer.get(), options.peer_timeout_s, &error)) return failed(error);
+    status->BeginStep();
     const msg::RoadSample s =
         ToRoadSample(profile(grid.Time(k)),
                      msg::MakeHeader(options.run_id, k, grid.exchange_step_ns, msg::kRoleRoad));
-    if (!node::PublishBlocking(writer.get(), s, &error)) return Fail(error);
+    status->EndStep(k);
+    if (!node::PublishBlocking(writer.get(), s, &error)) return failed(error);
   }
   pacer.reset();  // all published: stop reading the state topic
-  if (!node::AwaitEnd(control.get(), writer.get(), &error)) return Fail(error);
+  status->Set(node::kStatusDone, grid.steps + 1);
+  status->Flush();
+  if (!node::AwaitEnd(control.get(), writer.get(), &error)) return failed(error);
   return 0;
 }
 

@@ -30,7 +30,21 @@ case "$MODE" in
   launch)
     "$BIN" launch "$SCENARIO" --out "$WORK/dist" --domain "$DOMAIN" --run-id "$RUN" > "$WORK/launch.log" \
       || fail "launch failed"
-    same "$WORK/inproc" "$WORK/dist" ;;
+    same "$WORK/inproc" "$WORK/dist"
+    # The status topic: every process reported done with every step of 0..N.
+    n=$(sed -n 's/.* done, \([0-9]*\) exchange steps.*/\1/p' "$WORK/dist/logs/plant.log")
+    [ -n "$n" ] || fail "the plant's log does not give its number of exchange steps"
+    python3 - "$WORK/dist/status.json" "$n" <<'PY' || fail "status.json: $(cat "$WORK/dist/status.json")"
+import json, sys
+p = json.load(open(sys.argv[1]))["processes"]
+n = int(sys.argv[2])
+assert sorted(p) == ["driver", "monitor", "plant", "road"], sorted(p)
+assert all(s["state"] == "done" for s in p.values()), p
+assert all(s["steps_done"] == n + 1 for s in p.values()), (n, p)
+t = p["plant"]["step_compute_us"]
+assert 0 < t["p50"] <= t["p99"] <= t["max"], t
+PY
+    ;;
   shm|udp)
     # One transport only: the other taken out of the participant profile.
     QOS="$WORK/qos.xml"

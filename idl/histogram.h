@@ -1,0 +1,58 @@
+#pragma once
+// A fixed-size histogram of durations (compute times, latencies): no allocation after
+// construction, so a process can count every step of a long run in flat memory. Bins are 1 us
+// wide up to 10 ms and 1 ms wide up to 10 s (longer goes to the last bin); quantiles are the
+// upper edge of their bin, so they never understate. The maximum is exact.
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cstdint>
+
+namespace roadrig::node {
+
+class DurationHistogram {
+ public:
+  static constexpr int kFineBins = 10000;   // 1 us each: 0 to 10 ms
+  static constexpr int kCoarseBins = 9990;  // 1 ms each: 10 ms to 10 s
+
+  void Add(std::chrono::nanoseconds d) {
+    const std::int64_t ns = std::max<std::int64_t>(d.count(), 0);
+    const std::int64_t us = ns / 1000;
+    const std::int64_t bin = us < kFineBins
+                                 ? us
+                                 : std::min<std::int64_t>(kFineBins + (us - kFineBins) / 1000,
+                                                          kFineBins + kCoarseBins - 1);
+    ++bins_[static_cast<std::size_t>(bin)];
+    ++count_;
+    max_ns_ = std::max(max_ns_, ns);
+  }
+
+  std::uint64_t count() const { return count_; }
+  double MaxUs() const { return static_cast<double>(max_ns_) / 1e3; }
+
+  /// The q-quantile (0 < q <= 1) in microseconds: the upper edge of the bin where the running
+  /// count reaches q * count; 0 when empty.
+  double QuantileUs(double q) const {
+    if (count_ == 0) return 0.0;
+    const double want = q * static_cast<double>(count_);
+    std::uint64_t seen = 0;
+    for (std::size_t b = 0; b < bins_.size(); ++b) {
+      seen += bins_[b];
+      if (static_cast<double>(seen) >= want) {
+        const auto i = static_cast<std::int64_t>(b);
+        const std::int64_t upper_us =
+            i < kFineBins ? i + 1 : kFineBins + (i - kFineBins + 1) * 1000;
+        return std::min(static_cast<double>(upper_us), MaxUs());
+      }
+    }
+    return MaxUs();
+  }
+
+ private:
+  std::array<std::uint32_t, kFineBins + kCoarseBins> bins_{};
+  std::uint64_t count_ = 0;
+  std::int64_t max_ns_ = 0;
+};
+
+}  // namespace roadrig::node
