@@ -23,18 +23,20 @@ struct ExchangeGrid {
 };
 
 /// Keeps an open-loop producer inside a bounded window ahead of the plant: step j is published
-/// only once the plant has published the state of step j - window. The plant takes its inputs
+/// only once the plant has reported progress to step j - window. The plant takes its inputs
 /// by step and leaves the rest in the DDS history, so this window, not the history size, is what
 /// bounds how far a producer runs ahead (MODEL.md 10: "open-loop producers may run ahead inside a
-/// bounded window"). Reads the state topic; blocks on its WaitSet.
+/// bounded window"). Reads the progress topic (every kProgressEvery steps), not the state topic:
+/// measured, a state sample per step to each producer cost more than the plant's work, and
+/// leaving the bound to the DDS history (a full reader) was slower still. Blocks on a WaitSet.
 class Pacer {
  public:
   static std::unique_ptr<Pacer> Create(transport::Bus* bus, std::uint64_t window,
                                        std::string* error) {
     std::unique_ptr<Pacer> p(new Pacer());
     p->window_ = window;
-    p->states_ = transport::Reader<msg::VehicleState>::Create(bus, error);
-    if (!p->states_) return nullptr;
+    p->progress_ = transport::Reader<msg::Progress>::Create(bus, error);
+    if (!p->progress_) return nullptr;
     return p;
   }
   /// Blocks until step j may be published; false with `error` on a stop or a silent plant.
@@ -47,12 +49,13 @@ class Pacer {
         *error = "stopped";
         return false;
       }
-      // The plant's state writer lost liveliness (200 ms lease) after it was alive, or its
+      // The plant's progress writer lost liveliness (200 ms lease) after it was alive, or its
       // reader left with its participant.
-      plant_alive_ = plant_alive_ || states_->alive_writers() > 0;
-      if (watched->matched() == 0 || (plant_alive_ && states_->alive_writers() == 0)) {
-        *error = watched->matched() == 0 ? "the plant vanished (its reader is gone)"
-                                         : "the plant vanished (its state writer lost liveliness)";
+      plant_alive_ = plant_alive_ || progress_->alive_writers() > 0;
+      if (watched->matched() == 0 || (plant_alive_ && progress_->alive_writers() == 0)) {
+        *error = watched->matched() == 0
+                     ? "the plant vanished (its reader is gone)"
+                     : "the plant vanished (its progress writer lost liveliness)";
         return false;
       }
       if (std::chrono::steady_clock::now() - start > std::chrono::duration<double>(timeout_s)) {
@@ -60,8 +63,8 @@ class Pacer {
                  std::to_string(j) + ")";
         return false;
       }
-      msg::VehicleState s;
-      if (states_->Take(&s, std::chrono::milliseconds(100))) Note(s);
+      msg::Progress s;
+      if (progress_->Take(&s, std::chrono::milliseconds(100))) Note(s);
       Drain();
     }
     return true;
@@ -69,15 +72,15 @@ class Pacer {
 
  private:
   Pacer() = default;
-  void Note(const msg::VehicleState& s) {
+  void Note(const msg::Progress& s) {
     latest_ = seen_ ? std::max(latest_, s.header().step()) : s.header().step();
     seen_ = true;
   }
   void Drain() {
-    msg::VehicleState s;
-    while (states_->TryTake(&s)) Note(s);
+    msg::Progress s;
+    while (progress_->TryTake(&s)) Note(s);
   }
-  std::unique_ptr<transport::Reader<msg::VehicleState>> states_;
+  std::unique_ptr<transport::Reader<msg::Progress>> progress_;
   std::uint64_t window_ = 0;
   std::uint64_t latest_ = 0;
   bool seen_ = false;
@@ -86,6 +89,9 @@ class Pacer {
 
 /// Exchange steps an open-loop producer may run ahead of the plant.
 inline constexpr std::uint64_t kProducerWindow = 256;
+/// The plant reports its progress every this many steps (a quarter of the window, so that a
+/// producer is never held back by the reporting alone).
+inline constexpr std::uint64_t kProgressEvery = 64;
 
 /// Publishes `sample` through `writer`, retrying while the plant is alive and no stop was asked;
 /// false with `error` when the plant is gone.

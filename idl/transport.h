@@ -41,6 +41,7 @@ struct TopicTraits;
 ROADRIG_TOPIC(RoadSample, "road", "roadrig_lockstep_writer", "roadrig_lockstep_reader")
 ROADRIG_TOPIC(DriverCommand, "driver", "roadrig_lockstep_writer", "roadrig_lockstep_reader")
 ROADRIG_TOPIC(VehicleState, "state", "roadrig_lockstep_writer", "roadrig_lockstep_reader")
+ROADRIG_TOPIC(Progress, "progress", "roadrig_progress_writer", "roadrig_progress_reader")
 ROADRIG_TOPIC(RunControl, "control", "roadrig_control_writer", "roadrig_control_reader")
 ROADRIG_TOPIC(RunMetrics, "metrics", "roadrig_control_writer", "roadrig_control_reader")
 ROADRIG_TOPIC(ProcessStatus, "status", "roadrig_control_writer", "roadrig_control_reader")

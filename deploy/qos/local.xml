@@ -95,6 +95,40 @@
       </topic>
     </data_reader>
 
+    <!-- The plant's progress (the pacing of open-loop producers): only the newest counts, late
+         joiners get it; liveliness as the lockstep topics, so a vanished plant is noticed. -->
+    <data_writer profile_name="roadrig_progress_writer">
+      <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+        <liveliness>
+          <kind>MANUAL_BY_TOPIC</kind>
+          <lease_duration><nanosec>200000000</nanosec></lease_duration>
+        </liveliness>
+      </qos>
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+      </topic>
+      <times>
+        <heartbeatPeriod><nanosec>10000000</nanosec></heartbeatPeriod>
+      </times>
+    </data_writer>
+    <data_reader profile_name="roadrig_progress_reader">
+      <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+        <liveliness>
+          <kind>MANUAL_BY_TOPIC</kind>
+          <lease_duration><nanosec>200000000</nanosec></lease_duration>
+        </liveliness>
+      </qos>
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+      </topic>
+    </data_reader>
+
     <!-- Run control and metrics: late joiners get the last value. -->
     <data_writer profile_name="roadrig_control_writer">
       <qos>

@@ -23,8 +23,9 @@ int RunDriverNode(const node::NodeOptions& options, const node::ExchangeGrid& gr
   std::string error;
   auto bus = node::JoinBus(options, "roadrig driver", &error);
   if (!bus) return Fail(error);
-  auto control = node::Control::Create(bus.get(), msg::kRoleDriver, parameter_hash, grid.steps,
-                                       grid.exchange_step_ns, msg::kReadsState, &error);
+  auto control = node::Control::Create(
+      bus.get(), msg::kRoleDriver, parameter_hash, grid.steps, grid.exchange_step_ns,
+      closed_loop ? msg::kReadsState : msg::kReadsProgress, &error);
   auto writer = transport::Writer<msg::DriverCommand>::Create(bus.get(), &error);
   // Every reader exists before this process reports ready (the plant waits for them).
   std::unique_ptr<transport::Reader<msg::VehicleState>> states;

@@ -5,6 +5,7 @@
 #include <cstdlib>
 
 #include "idl/header.h"
+#include "idl/producer.h"
 #include "idl/status.h"
 #include "plant/node/adapters.h"
 #include "plant/node/step_buffer.h"
@@ -22,13 +23,15 @@ class TopicSource final : public plant::ExchangeSource {
   TopicSource(const plant::Model& model, const node::NodeOptions& options,
               std::int64_t exchange_step_ns, transport::Writer<msg::VehicleState>* state,
               transport::Reader<msg::RoadSample>* road,
-              transport::Reader<msg::DriverCommand>* driver, node::StatusReporter* status)
+              transport::Reader<msg::DriverCommand>* driver,
+              transport::Writer<msg::Progress>* progress, node::StatusReporter* status)
       : model_(model),
         options_(options),
         step_ns_(exchange_step_ns),
         state_(state),
         road_(road),
         driver_(driver),
+        progress_(progress),
         status_(status),
         roads_(4096),
         drivers_(4096) {}
@@ -51,8 +54,11 @@ class TopicSource final : public plant::ExchangeSource {
 
   bool ok() const override { return error_.empty(); }
 
-  /// The state of the last step, after the loop.
-  void PublishFinal(std::uint64_t step, const plant::StateVector& x) { PublishState(step, x); }
+  /// The state of the last step, after the loop, and the progress to it.
+  void PublishFinal(std::uint64_t step, const plant::StateVector& x) {
+    PublishState(step, x);
+    if (error_.empty() && step % node::kProgressEvery != 0) PublishProgress(step);
+  }
 
   const std::string& error() const { return error_; }
 
@@ -76,6 +82,14 @@ class TopicSource final : public plant::ExchangeSource {
         return;
       }
     }
+    if (step % node::kProgressEvery == 0) PublishProgress(step);
+  }
+
+  // Keep last 1: never blocks on a reader.
+  void PublishProgress(std::uint64_t step) {
+    msg::Progress p;
+    p.header(msg::MakeHeader(options_.run_id, step, step_ns_, msg::kRolePlant));
+    progress_->Write(p);
   }
 
   template <class Sample>
@@ -155,6 +169,7 @@ class TopicSource final : public plant::ExchangeSource {
   transport::Writer<msg::VehicleState>* state_;
   transport::Reader<msg::RoadSample>* road_;
   transport::Reader<msg::DriverCommand>* driver_;
+  transport::Writer<msg::Progress>* progress_;
   node::StatusReporter* status_;
   StepBuffer<msg::RoadSample> roads_;
   StepBuffer<msg::DriverCommand> drivers_;
@@ -185,8 +200,11 @@ int RunPlantNode(const node::NodeOptions& options, const PlantRun& run) {
   auto metrics = transport::Writer<msg::RunMetrics>::Create(bus.get(), &error);
   auto road = transport::Reader<msg::RoadSample>::Create(bus.get(), &error);
   auto driver = transport::Reader<msg::DriverCommand>::Create(bus.get(), &error);
+  auto progress = transport::Writer<msg::Progress>::Create(bus.get(), &error);
   auto status = node::StatusReporter::Create(bus.get(), msg::kRolePlant, step_ns, &error);
-  if (!control || !state || !metrics || !road || !driver || !status) return Fail(error);
+  if (!control || !state || !metrics || !road || !driver || !progress || !status) {
+    return Fail(error);
+  }
 
   // Start-up barrier: every peer ready with our parameter hash, in any start order.
   control->Announce(node::kReady);
@@ -211,12 +229,17 @@ int RunPlantNode(const node::NodeOptions& options, const PlantRun& run) {
     return abort("start-up barrier: " + std::to_string(state->matched()) + " of " +
                  std::to_string(state_readers) + " readers of the state topic matched");
   }
+  const int progress_readers = control->Readers(msg::kReadsProgress);
+  if (!progress->WaitForReaders(progress_readers, barrier)) {
+    return abort("start-up barrier: " + std::to_string(progress->matched()) + " of " +
+                 std::to_string(progress_readers) + " readers of the progress topic matched");
+  }
   control->Announce(node::kStart);
   status->Set(node::kStatusRunning);
 
   const auto loop_start = std::chrono::steady_clock::now();
   TopicSource source(*run.model, options, step_ns, state.get(), road.get(), driver.get(),
-                     status.get());
+                     progress.get(), status.get());
   const plant::SimulationResult result = plant::SimulateSampled(
       *run.model, source, run.duration_s, run.exchange_step_s, run.integration);
   if (!source.error().empty() || !result.ok) {
@@ -228,6 +251,7 @@ int RunPlantNode(const node::NodeOptions& options, const PlantRun& run) {
       result.metrics, msg::MakeHeader(options.run_id, static_cast<std::uint64_t>(steps), step_ns,
                                       msg::kRolePlant)));
   state->Flush(5s);
+  progress->Flush(5s);
   metrics->Flush(5s);
   // Done (every state of 0..N published) before the end, so the monitor hears it first.
   status->Set(node::kStatusDone, static_cast<std::uint64_t>(steps) + 1);

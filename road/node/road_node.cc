@@ -23,7 +23,7 @@ int RunRoadNode(const node::NodeOptions& options, const node::ExchangeGrid& grid
   auto bus = node::JoinBus(options, "roadrig road", &error);
   if (!bus) return Fail(error);
   auto control = node::Control::Create(bus.get(), msg::kRoleRoad, parameter_hash, grid.steps,
-                                       grid.exchange_step_ns, msg::kReadsState, &error);
+                                       grid.exchange_step_ns, msg::kReadsProgress, &error);
   auto writer = transport::Writer<msg::RoadSample>::Create(bus.get(), &error);
   auto pacer = node::Pacer::Create(bus.get(), node::kProducerWindow, &error);
   auto status =
