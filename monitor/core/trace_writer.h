@@ -4,8 +4,9 @@
 // for the in-process runner and the monitor alike.
 
 #include <array>
-#include <cstdio>
 #include <string>
+
+#include "monitor/core/csv_writer.h"
 
 namespace roadrig::monitor {
 
@@ -14,28 +15,21 @@ inline constexpr int kTraceColumns = 46;
 extern const std::array<const char*, kTraceColumns> kTraceHeader;
 using TraceValues = std::array<double, kTraceColumns>;
 
-/// Writes trace.csv. Rows are flushed as written when `flush_rows` is set, so that a process
-/// killed mid-run leaves a file that parses and is a prefix of the full trace.
+/// Writes trace.csv (a CsvWriter with the header of Appendix B). Rows are flushed as written
+/// when `flush_rows` is set, so that a process killed mid-run leaves a file that parses and is a
+/// prefix of the full trace.
 class TraceWriter {
  public:
-  TraceWriter() = default;
-  ~TraceWriter();
-  TraceWriter(const TraceWriter&) = delete;
-  TraceWriter& operator=(const TraceWriter&) = delete;
-
   /// Creates `path` and writes the header. False with `error` set when it cannot.
   bool Open(const std::string& path, bool flush_rows, std::string* error);
   /// Appends one row.
-  bool Write(const TraceValues& row);
+  bool Write(const TraceValues& row) { return csv_.Write(row); }
   /// Flushes and closes; false with `error` when the data did not reach the file.
-  bool Close(std::string* error);
-  long long rows() const { return rows_; }
+  bool Close(std::string* error) { return csv_.Close(error); }
+  long long rows() const { return csv_.rows(); }
 
  private:
-  std::FILE* file_ = nullptr;
-  bool flush_rows_ = false;
-  long long rows_ = 0;
-  std::string path_;
+  CsvWriter csv_;
 };
 
 /// Formats one double as trace.csv does (%.17g).

@@ -1,0 +1,24 @@
+#pragma once
+// Text for gnuplot scripts, shared by `roadrig plot` and `roadrig report`: quoting, and the two
+// outputs every figure is written to (PNG drawn by cairo, SVG) at one fixed size. Pure: builds
+// strings only; running gnuplot is the CLI's business.
+
+#include <string>
+
+namespace roadrig::monitor {
+
+/// Size of every figure, in pixels (PNG) and SVG user units.
+inline constexpr int kFigureWidthPx = 1000;
+inline constexpr int kFigureHeightPx = 600;
+
+/// `text` as a gnuplot single-quoted string: nothing inside is interpreted except '' for '.
+std::string GnuplotQuote(const std::string& text);
+
+/// Script lines that send the next plot to the PNG file `path` (pngcairo, fixed size, plain text
+/// labels so that underscores in names stay underscores).
+std::string PngOutput(const std::string& path);
+
+/// The same for an SVG file.
+std::string SvgOutput(const std::string& path);
+
+}  // namespace roadrig::monitor

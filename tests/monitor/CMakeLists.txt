@@ -1,0 +1,2 @@
+roadrig_test(monitor_step_stream_test step_stream_test.cc)
+roadrig_test(monitor_inputs_file_test inputs_file_test.cc)

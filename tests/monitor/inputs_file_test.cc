@@ -1,0 +1,78 @@
+// inputs.csv: written in %.17g and read back to the same bits; errors name the file and line.
+#include "monitor/core/inputs_file.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+
+namespace roadrig::monitor {
+namespace {
+
+std::string TempPath(const char* name) {
+  return ::testing::TempDir() + "/" + std::to_string(::getpid()) + "_" + name;
+}
+
+TEST(InputsFile, RoundTripsEveryBit) {
+  const std::string path = TempPath("inputs.csv");
+  InputsWriter w;
+  std::string error;
+  ASSERT_TRUE(w.Open(path, true, &error)) << error;
+  std::vector<InputsRow> written;
+  for (std::uint64_t k = 0; k < 50; ++k) {
+    InputsRow r;
+    r.step = k;
+    r.t_s = static_cast<double>(k) * 1e-3;
+    for (int i = 0; i < 4; ++i) {
+      r.u_m[static_cast<std::size_t>(i)] = std::sin(0.1 * static_cast<double>(k) + i) * 1e-2;
+      r.ud_m_per_s[static_cast<std::size_t>(i)] = std::nextafter(1.0 / 3.0, 1.0) * i;
+    }
+    r.delta_rad = -std::exp(-static_cast<double>(k));
+    ASSERT_TRUE(w.Write(r));
+    written.push_back(r);
+  }
+  ASSERT_TRUE(w.Close(&error)) << error;
+  std::vector<InputsRow> read;
+  ASSERT_TRUE(ReadInputs(path, &read, &error)) << error;
+  ASSERT_EQ(read.size(), written.size());
+  for (std::size_t i = 0; i < read.size(); ++i) {
+    EXPECT_EQ(read[i].step, written[i].step);
+    EXPECT_EQ(read[i].t_s, written[i].t_s);
+    EXPECT_EQ(read[i].u_m, written[i].u_m);
+    EXPECT_EQ(read[i].ud_m_per_s, written[i].ud_m_per_s);
+    EXPECT_EQ(read[i].delta_rad, written[i].delta_rad);
+  }
+  std::remove(path.c_str());
+}
+
+TEST(InputsFile, ErrorsNameFileLineAndColumn) {
+  const std::string path = TempPath("bad_inputs.csv");
+  {
+    std::ofstream f(path);
+    f << "step,t,u1,u2,u3,u4,ud1,ud2,ud3,ud4,delta\n";
+    f << "0,0,0,0,0,0,0,0,0,0,0\n";
+    f << "1,0.001,0,0,x,0,0,0,0,0,0\n";
+  }
+  std::vector<InputsRow> rows;
+  std::string error;
+  EXPECT_FALSE(ReadInputs(path, &rows, &error));
+  EXPECT_EQ(error, path + ":3: column u3: 'x' is not a number");
+  {
+    std::ofstream f(path);
+    f << "step,t,u1\n";
+  }
+  EXPECT_FALSE(ReadInputs(path, &rows, &error));
+  EXPECT_NE(error.find(path + ":1: the header"), std::string::npos) << error;
+  {
+    std::ofstream f(path);
+    f << "step,t,u1,u2,u3,u4,ud1,ud2,ud3,ud4,delta\n0,0,0\n";
+  }
+  EXPECT_FALSE(ReadInputs(path, &rows, &error));
+  EXPECT_EQ(error, path + ":2: 3 columns, not 11");
+  std::remove(path.c_str());
+}
+
+}  // namespace
+}  // namespace roadrig::monitor
