@@ -1,5 +1,5 @@
 # cli: the one roadrig binary (build/bin/roadrig) and its subcommands.
-add_executable(roadrig main.cc commands.cc case_command.cc run_command.cc progress.cc sweep_command.cc node_commands.cc)
+add_executable(roadrig main.cc commands.cc case_command.cc run_command.cc replay_command.cc progress.cc sweep_command.cc node_commands.cc)
 target_include_directories(roadrig PRIVATE ${ROADRIG_SOURCE_ROOT})
 target_compile_definitions(roadrig PRIVATE
   ROADRIG_VERSION="${PROJECT_VERSION}+${ROADRIG_GIT_VERSION}"

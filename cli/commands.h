@@ -34,6 +34,9 @@ std::string DefaultVehicleFile();
 /// `roadrig run SCENARIO`: one scenario in process (trace.csv, summary.json, metrics).
 void RegisterRunCommand(CLI::App& app, CommandRegistry* registry);
 
+/// `roadrig replay DIR`: a recording's inputs fed back into the plant, compared bit for bit.
+void RegisterReplayCommand(CLI::App& app, CommandRegistry* registry);
+
 /// `roadrig sweep SWEEPFILE` and `roadrig sweep merge DIR...`.
 void RegisterSweepCommand(CLI::App& app, CommandRegistry* registry);
 

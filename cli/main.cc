@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string(ROADRIG_VERSION));
   roadrig::cli::CommandRegistry registry;
   roadrig::cli::RegisterRunCommand(app, &registry);
+  roadrig::cli::RegisterReplayCommand(app, &registry);
   roadrig::cli::RegisterSweepCommand(app, &registry);
   roadrig::cli::RegisterNodeCommands(app, &registry);
   roadrig::cli::RegisterCaseCommand(app, &registry);

@@ -39,7 +39,9 @@ struct NodeArgs {
   std::string scenario;
   std::vector<std::string> overrides;
   node::NodeOptions options;
-  std::string out;  // monitor and launch
+  std::string out;     // monitor and launch
+  bool quiet = false;  // monitor and launch: no live view
+  int view_fd = 2;     // monitor: where the live view goes
 };
 
 void AddNodeOptions(CLI::App* sub, NodeArgs* a) {
@@ -82,6 +84,7 @@ Loaded Load(NodeArgs* a) {
                               "a distributed run exchanges samples: only 'sampled' applies");
   }
   l.hash = runner::Sha256Hex(runner::CanonicalJson(s.resolved));
+  a->options.monitor_required = s.monitor_required;
   l.grid.steps = static_cast<std::uint64_t>(s.exchange_steps());
   l.grid.integration_per_exchange = plant::WholeSteps(s.exchange_step_s, s.integration_step_s);
   l.grid.integration_step_s = s.integration_step_s;
@@ -95,6 +98,7 @@ int Plant(NodeArgs* a) {
   plant_node::PlantRun run;
   run.model = &model;
   run.duration_s = l.scenario.duration_s;
+  run.wait_for_monitor = l.scenario.monitor_required;
   run.exchange_step_s = l.scenario.exchange_step_s;
   run.integration.integrator = l.scenario.integrator;
   run.integration.step_s = l.scenario.integration_step_s;
@@ -143,12 +147,15 @@ int Monitor(NodeArgs* a) {
   run.parameter_hash = l.hash;
   run.exchange_steps_per_row =
       plant::WholeSteps(l.scenario.output_interval_s, l.scenario.exchange_step_s);
-  run.trace_path = out + "/trace.csv";
-  run.status_path = out + "/status.json";
+  run.out_dir = out;
+  run.duration_s = l.scenario.duration_s;
+  run.quiet = a->quiet;
+  run.view_fd = a->view_fd;
   run.sha256_of_file = runner::Sha256OfFile;
-  run.summary = [&](const msg::RunMetrics& m, const std::string& sha) {
+  run.summary = [&](const msg::RunMetrics& m, const std::string& sha,
+                    const std::string& recording) {
     std::ofstream summary(out + "/summary.json");
-    summary << runner::SummaryJson(l.scenario, plant_node::FromRunMetrics(m), sha);
+    summary << runner::SummaryJson(l.scenario, plant_node::FromRunMetrics(m), sha, recording);
     return static_cast<bool>(summary);
   };
   return monitor_node::RunMonitorNode(a->options, run);
@@ -161,9 +168,12 @@ extern "C" void ForwardStop(int /*signal*/) {
   for (const pid_t pid : g_children) ::kill(pid, SIGTERM);
 }
 
-pid_t Spawn(const std::vector<std::string>& argv, const std::string& log) {
+// Starts argv with stdout and stderr into `log`; with `share_stdout`, this process's stdout is
+// also the child's fd 3 (the monitor's live view on the terminal of `roadrig launch`).
+pid_t Spawn(const std::vector<std::string>& argv, const std::string& log, bool share_stdout) {
   const pid_t pid = ::fork();
   if (pid != 0) return pid;
+  if (share_stdout) ::dup2(STDOUT_FILENO, 3);
   const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   if (fd >= 0) {
     ::dup2(fd, STDOUT_FILENO);
@@ -206,11 +216,16 @@ int Launch(NodeArgs* a) {
   for (const std::string& role : roles) {
     std::vector<std::string> argv = {exe, role};
     argv.insert(argv.end(), common.begin(), common.end());
-    if (role == "monitor") {
+    const bool monitor = role == "monitor";
+    if (monitor) {
       argv.push_back("--out");
       argv.push_back(out);
+      if (a->quiet) argv.push_back("--quiet");
+      argv.push_back("--view-fd");
+      argv.push_back("3");
     }
-    pids.push_back(Spawn(argv, out + "/logs/" + role + ".log"));
+    std::fflush(stdout);
+    pids.push_back(Spawn(argv, out + "/logs/" + role + ".log", monitor));
     g_children.push_back(pids.back());
   }
   int failed = 0;
@@ -260,6 +275,13 @@ void RegisterNodeCommands(CLI::App& app, CommandRegistry* registry) {
     AddNodeOptions(sub, args.get());
     if (std::string(role.name) == "monitor" || std::string(role.name) == "launch") {
       sub->add_option("--out", args->out, "output folder (default results/NAME)");
+      sub->add_flag("--quiet", args->quiet, "no live view of the run");
+    }
+    if (std::string(role.name) == "monitor") {
+      sub->add_option("--view-fd", args->view_fd,
+                      "file descriptor of the live view (default 2; redrawn in place on a "
+                      "terminal, a line a second otherwise)")
+          ->check(CLI::NonNegativeNumber);
     }
     registry->Add(sub, [args, run = role.run] { return run(args.get()); });
   }

@@ -12,6 +12,7 @@
 
 #include "cli/commands.h"
 #include "cli/progress.h"
+#include "monitor/core/inputs_file.h"
 #include "monitor/core/trace_writer.h"
 #include "runner/run.h"
 #include "runner/scenario.h"
@@ -42,18 +43,34 @@ int RunScenarioCommand(const RunArgs& args) {
     std::fprintf(stderr, "roadrig: failed: %s\n", error.c_str());
     return kExitFailed;
   }
+  // Every exchange sample the plant sees, for `roadrig replay` (none with analytic inputs).
+  const bool sampled = scenario.closed_loop || scenario.inputs == runner::InputMode::kSampled;
+  const std::string inputs_path = out + "/inputs.csv";
+  monitor::InputsWriter inputs;
+  if (sampled && !inputs.Open(inputs_path, false, &error)) {
+    std::fprintf(stderr, "roadrig: failed: %s\n", error.c_str());
+    return kExitFailed;
+  }
+  if (!sampled) std::filesystem::remove(inputs_path);  // not one of an earlier run
   Progress progress(scenario.duration_s, !args.quiet && ::isatty(STDERR_FILENO) == 1);
   const auto start = std::chrono::steady_clock::now();
   bool write_ok = true;
-  const plant::SimulationResult result =
-      runner::RunScenario(scenario, model, [&](const plant::StepSample& s) {
+  const plant::SimulationResult result = runner::RunScenario(
+      scenario, model,
+      [&](const plant::StepSample& s) {
         write_ok = trace.Write(runner::TraceRowValues(s)) && write_ok;
         progress.Update(s.t_s);
+      },
+      false,
+      [&](long long k, double t_k, const plant::InputSample& in) {
+        write_ok = inputs.Write(
+                       {static_cast<std::uint64_t>(k), t_k, in.u_m, in.ud_m_per_s, in.delta_rad}) &&
+                   write_ok;
       });
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   progress.Finish();
-  if (!trace.Close(&error) || !write_ok) {
+  if (!trace.Close(&error) || !inputs.Close(&error) || !write_ok) {
     std::fprintf(stderr, "roadrig: failed: %s\n",
                  error.empty() ? trace_path.c_str() : error.c_str());
     return kExitFailed;
@@ -81,7 +98,8 @@ int RunScenarioCommand(const RunArgs& args) {
                 wall_s, scenario.duration_s / wall_s);
     PrintMetricsTable(result.metrics);
   }
-  std::printf("results: %s %s\n", trace_path.c_str(), summary_path.c_str());
+  std::printf("results: %s %s%s\n", trace_path.c_str(), summary_path.c_str(),
+              sampled ? (" " + inputs_path).c_str() : "");
   return kExitDone;
 }
 

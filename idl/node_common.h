@@ -22,6 +22,9 @@ struct NodeOptions {
   std::string qos_file;             ///< default: deploy/qos/local.xml of the source tree
   double barrier_timeout_s = 30.0;  ///< how long to wait for the peers at start
   double peer_timeout_s = 5.0;      ///< how long a step may wait for a live peer's sample
+  /// From the scenario: whether the run waits for a monitor at the start (so that the producers
+  /// wait for its readers too) or lets one join late.
+  bool monitor_required = true;
 };
 
 /// Run-control commands (RunControl::command).

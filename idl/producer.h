@@ -93,6 +93,23 @@ inline constexpr std::uint64_t kProducerWindow = 256;
 /// producer is never held back by the reporting alone).
 inline constexpr std::uint64_t kProgressEvery = 64;
 
+/// Blocks until `writer` is matched by every process that reads the topics of `mask`: the plant,
+/// and the monitor when the run requires one (its ready heard first; the control topic is
+/// transient local, but the plant's start may arrive before it). A monitor that is optional may
+/// join late and misses what came before (it records that as a gap).
+template <class T>
+bool AwaitReaders(Control* control, transport::Writer<T>* writer, std::uint32_t mask,
+                  bool monitor_required, std::chrono::milliseconds timeout, std::string* error) {
+  if (monitor_required && !control->WaitFor({msg::kRoleMonitor}, kReady, timeout, error)) {
+    return false;
+  }
+  const int readers = control->Readers(mask);
+  if (writer->WaitForReaders(readers, timeout)) return true;
+  *error = std::to_string(writer->matched()) + " of " + std::to_string(readers) +
+           " readers of this process's topic matched";
+  return false;
+}
+
 /// Publishes `sample` through `writer`, retrying while the plant is alive and no stop was asked;
 /// false with `error` when the plant is gone.
 template <class T>

@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <condition_variable>
+#include <fastdds/dds/core/LoanableSequence.hpp>
 #include <fastdds/dds/core/condition/GuardCondition.hpp>
 #include <fastdds/dds/core/condition/WaitSet.hpp>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
@@ -131,8 +132,19 @@ class Reader {
   ~Reader();
   /// Takes the next sample if one is there (never blocks).
   bool TryTake(T* sample);
+  /// The same, with the sample's publish-to-receive latency (the writer's source timestamp to
+  /// this reader's reception timestamp; both host clocks, so across machines only as good as
+  /// their synchronization).
+  bool TryTake(T* sample, std::chrono::nanoseconds* latency);
   /// Blocks until a sample is there, Wake() is called, or `timeout` passes. True with a sample.
   bool Take(T* sample, std::chrono::milliseconds timeout);
+  /// The same, with the sample's publish-to-receive latency (see TryTake).
+  bool Take(T* sample, std::chrono::milliseconds timeout, std::chrono::nanoseconds* latency);
+  /// Takes every sample there (at most `max`) in one call, on loan, and hands each with its
+  /// latency to `each(const T&, std::chrono::nanoseconds)`; never blocks. The number taken.
+  /// Much cheaper than one take per sample when many are queued (a recorder that catches up).
+  template <class Each>
+  int TakeAll(Each each, int max = 256);
   /// Wakes a thread blocked in Take (from a signal-watching thread, say).
   void Wake();
   int matched() const;
@@ -141,6 +153,7 @@ class Reader {
 
  private:
   Reader() = default;
+  bool TakeWithin(T* sample, std::chrono::milliseconds timeout, std::chrono::nanoseconds* latency);
   Bus* bus_ = nullptr;
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
   eprosima::fastdds::dds::WaitSet waitset_;

@@ -129,17 +129,62 @@ bool Reader<T>::TryTake(T* sample) {
 }
 
 template <class T>
+bool Reader<T>::TryTake(T* sample, std::chrono::nanoseconds* latency) {
+  eprosima::fastdds::dds::SampleInfo info;
+  while (reader_->take_next_sample(sample, &info) ==
+         eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+    if (!info.valid_data) continue;
+    *latency =
+        std::chrono::nanoseconds(info.reception_timestamp.to_ns() - info.source_timestamp.to_ns());
+    return true;
+  }
+  return false;
+}
+
+template <class T>
+template <class Each>
+int Reader<T>::TakeAll(Each each, int max) {
+  eprosima::fastdds::dds::LoanableSequence<T> data;
+  eprosima::fastdds::dds::SampleInfoSeq infos;
+  if (reader_->take(data, infos, max) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+    return 0;
+  }
+  int taken = 0;
+  for (eprosima::fastdds::dds::LoanableCollection::size_type i = 0; i < infos.length(); ++i) {
+    if (!infos[i].valid_data) continue;
+    each(data[i], std::chrono::nanoseconds(infos[i].reception_timestamp.to_ns() -
+                                           infos[i].source_timestamp.to_ns()));
+    ++taken;
+  }
+  reader_->return_loan(data, infos);
+  return taken;
+}
+
+template <class T>
 bool Reader<T>::Take(T* sample, std::chrono::milliseconds timeout) {
+  return TakeWithin(sample, timeout, nullptr);
+}
+
+template <class T>
+bool Reader<T>::Take(T* sample, std::chrono::milliseconds timeout,
+                     std::chrono::nanoseconds* latency) {
+  return TakeWithin(sample, timeout, latency);
+}
+
+template <class T>
+bool Reader<T>::TakeWithin(T* sample, std::chrono::milliseconds timeout,
+                           std::chrono::nanoseconds* latency) {
+  const auto take = [&] { return latency ? TryTake(sample, latency) : TryTake(sample); };
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   for (;;) {
-    if (TryTake(sample)) return true;
+    if (take()) return true;
     const auto left = deadline - std::chrono::steady_clock::now();
     if (left <= std::chrono::nanoseconds::zero()) return false;
     eprosima::fastdds::dds::ConditionSeq active;
     waitset_.wait(active, ToDuration(left));
     if (wake_.get_trigger_value()) {
       wake_.set_trigger_value(false);
-      return TryTake(sample);
+      return take();
     }
   }
 }

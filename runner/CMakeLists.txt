@@ -1,5 +1,5 @@
 # runner: the in-process face of the plant (analytic inputs, built-in cases, simulation).
-add_library(roadrig_runner STATIC profile_inputs.cc cases.cc closed_loop.cc scenario.cc run.cc sweep.cc)
+add_library(roadrig_runner STATIC profile_inputs.cc cases.cc replay.cc closed_loop.cc scenario.cc run.cc sweep.cc)
 target_include_directories(roadrig_runner PUBLIC ${ROADRIG_SOURCE_ROOT})
 target_link_libraries(roadrig_runner
   PUBLIC roadrig_plant_integrator roadrig_plant_config roadrig_road_core roadrig_driver_core

@@ -10,7 +10,7 @@ namespace roadrig::runner {
 
 plant::SimulationResult RunScenario(const Scenario& s, const plant::Model& model,
                                     const std::function<void(const plant::StepSample&)>& on_row,
-                                    bool keep_trace) {
+                                    bool keep_trace, const InputObserver& on_input) {
   plant::SimulationOptions options;
   options.integrator = s.integrator;
   options.step_s = s.integration_step_s;
@@ -23,11 +23,14 @@ plant::SimulationResult RunScenario(const Scenario& s, const plant::Model& model
     ClosedLoopSource source(
         profiles,
         FollowerFor(model, c.preview_s, c.bandwidth_rad_per_s, c.damping, c.max_delta_rad), c.path);
-    return plant::SimulateSampled(model, source, s.duration_s, s.exchange_step_s, options);
+    ObservedSource observed(source, on_input);
+    return plant::SimulateSampled(model, observed, s.duration_s, s.exchange_step_s, options);
   }
   if (s.inputs == InputMode::kAnalytic)
     return plant::Simulate(model, profiles, s.duration_s, options);
-  return plant::SimulateSampled(model, profiles, s.duration_s, s.exchange_step_s, options);
+  plant::ProfileSampler sampler(profiles);
+  ObservedSource observed(sampler, on_input);
+  return plant::SimulateSampled(model, observed, s.duration_s, s.exchange_step_s, options);
 }
 
 monitor::TraceValues TraceRowValues(const plant::StepSample& s) {
@@ -59,8 +62,8 @@ std::vector<std::pair<std::string, double>> MetricRows(const plant::Metrics& m) 
           {"min_fz_n", m.min_fz_n}};
 }
 
-std::string SummaryJson(const Scenario& s, const plant::Metrics& m,
-                        const std::string& trace_sha256) {
+std::string SummaryJson(const Scenario& s, const plant::Metrics& m, const std::string& trace_sha256,
+                        const std::string& recording_json) {
   const std::string scenario = CanonicalJson(s.resolved);
   std::ostringstream out;
   out << "{\n";
@@ -77,6 +80,7 @@ std::string SummaryJson(const Scenario& s, const plant::Metrics& m,
   out << "    \"samples\": " << m.samples << "\n  },\n";
   out << "  \"name\": \"" << s.name << "\",\n";
   out << "  \"parameter_hash_sha256\": \"" << Sha256Hex(scenario) << "\",\n";
+  if (!recording_json.empty()) out << "  \"recording\": " << recording_json << ",\n";
   out << "  \"scenario\": " << scenario << ",\n";
   out << "  \"seed\": " << s.seed;
   if (!trace_sha256.empty()) out << ",\n  \"trace_csv_sha256\": \"" << trace_sha256 << "\"";

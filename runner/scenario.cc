@@ -516,6 +516,8 @@ Scenario ResolveScenario(YAML::Node root, const std::string& source, const std::
   const std::string inputs = top.Choice("inputs", {"sampled", "analytic"}, std::string("sampled"));
   s.inputs = inputs == "sampled" ? InputMode::kSampled : InputMode::kAnalytic;
   s.seed = top.Unsigned("seed", 1);
+  s.monitor_required =
+      top.Choice("monitor", {"required", "optional"}, std::string("required")) == "required";
 
   MapReader steering(top.Child("steering"), ctx, "steering");
   s.steering = ReadSteering(steering, s, &s.closed_loop, ctx);

@@ -51,6 +51,9 @@ struct Scenario {
   double output_interval_s = 0.0;
   InputMode inputs = InputMode::kSampled;
   std::uint64_t seed = 1;
+  /// A distributed run starts only once a monitor is ready (the default), or without one, which
+  /// may then join late ("monitor: optional").
+  bool monitor_required = true;
   Steering steering;  ///< open-loop steering (NoSteer when closed loop)
   std::optional<ClosedLoopSpec> closed_loop;
   Road road;

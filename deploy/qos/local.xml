@@ -8,6 +8,8 @@
       <transport_descriptor>
         <transport_id>roadrig_shm</transport_id>
         <type>SHM</type>
+        <segment_size>8388608</segment_size>
+        <port_queue_capacity>8192</port_queue_capacity>
       </transport_descriptor>
       <transport_descriptor>
         <transport_id>roadrig_udp_loopback</transport_id>

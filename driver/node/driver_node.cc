@@ -46,6 +46,11 @@ int RunDriverNode(const node::NodeOptions& options, const node::ExchangeGrid& gr
   status->Set(node::kStatusReady);
   const auto barrier = std::chrono::milliseconds(std::llround(options.barrier_timeout_s * 1000));
   if (!control->WaitFor({msg::kRolePlant}, node::kStart, barrier, &error)) return failed(error);
+  // Every reader of the driver topic heard so far (the plant, a monitor) matched before step 0.
+  if (!node::AwaitReaders(control.get(), writer.get(), msg::kReadsDriver, options.monitor_required,
+                          barrier, &error)) {
+    return failed(error);
+  }
   status->Set(node::kStatusRunning);
   auto publish = [&](std::uint64_t k, double delta) {
     return node::PublishBlocking(

@@ -1,7 +1,9 @@
 #pragma once
-// The monitor process's adapters: the state topic into a trace row.
+// The monitor process's adapters: the state topic into a trace row, the road and driver topics
+// into an inputs row.
 
 #include "idl/roadrig.h"
+#include "monitor/core/inputs_file.h"
 #include "monitor/core/trace_writer.h"
 
 namespace roadrig::monitor_node {
@@ -9,5 +11,9 @@ namespace roadrig::monitor_node {
 /// The trace row (MODEL.md Appendix B) of a state sample; `t_s` is the simulation time of its
 /// step as the plant computes it. Bit for bit the row `roadrig run` writes for the same sample.
 monitor::TraceValues ToTraceValues(const msg::VehicleState& state, double t_s);
+
+/// The inputs.csv row of one exchange step from its road and driver samples.
+monitor::InputsRow ToInputsRow(const msg::RoadSample& road, const msg::DriverCommand& driver,
+                               double t_s);
 
 }  // namespace roadrig::monitor_node

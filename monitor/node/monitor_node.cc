@@ -1,20 +1,34 @@
 #include "monitor/node/monitor_node.h"
 
+#include <unistd.h>
+
+#include <cmath>
 #include <cstdio>
 #include <map>
+#include <numbers>
+#include <thread>
 
 #include "idl/header.h"
+#include "idl/histogram.h"
 #include "idl/status.h"
+#include "monitor/core/inputs_file.h"
+#include "monitor/core/live_view.h"
+#include "monitor/core/step_stream.h"
 #include "monitor/core/trace_writer.h"
 #include "monitor/node/adapters.h"
 
 namespace roadrig::monitor_node {
 
 namespace {
+
+using Clock = std::chrono::steady_clock;
+
 int Fail(const std::string& what) {
   std::fprintf(stderr, "roadrig monitor: failed: %s\n", what.c_str());
   return 1;
 }
+
+// ---- status of the peers ----
 
 // The last status heard from each process, by role.
 using Statuses = std::map<std::uint32_t, msg::ProcessStatus>;
@@ -48,6 +62,219 @@ bool WriteStatuses(const std::string& path, const Statuses& heard) {
   std::fprintf(f, "\n  }\n}\n");
   return std::fclose(f) == 0;
 }
+
+// ---- one recorded topic ----
+
+struct Topic {
+  explicit Topic(const char* n) : name(n) {}
+  const char* name;
+  monitor::StepStream stream;
+  node::DurationHistogram latency;
+  bool seen = false;
+  std::uint64_t newest = 0;  // the highest step received
+  Clock::time_point last_arrival = Clock::now();
+
+  monitor::StepStream::Kind Note(std::uint64_t step, std::chrono::nanoseconds publish_to_receive) {
+    latency.Add(publish_to_receive);
+    newest = seen ? std::max(newest, step) : step;
+    seen = true;
+    last_arrival = Clock::now();
+    return stream.Feed(step);
+  }
+  bool Reached(std::uint64_t step) const { return seen && newest >= step; }
+};
+
+std::string JsonString(const std::string& s) {
+  std::string out = "\"";
+  for (const char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::string TopicJson(const Topic& t) {
+  const monitor::StepStream& s = t.stream;
+  std::string notes;
+  for (const std::string& n : s.notes()) notes += (notes.empty() ? "" : ", ") + JsonString(n);
+  char text[512];
+  std::snprintf(
+      text, sizeof text,
+      "{\"samples\": %llu, \"gaps\": %llu, \"missing_steps\": %llu, \"duplicates\": "
+      "%llu, \"out_of_order\": %llu, \"latency_us\": {\"p50\": %.3f, \"p99\": %.3f, "
+      "\"max\": %.3f}, \"problems\": [",
+      static_cast<unsigned long long>(s.samples()), static_cast<unsigned long long>(s.gaps()),
+      static_cast<unsigned long long>(s.missing()), static_cast<unsigned long long>(s.duplicates()),
+      static_cast<unsigned long long>(s.out_of_order()), t.latency.QuantileUs(0.5),
+      t.latency.QuantileUs(0.99), t.latency.MaxUs());
+  return text + notes + "]}";
+}
+
+// ---- the recording ----
+
+// The files of this monitor: trace.csv and inputs.csv from step 0, part files from where it
+// joined otherwise. Opened at their first row.
+class Files {
+ public:
+  explicit Files(std::string dir) : dir_(std::move(dir)) {}
+
+  bool WriteTraceRow(std::uint64_t step, const monitor::TraceValues& row, std::string* error) {
+    if (trace_name_.empty()) {
+      trace_name_ = step == 0 ? "trace.csv" : "trace.from" + std::to_string(step) + ".csv";
+      if (!trace_.Open(dir_ + "/" + trace_name_, /*flush_rows=*/true, error)) return false;
+    }
+    if (!trace_.Write(row)) {
+      *error = "cannot write " + trace_path();
+      return false;
+    }
+    return true;
+  }
+  bool WriteInputsRow(const monitor::InputsRow& row, std::string* error) {
+    if (inputs_name_.empty()) {
+      inputs_name_ =
+          row.step == 0 ? "inputs.csv" : "inputs.from" + std::to_string(row.step) + ".csv";
+      if (!inputs_.Open(dir_ + "/" + inputs_name_, /*flush_rows=*/true, error)) return false;
+    }
+    if (!inputs_.Write(row)) {
+      *error = "cannot write " + dir_ + "/" + inputs_name_;
+      return false;
+    }
+    return true;
+  }
+  bool Close(std::string* error) { return trace_.Close(error) && inputs_.Close(error); }
+  std::string trace_path() const { return dir_ + "/" + trace_name_; }
+  const std::string& trace_name() const { return trace_name_; }
+  const std::string& inputs_name() const { return inputs_name_; }
+
+ private:
+  std::string dir_;
+  std::string trace_name_;
+  std::string inputs_name_;
+  monitor::TraceWriter trace_;
+  monitor::InputsWriter inputs_;
+};
+
+// Joins the road and driver samples of a step into its inputs.csv row, in step order. The
+// producers run at most a window ahead, so what waits here stays small; a step that one topic
+// skipped is dropped when the other has passed it (the topic's own record counts the gap).
+class InputsJoin {
+ public:
+  static constexpr std::size_t kMaxPending = 8192;
+
+  void Road(const msg::RoadSample& s) { Put(&roads_, s.header().step(), s); }
+  void Driver(const msg::DriverCommand& s) { Put(&drivers_, s.header().step(), s); }
+
+  /// Writes every row that is ready; false with `error` when a write fails.
+  bool Flush(const node::ExchangeGrid& grid, Files* files, std::string* error) {
+    while (!roads_.empty() && !drivers_.empty()) {
+      const std::uint64_t r = roads_.begin()->first;
+      const std::uint64_t d = drivers_.begin()->first;
+      if (r < d) {
+        roads_.erase(roads_.begin());  // the driver skipped step r
+      } else if (d < r) {
+        drivers_.erase(drivers_.begin());
+      } else {
+        if (!written_ || r > last_) {
+          const monitor::InputsRow row =
+              ToInputsRow(roads_.begin()->second, drivers_.begin()->second, grid.Time(r));
+          if (!files->WriteInputsRow(row, error)) return false;
+          written_ = true;
+          last_ = r;
+        }
+        roads_.erase(roads_.begin());
+        drivers_.erase(drivers_.begin());
+      }
+    }
+    return true;
+  }
+
+ private:
+  template <class S>
+  void Put(std::map<std::uint64_t, S>* pending, std::uint64_t step, const S& s) {
+    pending->emplace(step, s);
+    if (pending->size() > kMaxPending) pending->erase(pending->begin());
+  }
+  std::map<std::uint64_t, msg::RoadSample> roads_;
+  std::map<std::uint64_t, msg::DriverCommand> drivers_;
+  bool written_ = false;
+  std::uint64_t last_ = 0;
+};
+
+// ---- the live view ----
+
+class LiveView {
+ public:
+  LiveView(const MonitorRun& run)
+      : quiet_(run.quiet),
+        fd_(run.view_fd),
+        tty_(::isatty(run.view_fd) == 1),
+        duration_s_(run.duration_s),
+        step_s_(static_cast<double>(run.grid.exchange_step_ns) * 1e-9) {}
+
+  void Update(std::uint64_t step, const monitor::TraceValues& row, const std::string& late,
+              bool final_line) {
+    if (quiet_) return;
+    const auto now = Clock::now();
+    const auto period = tty_ ? std::chrono::milliseconds(100) : std::chrono::milliseconds(1000);
+    if (!started_) {
+      started_ = true;
+      last_ = now;
+      last_step_ = step;
+      return;
+    }
+    if (!final_line && now - last_ < period) return;
+    const double wall = std::chrono::duration<double>(now - last_).count();
+    const double steps_per_s = wall > 0.0 ? static_cast<double>(step - last_step_) / wall : 0.0;
+    constexpr double kDeg = 180.0 / std::numbers::pi;
+    // Trace columns (Appendix B): phi 4, theta 5, psi 6, ay 25.
+    monitor::LiveFigures f;
+    f.t_s = static_cast<double>(step) * step_s_;
+    f.duration_s = duration_s_;
+    f.steps_per_s = steps_per_s;
+    f.realtime_factor = steps_per_s * step_s_;
+    f.roll_deg = row[4] * kDeg;
+    f.pitch_deg = row[5] * kDeg;
+    f.yaw_deg = row[6] * kDeg;
+    f.ay_m_per_s2 = row[25];
+    f.late = late;
+    const std::string line = monitor::LiveLine(f);
+    if (tty_) {
+      ::dprintf(fd_, "\r%s\x1b[K%s", line.c_str(), final_line ? "\n" : "");
+    } else {
+      ::dprintf(fd_, "roadrig monitor: %s\n", line.c_str());
+    }
+    last_ = now;
+    last_step_ = step;
+  }
+
+ private:
+  bool quiet_;
+  int fd_;
+  bool tty_;
+  double duration_s_;
+  double step_s_;
+  bool started_ = false;
+  Clock::time_point last_;
+  std::uint64_t last_step_ = 0;
+};
+
+// A producer is late when the plant waits for it: nothing of the step after the newest state
+// has arrived for half a second.
+std::string LatePeers(const Topic& state, const Topic& road, const Topic& driver) {
+  std::string late;
+  for (const Topic* t : {&road, &driver}) {
+    const bool behind = !t->seen || (state.seen && t->newest <= state.newest);
+    const double quiet_s = std::chrono::duration<double>(Clock::now() - t->last_arrival).count();
+    if (behind && quiet_s > 0.5) {
+      char text[64];
+      std::snprintf(text, sizeof text, "%s%s late %.1f s", late.empty() ? "" : ", ", t->name,
+                    quiet_s);
+      late += text;
+    }
+  }
+  return late;
+}
+
 }  // namespace
 
 int RunMonitorNode(const node::NodeOptions& options, const MonitorRun& run) {
@@ -55,70 +282,173 @@ int RunMonitorNode(const node::NodeOptions& options, const MonitorRun& run) {
   std::string error;
   auto bus = node::JoinBus(options, "roadrig monitor", &error);
   if (!bus) return Fail(error);
-  auto control = node::Control::Create(bus.get(), msg::kRoleMonitor, run.parameter_hash,
-                                       run.grid.steps, run.grid.exchange_step_ns,
-                                       msg::kReadsState | msg::kReadsMetrics, &error);
+  auto control = node::Control::Create(
+      bus.get(), msg::kRoleMonitor, run.parameter_hash, run.grid.steps, run.grid.exchange_step_ns,
+      msg::kReadsState | msg::kReadsRoad | msg::kReadsDriver | msg::kReadsMetrics, &error);
   auto states = transport::Reader<msg::VehicleState>::Create(bus.get(), &error);
+  auto roads = transport::Reader<msg::RoadSample>::Create(bus.get(), &error);
+  auto drivers = transport::Reader<msg::DriverCommand>::Create(bus.get(), &error);
   auto metrics = transport::Reader<msg::RunMetrics>::Create(bus.get(), &error);
   auto statuses = transport::Reader<msg::ProcessStatus>::Create(bus.get(), &error);
   auto status =
       node::StatusReporter::Create(bus.get(), msg::kRoleMonitor, run.grid.exchange_step_ns, &error);
-  if (!control || !states || !metrics || !statuses || !status) return Fail(error);
+  if (!control || !states || !roads || !drivers || !metrics || !statuses || !status) {
+    return Fail(error);
+  }
   Statuses heard;
-  monitor::TraceWriter trace;
-  if (!trace.Open(run.trace_path, /*flush_rows=*/true, &error)) return Fail(error);
+  Files files(run.out_dir);
   control->Announce(node::kReady);
   status->Set(node::kStatusReady);
   const auto barrier = std::chrono::milliseconds(std::llround(options.barrier_timeout_s * 1000));
   if (!control->WaitFor({msg::kRolePlant}, node::kStart, barrier, &error)) return Fail(error);
   status->Set(node::kStatusRunning);
 
-  // Every step's state, in order; rows at the output interval.
-  std::uint64_t expected = 0;
-  std::uint64_t gaps = 0;
-  const auto timeout = std::chrono::duration<double>(options.peer_timeout_s);
-  auto last_progress = std::chrono::steady_clock::now();
-  while (expected <= run.grid.steps) {
-    msg::VehicleState s;
-    if (!states->Take(&s, std::chrono::milliseconds(100))) {
-      if (node::StopRequested())
-        return Fail("stopped; the trace up to here is in " + run.trace_path);
-      std::string control_error;
-      if (!control->Pump(std::chrono::milliseconds(0), &control_error)) return Fail(control_error);
-      Hear(statuses.get(), options.run_id, &heard);
-      if (std::chrono::steady_clock::now() - last_progress > timeout) {
-        return Fail("no state for step " + std::to_string(expected) + " within " +
-                    std::to_string(options.peer_timeout_s) + " s; the trace up to there is in " +
-                    run.trace_path);
-      }
-      continue;
+  const std::uint64_t last_step = run.grid.steps;
+  Topic state("state");
+  Topic road("road");
+  Topic driver("driver");
+  InputsJoin join;
+  LiveView view(run);
+  monitor::TraceValues row{};
+  const auto failed = [&](const std::string& what) {
+    std::string close_error;
+    files.Close(&close_error);  // what was written stays a valid prefix
+    status->Set(node::kStatusFailed);
+    return Fail(what + (files.trace_name().empty()
+                            ? ""
+                            : "; the trace up to here is in " + files.trace_path()));
+  };
+  // Road and driver samples: taken as they come, between the states, many at a time.
+  const auto on_road = [&](const msg::RoadSample& r, std::chrono::nanoseconds latency) {
+    if (msg::RunId(r.header()) != options.run_id) return;
+    if (road.Note(r.header().step(), latency) != monitor::StepStream::Kind::kDuplicate) {
+      join.Road(r);
     }
-    last_progress = std::chrono::steady_clock::now();
+  };
+  const auto on_driver = [&](const msg::DriverCommand& d, std::chrono::nanoseconds latency) {
+    if (msg::RunId(d.header()) != options.run_id) return;
+    if (driver.Note(d.header().step(), latency) != monitor::StepStream::Kind::kDuplicate) {
+      join.Driver(d);
+    }
+  };
+  constexpr int kBatch = 256;
+  const auto take_inputs = [&]() {
+    while (roads->TakeAll(on_road, kBatch) == kBatch) {
+    }
+    while (drivers->TakeAll(on_driver, kBatch) == kBatch) {
+    }
+    return join.Flush(run.grid, &files, &error);
+  };
+  // Every step's state; trace rows at the output interval, in order.
+  bool write_failed = false;
+  const auto on_state = [&](const msg::VehicleState& s, std::chrono::nanoseconds latency) {
+    if (msg::RunId(s.header()) != options.run_id || write_failed) return;
     status->BeginStep();
     const std::uint64_t k = s.header().step();
-    if (k != expected) gaps += k > expected ? k - expected : 1;
-    expected = k + 1;
-    if (static_cast<long long>(k) % run.exchange_steps_per_row == 0) {
-      if (!trace.Write(ToTraceValues(s, run.grid.Time(k)))) return Fail("cannot write the trace");
+    const monitor::StepStream::Kind kind = state.Note(k, latency);
+    // Only a new newest step goes into the trace: a duplicate or a late one cannot be put back in
+    // order in a file written as the run goes (the record counts them).
+    if (kind == monitor::StepStream::Kind::kInOrder ||
+        kind == monitor::StepStream::Kind::kAfterGap) {
+      row = ToTraceValues(s, run.grid.Time(k));
+      if (static_cast<long long>(k) % run.exchange_steps_per_row == 0 &&
+          !files.WriteTraceRow(k, row, &error)) {
+        write_failed = true;
+        return;
+      }
+      view.Update(k, row, LatePeers(state, road, driver), false);
     }
     status->EndStep(k + 1);
+  };
+
+  const auto timeout = std::chrono::duration<double>(options.peer_timeout_s);
+  auto last_progress = Clock::now();
+  while (!state.Reached(last_step)) {
+    if (!take_inputs()) return failed(error);
+    if (states->TakeAll(on_state) > 0) {
+      if (write_failed) return failed(error);
+      last_progress = Clock::now();
+      // A short nap lets the next samples gather, so that one wake-up takes many: waking for
+      // every state cost the recorder more than the plant's whole step (measured: 3 wake-ups of
+      // ~40 us per exchange step made the monitor the bottleneck of the run). The DDS history
+      // holds what arrives meanwhile; this is a sleep, not a poll of the topics.
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      continue;
+    }
+    // Nothing there: block on the state topic's WaitSet a little at a time, looking at the rest
+    // in between.
+    msg::VehicleState s;
+    std::chrono::nanoseconds latency{};
+    if (states->Take(&s, std::chrono::milliseconds(100), &latency)) {
+      on_state(s, latency);
+      if (write_failed) return failed(error);
+      last_progress = Clock::now();
+      continue;
+    }
+    if (node::StopRequested()) return failed("stopped");
+    std::string control_error;
+    if (!control->Pump(std::chrono::milliseconds(0), &control_error)) {
+      return failed(control_error);
+    }
+    Hear(statuses.get(), options.run_id, &heard);
+    view.Update(state.newest, row, LatePeers(state, road, driver), false);
+    if (Clock::now() - last_progress > timeout) {
+      return failed("no state for step " + std::to_string(state.seen ? state.newest + 1 : 0) +
+                    " within " + std::to_string(options.peer_timeout_s) + " s");
+    }
   }
-  if (!trace.Close(&error)) return Fail(error);
+  // The inputs of the last steps may still be on their way to this reader: wait for them on
+  // the WaitSet of the one behind.
+  const auto inputs_deadline = Clock::now() + timeout;
+  while (!(road.Reached(last_step) && driver.Reached(last_step)) &&
+         Clock::now() < inputs_deadline && !node::StopRequested()) {
+    if (!take_inputs()) return failed(error);
+    std::chrono::nanoseconds latency{};
+    if (!road.Reached(last_step)) {
+      msg::RoadSample r;
+      if (roads->Take(&r, std::chrono::milliseconds(100), &latency)) on_road(r, latency);
+    } else if (!driver.Reached(last_step)) {
+      msg::DriverCommand d;
+      if (drivers->Take(&d, std::chrono::milliseconds(100), &latency)) on_driver(d, latency);
+    }
+  }
+  if (!take_inputs()) return failed(error);
+  view.Update(state.newest, row, "", true);
+  for (Topic* t : {&state, &road, &driver}) t->stream.Finish(last_step);
+  if (!files.Close(&error)) return failed(error);
+
   msg::RunMetrics m;
   bool have_metrics = false;
-  const auto metrics_deadline = std::chrono::steady_clock::now() + timeout;
-  while (!have_metrics && std::chrono::steady_clock::now() < metrics_deadline) {
+  const auto metrics_deadline = Clock::now() + timeout;
+  while (!have_metrics && Clock::now() < metrics_deadline) {
     have_metrics = metrics->Take(&m, std::chrono::milliseconds(100));
   }
-  if (!have_metrics) return Fail("the plant's metrics did not arrive");
-  if (!run.summary(m, run.sha256_of_file(run.trace_path))) return Fail("cannot write the summary");
-  if (!control->WaitFor({msg::kRolePlant}, node::kEnd, barrier, &error)) return Fail(error);
+  if (!have_metrics) return failed("the plant's metrics did not arrive");
+  const bool complete =
+      state.stream.complete() && road.stream.complete() && driver.stream.complete();
+  // The recording: where this monitor joined, its files, and per topic what arrived.
+  std::uint64_t joined_at = 0;
+  if (!files.trace_name().empty() && files.trace_name() != "trace.csv") {
+    joined_at = std::stoull(files.trace_name().substr(std::string("trace.from").size()));
+  }
+  const std::string recording = std::string("{\"complete\": ") + (complete ? "true" : "false") +
+                                ", \"joined_at_step\": " + std::to_string(joined_at) +
+                                ", \"trace_file\": " + JsonString(files.trace_name()) +
+                                ", \"inputs_file\": " + JsonString(files.inputs_name()) +
+                                ", \"topics\": {\"state\": " + TopicJson(state) +
+                                ", \"road\": " + TopicJson(road) +
+                                ", \"driver\": " + TopicJson(driver) + "}}";
+  if (!run.summary(m, files.trace_name().empty() ? "" : run.sha256_of_file(files.trace_path()),
+                   recording)) {
+    return failed("cannot write the summary");
+  }
+  if (!control->WaitFor({msg::kRolePlant}, node::kEnd, barrier, &error)) return failed(error);
   // The plant said done before its end; the producers said it after their last sample. A short
   // wait for whatever is still on its way, then the file (what was heard, named by role).
-  status->Set(gaps == 0 ? node::kStatusDone : node::kStatusFailed, expected);
-  const auto status_deadline = std::chrono::steady_clock::now() + std::chrono::seconds(2);
+  status->Set(complete ? node::kStatusDone : node::kStatusFailed, state.stream.samples());
+  const auto status_deadline = Clock::now() + std::chrono::seconds(2);
   Hear(statuses.get(), options.run_id, &heard);
-  while (std::chrono::steady_clock::now() < status_deadline) {
+  while (Clock::now() < status_deadline) {
     bool all_ended = heard.size() >= 4;
     for (const auto& [role, s] : heard) all_ended = all_ended && s.state() >= node::kStatusDone;
     if (all_ended) break;
@@ -128,9 +458,21 @@ int RunMonitorNode(const node::NodeOptions& options, const MonitorRun& run) {
       heard[s.header().source_id()] = s;
     }
   }
-  if (!WriteStatuses(run.status_path, heard)) return Fail("cannot write " + run.status_path);
-  if (gaps != 0) return Fail(std::to_string(gaps) + " state steps missing or out of order");
-  std::printf("roadrig monitor: %s\n", run.trace_path.c_str());
+  const std::string status_path = run.out_dir + "/status.json";
+  if (!WriteStatuses(status_path, heard)) return Fail("cannot write " + status_path);
+  if (!complete) {
+    std::string what;
+    for (const Topic* t : {&state, &road, &driver}) {
+      if (t->stream.complete()) continue;
+      what += std::string(what.empty() ? "" : "; ") + t->name + ": " +
+              std::to_string(t->stream.missing()) + " steps missing, " +
+              std::to_string(t->stream.duplicates()) + " duplicates, " +
+              std::to_string(t->stream.out_of_order()) + " out of order" +
+              (t->stream.notes().empty() ? "" : " (first: " + t->stream.notes()[0] + ")");
+    }
+    return Fail("the recording is incomplete: " + what + "; see " + run.out_dir + "/summary.json");
+  }
+  std::printf("roadrig monitor: %s\n", files.trace_path().c_str());
   return 0;
 }
 

@@ -1,6 +1,13 @@
 #pragma once
-// The monitor process (`roadrig monitor`): records the state topic into trace.csv (the one
-// trace writer of `roadrig run`, flushed row by row) and, at the end, the plant's metrics.
+// The monitor process (`roadrig monitor`): records every step-numbered topic of a run and checks
+// that it is complete (every step of 0..N once and in order, per topic), writes trace.csv from
+// the state topic (the one trace writer of `roadrig run`, flushed row by row) and inputs.csv from
+// the road and driver topics as the run goes, shows the run live, and at the end writes
+// summary.json (the plant's metrics plus a "recording" section) and status.json.
+//
+// A monitor that joins late (or is restarted) records from where it joined into part files,
+// trace.from<K>.csv and inputs.from<K>.csv, and counts the steps before K as a gap: a run with
+// any gap, duplicate or reordering is incomplete and the monitor exits 1.
 
 #include <functional>
 #include <string>
@@ -15,12 +22,18 @@ struct MonitorRun {
   node::ExchangeGrid grid;
   std::string parameter_hash;
   long long exchange_steps_per_row = 1;  ///< output interval / exchange step
-  std::string trace_path;
-  /// Where the last status of every process goes (status.json beside the trace).
-  std::string status_path;
-  /// Writes the summary from the plant's metrics and the trace's SHA-256; false on failure.
-  std::function<bool(const msg::RunMetrics& metrics, const std::string& trace_sha256)> summary;
+  double duration_s = 0.0;
+  std::string out_dir;
+  /// Writes summary.json from the plant's metrics, the trace's SHA-256 and the recording
+  /// section (a JSON object); false on failure.
+  std::function<bool(const msg::RunMetrics& metrics, const std::string& trace_sha256,
+                     const std::string& recording_json)>
+      summary;
   std::function<std::string(const std::string& path)> sha256_of_file;
+  /// The live view: off with `quiet`; else to `view_fd`, redrawn in place at most 10 times a
+  /// second when it is a terminal, a plain line every second when it is not.
+  bool quiet = false;
+  int view_fd = 2;
 };
 
 /// Runs the monitor process. Exit codes: 0 done and complete, 1 failed or incomplete.

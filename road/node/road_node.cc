@@ -37,6 +37,12 @@ int RunRoadNode(const node::NodeOptions& options, const node::ExchangeGrid& grid
   status->Set(node::kStatusReady);
   const auto barrier = std::chrono::milliseconds(std::llround(options.barrier_timeout_s * 1000));
   if (!control->WaitFor({msg::kRolePlant}, node::kStart, barrier, &error)) return failed(error);
+  // Every reader of the road topic heard so far (the plant, a monitor) matched before step 0, so
+  // that none misses the first samples.
+  if (!node::AwaitReaders(control.get(), writer.get(), msg::kReadsRoad, options.monitor_required,
+                          barrier, &error)) {
+    return failed(error);
+  }
   status->Set(node::kStatusRunning);
   for (std::uint64_t k = 0; k <= grid.steps; ++k) {
     if (!pacer->Allow(k, writer.get(), options.peer_timeout_s, &error)) return failed(error);

@@ -14,9 +14,17 @@ trap cleanup EXIT
 RUN="t$$"
 QOS="$SRC/deploy/qos/local.xml"
 fail() { echo "FAIL: $*" >&2; for f in "$WORK"/logs/*.log "$WORK"/*.log; do [ -f "$f" ] && { echo "--- $f"; tail -n 5 "$f"; }; done; exit 1; }
-same() {  # same DIR_A DIR_B: trace.csv and summary.json identical
+same() {  # same INPROC DIST: trace.csv and inputs.csv identical, summary.json too but for the
+          # monitor's "recording" section, which must say the recording is complete
   cmp "$1/trace.csv" "$2/trace.csv" || fail "trace.csv differs ($1 vs $2)"
-  cmp "$1/summary.json" "$2/summary.json" || fail "summary.json differs ($1 vs $2)"
+  cmp "$1/inputs.csv" "$2/inputs.csv" || fail "inputs.csv differs ($1 vs $2)"
+  python3 - "$1/summary.json" "$2/summary.json" <<'PY' || fail "summary.json differs ($1 vs $2)"
+import sys
+a, b = (open(p).read().splitlines(keepends=True) for p in sys.argv[1:3])
+rec = [l for l in b if l.startswith('  "recording": ')]
+assert len(rec) == 1 and '"complete": true' in rec[0], rec
+assert a == [l for l in b if l not in rec], "the rest of summary.json differs"
+PY
 }
 node() {  # node ROLE [ARGS...] &: one process in the background, its log in WORK
   local role=$1; shift
