@@ -18,10 +18,11 @@ StepStream::Kind StepStream::Feed(std::uint64_t step) {
     return Kind::kInOrder;
   }
   if (step > next_) {
-    ++gaps_;
     missing_ += step - next_;
-    Note(Steps(next_, step - 1) + " missing");
-    if (open_.size() == kMaxOpenRanges) open_.erase(open_.begin());
+    if (open_.size() == kMaxOpenRanges) {
+      open_.erase(open_.begin());
+      ++given_up_;
+    }
     open_.push_back({next_, step - 1});
     next_ = step + 1;
     return Kind::kAfterGap;
@@ -52,17 +53,36 @@ bool StepStream::TakeFromMissing(std::uint64_t step) {
     const Range tail{step + 1, it->last};
     it->last = step - 1;
     open_.insert(it + 1, tail);
-    if (open_.size() > kMaxOpenRanges) open_.erase(open_.begin());
+    if (open_.size() > kMaxOpenRanges) {
+      open_.erase(open_.begin());
+      ++given_up_;
+    }
   }
   return true;
 }
 
 void StepStream::Finish(std::uint64_t last) {
-  if (next_ > last) return;
-  ++gaps_;
-  missing_ += last + 1 - next_;
-  Note(Steps(next_, last) + " missing (the end)");
-  next_ = last + 1;
+  if (next_ <= last) {
+    missing_ += last + 1 - next_;
+    if (open_.size() == kMaxOpenRanges) {
+      open_.erase(open_.begin());
+      ++given_up_;
+    }
+    open_.push_back({next_, last});
+    next_ = last + 1;
+  }
+  // The runs still missing lead the notes, then the events.
+  std::vector<std::string> notes;
+  if (given_up_ > 0) notes.push_back(std::to_string(given_up_) + " earlier runs of steps missing");
+  for (const Range& r : open_) {
+    if (notes.size() == kMaxNotes) break;
+    notes.push_back(Steps(r.first, r.last) + " missing");
+  }
+  for (std::string& n : notes_) {
+    if (notes.size() == kMaxNotes) break;
+    notes.push_back(std::move(n));
+  }
+  notes_ = std::move(notes);
 }
 
 void StepStream::Note(std::string text) {

@@ -30,13 +30,14 @@ class StepStream {
   std::uint64_t samples() const { return samples_; }
   /// Steps missing (each counted once; a missing step that arrived late is not missing).
   std::uint64_t missing() const { return missing_; }
-  /// Gap events: runs of consecutive missing steps.
-  std::uint64_t gaps() const { return gaps_; }
+  /// Runs of consecutive steps missing (a run filled by late samples is no longer a gap).
+  std::uint64_t gaps() const { return open_.size() + given_up_; }
   std::uint64_t duplicates() const { return duplicates_; }
   std::uint64_t out_of_order() const { return out_of_order_; }
   bool complete() const { return missing_ == 0 && duplicates_ == 0 && out_of_order_ == 0; }
-  /// The first kMaxNotes events, e.g. "steps 100-149 missing", "step 7 twice",
-  /// "step 120 after step 150".
+  /// After Finish, the first kMaxNotes problems: the runs still missing ("steps 100-149
+  /// missing"), then duplicates and late samples as they came ("step 7 twice", "step 120 after
+  /// step 150").
   const std::vector<std::string>& notes() const { return notes_; }
 
  private:
@@ -50,7 +51,7 @@ class StepStream {
   std::uint64_t next_ = 0;  // the next step in order
   std::uint64_t samples_ = 0;
   std::uint64_t missing_ = 0;
-  std::uint64_t gaps_ = 0;
+  std::uint64_t given_up_ = 0;  // missing runs dropped from open_ by its bound
   std::uint64_t duplicates_ = 0;
   std::uint64_t out_of_order_ = 0;
   std::vector<Range> open_;  // steps still missing, in increasing order

@@ -6,11 +6,16 @@ add_executable(foreign_road foreign_road.cc)
 target_include_directories(foreign_road PRIVATE ${ROADRIG_SOURCE_ROOT})
 target_link_libraries(foreign_road PRIVATE roadrig_road_node roadrig_runner)
 
+# A run as the monitor sees it, with a fault injected into the state topic.
+add_executable(fake_run fake_run.cc)
+target_include_directories(fake_run PRIVATE ${ROADRIG_SOURCE_ROOT})
+target_link_libraries(fake_run PRIVATE roadrig_transport roadrig_runner)
+
 function(distributed_test name domain mode scenario)
   add_test(NAME distributed.${name}
            COMMAND ${DIST} $<TARGET_FILE:roadrig> ${ROADRIG_SOURCE_ROOT}
                    ${CMAKE_CURRENT_BINARY_DIR}/${name} ${domain} ${mode} ${scenario}
-                   $<TARGET_FILE:foreign_road>)
+                   $<TARGET_FILE:foreign_road> $<TARGET_FILE:fake_run>)
   set_tests_properties(distributed.${name} PROPERTIES TIMEOUT 300)
 endfunction()
 # The four scenarios of the issue, each launched plainly, over one transport only (shared memory,
@@ -38,7 +43,15 @@ distributed_test(two_runs_one_domain 191 two_runs ${SC}/paper/step.yaml)
 distributed_test(different_hash_refused 192 hash ${SC}/paper/step.yaml)
 distributed_test(driver_killed 193 kill_driver ${SC}/paper/random_C.yaml)
 distributed_test(foreign_road_followed 194 foreign_road ${SC}/paper/step.yaml)
+# The monitor: completeness against injected faults, SIGKILL mid-run, a late join, replay.
+distributed_test(monitor_complete 195 fake_clean ${SC}/paper/step.yaml)
+distributed_test(monitor_gap 196 fake_gap ${SC}/paper/step.yaml)
+distributed_test(monitor_duplicate 197 fake_duplicate ${SC}/paper/step.yaml)
+distributed_test(monitor_reorder 198 fake_reorder ${SC}/paper/step.yaml)
+distributed_test(monitor_killed 199 monitor_killed ${SC}/paper/random_C.yaml)
+distributed_test(monitor_late_join 200 late_monitor ${SC}/paper/step.yaml)
+distributed_test(replay_distributed_recording 201 replay ${SC}/paper/step.yaml)
 # Timing-sensitive or machine-loading tests run alone: the CPU hog would starve a test running
 # beside it, and the kill test measures how fast a vanished peer is noticed.
 set_tests_properties(${hogs} distributed.driver_killed distributed.two_runs_one_domain
-                     PROPERTIES RUN_SERIAL TRUE)
+                     distributed.monitor_late_join PROPERTIES RUN_SERIAL TRUE)

@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # Distributed runs with real processes over real Fast DDS, compared with `roadrig run`.
-# usage: distributed_test.sh BIN SOURCE_DIR WORK DOMAIN MODE SCENARIO [FOREIGN_ROAD]
+# usage: distributed_test.sh BIN SOURCE_DIR WORK DOMAIN MODE SCENARIO [FOREIGN_ROAD [FAKE_RUN]]
 # Every process this script starts is stopped by it (trap), each call has its own domain id and
 # run ids, so that tests can run in parallel.
 set -euo pipefail
-BIN=$1 SRC=$2 WORK=$3 DOMAIN=$4 MODE=$5 SCENARIO=$6 FOREIGN=${7:-}
+BIN=$1 SRC=$2 WORK=$3 DOMAIN=$4 MODE=$5 SCENARIO=$6 FOREIGN=${7:-} FAKE=${8:-}
 export SKIP_DEFAULT_XML=1
 rm -rf "$WORK"
 mkdir -p "$WORK"
@@ -34,6 +34,7 @@ node() {  # node ROLE [ARGS...] &: one process in the background, its log in WOR
 }
 
 "$BIN" run "$SCENARIO" --out "$WORK/inproc" --quiet > /dev/null
+shm_before=$(ls /dev/shm 2>/dev/null | sort)  # for the kill tests' clean-up
 case "$MODE" in
   launch)
     "$BIN" launch "$SCENARIO" --out "$WORK/dist" --domain "$DOMAIN" --run-id "$RUN" > "$WORK/launch.log" \
@@ -104,7 +105,6 @@ PY
   kill_driver)
     # The driver killed mid-run: the plant names it within 1 s, every process exits, and the trace
     # written so far is a valid prefix of the in-process one.
-    shm_before=$(ls /dev/shm 2>/dev/null | sort)
     node plant; node road; node driver; node monitor --out "$WORK/dist"
     driver=${pids[2]}
     for i in $(seq 1 100); do  # until the run is under way (rows in the trace)
@@ -139,6 +139,112 @@ PY
     for f in $(comm -13 <(echo "$shm_before") <(ls /dev/shm 2>/dev/null | sort)); do
       grep -qs "/dev/shm/$f" /proc/[0-9]*/maps || rm -f "/dev/shm/$f"
     done ;;
+  fake_clean|fake_gap|fake_duplicate|fake_reorder)
+    # The monitor against a run whose state topic has a fault injected (tests/distributed/
+    # fake_run.cc): the fault counted and named in summary.json, the run marked incomplete.
+    fault=${MODE#fake_}
+    node monitor --out "$WORK/dist"
+    "$FAKE" "$SCENARIO" "$DOMAIN" "$RUN" "$QOS" "$fault" > "$WORK/fake_run.log" 2>&1 \
+      || fail "the fake run failed"
+    if wait "${pids[0]}"; then code=0; else code=$?; fi
+    pids=()
+    python3 - "$WORK/dist/summary.json" "$fault" "$code" <<'PY' || fail "the monitor's record of the $fault"
+import json, sys
+r = json.load(open(sys.argv[1]))["recording"]
+fault, code = sys.argv[2], int(sys.argv[3])
+st, road, driver = (r["topics"][t] for t in ("state", "road", "driver"))
+for t in (road, driver):  # the inputs are clean in every mode
+    assert t["gaps"] == t["duplicates"] == t["out_of_order"] == 0 and t["samples"] == 6001, t
+want = {"clean": (0, 0, 0, 0), "gap": (1, 5, 0, 0), "duplicate": (0, 0, 1, 0),
+        "reorder": (0, 0, 0, 1)}[fault]
+got = (st["gaps"], st["missing_steps"], st["duplicates"], st["out_of_order"])
+assert got == want, (fault, got, st)
+note = {"clean": None, "gap": "steps 100-104 missing", "duplicate": "step 200 twice",
+        "reorder": "step 300 after step 301"}[fault]  # a reordering leaves no gap
+assert st["problems"] == ([note] if note else []), st["problems"]
+assert r["complete"] == (fault == "clean"), r
+assert (code == 0) == (fault == "clean"), ("exit code", code)
+PY
+    if [ "$fault" != clean ]; then
+      grep -q "incomplete: state" "$WORK/monitor.log" || fail "the monitor's error does not name the topic"
+    fi ;;
+  monitor_killed)
+    # The monitor SIGKILLed mid-run: trace.csv and inputs.csv parse and are exact prefixes of the
+    # in-process ones (rows flushed as written).
+    node monitor --out "$WORK/dist"; node plant; node road; node driver
+    for i in $(seq 1 200); do
+      [ -f "$WORK/dist/trace.csv" ] && [ "$(wc -l < "$WORK/dist/trace.csv")" -gt 100 ] && break
+      sleep 0.05
+    done
+    kill -9 "${pids[0]}"
+    wait "${pids[0]}" 2>/dev/null || true
+    for p in "${pids[@]:1}"; do kill -9 "$p" 2>/dev/null || true; done
+    pids=()
+    for f in trace.csv inputs.csv; do
+      rows=$(wc -l < "$WORK/dist/$f")
+      [ "$rows" -gt 1 ] || fail "$f: nothing recorded before the kill"
+      [ "$(tail -c 1 "$WORK/dist/$f" | od -An -c | tr -d ' ')" = '\n' ] || fail "$f ends in a broken row"
+      head -n "$rows" "$WORK/inproc/$f" | cmp - "$WORK/dist/$f" || fail "$f is not a prefix of the full one"
+      echo "$f: $rows lines at the kill, a prefix of the full $(wc -l < "$WORK/inproc/$f")"
+    done
+    for f in $(comm -13 <(echo "$shm_before") <(ls /dev/shm 2>/dev/null | sort)); do
+      grep -qs "/dev/shm/$f" /proc/[0-9]*/maps || rm -f "/dev/shm/$f"
+    done ;;
+  late_monitor)
+    # A run that does not wait for its monitor (monitor: optional); the monitor joins late and
+    # records from where it joined into part files: each a contiguous slice of the in-process
+    # file, the steps before it a gap in summary.json, the recording incomplete.
+    LATE=(--set monitor=optional --set duration_s=30)
+    "$BIN" run "$SCENARIO" "${LATE[@]}" --out "$WORK/inproc" --quiet > /dev/null
+    node plant "${LATE[@]}"; node road "${LATE[@]}"; node driver "${LATE[@]}"
+    sleep 1  # the run under way without a monitor (30000 steps: about 3 s here)
+    node monitor "${LATE[@]}" --out "$WORK/dist"
+    for p in "${pids[@]:0:3}"; do wait "$p" || fail "a process of the run failed"; done
+    if wait "${pids[3]}"; then fail "the late monitor called its recording complete"; fi
+    pids=()
+    part=$(ls "$WORK/dist" | grep '^trace\.from[0-9]*\.csv$' || true)
+    [ -n "$part" ] || fail "no part file: $(ls "$WORK/dist")"
+    python3 - "$WORK" "$part" <<'PY' || fail "the part files"
+import json, sys
+work, part = sys.argv[1], sys.argv[2]
+joined = int(part[len("trace.from"):-len(".csv")])
+r = json.load(open(f"{work}/dist/summary.json"))["recording"]
+assert r["joined_at_step"] == joined and r["trace_file"] == part and not r["complete"], r
+assert r["topics"]["state"]["problems"][0].startswith("steps 0-"), r["topics"]["state"]
+for name in (part, r["inputs_file"]):
+    full = open(f"{work}/inproc/{name.split('.')[0]}.csv").read().splitlines()
+    got = open(f"{work}/dist/{name}").read().splitlines()
+    assert got[0] == full[0], "header"
+    start = full.index(got[1])
+    assert start > 1 and full[start:start + len(got) - 1] == got[1:], name
+    assert start + len(got) - 1 == len(full), f"{name} does not run to the end"
+print(f"joined at step {joined}: {part} and {r['inputs_file']} are slices of the full files")
+PY
+    ;;
+  replay)
+    # A distributed recording replayed in one process: identical; tampered, it fails at the step
+    # and column of the first difference.
+    "$BIN" launch "$SCENARIO" --out "$WORK/dist" --domain "$DOMAIN" --run-id "$RUN" --quiet \
+      > "$WORK/launch.log" || fail "launch failed"
+    "$BIN" replay "$WORK/dist" > "$WORK/replay.log" 2>&1 || fail "replay of an honest recording: $(cat "$WORK/replay.log")"
+    grep -q "identical" "$WORK/replay.log" || fail "replay did not say identical"
+    cp -r "$WORK/dist" "$WORK/tampered"
+    # delta of step 3005 nudged: the first trace row it reaches is that of step 3010 (rows every
+    # 10 exchange steps; the state at 3006 depends on the sample of 3005 already).
+    awk -F, -v OFS=, 'NR == 3007 { $11 = $11 + 1e-9 } { print }' "$WORK/dist/inputs.csv" \
+      > "$WORK/tampered/inputs.csv"
+    if "$BIN" replay "$WORK/tampered" > "$WORK/replay_tampered.log" 2>&1; then
+      fail "replay accepted a tampered inputs.csv"
+    fi
+    grep -q "differs at step 3010 (t = 3.01[0-9]* s), column" "$WORK/replay_tampered.log" \
+      || fail "replay named the wrong step: $(cat "$WORK/replay_tampered.log")"
+    cp "$WORK/dist/inputs.csv" "$WORK/tampered/inputs.csv"
+    sed -i '402s/^\([^,]*\),\([^,]*\),/\1,7,/' "$WORK/tampered/trace.csv"  # X of row 400
+    if "$BIN" replay "$WORK/tampered" > "$WORK/replay_tampered.log" 2>&1; then
+      fail "replay accepted a tampered trace.csv"
+    fi
+    grep -q "differs at step 4000 .*column X: recorded 7," "$WORK/replay_tampered.log" \
+      || fail "replay named the wrong cell: $(cat "$WORK/replay_tampered.log")" ;;
   foreign_road)
     # The road replaced by a publisher of another profile (a pit) that joins the same run: the
     # plant's trace follows the topic, row for row the in-process run with that road.

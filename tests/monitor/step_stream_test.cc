@@ -25,7 +25,7 @@ TEST(StepStream, GapDuplicateAndReorderingAreCountedAndNamed) {
   EXPECT_EQ(s.duplicates(), 1u);
   EXPECT_EQ(s.out_of_order(), 1u);
   ASSERT_EQ(s.notes().size(), 3u);
-  EXPECT_EQ(s.notes()[0], "steps 3-4 missing");
+  EXPECT_EQ(s.notes()[0], "step 3 missing");
   EXPECT_EQ(s.notes()[1], "step 6 twice");
   EXPECT_EQ(s.notes()[2], "step 4 after step 6");
 }
@@ -48,7 +48,7 @@ TEST(StepStream, AMissingEndIsAGap) {
   s.Finish(59);
   EXPECT_EQ(s.missing(), 10u);
   EXPECT_EQ(s.gaps(), 1u);
-  EXPECT_EQ(s.notes().back(), "steps 50-59 missing (the end)");
+  EXPECT_EQ(s.notes().back(), "steps 50-59 missing");
 }
 
 TEST(StepStream, ALateJoinerStartsWhereItJoined) {
@@ -62,10 +62,13 @@ TEST(StepStream, MemoryStaysBoundedUnderManyGaps) {
   StepStream s;
   for (std::uint64_t k = 0; k < 3 * StepStream::kMaxOpenRanges; ++k) s.Feed(2 * k);
   EXPECT_EQ(s.gaps(), 3 * StepStream::kMaxOpenRanges - 1);
-  EXPECT_EQ(s.notes().size(), StepStream::kMaxNotes);
   // The oldest missing step was given up: it counts as a duplicate now, a recent one as late.
   EXPECT_EQ(s.Feed(1), StepStream::Kind::kDuplicate);
   EXPECT_EQ(s.Feed(2 * (3 * StepStream::kMaxOpenRanges - 1) - 1), StepStream::Kind::kOutOfOrder);
+  s.Finish(2 * (3 * StepStream::kMaxOpenRanges - 1));
+  ASSERT_EQ(s.notes().size(), StepStream::kMaxNotes);
+  EXPECT_EQ(s.notes()[0],
+            std::to_string(2 * StepStream::kMaxOpenRanges - 1) + " earlier runs of steps missing");
 }
 
 }  // namespace

@@ -1,0 +1,96 @@
+// A run as a recorder sees it, from one test process: the plant's control protocol and its
+// state topic, the road and driver topics, and the metrics, with a fault injected into the
+// state topic's step sequence, so that the monitor's completeness check can be tested against
+// real DDS delivery. The values are zeros: the monitor checks steps, not physics.
+// usage: fake_run SCENARIO DOMAIN RUN_ID QOS MODE   (MODE: clean, gap, duplicate, reorder)
+
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "idl/header.h"
+#include "idl/node_common.h"
+#include "idl/transport.h"
+#include "runner/scenario.h"
+
+namespace {
+
+template <class T>
+bool Publish(roadrig::transport::Writer<T>* w, const T& sample) {
+  for (int tries = 0; tries < 100; ++tries) {  // each try blocks at most 100 ms (QoS)
+    if (w->Write(sample)) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace roadrig;
+  using namespace std::chrono_literals;
+  if (argc != 6) {
+    std::fprintf(stderr, "usage: fake_run SCENARIO DOMAIN RUN_ID QOS MODE\n");
+    return 2;
+  }
+  const runner::Scenario s = runner::LoadScenario(argv[1]);
+  const std::string mode = argv[5];
+  node::NodeOptions options;
+  options.domain_id = std::atoi(argv[2]);
+  options.run_id = argv[3];
+  options.qos_file = argv[4];
+  const auto steps = static_cast<std::uint64_t>(s.exchange_steps());
+  const std::int64_t step_ns = std::llround(s.exchange_step_s * 1e9);
+  std::string error;
+  auto bus = node::JoinBus(options, "fake run", &error);
+  if (!bus) return std::fprintf(stderr, "fake_run: %s\n", error.c_str()), 1;
+  auto control = node::Control::Create(bus.get(), msg::kRolePlant,
+                                       runner::Sha256Hex(runner::CanonicalJson(s.resolved)),
+                                       steps, step_ns, 0, &error);
+  auto state = transport::Writer<msg::VehicleState>::Create(bus.get(), &error);
+  auto road = transport::Writer<msg::RoadSample>::Create(bus.get(), &error);
+  auto driver = transport::Writer<msg::DriverCommand>::Create(bus.get(), &error);
+  auto metrics = transport::Writer<msg::RunMetrics>::Create(bus.get(), &error);
+  if (!control || !state || !road || !driver || !metrics) {
+    return std::fprintf(stderr, "fake_run: %s\n", error.c_str()), 1;
+  }
+  control->Announce(node::kReady);
+  if (!control->WaitFor({msg::kRoleMonitor}, node::kReady, 20s, &error) ||
+      !state->WaitForReaders(1, 20s) || !road->WaitForReaders(1, 20s) ||
+      !driver->WaitForReaders(1, 20s)) {
+    return std::fprintf(stderr, "fake_run: no monitor: %s\n", error.c_str()), 1;
+  }
+  control->Announce(node::kStart);
+  // The state topic's steps, with the fault of MODE.
+  std::vector<std::uint64_t> order;
+  for (std::uint64_t k = 0; k <= steps; ++k) {
+    if (mode == "gap" && k >= 100 && k < 105) continue;  // 5 steps missing
+    if (mode == "reorder" && k == 300) continue;         // 300 comes after 301
+    order.push_back(k);
+    if (mode == "duplicate" && k == 200) order.push_back(k);
+    if (mode == "reorder" && k == 301) order.push_back(300);
+  }
+  std::uint64_t next_input = 0;
+  for (const std::uint64_t k : order) {
+    for (; next_input <= k; ++next_input) {  // the inputs are complete, in order
+      msg::RoadSample r;
+      r.header(msg::MakeHeader(options.run_id, next_input, step_ns, msg::kRoleRoad));
+      msg::DriverCommand d;
+      d.header(msg::MakeHeader(options.run_id, next_input, step_ns, msg::kRoleDriver));
+      if (!Publish(road.get(), r) || !Publish(driver.get(), d)) return 1;
+    }
+    msg::VehicleState v;
+    v.header(msg::MakeHeader(options.run_id, k, step_ns, msg::kRolePlant));
+    if (!Publish(state.get(), v)) return 1;
+  }
+  msg::RunMetrics m;
+  m.header(msg::MakeHeader(options.run_id, steps, step_ns, msg::kRolePlant));
+  metrics->Write(m);
+  state->Flush(5s);
+  road->Flush(5s);
+  driver->Flush(5s);
+  metrics->Flush(5s);
+  control->Announce(node::kEnd);
+  control->Pump(500ms, &error);
+  return 0;
+}
