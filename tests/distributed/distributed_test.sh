@@ -40,6 +40,9 @@ case "$MODE" in
     "$BIN" launch "$SCENARIO" --out "$WORK/dist" --domain "$DOMAIN" --run-id "$RUN" > "$WORK/launch.log" \
       || fail "launch failed"
     same "$WORK/inproc" "$WORK/dist"
+    # The live view on launch's output, not a terminal here: plain lines, the last one at 100 %.
+    grep -q "^roadrig monitor: t .* 100%  .* steps/s .*x RT  roll .* ay .* m/s^2" "$WORK/launch.log" \
+      || fail "no live view lines in launch's output"
     # The status topic: every process reported done with every step of 0..N.
     n=$(sed -n 's/.* done, \([0-9]*\) exchange steps.*/\1/p' "$WORK/dist/logs/plant.log")
     [ -n "$n" ] || fail "the plant's log does not give its number of exchange steps"
@@ -226,6 +229,7 @@ PY
     # and column of the first difference.
     "$BIN" launch "$SCENARIO" --out "$WORK/dist" --domain "$DOMAIN" --run-id "$RUN" --quiet \
       > "$WORK/launch.log" || fail "launch failed"
+    grep -q "steps/s" "$WORK/launch.log" && fail "a live view in spite of --quiet"
     "$BIN" replay "$WORK/dist" > "$WORK/replay.log" 2>&1 || fail "replay of an honest recording: $(cat "$WORK/replay.log")"
     grep -q "identical" "$WORK/replay.log" || fail "replay did not say identical"
     cp -r "$WORK/dist" "$WORK/tampered"
