@@ -46,4 +46,10 @@ void RegisterNodeCommands(CLI::App& app, CommandRegistry* registry);
 /// `roadrig case NAME`: one of the paper's runs of MODEL.md 12.1, in process, with its metrics.
 void RegisterCaseCommand(CLI::App& app, CommandRegistry* registry);
 
+/// `roadrig plot DIR`: the figures of a run's trace.csv against time (PNG and SVG, gnuplot).
+void RegisterPlotCommand(CLI::App& app, CommandRegistry* registry);
+
+/// `roadrig report paper`: the paper's sweeps as figures, tables and verdicts (report.html).
+void RegisterReportCommand(CLI::App& app, CommandRegistry* registry);
+
 }  // namespace roadrig::cli

@@ -18,6 +18,8 @@ int main(int argc, char** argv) {
   roadrig::cli::RegisterSweepCommand(app, &registry);
   roadrig::cli::RegisterNodeCommands(app, &registry);
   roadrig::cli::RegisterCaseCommand(app, &registry);
+  roadrig::cli::RegisterPlotCommand(app, &registry);
+  roadrig::cli::RegisterReportCommand(app, &registry);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -7,3 +7,6 @@ target_link_libraries(roadrig_runner
 target_link_libraries(roadrig_runner PUBLIC roadrig_monitor_core)
 target_compile_definitions(roadrig_runner PRIVATE
   ROADRIG_VERSION="${PROJECT_VERSION}+${ROADRIG_GIT_VERSION}")
+# The paper report (report.h): figures, tables and the verdicts of MODEL.md 11.7, as text.
+add_library(roadrig_report STATIC report.cc)
+target_link_libraries(roadrig_report PUBLIC roadrig_runner)

@@ -24,7 +24,8 @@ struct PlotFigure {
   std::string y_label;
   std::string y2_label;  ///< empty: no right axis
   std::string x_expression;
-  bool equal_axes = false;  ///< one metre is as long on x as on y (the trajectory)
+  bool equal_axes = false;       ///< one metre is as long on x as on y (the trajectory)
+  double min_y_half_span = 0.0;  ///< > 0: the y axis reaches at least +-this, in its unit
   std::vector<PlotCurve> curves;
 };
 
@@ -38,16 +39,18 @@ bool ResolveColumns(const std::string& expression, const std::vector<std::string
 
 /// The figures of `roadrig plot`: roll, pitch, yaw (deg); yaw rate (deg/s) with the sideslip
 /// beta = atan2(v, V) (deg); a_y with a_z (m/s^2); the trajectory X-Y (equal scales); tyre loads
-/// Fz1..4 and lateral forces Fy1..4 (N); the inputs delta (deg) with u1..u4 (mm). `speed_mps` is
-/// the constant forward speed V; `run_label` goes into every title. An empty list with `missing`
-/// naming a column when the header lacks one that a figure needs.
-std::vector<PlotFigure> TraceFigures(const std::vector<std::string>& header, double speed_mps,
+/// Fz1..4 and lateral forces Fy1..4 (N); the inputs delta (deg) with u1..u4 (mm). The sideslip
+/// refers to the script variable V (TracePlotScript sets it). `run_label` goes into every title.
+/// An empty list with `missing` naming a column when the header lacks one that a figure needs.
+std::vector<PlotFigure> TraceFigures(const std::vector<std::string>& header,
                                      const std::string& run_label, std::string* missing);
 
 /// A gnuplot script that draws every figure from the CSV `data_path` (comma-separated, first
-/// line skipped as the header) into out_dir/NAME.png and out_dir/NAME.svg.
+/// line skipped as the header) into out_dir/NAME.png and out_dir/NAME.svg. `speed_mps` is the
+/// constant forward speed V of the run (m/s), `speed_source` says where it came from.
 std::string TracePlotScript(const std::vector<PlotFigure>& figures, const std::string& data_path,
-                            const std::string& out_dir);
+                            const std::string& out_dir, double speed_mps,
+                            const std::string& speed_source);
 
 /// The files TracePlotScript writes, in the order it writes them.
 std::vector<std::string> TracePlotFiles(const std::vector<PlotFigure>& figures,

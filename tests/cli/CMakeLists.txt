@@ -41,3 +41,15 @@ add_test(NAME cli.sweep_bad_shard_exits_2
          COMMAND ${CMAKE_COMMAND} -DBIN=${ROADRIG_BIN} -DEXPECT_CODE=2 "-DEXPECT_ERR=--shard"
                  -DARGS=sweep|${ROADRIG_SOURCE_ROOT}/scenarios/sweeps/paper.yaml|--shard|3/2
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+# roadrig plot and roadrig report: the figures decoded and read back (figure_check.py), the
+# verdicts recomputed from the tables. Python 3 with its standard library only.
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME cli.plot_draws_the_trace
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/plot_cli.py --bin ${ROADRIG_BIN}
+                 --work ${CMAKE_CURRENT_BINARY_DIR}/plot_cli
+                 --scenario ${ROADRIG_SOURCE_ROOT}/scenarios/paper/step.yaml
+                 --scenario ${ROADRIG_SOURCE_ROOT}/scenarios/paper/pit.yaml)
+add_test(NAME cli.report_paper_verdicts_follow_the_sweep
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/report_cli.py --bin ${ROADRIG_BIN}
+                 --work ${CMAKE_CURRENT_BINARY_DIR}/report_cli
+                 --sweep ${ROADRIG_SOURCE_ROOT}/scenarios/sweeps/paper.yaml)

@@ -1,0 +1,187 @@
+// `roadrig plot DIR [--out PLOTDIR]`: the figures of a run's trace.csv (PNG and SVG, gnuplot).
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cli/commands.h"
+#include "cli/gnuplot.h"
+#include "monitor/core/trace_plot.h"
+#include "monitor/core/trace_writer.h"
+#include "runner/run.h"
+#include "runner/scenario.h"
+
+namespace roadrig::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct PlotArgs {
+  std::string dir;
+  std::string out;
+  std::string scenario;
+};
+
+int BadInput(const std::string& message) {
+  std::fprintf(stderr, "roadrig: error: %s\n", message.c_str());
+  return kExitUsage;
+}
+
+// The forward speed V and where it came from.
+struct Speed {
+  double mps = 0.0;
+  std::string source;
+  std::string run_name;
+};
+
+// V from the run's own summary.json: the scenario as it was resolved for the run (overrides
+// included), which is what produced the trace. Only trusted when its trace_csv_sha256 is the
+// SHA-256 of this trace.csv: a summary left over from another run in the same folder would give
+// the wrong sideslip without any sign of it. nullopt with `why` when it cannot be used.
+std::optional<Speed> SpeedFromSummary(const std::string& summary_path,
+                                      const std::string& trace_path, std::string* why) {
+  if (!fs::exists(summary_path)) {
+    *why = summary_path + " does not exist";
+    return std::nullopt;
+  }
+  YAML::Node summary;
+  try {
+    summary = YAML::LoadFile(summary_path);
+  } catch (const YAML::Exception& e) {
+    *why = summary_path + " does not parse: " + e.what();
+    return std::nullopt;
+  }
+  const YAML::Node speed = summary["scenario"]["speed_mps"];
+  if (!speed || !speed.IsScalar()) {
+    *why = summary_path + " has no scenario.speed_mps";
+    return std::nullopt;
+  }
+  const YAML::Node sha = summary["trace_csv_sha256"];
+  if (!sha || sha.as<std::string>() != runner::Sha256OfFile(trace_path)) {
+    *why = summary_path +
+           (sha ? "'s trace_csv_sha256 is not the SHA-256 of "
+                : " records no trace_csv_sha256 to tie it to ") +
+           trace_path;
+    return std::nullopt;
+  }
+  Speed s;
+  try {
+    s.mps = speed.as<double>();
+  } catch (const YAML::Exception&) {
+    *why = summary_path + ": scenario.speed_mps is not a number";
+    return std::nullopt;
+  }
+  s.source = summary_path + " (scenario.speed_mps; its trace_csv_sha256 matches the trace)";
+  if (summary["name"]) s.run_name = summary["name"].as<std::string>();
+  return s;
+}
+
+// Reads the header and checks every row: gnuplot would take a short row's missing columns as
+// undefined and draw a figure with holes instead of failing. Returns the data row count, or -1
+// with `error` set.
+long long ReadTraceHeader(const std::string& path, std::vector<std::string>* header,
+                          std::string* error) {
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  if (!in || !std::getline(in, line)) {
+    *error = path + ": cannot read a header line";
+    return -1;
+  }
+  *header = monitor::SplitCsvHeader(line);
+  long long rows = 0;
+  for (long long number = 2; std::getline(in, line); ++number) {
+    if (line.empty()) continue;
+    const auto fields = static_cast<std::size_t>(std::count(line.begin(), line.end(), ',')) + 1;
+    if (fields != header->size()) {
+      *error = path + ": line " + std::to_string(number) + " has " + std::to_string(fields) +
+               " fields, the header " + std::to_string(header->size());
+      return -1;
+    }
+    ++rows;
+  }
+  return rows;
+}
+
+int Plot(const PlotArgs& args) {
+  const std::string trace_path = args.dir + "/trace.csv";
+  if (!fs::is_regular_file(trace_path)) return BadInput(trace_path + ": no such file");
+  std::vector<std::string> header;
+  std::string error;
+  const long long rows = ReadTraceHeader(trace_path, &header, &error);
+  if (rows < 0) return BadInput(error);
+  if (rows < 2) {
+    return BadInput(trace_path + ": " + std::to_string(rows) +
+                    " data rows; a figure against time needs at least 2");
+  }
+
+  // The columns first: a trace that cannot be drawn is refused whatever the speed.
+  std::string missing;
+  fs::path dir_path(args.dir);
+  if (!dir_path.has_filename()) dir_path = dir_path.parent_path();  // DIR/ names DIR
+  const std::string dir_name = dir_path.filename().string();
+  if (monitor::TraceFigures(header, "", &missing).empty()) {
+    return BadInput(trace_path + ": no column '" + missing + "' in the header");
+  }
+  std::optional<Speed> speed;
+  if (!args.scenario.empty()) {
+    const runner::Scenario scenario = runner::LoadScenario(args.scenario);
+    speed = Speed{scenario.speed_mps, args.scenario + " (speed_mps, as given by --scenario)",
+                  scenario.name};
+  } else {
+    std::string why;
+    speed = SpeedFromSummary(args.dir + "/summary.json", trace_path, &why);
+    if (!speed) {
+      return BadInput("the sideslip atan2(v, V) needs the forward speed V, and " + why +
+                      "; give the run's scenario with --scenario FILE");
+    }
+  }
+  const std::vector<monitor::PlotFigure> figures =
+      monitor::TraceFigures(header, speed->run_name.empty() ? dir_name : speed->run_name, &missing);
+
+  const std::string out = args.out.empty() ? args.dir + "/plots" : args.out;
+  fs::create_directories(out);
+  // Absolute paths in the script, so that it can be run again from anywhere to restyle a figure.
+  const std::string script_path = out + "/plots.gp";
+  {
+    std::ofstream script(script_path);
+    script << monitor::TracePlotScript(figures, fs::absolute(trace_path).string(),
+                                       fs::absolute(out).string(), speed->mps, speed->source);
+    if (!script) {
+      std::fprintf(stderr, "roadrig: failed: cannot write %s\n", script_path.c_str());
+      return kExitFailed;
+    }
+  }
+  std::printf("plot: V = %s m/s from %s\n", monitor::FormatDouble(speed->mps).c_str(),
+              speed->source.c_str());
+  const std::vector<std::string> files = monitor::TracePlotFiles(figures, out);
+  if (!RunGnuplot(script_path, &error) || !CheckFilesWritten(files, &error)) {
+    std::fprintf(stderr, "roadrig: failed: %s\n", error.c_str());
+    return kExitFailed;
+  }
+  for (const std::string& f : files) std::printf("wrote %s\n", f.c_str());
+  std::printf("gnuplot script: %s\n", script_path.c_str());
+  return kExitDone;
+}
+
+}  // namespace
+
+void RegisterPlotCommand(CLI::App& app, CommandRegistry* registry) {
+  auto args = std::make_shared<PlotArgs>();
+  CLI::App* sub = app.add_subcommand(
+      "plot", "Draw the figures of a run's trace.csv against time (PNG and SVG, with gnuplot)");
+  sub->add_option("dir", args->dir, "run folder holding trace.csv (and summary.json)")->required();
+  sub->add_option("--out", args->out, "folder of the figures (default DIR/plots)");
+  sub->add_option("--scenario", args->scenario,
+                  "the run's scenario file, for the speed V when DIR/summary.json cannot give it");
+  registry->Add(sub, [args] { return Plot(*args); });
+}
+
+}  // namespace roadrig::cli

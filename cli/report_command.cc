@@ -1,0 +1,162 @@
+// `roadrig report paper [--out DIR] [--jobs N]`: the sweeps of MODEL.md 12.2 run in process and
+// drawn as the paper's figures, with tables and the verdicts of MODEL.md 11.7 (runner/report.h).
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "cli/commands.h"
+#include "cli/gnuplot.h"
+#include "runner/report.h"
+#include "runner/run.h"
+#include "runner/scenario.h"
+#include "runner/sweep.h"
+
+namespace roadrig::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ReportArgs {
+  std::string name;
+  std::string out;
+  int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+};
+
+// The sweep file of the paper report: relative to the working directory when it exists there,
+// else in the source tree the binary was built from (as DefaultVehicleFile).
+std::string PaperSweepFile() {
+  const std::string relative = "scenarios/sweeps/paper.yaml";
+  if (fs::exists(relative)) return relative;
+  return std::string(ROADRIG_SOURCE_DIR) + "/" + relative;
+}
+
+bool WriteText(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  return static_cast<bool>(out);
+}
+
+double SecondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+int Report(const ReportArgs& args) {
+  if (args.jobs < 1) {
+    std::fprintf(stderr, "roadrig: error: --jobs must be >= 1\n");
+    return kExitUsage;
+  }
+  const auto start = std::chrono::steady_clock::now();
+  const std::string sweep_file = PaperSweepFile();
+  const runner::SweepFile sweep = runner::LoadSweep(sweep_file);
+  const std::vector<runner::SweepCase> cases = runner::EnumerateCases(sweep);
+
+  // The baseline of each scenario (the sweep's common overrides, none of its own): c_both is
+  // drawn as the scale of its dampers, and the report says which input mode the cases used.
+  std::map<std::string, runner::DampingBaseline> baselines;
+  std::string inputs;
+  for (const runner::SweepCase& c : cases) {
+    if (baselines.count(c.scenario) != 0) continue;
+    const runner::Scenario s = runner::LoadScenario(c.scenario_file, sweep.overrides);
+    baselines[c.scenario] = {s.vehicle.cf_n_s_per_m, s.vehicle.cr_n_s_per_m};
+    const std::string mode = s.closed_loop                             ? "closed_loop"
+                             : s.inputs == runner::InputMode::kSampled ? "sampled"
+                                                                       : "analytic";
+    if (inputs.find(mode) == std::string::npos) inputs += (inputs.empty() ? "" : ", ") + mode;
+  }
+
+  std::printf("report paper: %zu cases of %s on %d jobs\n", cases.size(), sweep_file.c_str(),
+              args.jobs);
+  std::fflush(stdout);
+  const auto sweep_start = std::chrono::steady_clock::now();
+  const std::vector<runner::CaseResult> results = runner::RunCases(cases, args.jobs);
+  const double sweep_s = SecondsSince(sweep_start);
+  int failed = 0;
+  for (const runner::CaseResult& r : results) {
+    if (r.ok) continue;
+    ++failed;
+    std::fprintf(stderr, "roadrig: case %s failed: %s\n", r.c.id.c_str(), r.error.c_str());
+  }
+  if (failed > 0) {
+    std::fprintf(stderr, "roadrig: failed: %d of %zu cases failed; no report written\n", failed,
+                 results.size());
+    return kExitFailed;
+  }
+
+  runner::PaperReport report;
+  try {
+    report = runner::BuildPaperReport(results, baselines);
+  } catch (const std::invalid_argument& e) {
+    // The sweep file ran but lacks what the paper's figures need (an edited paper.yaml).
+    std::fprintf(stderr, "roadrig: error: %s: %s\n", sweep_file.c_str(), e.what());
+    return kExitUsage;
+  }
+
+  const std::string out = args.out.empty() ? "results/report_paper" : args.out;
+  fs::create_directories(out);
+  const std::string abs_out = fs::absolute(out).string();
+  std::vector<std::pair<std::string, std::string>> texts = {
+      {out + "/results.csv", runner::ResultsCsv(results)},
+      {out + "/report.gp", runner::ReportGnuplotScript(report, abs_out)}};
+  for (const runner::Figure& f : report.figures) {
+    texts.emplace_back(out + "/" + f.id + ".csv", runner::FigureCsv(f));
+  }
+  for (const auto& [path, text] : texts) {
+    if (!WriteText(path, text)) {
+      std::fprintf(stderr, "roadrig: failed: cannot write %s\n", path.c_str());
+      return kExitFailed;
+    }
+  }
+  const auto plot_start = std::chrono::steady_clock::now();
+  std::string error;
+  if (!RunGnuplot(out + "/report.gp", &error) ||
+      !CheckFilesWritten(runner::ReportImages(report, out), &error)) {
+    std::fprintf(stderr, "roadrig: failed: %s\n", error.c_str());
+    return kExitFailed;
+  }
+  const double plot_s = SecondsSince(plot_start);
+  // The page last: a report.html on disk means that its figures are there too.
+  const runner::ReportContext context{sweep_file, inputs, runner::CodeVersion(), results.size()};
+  const std::string html_path = out + "/report.html";
+  if (!WriteText(html_path, runner::ReportHtml(report, context))) {
+    std::fprintf(stderr, "roadrig: failed: cannot write %s\n", html_path.c_str());
+    return kExitFailed;
+  }
+
+  int holding = 0;
+  for (const runner::ClaimVerdict& v : report.verdicts) {
+    holding += v.verdict.holds ? 1 : 0;
+    std::printf("%s %-4s %-7s %-31s %s\n", v.claim.id.c_str(), v.key.scenario.c_str(),
+                v.key.sweep.c_str(), v.key.metric.c_str(),
+                v.verdict.holds ? "holds" : "does not hold");
+  }
+  std::printf("%d of %zu series hold the paper's claimed trend\n", holding, report.verdicts.size());
+  std::printf("sweep %.3g s, gnuplot %.3g s, total %.3g s\n", sweep_s, plot_s, SecondsSince(start));
+  std::printf("wrote %s (%zu figures, their CSVs, results.csv)\n", html_path.c_str(),
+              report.figures.size());
+  return kExitDone;
+}
+
+}  // namespace
+
+void RegisterReportCommand(CLI::App& app, CommandRegistry* registry) {
+  auto args = std::make_shared<ReportArgs>();
+  CLI::App* sub = app.add_subcommand(
+      "report", "Run the paper's sweeps and write its figures with verdicts (report.html)");
+  sub->add_option("name", args->name, "the report: paper (MODEL.md 12.2 and 11.7)")
+      ->required()
+      ->check(CLI::IsMember({"paper"}));
+  sub->add_option("--out", args->out, "output folder (default results/report_paper)");
+  sub->add_option("--jobs", args->jobs, "threads for the sweep")->capture_default_str();
+  registry->Add(sub, [args] { return Report(*args); });
+}
+
+}  // namespace roadrig::cli
