@@ -88,14 +88,6 @@ std::string SummaryJson(const Scenario& s, const plant::Metrics& m, const std::s
   return out.str();
 }
 
-std::string Sha256OfFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return {};
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  return Sha256Hex(bytes.str());
-}
-
 std::string CodeVersion() { return ROADRIG_VERSION; }
 
 }  // namespace roadrig::runner

@@ -55,9 +55,6 @@ std::vector<std::pair<std::string, double>> MetricRows(const plant::Metrics& met
 std::string SummaryJson(const Scenario& scenario, const plant::Metrics& metrics,
                         const std::string& trace_sha256, const std::string& recording_json = "");
 
-/// SHA-256 of a file's bytes, hex; empty when it cannot be read.
-std::string Sha256OfFile(const std::string& path);
-
 /// The version of this build (project version and git description).
 std::string CodeVersion();
 

@@ -8,9 +8,11 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <numbers>
 #include <set>
 #include <sstream>
+#include <vector>
 
 #include "plant/config/config_error.h"
 #include "plant/config/vehicle_params.h"
@@ -447,10 +449,37 @@ std::string CanonicalJson(const YAML::Node& node) {
   return out;
 }
 
+std::string HexDigest(const unsigned char* digest, unsigned int size);
+
 std::string Sha256Hex(const std::string& bytes) {
   unsigned char digest[EVP_MAX_MD_SIZE];
   unsigned int size = 0;
   EVP_Digest(bytes.data(), bytes.size(), digest, &size, EVP_sha256(), nullptr);
+  return HexDigest(digest, size);
+}
+
+std::string Sha256OfFile(const std::string& path) {
+  // In pieces: a one-hour trace is hundreds of MB, and the monitor's memory stays flat.
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return {};
+  std::unique_ptr<EVP_MD_CTX, decltype(&EVP_MD_CTX_free)> ctx(EVP_MD_CTX_new(), &EVP_MD_CTX_free);
+  if (!ctx || EVP_DigestInit_ex(ctx.get(), EVP_sha256(), nullptr) != 1) return {};
+  std::vector<char> buffer(1 << 16);
+  while (in) {
+    in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+    if (in.gcount() > 0 &&
+        EVP_DigestUpdate(ctx.get(), buffer.data(), static_cast<std::size_t>(in.gcount())) != 1) {
+      return {};
+    }
+  }
+  if (!in.eof()) return {};
+  unsigned char digest[EVP_MAX_MD_SIZE];
+  unsigned int size = 0;
+  if (EVP_DigestFinal_ex(ctx.get(), digest, &size) != 1) return {};
+  return HexDigest(digest, size);
+}
+
+std::string HexDigest(const unsigned char* digest, unsigned int size) {
   std::string hex;
   char two[3];
   for (unsigned int i = 0; i < size; ++i) {

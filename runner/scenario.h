@@ -79,5 +79,8 @@ plant::Model MakeModel(const Scenario& scenario);
 /// parameter hash of a run.
 std::string CanonicalJson(const YAML::Node& node);
 std::string Sha256Hex(const std::string& bytes);
+/// SHA-256 of a file's bytes, hex, read in pieces (flat memory for any size); empty when it
+/// cannot be read.
+std::string Sha256OfFile(const std::string& path);
 
 }  // namespace roadrig::runner

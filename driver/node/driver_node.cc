@@ -109,6 +109,10 @@ int RunDriverNode(const node::NodeOptions& options, const node::ExchangeGrid& gr
   status->Set(node::kStatusDone, grid.steps + 1);
   status->Flush();
   if (!node::AwaitEnd(control.get(), writer.get(), &error)) return failed(error);
+  // Every sample acknowledged by every reader before the writer goes: the plant has them all by
+  // its end, a monitor may still be catching up (and over UDP repairing a lost packet).
+  if (!writer->Flush(std::chrono::seconds(5)))
+    return failed("the last samples were not acknowledged");
   return 0;
 }
 
