@@ -27,17 +27,6 @@ plant::InputSample RecordedSource::Sample(long long k, double /*t_k*/,
 
 namespace {
 
-std::vector<std::string> SplitCells(const std::string& line) {
-  std::vector<std::string> cells;
-  std::size_t start = 0;
-  for (;;) {
-    const std::size_t comma = line.find(',', start);
-    cells.push_back(line.substr(start, comma - start));
-    if (comma == std::string::npos) return cells;
-    start = comma + 1;
-  }
-}
-
 YAML::Node LoadSummary(const std::string& path) {
   if (!std::filesystem::exists(path)) throw ConfigError(path, "", "no such file");
   try {
@@ -116,7 +105,7 @@ ReplayResult Replay(const std::string& dir) {
           where + "the recorded trace ends before it (" + std::to_string(this_row) + " rows)";
       return;
     }
-    const std::vector<std::string> cells = SplitCells(line);
+    const std::vector<std::string> cells = monitor::SplitCsvLine(line);
     for (std::size_t c = 0; c < values.size(); ++c) {
       const std::string replayed = monitor::FormatDouble(values[c]);
       const std::string got = c < cells.size() ? cells[c] : "(missing)";

@@ -5,6 +5,17 @@
 
 namespace roadrig::monitor {
 
+std::vector<std::string> SplitCsvLine(const std::string& line) {
+  std::vector<std::string> cells;
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t comma = line.find(',', start);
+    cells.push_back(line.substr(start, comma - start));
+    if (comma == std::string::npos) return cells;
+    start = comma + 1;
+  }
+}
+
 CsvWriter::~CsvWriter() {
   if (file_ != nullptr) std::fclose(file_);
 }

@@ -12,6 +12,9 @@
 
 namespace roadrig::monitor {
 
+/// The cells of one line of such a file, split at commas (numbers only: no quoting).
+std::vector<std::string> SplitCsvLine(const std::string& line);
+
 class CsvWriter {
  public:
   CsvWriter() = default;

@@ -17,22 +17,6 @@ bool InputsWriter::Write(const InputsRow& r) {
   return csv_.Write(r.step, values);
 }
 
-namespace {
-
-// Splits one CSV line at commas (the files hold numbers only: no quoting).
-std::vector<std::string> Cells(const std::string& line) {
-  std::vector<std::string> cells;
-  std::size_t start = 0;
-  for (;;) {
-    const std::size_t comma = line.find(',', start);
-    cells.push_back(line.substr(start, comma - start));
-    if (comma == std::string::npos) return cells;
-    start = comma + 1;
-  }
-}
-
-}  // namespace
-
 bool ReadInputs(const std::string& path, std::vector<InputsRow>* rows, std::string* error) {
   std::ifstream in(path);
   if (!in) {
@@ -51,7 +35,7 @@ bool ReadInputs(const std::string& path, std::vector<InputsRow>* rows, std::stri
   rows->clear();
   for (long long number = 2; std::getline(in, line); ++number) {
     const std::string where = path + ":" + std::to_string(number) + ": ";
-    const std::vector<std::string> cells = Cells(line);
+    const std::vector<std::string> cells = SplitCsvLine(line);
     if (cells.size() != kInputsHeader.size()) {
       *error = where + std::to_string(cells.size()) + " columns, not " +
                std::to_string(kInputsHeader.size());
