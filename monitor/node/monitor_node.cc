@@ -364,6 +364,7 @@ int RunMonitorNode(const node::NodeOptions& options, const MonitorRun& run) {
   const auto timeout = std::chrono::duration<double>(options.peer_timeout_s);
   auto last_progress = Clock::now();
   while (!state.Reached(last_step)) {
+    if (node::StopRequested()) return failed("stopped");  // SIGINT/SIGTERM, even while data flows
     if (!take_inputs()) return failed(error);
     if (states->TakeAll(on_state) > 0) {
       if (write_failed) return failed(error);
@@ -385,7 +386,6 @@ int RunMonitorNode(const node::NodeOptions& options, const MonitorRun& run) {
       last_progress = Clock::now();
       continue;
     }
-    if (node::StopRequested()) return failed("stopped");
     std::string control_error;
     if (!control->Pump(std::chrono::milliseconds(0), &control_error)) {
       return failed(control_error);

@@ -33,6 +33,27 @@ node() {  # node ROLE [ARGS...] &: one process in the background, its log in WOR
   pids+=($!)
 }
 
+check_part_files() {  # the part files of the (last) monitor, which joined late: each a slice of
+                      # the full in-process file to its end, the steps before it a gap
+  python3 - "$WORK" <<'PY' || fail "the part files: $(ls "$WORK/dist")"
+import json, re, sys
+work = sys.argv[1]
+r = json.load(open(f"{work}/dist/summary.json"))["recording"]
+part = r["trace_file"]
+joined = int(re.fullmatch(r"trace\.from([0-9]+)\.csv", part).group(1))
+assert r["joined_at_step"] == joined > 0 and not r["complete"], r
+assert r["topics"]["state"]["problems"][0].startswith("steps 0-"), r["topics"]["state"]
+for name in (part, r["inputs_file"]):
+    full = open(f"{work}/inproc/{name.split('.')[0]}.csv").read().splitlines()
+    got = open(f"{work}/dist/{name}").read().splitlines()
+    assert got[0] == full[0], "header"
+    start = full.index(got[1])
+    assert start > 1 and full[start:start + len(got) - 1] == got[1:], name
+    assert start + len(got) - 1 == len(full), f"{name} does not run to the end"
+print(f"joined at step {joined}: {part} and {r['inputs_file']} are slices of the full files")
+PY
+}
+
 "$BIN" run "$SCENARIO" --out "$WORK/inproc" --quiet > /dev/null
 shm_before=$(ls /dev/shm 2>/dev/null | sort)  # for the kill tests' clean-up
 case "$MODE" in
@@ -205,25 +226,25 @@ PY
     for p in "${pids[@]:0:3}"; do wait "$p" || fail "a process of the run failed"; done
     if wait "${pids[3]}"; then fail "the late monitor called its recording complete"; fi
     pids=()
-    part=$(ls "$WORK/dist" | grep '^trace\.from[0-9]*\.csv$' || true)
-    [ -n "$part" ] || fail "no part file: $(ls "$WORK/dist")"
-    python3 - "$WORK" "$part" <<'PY' || fail "the part files"
-import json, sys
-work, part = sys.argv[1], sys.argv[2]
-joined = int(part[len("trace.from"):-len(".csv")])
-r = json.load(open(f"{work}/dist/summary.json"))["recording"]
-assert r["joined_at_step"] == joined and r["trace_file"] == part and not r["complete"], r
-assert r["topics"]["state"]["problems"][0].startswith("steps 0-"), r["topics"]["state"]
-for name in (part, r["inputs_file"]):
-    full = open(f"{work}/inproc/{name.split('.')[0]}.csv").read().splitlines()
-    got = open(f"{work}/dist/{name}").read().splitlines()
-    assert got[0] == full[0], "header"
-    start = full.index(got[1])
-    assert start > 1 and full[start:start + len(got) - 1] == got[1:], name
-    assert start + len(got) - 1 == len(full), f"{name} does not run to the end"
-print(f"joined at step {joined}: {part} and {r['inputs_file']} are slices of the full files")
-PY
-    ;;
+    check_part_files ;;
+  monitor_restart)
+    # The monitor stopped (SIGTERM) mid-run and started again: the new one records from where it
+    # joined, as a late joiner does, and the run goes on without it in between (60 s simulated:
+    # about 7 s here, time enough for the second monitor to join).
+    LATE=(--set monitor=optional --set duration_s=60)
+    "$BIN" run "$SCENARIO" "${LATE[@]}" --out "$WORK/inproc" --quiet > /dev/null
+    node monitor "${LATE[@]}" --out "$WORK/dist"
+    node plant "${LATE[@]}"; node road "${LATE[@]}"; node driver "${LATE[@]}"
+    sleep 1.5
+    kill -TERM "${pids[0]}"
+    if wait "${pids[0]}"; then fail "a stopped monitor exited 0"; fi
+    grep -q "failed: stopped" "$WORK/monitor.log" || fail "the stopped monitor did not say so"
+    mv "$WORK/monitor.log" "$WORK/monitor1.log"
+    node monitor "${LATE[@]}" --out "$WORK/dist"
+    for p in "${pids[@]:1:3}"; do wait "$p" || fail "a process of the run failed"; done
+    if wait "${pids[4]}"; then fail "the restarted monitor called its recording complete"; fi
+    pids=()
+    check_part_files ;;
   replay)
     # A distributed recording replayed in one process: identical; tampered, it fails at the step
     # and column of the first difference.
