@@ -62,6 +62,7 @@ int RunDriverNode(const node::NodeOptions& options, const node::ExchangeGrid& gr
   };
   if (open_loop) {
     for (std::uint64_t k = 0; k <= grid.steps; ++k) {
+      if (node::StopRequested()) return failed("stopped");  // every step, not only waiting
       if (!pacer->Allow(k, writer.get(), options.peer_timeout_s, &error)) return failed(error);
       status->BeginStep();
       const double delta = open_loop(grid.Time(k));

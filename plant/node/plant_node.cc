@@ -39,6 +39,10 @@ class TopicSource final : public plant::ExchangeSource {
   plant::InputSample Sample(long long k, double /*t_k*/,
                             const plant::StateVector& latest) override {
     if (!error_.empty()) return last_;
+    if (node::StopRequested()) {  // checked every step, not only while waiting
+      error_ = "stopped";
+      return last_;
+    }
     const auto step = static_cast<std::uint64_t>(k);
     // The integration since the last sample is this process's compute time of a step.
     if (k >= 1) status_->EndStep(step);

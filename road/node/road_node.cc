@@ -45,6 +45,7 @@ int RunRoadNode(const node::NodeOptions& options, const node::ExchangeGrid& grid
   }
   status->Set(node::kStatusRunning);
   for (std::uint64_t k = 0; k <= grid.steps; ++k) {
+    if (node::StopRequested()) return failed("stopped");  // every step, not only while waiting
     if (!pacer->Allow(k, writer.get(), options.peer_timeout_s, &error)) return failed(error);
     status->BeginStep();
     const msg::RoadSample s =

@@ -227,6 +227,31 @@ PY
     if wait "${pids[3]}"; then fail "the late monitor called its recording complete"; fi
     pids=()
     check_part_files ;;
+  interrupt)
+    # Ctrl-C to roadrig launch mid-run: passed on, every process stops at once (not at the end of
+    # its run), the launch exits 1, and the trace so far is a prefix of the full one.
+    LONG=(--set duration_s=600)
+    "$BIN" run "$SCENARIO" "${LONG[@]}" --out "$WORK/inproc" --quiet > /dev/null
+    "$BIN" launch "$SCENARIO" "${LONG[@]}" --out "$WORK/dist" --domain "$DOMAIN" --run-id "$RUN" \
+      --quiet > "$WORK/launch.log" 2>&1 &
+    pids+=($!)
+    for i in $(seq 1 200); do
+      [ -f "$WORK/dist/trace.csv" ] && [ "$(wc -l < "$WORK/dist/trace.csv")" -gt 100 ] && break
+      sleep 0.05
+    done
+    kill -INT "${pids[0]}"
+    start=$(date +%s.%N)
+    if wait "${pids[0]}"; then fail "an interrupted launch exited 0"; fi
+    pids=()
+    elapsed=$(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { printf "%.2f", b - a }')
+    echo "every process stopped $elapsed s after the Ctrl-C"
+    awk -v e="$elapsed" 'BEGIN { exit !(e < 5.0) }' || fail "the processes took $elapsed s to stop"
+    for role in plant road driver monitor; do
+      grep -q "failed: stopped" "$WORK/dist/logs/$role.log" || fail "the $role did not stop: $(tail -n 2 "$WORK/dist/logs/$role.log")"
+    done
+    rows=$(wc -l < "$WORK/dist/trace.csv")
+    head -n "$rows" "$WORK/inproc/trace.csv" | cmp - "$WORK/dist/trace.csv" \
+      || fail "the interrupted trace is not a prefix of the full one" ;;
   monitor_restart)
     # The monitor stopped (SIGTERM) mid-run and started again: the new one records from where it
     # joined, as a late joiner does, and the run goes on without it in between (60 s simulated:
