@@ -1,5 +1,8 @@
 #include "plant/node/adapters.h"
 
+#include <cmath>
+#include <cstdio>
+
 namespace roadrig::plant_node {
 
 msg::VehicleState ToVehicleState(const plant::StepSample& s, const msg::CommonHeader& header) {
@@ -59,6 +62,34 @@ plant::Metrics FromRunMetrics(const msg::RunMetrics& r) {
 
 plant::InputSample ToInputSample(const msg::RoadSample& road, const msg::DriverCommand& driver) {
   return plant::InputSample{driver.delta_rad(), road.u_m(), road.ud_m_per_s()};
+}
+
+namespace {
+// "name[index] = value" (no index when it is negative).
+std::string Bad(const char* name, int index, double value) {
+  char text[64];
+  if (index < 0) {
+    std::snprintf(text, sizeof text, "%s = %g", name, value);
+  } else {
+    std::snprintf(text, sizeof text, "%s[%d] = %g", name, index, value);
+  }
+  return text;
+}
+}  // namespace
+
+std::string NonFiniteField(const msg::RoadSample& road) {
+  for (int i = 0; i < 4; ++i) {
+    const double u = road.u_m()[static_cast<std::size_t>(i)];
+    const double ud = road.ud_m_per_s()[static_cast<std::size_t>(i)];
+    if (!std::isfinite(u)) return Bad("u_m", i, u);
+    if (!std::isfinite(ud)) return Bad("ud_m_per_s", i, ud);
+  }
+  return {};
+}
+
+std::string NonFiniteField(const msg::DriverCommand& driver) {
+  if (!std::isfinite(driver.delta_rad())) return Bad("delta_rad", -1, driver.delta_rad());
+  return {};
 }
 
 }  // namespace roadrig::plant_node

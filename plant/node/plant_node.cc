@@ -102,6 +102,12 @@ class TopicSource final : public plant::ExchangeSource {
       error_ = std::string(topic) + ": a sample of run '" + msg::RunId(s.header()) + "'";
       return;
     }
+    // Lockstep never advances on bad data: a sample that is not a number ends the run, named.
+    if (const std::string bad = NonFiniteField(s); !bad.empty()) {
+      error_ = std::string(topic) + ": step " + std::to_string(s.header().step()) + ": " + bad +
+               " is not a finite number; not integrated";
+      return;
+    }
     const Admission a = buffer->Put(s.header().step(), s);
     if (a == Admission::kStale || a == Admission::kDuplicate) {
       std::fprintf(stderr, "roadrig plant: %s: step %llu %s, not integrated\n", topic,

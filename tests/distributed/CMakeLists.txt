@@ -53,6 +53,7 @@ distributed_test(monitor_late_join 200 late_monitor ${SC}/paper/step.yaml)
 distributed_test(replay_distributed_recording 201 replay ${SC}/paper/step.yaml)
 distributed_test(monitor_restarted 202 monitor_restart ${SC}/paper/step.yaml)
 distributed_test(launch_interrupted 203 interrupt ${SC}/paper/step.yaml)
+distributed_test(nan_road_refused 204 nan_road ${SC}/paper/step.yaml)
 # Timing-sensitive or machine-loading tests run alone: the CPU hog would starve a test running
 # beside it, and the kill test measures how fast a vanished peer is noticed.
 set_tests_properties(${hogs} distributed.driver_killed distributed.two_runs_one_domain

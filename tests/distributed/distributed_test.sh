@@ -227,6 +227,21 @@ PY
     if wait "${pids[3]}"; then fail "the late monitor called its recording complete"; fi
     pids=()
     check_part_files ;;
+  nan_road)
+    # A road that sends a NaN height at step 2500: never integrated, the run ends with an error
+    # naming the topic, the step and the field; the trace so far is a valid prefix.
+    node plant; node driver; node monitor --out "$WORK/dist"
+    "$FOREIGN" "$SCENARIO" 'road={type: smooth}' "$DOMAIN" "$RUN" "$QOS" 2500 > "$WORK/road.log" 2>&1 &
+    pids+=($!)
+    if wait "${pids[0]}"; then fail "the plant integrated a NaN"; fi
+    grep -q "road: step 2500: u_m\[0\] = nan is not a finite number; not integrated" "$WORK/plant.log" \
+      || fail "the plant's error does not name the topic, step and field: $(cat "$WORK/plant.log")"
+    for p in "${pids[@]:1}"; do wait "$p" && fail "a peer exited 0 after the bad sample"; done || true
+    pids=()
+    rows=$(wc -l < "$WORK/dist/trace.csv")
+    [ "$rows" -le 251 ] || fail "rows past step 2500 in the trace"
+    head -n "$rows" "$WORK/inproc/trace.csv" | cmp - "$WORK/dist/trace.csv" \
+      || fail "the trace is not a prefix of the full one" ;;
   interrupt)
     # Ctrl-C to roadrig launch mid-run: passed on, every process stops at once (not at the end of
     # its run), the launch exits 1, and the trace so far is a prefix of the full one.

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <limits>
 #include <map>
 
 #include "idl/header.h"
@@ -77,6 +78,20 @@ TEST(Adapters, RoadAndDriverTopicsGiveTheExchangeSampleBitForBit) {
   EXPECT_EQ(std::memcmp(sample.ud_m_per_s.data(), road.ud_m_per_s.data(), sizeof road.u_m), 0);
   EXPECT_EQ(d.steering_wheel_angle_rad(), 16.0 * delta);
   EXPECT_EQ(r.header().step(), 7u);
+}
+
+TEST(Adapters, SamplesThatAreNotNumbersAreNamed) {
+  msg::RoadSample road;
+  msg::DriverCommand driver;
+  EXPECT_EQ(plant_node::NonFiniteField(road), "");
+  EXPECT_EQ(plant_node::NonFiniteField(driver), "");
+  road.u_m()[2] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(plant_node::NonFiniteField(road), "u_m[2] = nan");
+  road.u_m()[2] = 0.0;
+  road.ud_m_per_s()[3] = -std::numeric_limits<double>::infinity();
+  EXPECT_EQ(plant_node::NonFiniteField(road), "ud_m_per_s[3] = -inf");
+  driver.delta_rad(std::numeric_limits<double>::infinity());
+  EXPECT_EQ(plant_node::NonFiniteField(driver), "delta_rad = inf");
 }
 
 TEST(Adapters, MetricsTopicRoundTripsEveryMetricBitForBit) {
