@@ -39,6 +39,36 @@ void InstallStopHandlers();
 /// True once a stop was asked for.
 bool StopRequested();
 
+/// How long a peer that was alive must stay not alive before it counts as vanished: its writers'
+/// liveliness lease (200 ms, deploy/qos) can lapse once in a process starved of CPU (seen with
+/// eight sanitizer-built processes on two cores), while a dead one stays gone.
+inline constexpr std::chrono::milliseconds kVanishGrace{300};
+
+/// Watches one peer's liveliness: vanished once it was alive and then not for kVanishGrace.
+class VanishWatch {
+ public:
+  /// `alive_writers`: the peer's writers alive now (Reader::alive_writers).
+  bool Vanished(int alive_writers) {
+    const auto now = std::chrono::steady_clock::now();
+    if (alive_writers > 0) {
+      seen_ = true;
+      lost_ = false;
+      return false;
+    }
+    if (!seen_) return false;
+    if (!lost_) {
+      lost_ = true;
+      lost_at_ = now;
+    }
+    return now - lost_at_ >= kVanishGrace;
+  }
+
+ private:
+  bool seen_ = false;
+  bool lost_ = false;
+  std::chrono::steady_clock::time_point lost_at_;
+};
+
 /// The role names of the processes, for messages: "plant", "road", "driver", "monitor".
 const char* RoleName(std::uint32_t role);
 

@@ -51,8 +51,8 @@ class Pacer {
       }
       // The plant's progress writer lost liveliness (200 ms lease) after it was alive, or its
       // reader left with its participant.
-      plant_alive_ = plant_alive_ || progress_->alive_writers() > 0;
-      if (watched->matched() == 0 || (plant_alive_ && progress_->alive_writers() == 0)) {
+      const bool vanished = plant_watch_.Vanished(progress_->alive_writers());
+      if (watched->matched() == 0 || vanished) {
         *error = watched->matched() == 0
                      ? "the plant vanished (its reader is gone)"
                      : "the plant vanished (its progress writer lost liveliness)";
@@ -84,7 +84,7 @@ class Pacer {
   std::uint64_t window_ = 0;
   std::uint64_t latest_ = 0;
   bool seen_ = false;
-  bool plant_alive_ = false;
+  VanishWatch plant_watch_;
 };
 
 /// Exchange steps an open-loop producer may run ahead of the plant.

@@ -74,7 +74,7 @@ int RunDriverNode(const node::NodeOptions& options, const node::ExchangeGrid& gr
     // The initial state answered twice, then one exchange step of transport delay.
     const double first = closed_loop(initial_state);
     if (!publish(0, first) || !publish(1, first)) return failed(error);
-    bool plant_alive = false;
+    node::VanishWatch plant_watch;
     const auto timeout = std::chrono::duration<double>(options.peer_timeout_s);
     for (std::uint64_t k = 1; k < grid.steps;) {
       msg::VehicleState x;
@@ -84,8 +84,7 @@ int RunDriverNode(const node::NodeOptions& options, const node::ExchangeGrid& gr
         if (node::StopRequested()) return failed("stopped");
         got = states->Take(&x, std::chrono::milliseconds(100));
         // The plant's state writer lost liveliness (200 ms lease) after it was alive.
-        plant_alive = plant_alive || states->alive_writers() > 0;
-        if (!got && plant_alive && states->alive_writers() == 0) {
+        if (plant_watch.Vanished(states->alive_writers()) && !got) {
           return failed("the plant vanished (its state writer lost liveliness) at step " +
                         std::to_string(k));
         }

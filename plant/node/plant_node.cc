@@ -160,13 +160,12 @@ class TopicSource final : public plant::ExchangeSource {
     }
   }
 
-  // A road or driver whose writer lost liveliness (200 ms lease, DDS_NOTES.md) after it was alive.
+  // A road or driver whose writer lost liveliness (200 ms lease) after it was alive, for longer
+  // than the grace of node::VanishWatch.
   bool PeerVanished(std::uint64_t step) {
-    road_alive_ = road_alive_ || road_->alive_writers() > 0;
-    driver_alive_ = driver_alive_ || driver_->alive_writers() > 0;
-    const char* gone = road_alive_ && road_->alive_writers() == 0       ? "road"
-                       : driver_alive_ && driver_->alive_writers() == 0 ? "driver"
-                                                                        : nullptr;
+    const bool road_gone = road_watch_.Vanished(road_->alive_writers());
+    const bool driver_gone = driver_watch_.Vanished(driver_->alive_writers());
+    const char* gone = road_gone ? "road" : driver_gone ? "driver" : nullptr;
     if (gone == nullptr) return false;
     error_ = std::string("the ") + gone +
              " process vanished (its writer lost liveliness) at step " + std::to_string(step);
@@ -185,8 +184,8 @@ class TopicSource final : public plant::ExchangeSource {
   StepBuffer<msg::DriverCommand> drivers_;
   plant::InputSample last_;
   std::string error_;
-  bool road_alive_ = false;
-  bool driver_alive_ = false;
+  node::VanishWatch road_watch_;
+  node::VanishWatch driver_watch_;
 };
 
 int Fail(const std::string& what) {
