@@ -7,6 +7,7 @@
 #include <string>
 
 #include "idl/node_common.h"
+#include "idl/status.h"
 
 namespace roadrig::node {
 
@@ -107,6 +108,36 @@ bool AwaitReaders(Control* control, transport::Writer<T>* writer, std::uint32_t 
   if (writer->WaitForReaders(readers, timeout)) return true;
   *error = std::to_string(writer->matched()) + " of " + std::to_string(readers) +
            " readers of this process's topic matched";
+  return false;
+}
+
+/// The start of a producer (road or driver), after its entities exist: ready, the plant's start,
+/// every reader of its topic (`mask`) matched, running. False with `error`.
+template <class T>
+bool StartProducing(const NodeOptions& options, Control* control, StatusReporter* status,
+                    transport::Writer<T>* writer, std::uint32_t mask, std::string* error) {
+  control->Announce(kReady);
+  status->Set(kStatusReady);
+  const auto barrier = std::chrono::milliseconds(std::llround(options.barrier_timeout_s * 1000));
+  if (!control->WaitFor({msg::kRolePlant}, kStart, barrier, error)) return false;
+  // Every reader heard so far (the plant, a monitor) matched before step 0, so that none misses
+  // the first samples.
+  if (!AwaitReaders(control, writer, mask, options.monitor_required, barrier, error)) return false;
+  status->Set(kStatusRunning);
+  return true;
+}
+
+/// The end of a producer, once it published step N: done, the plant's end, and every sample
+/// acknowledged by every reader before the writer goes (the plant has them all by its end; a
+/// monitor may still be catching up, and over UDP repairing a lost packet). False with `error`.
+template <class T>
+bool FinishProducing(const ExchangeGrid& grid, Control* control, StatusReporter* status,
+                     transport::Writer<T>* writer, std::string* error) {
+  status->Set(kStatusDone, grid.steps + 1);
+  status->Flush();
+  if (!AwaitEnd(control, writer, error)) return false;
+  if (writer->Flush(std::chrono::seconds(5))) return true;
+  *error = "the last samples were not acknowledged";
   return false;
 }
 

@@ -8,6 +8,9 @@
       <transport_descriptor>
         <transport_id>roadrig_shm</transport_id>
         <type>SHM</type>
+        <!-- Room for three lockstep topics into one monitor: with the default port queue the
+             monitor's port overflowed, samples were recovered by NACKs and a run fell from
+             ~7000 to ~850 steps/s (measured). -->
         <segment_size>8388608</segment_size>
         <port_queue_capacity>8192</port_queue_capacity>
       </transport_descriptor>

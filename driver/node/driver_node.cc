@@ -42,16 +42,10 @@ int RunDriverNode(const node::NodeOptions& options, const node::ExchangeGrid& gr
     status->Set(node::kStatusFailed);
     return Fail(what);
   };
-  control->Announce(node::kReady);
-  status->Set(node::kStatusReady);
-  const auto barrier = std::chrono::milliseconds(std::llround(options.barrier_timeout_s * 1000));
-  if (!control->WaitFor({msg::kRolePlant}, node::kStart, barrier, &error)) return failed(error);
-  // Every reader of the driver topic heard so far (the plant, a monitor) matched before step 0.
-  if (!node::AwaitReaders(control.get(), writer.get(), msg::kReadsDriver, options.monitor_required,
-                          barrier, &error)) {
+  if (!node::StartProducing(options, control.get(), status.get(), writer.get(), msg::kReadsDriver,
+                            &error)) {
     return failed(error);
   }
-  status->Set(node::kStatusRunning);
   auto publish = [&](std::uint64_t k, double delta) {
     return node::PublishBlocking(
         writer.get(),
@@ -106,13 +100,9 @@ int RunDriverNode(const node::NodeOptions& options, const node::ExchangeGrid& gr
     }
     states.reset();
   }
-  status->Set(node::kStatusDone, grid.steps + 1);
-  status->Flush();
-  if (!node::AwaitEnd(control.get(), writer.get(), &error)) return failed(error);
-  // Every sample acknowledged by every reader before the writer goes: the plant has them all by
-  // its end, a monitor may still be catching up (and over UDP repairing a lost packet).
-  if (!writer->Flush(std::chrono::seconds(5)))
-    return failed("the last samples were not acknowledged");
+  if (!node::FinishProducing(grid, control.get(), status.get(), writer.get(), &error)) {
+    return failed(error);
+  }
   return 0;
 }
 

@@ -6,7 +6,6 @@
 #include <cstdio>
 #include <map>
 #include <numbers>
-#include <thread>
 
 #include "idl/header.h"
 #include "idl/histogram.h"
@@ -369,11 +368,6 @@ int RunMonitorNode(const node::NodeOptions& options, const MonitorRun& run) {
     if (states->TakeAll(on_state) > 0) {
       if (write_failed) return failed(error);
       last_progress = Clock::now();
-      // A short nap lets the next samples gather, so that one wake-up takes many: waking for
-      // every state cost the recorder more than the plant's whole step (measured: 3 wake-ups of
-      // ~40 us per exchange step made the monitor the bottleneck of the run). The DDS history
-      // holds what arrives meanwhile; this is a sleep, not a poll of the topics.
-      std::this_thread::sleep_for(std::chrono::milliseconds(1));
       continue;
     }
     // Nothing there: block on the state topic's WaitSet a little at a time, looking at the rest

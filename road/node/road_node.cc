@@ -33,17 +33,10 @@ int RunRoadNode(const node::NodeOptions& options, const node::ExchangeGrid& grid
     status->Set(node::kStatusFailed);
     return Fail(what);
   };
-  control->Announce(node::kReady);
-  status->Set(node::kStatusReady);
-  const auto barrier = std::chrono::milliseconds(std::llround(options.barrier_timeout_s * 1000));
-  if (!control->WaitFor({msg::kRolePlant}, node::kStart, barrier, &error)) return failed(error);
-  // Every reader of the road topic heard so far (the plant, a monitor) matched before step 0, so
-  // that none misses the first samples.
-  if (!node::AwaitReaders(control.get(), writer.get(), msg::kReadsRoad, options.monitor_required,
-                          barrier, &error)) {
+  if (!node::StartProducing(options, control.get(), status.get(), writer.get(), msg::kReadsRoad,
+                            &error)) {
     return failed(error);
   }
-  status->Set(node::kStatusRunning);
   for (std::uint64_t k = 0; k <= grid.steps; ++k) {
     if (node::StopRequested()) return failed("stopped");  // every step, not only while waiting
     if (!pacer->Allow(k, writer.get(), options.peer_timeout_s, &error)) return failed(error);
@@ -55,13 +48,9 @@ int RunRoadNode(const node::NodeOptions& options, const node::ExchangeGrid& grid
     if (!node::PublishBlocking(writer.get(), s, &error)) return failed(error);
   }
   pacer.reset();  // all published: stop reading the state topic
-  status->Set(node::kStatusDone, grid.steps + 1);
-  status->Flush();
-  if (!node::AwaitEnd(control.get(), writer.get(), &error)) return failed(error);
-  // Every sample acknowledged by every reader before the writer goes: the plant has them all by
-  // its end, a monitor may still be catching up (and over UDP repairing a lost packet).
-  if (!writer->Flush(std::chrono::seconds(5)))
-    return failed("the last samples were not acknowledged");
+  if (!node::FinishProducing(grid, control.get(), status.get(), writer.get(), &error)) {
+    return failed(error);
+  }
   return 0;
 }
 
