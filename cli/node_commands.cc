@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <numbers>
 #include <string>
 #include <thread>
 #include <vector>
@@ -20,6 +21,7 @@
 #include "cli/commands.h"
 #include "driver/core/path_follower.h"
 #include "driver/node/driver_node.h"
+#include "driver/node/human_sources.h"
 #include "monitor/node/monitor_node.h"
 #include "plant/config/config_error.h"
 #include "plant/node/adapters.h"
@@ -42,6 +44,17 @@ struct NodeArgs {
   std::string out;     // monitor and launch
   bool quiet = false;  // monitor and launch: no live view
   int view_fd = 2;     // monitor: where the live view goes
+  std::string clock = "lockstep";
+  driver_node::DriverSetup driver;  // driver
+  // driver --input: a person at a wheel or keyboard
+  std::string input;
+  bool engaged = false;
+  bool strength_given = false;
+  double wheel_range_deg = 450.0;
+  std::string axis_positive = "right";
+  driver::AxisCalibration axis;
+  bool axis_range_given = false;
+  int engage_button = BTN_SOUTH;
 };
 
 void AddNodeOptions(CLI::App* sub, NodeArgs* a) {
@@ -60,6 +73,12 @@ void AddNodeOptions(CLI::App* sub, NodeArgs* a) {
   sub->add_option("--peer-timeout-s", a->options.peer_timeout_s,
                   "how long a step may wait for a peer's sample")
       ->capture_default_str();
+  sub->add_option("--clock", a->clock,
+                  "lockstep: every step waits for its samples (deterministic, as fast as the "
+                  "peers go); realtime: the plant runs each step at its wall-clock deadline and "
+                  "holds a sample that is late (scenario key input_policy)")
+      ->check(CLI::IsMember({"lockstep", "realtime"}))
+      ->capture_default_str();
 }
 
 std::string DefaultQos() {
@@ -77,6 +96,7 @@ struct Loaded {
 
 Loaded Load(NodeArgs* a) {
   if (a->options.qos_file.empty()) a->options.qos_file = DefaultQos();
+  a->options.realtime = a->clock == "realtime";
   Loaded l{runner::LoadScenario(a->scenario, a->overrides), "", {}};
   const runner::Scenario& s = l.scenario;
   if (s.inputs == runner::InputMode::kAnalytic && !s.closed_loop) {
@@ -105,6 +125,10 @@ int Plant(NodeArgs* a) {
   run.integration.output_interval_s = l.scenario.output_interval_s;
   run.integration.keep_trace = false;
   run.parameter_hash = l.hash;
+  run.policy = {l.scenario.input_policy.hold, l.scenario.input_policy.max_held_steps};
+  run.limits = {l.scenario.input_policy.max_abs_delta_rad, l.scenario.input_policy.max_abs_road_m};
+  run.realtime = {l.scenario.realtime.start_delay_s, l.scenario.realtime.lock_memory,
+                  l.scenario.realtime.fifo_priority, l.scenario.realtime.cpus};
   return plant_node::RunPlantNode(a->options, run);
 }
 
@@ -119,11 +143,29 @@ int Driver(NodeArgs* a) {
   const Loaded l = Load(a);
   const runner::Scenario& s = l.scenario;
   std::array<double, 19> x0{};  // MODEL.md 4: x(0) = 0
+  if (!a->input.empty()) {
+    // A person: answers the states with the wheel's angle, stronger than the scripted driver.
+    driver::HumanInputParams params;
+    params.axis = a->axis;
+    // ISO 8855: delta is positive to the left; an axis that grows to the right is inverted.
+    params.axis.invert = a->axis_positive == "right";
+    params.axis.range_from_device = !a->axis_range_given;
+    params.wheel_range_rad = a->wheel_range_deg * std::numbers::pi / 180.0;
+    params.steering_ratio = s.vehicle.steering_ratio;
+    params.engage_button = a->engage_button;
+    if (!a->strength_given) a->driver.strength = 20;
+    std::string error;
+    auto human = driver_node::OpenHumanInput(a->input, params, a->engaged, &error);
+    if (!human) throw config::ConfigError(a->input, "", error);
+    return driver_node::RunDriverNode(a->options, l.grid, l.hash, s.vehicle.steering_ratio,
+                                      nullptr, nullptr, x0, a->driver, human.get());
+  }
   if (!s.closed_loop) {
     const runner::Steering steering = s.steering;
     return driver_node::RunDriverNode(
         a->options, l.grid, l.hash, s.vehicle.steering_ratio,
-        [&steering](double t) { return runner::SteeringAngle(steering, t); }, nullptr, x0);
+        [&steering](double t) { return runner::SteeringAngle(steering, t); }, nullptr, x0,
+        a->driver);
   }
   const plant::Model model = runner::MakeModel(s);
   const runner::ClosedLoopSpec& c = *s.closed_loop;
@@ -135,7 +177,7 @@ int Driver(NodeArgs* a) {
         return driver::PathFollowerCommand(params, c.path,
                                            {x[plant::kX], x[plant::kY], x[plant::kPsi]});
       },
-      x0);
+      x0, a->driver);
 }
 
 int Monitor(NodeArgs* a) {
@@ -152,10 +194,11 @@ int Monitor(NodeArgs* a) {
   run.quiet = a->quiet;
   run.view_fd = a->view_fd;
   run.sha256_of_file = runner::Sha256OfFile;
-  run.summary = [&](const msg::RunMetrics& m, const std::string& sha,
-                    const std::string& recording) {
+  run.summary = [&](const msg::RunMetrics& m, const std::string& sha, const std::string& recording,
+                    const std::string& plant) {
     std::ofstream summary(out + "/summary.json");
-    summary << runner::SummaryJson(l.scenario, plant_node::FromRunMetrics(m), sha, recording);
+    summary << runner::SummaryJson(l.scenario, plant_node::FromRunMetrics(m), sha, recording,
+                                   plant);
     return static_cast<bool>(summary);
   };
   return monitor_node::RunMonitorNode(a->options, run);
@@ -203,7 +246,7 @@ int Launch(NodeArgs* a) {
         a->options.run_id, std::string("--prefix"), a->options.topic_prefix, std::string("--qos"),
         a->options.qos_file, std::string("--barrier-timeout-s"),
         std::to_string(a->options.barrier_timeout_s), std::string("--peer-timeout-s"),
-        std::to_string(a->options.peer_timeout_s)}) {
+        std::to_string(a->options.peer_timeout_s), std::string("--clock"), a->clock}) {
     common.push_back(s);
   }
   struct sigaction action {};
@@ -276,6 +319,57 @@ void RegisterNodeCommands(CLI::App& app, CommandRegistry* registry) {
     if (std::string(role.name) == "monitor" || std::string(role.name) == "launch") {
       sub->add_option("--out", args->out, "output folder (default results/NAME)");
       sub->add_flag("--quiet", args->quiet, "no live view of the run");
+    }
+    if (std::string(role.name) == "road" || std::string(role.name) == "driver") {
+      sub->add_flag("--rejoin", args->options.rejoin,
+                    "restarted while the run goes on: take up at the plant's progress");
+    }
+    if (std::string(role.name) == "driver") {
+      sub->add_option_function<std::uint32_t>(
+             "--strength",
+             [args](std::uint32_t v) {
+               args->driver.strength = v;
+               args->strength_given = true;
+             },
+             "ownership strength on the driver topic: the strongest alive driver steers "
+             "(default 10, with --input 20)");
+      sub->add_option("--input", args->input,
+                      "a person steers: evdev:/dev/input/eventN (a wheel or game controller), "
+                      "events:FILE (a recording of one, replayed against simulation time) or "
+                      "keyboard (arrows or a/d, space centres, e engages, q quits)");
+      sub->add_flag("--engaged", args->engaged,
+                    "--input: steer from the start (else the engage button or 'e' takes over, "
+                    "and hands back when pressed again)");
+      sub->add_option("--wheel-range-deg", args->wheel_range_deg,
+                      "--input: steering-wheel angle at full deflection of the axis")
+          ->check(CLI::PositiveNumber)
+          ->capture_default_str();
+      sub->add_option("--axis-code", args->axis.code, "--input evdev: the ABS_* axis (0 = ABS_X)")
+          ->capture_default_str();
+      sub->add_option_function<std::vector<int>>(
+             "--axis-range",
+             [args](const std::vector<int>& v) {
+               args->axis.min = v[0];
+               args->axis.center = v[1];
+               args->axis.max = v[2];
+               args->axis_range_given = true;
+             },
+             "--input: raw MIN CENTRE MAX of the axis (default: the device's own range)")
+          ->expected(3);
+      sub->add_option("--deadzone", args->axis.deadzone,
+                      "--input: raw distance from the centre that still reads straight")
+          ->capture_default_str();
+      sub->add_option("--axis-positive", args->axis_positive,
+                      "--input: the way the raw axis grows (delta is positive to the left)")
+          ->check(CLI::IsMember({"left", "right"}))
+          ->capture_default_str();
+      sub->add_option("--engage-button", args->engage_button,
+                      "--input: the BTN_* / KEY_* code whose press takes over and hands back "
+                      "(default BTN_SOUTH)")
+          ->capture_default_str();
+      sub->add_flag("--answer-states", args->driver.answer_states,
+                    "open loop: publish command k+1 on state k instead of running ahead, so that "
+                    "a stronger driver can take over at any step");
     }
     if (std::string(role.name) == "monitor") {
       sub->add_option("--view-fd", args->view_fd,

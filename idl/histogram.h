@@ -29,6 +29,18 @@ class DurationHistogram {
   }
 
   std::uint64_t count() const { return count_; }
+
+  /// Durations counted that were shorter than `us` microseconds (`us` a bin edge: whole
+  /// microseconds up to 10 ms, whole milliseconds beyond).
+  std::uint64_t CountBelowUs(std::int64_t us) const {
+    const std::int64_t end =
+        us <= kFineBins ? std::max<std::int64_t>(us, 0)
+                        : std::min<std::int64_t>(kFineBins + (us - kFineBins) / 1000,
+                                                 kFineBins + kCoarseBins);
+    std::uint64_t n = 0;
+    for (std::int64_t b = 0; b < end; ++b) n += bins_[static_cast<std::size_t>(b)];
+    return n;
+  }
   double MaxUs() const { return static_cast<double>(max_ns_) / 1e3; }
 
   /// The q-quantile (0 < q <= 1) in microseconds: the upper edge of the bin where the running

@@ -14,9 +14,13 @@ extern "C" void OnStopSignal(int /*signal*/) { g_stop.store(true); }
 
 std::unique_ptr<transport::Bus> JoinBus(const NodeOptions& options,
                                         const std::string& participant_name, std::string* error) {
-  return transport::Bus::Create(
-      {options.domain_id, options.run_id, options.topic_prefix, options.qos_file, participant_name},
-      error);
+  transport::BusOptions bus{options.domain_id, options.run_id, options.topic_prefix,
+                            options.qos_file, participant_name};
+  if (options.realtime) {
+    bus.liveliness_lease = kRealtimeLease;
+    bus.never_block = true;
+  }
+  return transport::Bus::Create(bus, error);
 }
 
 void InstallStopHandlers() {

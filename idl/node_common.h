@@ -25,6 +25,12 @@ struct NodeOptions {
   /// From the scenario: whether the run waits for a monitor at the start (so that the producers
   /// wait for its readers too) or lets one join late.
   bool monitor_required = true;
+  /// `--clock realtime`: the plant paces itself on the wall clock; every process offers a
+  /// shorter liveliness lease (kRealtimeLease) and its writers never block on a reader.
+  bool realtime = false;
+  /// `--rejoin`: a producer restarted while its run goes on takes up at the plant's progress
+  /// (plus the producers' window) instead of step 0; the steps it missed were held by the plant.
+  bool rejoin = false;
 };
 
 /// Run-control commands (RunControl::command).
@@ -44,9 +50,16 @@ bool StopRequested();
 /// eight sanitizer-built processes on two cores), while a dead one stays gone.
 inline constexpr std::chrono::milliseconds kVanishGrace{300};
 
-/// Watches one peer's liveliness: vanished once it was alive and then not for kVanishGrace.
+/// Real-time mode: the lease offered by every process's manual-by-topic writers, and the grace
+/// after it. A dead peer is noticed within 100 + 50 ms (plus the reader's own check), inside the
+/// 250 ms a HIL rig asks for; the plant does not wait for it meanwhile (its input policy holds).
+inline constexpr std::chrono::milliseconds kRealtimeLease{100};
+inline constexpr std::chrono::milliseconds kRealtimeVanishGrace{50};
+
+/// Watches one peer's liveliness: vanished once it was alive and then not for the grace.
 class VanishWatch {
  public:
+  explicit VanishWatch(std::chrono::milliseconds grace = kVanishGrace) : grace_(grace) {}
   /// `alive_writers`: the peer's writers alive now (Reader::alive_writers).
   bool Vanished(int alive_writers) {
     const auto now = std::chrono::steady_clock::now();
@@ -60,10 +73,11 @@ class VanishWatch {
       lost_ = true;
       lost_at_ = now;
     }
-    return now - lost_at_ >= kVanishGrace;
+    return now - lost_at_ >= grace_;
   }
 
  private:
+  std::chrono::milliseconds grace_;
   bool seen_ = false;
   bool lost_ = false;
   std::chrono::steady_clock::time_point lost_at_;

@@ -40,6 +40,27 @@ class Pacer {
     if (!p->progress_) return nullptr;
     return p;
   }
+  /// Blocks until the plant's progress is heard (its last value is kept for late joiners) and
+  /// returns it: where a producer restarted mid-run (--rejoin) takes up. False with `error`.
+  bool Latest(std::uint64_t* step, double timeout_s, std::string* error) {
+    const auto start = std::chrono::steady_clock::now();
+    Drain();
+    while (!seen_) {
+      if (StopRequested()) {
+        *error = "stopped";
+        return false;
+      }
+      if (std::chrono::steady_clock::now() - start > std::chrono::duration<double>(timeout_s)) {
+        *error = "no progress of the plant heard within " + std::to_string(timeout_s) +
+                 " s: is the run under way?";
+        return false;
+      }
+      msg::Progress s;
+      if (progress_->Take(&s, std::chrono::milliseconds(100))) Note(s);
+    }
+    *step = latest_;
+    return true;
+  }
   /// Blocks until step j may be published; false with `error` on a stop or a silent plant.
   template <class W>
   bool Allow(std::uint64_t j, transport::Writer<W>* watched, double timeout_s, std::string* error) {

@@ -55,6 +55,7 @@ void StatusReporter::Publish() {
   s.step_compute_p99_us(times_.QuantileUs(0.99));
   s.step_compute_max_us(times_.MaxUs());
   s.late_samples(late_);
+  if (extra_) extra_(&s);
   writer_->Write(s);  // the control profile does not block: keep last 1
   last_publish_ = std::chrono::steady_clock::now();
 }

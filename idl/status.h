@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -44,6 +45,11 @@ class StatusReporter {
   void EndStep(std::uint64_t steps_done);
   /// A sample that arrived too late for its step.
   void CountLate() { ++late_; }
+  /// Fields beyond the common ones (the plant's real-time accounting), filled in before every
+  /// publication.
+  void SetExtra(std::function<void(msg::ProcessStatus*)> fill) { extra_ = std::move(fill); }
+  /// Publishes now (a run event must not wait for the next half second).
+  void PublishNow() { Publish(); }
   /// Blocks until the last status was acknowledged (before the process exits).
   void Flush() { writer_->Flush(std::chrono::milliseconds(500)); }
   const DurationHistogram& times() const { return times_; }
@@ -59,6 +65,7 @@ class StatusReporter {
   std::uint64_t steps_done_ = 0;
   std::uint64_t late_ = 0;
   DurationHistogram times_;
+  std::function<void(msg::ProcessStatus*)> extra_;
   std::chrono::steady_clock::time_point begin_;
   std::chrono::steady_clock::time_point last_publish_;
 };

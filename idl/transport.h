@@ -40,11 +40,14 @@ struct TopicTraits;
     static constexpr const char* kReaderProfile = reader_profile;       \
   };
 ROADRIG_TOPIC(RoadSample, "road", "roadrig_lockstep_writer", "roadrig_lockstep_reader")
-ROADRIG_TOPIC(DriverCommand, "driver", "roadrig_lockstep_writer", "roadrig_lockstep_reader")
+// Exclusive ownership: of several drivers only the strongest alive one steers (a person takes
+// over from the scripted driver and hands back).
+ROADRIG_TOPIC(DriverCommand, "driver", "roadrig_driver_writer", "roadrig_driver_reader")
 ROADRIG_TOPIC(VehicleState, "state", "roadrig_lockstep_writer", "roadrig_lockstep_reader")
 ROADRIG_TOPIC(Progress, "progress", "roadrig_progress_writer", "roadrig_progress_reader")
 ROADRIG_TOPIC(RunControl, "control", "roadrig_control_writer", "roadrig_control_reader")
 ROADRIG_TOPIC(RunMetrics, "metrics", "roadrig_control_writer", "roadrig_control_reader")
+ROADRIG_TOPIC(PlantReport, "plant_report", "roadrig_control_writer", "roadrig_control_reader")
 ROADRIG_TOPIC(ProcessStatus, "status", "roadrig_control_writer", "roadrig_control_reader")
 #undef ROADRIG_TOPIC
 
@@ -55,6 +58,12 @@ struct BusOptions {
   std::string topic_prefix = "roadrig";
   std::string qos_file;          ///< deploy/qos/local.xml or lab.xml
   std::string participant_name;  ///< shown to discovery tools
+  /// Real-time mode: the liveliness lease offered by this process's manual-by-topic writers in
+  /// place of the profile's (0: the profile's), and writers that never block on a reader (the
+  /// lockstep profiles' KEEP_ALL becomes KEEP_LAST of the same depth: a slow or dead reader
+  /// loses samples, which it records as gaps, instead of holding the plant's clock).
+  std::chrono::nanoseconds liveliness_lease{0};
+  bool never_block = false;
 };
 
 /// The partition of a run.
@@ -107,7 +116,10 @@ class Bus {
 template <class T>
 class Writer {
  public:
-  static std::unique_ptr<Writer> Create(Bus* bus, std::string* error);
+  /// `ownership_strength`: for a topic of exclusive ownership (the driver's), this writer's
+  /// strength; ignored otherwise.
+  static std::unique_ptr<Writer> Create(Bus* bus, std::string* error,
+                                        std::uint32_t ownership_strength = 0);
   ~Writer();
   /// Publishes; with the lockstep profile a full reader blocks this call (back-pressure).
   bool Write(const T& sample);
@@ -141,7 +153,9 @@ class Reader {
   /// The same, with the sample's publish-to-receive latency (see TryTake).
   bool Take(T* sample, std::chrono::milliseconds timeout, std::chrono::nanoseconds* latency);
   /// Takes every sample there (at most `max`) in one call, on loan, and hands each with its
-  /// latency to `each(const T&, std::chrono::nanoseconds)`; never blocks. The number taken.
+  /// latency and its writer to `each(const T&, std::chrono::nanoseconds, std::uint64_t writer)`
+  /// (`writer` a hash of the writer's instance handle: equal for samples of one writer); never
+  /// blocks. The number taken.
   /// Much cheaper than one take per sample when many are queued (a recorder that catches up).
   template <class Each>
   int TakeAll(Each each, int max = 256);

@@ -7,6 +7,14 @@
 
 namespace roadrig::transport {
 
+// A Duration_t from a std::chrono duration.
+inline eprosima::fastrtps::Duration_t ToDuration(std::chrono::nanoseconds d) {
+  const auto ns = d.count() < 0 ? 0 : d.count();
+  return eprosima::fastrtps::Duration_t(static_cast<int32_t>(ns / 1000000000),
+                                        static_cast<uint32_t>(ns % 1000000000));
+}
+
+
 template <class T>
 eprosima::fastdds::dds::Topic* Bus::TopicOf(std::string* error) {
   using Traits = TopicTraits<T>;
@@ -15,24 +23,42 @@ eprosima::fastdds::dds::Topic* Bus::TopicOf(std::string* error) {
 }
 
 template <class T>
-std::unique_ptr<Writer<T>> Writer<T>::Create(Bus* bus, std::string* error) {
-  eprosima::fastdds::dds::Topic* topic = bus->TopicOf<T>(error);
+std::unique_ptr<Writer<T>> Writer<T>::Create(Bus* bus, std::string* error,
+                                             std::uint32_t ownership_strength) {
+  namespace dds = eprosima::fastdds::dds;
+  dds::Topic* topic = bus->TopicOf<T>(error);
   if (topic == nullptr) return nullptr;
+  dds::DataWriterQos qos;
+  if (bus->publisher()->get_datawriter_qos_from_profile(TopicTraits<T>::kWriterProfile, qos) !=
+      eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+    *error = bus->options().qos_file + ": no data_writer profile '" +
+             TopicTraits<T>::kWriterProfile + "'";
+    return nullptr;
+  }
+  if (qos.ownership().kind == dds::EXCLUSIVE_OWNERSHIP_QOS) {
+    qos.ownership_strength().value = ownership_strength;
+  }
+  const bool manual = qos.liveliness().kind == dds::MANUAL_BY_TOPIC_LIVELINESS_QOS &&
+                      qos.liveliness().lease_duration != eprosima::fastrtps::c_TimeInfinite;
+  if (manual && bus->options().liveliness_lease.count() > 0) {
+    qos.liveliness().lease_duration = ToDuration(bus->options().liveliness_lease);
+  }
+  if (bus->options().never_block && qos.history().kind == dds::KEEP_ALL_HISTORY_QOS) {
+    qos.history().kind = dds::KEEP_LAST_HISTORY_QOS;
+    qos.history().depth = qos.resource_limits().max_samples_per_instance;
+  }
   std::unique_ptr<Writer> w(new Writer());
   w->bus_ = bus;
-  w->writer_ =
-      bus->publisher()->create_datawriter_with_profile(topic, TopicTraits<T>::kWriterProfile);
+  w->writer_ = bus->publisher()->create_datawriter(topic, qos);
   if (w->writer_ == nullptr) {
     *error = std::string("cannot create the writer of ") + topic->get_name() + " (profile " +
              TopicTraits<T>::kWriterProfile + ")";
     return nullptr;
   }
-  const auto& liveliness = w->writer_->get_qos().liveliness();
-  if (liveliness.kind == eprosima::fastdds::dds::MANUAL_BY_TOPIC_LIVELINESS_QOS &&
-      liveliness.lease_duration != eprosima::fastrtps::c_TimeInfinite) {
-    const auto lease = std::chrono::seconds(liveliness.lease_duration.seconds) +
-                       std::chrono::nanoseconds(liveliness.lease_duration.nanosec);
-    bus->KeepAlive(w->writer_, lease);
+  if (manual) {
+    const auto& lease = w->writer_->get_qos().liveliness().lease_duration;
+    bus->KeepAlive(w->writer_, std::chrono::seconds(lease.seconds) +
+                                   std::chrono::nanoseconds(lease.nanosec));
   }
   return w;
 }
@@ -55,13 +81,6 @@ int Writer<T>::matched() const {
   eprosima::fastdds::dds::PublicationMatchedStatus status;
   writer_->get_publication_matched_status(status);
   return status.current_count;
-}
-
-// A Duration_t from a std::chrono duration.
-inline eprosima::fastrtps::Duration_t ToDuration(std::chrono::nanoseconds d) {
-  const auto ns = d.count() < 0 ? 0 : d.count();
-  return eprosima::fastrtps::Duration_t(static_cast<int32_t>(ns / 1000000000),
-                                        static_cast<uint32_t>(ns % 1000000000));
 }
 
 template <class T>
@@ -152,8 +171,13 @@ int Reader<T>::TakeAll(Each each, int max) {
   int taken = 0;
   for (eprosima::fastdds::dds::LoanableCollection::size_type i = 0; i < infos.length(); ++i) {
     if (!infos[i].valid_data) continue;
-    each(data[i], std::chrono::nanoseconds(infos[i].reception_timestamp.to_ns() -
-                                           infos[i].source_timestamp.to_ns()));
+    std::uint64_t writer = 0;
+    const eprosima::fastrtps::rtps::octet* handle = infos[i].publication_handle.value;
+    for (int b = 0; b < 16; ++b) writer = writer * 131 + handle[b];
+    each(data[i],
+         std::chrono::nanoseconds(infos[i].reception_timestamp.to_ns() -
+                                  infos[i].source_timestamp.to_ns()),
+         writer);
     ++taken;
   }
   reader_->return_loan(data, infos);

@@ -63,7 +63,7 @@ std::vector<std::pair<std::string, double>> MetricRows(const plant::Metrics& m) 
 }
 
 std::string SummaryJson(const Scenario& s, const plant::Metrics& m, const std::string& trace_sha256,
-                        const std::string& recording_json) {
+                        const std::string& recording_json, const std::string& plant_json) {
   const std::string scenario = CanonicalJson(s.resolved);
   std::ostringstream out;
   out << "{\n";
@@ -80,6 +80,7 @@ std::string SummaryJson(const Scenario& s, const plant::Metrics& m, const std::s
   out << "    \"samples\": " << m.samples << "\n  },\n";
   out << "  \"name\": \"" << s.name << "\",\n";
   out << "  \"parameter_hash_sha256\": \"" << Sha256Hex(scenario) << "\",\n";
+  if (!plant_json.empty()) out << "  \"plant\": " << plant_json << ",\n";
   if (!recording_json.empty()) out << "  \"recording\": " << recording_json << ",\n";
   out << "  \"scenario\": " << scenario << ",\n";
   out << "  \"seed\": " << s.seed;

@@ -50,10 +50,12 @@ std::vector<std::pair<std::string, double>> MetricRows(const plant::Metrics& met
 /// summary.json of a run: the metrics with units in their names, the scenario as resolved, its
 /// SHA-256 parameter hash, the code version, the seed, and (when given) the SHA-256 of trace.csv.
 /// Deterministic: the same run gives the same bytes. `recording_json` (a JSON object; the
-/// monitor's record of what arrived, with wall-clock latencies) is written as "recording" when
+/// monitor's record of what arrived, with wall-clock latencies) is written as "recording" and
+/// `plant_json` (the distributed plant's account of its clock and inputs) as "plant" when
 /// given; `roadrig run` has none, so the rest of the file is the same bytes in both.
 std::string SummaryJson(const Scenario& scenario, const plant::Metrics& metrics,
-                        const std::string& trace_sha256, const std::string& recording_json = "");
+                        const std::string& trace_sha256, const std::string& recording_json = "",
+                        const std::string& plant_json = "");
 
 /// The version of this build (project version and git description).
 std::string CodeVersion();

@@ -120,6 +120,36 @@ class MapReader {
     }
     return v;
   }
+  bool Bool(const std::string& key, bool fallback) {
+    seen_.insert(key);
+    if (!Has(key)) node_[key] = fallback;
+    const YAML::Node v = node_[key];
+    if (v.IsScalar() && (v.Scalar() == "true" || v.Scalar() == "false")) {
+      return v.Scalar() == "true";
+    }
+    ctx_.Fail(Join(path_, key), "expected true or false, got '" + Text(v) + "'");
+  }
+  /// A list of whole numbers >= 0 (empty by default).
+  std::vector<int> Indices(const std::string& key) {
+    seen_.insert(key);
+    if (!Has(key)) node_[key] = YAML::Load("[]");
+    const YAML::Node v = node_[key];
+    if (!v.IsSequence()) ctx_.Fail(Join(path_, key), "expected a list of whole numbers");
+    std::vector<int> out;
+    for (const YAML::Node& e : v) {
+      if (!e.IsScalar() || e.Scalar().empty() || e.Scalar().size() > 4 ||
+          e.Scalar().find_first_not_of("0123456789") != std::string::npos) {
+        ctx_.Fail(Join(path_, key), "expected whole numbers >= 0, got '" + Text(e) + "'");
+      }
+      out.push_back(std::stoi(e.Scalar()));
+    }
+    return out;
+  }
+  /// The mapping under `key`, created empty when missing (every key in it has a default).
+  YAML::Node ChildOrEmpty(const std::string& key) {
+    if (!Has(key)) node_[key] = YAML::Node(YAML::NodeType::Map);
+    return Child(key);
+  }
   YAML::Node Child(const std::string& key) {
     seen_.insert(key);
     const YAML::Node v = node_[key];
@@ -219,6 +249,11 @@ void ApplyOverride(YAML::Node root, const std::string& text, Context* ctx) {
   YAML::Node cur;
   cur.reset(root);
   for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    // The blocks whose every key has a default may be missing from the file.
+    if (i == 0 && cur.IsMap() && !cur[parts[0]] &&
+        (parts[0] == "input_policy" || parts[0] == "realtime")) {
+      cur[parts[0]] = YAML::Node(YAML::NodeType::Map);
+    }
     if (!cur.IsMap() || !cur[parts[i]]) {
       throw ConfigError("--set " + text, key, "the scenario has no key '" + parts[i] + "' here");
     }
@@ -559,6 +594,29 @@ Scenario ResolveScenario(YAML::Node root, const std::string& source, const std::
   MapReader road(top.Child("road"), ctx, "road");
   s.road = ReadRoad(road, s, ctx);
   road.Finish();
+
+  MapReader policy(top.ChildOrEmpty("input_policy"), ctx, "input_policy");
+  s.input_policy.hold = policy.Choice("on_missing", {"hold", "stop"}, std::string("hold")) == "hold";
+  s.input_policy.max_held_steps = policy.Unsigned("max_held_steps", 250);
+  s.input_policy.max_abs_delta_rad = policy.NumberOr("max_abs_delta_deg", 45.0) * kDegToRad;
+  s.input_policy.max_abs_road_m = policy.NumberOr("max_abs_road_m", 1.0);
+  if (!(s.input_policy.max_abs_delta_rad > 0.0)) {
+    ctx.Fail("input_policy.max_abs_delta_deg", "must be > 0");
+  }
+  if (!(s.input_policy.max_abs_road_m > 0.0)) ctx.Fail("input_policy.max_abs_road_m", "must be > 0");
+  policy.Finish();
+
+  MapReader realtime(top.ChildOrEmpty("realtime"), ctx, "realtime");
+  s.realtime.start_delay_s = realtime.NumberOr("start_delay_s", 0.5);
+  if (!(s.realtime.start_delay_s >= 0.0 && s.realtime.start_delay_s <= 60.0)) {
+    ctx.Fail("realtime.start_delay_s", "must be in 0..60 s");
+  }
+  s.realtime.lock_memory = realtime.Bool("lock_memory", false);
+  const std::uint64_t priority = realtime.Unsigned("fifo_priority", 0);
+  if (priority > 99) ctx.Fail("realtime.fifo_priority", "must be 0 (off) or 1..99");
+  s.realtime.fifo_priority = static_cast<int>(priority);
+  s.realtime.cpus = realtime.Indices("cpus");
+  realtime.Finish();
   top.Finish();
   return s;
 }

@@ -100,6 +100,70 @@
       </topic>
     </data_reader>
 
+    <!-- The driver topic: the lockstep profiles with exclusive ownership. -->
+    <data_writer profile_name="roadrig_driver_writer">
+      <qos>
+        <!-- Exclusive ownership: of several driver processes only the strongest alive one
+             steers; each sets its strength (roadrig driver --strength). -->
+        <ownership><kind>EXCLUSIVE</kind></ownership>
+        <!-- Data sharing off: Fast DDS enables it by default for unkeyed types on one host, and
+             its listener thread was seen spinning at 100 % CPU after its peer left. Shared
+             memory transport stays on (faster here for small samples, DDS_NOTES.md). -->
+        <data_sharing><kind>OFF</kind></data_sharing>
+        <reliability>
+          <kind>RELIABLE</kind>
+          <!-- short: the callers retry, checking their peers' liveliness in between -->
+          <max_blocking_time><nanosec>100000000</nanosec></max_blocking_time>
+        </reliability>
+        <!-- Manual by topic, asserted by each process's keeper thread every 50 ms
+             (idl/transport.h). AUTOMATIC was measured not to work here: any live participant's
+             automatic assertion kept a SIGKILLed peer's writer alive until the participant lease
+             (2 s); MANUAL_BY_TOPIC on both ends reported the death after 180-200 ms. -->
+        <liveliness>
+          <kind>MANUAL_BY_TOPIC</kind>
+          <lease_duration><nanosec>200000000</nanosec></lease_duration>
+        </liveliness>
+      </qos>
+      <topic>
+        <historyQos><kind>KEEP_ALL</kind></historyQos>
+        <resourceLimitsQos>
+          <max_samples>1024</max_samples>
+          <max_instances>1</max_instances>
+          <max_samples_per_instance>1024</max_samples_per_instance>
+          <allocated_samples>1024</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <times>
+        <heartbeatPeriod><nanosec>10000000</nanosec></heartbeatPeriod>
+      </times>
+    </data_writer>
+    <data_reader profile_name="roadrig_driver_reader">
+      <qos>
+        <!-- Exclusive ownership: of several driver processes only the strongest alive one
+             steers; each sets its strength (roadrig driver --strength). -->
+        <ownership><kind>EXCLUSIVE</kind></ownership>
+        <!-- Data sharing off: Fast DDS enables it by default for unkeyed types on one host, and
+             its listener thread was seen spinning at 100 % CPU after its peer left. Shared
+             memory transport stays on (faster here for small samples, DDS_NOTES.md). -->
+        <data_sharing><kind>OFF</kind></data_sharing>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <!-- must be MANUAL_BY_TOPIC here too, see the writer -->
+        <liveliness>
+          <kind>MANUAL_BY_TOPIC</kind>
+          <lease_duration><nanosec>200000000</nanosec></lease_duration>
+        </liveliness>
+      </qos>
+      <topic>
+        <historyQos><kind>KEEP_ALL</kind></historyQos>
+        <resourceLimitsQos>
+          <max_samples>1024</max_samples>
+          <max_instances>1</max_instances>
+          <max_samples_per_instance>1024</max_samples_per_instance>
+          <allocated_samples>1024</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+    </data_reader>
+
     <!-- The plant's progress (the pacing of open-loop producers): only the newest counts, late
          joiners get it; liveliness as the lockstep topics, so a vanished plant is noticed. -->
     <data_writer profile_name="roadrig_progress_writer">

@@ -1,5 +1,7 @@
 #include "driver/node/driver_node.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "driver/node/adapters.h"
@@ -18,26 +20,28 @@ int Fail(const std::string& what) {
 int RunDriverNode(const node::NodeOptions& options, const node::ExchangeGrid& grid,
                   const std::string& parameter_hash, double steering_ratio,
                   const OpenLoop& open_loop, const ClosedLoop& closed_loop,
-                  const std::array<double, 19>& initial_state) {
+                  const std::array<double, 19>& initial_state, const DriverSetup& setup,
+                  HumanInput* human) {
   node::InstallStopHandlers();
+  const bool answers = closed_loop || human != nullptr || setup.answer_states;
   std::string error;
   auto bus = node::JoinBus(options, "roadrig driver", &error);
   if (!bus) return Fail(error);
-  auto control = node::Control::Create(
-      bus.get(), msg::kRoleDriver, parameter_hash, grid.steps, grid.exchange_step_ns,
-      closed_loop ? msg::kReadsState : msg::kReadsProgress, &error);
-  auto writer = transport::Writer<msg::DriverCommand>::Create(bus.get(), &error);
+  auto control = node::Control::Create(bus.get(), msg::kRoleDriver, parameter_hash, grid.steps,
+                                       grid.exchange_step_ns,
+                                       answers ? msg::kReadsState : msg::kReadsProgress, &error);
+  auto writer = transport::Writer<msg::DriverCommand>::Create(bus.get(), &error, setup.strength);
   // Every reader exists before this process reports ready (the plant waits for them).
   std::unique_ptr<transport::Reader<msg::VehicleState>> states;
   std::unique_ptr<node::Pacer> pacer;
-  if (closed_loop) {
+  if (answers) {
     states = transport::Reader<msg::VehicleState>::Create(bus.get(), &error);
   } else {
     pacer = node::Pacer::Create(bus.get(), node::kProducerWindow, &error);
   }
   auto status =
       node::StatusReporter::Create(bus.get(), msg::kRoleDriver, grid.exchange_step_ns, &error);
-  if (!control || !writer || (closed_loop ? !states : !pacer) || !status) return Fail(error);
+  if (!control || !writer || (answers ? !states : !pacer) || !status) return Fail(error);
   const auto failed = [&status](const std::string& what) {
     status->Set(node::kStatusFailed);
     return Fail(what);
@@ -46,16 +50,25 @@ int RunDriverNode(const node::NodeOptions& options, const node::ExchangeGrid& gr
                             &error)) {
     return failed(error);
   }
+  msg::DriverCommand last;  // the newest command sent
+  bool sent = false;
   auto publish = [&](std::uint64_t k, double delta) {
-    return node::PublishBlocking(
-        writer.get(),
-        ToDriverCommand(
-            delta, steering_ratio,
-            msg::MakeHeader(options.run_id, k, grid.exchange_step_ns, msg::kRoleDriver)),
-        &error);
+    if (!writer) return true;  // a person who handed back
+    last = ToDriverCommand(
+        delta, steering_ratio,
+        msg::MakeHeader(options.run_id, k, grid.exchange_step_ns, msg::kRoleDriver));
+    last.ownership_strength(setup.strength);
+    sent = true;
+    return node::PublishBlocking(writer.get(), last, &error);
   };
-  if (open_loop) {
-    for (std::uint64_t k = 0; k <= grid.steps; ++k) {
+  if (!answers) {
+    std::uint64_t first = 0;
+    if (options.rejoin) {
+      std::uint64_t progress = 0;
+      if (!pacer->Latest(&progress, options.barrier_timeout_s, &error)) return failed(error);
+      first = std::min(progress + node::kProducerWindow, grid.steps);
+    }
+    for (std::uint64_t k = first; k <= grid.steps; ++k) {
       if (node::StopRequested()) return failed("stopped");  // every step, not only waiting
       if (!pacer->Allow(k, writer.get(), options.peer_timeout_s, &error)) return failed(error);
       status->BeginStep();
@@ -63,21 +76,55 @@ int RunDriverNode(const node::NodeOptions& options, const node::ExchangeGrid& gr
       status->EndStep(k);
       if (!publish(k, delta)) return failed(error);
     }
-    pacer.reset();  // all published: stop reading the state topic
+    pacer.reset();  // all published: stop reading the progress topic
   } else {
-    // The initial state answered twice, then one exchange step of transport delay.
-    const double first = closed_loop(initial_state);
-    if (!publish(0, first) || !publish(1, first)) return failed(error);
-    node::VanishWatch plant_watch;
+    // The command of step k for the state of step k - 1 (x_0 for steps 0 and 1).
+    const auto command = [&](std::uint64_t k, const std::array<double, 19>& x) {
+      if (closed_loop) return closed_loop(x);
+      if (human != nullptr) return human->delta_rad();
+      return open_loop(grid.Time(k));
+    };
+    const auto poll = [&](std::uint64_t k) {
+      if (human == nullptr) return true;
+      if (!human->Poll(grid.Time(k), &error)) return false;
+      if (human->engaged() && !writer) {
+        writer = transport::Writer<msg::DriverCommand>::Create(bus.get(), &error, setup.strength);
+        if (!writer) return false;
+        std::fprintf(stderr, "roadrig driver: taking over at step %llu (strength %u)\n",
+                     static_cast<unsigned long long>(k), setup.strength);
+      } else if (!human->engaged() && writer) {
+        writer.reset();  // unmatched at once: the next strongest driver owns the topic
+        std::fprintf(stderr, "roadrig driver: handing back at step %llu\n",
+                     static_cast<unsigned long long>(k));
+      }
+      return true;
+    };
+    std::uint64_t k = 1;
+    if (!options.rejoin) {
+      // The initial state answered twice, then one exchange step of transport delay.
+      if (!poll(0)) return failed(error);
+      const double first = command(0, initial_state);
+      if (!publish(0, first) || !publish(1, first)) return failed(error);
+    } else {
+      k = 0;  // taken up from the first state heard
+    }
+    node::VanishWatch plant_watch(options.realtime ? node::kRealtimeVanishGrace
+                                                   : node::kVanishGrace);
     const auto timeout = std::chrono::duration<double>(options.peer_timeout_s);
-    for (std::uint64_t k = 1; k < grid.steps;) {
+    while (k < grid.steps) {
       msg::VehicleState x;
       const auto start = std::chrono::steady_clock::now();
       bool got = false;
       while (!got) {
         if (node::StopRequested()) return failed("stopped");
         got = states->Take(&x, std::chrono::milliseconds(100));
-        // The plant's state writer lost liveliness (200 ms lease) after it was alive.
+        // No state for 100 ms: the plant may be waiting for our last command, dropped by its
+        // reader while another driver still owned the topic (a person handing back). Sent
+        // again; a reader that has it counts the copy as a re-send, not a second sample.
+        if (!got && sent && writer && !node::PublishBlocking(writer.get(), last, &error)) {
+          return failed(error);
+        }
+        // The plant's state writer lost liveliness after it was alive.
         if (plant_watch.Vanished(states->alive_writers()) && !got) {
           return failed("the plant vanished (its state writer lost liveliness) at step " +
                         std::to_string(k));
@@ -87,18 +134,41 @@ int RunDriverNode(const node::NodeOptions& options, const node::ExchangeGrid& gr
                         std::to_string(options.peer_timeout_s) + " s");
         }
       }
-      if (x.header().step() < k) continue;  // state 0: already answered
-      if (x.header().step() != k) {
-        return failed("state of step " + std::to_string(x.header().step()) + " while waiting for " +
-                      std::to_string(k));
+      const std::uint64_t s = x.header().step();
+      if (k == 0 && options.rejoin) {
+        k = s;
+        std::fprintf(stderr, "roadrig driver: rejoining at step %llu\n",
+                     static_cast<unsigned long long>(s + 1));
       }
+      if (s < k) continue;  // state 0: already answered
+      if (s != k) {
+        // In real time the state writer keeps its last 1024 and never blocks: a driver that
+        // fell behind answers the newest state it has (the plant held the steps between).
+        if (!options.realtime) {
+          return failed("state of step " + std::to_string(s) + " while waiting for " +
+                        std::to_string(k));
+        }
+        k = s;
+      }
+      if (!poll(k + 1)) return failed(error);
       status->BeginStep();
-      const double delta = closed_loop(x.state());
+      const double delta = command(k + 1, x.state());
       status->EndStep(k + 1);
       if (!publish(k + 1, delta)) return failed(error);
       ++k;
     }
     states.reset();
+  }
+  if (!writer) {
+    // A person who handed back: nothing of ours to flush; wait for the end with the others.
+    status->Set(node::kStatusDone, grid.steps + 1);
+    status->Flush();
+    if (!control->WaitFor({msg::kRolePlant}, node::kEnd,
+                          std::chrono::milliseconds(std::llround(options.peer_timeout_s * 1000)),
+                          &error)) {
+      return failed(error);
+    }
+    return 0;
   }
   if (!node::FinishProducing(grid, control.get(), status.get(), writer.get(), &error)) {
     return failed(error);

@@ -1,9 +1,14 @@
 #pragma once
 // The driver process (`roadrig driver`): open loop, a steering profile published for every
 // exchange step; closed loop, delta_k+1 = g(x_k) from the state topic, and delta_0 = delta_1 =
-// g(x_0) at the start (MODEL.md 10).
+// g(x_0) at the start (MODEL.md 10); or a person at a wheel or keyboard (HumanInput).
+//
+// The driver topic has exclusive ownership: of several driver processes, the strongest alive
+// one steers. A driver that may be taken over from answers the plant's states (command k + 1 on
+// state k) instead of running ahead, so that the owner can change at any step.
 
 #include <array>
+#include <cstdint>
 #include <functional>
 #include <string>
 
@@ -16,11 +21,33 @@ using OpenLoop = std::function<double(double t_s)>;
 /// A closed-loop law: the road-wheel angle for a plant state (19 entries, MODEL.md 4 order).
 using ClosedLoop = std::function<double(const std::array<double, 19>& state)>;
 
-/// Runs the driver process with one of the two laws (the other empty). `initial_state` is x_0 of
-/// the scenario. Exit codes: 0 done, 1 failed.
+/// A person steering: polled once per exchange step, never blocking.
+class HumanInput {
+ public:
+  virtual ~HumanInput() = default;
+  /// Takes the input that arrived (a recording: the events up to simulation time `t_s`);
+  /// false with `error` when the device failed or the person quit.
+  virtual bool Poll(double t_s, std::string* error) = 0;
+  /// The road-wheel angle asked for now.
+  virtual double delta_rad() const = 0;
+  /// Whether the person steers now (takes over); otherwise this process hands back.
+  virtual bool engaged() const = 0;
+};
+
+/// How a driver process takes part in a run.
+struct DriverSetup {
+  std::uint32_t strength = 10;  ///< ownership strength on the driver topic
+  bool answer_states = false;   ///< open loop: answer every state rather than run ahead
+};
+
+/// Runs the driver process with one of the laws (the others empty or null). `initial_state` is
+/// x_0 of the scenario. A human input answers the states; its writer exists only while the
+/// person is engaged (deleting it hands the topic back to the next strongest driver at once).
+/// Exit codes: 0 done, 1 failed.
 int RunDriverNode(const node::NodeOptions& options, const node::ExchangeGrid& grid,
                   const std::string& parameter_hash, double steering_ratio,
                   const OpenLoop& open_loop, const ClosedLoop& closed_loop,
-                  const std::array<double, 19>& initial_state);
+                  const std::array<double, 19>& initial_state, const DriverSetup& setup = {},
+                  HumanInput* human = nullptr);
 
 }  // namespace roadrig::driver_node

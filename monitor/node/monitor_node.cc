@@ -4,8 +4,10 @@
 
 #include <cmath>
 #include <cstdio>
+#include <array>
 #include <map>
 #include <numbers>
+#include <vector>
 
 #include "idl/header.h"
 #include "idl/histogram.h"
@@ -51,11 +53,18 @@ bool WriteStatuses(const std::string& path, const Statuses& heard) {
     std::fprintf(f,
                  "%s    \"%s\": {\"state\": \"%s\", \"steps_done\": %llu, "
                  "\"step_compute_us\": {\"p50\": %.3f, \"p99\": %.3f, \"max\": %.3f}, "
-                 "\"late_samples\": %llu}",
+                 "\"late_samples\": %llu, \"deadline_misses\": %llu, "
+                 "\"lateness_us\": {\"p50\": %.3f, \"p99\": %.3f, \"max\": %.3f}, "
+                 "\"held_steps\": %llu, \"refused_samples\": %llu, \"events\": %llu}",
                  sep, node::RoleName(role), node::StatusStateName(s.state()),
                  static_cast<unsigned long long>(s.steps_done()), s.step_compute_p50_us(),
                  s.step_compute_p99_us(), s.step_compute_max_us(),
-                 static_cast<unsigned long long>(s.late_samples()));
+                 static_cast<unsigned long long>(s.late_samples()),
+                 static_cast<unsigned long long>(s.deadline_misses()), s.lateness_p50_us(),
+                 s.lateness_p99_us(), s.lateness_max_us(),
+                 static_cast<unsigned long long>(s.held_steps()),
+                 static_cast<unsigned long long>(s.bad_samples()),
+                 static_cast<unsigned long long>(s.events()));
     sep = ",\n";
   }
   std::fprintf(f, "\n  }\n}\n");
@@ -107,6 +116,95 @@ std::string TopicJson(const Topic& t) {
       static_cast<unsigned long long>(s.out_of_order()), t.latency.QuantileUs(0.5),
       t.latency.QuantileUs(0.99), t.latency.MaxUs());
   return text + notes + "]}";
+}
+
+// ---- the plant's account (summary.json "plant") ----
+
+const char* EventName(std::uint32_t kind) {
+  switch (kind) {
+    case msg::kEventPeerVanished:
+      return "peer_vanished";
+    case msg::kEventPeerRejoined:
+      return "peer_rejoined";
+    case msg::kEventPolicyStop:
+      return "policy_stop";
+    case msg::kEventHoldBegan:
+      return "hold_began";
+    default:
+      return "unknown";
+  }
+}
+
+std::string Quantiles(double p50, double p99, double max, const std::array<std::uint64_t, 16>& bins) {
+  static constexpr const char* kEdges[16] = {"1",    "2",    "5",     "10",     "20",    "50",
+                                             "100",  "200",  "500",   "1000",   "2000",  "5000",
+                                             "10000", "100000", "1000000", "inf"};
+  char text[160];
+  std::snprintf(text, sizeof text, "{\"p50\": %.3f, \"p99\": %.3f, \"max\": %.3f, \"histogram\": {",
+                p50, p99, max);
+  std::string out = text;
+  for (std::size_t i = 0; i < 16; ++i) {
+    out += std::string(i == 0 ? "" : ", ") + "\"" + (i == 15 ? ">" : "<=") +
+           kEdges[i == 15 ? 14 : i] + "\": " + std::to_string(bins[i]);
+  }
+  return out + "}}";
+}
+
+std::string InputJson(unsigned long long late, unsigned long long held, unsigned long long max_hold,
+                      const std::array<std::uint64_t, 6>& bad) {
+  static constexpr const char* kKinds[6] = {"nan", "inf", "range", "past", "future", "run_id"};
+  std::string out = "{\"late\": " + std::to_string(late) + ", \"held\": " + std::to_string(held) +
+                    ", \"max_hold_steps\": " + std::to_string(max_hold) + ", \"refused\": {";
+  for (std::size_t i = 0; i < 6; ++i) {
+    out += std::string(i == 0 ? "" : ", ") + "\"" + kKinds[i] + "\": " + std::to_string(bad[i]);
+  }
+  return out + "}}";
+}
+
+// The plant's account of its clock and inputs, one JSON object (wall-clock figures: not part of
+// the deterministic results).
+std::string PlantJson(const msg::PlantReport& r) {
+  std::string events;
+  const std::size_t shown = std::min<std::size_t>(r.events(), r.event().size());
+  for (std::size_t i = 0; i < shown; ++i) {
+    const msg::RunEvent& e = r.event()[i];
+    events += std::string(i == 0 ? "" : ", ") + "{\"step\": " + std::to_string(e.step()) +
+              ", \"kind\": \"" + EventName(e.kind()) + "\", \"peer\": \"" +
+              (e.role() == 0 ? "" : node::RoleName(e.role())) + "\", \"after_s\": " +
+              monitor::FormatDouble(static_cast<double>(e.wall_ns() - r.event()[0].wall_ns()) *
+                                    1e-9) +
+              "}";
+  }
+  return std::string("{\"clock\": \"") + (r.clock() == 2 ? "realtime" : "lockstep") +
+         "\", \"input_policy\": {\"on_missing\": \"" + (r.on_missing() == 1 ? "hold" : "stop") +
+         "\", \"max_held_steps\": " + std::to_string(r.max_held_steps()) +
+         "}, \"inputs\": {\"road\": " +
+         InputJson(r.road_late(), r.road_held(), r.road_max_hold(), r.road_bad()) +
+         ", \"driver\": " +
+         InputJson(r.driver_late(), r.driver_held(), r.driver_max_hold(), r.driver_bad()) +
+         "}, \"steps\": " + std::to_string(r.steps()) +
+         ", \"deadline_misses\": " + std::to_string(r.deadline_misses()) +
+         ", \"lateness_us\": " +
+         Quantiles(r.lateness_p50_us(), r.lateness_p99_us(), r.lateness_max_us(), r.lateness_bins()) +
+         ", \"step_compute_us\": " +
+         Quantiles(r.compute_p50_us(), r.compute_p99_us(), r.compute_max_us(), r.compute_bins()) +
+         ", \"events_total\": " + std::to_string(r.events()) + ", \"events\": [" + events + "]}";
+}
+
+// Who steers: the driver topic has exclusive ownership, and a switch of its writer is recorded
+// (a person taking over from the scripted driver, and handing back).
+struct OwnerChange {
+  std::uint64_t step;
+  std::uint32_t strength;
+};
+
+std::string OwnersJson(const std::vector<OwnerChange>& owners) {
+  std::string out = "[";
+  for (std::size_t i = 0; i < owners.size(); ++i) {
+    out += std::string(i == 0 ? "" : ", ") + "{\"from_step\": " + std::to_string(owners[i].step) +
+           ", \"strength\": " + std::to_string(owners[i].strength) + "}";
+  }
+  return out + "]";
 }
 
 // ---- the recording ----
@@ -288,10 +386,11 @@ int RunMonitorNode(const node::NodeOptions& options, const MonitorRun& run) {
   auto roads = transport::Reader<msg::RoadSample>::Create(bus.get(), &error);
   auto drivers = transport::Reader<msg::DriverCommand>::Create(bus.get(), &error);
   auto metrics = transport::Reader<msg::RunMetrics>::Create(bus.get(), &error);
+  auto reports = transport::Reader<msg::PlantReport>::Create(bus.get(), &error);
   auto statuses = transport::Reader<msg::ProcessStatus>::Create(bus.get(), &error);
   auto status =
       node::StatusReporter::Create(bus.get(), msg::kRoleMonitor, run.grid.exchange_step_ns, &error);
-  if (!control || !states || !roads || !drivers || !metrics || !statuses || !status) {
+  if (!control || !states || !roads || !drivers || !metrics || !reports || !statuses || !status) {
     return Fail(error);
   }
   Statuses heard;
@@ -318,14 +417,34 @@ int RunMonitorNode(const node::NodeOptions& options, const MonitorRun& run) {
                             : "; the trace up to here is in " + files.trace_path()));
   };
   // Road and driver samples: taken as they come, between the states, many at a time.
-  const auto on_road = [&](const msg::RoadSample& r, std::chrono::nanoseconds latency) {
+  std::vector<OwnerChange> owners;
+  std::uint64_t owner = 0;
+  double newest_delta = 0.0;
+  const auto on_road = [&](const msg::RoadSample& r, std::chrono::nanoseconds latency,
+                           std::uint64_t /*writer*/ = 0) {
     if (msg::RunId(r.header()) != options.run_id) return;
     if (road.Note(r.header().step(), latency) != monitor::StepStream::Kind::kDuplicate) {
       join.Road(r);
     }
   };
-  const auto on_driver = [&](const msg::DriverCommand& d, std::chrono::nanoseconds latency) {
+  const auto on_driver = [&](const msg::DriverCommand& d, std::chrono::nanoseconds latency,
+                             std::uint64_t writer = 0) {
     if (msg::RunId(d.header()) != options.run_id) return;
+    if (writer != 0 && writer != owner) {
+      const bool first = owners.empty();
+      owner = writer;
+      if (owners.size() < 1024) owners.push_back({d.header().step(), d.ownership_strength()});
+      // The new owner's sample of a step already recorded from the one before (both answer
+      // every state): the switch, not a duplicate; the first one stays, as in the plant.
+      if (!first && driver.Reached(d.header().step())) return;
+    }
+    // A driver that heard no state for a while sends its newest command again (a reader may
+    // have dropped it during an ownership switch): the same step and value is no new sample.
+    if (driver.Reached(d.header().step()) && d.header().step() == driver.newest &&
+        d.delta_rad() == newest_delta) {
+      return;
+    }
+    newest_delta = d.delta_rad();
     if (driver.Note(d.header().step(), latency) != monitor::StepStream::Kind::kDuplicate) {
       join.Driver(d);
     }
@@ -340,7 +459,8 @@ int RunMonitorNode(const node::NodeOptions& options, const MonitorRun& run) {
   };
   // Every step's state; trace rows at the output interval, in order.
   bool write_failed = false;
-  const auto on_state = [&](const msg::VehicleState& s, std::chrono::nanoseconds latency) {
+  const auto on_state = [&](const msg::VehicleState& s, std::chrono::nanoseconds latency,
+                            std::uint64_t /*writer*/ = 0) {
     if (msg::RunId(s.header()) != options.run_id || write_failed) return;
     status->BeginStep();
     const std::uint64_t k = s.header().step();
@@ -362,6 +482,8 @@ int RunMonitorNode(const node::NodeOptions& options, const MonitorRun& run) {
 
   const auto timeout = std::chrono::duration<double>(options.peer_timeout_s);
   auto last_progress = Clock::now();
+  node::VanishWatch plant_watch(options.realtime ? node::kRealtimeVanishGrace
+                                                 : node::kVanishGrace);
   while (!state.Reached(last_step)) {
     if (node::StopRequested()) return failed("stopped");  // SIGINT/SIGTERM, even while data flows
     if (!take_inputs()) return failed(error);
@@ -386,6 +508,11 @@ int RunMonitorNode(const node::NodeOptions& options, const MonitorRun& run) {
     }
     Hear(statuses.get(), options.run_id, &heard);
     view.Update(state.newest, row, LatePeers(state, road, driver), false);
+    // The plant's state writer lost liveliness after it was alive: the plant died or hung.
+    if (plant_watch.Vanished(states->alive_writers())) {
+      return failed("the plant vanished (its state writer lost liveliness) after step " +
+                    std::to_string(state.newest));
+    }
     if (Clock::now() - last_progress > timeout) {
       return failed("no state for step " + std::to_string(state.seen ? state.newest + 1 : 0) +
                     " within " + std::to_string(options.peer_timeout_s) + " s");
@@ -418,6 +545,12 @@ int RunMonitorNode(const node::NodeOptions& options, const MonitorRun& run) {
     have_metrics = metrics->Take(&m, std::chrono::milliseconds(100));
   }
   if (!have_metrics) return failed("the plant's metrics did not arrive");
+  msg::PlantReport report;
+  bool have_report = false;
+  while (!have_report && Clock::now() < metrics_deadline) {
+    have_report = reports->Take(&report, std::chrono::milliseconds(100));
+  }
+  if (!have_report) return failed("the plant's report did not arrive");
   const bool complete =
       state.stream.complete() && road.stream.complete() && driver.stream.complete();
   // The recording: where this monitor joined, its files, and per topic what arrived.
@@ -431,9 +564,10 @@ int RunMonitorNode(const node::NodeOptions& options, const MonitorRun& run) {
                                 ", \"inputs_file\": " + JsonString(files.inputs_name()) +
                                 ", \"topics\": {\"state\": " + TopicJson(state) +
                                 ", \"road\": " + TopicJson(road) +
-                                ", \"driver\": " + TopicJson(driver) + "}}";
+                                ", \"driver\": " + TopicJson(driver) +
+                                "}, \"driver_owners\": " + OwnersJson(owners) + "}";
   if (!run.summary(m, files.trace_name().empty() ? "" : run.sha256_of_file(files.trace_path()),
-                   recording)) {
+                   recording, PlantJson(report))) {
     return failed("cannot write the summary");
   }
   if (!control->WaitFor({msg::kRolePlant}, node::kEnd, barrier, &error)) return failed(error);

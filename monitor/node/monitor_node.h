@@ -24,10 +24,10 @@ struct MonitorRun {
   long long exchange_steps_per_row = 1;  ///< output interval / exchange step
   double duration_s = 0.0;
   std::string out_dir;
-  /// Writes summary.json from the plant's metrics, the trace's SHA-256 and the recording
-  /// section (a JSON object); false on failure.
+  /// Writes summary.json from the plant's metrics, the trace's SHA-256, the recording section
+  /// and the plant's account (JSON objects); false on failure.
   std::function<bool(const msg::RunMetrics& metrics, const std::string& trace_sha256,
-                     const std::string& recording_json)>
+                     const std::string& recording_json, const std::string& plant_json)>
       summary;
   std::function<std::string(const std::string& path)> sha256_of_file;
   /// The live view: off with `quiet`; else to `view_fd`, redrawn in place at most 10 times a

@@ -77,18 +77,38 @@ std::string Bad(const char* name, int index, double value) {
 }
 }  // namespace
 
-std::string NonFiniteField(const msg::RoadSample& road) {
+namespace {
+Refusal NotFinite(const char* name, int index, double value) {
+  return {std::isnan(value) ? static_cast<int>(msg::kBadNan) : static_cast<int>(msg::kBadInf),
+          Bad(name, index, value) + " is not a finite number"};
+}
+Refusal Beyond(const char* name, int index, double value, double limit) {
+  char text[48];
+  std::snprintf(text, sizeof text, " beyond the limit %g", limit);
+  return {static_cast<int>(msg::kBadRange), Bad(name, index, value) + text};
+}
+}  // namespace
+
+Refusal CheckValues(const msg::RoadSample& road, const InputLimits& limits) {
   for (int i = 0; i < 4; ++i) {
     const double u = road.u_m()[static_cast<std::size_t>(i)];
     const double ud = road.ud_m_per_s()[static_cast<std::size_t>(i)];
-    if (!std::isfinite(u)) return Bad("u_m", i, u);
-    if (!std::isfinite(ud)) return Bad("ud_m_per_s", i, ud);
+    if (!std::isfinite(u)) return NotFinite("u_m", i, u);
+    if (!std::isfinite(ud)) return NotFinite("ud_m_per_s", i, ud);
+  }
+  for (int i = 0; i < 4; ++i) {
+    const double u = road.u_m()[static_cast<std::size_t>(i)];
+    if (std::abs(u) > limits.max_abs_road_m) return Beyond("u_m", i, u, limits.max_abs_road_m);
   }
   return {};
 }
 
-std::string NonFiniteField(const msg::DriverCommand& driver) {
-  if (!std::isfinite(driver.delta_rad())) return Bad("delta_rad", -1, driver.delta_rad());
+Refusal CheckValues(const msg::DriverCommand& driver, const InputLimits& limits) {
+  const double d = driver.delta_rad();
+  if (!std::isfinite(d)) return NotFinite("delta_rad", -1, d);
+  if (std::abs(d) > limits.max_abs_delta_rad) {
+    return Beyond("delta_rad", -1, d, limits.max_abs_delta_rad);
+  }
   return {};
 }
 

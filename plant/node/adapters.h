@@ -20,10 +20,22 @@ msg::RunMetrics ToRunMetrics(const plant::Metrics& metrics, const msg::CommonHea
 /// The metrics of the end-of-run topic (the inverse of ToRunMetrics), for the monitor's summary.
 plant::Metrics FromRunMetrics(const msg::RunMetrics& metrics);
 
-/// The first field of a sample that is not a finite number, as "u_m[2] = nan"; empty when every
-/// field is finite. A sample with one is never integrated.
-std::string NonFiniteField(const msg::RoadSample& road);
-std::string NonFiniteField(const msg::DriverCommand& driver);
+/// The declared ranges of the inputs (scenario key input_policy).
+struct InputLimits {
+  double max_abs_delta_rad = 0.0;
+  double max_abs_road_m = 0.0;
+};
+
+/// Why a sample is refused: `kind` a msg::kBad* value (-1 when it is fine) and what, as
+/// "u_m[2] = nan" or "delta_rad = 1.2 beyond the limit 0.785".
+struct Refusal {
+  int kind = -1;
+  std::string what;
+};
+/// The checks of a sample's values (not a number, infinite, outside the limits); the run id and
+/// the step are the plant's to check.
+Refusal CheckValues(const msg::RoadSample& road, const InputLimits& limits);
+Refusal CheckValues(const msg::DriverCommand& driver, const InputLimits& limits);
 
 /// The exchange sample of step k from the road and driver topics of step k (MODEL.md 10).
 plant::InputSample ToInputSample(const msg::RoadSample& road, const msg::DriverCommand& driver);

@@ -1,8 +1,12 @@
 #include "plant/node/plant_node.h"
 
+#include <time.h>
+
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 
 #include "idl/header.h"
 #include "idl/producer.h"
@@ -16,25 +20,81 @@ namespace {
 
 using namespace std::chrono_literals;
 
-// The exchange source of the distributed plant: publishes the state it has reached, then blocks
-// for the road and driver samples of the step it is asked for.
+// Upper edges (us) of the report's histogram bins (roadrig.idl, PlantReport); the 16th bin is
+// everything above the last.
+constexpr std::array<std::int64_t, 15> kBinEdgesUs = {
+    1, 2, 5, 10, 20, 50, 100, 200, 500, 1000, 2000, 5000, 10000, 100000, 1000000};
+
+std::array<std::uint64_t, 16> Bins(const node::DurationHistogram& h) {
+  std::array<std::uint64_t, 16> bins{};
+  std::uint64_t below = 0;
+  for (std::size_t i = 0; i < kBinEdgesUs.size(); ++i) {
+    const std::uint64_t n = h.CountBelowUs(kBinEdgesUs[i]);
+    bins[i] = n - below;
+    below = n;
+  }
+  bins[15] = h.count() - below;
+  return bins;
+}
+
+std::int64_t WallNs() {
+  timespec ts{};
+  ::clock_gettime(CLOCK_REALTIME, &ts);
+  return static_cast<std::int64_t>(ts.tv_sec) * 1000000000 + ts.tv_nsec;
+}
+
+// Prints at most 5 lines of one kind, then one a second with the number left out, so that a
+// peer sending garbage at 1 kHz cannot flood the log (or the plant's time).
+class RateLimitedLog {
+ public:
+  void Print(const std::string& line) {
+    const auto now = std::chrono::steady_clock::now();
+    if (printed_ < 5 || now - last_ >= 1s) {
+      if (suppressed_ > 0) {
+        std::fprintf(stderr, "roadrig plant: (%llu more like the next not shown)\n",
+                     static_cast<unsigned long long>(suppressed_));
+      }
+      std::fprintf(stderr, "roadrig plant: %s\n", line.c_str());
+      ++printed_;
+      suppressed_ = 0;
+      last_ = now;
+    } else {
+      ++suppressed_;
+    }
+  }
+
+ private:
+  std::uint64_t printed_ = 0;
+  std::uint64_t suppressed_ = 0;
+  std::chrono::steady_clock::time_point last_;
+};
+
+// The exchange source of the distributed plant: publishes the state it has reached, then takes
+// the road and driver samples of the step it is asked for: in lockstep it blocks until they
+// arrived (or were refused); in real time it sleeps to the step's absolute deadline and takes
+// what is there, the input policy covering the rest.
 class TopicSource final : public plant::ExchangeSource {
  public:
-  TopicSource(const plant::Model& model, const node::NodeOptions& options,
+  TopicSource(const plant::Model& model, const node::NodeOptions& options, const PlantRun& run,
               std::int64_t exchange_step_ns, transport::Writer<msg::VehicleState>* state,
               transport::Reader<msg::RoadSample>* road,
               transport::Reader<msg::DriverCommand>* driver,
               transport::Writer<msg::Progress>* progress, node::StatusReporter* status)
       : model_(model),
         options_(options),
+        run_(run),
         step_ns_(exchange_step_ns),
         state_(state),
         road_(road),
         driver_(driver),
         progress_(progress),
         status_(status),
-        roads_(4096),
-        drivers_(4096) {}
+        roads_("road", 4096, run.policy),
+        drivers_("driver", 4096, run.policy),
+        road_watch_(options.realtime ? node::kRealtimeVanishGrace : node::kVanishGrace),
+        driver_watch_(options.realtime ? node::kRealtimeVanishGrace : node::kVanishGrace) {
+    status_->SetExtra([this](msg::ProcessStatus* s) { FillStatus(s); });
+  }
 
   plant::InputSample Sample(long long k, double /*t_k*/,
                             const plant::StateVector& latest) override {
@@ -48,10 +108,23 @@ class TopicSource final : public plant::ExchangeSource {
     if (k >= 1) status_->EndStep(step);
     // Communicate first: the state of step k - 1 (the closed-loop driver answers it with k).
     if (k >= 1) PublishState(step - 1, latest);
-    if (!Await(step)) return last_;
-    last_ = ToInputSample(*roads_.Get(step), *drivers_.Get(step));
-    roads_.ReleaseBefore(step);
-    drivers_.ReleaseBefore(step);
+    if (!error_.empty()) return last_;
+    if (options_.realtime) {
+      if (k == 0) {
+        clock_.emplace(std::chrono::steady_clock::now() +
+                           std::chrono::nanoseconds(
+                               std::llround(run_.realtime.start_delay_s * 1e9)),
+                       step_ns_);
+      }
+      bool missed = false;
+      lateness_.Add(clock_->SleepUntil(step, &missed));
+      if (missed) ++misses_;
+      Drain();
+      WatchPeers(step);
+    } else if (!Await(step)) {
+      return last_;
+    }
+    if (!Resolve(step)) return last_;
     status_->BeginStep();
     return last_;
   }
@@ -66,7 +139,72 @@ class TopicSource final : public plant::ExchangeSource {
 
   const std::string& error() const { return error_; }
 
+  /// The account of the run so far.
+  msg::PlantReport Report(std::uint64_t step) const {
+    msg::PlantReport r;
+    r.header(msg::MakeHeader(options_.run_id, step, step_ns_, msg::kRolePlant));
+    r.clock(options_.realtime ? 2 : 1);
+    r.on_missing(run_.policy.hold ? 1 : 2);
+    r.max_held_steps(run_.policy.max_held_steps);
+    const GateCounts& road = roads_.counts();
+    const GateCounts& driver = drivers_.counts();
+    r.road_late(road.late);
+    r.road_held(road.held);
+    r.road_max_hold(road.max_hold);
+    r.road_bad(road.bad);
+    r.driver_late(driver.late);
+    r.driver_held(driver.held);
+    r.driver_max_hold(driver.max_hold);
+    r.driver_bad(driver.bad);
+    r.deadline_misses(misses_);
+    r.lateness_p50_us(lateness_.QuantileUs(0.5));
+    r.lateness_p99_us(lateness_.QuantileUs(0.99));
+    r.lateness_max_us(lateness_.MaxUs());
+    r.lateness_bins(Bins(lateness_));
+    const node::DurationHistogram& compute = status_->times();
+    r.compute_p50_us(compute.QuantileUs(0.5));
+    r.compute_p99_us(compute.QuantileUs(0.99));
+    r.compute_max_us(compute.MaxUs());
+    r.compute_bins(Bins(compute));
+    r.steps(lateness_.count() > 0 ? lateness_.count() : compute.count());
+    r.events(static_cast<std::uint32_t>(event_count_));
+    r.event(events_);
+    return r;
+  }
+
+  const node::DurationHistogram& lateness() const { return lateness_; }
+  std::uint64_t misses() const { return misses_; }
+
  private:
+  void FillStatus(msg::ProcessStatus* s) const {
+    s->deadline_misses(misses_);
+    s->lateness_p50_us(lateness_.QuantileUs(0.5));
+    s->lateness_p99_us(lateness_.QuantileUs(0.99));
+    s->lateness_max_us(lateness_.MaxUs());
+    s->held_steps(roads_.counts().held + drivers_.counts().held);
+    s->bad_samples(roads_.counts().BadTotal() + drivers_.counts().BadTotal());
+    s->events(event_count_);
+    s->last_event(last_event_);
+  }
+
+  void Event(std::uint64_t step, std::uint32_t kind, std::uint32_t role, const std::string& what) {
+    msg::RunEvent e;
+    e.step(step);
+    e.kind(kind);
+    e.role(role);
+    e.wall_ns(std::chrono::duration_cast<std::chrono::nanoseconds>(
+                  std::chrono::steady_clock::now().time_since_epoch())
+                  .count());
+    if (event_count_ < events_.size()) events_[event_count_] = e;
+    ++event_count_;
+    last_event_ = e;
+    // The wall clock in the log, so that a test (or an operator) can compare with a kill.
+    std::fprintf(stderr, "roadrig plant: event at step %llu: %s (wall %lld ns)\n",
+                 static_cast<unsigned long long>(step), what.c_str(),
+                 static_cast<long long>(WallNs()));
+    status_->PublishNow();
+  }
+
   void PublishState(std::uint64_t step, const plant::StateVector& x) {
     plant::Inputs in{last_.delta_rad, last_.u_m, last_.ud_m_per_s};
     plant::Outputs y;
@@ -74,8 +212,9 @@ class TopicSource final : public plant::ExchangeSource {
     const plant::StepSample s{static_cast<std::int64_t>(step), 0.0, x, in, y};
     const msg::VehicleState v =
         ToVehicleState(s, msg::MakeHeader(options_.run_id, step, step_ns_, msg::kRolePlant));
-    // Back-pressure from a slow monitor blocks here; a write that times out is tried again while
-    // the readers are there.
+    // Back-pressure from a slow monitor blocks here (lockstep; in real time the writer keeps
+    // the last 1024 and never blocks); a write that times out is tried again while the readers
+    // are there.
     while (!state_->Write(v)) {
       // A reader that died holds the history until its participant's lease ends; a vanished
       // input peer is found sooner by its liveliness.
@@ -96,30 +235,67 @@ class TopicSource final : public plant::ExchangeSource {
     progress_->Write(p);
   }
 
+  // Checks a sample and offers it to its gate: refused ones are counted by kind, logged at a
+  // limited rate and never integrated (the policy covers their step).
   template <class Sample>
-  void Admit(const Sample& s, StepBuffer<Sample>* buffer, const char* topic) {
+  void Admit(const Sample& s, InputGate<Sample>* gate, RateLimitedLog* log) {
+    const std::uint64_t step = s.header().step();
     if (msg::RunId(s.header()) != options_.run_id) {
-      error_ = std::string(topic) + ": a sample of run '" + msg::RunId(s.header()) + "'";
+      gate->OfferForeign();
+      log->Print(gate->topic() + ": a sample of run '" + msg::RunId(s.header()) +
+                 "' refused (this is run '" + options_.run_id + "')");
       return;
     }
-    // Lockstep never advances on bad data: a sample that is not a number ends the run, named.
-    if (const std::string bad = NonFiniteField(s); !bad.empty()) {
-      error_ = std::string(topic) + ": step " + std::to_string(s.header().step()) + ": " + bad +
-               " is not a finite number; not integrated";
-      return;
-    }
-    const Admission a = buffer->Put(s.header().step(), s);
-    if (a == Admission::kStale || a == Admission::kDuplicate) {
-      std::fprintf(stderr, "roadrig plant: %s: step %llu %s, not integrated\n", topic,
-                   static_cast<unsigned long long>(s.header().step()),
-                   a == Admission::kStale ? "from the past" : "twice");
-    } else if (a == Admission::kTooFar) {
-      error_ = std::string(topic) + ": step " + std::to_string(s.header().step()) +
-               " is beyond the window";
-    }
+    const Refusal r = CheckValues(s, run_.limits);
+    const int kind = gate->Offer(step, s, r.kind);
+    if (kind < 0) return;
+    const std::string what = r.kind >= 0 ? r.what
+                             : kind == msg::kBadPast
+                                 ? "from the past (step " + std::to_string(roads_first_) + " is due)"
+                                 : "beyond the window of 4096 steps";
+    log->Print(gate->topic() + ": step " + std::to_string(step) + ": " + what +
+               "; refused, not integrated");
   }
 
-  // Blocks until road and driver samples of `step` are held, a peer vanished, or the timeout.
+  // Every sample there, without blocking (real time).
+  void Drain() {
+    msg::RoadSample r;
+    while (road_->TryTake(&r)) Admit(r, &roads_, &road_log_);
+    msg::DriverCommand d;
+    while (driver_->TryTake(&d)) Admit(d, &drivers_, &driver_log_);
+  }
+
+  // The samples of `step` by the policy; false with error_ when it stops the run.
+  bool Resolve(std::uint64_t step) {
+    roads_first_ = step + 1;
+    msg::RoadSample r;
+    msg::DriverCommand d;
+    const bool late = options_.realtime;
+    const std::uint64_t road_late = roads_.counts().late;
+    const std::uint64_t driver_late = drivers_.counts().late;
+    const bool ok =
+        roads_.Resolve(step, late, &r, &error_) && drivers_.Resolve(step, late, &d, &error_);
+    for (std::uint64_t i = road_late + driver_late;
+         i < roads_.counts().late + drivers_.counts().late; ++i) {
+      status_->CountLate();
+    }
+    if (!ok) {
+      Event(step, msg::kEventPolicyStop, 0, error_);
+      return false;
+    }
+    if (roads_.hold_run() == 1) {
+      Event(step, msg::kEventHoldBegan, msg::kRoleRoad, "road held (its sample was missing or refused)");
+    }
+    if (drivers_.hold_run() == 1) {
+      Event(step, msg::kEventHoldBegan, msg::kRoleDriver,
+            "driver held (its sample was missing or refused)");
+    }
+    last_ = ToInputSample(r, d);
+    return true;
+  }
+
+  // Blocks until road and driver samples of `step` are held or refused, a peer vanished, or the
+  // timeout (lockstep).
   bool Await(std::uint64_t step) {
     auto last_progress = std::chrono::steady_clock::now();
     const auto timeout = std::chrono::duration<double>(options_.peer_timeout_s);
@@ -127,8 +303,8 @@ class TopicSource final : public plant::ExchangeSource {
       // Take only what the step needs: samples beyond it stay in the DDS history, whose bounded
       // size is what holds the producers back (back-pressure).
       if (!error_.empty()) return false;
-      const bool have_road = roads_.Get(step) != nullptr;
-      const bool have_driver = drivers_.Get(step) != nullptr;
+      const bool have_road = roads_.Decided(step);
+      const bool have_driver = drivers_.Decided(step);
       if (have_road && have_driver) return true;
       if (node::StopRequested()) {
         error_ = "stopped";
@@ -147,22 +323,23 @@ class TopicSource final : public plant::ExchangeSource {
       if (!have_road) {
         msg::RoadSample s;
         if (road_->Take(&s, 100ms)) {
-          Admit(s, &roads_, "road");
+          Admit(s, &roads_, &road_log_);
           last_progress = std::chrono::steady_clock::now();
         }
       } else {
         msg::DriverCommand s;
         if (driver_->Take(&s, 100ms)) {
-          Admit(s, &drivers_, "driver");
+          Admit(s, &drivers_, &driver_log_);
           last_progress = std::chrono::steady_clock::now();
         }
       }
     }
   }
 
-  // A road or driver whose writer lost liveliness (200 ms lease) after it was alive, for longer
-  // than the grace of node::VanishWatch.
+  // Lockstep: a road or driver whose writer lost liveliness after it was alive, for longer than
+  // the grace of node::VanishWatch, ends the run.
   bool PeerVanished(std::uint64_t step) {
+    if (options_.realtime) return false;  // the input policy's, see WatchPeers
     const bool road_gone = road_watch_.Vanished(road_->alive_writers());
     const bool driver_gone = driver_watch_.Vanished(driver_->alive_writers());
     const char* gone = road_gone ? "road" : driver_gone ? "driver" : nullptr;
@@ -172,20 +349,53 @@ class TopicSource final : public plant::ExchangeSource {
     return true;
   }
 
+  // Real time: a vanished peer is an event (its steps are held by the policy meanwhile), and so
+  // is its return.
+  void WatchPeers(std::uint64_t step) {
+    Watch(step, road_->alive_writers(), &road_watch_, &road_gone_, msg::kRoleRoad, "road");
+    Watch(step, driver_->alive_writers(), &driver_watch_, &driver_gone_, msg::kRoleDriver,
+          "driver");
+  }
+  void Watch(std::uint64_t step, int alive, node::VanishWatch* watch, bool* gone,
+             std::uint32_t role, const char* name) {
+    if (watch->Vanished(alive)) {
+      if (!*gone) {
+        *gone = true;
+        Event(step, msg::kEventPeerVanished, role,
+              std::string("the ") + name + " vanished (its writer lost liveliness)");
+      }
+    } else if (*gone && alive > 0) {
+      *gone = false;
+      Event(step, msg::kEventPeerRejoined, role, std::string("the ") + name + " is back");
+    }
+  }
+
   const plant::Model& model_;
   const node::NodeOptions& options_;
+  const PlantRun& run_;
   std::int64_t step_ns_;
   transport::Writer<msg::VehicleState>* state_;
   transport::Reader<msg::RoadSample>* road_;
   transport::Reader<msg::DriverCommand>* driver_;
   transport::Writer<msg::Progress>* progress_;
   node::StatusReporter* status_;
-  StepBuffer<msg::RoadSample> roads_;
-  StepBuffer<msg::DriverCommand> drivers_;
+  InputGate<msg::RoadSample> roads_;
+  InputGate<msg::DriverCommand> drivers_;
+  std::uint64_t roads_first_ = 0;  // the next step due
+  RateLimitedLog road_log_;
+  RateLimitedLog driver_log_;
   plant::InputSample last_;
   std::string error_;
   node::VanishWatch road_watch_;
   node::VanishWatch driver_watch_;
+  bool road_gone_ = false;
+  bool driver_gone_ = false;
+  std::optional<DeadlineClock> clock_;
+  node::DurationHistogram lateness_;
+  std::uint64_t misses_ = 0;
+  std::array<msg::RunEvent, 32> events_{};
+  std::uint64_t event_count_ = 0;
+  msg::RunEvent last_event_;
 };
 
 int Fail(const std::string& what) {
@@ -210,9 +420,16 @@ int RunPlantNode(const node::NodeOptions& options, const PlantRun& run) {
   auto road = transport::Reader<msg::RoadSample>::Create(bus.get(), &error);
   auto driver = transport::Reader<msg::DriverCommand>::Create(bus.get(), &error);
   auto progress = transport::Writer<msg::Progress>::Create(bus.get(), &error);
+  auto report = transport::Writer<msg::PlantReport>::Create(bus.get(), &error);
   auto status = node::StatusReporter::Create(bus.get(), msg::kRolePlant, step_ns, &error);
-  if (!control || !state || !metrics || !road || !driver || !progress || !status) {
+  if (!control || !state || !metrics || !road || !driver || !progress || !report || !status) {
     return Fail(error);
+  }
+  if (options.realtime) {
+    // After the DDS threads exist: SCHED_FIFO is for this thread, the one with the deadlines.
+    for (const std::string& w : ApplyRealtimeSettings(run.realtime)) {
+      std::fprintf(stderr, "roadrig plant: warning: %s\n", w.c_str());
+    }
   }
 
   // Start-up barrier: every peer ready with our parameter hash, in any start order.
@@ -247,20 +464,25 @@ int RunPlantNode(const node::NodeOptions& options, const PlantRun& run) {
   status->Set(node::kStatusRunning);
 
   const auto loop_start = std::chrono::steady_clock::now();
-  TopicSource source(*run.model, options, step_ns, state.get(), road.get(), driver.get(),
+  TopicSource source(*run.model, options, run, step_ns, state.get(), road.get(), driver.get(),
                      progress.get(), status.get());
   const plant::SimulationResult result = plant::SimulateSampled(
       *run.model, source, run.duration_s, run.exchange_step_s, run.integration);
   if (!source.error().empty() || !result.ok) {
-    return abort(!source.error().empty() ? source.error() : result.error);
+    const int code = abort(!source.error().empty() ? source.error() : result.error);
+    report->Write(source.Report(0));  // the account so far, for whoever is still listening
+    report->Flush(250ms);
+    return code;
   }
   status->EndStep(static_cast<std::uint64_t>(steps));  // the last step's integration
   source.PublishFinal(static_cast<std::uint64_t>(steps), result.final_state);
+  report->Write(source.Report(static_cast<std::uint64_t>(steps)));
   metrics->Write(ToRunMetrics(
       result.metrics, msg::MakeHeader(options.run_id, static_cast<std::uint64_t>(steps), step_ns,
                                       msg::kRolePlant)));
   state->Flush(5s);
   progress->Flush(5s);
+  report->Flush(5s);
   metrics->Flush(5s);
   // Done (every state of 0..N published) before the end, so the monitor hears it first.
   status->Set(node::kStatusDone, static_cast<std::uint64_t>(steps) + 1);
@@ -270,9 +492,18 @@ int RunPlantNode(const node::NodeOptions& options, const PlantRun& run) {
   control->Pump(200ms, &error);
   const double loop_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - loop_start).count();
-  std::printf(
-      "roadrig plant: run %s done, %lld exchange steps, lockstep loop %.3f s (%.0f steps/s)\n",
-      options.run_id.c_str(), steps, loop_s, static_cast<double>(steps) / loop_s);
+  if (options.realtime) {
+    std::printf(
+        "roadrig plant: run %s done, %lld exchange steps in real time, %.3f s; deadline misses "
+        "%llu, lateness p50 %.0f us, p99 %.0f us, max %.0f us\n",
+        options.run_id.c_str(), steps, loop_s, static_cast<unsigned long long>(source.misses()),
+        source.lateness().QuantileUs(0.5), source.lateness().QuantileUs(0.99),
+        source.lateness().MaxUs());
+  } else {
+    std::printf(
+        "roadrig plant: run %s done, %lld exchange steps, lockstep loop %.3f s (%.0f steps/s)\n",
+        options.run_id.c_str(), steps, loop_s, static_cast<double>(steps) / loop_s);
+  }
   return 0;
 }
 

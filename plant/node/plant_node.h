@@ -8,6 +8,9 @@
 #include "idl/node_common.h"
 #include "plant/core/model.h"
 #include "plant/integrator/simulate.h"
+#include "plant/node/adapters.h"
+#include "plant/node/input_gate.h"
+#include "plant/node/realtime.h"
 
 namespace roadrig::plant_node {
 
@@ -20,10 +23,15 @@ struct PlantRun {
   plant::SimulationOptions integration;  ///< integrator, step, output interval
   std::string parameter_hash;
   bool wait_for_monitor = true;
+  HoldPolicy policy;         ///< for a step whose sample is missing (real time) or refused
+  InputLimits limits;        ///< the declared ranges of the inputs
+  RealtimeSettings realtime;  ///< used with NodeOptions::realtime
 };
 
-/// Runs the plant process. Exit codes: 0 done, 1 failed (a peer vanished, a sample was bad or
-/// late beyond the peer timeout, the integrator failed).
+/// Runs the plant process. Lockstep (the default): every step waits for its samples; real time
+/// (NodeOptions::realtime): every step runs at its absolute deadline with what has arrived, the
+/// input policy covering the rest. Exit codes: 0 done, 1 failed (a peer vanished in lockstep, the
+/// input policy stopped the run, a step waited beyond the peer timeout, the integrator failed).
 int RunPlantNode(const node::NodeOptions& options, const PlantRun& run);
 
 }  // namespace roadrig::plant_node

@@ -1,5 +1,6 @@
 #include "road/node/road_node.h"
 
+#include <algorithm>
 #include <cstdio>
 
 #include "idl/header.h"
@@ -37,7 +38,17 @@ int RunRoadNode(const node::NodeOptions& options, const node::ExchangeGrid& grid
                             &error)) {
     return failed(error);
   }
-  for (std::uint64_t k = 0; k <= grid.steps; ++k) {
+  std::uint64_t first = 0;
+  if (options.rejoin) {
+    std::uint64_t progress = 0;
+    if (!pacer->Latest(&progress, options.barrier_timeout_s, &error)) return failed(error);
+    // The progress heard is up to kProgressEvery steps old and the plant runs on meanwhile: a
+    // window ahead of it is what a producer may publish at once, and is not yet due.
+    first = std::min(progress + node::kProducerWindow, grid.steps);
+    std::fprintf(stderr, "roadrig road: rejoining at step %llu (the plant reported %llu)\n",
+                 static_cast<unsigned long long>(first), static_cast<unsigned long long>(progress));
+  }
+  for (std::uint64_t k = first; k <= grid.steps; ++k) {
     if (node::StopRequested()) return failed("stopped");  // every step, not only while waiting
     if (!pacer->Allow(k, writer.get(), options.peer_timeout_s, &error)) return failed(error);
     status->BeginStep();

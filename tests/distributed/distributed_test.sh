@@ -14,16 +14,23 @@ trap cleanup EXIT
 RUN="t$$"
 QOS="$SRC/deploy/qos/local.xml"
 fail() { echo "FAIL: $*" >&2; for f in "$WORK"/logs/*.log "$WORK"/*.log; do [ -f "$f" ] && { echo "--- $f"; tail -n 5 "$f"; }; done; exit 1; }
-same() {  # same INPROC DIST: trace.csv and inputs.csv identical, summary.json too but for the
-          # monitor's "recording" section, which must say the recording is complete
+same() {  # same INPROC DIST [CLOCK]: trace.csv and inputs.csv identical, summary.json too but
+          # for the monitor's "recording" section, which must say the recording is complete,
+          # and the plant's account ("plant"), which must show nothing late, held or refused
   cmp "$1/trace.csv" "$2/trace.csv" || fail "trace.csv differs ($1 vs $2)"
   cmp "$1/inputs.csv" "$2/inputs.csv" || fail "inputs.csv differs ($1 vs $2)"
-  python3 - "$1/summary.json" "$2/summary.json" <<'PY' || fail "summary.json differs ($1 vs $2)"
-import sys
+  python3 - "$1/summary.json" "$2/summary.json" "${3:-lockstep}" <<'PY' || fail "summary.json differs ($1 vs $2)"
+import json, sys
 a, b = (open(p).read().splitlines(keepends=True) for p in sys.argv[1:3])
 rec = [l for l in b if l.startswith('  "recording": ')]
+plant = [l for l in b if l.startswith('  "plant": ')]
 assert len(rec) == 1 and '"complete": true' in rec[0], rec
-assert a == [l for l in b if l not in rec], "the rest of summary.json differs"
+assert a == [l for l in b if l not in rec + plant], "the rest of summary.json differs"
+p = json.loads(plant[0].split(": ", 1)[1].rstrip().rstrip(","))
+assert p["clock"] == sys.argv[3], p["clock"]
+for topic, i in p["inputs"].items():
+    assert i["late"] == i["held"] == sum(i["refused"].values()) == 0, (topic, i)
+assert p["events_total"] == 0, p["events"]
 PY
 }
 node() {  # node ROLE [ARGS...] &: one process in the background, its log in WORK
@@ -228,15 +235,37 @@ PY
     pids=()
     check_part_files ;;
   nan_road)
-    # A road that sends a NaN height at step 2500: never integrated, the run ends with an error
-    # naming the topic, the step and the field; the trace so far is a valid prefix.
+    # A road that sends a NaN height at step 2500: never integrated, counted as refused (kind nan)
+    # and named in the plant's log (topic, step, field); the policy holds the last good sample
+    # for that step and the run goes on. With on_missing: stop, the run ends there instead.
     node plant; node driver; node monitor --out "$WORK/dist"
     "$FOREIGN" "$SCENARIO" 'road={type: smooth}' "$DOMAIN" "$RUN" "$QOS" 2500 > "$WORK/road.log" 2>&1 &
     pids+=($!)
-    if wait "${pids[0]}"; then fail "the plant integrated a NaN"; fi
-    grep -q "road: step 2500: u_m\[0\] = nan is not a finite number; not integrated" "$WORK/plant.log" \
-      || fail "the plant's error does not name the topic, step and field: $(cat "$WORK/plant.log")"
-    for p in "${pids[@]:1}"; do wait "$p" && fail "a peer exited 0 after the bad sample"; done || true
+    wait "${pids[0]}" || fail "the plant failed on a refused sample"
+    wait "${pids[1]}" || fail "the driver failed"
+    wait "${pids[3]}" || fail "the road failed"
+    wait "${pids[2]}" && fail "the monitor recorded a NaN on the road topic as complete"
+    pids=()
+    grep -q "road: step 2500: u_m\[0\] = nan is not a finite number; refused, not integrated" \
+      "$WORK/plant.log" || fail "the plant's log does not name the topic, step and field: $(cat "$WORK/plant.log")"
+    python3 - "$WORK/dist/summary.json" <<'PY' || fail "the plant's account of the NaN"
+import json, sys
+p = json.load(open(sys.argv[1]))["plant"]
+road = p["inputs"]["road"]
+assert road["refused"] == {"nan": 1, "inf": 0, "range": 0, "past": 0, "future": 0, "run_id": 0}, road
+assert road["held"] == 1 and road["max_hold_steps"] == 1 and road["late"] == 0, road
+assert [(e["step"], e["kind"], e["peer"]) for e in p["events"]] == [(2500, "hold_began", "road")], p["events"]
+PY
+    # The same sample under on_missing: stop: the run ends at step 2500, the trace a prefix.
+    rm -rf "$WORK/dist"; RUN="${RUN}s"
+    STOP=(--set input_policy.on_missing=stop)
+    node plant "${STOP[@]}"; node driver "${STOP[@]}"; node monitor "${STOP[@]}" --out "$WORK/dist"
+    "$FOREIGN" "$SCENARIO" 'road={type: smooth}' "$DOMAIN" "$RUN" "$QOS" 2500 "${STOP[@]}" > "$WORK/road.log" 2>&1 &
+    pids+=($!)
+    if wait "${pids[0]}"; then fail "the plant integrated past a refused sample under on_missing: stop"; fi
+    grep -q "road: step 2500: its sample was refused; the input policy (on_missing: stop) ends the run" \
+      "$WORK/plant.log" || fail "the plant's error does not name the policy: $(cat "$WORK/plant.log")"
+    for p in "${pids[@]:1}"; do wait "$p" && fail "a peer exited 0 after the stop"; done || true
     pids=()
     rows=$(wc -l < "$WORK/dist/trace.csv")
     [ "$rows" -le 251 ] || fail "rows past step 2500 in the trace"

@@ -51,7 +51,8 @@ int main(int argc, char** argv) {
   auto road = transport::Writer<msg::RoadSample>::Create(bus.get(), &error);
   auto driver = transport::Writer<msg::DriverCommand>::Create(bus.get(), &error);
   auto metrics = transport::Writer<msg::RunMetrics>::Create(bus.get(), &error);
-  if (!control || !state || !road || !driver || !metrics) {
+  auto report = transport::Writer<msg::PlantReport>::Create(bus.get(), &error);
+  if (!control || !state || !road || !driver || !metrics || !report) {
     return std::fprintf(stderr, "fake_run: %s\n", error.c_str()), 1;
   }
   control->Announce(node::kReady);
@@ -86,6 +87,12 @@ int main(int argc, char** argv) {
   msg::RunMetrics m;
   m.header(msg::MakeHeader(options.run_id, steps, step_ns, msg::kRolePlant));
   metrics->Write(m);
+  msg::PlantReport p;  // a lockstep run's account: nothing late, held or refused
+  p.header(msg::MakeHeader(options.run_id, steps, step_ns, msg::kRolePlant));
+  p.clock(1);
+  p.on_missing(1);
+  report->Write(p);
+  report->Flush(5s);
   state->Flush(5s);
   road->Flush(5s);
   driver->Flush(5s);

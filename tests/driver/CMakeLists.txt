@@ -1,2 +1,3 @@
 roadrig_test(driver_steering_test steering_test.cc)
 roadrig_test(driver_path_follower_test path_follower_test.cc)
+roadrig_test(driver_human_input_test human_input_test.cc)

@@ -1,0 +1,129 @@
+#pragma once
+// The plant's gate for one input topic (road or driver): samples by step number into a fixed
+// window (StepBuffer), refused samples counted by kind and never integrated, and the policy for a
+// step whose sample is not there when the plant needs it: hold the last good sample (its age
+// counted) up to a number of consecutive steps, or stop. Pure: no DDS, no clock; allocated once.
+
+#include <array>
+#include <cstdint>
+#include <string>
+
+#include "plant/node/step_buffer.h"
+
+namespace roadrig::plant_node {
+
+/// Kinds of refused samples, in the order of msg::kBad* (nan, inf, range, past, future, run id).
+inline constexpr int kBadKinds = 6;
+inline constexpr const char* kBadKindNames[kBadKinds] = {"nan",    "inf",    "range",
+                                                         "past",   "future", "run_id"};
+
+/// What the gate does with a step whose sample is missing or was refused.
+struct HoldPolicy {
+  bool hold = true;                    ///< hold the last good sample; false: stop at once
+  std::uint64_t max_held_steps = 250;  ///< consecutive held steps that stop the run
+};
+
+/// One topic's counts over a run.
+struct GateCounts {
+  std::uint64_t late = 0;      ///< steps whose sample was not there at the deadline
+  std::uint64_t held = 0;      ///< steps integrated with the last good sample
+  std::uint64_t max_hold = 0;  ///< the longest run of consecutive held steps
+  std::uint64_t duplicates = 0;
+  std::array<std::uint64_t, kBadKinds> bad{};
+  std::uint64_t BadTotal() const {
+    std::uint64_t n = 0;
+    for (const std::uint64_t b : bad) n += b;
+    return n;
+  }
+};
+
+template <class Sample>
+class InputGate {
+ public:
+  InputGate(const char* topic, std::uint64_t window, HoldPolicy policy)
+      : topic_(topic), policy_(policy), samples_(window), refused_(window) {}
+
+  /// A sample whose values were checked (`refused_kind` a kBad* index, -1 when fine), for
+  /// `step`. A refused sample of a step inside the window marks the step as refused, so that the
+  /// policy applies to it at once. Returns what became of it: -1 stored or a duplicate, else the
+  /// kind it was refused as.
+  int Offer(std::uint64_t step, const Sample& sample, int refused_kind) {
+    if (refused_kind >= 0) {
+      ++counts_.bad[static_cast<std::size_t>(refused_kind)];
+      if (step >= samples_.first() && step - samples_.first() < samples_.window()) {
+        refused_.Put(step, 1);
+      }
+      return refused_kind;
+    }
+    switch (samples_.Put(step, sample)) {
+      case Admission::kStored:
+        return -1;
+      case Admission::kDuplicate:
+        ++counts_.duplicates;
+        return -1;
+      case Admission::kStale:
+        ++counts_.bad[3];
+        return 3;
+      case Admission::kTooFar:
+        ++counts_.bad[4];
+        return 4;
+    }
+    return -1;
+  }
+  /// A sample of another run (its step means nothing here).
+  void OfferForeign() { ++counts_.bad[5]; }
+
+  /// True when `step` has its sample or it was refused (the plant need not wait for it).
+  bool Decided(std::uint64_t step) const {
+    return samples_.Get(step) != nullptr || refused_.Get(step) != nullptr;
+  }
+  bool Has(std::uint64_t step) const { return samples_.Get(step) != nullptr; }
+
+  /// The sample to integrate at `step`: its own, or by the policy the last good one (a default
+  /// sample before any), counted. `late`: the step's deadline passed without it (real time).
+  /// False with `error` when the policy stops the run. Steps before `step` are released.
+  bool Resolve(std::uint64_t step, bool late, Sample* out, std::string* error) {
+    if (const Sample* s = samples_.Get(step)) {
+      last_ = *s;
+      hold_run_ = 0;
+    } else {
+      const bool refused = refused_.Get(step) != nullptr;
+      if (!refused && late) ++counts_.late;
+      ++counts_.held;
+      ++hold_run_;
+      if (hold_run_ > counts_.max_hold) counts_.max_hold = hold_run_;
+      const std::string why = refused ? "its sample was refused" : "no sample by its deadline";
+      if (!policy_.hold) {
+        *error = topic_ + ": step " + std::to_string(step) + ": " + why +
+                 "; the input policy (on_missing: stop) ends the run";
+        return false;
+      }
+      if (hold_run_ > policy_.max_held_steps) {
+        *error = topic_ + ": " + std::to_string(hold_run_) + " steps held in a row (to step " +
+                 std::to_string(step) + "), more than max_held_steps " +
+                 std::to_string(policy_.max_held_steps) + "; the input policy ends the run";
+        return false;
+      }
+    }
+    *out = last_;
+    samples_.ReleaseBefore(step + 1);
+    refused_.ReleaseBefore(step + 1);
+    return true;
+  }
+
+  /// Consecutive steps held up to the last Resolve (0: the last step had its own sample).
+  std::uint64_t hold_run() const { return hold_run_; }
+  const GateCounts& counts() const { return counts_; }
+  const std::string& topic() const { return topic_; }
+
+ private:
+  std::string topic_;
+  HoldPolicy policy_;
+  StepBuffer<Sample> samples_;
+  StepBuffer<char> refused_;
+  Sample last_{};
+  std::uint64_t hold_run_ = 0;
+  GateCounts counts_;
+};
+
+}  // namespace roadrig::plant_node

@@ -1,0 +1,44 @@
+#pragma once
+// Real-time mode of the plant process: absolute deadlines on the monotonic clock (no drift: step
+// k's deadline is start + k * exchange step, whatever the previous steps took) and the process
+// settings a real-time run may ask for.
+
+#include <chrono>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace roadrig::plant_node {
+
+/// The process settings of scenario key `realtime`.
+struct RealtimeSettings {
+  double start_delay_s = 0.5;  ///< from the start announcement to step 0's deadline
+  bool lock_memory = false;    ///< mlockall(MCL_CURRENT | MCL_FUTURE)
+  int fifo_priority = 0;       ///< SCHED_FIFO at this priority (1..99); 0 leaves the scheduler
+  std::vector<int> cpus;       ///< CPU affinity; empty leaves it
+};
+
+/// Applies `settings` to this process (and a timer slack of 1 ns, always); returns a warning for each one that is not permitted
+/// (or not possible) here, which the run survives.
+std::vector<std::string> ApplyRealtimeSettings(const RealtimeSettings& settings);
+
+/// Step deadlines on CLOCK_MONOTONIC (std::chrono::steady_clock on Linux).
+class DeadlineClock {
+ public:
+  DeadlineClock(std::chrono::steady_clock::time_point start, std::int64_t step_ns)
+      : start_(start), step_ns_(step_ns) {}
+  /// Step k's absolute deadline.
+  std::chrono::steady_clock::time_point Deadline(std::uint64_t k) const {
+    return start_ + std::chrono::nanoseconds(static_cast<std::int64_t>(k) * step_ns_);
+  }
+  /// Sleeps (clock_nanosleep, TIMER_ABSTIME) until step k's deadline, unless it has passed.
+  /// Returns the lateness: how long after the deadline this thread runs again (>= 0), and sets
+  /// `missed` when the deadline had passed before the call (the previous step's work overran).
+  std::chrono::nanoseconds SleepUntil(std::uint64_t k, bool* missed) const;
+
+ private:
+  std::chrono::steady_clock::time_point start_;
+  std::int64_t step_ns_;
+};
+
+}  // namespace roadrig::plant_node
