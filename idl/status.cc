@@ -39,11 +39,15 @@ void StatusReporter::Set(StatusState state) {
   Publish();
 }
 
-void StatusReporter::EndStep(std::uint64_t steps_done) {
-  const auto now = std::chrono::steady_clock::now();
-  times_.Add(now - begin_);
+void StatusReporter::Measure(std::uint64_t steps_done) {
+  times_.Add(std::chrono::steady_clock::now() - begin_);
   steps_done_ = steps_done;
-  if (now - last_publish_ >= std::chrono::milliseconds(500)) Publish();
+}
+
+void StatusReporter::Tick() {
+  if (std::chrono::steady_clock::now() - last_publish_ >= std::chrono::milliseconds(500)) {
+    Publish();
+  }
 }
 
 void StatusReporter::Publish() {

@@ -42,7 +42,15 @@ class StatusReporter {
   /// The work of one step begins (compute time, not the wait for peers, is what is counted).
   void BeginStep() { begin_ = std::chrono::steady_clock::now(); }
   /// The step's work ended and `steps_done` steps are done; publishes when 0.5 s has passed.
-  void EndStep(std::uint64_t steps_done);
+  void EndStep(std::uint64_t steps_done) {
+    Measure(steps_done);
+    Tick();
+  }
+  /// The first half of EndStep: counts the step's compute time, publishes nothing. A producer
+  /// sends its sample first and then Ticks, so that the status never delays a sample.
+  void Measure(std::uint64_t steps_done);
+  /// Publishes when 0.5 s has passed since the last publication.
+  void Tick();
   /// A sample that arrived too late for its step.
   void CountLate() { ++late_; }
   /// Fields beyond the common ones (the plant's real-time accounting), filled in before every

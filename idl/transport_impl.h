@@ -112,10 +112,24 @@ template <class T>
 std::unique_ptr<Reader<T>> Reader<T>::Create(Bus* bus, std::string* error) {
   eprosima::fastdds::dds::Topic* topic = bus->TopicOf<T>(error);
   if (topic == nullptr) return nullptr;
+  namespace dds = eprosima::fastdds::dds;
+  dds::DataReaderQos qos;
+  if (bus->subscriber()->get_datareader_qos_from_profile(TopicTraits<T>::kReaderProfile, qos) !=
+      eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+    *error = bus->options().qos_file + ": no data_reader profile '" +
+             TopicTraits<T>::kReaderProfile + "'";
+    return nullptr;
+  }
+  // Real time: the reader judges a writer by its own lease (measured: a 100 ms writer lease read
+  // with a 200 ms reader lease was reported after ~200 ms), so both ends get the short one.
+  if (qos.liveliness().kind == dds::MANUAL_BY_TOPIC_LIVELINESS_QOS &&
+      qos.liveliness().lease_duration != eprosima::fastrtps::c_TimeInfinite &&
+      bus->options().liveliness_lease.count() > 0) {
+    qos.liveliness().lease_duration = ToDuration(bus->options().liveliness_lease);
+  }
   std::unique_ptr<Reader> r(new Reader());
   r->bus_ = bus;
-  r->reader_ =
-      bus->subscriber()->create_datareader_with_profile(topic, TopicTraits<T>::kReaderProfile);
+  r->reader_ = bus->subscriber()->create_datareader(topic, qos);
   if (r->reader_ == nullptr) {
     *error = std::string("cannot create the reader of ") + topic->get_name() + " (profile " +
              TopicTraits<T>::kReaderProfile + ")";

@@ -67,14 +67,18 @@ int RunDriverNode(const node::NodeOptions& options, const node::ExchangeGrid& gr
       std::uint64_t progress = 0;
       if (!pacer->Latest(&progress, options.barrier_timeout_s, &error)) return failed(error);
       first = std::min(progress + node::kProducerWindow, grid.steps);
+      std::fprintf(stderr, "roadrig driver: rejoining at step %llu (the plant reported %llu)\n",
+                   static_cast<unsigned long long>(first),
+                   static_cast<unsigned long long>(progress));
     }
     for (std::uint64_t k = first; k <= grid.steps; ++k) {
       if (node::StopRequested()) return failed("stopped");  // every step, not only waiting
       if (!pacer->Allow(k, writer.get(), options.peer_timeout_s, &error)) return failed(error);
       status->BeginStep();
       const double delta = open_loop(grid.Time(k));
-      status->EndStep(k);
+      status->Measure(k);
       if (!publish(k, delta)) return failed(error);
+      status->Tick();
     }
     pacer.reset();  // all published: stop reading the progress topic
   } else {
@@ -94,8 +98,11 @@ int RunDriverNode(const node::NodeOptions& options, const node::ExchangeGrid& gr
                      static_cast<unsigned long long>(k), setup.strength);
       } else if (!human->engaged() && writer) {
         writer.reset();  // unmatched at once: the next strongest driver owns the topic
-        std::fprintf(stderr, "roadrig driver: handing back at step %llu\n",
-                     static_cast<unsigned long long>(k));
+        if (sent) {
+          std::fprintf(stderr, "roadrig driver: handing back at step %llu\n",
+                       static_cast<unsigned long long>(k));
+        }
+        sent = false;
       }
       return true;
     };
@@ -153,8 +160,9 @@ int RunDriverNode(const node::NodeOptions& options, const node::ExchangeGrid& gr
       if (!poll(k + 1)) return failed(error);
       status->BeginStep();
       const double delta = command(k + 1, x.state());
-      status->EndStep(k + 1);
+      status->Measure(k + 1);
       if (!publish(k + 1, delta)) return failed(error);
+      status->Tick();  // after the command: the status never delays it
       ++k;
     }
     states.reset();

@@ -82,6 +82,8 @@ struct Topic {
   std::uint64_t newest = 0;  // the highest step received
   Clock::time_point last_arrival = Clock::now();
 
+  std::uint64_t beyond = 0;  // samples of steps after the run's last (not of this run)
+
   monitor::StepStream::Kind Note(std::uint64_t step, std::chrono::nanoseconds publish_to_receive) {
     latency.Add(publish_to_receive);
     newest = seen ? std::max(newest, step) : step;
@@ -105,6 +107,10 @@ std::string TopicJson(const Topic& t) {
   const monitor::StepStream& s = t.stream;
   std::string notes;
   for (const std::string& n : s.notes()) notes += (notes.empty() ? "" : ", ") + JsonString(n);
+  if (t.beyond > 0) {
+    notes += (notes.empty() ? "" : ", ") +
+             JsonString(std::to_string(t.beyond) + " samples of steps after the run's last");
+  }
   char text[512];
   std::snprintf(
       text, sizeof text,
@@ -419,10 +425,15 @@ int RunMonitorNode(const node::NodeOptions& options, const MonitorRun& run) {
   // Road and driver samples: taken as they come, between the states, many at a time.
   std::vector<OwnerChange> owners;
   std::uint64_t owner = 0;
+  bool catching_up = false;
   double newest_delta = 0.0;
   const auto on_road = [&](const msg::RoadSample& r, std::chrono::nanoseconds latency,
                            std::uint64_t /*writer*/ = 0) {
     if (msg::RunId(r.header()) != options.run_id) return;
+    if (r.header().step() > last_step) {
+      ++road.beyond;
+      return;
+    }
     if (road.Note(r.header().step(), latency) != monitor::StepStream::Kind::kDuplicate) {
       join.Road(r);
     }
@@ -430,13 +441,21 @@ int RunMonitorNode(const node::NodeOptions& options, const MonitorRun& run) {
   const auto on_driver = [&](const msg::DriverCommand& d, std::chrono::nanoseconds latency,
                              std::uint64_t writer = 0) {
     if (msg::RunId(d.header()) != options.run_id) return;
+    if (d.header().step() > last_step) {
+      ++driver.beyond;
+      return;
+    }
     if (writer != 0 && writer != owner) {
-      const bool first = owners.empty();
+      catching_up = !owners.empty();
       owner = writer;
       if (owners.size() < 1024) owners.push_back({d.header().step(), d.ownership_strength()});
-      // The new owner's sample of a step already recorded from the one before (both answer
-      // every state): the switch, not a duplicate; the first one stays, as in the plant.
-      if (!first && driver.Reached(d.header().step())) return;
+    }
+    // The new owner's samples of steps already recorded from the one before (both answer every
+    // state; a new writer's first samples may arrive late, once it is matched): the switch, not
+    // duplicates. The first sample of a step stays, as in the plant.
+    if (catching_up) {
+      if (driver.Reached(d.header().step())) return;
+      catching_up = false;
     }
     // A driver that heard no state for a while sends its newest command again (a reader may
     // have dropped it during an ownership switch): the same step and value is no new sample.
@@ -552,7 +571,8 @@ int RunMonitorNode(const node::NodeOptions& options, const MonitorRun& run) {
   }
   if (!have_report) return failed("the plant's report did not arrive");
   const bool complete =
-      state.stream.complete() && road.stream.complete() && driver.stream.complete();
+      state.stream.complete() && road.stream.complete() && driver.stream.complete() &&
+      road.beyond == 0 && driver.beyond == 0;
   // The recording: where this monitor joined, its files, and per topic what arrived.
   std::uint64_t joined_at = 0;
   if (!files.trace_name().empty() && files.trace_name() != "trace.csv") {

@@ -7,6 +7,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "plant/node/step_buffer.h"
 
@@ -29,6 +30,7 @@ struct GateCounts {
   std::uint64_t held = 0;      ///< steps integrated with the last good sample
   std::uint64_t max_hold = 0;  ///< the longest run of consecutive held steps
   std::uint64_t duplicates = 0;
+  std::uint64_t late_arrivals = 0;  ///< samples that came after their step was held (not bad)
   std::array<std::uint64_t, kBadKinds> bad{};
   std::uint64_t BadTotal() const {
     std::uint64_t n = 0;
@@ -41,12 +43,17 @@ template <class Sample>
 class InputGate {
  public:
   InputGate(const char* topic, std::uint64_t window, HoldPolicy policy)
-      : topic_(topic), policy_(policy), samples_(window), refused_(window) {}
+      : topic_(topic),
+        policy_(policy),
+        samples_(window),
+        refused_(window),
+        held_steps_(window, 0) {}
 
   /// A sample whose values were checked (`refused_kind` a kBad* index, -1 when fine), for
   /// `step`. A refused sample of a step inside the window marks the step as refused, so that the
   /// policy applies to it at once. Returns what became of it: -1 stored or a duplicate, else the
-  /// kind it was refused as.
+  /// kind it was refused as, or kLateArrival for the sample of a step that was held.
+  static constexpr int kLateArrival = -2;
   int Offer(std::uint64_t step, const Sample& sample, int refused_kind) {
     if (refused_kind >= 0) {
       ++counts_.bad[static_cast<std::size_t>(refused_kind)];
@@ -62,6 +69,10 @@ class InputGate {
         ++counts_.duplicates;
         return -1;
       case Admission::kStale:
+        if (held_steps_[step % held_steps_.size()] == step + 1) {
+          ++counts_.late_arrivals;  // already counted late when its step was held
+          return kLateArrival;
+        }
         ++counts_.bad[3];
         return 3;
       case Admission::kTooFar:
@@ -90,6 +101,7 @@ class InputGate {
       const bool refused = refused_.Get(step) != nullptr;
       if (!refused && late) ++counts_.late;
       ++counts_.held;
+      held_steps_[step % held_steps_.size()] = step + 1;
       ++hold_run_;
       if (hold_run_ > counts_.max_hold) counts_.max_hold = hold_run_;
       const std::string why = refused ? "its sample was refused" : "no sample by its deadline";
@@ -121,6 +133,7 @@ class InputGate {
   HoldPolicy policy_;
   StepBuffer<Sample> samples_;
   StepBuffer<char> refused_;
+  std::vector<std::uint64_t> held_steps_;  // step + 1 of the held steps, by step % window
   Sample last_{};
   std::uint64_t hold_run_ = 0;
   GateCounts counts_;

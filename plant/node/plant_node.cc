@@ -94,6 +94,7 @@ class TopicSource final : public plant::ExchangeSource {
         road_watch_(options.realtime ? node::kRealtimeVanishGrace : node::kVanishGrace),
         driver_watch_(options.realtime ? node::kRealtimeVanishGrace : node::kVanishGrace) {
     status_->SetExtra([this](msg::ProcessStatus* s) { FillStatus(s); });
+    if (options.realtime) progress_every_ = 8;
   }
 
   plant::InputSample Sample(long long k, double /*t_k*/,
@@ -105,10 +106,13 @@ class TopicSource final : public plant::ExchangeSource {
     }
     const auto step = static_cast<std::uint64_t>(k);
     // The integration since the last sample is this process's compute time of a step.
-    if (k >= 1) status_->EndStep(step);
+    if (k >= 1) status_->Measure(step);
     // Communicate first: the state of step k - 1 (the closed-loop driver answers it with k).
+    const auto publish_start = std::chrono::steady_clock::now();
     if (k >= 1) PublishState(step - 1, latest);
     if (!error_.empty()) return last_;
+    publish_.Add(std::chrono::steady_clock::now() - publish_start);
+    status_->Tick();  // after the state (the driver waits for it), before the deadline's sleep
     if (options_.realtime) {
       if (k == 0) {
         clock_.emplace(std::chrono::steady_clock::now() +
@@ -117,8 +121,13 @@ class TopicSource final : public plant::ExchangeSource {
                        step_ns_);
       }
       bool missed = false;
-      lateness_.Add(clock_->SleepUntil(step, &missed));
-      if (missed) ++misses_;
+      const std::chrono::nanoseconds late = clock_->SleepUntil(step, &missed);
+      lateness_.Add(late);
+      if (missed) {
+        ++misses_;
+        miss_log_.Print("deadline of step " + std::to_string(step) + " missed by " +
+                        std::to_string(late.count() / 1000) + " us");
+      }
       Drain();
       WatchPeers(step);
     } else if (!Await(step)) {
@@ -134,7 +143,7 @@ class TopicSource final : public plant::ExchangeSource {
   /// The state of the last step, after the loop, and the progress to it.
   void PublishFinal(std::uint64_t step, const plant::StateVector& x) {
     PublishState(step, x);
-    if (error_.empty() && step % node::kProgressEvery != 0) PublishProgress(step);
+    if (error_.empty() && step % progress_every_ != 0) PublishProgress(step);
   }
 
   const std::string& error() const { return error_; }
@@ -173,6 +182,7 @@ class TopicSource final : public plant::ExchangeSource {
   }
 
   const node::DurationHistogram& lateness() const { return lateness_; }
+  const node::DurationHistogram& publish() const { return publish_; }
   std::uint64_t misses() const { return misses_; }
 
  private:
@@ -199,9 +209,13 @@ class TopicSource final : public plant::ExchangeSource {
     ++event_count_;
     last_event_ = e;
     // The wall clock in the log, so that a test (or an operator) can compare with a kill.
-    std::fprintf(stderr, "roadrig plant: event at step %llu: %s (wall %lld ns)\n",
-                 static_cast<unsigned long long>(step), what.c_str(),
-                 static_cast<long long>(WallNs()));
+    const std::string line = "event at step " + std::to_string(step) + ": " + what + " (wall " +
+                             std::to_string(WallNs()) + " ns)";
+    if (kind == msg::kEventHoldBegan) {
+      hold_log_.Print(line);  // may come often (a late driver): in the status at its own rate
+      return;
+    }
+    std::fprintf(stderr, "roadrig plant: %s\n", line.c_str());
     status_->PublishNow();
   }
 
@@ -225,7 +239,7 @@ class TopicSource final : public plant::ExchangeSource {
         return;
       }
     }
-    if (step % node::kProgressEvery == 0) PublishProgress(step);
+    if (step % progress_every_ == 0) PublishProgress(step);
   }
 
   // Keep last 1: never blocks on a reader.
@@ -238,22 +252,27 @@ class TopicSource final : public plant::ExchangeSource {
   // Checks a sample and offers it to its gate: refused ones are counted by kind, logged at a
   // limited rate and never integrated (the policy covers their step).
   template <class Sample>
-  void Admit(const Sample& s, InputGate<Sample>* gate, RateLimitedLog* log) {
+  void Admit(const Sample& s, InputGate<Sample>* gate, std::array<RateLimitedLog, kBadKinds>* logs) {
     const std::uint64_t step = s.header().step();
     if (msg::RunId(s.header()) != options_.run_id) {
       gate->OfferForeign();
-      log->Print(gate->topic() + ": a sample of run '" + msg::RunId(s.header()) +
+      (*logs)[msg::kBadRunId].Print(gate->topic() + ": a sample of run '" + msg::RunId(s.header()) +
                  "' refused (this is run '" + options_.run_id + "')");
       return;
     }
     const Refusal r = CheckValues(s, run_.limits);
     const int kind = gate->Offer(step, s, r.kind);
+    if (kind == InputGate<Sample>::kLateArrival) {
+      late_log_.Print(gate->topic() + ": step " + std::to_string(step) +
+                      " arrived after its deadline (the step was held)");
+      return;
+    }
     if (kind < 0) return;
     const std::string what = r.kind >= 0 ? r.what
                              : kind == msg::kBadPast
                                  ? "from the past (step " + std::to_string(roads_first_) + " is due)"
                                  : "beyond the window of 4096 steps";
-    log->Print(gate->topic() + ": step " + std::to_string(step) + ": " + what +
+    (*logs)[static_cast<std::size_t>(kind)].Print(gate->topic() + ": step " + std::to_string(step) + ": " + what +
                "; refused, not integrated");
   }
 
@@ -382,8 +401,12 @@ class TopicSource final : public plant::ExchangeSource {
   InputGate<msg::RoadSample> roads_;
   InputGate<msg::DriverCommand> drivers_;
   std::uint64_t roads_first_ = 0;  // the next step due
-  RateLimitedLog road_log_;
-  RateLimitedLog driver_log_;
+  // Real time: the open-loop producers' window moves on every 8 steps, so that they publish a
+  // few samples at a time; measured, a burst of 64 road samples every 64 ms (the lockstep
+  // setting) made the closed-loop driver's answer late at every burst.
+  std::uint64_t progress_every_ = node::kProgressEvery;
+  std::array<RateLimitedLog, kBadKinds> road_log_;  // per kind of refusal
+  std::array<RateLimitedLog, kBadKinds> driver_log_;
   plant::InputSample last_;
   std::string error_;
   node::VanishWatch road_watch_;
@@ -392,7 +415,11 @@ class TopicSource final : public plant::ExchangeSource {
   bool driver_gone_ = false;
   std::optional<DeadlineClock> clock_;
   node::DurationHistogram lateness_;
+  node::DurationHistogram publish_;  // publishing the state of a step (and its progress)
   std::uint64_t misses_ = 0;
+  RateLimitedLog miss_log_;
+  RateLimitedLog late_log_;
+  RateLimitedLog hold_log_;
   std::array<msg::RunEvent, 32> events_{};
   std::uint64_t event_count_ = 0;
   msg::RunEvent last_event_;
@@ -495,10 +522,12 @@ int RunPlantNode(const node::NodeOptions& options, const PlantRun& run) {
   if (options.realtime) {
     std::printf(
         "roadrig plant: run %s done, %lld exchange steps in real time, %.3f s; deadline misses "
-        "%llu, lateness p50 %.0f us, p99 %.0f us, max %.0f us\n",
+        "%llu, lateness p50 %.0f us, p99 %.0f us, max %.0f us; publishing a state p50 %.0f us, "
+        "p99 %.0f us, max %.0f us\n",
         options.run_id.c_str(), steps, loop_s, static_cast<unsigned long long>(source.misses()),
         source.lateness().QuantileUs(0.5), source.lateness().QuantileUs(0.99),
-        source.lateness().MaxUs());
+        source.lateness().MaxUs(), source.publish().QuantileUs(0.5),
+        source.publish().QuantileUs(0.99), source.publish().MaxUs());
   } else {
     std::printf(
         "roadrig plant: run %s done, %lld exchange steps, lockstep loop %.3f s (%.0f steps/s)\n",

@@ -55,8 +55,9 @@ int RunRoadNode(const node::NodeOptions& options, const node::ExchangeGrid& grid
     const msg::RoadSample s =
         ToRoadSample(profile(grid.Time(k)),
                      msg::MakeHeader(options.run_id, k, grid.exchange_step_ns, msg::kRoleRoad));
-    status->EndStep(k);
+    status->Measure(k);
     if (!node::PublishBlocking(writer.get(), s, &error)) return failed(error);
+    status->Tick();
   }
   pacer.reset();  // all published: stop reading the state topic
   if (!node::FinishProducing(grid, control.get(), status.get(), writer.get(), &error)) {

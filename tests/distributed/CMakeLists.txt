@@ -54,8 +54,21 @@ distributed_test(replay_distributed_recording 201 replay ${SC}/paper/step.yaml)
 distributed_test(monitor_restarted 202 monitor_restart ${SC}/paper/step.yaml)
 distributed_test(launch_interrupted 203 interrupt ${SC}/paper/step.yaml)
 distributed_test(nan_road_refused 204 nan_road ${SC}/paper/step.yaml)
+# Issue 6: real time, faults and bad samples, two drivers.
+distributed_test(realtime_step 205 rt_same ${SC}/paper/step.yaml)
+distributed_test(realtime_closed_loop 206 rt_same ${SC}/dlc_closed_loop_60kph.yaml)
+distributed_test(realtime_road_killed 207 rt_kill_road ${SC}/paper/step.yaml)
+distributed_test(realtime_driver_killed 208 rt_kill_driver ${SC}/paper/step.yaml)
+distributed_test(realtime_policy_stop 209 rt_policy_stop ${SC}/paper/step.yaml)
+distributed_test(plant_killed 210 plant_killed ${SC}/paper/step.yaml)
+distributed_test(realtime_monitor_restarted 211 rt_monitor_restart ${SC}/paper/step.yaml)
+distributed_test(bad_samples_refused 212 bad_samples ${SC}/paper/step.yaml)
+distributed_test(driver_takeover 213 takeover ${SC}/paper/step.yaml)
+set(realtime_tests distributed.realtime_step distributed.realtime_closed_loop
+    distributed.realtime_road_killed distributed.realtime_driver_killed
+    distributed.realtime_policy_stop distributed.realtime_monitor_restarted)
 # Timing-sensitive or machine-loading tests run alone: the CPU hog would starve a test running
 # beside it, and the kill test measures how fast a vanished peer is noticed.
 set_tests_properties(${hogs} distributed.driver_killed distributed.two_runs_one_domain
                      distributed.monitor_late_join distributed.monitor_restarted
-                     PROPERTIES RUN_SERIAL TRUE)
+                     ${realtime_tests} PROPERTIES RUN_SERIAL TRUE)

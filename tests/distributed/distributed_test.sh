@@ -61,6 +61,32 @@ print(f"joined at step {joined}: {part} and {r['inputs_file']} are slices of the
 PY
 }
 
+
+wait_line() {  # wait_line FILE REGEX SECONDS: until a line of FILE matches (no busy wait: 50 ms naps)
+  local i
+  for i in $(seq 1 $(( $3 * 20 ))); do
+    grep -q "$2" "$1" 2>/dev/null && return 0
+    sleep 0.05
+  done
+  return 1
+}
+wait_rows() {  # wait_rows FILE N: until the trace FILE has more than N lines (30 s at most)
+  local i
+  for i in $(seq 1 600); do
+    [ -f "$1" ] && [ "$(wc -l < "$1")" -gt "$2" ] && return 0
+    sleep 0.05
+  done
+  return 1
+}
+plant_account() {  # plant_account PYTHON: asserts on p, the "plant" section of the summary
+  python3 - "$WORK/dist/summary.json" "$1" <<'PY' || fail "the plant's account: $(grep '"plant"' "$WORK/dist/summary.json")"
+import json, sys
+s = json.load(open(sys.argv[1]))
+p, r = s["plant"], s["recording"]
+ev = [(e["kind"], e["peer"]) for e in p["events"]]
+exec(sys.argv[2])
+PY
+}
 "$BIN" run "$SCENARIO" --out "$WORK/inproc" --quiet > /dev/null
 shm_before=$(ls /dev/shm 2>/dev/null | sort)  # for the kill tests' clean-up
 case "$MODE" in
@@ -244,8 +270,11 @@ PY
     wait "${pids[0]}" || fail "the plant failed on a refused sample"
     wait "${pids[1]}" || fail "the driver failed"
     wait "${pids[3]}" || fail "the road failed"
-    wait "${pids[2]}" && fail "the monitor recorded a NaN on the road topic as complete"
+    wait "${pids[2]}" || fail "the monitor failed"
     pids=()
+    # The monitor records the topic as published (the plant's account says what it refused).
+    awk -F, '$1 == 2500 { found = ($3 == "nan") } END { exit !found }' "$WORK/dist/inputs.csv" \
+      || fail "inputs.csv does not show the NaN that was published for step 2500"
     grep -q "road: step 2500: u_m\[0\] = nan is not a finite number; refused, not integrated" \
       "$WORK/plant.log" || fail "the plant's log does not name the topic, step and field: $(cat "$WORK/plant.log")"
     python3 - "$WORK/dist/summary.json" <<'PY' || fail "the plant's account of the NaN"
@@ -351,6 +380,197 @@ PY
     pids=()
     cmp "$WORK/inproc_pit/trace.csv" "$WORK/dist/trace.csv" || fail "the trace does not follow the topic"
     cmp -s "$WORK/inproc/trace.csv" "$WORK/dist/trace.csv" && fail "the plant ignored the topic" ;;
+  rt_same)
+    # Real time (--clock realtime): with nothing late, the same trace.csv, inputs.csv and summary
+    # (but for the recording and the plant's account) as `roadrig run`, byte for byte. Open-loop
+    # producers run ahead and are never late; a closed-loop driver must answer each state within
+    # the step, which a loaded 2-core machine does not always do: then the trace must equal the
+    # in-process one up to the first step held, and the held steps are the late ones.
+    "$BIN" launch "$SCENARIO" --out "$WORK/dist" --domain "$DOMAIN" --run-id "$RUN" --quiet \
+      --clock realtime > "$WORK/launch.log" || fail "launch --clock realtime failed"
+    grep -q "in real time" "$WORK/dist/logs/plant.log" || fail "the plant did not run in real time"
+    plant_account 'assert p["clock"] == "realtime" and p["steps"] > 0 and p["lateness_us"]["p50"] > 0, p'
+    late=$(python3 -c "import json; p = json.load(open('$WORK/dist/summary.json'))['plant']; print(p['inputs']['driver']['late'] + p['inputs']['road']['late'])")
+    if [ "$late" -eq 0 ]; then
+      same "$WORK/inproc" "$WORK/dist" realtime
+    else
+      echo "$late late samples (held): comparing up to the first"
+      python3 - "$WORK" <<'PY' || fail "the real-time trace differs before its first held step"
+import json, sys
+w = sys.argv[1]
+p = json.load(open(f"{w}/dist/summary.json"))["plant"]
+i = p["inputs"]["driver"]
+assert p["inputs"]["road"]["late"] == 0 and i["late"] == i["held"] and sum(i["refused"].values()) == 0, p["inputs"]
+first = min(e["step"] for e in p["events"] if e["kind"] == "hold_began")
+a = open(f"{w}/inproc/trace.csv").read().splitlines()
+b = open(f"{w}/dist/trace.csv").read().splitlines()
+rows = 1 + first // 10  # header + rows of steps 0, 10, ... < first (a row every 10 steps)
+assert len(b) == len(a) and a[:rows] == b[:rows], f"differs before step {first}"
+print(f"identical up to step {first}, the first of {i['held']} held steps")
+PY
+    fi ;;
+  rt_kill_road|rt_kill_driver)
+    # Real time, a producer SIGKILLed mid-run: noticed within 250 ms of the kill (its liveliness
+    # lease), its steps held by the policy, the events in the summary; restarted with --rejoin it
+    # takes up and the run goes on to its end. The monitor records the gap of the dead topic.
+    ROLE=${MODE#rt_kill_}
+    RT=(--clock realtime --set duration_s=15 --set input_policy.max_held_steps=10000)
+    node monitor "${RT[@]}" --out "$WORK/dist"; node plant "${RT[@]}"; node road "${RT[@]}"; node driver "${RT[@]}"
+    victim=$([ "$ROLE" = road ] && echo 2 || echo 3)
+    wait_rows "$WORK/dist/trace.csv" 300 || fail "the run did not get going"
+    kill -9 "${pids[$victim]}"
+    killed_ns=$(date +%s%N)
+    wait_line "$WORK/plant.log" "the $ROLE vanished" 5 || fail "the plant did not notice the dead $ROLE"
+    seen_ns=$(sed -n "s/.*the $ROLE vanished.*(wall \([0-9]*\) ns)/\1/p" "$WORK/plant.log")
+    ms=$(( (seen_ns - killed_ns) / 1000000 ))
+    echo "the plant noticed the dead $ROLE $ms ms after the kill"
+    [ "$ms" -lt 250 ] || fail "the dead $ROLE was noticed after $ms ms (lease 100 ms + 50 ms grace; bound 250 ms)"
+    sleep 0.5
+    mv "$WORK/$ROLE.log" "$WORK/${ROLE}1.log"
+    node "$ROLE" "${RT[@]}" --rejoin
+    wait "${pids[1]}" || fail "the plant did not finish the run"
+    wait "${pids[4]}" || fail "the restarted $ROLE failed"
+    other=$([ "$ROLE" = road ] && echo 3 || echo 2)
+    wait "${pids[$other]}" || fail "the other producer failed"
+    if wait "${pids[0]}"; then fail "the monitor called a recording with a dead topic complete"; fi
+    pids=()
+    grep -q "rejoining at step" "$WORK/$ROLE.log" || fail "the restarted $ROLE did not rejoin"
+    plant_account "
+role = '$ROLE'; other = 'driver' if role == 'road' else 'road'
+assert ('peer_vanished', role) in ev and ('peer_rejoined', role) in ev and ('hold_began', role) in ev, ev
+assert ev.index(('peer_vanished', role)) < ev.index(('peer_rejoined', role)), ev
+i = p['inputs'][role]
+assert i['held'] > 100 and i['late'] > 100 and i['max_hold_steps'] > 100, i
+assert p['inputs'][other]['held'] == 0, p['inputs'][other]
+t = r['topics']
+assert t['state']['missing_steps'] == 0 and t[role]['missing_steps'] > 0, t
+print('held', i['held'], 'steps of the', role, '; events', ev)
+"
+    [ "$(wc -l < "$WORK/dist/trace.csv")" -eq 1502 ] || fail "the trace is not complete" ;;
+  rt_policy_stop)
+    # Real time, the road killed and not restarted: after max_held_steps held steps the policy
+    # ends the run, named; the peers hear the abort; the trace ends in a whole row.
+    RT=(--clock realtime --set duration_s=30 --set input_policy.max_held_steps=100)
+    node monitor "${RT[@]}" --out "$WORK/dist"; node plant "${RT[@]}"; node road "${RT[@]}"; node driver "${RT[@]}"
+    wait_rows "$WORK/dist/trace.csv" 200 || fail "the run did not get going"
+    kill -9 "${pids[2]}"
+    if wait "${pids[1]}"; then fail "the plant ran on without its road"; fi
+    grep -q "road: 101 steps held in a row (to step [0-9]*), more than max_held_steps 100; the input policy ends the run" \
+      "$WORK/plant.log" || fail "the plant's error does not name the policy: $(tail -n 3 "$WORK/plant.log")"
+    grep -q "event at step [0-9]*: road: 101 steps held" "$WORK/plant.log" || fail "no policy event"
+    for i in 0 3; do wait "${pids[$i]}" && fail "a peer exited 0 after the abort"; done || true
+    pids=()
+    awk -F, 'NR == 1 { n = NF } NF != n { exit 1 }' "$WORK/dist/trace.csv" || fail "a broken row in the trace" ;;
+  plant_killed)
+    # The plant SIGKILLed mid-run: road, driver and monitor notice it, say so and exit 1 within a
+    # few seconds; trace.csv and inputs.csv stay whole-row prefixes of the full run's.
+    LONG=(--set duration_s=600)
+    "$BIN" run "$SCENARIO" "${LONG[@]}" --out "$WORK/inproc" --quiet > /dev/null
+    node monitor "${LONG[@]}" --out "$WORK/dist"; node plant "${LONG[@]}"; node road "${LONG[@]}"; node driver "${LONG[@]}"
+    wait_rows "$WORK/dist/trace.csv" 300 || fail "the run did not get going"
+    kill -9 "${pids[1]}"
+    start=$(date +%s.%N)
+    for i in 0 2 3; do
+      if wait "${pids[$i]}"; then fail "a peer of a dead plant exited 0"; fi
+    done
+    elapsed=$(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { printf "%.2f", b - a }')
+    pids=()
+    echo "road, driver and monitor exited $elapsed s after the plant's death"
+    awk -v e="$elapsed" 'BEGIN { exit !(e < 4.0) }' || fail "the peers took $elapsed s to exit"
+    for role in road driver monitor; do
+      grep -q "the plant vanished" "$WORK/$role.log" || fail "the $role did not name the plant: $(tail -n 2 "$WORK/$role.log")"
+    done
+    for f in trace inputs; do
+      rows=$(wc -l < "$WORK/dist/$f.csv")
+      head -n "$rows" "$WORK/inproc/$f.csv" | cmp - "$WORK/dist/$f.csv" || fail "$f.csv is not a prefix of the full one"
+    done ;;
+  rt_monitor_restart)
+    # Real time, the monitor SIGKILLed mid-run and started again: the plant does not wait for
+    # it (its writers never block), the new monitor writes part files from where it joined and
+    # records the steps before as a gap; the run itself is untouched.
+    RT=(--clock realtime --set monitor=optional --set duration_s=12)
+    "$BIN" run "$SCENARIO" --set monitor=optional --set duration_s=12 --out "$WORK/inproc" --quiet > /dev/null
+    node monitor "${RT[@]}" --out "$WORK/dist"; node plant "${RT[@]}"; node road "${RT[@]}"; node driver "${RT[@]}"
+    wait_rows "$WORK/dist/trace.csv" 200 || fail "the run did not get going"
+    kill -9 "${pids[0]}"
+    wait "${pids[0]}" || true
+    sleep 1
+    mv "$WORK/monitor.log" "$WORK/monitor1.log"
+    node monitor "${RT[@]}" --out "$WORK/dist"
+    for p in "${pids[@]:1:3}"; do wait "$p" || fail "a process of the run failed"; done
+    if wait "${pids[4]}"; then fail "the restarted monitor called its recording complete"; fi
+    pids=()
+    check_part_files
+    plant_account 'assert all(i["held"] == 0 for i in p["inputs"].values()), p["inputs"]' ;;
+  bad_samples)
+    # A road that sends one bad sample of every kind (foreign_road.cc "mix"): none integrated,
+    # each counted by kind and named in the plant's log, the run completes with the policy's
+    # holds for the three steps whose sample was refused.
+    node plant; node driver; node monitor --out "$WORK/dist"
+    "$FOREIGN" "$SCENARIO" 'road={type: smooth}' "$DOMAIN" "$RUN" "$QOS" mix > "$WORK/road.log" 2>&1 &
+    pids+=($!)
+    wait "${pids[0]}" || fail "the plant failed on refused samples"
+    wait "${pids[1]}" || fail "the driver failed"
+    wait "${pids[3]}" || fail "the road failed"
+    wait "${pids[2]}" || true  # the monitor records the garbage on the topic as problems
+    pids=()
+    for what in "road: step 2500: u_m\[0\] = nan is not a finite number" \
+                "road: step 3000: u_m\[1\] = 5 beyond the limit 1" \
+                "road: step 3500: ud_m_per_s\[2\] = inf is not a finite number" \
+                "road: step 0: from the past" "road: step 1000000: beyond the window" \
+                "road: a sample of run 'another-run' refused"; do
+      grep -q "$what" "$WORK/plant.log" || fail "the plant's log does not say '$what'"
+    done
+    plant_account '
+road = p["inputs"]["road"]
+assert road["refused"] == {"nan": 1, "inf": 1, "range": 1, "past": 1, "future": 1, "run_id": 1}, road
+assert road["held"] == 3 and road["max_hold_steps"] == 1 and road["late"] == 0, road
+assert [e["step"] for e in p["events"]] == [2500, 3000, 3500], p["events"]
+' ;;
+  takeover)
+    # Two drivers: the scripted one (strength 10, answering the states) and a person (strength
+    # 20) replayed from a recording of a wheel: engage at 1 s, the wheel at a quarter turn left,
+    # hand back at 2 s. Exclusive ownership: the person steers in between, the scripted driver
+    # before and after, and the monitor records both switches.
+    python3 - "$WORK/wheel.events" <<'PY'
+import struct, sys
+EV_SYN, EV_KEY, EV_ABS, ABS_X, BTN_SOUTH = 0, 1, 3, 0, 0x130
+def ev(t, typ, code, value):
+    return struct.pack("llHHi", int(t), int(round((t - int(t)) * 1e6)), typ, code, value)
+out = [ev(100.0, EV_ABS, ABS_X, 0), ev(100.0, EV_SYN, 0, 0),
+       ev(101.0, EV_KEY, BTN_SOUTH, 1), ev(101.0, EV_KEY, BTN_SOUTH, 0),
+       ev(101.0, EV_ABS, ABS_X, -16384), ev(101.0, EV_SYN, 0, 0),
+       ev(102.0, EV_KEY, BTN_SOUTH, 1), ev(102.0, EV_KEY, BTN_SOUTH, 0)]
+open(sys.argv[1], "wb").write(b"".join(out))
+PY
+    node plant; node road; node monitor --out "$WORK/dist"
+    node driver --answer-states
+    "$BIN" driver "$SCENARIO" --domain "$DOMAIN" --run-id "$RUN" --qos "$QOS" \
+      --input "events:$WORK/wheel.events" --wheel-range-deg 450 > "$WORK/human.log" 2>&1 &
+    pids+=($!)
+    for p in "${pids[@]}"; do wait "$p" || fail "a process failed"; done
+    pids=()
+    grep -q "taking over at step 1000 (strength 20)" "$WORK/human.log" || fail "no take-over: $(cat "$WORK/human.log")"
+    grep -q "handing back at step 2000" "$WORK/human.log" || fail "no hand-back"
+    python3 - "$WORK" "$SRC" <<'PY' || fail "the switch of drivers: $(grep driver_owners "$WORK/dist/summary.json" | head -c 600)"
+import csv, json, math, sys
+work = sys.argv[1]
+rec = json.load(open(f"{work}/dist/summary.json"))["recording"]
+owners = [(o["from_step"], o["strength"]) for o in rec["driver_owners"]]
+assert [s for _, s in owners] == [10, 20, 10], owners
+assert 1000 <= owners[1][0] < 1100 and 2000 <= owners[2][0] < 2100, owners
+assert rec["topics"]["driver"]["missing_steps"] == 0, rec["topics"]["driver"]
+dist = {int(r["step"]): r for r in csv.DictReader(open(f"{work}/dist/inputs.csv"))}
+inproc = {int(r["step"]): r for r in csv.DictReader(open(f"{work}/inproc/inputs.csv"))}
+ratio = float(json.load(open(f"{work}/dist/summary.json"))["scenario"]["vehicle"]["steering_ratio"])
+person = 0.5 * 450.0 * math.pi / 180.0 / ratio   # half the axis to the left, 450 deg wheel range
+for k in range(1200, 2000):
+    assert float(dist[k]["delta"]) == person, (k, dist[k]["delta"], person)
+for k in list(range(0, 1000)) + list(range(2200, max(dist) + 1)):
+    assert dist[k]["delta"] == inproc[k]["delta"], (k, dist[k]["delta"], inproc[k]["delta"])
+print("owners", owners, "; the person's delta", person)
+PY
+    ;;
   *) fail "unknown mode $MODE" ;;
 esac
 echo "PASS $MODE $(basename "$SCENARIO")"
