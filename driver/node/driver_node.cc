@@ -97,7 +97,10 @@ int RunDriverNode(const node::NodeOptions& options, const node::ExchangeGrid& gr
         std::fprintf(stderr, "roadrig driver: taking over at step %llu (strength %u)\n",
                      static_cast<unsigned long long>(k), setup.strength);
       } else if (!human->engaged() && writer) {
-        writer.reset();  // unmatched at once: the next strongest driver owns the topic
+        // Every reader has our last commands first (a monitor may lag behind the plant), then
+        // the writer goes: unmatched at once, the next strongest driver owns the topic.
+        writer->Flush(std::chrono::seconds(1));
+        writer.reset();
         if (sent) {
           std::fprintf(stderr, "roadrig driver: handing back at step %llu\n",
                        static_cast<unsigned long long>(k));

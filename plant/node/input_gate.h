@@ -69,6 +69,11 @@ class InputGate {
         ++counts_.duplicates;
         return -1;
       case Admission::kStale:
+        if (step + kRecent > samples_.first() && recent_step_[step % kRecent] == step + 1 &&
+            recent_[step % kRecent] == sample) {
+          ++counts_.duplicates;  // a re-send of a step just consumed (idl: driver re-sends)
+          return -1;
+        }
         if (held_steps_[step % held_steps_.size()] == step + 1) {
           ++counts_.late_arrivals;  // already counted late when its step was held
           return kLateArrival;
@@ -97,6 +102,8 @@ class InputGate {
     if (const Sample* s = samples_.Get(step)) {
       last_ = *s;
       hold_run_ = 0;
+      recent_[step % kRecent] = *s;
+      recent_step_[step % kRecent] = step + 1;
     } else {
       const bool refused = refused_.Get(step) != nullptr;
       if (!refused && late) ++counts_.late;
@@ -134,6 +141,11 @@ class InputGate {
   StepBuffer<Sample> samples_;
   StepBuffer<char> refused_;
   std::vector<std::uint64_t> held_steps_;  // step + 1 of the held steps, by step % window
+  // The samples of the last steps consumed: a copy sent again (a driver that heard no state for
+  // a while re-sends its newest command) is a duplicate, not a sample from the past.
+  static constexpr std::uint64_t kRecent = 16;
+  std::array<Sample, kRecent> recent_{};
+  std::array<std::uint64_t, kRecent> recent_step_{};
   Sample last_{};
   std::uint64_t hold_run_ = 0;
   GateCounts counts_;
