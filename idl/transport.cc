@@ -1,5 +1,10 @@
 #include "idl/transport.h"
 
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/publisher/qos/PublisherQos.hpp>
 #include <fastdds/dds/subscriber/qos/SubscriberQos.hpp>
@@ -11,6 +16,40 @@ namespace dds = eprosima::fastdds::dds;
 using eprosima::fastrtps::types::ReturnCode_t;
 
 std::string RunPartition(const std::string& run_id) { return "roadrig." + run_id; }
+
+namespace {
+
+// True when UDP port `port` on any address can be bound now (nobody listens there).
+bool UdpPortFree(int port) {
+  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
+  if (fd < 0) return false;
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_addr.s_addr = htonl(INADDR_ANY);
+  addr.sin_port = htons(static_cast<std::uint16_t>(port));
+  const bool free = ::bind(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr) == 0;
+  ::close(fd);
+  return free;
+}
+
+// A participant id whose unicast ports (RTPS port mapping: 7400 + 250 d + 10 + 2 p for
+// discovery, + 11 + 2 p for data) are free, searched from a place that depends on this process's
+// pid. Fast DDS's own choice is the lowest free id, which after a SIGKILL is the dead process's:
+// its shared-memory port (named by the same number) is left behind, and a peer that had it open
+// kept pushing into the dead one's queue, so a restarted monitor was never heard (measured). -1
+// (Fast DDS chooses) when none is free.
+int ParticipantIdFor(int domain_id) {
+  constexpr int kIds = 60;  // domain 232 leaves room for 62 below port 65535
+  const int start = static_cast<int>(::getpid() % kIds);
+  for (int i = 0; i < kIds; ++i) {
+    const int id = (start + i) % kIds;
+    const int base = 7400 + 250 * domain_id;
+    if (UdpPortFree(base + 10 + 2 * id) && UdpPortFree(base + 11 + 2 * id)) return id;
+  }
+  return -1;
+}
+
+}  // namespace
 
 std::unique_ptr<Bus> Bus::Create(const BusOptions& options, std::string* error) {
   if (options.domain_id < 0 || options.domain_id > 232) {
@@ -36,7 +75,12 @@ std::unique_ptr<Bus> Bus::Create(const BusOptions& options, std::string* error) 
     return nullptr;
   }
   pqos.name(options.participant_name.empty() ? "roadrig" : options.participant_name);
+  pqos.wire_protocol().participant_id = ParticipantIdFor(options.domain_id);
   bus->participant_ = factory->create_participant(options.domain_id, pqos);
+  if (bus->participant_ == nullptr && pqos.wire_protocol().participant_id >= 0) {
+    pqos.wire_protocol().participant_id = -1;  // taken meanwhile: let Fast DDS choose
+    bus->participant_ = factory->create_participant(options.domain_id, pqos);
+  }
   if (bus->participant_ == nullptr) {
     *error = "cannot create a participant on domain " + std::to_string(options.domain_id);
     return nullptr;

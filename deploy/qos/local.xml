@@ -13,11 +13,6 @@
              ~7000 to ~850 steps/s (measured). -->
         <segment_size>8388608</segment_size>
         <port_queue_capacity>8192</port_queue_capacity>
-        <!-- Opening a port of a process that joins mid-run (a restarted road, driver or monitor)
-             runs a health check that waited a third of this timeout (default 1000 ms) in the
-             plant's write: a 328-333 ms stall of the real-time loop, measured, in one of two
-             rejoins (Fast DDS issue 6535). At 100 ms: no stall above 17 ms in four. -->
-        <healthy_check_timeout_ms>100</healthy_check_timeout_ms>
       </transport_descriptor>
       <transport_descriptor>
         <transport_id>roadrig_udp_loopback</transport_id>

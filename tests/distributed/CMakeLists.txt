@@ -64,6 +64,7 @@ distributed_test(plant_killed 210 plant_killed ${SC}/paper/step.yaml)
 distributed_test(realtime_monitor_restarted 211 rt_monitor_restart ${SC}/paper/step.yaml)
 distributed_test(bad_samples_refused 212 bad_samples ${SC}/paper/step.yaml)
 distributed_test(driver_takeover 213 takeover ${SC}/paper/step.yaml)
+distributed_test(monitor_killed_restarted 214 monitor_kill_restart ${SC}/paper/step.yaml)
 set(realtime_tests distributed.realtime_step distributed.realtime_closed_loop
     distributed.realtime_road_killed distributed.realtime_driver_killed
     distributed.realtime_policy_stop distributed.realtime_monitor_restarted)
@@ -71,4 +72,5 @@ set(realtime_tests distributed.realtime_step distributed.realtime_closed_loop
 # beside it, and the kill test measures how fast a vanished peer is noticed.
 set_tests_properties(${hogs} distributed.driver_killed distributed.two_runs_one_domain
                      distributed.monitor_late_join distributed.monitor_restarted
+                     distributed.monitor_killed_restarted
                      ${realtime_tests} PROPERTIES RUN_SERIAL TRUE)

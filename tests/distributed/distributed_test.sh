@@ -325,18 +325,23 @@ PY
     rows=$(wc -l < "$WORK/dist/trace.csv")
     head -n "$rows" "$WORK/inproc/trace.csv" | cmp - "$WORK/dist/trace.csv" \
       || fail "the interrupted trace is not a prefix of the full one" ;;
-  monitor_restart)
-    # The monitor stopped (SIGTERM) mid-run and started again: the new one records from where it
-    # joined, as a late joiner does, and the run goes on without it in between (60 s simulated:
-    # about 7 s here, time enough for the second monitor to join).
+  monitor_restart|monitor_kill_restart)
+    # The monitor stopped (SIGTERM; or SIGKILLed) mid-run and started again: the new one records
+    # from where it joined, as a late joiner does, and the run goes on without it in between (60 s
+    # simulated: about 7 s here, time enough for the second monitor to join).
     LATE=(--set monitor=optional --set duration_s=60)
     "$BIN" run "$SCENARIO" "${LATE[@]}" --out "$WORK/inproc" --quiet > /dev/null
     node monitor "${LATE[@]}" --out "$WORK/dist"
     node plant "${LATE[@]}"; node road "${LATE[@]}"; node driver "${LATE[@]}"
     sleep 1.5
-    kill -TERM "${pids[0]}"
-    if wait "${pids[0]}"; then fail "a stopped monitor exited 0"; fi
-    grep -q "failed: stopped" "$WORK/monitor.log" || fail "the stopped monitor did not say so"
+    if [ "$MODE" = monitor_restart ]; then
+      kill -TERM "${pids[0]}"
+      if wait "${pids[0]}"; then fail "a stopped monitor exited 0"; fi
+      grep -q "failed: stopped" "$WORK/monitor.log" || fail "the stopped monitor did not say so"
+    else
+      kill -KILL "${pids[0]}"
+      wait "${pids[0]}" || true
+    fi
     mv "$WORK/monitor.log" "$WORK/monitor1.log"
     node monitor "${LATE[@]}" --out "$WORK/dist"
     for p in "${pids[@]:1:3}"; do wait "$p" || fail "a process of the run failed"; done
