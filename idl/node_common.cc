@@ -60,6 +60,7 @@ std::unique_ptr<Control> Control::Create(transport::Bus* bus, std::uint32_t role
   c->steps_ = exchange_steps;
   c->step_ns_ = exchange_step_ns;
   c->run_id_ = bus->options().run_id;
+  c->clock_ = bus->options().liveliness_lease.count() > 0 ? 2 : 1;  // JoinBus: real time
   c->writer_ = transport::Writer<msg::RunControl>::Create(bus, error);
   c->reader_ = transport::Reader<msg::RunControl>::Create(bus, error);
   if (!c->writer_ || !c->reader_) return nullptr;
@@ -76,6 +77,7 @@ bool Control::Announce(Command command) {
   m.exchange_steps(steps_);
   m.exchange_step_ns(step_ns_);
   m.reads(reads_);
+  m.clock(clock_);
   last_[role_] = command;
   const bool written = writer_->Write(m);
   // The last words of a process must reach the peers before its participant goes. An abort
@@ -94,10 +96,17 @@ bool Control::Pump(std::chrono::milliseconds timeout, std::string* error) {
     const std::uint32_t from = m.header().source_id();
     const std::string hash(m.parameter_hash_sha256().data(),
                            strnlen(m.parameter_hash_sha256().data(), 65));
-    if (hash != hash_) {
-      const std::string mismatch = std::string("the ") + RoleName(from) +
-                                   " runs another scenario: its parameter hash " + hash +
-                                   ", ours " + hash_;
+    // A peer of another clock: its liveliness lease differs, and DDS would match nothing
+    // between the two, silently. Refused like another scenario.
+    const auto clock_name = [](std::uint32_t c) { return c == 2 ? "realtime" : "lockstep"; };
+    if (hash != hash_ || m.clock() != clock_) {
+      const std::string mismatch =
+          hash != hash_ ? std::string("the ") + RoleName(from) +
+                              " runs another scenario: its parameter hash " + hash + ", ours " +
+                              hash_
+                        : std::string("the ") + RoleName(from) + " runs with --clock " +
+                              clock_name(m.clock()) + ", this process with --clock " +
+                              clock_name(clock_);
       if (role_ != msg::kRolePlant) {
         // A peer leaves the judgement to the plant (it sees every peer's ready, kept for late
         // joiners) and waits for its abort, which then names both hashes here too.

@@ -5,6 +5,9 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <mutex>
+#include <set>
+
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/publisher/qos/PublisherQos.hpp>
 #include <fastdds/dds/subscriber/qos/SubscriberQos.hpp>
@@ -38,13 +41,21 @@ bool UdpPortFree(int port) {
 // its shared-memory port (named by the same number) is left behind, and a peer that had it open
 // kept pushing into the dead one's queue, so a restarted monitor was never heard (measured). -1
 // (Fast DDS chooses) when none is free.
+// Ids of this process's own participants (a test process may hold two), under the mutex that
+// also covers their creation, so that two threads never pick the same one.
+std::mutex g_ids_mutex;
+std::set<int> g_ids;
+
 int ParticipantIdFor(int domain_id) {
   constexpr int kIds = 60;  // domain 232 leaves room for 62 below port 65535
   const int start = static_cast<int>(::getpid() % kIds);
   for (int i = 0; i < kIds; ++i) {
     const int id = (start + i) % kIds;
     const int base = 7400 + 250 * domain_id;
-    if (UdpPortFree(base + 10 + 2 * id) && UdpPortFree(base + 11 + 2 * id)) return id;
+    if (g_ids.count(id) == 0 && UdpPortFree(base + 10 + 2 * id) &&
+        UdpPortFree(base + 11 + 2 * id)) {
+      return id;
+    }
   }
   return -1;
 }
@@ -75,11 +86,21 @@ std::unique_ptr<Bus> Bus::Create(const BusOptions& options, std::string* error) 
     return nullptr;
   }
   pqos.name(options.participant_name.empty() ? "roadrig" : options.participant_name);
-  pqos.wire_protocol().participant_id = ParticipantIdFor(options.domain_id);
-  bus->participant_ = factory->create_participant(options.domain_id, pqos);
-  if (bus->participant_ == nullptr && pqos.wire_protocol().participant_id >= 0) {
-    pqos.wire_protocol().participant_id = -1;  // taken meanwhile: let Fast DDS choose
+  {
+    std::lock_guard<std::mutex> lock(g_ids_mutex);
+    pqos.wire_protocol().participant_id = ParticipantIdFor(options.domain_id);
     bus->participant_ = factory->create_participant(options.domain_id, pqos);
+    if ((bus->participant_ == nullptr || !bus->participant_->is_enabled()) &&
+        pqos.wire_protocol().participant_id >= 0) {
+      // Taken meanwhile by another process: let Fast DDS choose.
+      if (bus->participant_ != nullptr) factory->delete_participant(bus->participant_);
+      pqos.wire_protocol().participant_id = -1;
+      bus->participant_ = factory->create_participant(options.domain_id, pqos);
+    }
+    if (bus->participant_ != nullptr) {
+      bus->participant_id_ = pqos.wire_protocol().participant_id;
+      if (bus->participant_id_ >= 0) g_ids.insert(bus->participant_id_);
+    }
   }
   if (bus->participant_ == nullptr) {
     *error = "cannot create a participant on domain " + std::to_string(options.domain_id);
@@ -108,6 +129,8 @@ Bus::~Bus() {
   if (participant_ == nullptr) return;
   participant_->delete_contained_entities();
   dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+  std::lock_guard<std::mutex> lock(g_ids_mutex);
+  g_ids.erase(participant_id_);
 }
 
 void Bus::KeepAlive(dds::DataWriter* writer, std::chrono::nanoseconds lease) {

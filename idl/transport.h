@@ -102,6 +102,7 @@ class Bus {
                                                    std::string* error);
   BusOptions options_;
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
+  int participant_id_ = -1;  // chosen by ParticipantIdFor (transport.cc), -1: by Fast DDS
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
   std::mutex keep_mutex_;

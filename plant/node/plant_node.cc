@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <optional>
+#include <vector>
 
 #include "idl/header.h"
 #include "idl/producer.h"
@@ -437,6 +438,15 @@ int RunPlantNode(const node::NodeOptions& options, const PlantRun& run) {
   const long long steps = plant::WholeSteps(run.duration_s, run.exchange_step_s);
   const auto step_ns = static_cast<std::int64_t>(std::llround(run.exchange_step_s * 1e9));
   std::string error;
+  std::vector<std::string> warnings;
+  if (options.realtime) {
+    // Before the participant: its threads (receive, events, the liveliness keeper) inherit
+    // SCHED_FIFO, so that the loop never waits on a lock held by a thread that a CPU hog has
+    // preempted (measured: with only the loop thread at SCHED_FIFO 80, 1665 deadline misses in
+    // 60 s under a hog).
+    warnings = ApplyRealtimeSettings(run.realtime);
+  }
+  for (const std::string& w : warnings) std::fprintf(stderr, "roadrig plant: warning: %s\n", w.c_str());
   auto bus = node::JoinBus(options, "roadrig plant", &error);
   if (!bus) return Fail(error);
   auto control = node::Control::Create(bus.get(), msg::kRolePlant, run.parameter_hash,
@@ -451,12 +461,6 @@ int RunPlantNode(const node::NodeOptions& options, const PlantRun& run) {
   auto status = node::StatusReporter::Create(bus.get(), msg::kRolePlant, step_ns, &error);
   if (!control || !state || !metrics || !road || !driver || !progress || !report || !status) {
     return Fail(error);
-  }
-  if (options.realtime) {
-    // After the DDS threads exist: SCHED_FIFO is for this thread, the one with the deadlines.
-    for (const std::string& w : ApplyRealtimeSettings(run.realtime)) {
-      std::fprintf(stderr, "roadrig plant: warning: %s\n", w.c_str());
-    }
   }
 
   // Start-up barrier: every peer ready with our parameter hash, in any start order.

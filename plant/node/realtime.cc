@@ -35,8 +35,7 @@ std::vector<std::string> ApplyRealtimeSettings(const RealtimeSettings& s) {
   if (s.fifo_priority > 0) {
     sched_param param{};
     param.sched_priority = s.fifo_priority;
-    // This thread only: the DDS threads and the liveliness keeper (created before) keep the
-    // normal scheduler, so that a plant that overruns cannot starve them.
+    // This thread, and the threads it creates after (the participant's).
     if (::sched_setscheduler(0, SCHED_FIFO, &param) != 0) {
       warnings.push_back("realtime.fifo_priority: SCHED_FIFO " + std::to_string(s.fifo_priority) +
                          " not permitted (" + std::strerror(errno) +

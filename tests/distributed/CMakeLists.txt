@@ -65,9 +65,13 @@ distributed_test(realtime_monitor_restarted 211 rt_monitor_restart ${SC}/paper/s
 distributed_test(bad_samples_refused 212 bad_samples ${SC}/paper/step.yaml)
 distributed_test(driver_takeover 213 takeover ${SC}/paper/step.yaml)
 distributed_test(monitor_killed_restarted 214 monitor_kill_restart ${SC}/paper/step.yaml)
+distributed_test(realtime_plant_killed 215 rt_plant_killed ${SC}/paper/step.yaml)
+distributed_test(realtime_bad_samples_refused 216 rt_bad_samples ${SC}/paper/step.yaml)
+distributed_test(different_clock_refused 217 clock_mismatch ${SC}/paper/step.yaml)
 set(realtime_tests distributed.realtime_step distributed.realtime_closed_loop
     distributed.realtime_road_killed distributed.realtime_driver_killed
-    distributed.realtime_policy_stop distributed.realtime_monitor_restarted)
+    distributed.realtime_policy_stop distributed.realtime_monitor_restarted
+    distributed.realtime_plant_killed distributed.realtime_bad_samples_refused)
 # Timing-sensitive or machine-loading tests run alone: the CPU hog would starve a test running
 # beside it, and the kill test measures how fast a vanished peer is noticed.
 set_tests_properties(${hogs} distributed.driver_killed distributed.two_runs_one_domain

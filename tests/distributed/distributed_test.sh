@@ -159,6 +159,17 @@ PY
       "$WORK/plant.log" || fail "the plant's message does not name the road and give both hashes"
     for p in "${pids[@]:1}"; do wait "$p" && fail "a peer exited 0 after the refusal"; done || true
     pids=() ;;
+  clock_mismatch)
+    # A road started without --clock realtime in a real-time run: refused by the plant at the
+    # barrier, named (DDS alone would match nothing between the two liveliness leases, silently).
+    node plant --clock realtime --barrier-timeout-s 20
+    node road
+    node driver --clock realtime; node monitor --clock realtime --out "$WORK/dist"
+    if wait "${pids[0]}"; then fail "the plant accepted a road of another clock"; fi
+    grep -q "the road runs with --clock lockstep, this process with --clock realtime" \
+      "$WORK/plant.log" || fail "the plant's message does not name the road's clock: $(tail -n 2 "$WORK/plant.log")"
+    for p in "${pids[@]:1}"; do wait "$p" && fail "a peer exited 0 after the refusal"; done || true
+    pids=() ;;
   kill_driver)
     # The driver killed mid-run: the plant names it within 1 s, every process exits, and the trace
     # written so far is a valid prefix of the in-process one.
@@ -466,11 +477,13 @@ print('held', i['held'], 'steps of the', role, '; events', ev)
     for i in 0 3; do wait "${pids[$i]}" && fail "a peer exited 0 after the abort"; done || true
     pids=()
     awk -F, 'NR == 1 { n = NF } NF != n { exit 1 }' "$WORK/dist/trace.csv" || fail "a broken row in the trace" ;;
-  plant_killed)
-    # The plant SIGKILLed mid-run: road, driver and monitor notice it, say so and exit 1 within a
-    # few seconds; trace.csv and inputs.csv stay whole-row prefixes of the full run's.
+  plant_killed|rt_plant_killed)
+    # The plant SIGKILLed mid-run (lockstep; or real time): road, driver and monitor notice it,
+    # say so and exit 1 within a few seconds; trace.csv and inputs.csv stay whole-row prefixes
+    # of the full run's.
     LONG=(--set duration_s=600)
-    "$BIN" run "$SCENARIO" "${LONG[@]}" --out "$WORK/inproc" --quiet > /dev/null
+    [ "$MODE" = rt_plant_killed ] && LONG+=(--clock realtime)
+    "$BIN" run "$SCENARIO" --set duration_s=600 --out "$WORK/inproc" --quiet > /dev/null
     node monitor "${LONG[@]}" --out "$WORK/dist"; node plant "${LONG[@]}"; node road "${LONG[@]}"; node driver "${LONG[@]}"
     wait_rows "$WORK/dist/trace.csv" 300 || fail "the run did not get going"
     kill -9 "${pids[1]}"
@@ -507,12 +520,13 @@ print('held', i['held'], 'steps of the', role, '; events', ev)
     pids=()
     check_part_files
     plant_account 'assert all(i["held"] == 0 for i in p["inputs"].values()), p["inputs"]' ;;
-  bad_samples)
+  bad_samples|rt_bad_samples)
     # A road that sends one bad sample of every kind (foreign_road.cc "mix"): none integrated,
     # each counted by kind and named in the plant's log, the run completes with the policy's
-    # holds for the three steps whose sample was refused.
-    node plant; node driver; node monitor --out "$WORK/dist"
-    "$FOREIGN" "$SCENARIO" 'road={type: smooth}' "$DOMAIN" "$RUN" "$QOS" mix > "$WORK/road.log" 2>&1 &
+    # holds for the three steps whose sample was refused. Lockstep, or the plant in real time.
+    CLK=(); [ "$MODE" = rt_bad_samples ] && CLK=(--clock realtime)
+    node plant "${CLK[@]}"; node driver "${CLK[@]}"; node monitor "${CLK[@]}" --out "$WORK/dist"
+    "$FOREIGN" "$SCENARIO" 'road={type: smooth}' "$DOMAIN" "$RUN" "$QOS" mix "${CLK[@]}" > "$WORK/road.log" 2>&1 &
     pids+=($!)
     wait "${pids[0]}" || fail "the plant failed on refused samples"
     wait "${pids[1]}" || fail "the driver failed"

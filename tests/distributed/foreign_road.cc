@@ -7,6 +7,7 @@
 // plant passed step 1000, a sample of step 0 (the past), of step 1000000 (the far future) and
 // one of another run.
 // usage: foreign_road SCENARIO ROAD_OVERRIDE DOMAIN RUN_ID QOS [BAD] [--set KEY=VALUE ...]
+//        [--clock realtime]
 
 #include <cstdio>
 #include <cstdlib>
@@ -69,7 +70,14 @@ int main(int argc, char** argv) {
   int next = 6;
   const std::string bad = argc > 6 && std::strcmp(argv[6], "--set") != 0 ? argv[next++] : "";
   std::vector<std::string> overrides;
-  for (; next + 1 < argc; next += 2) overrides.push_back(argv[next + 1]);
+  bool realtime = false;
+  for (; next + 1 < argc; next += 2) {
+    if (std::strcmp(argv[next], "--clock") == 0) {
+      realtime = std::strcmp(argv[next + 1], "realtime") == 0;
+    } else {
+      overrides.push_back(argv[next + 1]);
+    }
+  }
   const runner::Scenario joined = runner::LoadScenario(argv[1], overrides);
   overrides.push_back(argv[2]);
   const runner::Scenario other = runner::LoadScenario(argv[1], overrides);
@@ -77,6 +85,7 @@ int main(int argc, char** argv) {
   options.domain_id = std::atoi(argv[3]);
   options.run_id = argv[4];
   options.qos_file = argv[5];
+  options.realtime = realtime;
   node::ExchangeGrid grid;
   grid.steps = static_cast<std::uint64_t>(joined.exchange_steps());
   grid.integration_per_exchange =

@@ -12,6 +12,8 @@ add_test(NAME plant.core_depends_on_eigen_only
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${ROADRIG_SOURCE_ROOT}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/core_dependencies.cmake)
 roadrig_test(plant_node_step_buffer_test node_step_buffer_test.cc)
+roadrig_test(plant_node_input_gate_test node_input_gate_test.cc)
+target_link_libraries(plant_node_input_gate_test PRIVATE roadrig_plant_node)
 add_test(NAME plant.node_links_no_road_or_driver
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${ROADRIG_SOURCE_ROOT}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/node_dependencies.cmake)

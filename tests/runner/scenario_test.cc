@@ -12,6 +12,7 @@
 #include <fstream>
 #include <functional>
 #include <map>
+#include <numbers>
 
 #include "monitor/core/trace_writer.h"
 #include "plant/config/config_error.h"
@@ -174,6 +175,45 @@ TEST(BadScenario, WrongType) {
   ExpectRefused([](YAML::Node& n) { n["duration_s"] = "long"; }, "duration_s", "expected a number");
   ExpectRefused([](YAML::Node& n) { n["road"] = "smooth"; }, "road", "expected a mapping");
   ExpectRefused([](YAML::Node& n) { n["seed"] = -3; }, "seed", "whole number");
+}
+
+TEST(BadScenario, InputPolicyAndRealtime) {
+  ExpectRefused([](YAML::Node& n) { n["input_policy"] = YAML::Load("{on_missing: wait}"); },
+                "input_policy.on_missing", "'wait' is not one of: hold, stop");
+  ExpectRefused([](YAML::Node& n) { n["input_policy"] = YAML::Load("{max_abs_road_m: 0}"); },
+                "input_policy.max_abs_road_m", "must be > 0");
+  ExpectRefused([](YAML::Node& n) { n["input_policy"] = YAML::Load("{max_held: 3}"); },
+                "input_policy.max_held", "unknown key");
+  ExpectRefused([](YAML::Node& n) { n["realtime"] = YAML::Load("{fifo_priority: 120}"); },
+                "realtime.fifo_priority", "1..99");
+  ExpectRefused([](YAML::Node& n) { n["realtime"] = YAML::Load("{lock_memory: yes please}"); },
+                "realtime.lock_memory", "expected true or false");
+  ExpectRefused([](YAML::Node& n) { n["realtime"] = YAML::Load("{cpus: [0, x]}"); },
+                "realtime.cpus", "whole numbers");
+}
+
+TEST(Scenario, InputPolicyAndRealtimeDefaultsAreWrittenAndOverridable) {
+  const Scenario d = LoadScenario(Paper("step"));
+  EXPECT_TRUE(d.input_policy.hold);
+  EXPECT_EQ(d.input_policy.max_held_steps, 250u);
+  EXPECT_DOUBLE_EQ(d.input_policy.max_abs_delta_rad, 45.0 * std::numbers::pi / 180.0);
+  EXPECT_EQ(d.input_policy.max_abs_road_m, 1.0);
+  EXPECT_EQ(d.realtime.start_delay_s, 0.5);
+  EXPECT_FALSE(d.realtime.lock_memory);
+  EXPECT_EQ(d.realtime.fifo_priority, 0);
+  EXPECT_TRUE(d.realtime.cpus.empty());
+  // The defaults are in the resolved scenario (so in the parameter hash and summary.json).
+  EXPECT_EQ(d.resolved["input_policy"]["on_missing"].as<std::string>(), "hold");
+  EXPECT_EQ(d.resolved["realtime"]["fifo_priority"].as<int>(), 0);
+  // --set reaches into a block the file does not have.
+  const Scenario o = LoadScenario(Paper("step"), {"realtime.fifo_priority=80",
+                                                  "realtime.cpus=[1]", "input_policy.on_missing=stop",
+                                                  "input_policy.max_held_steps=7"});
+  EXPECT_EQ(o.realtime.fifo_priority, 80);
+  EXPECT_EQ(o.realtime.cpus, std::vector<int>{1});
+  EXPECT_FALSE(o.input_policy.hold);
+  EXPECT_EQ(o.input_policy.max_held_steps, 7u);
+  EXPECT_NE(CanonicalJson(o.resolved), CanonicalJson(d.resolved));
 }
 
 TEST(BadScenario, MissingFiles) {

@@ -1,0 +1,160 @@
+// The plant's input gate (plant/node/input_gate.h): samples by step, refused ones counted by
+// kind, the hold policy for a step without its sample, and what a late or re-sent sample is.
+
+#include "plant/node/input_gate.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "plant/node/realtime.h"
+
+namespace roadrig::plant_node {
+namespace {
+
+struct Sample {
+  double value = 0.0;
+  friend bool operator==(const Sample&, const Sample&) = default;
+};
+
+constexpr int kNan = 0, kRange = 2, kPast = 3, kFuture = 4, kRunId = 5;
+
+TEST(InputGate, ItsOwnSampleAtEveryStep) {
+  InputGate<Sample> gate("road", 16, {});
+  std::string error;
+  for (std::uint64_t k = 0; k < 40; ++k) {
+    EXPECT_EQ(gate.Offer(k, {static_cast<double>(k)}, -1), -1);
+    EXPECT_TRUE(gate.Decided(k));
+    Sample s;
+    ASSERT_TRUE(gate.Resolve(k, true, &s, &error)) << error;
+    EXPECT_EQ(s.value, static_cast<double>(k));
+  }
+  EXPECT_EQ(gate.counts().held, 0u);
+  EXPECT_EQ(gate.counts().late, 0u);
+  EXPECT_EQ(gate.counts().BadTotal(), 0u);
+}
+
+TEST(InputGate, AMissingStepHoldsTheLastGoodSampleAndCountsItLate) {
+  InputGate<Sample> gate("road", 16, {true, 2});
+  std::string error;
+  Sample s;
+  gate.Offer(0, {1.5}, -1);
+  ASSERT_TRUE(gate.Resolve(0, true, &s, &error));
+  EXPECT_FALSE(gate.Decided(1));
+  ASSERT_TRUE(gate.Resolve(1, true, &s, &error));  // nothing by the deadline: held
+  EXPECT_EQ(s.value, 1.5);
+  ASSERT_TRUE(gate.Resolve(2, true, &s, &error));
+  EXPECT_EQ(gate.hold_run(), 2u);
+  EXPECT_EQ(gate.counts().late, 2u);
+  EXPECT_EQ(gate.counts().held, 2u);
+  // The sample of step 1 arrives after its step was held: a late arrival, not a refused one.
+  EXPECT_EQ(gate.Offer(1, {9.0}, -1), InputGate<Sample>::kLateArrival);
+  EXPECT_EQ(gate.counts().late_arrivals, 1u);
+  EXPECT_EQ(gate.counts().bad[kPast], 0u);
+  // A third held step in a row is more than max_held_steps 2: the run ends, named.
+  EXPECT_FALSE(gate.Resolve(3, true, &s, &error));
+  EXPECT_NE(error.find("road: 3 steps held in a row (to step 3), more than max_held_steps 2"),
+            std::string::npos)
+      << error;
+  EXPECT_EQ(gate.counts().max_hold, 3u);
+}
+
+TEST(InputGate, BackToItsOwnSamplesAfterAHold) {
+  InputGate<Sample> gate("driver", 16, {true, 5});
+  std::string error;
+  Sample s;
+  gate.Offer(0, {1.0}, -1);
+  gate.Resolve(0, true, &s, &error);
+  gate.Resolve(1, true, &s, &error);
+  gate.Offer(2, {2.0}, -1);
+  ASSERT_TRUE(gate.Resolve(2, true, &s, &error));
+  EXPECT_EQ(s.value, 2.0);
+  EXPECT_EQ(gate.hold_run(), 0u);
+  EXPECT_EQ(gate.counts().max_hold, 1u);
+}
+
+TEST(InputGate, StopPolicyEndsTheRunAtTheFirstMissingStep) {
+  InputGate<Sample> gate("road", 16, {false, 250});
+  std::string error;
+  Sample s;
+  gate.Offer(0, {1.0}, -1);
+  ASSERT_TRUE(gate.Resolve(0, true, &s, &error));
+  EXPECT_FALSE(gate.Resolve(1, true, &s, &error));
+  EXPECT_EQ(error, "road: step 1: no sample by its deadline; the input policy (on_missing: stop) "
+                   "ends the run");
+}
+
+TEST(InputGate, ARefusedSampleDecidesItsStepWhichIsHeldNotLate) {
+  InputGate<Sample> gate("road", 16, {true, 250});
+  std::string error;
+  Sample s;
+  gate.Offer(0, {1.0}, -1);
+  gate.Resolve(0, false, &s, &error);
+  EXPECT_EQ(gate.Offer(1, {-1.0}, kNan), kNan);
+  EXPECT_TRUE(gate.Decided(1));  // lockstep need not wait for it
+  EXPECT_FALSE(gate.Has(1));
+  ASSERT_TRUE(gate.Resolve(1, false, &s, &error));
+  EXPECT_EQ(s.value, 1.0);
+  EXPECT_EQ(gate.counts().bad[kNan], 1u);
+  EXPECT_EQ(gate.counts().held, 1u);
+  EXPECT_EQ(gate.counts().late, 0u);
+  // Refused by range in lockstep: the same.
+  gate.Offer(2, {5.0}, kRange);
+  ASSERT_TRUE(gate.Resolve(2, false, &s, &error));
+  EXPECT_EQ(gate.counts().bad[kRange], 1u);
+}
+
+TEST(InputGate, PastFutureForeignAndResentSamples) {
+  InputGate<Sample> gate("road", 16, {});
+  std::string error;
+  Sample s;
+  for (std::uint64_t k = 0; k < 20; ++k) {
+    gate.Offer(k, {static_cast<double>(k)}, -1);
+    gate.Resolve(k, false, &s, &error);
+  }
+  // A copy of a step just consumed: a re-send, counted as a duplicate.
+  EXPECT_EQ(gate.Offer(19, {19.0}, -1), -1);
+  EXPECT_EQ(gate.counts().duplicates, 1u);
+  // Another value for it, or a step long consumed: from the past.
+  EXPECT_EQ(gate.Offer(19, {7.0}, -1), kPast);
+  EXPECT_EQ(gate.Offer(0, {0.0}, -1), kPast);
+  EXPECT_EQ(gate.counts().bad[kPast], 2u);
+  // Beyond the window of 16 steps: the far future.
+  EXPECT_EQ(gate.Offer(20 + 16, {1.0}, -1), kFuture);
+  EXPECT_EQ(gate.counts().bad[kFuture], 1u);
+  gate.OfferForeign();
+  EXPECT_EQ(gate.counts().bad[kRunId], 1u);
+  EXPECT_EQ(gate.counts().BadTotal(), 4u);
+  // A second sample of a held step: the first stays.
+  gate.Offer(20, {20.0}, -1);
+  gate.Offer(20, {21.0}, -1);
+  ASSERT_TRUE(gate.Resolve(20, false, &s, &error));
+  EXPECT_EQ(s.value, 20.0);
+  EXPECT_EQ(gate.counts().duplicates, 2u);
+}
+
+TEST(DeadlineClock, DeadlinesAreAbsoluteAndAPassedOneIsMissed) {
+  const auto start = std::chrono::steady_clock::now();
+  const DeadlineClock clock(start, 1000000);
+  EXPECT_EQ(clock.Deadline(2500) - start, std::chrono::microseconds(2500000));
+  bool missed = false;
+  // A deadline before now: missed, no sleep, the lateness at least the time since it.
+  const DeadlineClock past(start - std::chrono::seconds(1), 1000000);
+  EXPECT_GE(past.SleepUntil(0, &missed), std::chrono::seconds(1));
+  EXPECT_TRUE(missed);
+  // One ahead: slept to, not missed, and never woken before it.
+  EXPECT_GE(clock.SleepUntil(2, &missed), std::chrono::nanoseconds(0));
+  EXPECT_FALSE(missed);
+  EXPECT_GE(std::chrono::steady_clock::now(), clock.Deadline(2));
+}
+
+TEST(RealtimeSettings, WhatCannotBeAppliedIsAWarningNamingTheKey) {
+  RealtimeSettings s;
+  s.cpus = {1000};  // no such CPU here
+  const std::vector<std::string> warnings = ApplyRealtimeSettings(s);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_EQ(warnings[0].rfind("realtime.cpus: sched_setaffinity failed", 0), 0u) << warnings[0];
+}
+
+}  // namespace
+}  // namespace roadrig::plant_node
