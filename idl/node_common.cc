@@ -99,13 +99,14 @@ bool Control::Pump(std::chrono::milliseconds timeout, std::string* error) {
     // A peer of another clock: its liveliness lease differs, and DDS would match nothing
     // between the two, silently. Refused like another scenario.
     const auto clock_name = [](std::uint32_t c) { return c == 2 ? "realtime" : "lockstep"; };
-    if (hash != hash_ || m.clock() != clock_) {
+    const std::uint32_t their_clock = m.clock() == 2 ? 2 : 1;  // 0 (a field left out): lockstep
+    if (hash != hash_ || their_clock != clock_) {
       const std::string mismatch =
           hash != hash_ ? std::string("the ") + RoleName(from) +
                               " runs another scenario: its parameter hash " + hash + ", ours " +
                               hash_
                         : std::string("the ") + RoleName(from) + " runs with --clock " +
-                              clock_name(m.clock()) + ", this process with --clock " +
+                              clock_name(their_clock) + ", this process with --clock " +
                               clock_name(clock_);
       if (role_ != msg::kRolePlant) {
         // A peer leaves the judgement to the plant (it sees every peer's ready, kept for late

@@ -111,6 +111,10 @@ class Pacer {
 
 /// Exchange steps an open-loop producer may run ahead of the plant.
 inline constexpr std::uint64_t kProducerWindow = 256;
+/// Where a producer restarted mid-run (--rejoin) takes up: this many steps after the plant's
+/// last reported progress (every 8 steps in real time, where a rejoin matters; 32 ms at 1 kHz of
+/// margin for the report's age and the producer's first samples).
+inline constexpr std::uint64_t kRejoinMargin = 32;
 /// The plant reports its progress every this many steps (a quarter of the window, so that a
 /// producer is never held back by the reporting alone).
 inline constexpr std::uint64_t kProgressEvery = 64;

@@ -5,6 +5,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <filesystem>
 #include <mutex>
 #include <set>
 
@@ -37,23 +38,35 @@ bool UdpPortFree(int port) {
 
 // A participant id whose unicast ports (RTPS port mapping: 7400 + 250 d + 10 + 2 p for
 // discovery, + 11 + 2 p for data) are free, searched from a place that depends on this process's
-// pid. Fast DDS's own choice is the lowest free id, which after a SIGKILL is the dead process's:
-// its shared-memory port (named by the same number) is left behind, and a peer that had it open
-// kept pushing into the dead one's queue, so a restarted monitor was never heard (measured). -1
-// (Fast DDS chooses) when none is free.
+// pid, avoiding ids whose shared-memory ports a killed process left behind. Fast DDS's own choice
+// is the lowest free id, which after a SIGKILL is the dead process's: its shared-memory port
+// (named by the same number) is left behind, and a peer that had it open kept pushing into the
+// dead one's queue, so a restarted monitor was never heard (measured). -1 (Fast DDS chooses)
+// when none is free.
 // Ids of this process's own participants (a test process may hold two), under the mutex that
 // also covers their creation, so that two threads never pick the same one.
 std::mutex g_ids_mutex;
 std::set<int> g_ids;
 
+// True when the shared-memory port files of RTPS port `port` exist: a process that exits
+// normally removes them, one that was killed leaves them behind.
+bool ShmPortLeftBehind(int port) {
+  return std::filesystem::exists("/dev/shm/fastrtps_port" + std::to_string(port));
+}
+
 int ParticipantIdFor(int domain_id) {
   constexpr int kIds = 60;  // domain 232 leaves room for 62 below port 65535
   const int start = static_cast<int>(::getpid() % kIds);
-  for (int i = 0; i < kIds; ++i) {
-    const int id = (start + i) % kIds;
-    const int base = 7400 + 250 * domain_id;
-    if (g_ids.count(id) == 0 && UdpPortFree(base + 10 + 2 * id) &&
-        UdpPortFree(base + 11 + 2 * id)) {
+  const int base = 7400 + 250 * domain_id;
+  // First an id whose shared-memory ports a killed process did not leave behind; else any
+  // whose UDP ports are free.
+  for (const bool avoid_left_behind : {true, false}) {
+    for (int i = 0; i < kIds; ++i) {
+      const int id = (start + i) % kIds;
+      const int meta = base + 10 + 2 * id;
+      const int user = base + 11 + 2 * id;
+      if (g_ids.count(id) != 0 || !UdpPortFree(meta) || !UdpPortFree(user)) continue;
+      if (avoid_left_behind && (ShmPortLeftBehind(meta) || ShmPortLeftBehind(user))) continue;
       return id;
     }
   }

@@ -524,6 +524,44 @@ std::string HexDigest(const unsigned char* digest, unsigned int size) {
   return hex;
 }
 
+// The scenario's own inputs must be inside its declared ranges: the distributed plant refuses
+// (and holds) a sample beyond them, which would silently make a run other than the scenario's.
+// The steering (open loop: every exchange step; closed loop: its saturation) and a pit or profile
+// road are checked; a random road's heights are not bounded here.
+void CheckInputLimits(const Scenario& s, const Context& ctx) {
+  const auto fail = [&ctx](const std::string& key, const std::string& what, double value,
+                           double t) {
+    ctx.Fail(key, "the scenario's own " + what + " reaches " + Format(value) + " at t = " +
+                      Format(t) + " s: beyond this limit, the plant would refuse it");
+  };
+  if (s.closed_loop) {
+    if (s.closed_loop->max_delta_rad > s.input_policy.max_abs_delta_rad) {
+      ctx.Fail("input_policy.max_abs_delta_deg",
+               "below the closed-loop driver's max_delta_deg " +
+                   Format(s.closed_loop->max_delta_rad / kDegToRad));
+    }
+  }
+  const long long n = s.exchange_steps();
+  const bool check_road = std::holds_alternative<road::PitRoad>(s.road) ||
+                          std::holds_alternative<std::shared_ptr<const road::ProfileRoad>>(s.road);
+  for (long long k = 0; k <= n; ++k) {
+    const double t = static_cast<double>(k) * s.exchange_step_s;
+    if (!s.closed_loop) {
+      const double delta = SteeringAngle(s.steering, t);
+      if (std::abs(delta) > s.input_policy.max_abs_delta_rad) {
+        fail("input_policy.max_abs_delta_deg", "steering angle (deg)", delta / kDegToRad, t);
+      }
+    }
+    if (check_road) {
+      for (const double u : RoadAt(s.road, t).u_m) {
+        if (std::abs(u) > s.input_policy.max_abs_road_m) {
+          fail("input_policy.max_abs_road_m", "road height (m)", u, t);
+        }
+      }
+    }
+  }
+}
+
 Scenario ResolveScenario(YAML::Node root, const std::string& source, const std::string& base_dir,
                          const std::vector<std::string>& overrides) {
   Context ctx{source, {}, base_dir};
@@ -605,6 +643,7 @@ Scenario ResolveScenario(YAML::Node root, const std::string& source, const std::
   }
   if (!(s.input_policy.max_abs_road_m > 0.0)) ctx.Fail("input_policy.max_abs_road_m", "must be > 0");
   policy.Finish();
+  CheckInputLimits(s, ctx);
 
   MapReader realtime(top.ChildOrEmpty("realtime"), ctx, "realtime");
   s.realtime.start_delay_s = realtime.NumberOr("start_delay_s", 0.5);

@@ -66,7 +66,7 @@ int RunDriverNode(const node::NodeOptions& options, const node::ExchangeGrid& gr
     if (options.rejoin) {
       std::uint64_t progress = 0;
       if (!pacer->Latest(&progress, options.barrier_timeout_s, &error)) return failed(error);
-      first = std::min(progress + node::kProducerWindow, grid.steps);
+      first = std::min(progress + node::kRejoinMargin, grid.steps);
       std::fprintf(stderr, "roadrig driver: rejoining at step %llu (the plant reported %llu)\n",
                    static_cast<unsigned long long>(first),
                    static_cast<unsigned long long>(progress));
@@ -99,7 +99,7 @@ int RunDriverNode(const node::NodeOptions& options, const node::ExchangeGrid& gr
       } else if (!human->engaged() && writer) {
         // Every reader has our last commands first (a monitor may lag behind the plant), then
         // the writer goes: unmatched at once, the next strongest driver owns the topic.
-        writer->Flush(std::chrono::seconds(1));
+        writer->Flush(std::chrono::milliseconds(250));
         writer.reset();
         if (sent) {
           std::fprintf(stderr, "roadrig driver: handing back at step %llu\n",
@@ -112,9 +112,12 @@ int RunDriverNode(const node::NodeOptions& options, const node::ExchangeGrid& gr
     std::uint64_t k = 1;
     if (!options.rejoin) {
       // The initial state answered twice, then one exchange step of transport delay.
+      // Closed loop: delta_0 = delta_1 = g(x_0); an open-loop or human law at t_0 and t_1.
       if (!poll(0)) return failed(error);
       const double first = command(0, initial_state);
-      if (!publish(0, first) || !publish(1, first)) return failed(error);
+      if (!publish(0, first)) return failed(error);
+      if (!poll(1)) return failed(error);
+      if (!publish(1, command(1, initial_state))) return failed(error);
     } else {
       k = 0;  // taken up from the first state heard
     }
@@ -152,8 +155,10 @@ int RunDriverNode(const node::NodeOptions& options, const node::ExchangeGrid& gr
       }
       if (s < k) continue;  // state 0: already answered
       if (s != k) {
-        // In real time the state writer keeps its last 1024 and never blocks: a driver that
-        // fell behind answers the newest state it has (the plant held the steps between).
+        // In real time the state writer keeps its last 1024 and never blocks: states may be
+        // lost to a driver that fell far behind; it answers from the next one it has (the plant
+        // held the steps between). A short backlog is answered state by state, so that the
+        // topic stays complete for the recording; the late answers count as late arrivals.
         if (!options.realtime) {
           return failed("state of step " + std::to_string(s) + " while waiting for " +
                         std::to_string(k));

@@ -150,17 +150,24 @@ std::string Quantiles(double p50, double p99, double max, const std::array<std::
                 p50, p99, max);
   std::string out = text;
   for (std::size_t i = 0; i < 16; ++i) {
-    out += std::string(i == 0 ? "" : ", ") + "\"" + (i == 15 ? ">" : "<=") +
+    // Bin i counts durations below its edge (and at or above the one before).
+    out += std::string(i == 0 ? "" : ", ") + "\"" + (i == 15 ? ">=" : "<") +
            kEdges[i == 15 ? 14 : i] + "\": " + std::to_string(bins[i]);
   }
   return out + "}}";
 }
 
 std::string InputJson(unsigned long long late, unsigned long long held, unsigned long long max_hold,
-                      const std::array<std::uint64_t, 6>& bad) {
+                      unsigned long long late_arrivals, unsigned long long duplicates,
+                      unsigned long long first_held, const std::array<std::uint64_t, 6>& bad) {
   static constexpr const char* kKinds[6] = {"nan", "inf", "range", "past", "future", "run_id"};
   std::string out = "{\"late\": " + std::to_string(late) + ", \"held\": " + std::to_string(held) +
-                    ", \"max_hold_steps\": " + std::to_string(max_hold) + ", \"refused\": {";
+                    ", \"max_hold_steps\": " + std::to_string(max_hold) +
+                    ", \"late_arrivals\": " + std::to_string(late_arrivals) +
+                    ", \"duplicates\": " + std::to_string(duplicates) +
+                    ", \"first_held_step\": " +
+                    (first_held == 0 ? std::string("null") : std::to_string(first_held - 1)) +
+                    ", \"refused\": {";
   for (std::size_t i = 0; i < 6; ++i) {
     out += std::string(i == 0 ? "" : ", ") + "\"" + kKinds[i] + "\": " + std::to_string(bad[i]);
   }
@@ -185,15 +192,18 @@ std::string PlantJson(const msg::PlantReport& r) {
          "\", \"input_policy\": {\"on_missing\": \"" + (r.on_missing() == 1 ? "hold" : "stop") +
          "\", \"max_held_steps\": " + std::to_string(r.max_held_steps()) +
          "}, \"inputs\": {\"road\": " +
-         InputJson(r.road_late(), r.road_held(), r.road_max_hold(), r.road_bad()) +
+         InputJson(r.road_late(), r.road_held(), r.road_max_hold(), r.road_late_arrivals(),
+                   r.road_duplicates(), r.road_first_held(), r.road_bad()) +
          ", \"driver\": " +
-         InputJson(r.driver_late(), r.driver_held(), r.driver_max_hold(), r.driver_bad()) +
+         InputJson(r.driver_late(), r.driver_held(), r.driver_max_hold(), r.driver_late_arrivals(),
+                   r.driver_duplicates(), r.driver_first_held(), r.driver_bad()) +
          "}, \"steps\": " + std::to_string(r.steps()) +
          ", \"deadline_misses\": " + std::to_string(r.deadline_misses()) +
          ", \"lateness_us\": " +
          Quantiles(r.lateness_p50_us(), r.lateness_p99_us(), r.lateness_max_us(), r.lateness_bins()) +
          ", \"step_compute_us\": " +
          Quantiles(r.compute_p50_us(), r.compute_p99_us(), r.compute_max_us(), r.compute_bins()) +
+         ", \"hold_starts\": " + std::to_string(r.hold_starts()) +
          ", \"events_total\": " + std::to_string(r.events()) + ", \"events\": [" + events + "]}";
 }
 
@@ -418,6 +428,16 @@ int RunMonitorNode(const node::NodeOptions& options, const MonitorRun& run) {
     std::string close_error;
     files.Close(&close_error);  // what was written stays a valid prefix
     status->Set(node::kStatusFailed);
+    // failure.json: the error, and the plant's account when it sent one (it does before an
+    // abort: the policy's stop, a vanished peer).
+    msg::PlantReport report;
+    const bool have_report = reports->Take(&report, std::chrono::milliseconds(300));
+    if (std::FILE* f = std::fopen((run.out_dir + "/failure.json").c_str(), "w")) {
+      std::fprintf(f, "{\n  \"error\": %s,\n  \"plant\": %s,\n  \"trace_file\": %s\n}\n",
+                   JsonString(what).c_str(), have_report ? PlantJson(report).c_str() : "null",
+                   JsonString(files.trace_name()).c_str());
+      std::fclose(f);
+    }
     return Fail(what + (files.trace_name().empty()
                             ? ""
                             : "; the trace up to here is in " + files.trace_path()));

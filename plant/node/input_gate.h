@@ -31,6 +31,7 @@ struct GateCounts {
   std::uint64_t max_hold = 0;  ///< the longest run of consecutive held steps
   std::uint64_t duplicates = 0;
   std::uint64_t late_arrivals = 0;  ///< samples that came after their step was held (not bad)
+  std::uint64_t first_held = 0;     ///< step + 1 of the first held step; 0: none
   std::array<std::uint64_t, kBadKinds> bad{};
   std::uint64_t BadTotal() const {
     std::uint64_t n = 0;
@@ -108,6 +109,7 @@ class InputGate {
       const bool refused = refused_.Get(step) != nullptr;
       if (!refused && late) ++counts_.late;
       ++counts_.held;
+      if (counts_.first_held == 0) counts_.first_held = step + 1;
       held_steps_[step % held_steps_.size()] = step + 1;
       ++hold_run_;
       if (hold_run_ > counts_.max_hold) counts_.max_hold = hold_run_;

@@ -48,20 +48,25 @@ std::int64_t WallNs() {
 // peer sending garbage at 1 kHz cannot flood the log (or the plant's time).
 class RateLimitedLog {
  public:
-  void Print(const std::string& line) {
+  /// Whether the next line is to be printed (else it is counted as left out); call Print only
+  /// then, so that a line left out costs no formatting.
+  bool Due() {
     const auto now = std::chrono::steady_clock::now();
     if (printed_ < 5 || now - last_ >= 1s) {
-      if (suppressed_ > 0) {
-        std::fprintf(stderr, "roadrig plant: (%llu more like the next not shown)\n",
-                     static_cast<unsigned long long>(suppressed_));
-      }
-      std::fprintf(stderr, "roadrig plant: %s\n", line.c_str());
-      ++printed_;
-      suppressed_ = 0;
       last_ = now;
-    } else {
-      ++suppressed_;
+      return true;
     }
+    ++suppressed_;
+    return false;
+  }
+  void Print(const std::string& line) {
+    if (suppressed_ > 0) {
+      std::fprintf(stderr, "roadrig plant: (%llu more like the next not shown)\n",
+                   static_cast<unsigned long long>(suppressed_));
+    }
+    std::fprintf(stderr, "roadrig plant: %s\n", line.c_str());
+    ++printed_;
+    suppressed_ = 0;
   }
 
  private:
@@ -106,6 +111,7 @@ class TopicSource final : public plant::ExchangeSource {
       return last_;
     }
     const auto step = static_cast<std::uint64_t>(k);
+    step_ = step;
     // The integration since the last sample is this process's compute time of a step.
     if (k >= 1) status_->Measure(step);
     // Communicate first: the state of step k - 1 (the closed-loop driver answers it with k).
@@ -126,8 +132,10 @@ class TopicSource final : public plant::ExchangeSource {
       lateness_.Add(late);
       if (missed) {
         ++misses_;
-        miss_log_.Print("deadline of step " + std::to_string(step) + " missed by " +
-                        std::to_string(late.count() / 1000) + " us");
+        if (miss_log_.Due()) {
+          miss_log_.Print("deadline of step " + std::to_string(step) + " missed by " +
+                          std::to_string(late.count() / 1000) + " us");
+        }
       }
       Drain();
       WatchPeers(step);
@@ -177,12 +185,21 @@ class TopicSource final : public plant::ExchangeSource {
     r.compute_max_us(compute.MaxUs());
     r.compute_bins(Bins(compute));
     r.steps(lateness_.count() > 0 ? lateness_.count() : compute.count());
+    r.road_duplicates(road.duplicates);
+    r.road_late_arrivals(road.late_arrivals);
+    r.driver_duplicates(driver.duplicates);
+    r.driver_late_arrivals(driver.late_arrivals);
+    r.road_first_held(road.first_held);
+    r.driver_first_held(driver.first_held);
+    r.hold_starts(hold_starts_);
     r.events(static_cast<std::uint32_t>(event_count_));
     r.event(events_);
     return r;
   }
 
   const node::DurationHistogram& lateness() const { return lateness_; }
+  /// The step the source was last asked for.
+  std::uint64_t step() const { return step_; }
   const node::DurationHistogram& publish() const { return publish_; }
   std::uint64_t misses() const { return misses_; }
 
@@ -206,17 +223,23 @@ class TopicSource final : public plant::ExchangeSource {
     e.wall_ns(std::chrono::duration_cast<std::chrono::nanoseconds>(
                   std::chrono::steady_clock::now().time_since_epoch())
                   .count());
+    if (kind == msg::kEventHoldBegan) {
+      // May come often (a closed-loop driver late now and then): counted, logged at a limited
+      // rate, not stored, so that the events that matter keep their places.
+      ++hold_starts_;
+      if (hold_log_.Due()) {
+        hold_log_.Print("event at step " + std::to_string(step) + ": " + what);
+      }
+      return;
+    }
     if (event_count_ < events_.size()) events_[event_count_] = e;
     ++event_count_;
     last_event_ = e;
-    // The wall clock in the log, so that a test (or an operator) can compare with a kill.
-    const std::string line = "event at step " + std::to_string(step) + ": " + what + " (wall " +
-                             std::to_string(WallNs()) + " ns)";
-    if (kind == msg::kEventHoldBegan) {
-      hold_log_.Print(line);  // may come often (a late driver): in the status at its own rate
-      return;
-    }
-    std::fprintf(stderr, "roadrig plant: %s\n", line.c_str());
+    // The wall clock in the log, so that a test (or an operator) can compare with a kill. Rare
+    // (a peer lost or back, the policy's stop): printed and published at once.
+    std::fprintf(stderr, "roadrig plant: event at step %llu: %s (wall %lld ns)\n",
+                 static_cast<unsigned long long>(step), what.c_str(),
+                 static_cast<long long>(WallNs()));
     status_->PublishNow();
   }
 
@@ -257,18 +280,24 @@ class TopicSource final : public plant::ExchangeSource {
     const std::uint64_t step = s.header().step();
     if (msg::RunId(s.header()) != options_.run_id) {
       gate->OfferForeign();
-      (*logs)[msg::kBadRunId].Print(gate->topic() + ": a sample of run '" + msg::RunId(s.header()) +
-                 "' refused (this is run '" + options_.run_id + "')");
+      if ((*logs)[msg::kBadRunId].Due()) {
+        (*logs)[msg::kBadRunId].Print(gate->topic() + ": a sample of run '" +
+                                      msg::RunId(s.header()) + "' refused (this is run '" +
+                                      options_.run_id + "')");
+      }
       return;
     }
     const Refusal r = CheckValues(s, run_.limits);
     const int kind = gate->Offer(step, s, r.kind);
     if (kind == InputGate<Sample>::kLateArrival) {
-      late_log_.Print(gate->topic() + ": step " + std::to_string(step) +
-                      " arrived after its deadline (the step was held)");
+      if (late_log_.Due()) {
+        late_log_.Print(gate->topic() + ": step " + std::to_string(step) +
+                        " arrived after its deadline (the step was held)");
+      }
       return;
     }
     if (kind < 0) return;
+    if (!(*logs)[static_cast<std::size_t>(kind)].Due()) return;
     const std::string what = r.kind >= 0 ? r.what
                              : kind == msg::kBadPast
                                  ? "from the past (step " + std::to_string(roads_first_) + " is due)"
@@ -278,11 +307,14 @@ class TopicSource final : public plant::ExchangeSource {
   }
 
   // Every sample there, without blocking (real time).
+  // At most kDrainMax of each topic per step, so that a peer flooding the topic cannot stretch
+  // one step's work without bound (what is left waits for the next step).
   void Drain() {
+    constexpr int kDrainMax = 1024;
     msg::RoadSample r;
-    while (road_->TryTake(&r)) Admit(r, &roads_, &road_log_);
+    for (int i = 0; i < kDrainMax && road_->TryTake(&r); ++i) Admit(r, &roads_, &road_log_);
     msg::DriverCommand d;
-    while (driver_->TryTake(&d)) Admit(d, &drivers_, &driver_log_);
+    for (int i = 0; i < kDrainMax && driver_->TryTake(&d); ++i) Admit(d, &drivers_, &driver_log_);
   }
 
   // The samples of `step` by the policy; false with error_ when it stops the run.
@@ -402,6 +434,7 @@ class TopicSource final : public plant::ExchangeSource {
   InputGate<msg::RoadSample> roads_;
   InputGate<msg::DriverCommand> drivers_;
   std::uint64_t roads_first_ = 0;  // the next step due
+  std::uint64_t step_ = 0;         // the step last asked for
   // Real time: the open-loop producers' window moves on every 8 steps, so that they publish a
   // few samples at a time; measured, a burst of 64 road samples every 64 ms (the lockstep
   // setting) made the closed-loop driver's answer late at every burst.
@@ -423,6 +456,7 @@ class TopicSource final : public plant::ExchangeSource {
   RateLimitedLog hold_log_;
   std::array<msg::RunEvent, 32> events_{};
   std::uint64_t event_count_ = 0;
+  std::uint64_t hold_starts_ = 0;
   msg::RunEvent last_event_;
 };
 
@@ -444,7 +478,7 @@ int RunPlantNode(const node::NodeOptions& options, const PlantRun& run) {
     // SCHED_FIFO, so that the loop never waits on a lock held by a thread that a CPU hog has
     // preempted (measured: with only the loop thread at SCHED_FIFO 80, 1665 deadline misses in
     // 60 s under a hog).
-    warnings = ApplyRealtimeSettings(run.realtime);
+    warnings = ApplySchedulingSettings(run.realtime);
   }
   for (const std::string& w : warnings) std::fprintf(stderr, "roadrig plant: warning: %s\n", w.c_str());
   auto bus = node::JoinBus(options, "roadrig plant", &error);
@@ -461,6 +495,13 @@ int RunPlantNode(const node::NodeOptions& options, const PlantRun& run) {
   auto status = node::StatusReporter::Create(bus.get(), msg::kRolePlant, step_ns, &error);
   if (!control || !state || !metrics || !road || !driver || !progress || !report || !status) {
     return Fail(error);
+  }
+  if (options.realtime) {
+    // After every entity (and the shared-memory segments) exists: a small RLIMIT_MEMLOCK then
+    // fails here, as a warning, not in the participant's creation.
+    for (const std::string& w : LockMemory(run.realtime)) {
+      std::fprintf(stderr, "roadrig plant: warning: %s\n", w.c_str());
+    }
   }
 
   // Start-up barrier: every peer ready with our parameter hash, in any start order.
@@ -500,9 +541,12 @@ int RunPlantNode(const node::NodeOptions& options, const PlantRun& run) {
   const plant::SimulationResult result = plant::SimulateSampled(
       *run.model, source, run.duration_s, run.exchange_step_s, run.integration);
   if (!source.error().empty() || !result.ok) {
-    const int code = abort(!source.error().empty() ? source.error() : result.error);
-    report->Write(source.Report(0));  // the account so far, for whoever is still listening
+    const int code = Fail(!source.error().empty() ? source.error() : result.error);
+    // The account so far before the abort, so that the monitor has it when it hears the abort.
+    report->Write(source.Report(source.step()));
     report->Flush(250ms);
+    status->Set(node::kStatusFailed);
+    control->Announce(node::kAbort);
     return code;
   }
   status->EndStep(static_cast<std::uint64_t>(steps));  // the last step's integration

@@ -10,16 +10,21 @@
 
 namespace roadrig::plant_node {
 
-std::vector<std::string> ApplyRealtimeSettings(const RealtimeSettings& s) {
+std::vector<std::string> LockMemory(const RealtimeSettings& s) {
+  std::vector<std::string> warnings;
+  if (s.lock_memory && ::mlockall(MCL_CURRENT | MCL_FUTURE) != 0) {
+    warnings.push_back(std::string("realtime.lock_memory: mlockall failed (") +
+                       std::strerror(errno) + "); memory stays pageable");
+  }
+  return warnings;
+}
+
+std::vector<std::string> ApplySchedulingSettings(const RealtimeSettings& s) {
   std::vector<std::string> warnings;
   // Always: the kernel may otherwise wake a normal thread's timed sleep up to 50 us late (its
   // default timer slack), which would be most of the lateness measured here.
   if (::prctl(PR_SET_TIMERSLACK, 1UL, 0UL, 0UL, 0UL) != 0) {
     warnings.push_back(std::string("timer slack: prctl failed (") + std::strerror(errno) + ")");
-  }
-  if (s.lock_memory && ::mlockall(MCL_CURRENT | MCL_FUTURE) != 0) {
-    warnings.push_back(std::string("realtime.lock_memory: mlockall failed (") +
-                       std::strerror(errno) + "); memory stays pageable");
   }
   if (!s.cpus.empty()) {
     cpu_set_t set;

@@ -18,9 +18,12 @@ struct RealtimeSettings {
   std::vector<int> cpus;       ///< CPU affinity; empty leaves it
 };
 
-/// Applies `settings` to this process (and a timer slack of 1 ns, always); returns a warning for each one that is not permitted
-/// (or not possible) here, which the run survives.
-std::vector<std::string> ApplyRealtimeSettings(const RealtimeSettings& settings);
+/// Applies the CPU affinity and SCHED_FIFO of `settings` to this thread and the threads it
+/// creates after (and a timer slack of 1 ns, always); returns a warning for each one that is not
+/// permitted (or not possible) here, which the run survives.
+std::vector<std::string> ApplySchedulingSettings(const RealtimeSettings& settings);
+/// Locks the process's memory when `settings` asks; a warning when it cannot.
+std::vector<std::string> LockMemory(const RealtimeSettings& settings);
 
 /// Step deadlines on CLOCK_MONOTONIC (std::chrono::steady_clock on Linux).
 class DeadlineClock {

@@ -42,9 +42,9 @@ int RunRoadNode(const node::NodeOptions& options, const node::ExchangeGrid& grid
   if (options.rejoin) {
     std::uint64_t progress = 0;
     if (!pacer->Latest(&progress, options.barrier_timeout_s, &error)) return failed(error);
-    // The progress heard is up to kProgressEvery steps old and the plant runs on meanwhile: a
-    // window ahead of it is what a producer may publish at once, and is not yet due.
-    first = std::min(progress + node::kProducerWindow, grid.steps);
+    // The progress heard is a few steps old and the plant runs on meanwhile: a margin ahead of
+    // it that is not yet due (the steps before were held by the plant).
+    first = std::min(progress + node::kRejoinMargin, grid.steps);
     std::fprintf(stderr, "roadrig road: rejoining at step %llu (the plant reported %llu)\n",
                  static_cast<unsigned long long>(first), static_cast<unsigned long long>(progress));
   }

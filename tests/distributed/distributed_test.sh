@@ -294,7 +294,7 @@ p = json.load(open(sys.argv[1]))["plant"]
 road = p["inputs"]["road"]
 assert road["refused"] == {"nan": 1, "inf": 0, "range": 0, "past": 0, "future": 0, "run_id": 0}, road
 assert road["held"] == 1 and road["max_hold_steps"] == 1 and road["late"] == 0, road
-assert [(e["step"], e["kind"], e["peer"]) for e in p["events"]] == [(2500, "hold_began", "road")], p["events"]
+assert p["hold_starts"] == 1 and p["events"] == [], p
 PY
     # The same sample under on_missing: stop: the run ends at step 2500, the trace a prefix.
     rm -rf "$WORK/dist"; RUN="${RUN}s"
@@ -416,11 +416,12 @@ import json, sys
 w = sys.argv[1]
 p = json.load(open(f"{w}/dist/summary.json"))["plant"]
 i = p["inputs"]["driver"]
+assert json.load(open(f"{w}/dist/summary.json"))["inputs"] == "closed_loop", "open-loop producers were late"
 assert p["inputs"]["road"]["late"] == 0 and i["late"] == i["held"] and sum(i["refused"].values()) == 0, p["inputs"]
-first = min(e["step"] for e in p["events"] if e["kind"] == "hold_began")
+first = i["first_held_step"]
 a = open(f"{w}/inproc/trace.csv").read().splitlines()
 b = open(f"{w}/dist/trace.csv").read().splitlines()
-rows = 1 + first // 10  # header + rows of steps 0, 10, ... < first (a row every 10 steps)
+rows = 1 + (first + 9) // 10  # header + the rows of steps 0, 10, ... below first
 assert len(b) == len(a) and a[:rows] == b[:rows], f"differs before step {first}"
 print(f"identical up to step {first}, the first of {i['held']} held steps")
 PY
@@ -453,7 +454,7 @@ PY
     grep -q "rejoining at step" "$WORK/$ROLE.log" || fail "the restarted $ROLE did not rejoin"
     plant_account "
 role = '$ROLE'; other = 'driver' if role == 'road' else 'road'
-assert ('peer_vanished', role) in ev and ('peer_rejoined', role) in ev and ('hold_began', role) in ev, ev
+assert ('peer_vanished', role) in ev and ('peer_rejoined', role) in ev and p['hold_starts'] >= 1, (ev, p['hold_starts'])
 assert ev.index(('peer_vanished', role)) < ev.index(('peer_rejoined', role)), ev
 i = p['inputs'][role]
 assert i['held'] > 100 and i['late'] > 100 and i['max_hold_steps'] > 100, i
@@ -476,6 +477,16 @@ print('held', i['held'], 'steps of the', role, '; events', ev)
     grep -q "event at step [0-9]*: road: 101 steps held" "$WORK/plant.log" || fail "no policy event"
     for i in 0 3; do wait "${pids[$i]}" && fail "a peer exited 0 after the abort"; done || true
     pids=()
+    # The monitor's failure.json: the error and the plant's account, sent before its abort.
+    python3 - "$WORK/dist/failure.json" <<'PY' || fail "failure.json: $(cat "$WORK/dist/failure.json")"
+import json, sys
+f = json.load(open(sys.argv[1]))
+assert "aborted" in f["error"] and f["trace_file"] == "trace.csv", f
+p = f["plant"]
+ev = [(e["kind"], e["peer"]) for e in p["events"]]
+assert ev == [("peer_vanished", "road"), ("policy_stop", "")], ev
+assert p["inputs"]["road"]["max_hold_steps"] == 101 and p["inputs"]["driver"]["held"] == 0, p["inputs"]
+PY
     awk -F, 'NR == 1 { n = NF } NF != n { exit 1 }' "$WORK/dist/trace.csv" || fail "a broken row in the trace" ;;
   plant_killed|rt_plant_killed)
     # The plant SIGKILLed mid-run (lockstep; or real time): road, driver and monitor notice it,
@@ -544,7 +555,7 @@ print('held', i['held'], 'steps of the', role, '; events', ev)
 road = p["inputs"]["road"]
 assert road["refused"] == {"nan": 1, "inf": 1, "range": 1, "past": 1, "future": 1, "run_id": 1}, road
 assert road["held"] == 3 and road["max_hold_steps"] == 1 and road["late"] == 0, road
-assert [e["step"] for e in p["events"]] == [2500, 3000, 3500], p["events"]
+assert p["hold_starts"] == 3 and p["events"] == [], p
 ' ;;
   takeover)
     # Two drivers: the scripted one (strength 10, answering the states) and a person (strength
@@ -585,6 +596,12 @@ ratio = float(json.load(open(f"{work}/dist/summary.json"))["scenario"]["vehicle"
 person = 0.5 * 450.0 * math.pi / 180.0 / ratio   # half the axis to the left, 450 deg wheel range
 for k in range(1200, 2000):
     assert float(dist[k]["delta"]) == person, (k, dist[k]["delta"], person)
+# What the plant integrated (its trace, a row every 10 steps) agrees with the recording.
+trace = {round(float(r["t"]) * 1000): r for r in csv.DictReader(open(f"{work}/dist/trace.csv"))}
+for k in range(1200, 2000, 10):
+    assert float(trace[k]["delta"]) == person, (k, trace[k]["delta"])
+for k in list(range(0, 1000, 10)) + list(range(2200, max(trace) + 1, 10)):
+    assert float(trace[k]["delta"]) == float(inproc[k]["delta"]), (k, trace[k]["delta"])
 for k in list(range(0, 1000)) + list(range(2200, max(dist) + 1)):
     assert dist[k]["delta"] == inproc[k]["delta"], (k, dist[k]["delta"], inproc[k]["delta"])
 print("owners", owners, "; the person's delta", person)

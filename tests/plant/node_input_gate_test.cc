@@ -47,6 +47,7 @@ TEST(InputGate, AMissingStepHoldsTheLastGoodSampleAndCountsItLate) {
   EXPECT_EQ(gate.hold_run(), 2u);
   EXPECT_EQ(gate.counts().late, 2u);
   EXPECT_EQ(gate.counts().held, 2u);
+  EXPECT_EQ(gate.counts().first_held, 2u);  // step 1, + 1
   // The sample of step 1 arrives after its step was held: a late arrival, not a refused one.
   EXPECT_EQ(gate.Offer(1, {9.0}, -1), InputGate<Sample>::kLateArrival);
   EXPECT_EQ(gate.counts().late_arrivals, 1u);
@@ -151,7 +152,7 @@ TEST(DeadlineClock, DeadlinesAreAbsoluteAndAPassedOneIsMissed) {
 TEST(RealtimeSettings, WhatCannotBeAppliedIsAWarningNamingTheKey) {
   RealtimeSettings s;
   s.cpus = {1000};  // no such CPU here
-  const std::vector<std::string> warnings = ApplyRealtimeSettings(s);
+  const std::vector<std::string> warnings = ApplySchedulingSettings(s);
   ASSERT_EQ(warnings.size(), 1u);
   EXPECT_EQ(warnings[0].rfind("realtime.cpus: sched_setaffinity failed", 0), 0u) << warnings[0];
 }
