@@ -157,8 +157,8 @@ int Driver(NodeArgs* a) {
     std::string error;
     auto human = driver_node::OpenHumanInput(a->input, params, a->engaged, &error);
     if (!human) throw config::ConfigError(a->input, "", error);
-    return driver_node::RunDriverNode(a->options, l.grid, l.hash, s.vehicle.steering_ratio,
-                                      nullptr, nullptr, x0, a->driver, human.get());
+    return driver_node::RunDriverNode(a->options, l.grid, l.hash, s.vehicle.steering_ratio, nullptr,
+                                      nullptr, x0, a->driver, human.get());
   }
   if (!s.closed_loop) {
     const runner::Steering steering = s.steering;
@@ -326,13 +326,13 @@ void RegisterNodeCommands(CLI::App& app, CommandRegistry* registry) {
     }
     if (std::string(role.name) == "driver") {
       sub->add_option_function<std::uint32_t>(
-             "--strength",
-             [args](std::uint32_t v) {
-               args->driver.strength = v;
-               args->strength_given = true;
-             },
-             "ownership strength on the driver topic: the strongest alive driver steers "
-             "(default 10, with --input 20)");
+          "--strength",
+          [args](std::uint32_t v) {
+            args->driver.strength = v;
+            args->strength_given = true;
+          },
+          "ownership strength on the driver topic: the strongest alive driver steers "
+          "(default 10, with --input 20)");
       sub->add_option("--input", args->input,
                       "a person steers: evdev:/dev/input/eventN (a wheel or game controller), "
                       "events:FILE (a recording of one, replayed against simulation time) or "

@@ -34,9 +34,9 @@ class DurationHistogram {
   /// microseconds up to 10 ms, whole milliseconds beyond).
   std::uint64_t CountBelowUs(std::int64_t us) const {
     const std::int64_t end =
-        us <= kFineBins ? std::max<std::int64_t>(us, 0)
-                        : std::min<std::int64_t>(kFineBins + (us - kFineBins) / 1000,
-                                                 kFineBins + kCoarseBins);
+        us <= kFineBins
+            ? std::max<std::int64_t>(us, 0)
+            : std::min<std::int64_t>(kFineBins + (us - kFineBins) / 1000, kFineBins + kCoarseBins);
     std::uint64_t n = 0;
     for (std::int64_t b = 0; b < end; ++b) n += bins_[static_cast<std::size_t>(b)];
     return n;

@@ -102,12 +102,11 @@ bool Control::Pump(std::chrono::milliseconds timeout, std::string* error) {
     const std::uint32_t their_clock = m.clock() == 2 ? 2 : 1;  // 0 (a field left out): lockstep
     if (hash != hash_ || their_clock != clock_) {
       const std::string mismatch =
-          hash != hash_ ? std::string("the ") + RoleName(from) +
-                              " runs another scenario: its parameter hash " + hash + ", ours " +
-                              hash_
-                        : std::string("the ") + RoleName(from) + " runs with --clock " +
-                              clock_name(their_clock) + ", this process with --clock " +
-                              clock_name(clock_);
+          hash != hash_
+              ? std::string("the ") + RoleName(from) +
+                    " runs another scenario: its parameter hash " + hash + ", ours " + hash_
+              : std::string("the ") + RoleName(from) + " runs with --clock " +
+                    clock_name(their_clock) + ", this process with --clock " + clock_name(clock_);
       if (role_ != msg::kRolePlant) {
         // A peer leaves the judgement to the plant (it sees every peer's ready, kept for late
         // joiners) and waits for its abort, which then names both hashes here too.

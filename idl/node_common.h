@@ -122,7 +122,7 @@ class Control {
   std::map<std::uint32_t, std::uint32_t> reads_of_;
   std::uint32_t reads_ = 0;
   std::uint32_t clock_ = 1;  // RunControl::clock of this process
-  std::string mismatch_;  // a plant of another scenario, heard by a peer
+  std::string mismatch_;     // a plant of another scenario, heard by a peer
 };
 
 }  // namespace roadrig::node

@@ -14,7 +14,6 @@ inline eprosima::fastrtps::Duration_t ToDuration(std::chrono::nanoseconds d) {
                                         static_cast<uint32_t>(ns % 1000000000));
 }
 
-
 template <class T>
 eprosima::fastdds::dds::Topic* Bus::TopicOf(std::string* error) {
   using Traits = TopicTraits<T>;
@@ -57,8 +56,8 @@ std::unique_ptr<Writer<T>> Writer<T>::Create(Bus* bus, std::string* error,
   }
   if (manual) {
     const auto& lease = w->writer_->get_qos().liveliness().lease_duration;
-    bus->KeepAlive(w->writer_, std::chrono::seconds(lease.seconds) +
-                                   std::chrono::nanoseconds(lease.nanosec));
+    bus->KeepAlive(w->writer_,
+                   std::chrono::seconds(lease.seconds) + std::chrono::nanoseconds(lease.nanosec));
   }
   return w;
 }

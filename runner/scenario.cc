@@ -531,8 +531,8 @@ std::string HexDigest(const unsigned char* digest, unsigned int size) {
 void CheckInputLimits(const Scenario& s, const Context& ctx) {
   const auto fail = [&ctx](const std::string& key, const std::string& what, double value,
                            double t) {
-    ctx.Fail(key, "the scenario's own " + what + " reaches " + Format(value) + " at t = " +
-                      Format(t) + " s: beyond this limit, the plant would refuse it");
+    ctx.Fail(key, "the scenario's own " + what + " reaches " + Format(value) +
+                      " at t = " + Format(t) + " s: beyond this limit, the plant would refuse it");
   };
   if (s.closed_loop) {
     if (s.closed_loop->max_delta_rad > s.input_policy.max_abs_delta_rad) {
@@ -634,14 +634,16 @@ Scenario ResolveScenario(YAML::Node root, const std::string& source, const std::
   road.Finish();
 
   MapReader policy(top.ChildOrEmpty("input_policy"), ctx, "input_policy");
-  s.input_policy.hold = policy.Choice("on_missing", {"hold", "stop"}, std::string("hold")) == "hold";
+  s.input_policy.hold =
+      policy.Choice("on_missing", {"hold", "stop"}, std::string("hold")) == "hold";
   s.input_policy.max_held_steps = policy.Unsigned("max_held_steps", 250);
   s.input_policy.max_abs_delta_rad = policy.NumberOr("max_abs_delta_deg", 45.0) * kDegToRad;
   s.input_policy.max_abs_road_m = policy.NumberOr("max_abs_road_m", 1.0);
   if (!(s.input_policy.max_abs_delta_rad > 0.0)) {
     ctx.Fail("input_policy.max_abs_delta_deg", "must be > 0");
   }
-  if (!(s.input_policy.max_abs_road_m > 0.0)) ctx.Fail("input_policy.max_abs_road_m", "must be > 0");
+  if (!(s.input_policy.max_abs_road_m > 0.0))
+    ctx.Fail("input_policy.max_abs_road_m", "must be > 0");
   policy.Finish();
   CheckInputLimits(s, ctx);
 

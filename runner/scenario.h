@@ -41,10 +41,10 @@ struct ClosedLoopSpec {
 /// or is refused (not a number, out of the ranges below, a foreign run, a step from the past or
 /// the far future): a bad sample is never integrated.
 struct InputPolicySpec {
-  bool hold = true;                 ///< hold the last good sample (else stop the run at once)
+  bool hold = true;                    ///< hold the last good sample (else stop the run at once)
   std::uint64_t max_held_steps = 250;  ///< consecutive held steps of one topic that stop the run
-  double max_abs_delta_rad = 0.0;   ///< a driver command beyond is out of range
-  double max_abs_road_m = 0.0;      ///< a road height beyond is out of range
+  double max_abs_delta_rad = 0.0;      ///< a driver command beyond is out of range
+  double max_abs_road_m = 0.0;         ///< a road height beyond is out of range
 };
 
 /// How the plant process runs in real-time mode (`--clock realtime`); each setting that is not

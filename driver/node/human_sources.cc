@@ -94,7 +94,8 @@ class KeyboardInput final : public HumanInput {
       return false;
     }
     if (n > 0) {
-      for (const int key : driver::DecodeKeys(std::string_view(bytes, static_cast<std::size_t>(n)))) {
+      for (const int key :
+           driver::DecodeKeys(std::string_view(bytes, static_cast<std::size_t>(n)))) {
         keys_.Key(key);
       }
     }

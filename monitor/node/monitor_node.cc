@@ -2,9 +2,9 @@
 
 #include <unistd.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
-#include <array>
 #include <map>
 #include <numbers>
 #include <vector>
@@ -141,9 +141,10 @@ const char* EventName(std::uint32_t kind) {
   }
 }
 
-std::string Quantiles(double p50, double p99, double max, const std::array<std::uint64_t, 16>& bins) {
-  static constexpr const char* kEdges[16] = {"1",    "2",    "5",     "10",     "20",    "50",
-                                             "100",  "200",  "500",   "1000",   "2000",  "5000",
+std::string Quantiles(double p50, double p99, double max,
+                      const std::array<std::uint64_t, 16>& bins) {
+  static constexpr const char* kEdges[16] = {"1",     "2",      "5",       "10",   "20",   "50",
+                                             "100",   "200",    "500",     "1000", "2000", "5000",
                                              "10000", "100000", "1000000", "inf"};
   char text[160];
   std::snprintf(text, sizeof text, "{\"p50\": %.3f, \"p99\": %.3f, \"max\": %.3f, \"histogram\": {",
@@ -164,8 +165,7 @@ std::string InputJson(unsigned long long late, unsigned long long held, unsigned
   std::string out = "{\"late\": " + std::to_string(late) + ", \"held\": " + std::to_string(held) +
                     ", \"max_hold_steps\": " + std::to_string(max_hold) +
                     ", \"late_arrivals\": " + std::to_string(late_arrivals) +
-                    ", \"duplicates\": " + std::to_string(duplicates) +
-                    ", \"first_held_step\": " +
+                    ", \"duplicates\": " + std::to_string(duplicates) + ", \"first_held_step\": " +
                     (first_held == 0 ? std::string("null") : std::to_string(first_held - 1)) +
                     ", \"refused\": {";
   for (std::size_t i = 0; i < 6; ++i) {
@@ -181,12 +181,12 @@ std::string PlantJson(const msg::PlantReport& r) {
   const std::size_t shown = std::min<std::size_t>(r.events(), r.event().size());
   for (std::size_t i = 0; i < shown; ++i) {
     const msg::RunEvent& e = r.event()[i];
-    events += std::string(i == 0 ? "" : ", ") + "{\"step\": " + std::to_string(e.step()) +
-              ", \"kind\": \"" + EventName(e.kind()) + "\", \"peer\": \"" +
-              (e.role() == 0 ? "" : node::RoleName(e.role())) + "\", \"after_s\": " +
-              monitor::FormatDouble(static_cast<double>(e.wall_ns() - r.event()[0].wall_ns()) *
-                                    1e-9) +
-              "}";
+    events +=
+        std::string(i == 0 ? "" : ", ") + "{\"step\": " + std::to_string(e.step()) +
+        ", \"kind\": \"" + EventName(e.kind()) + "\", \"peer\": \"" +
+        (e.role() == 0 ? "" : node::RoleName(e.role())) + "\", \"after_s\": " +
+        monitor::FormatDouble(static_cast<double>(e.wall_ns() - r.event()[0].wall_ns()) * 1e-9) +
+        "}";
   }
   return std::string("{\"clock\": \"") + (r.clock() == 2 ? "realtime" : "lockstep") +
          "\", \"input_policy\": {\"on_missing\": \"" + (r.on_missing() == 1 ? "hold" : "stop") +
@@ -198,9 +198,9 @@ std::string PlantJson(const msg::PlantReport& r) {
          InputJson(r.driver_late(), r.driver_held(), r.driver_max_hold(), r.driver_late_arrivals(),
                    r.driver_duplicates(), r.driver_first_held(), r.driver_bad()) +
          "}, \"steps\": " + std::to_string(r.steps()) +
-         ", \"deadline_misses\": " + std::to_string(r.deadline_misses()) +
-         ", \"lateness_us\": " +
-         Quantiles(r.lateness_p50_us(), r.lateness_p99_us(), r.lateness_max_us(), r.lateness_bins()) +
+         ", \"deadline_misses\": " + std::to_string(r.deadline_misses()) + ", \"lateness_us\": " +
+         Quantiles(r.lateness_p50_us(), r.lateness_p99_us(), r.lateness_max_us(),
+                   r.lateness_bins()) +
          ", \"step_compute_us\": " +
          Quantiles(r.compute_p50_us(), r.compute_p99_us(), r.compute_max_us(), r.compute_bins()) +
          ", \"hold_starts\": " + std::to_string(r.hold_starts()) +
@@ -521,8 +521,7 @@ int RunMonitorNode(const node::NodeOptions& options, const MonitorRun& run) {
 
   const auto timeout = std::chrono::duration<double>(options.peer_timeout_s);
   auto last_progress = Clock::now();
-  node::VanishWatch plant_watch(options.realtime ? node::kRealtimeVanishGrace
-                                                 : node::kVanishGrace);
+  node::VanishWatch plant_watch(options.realtime ? node::kRealtimeVanishGrace : node::kVanishGrace);
   while (!state.Reached(last_step)) {
     if (node::StopRequested()) return failed("stopped");  // SIGINT/SIGTERM, even while data flows
     if (!take_inputs()) return failed(error);
@@ -590,22 +589,20 @@ int RunMonitorNode(const node::NodeOptions& options, const MonitorRun& run) {
     have_report = reports->Take(&report, std::chrono::milliseconds(100));
   }
   if (!have_report) return failed("the plant's report did not arrive");
-  const bool complete =
-      state.stream.complete() && road.stream.complete() && driver.stream.complete() &&
-      road.beyond == 0 && driver.beyond == 0;
+  const bool complete = state.stream.complete() && road.stream.complete() &&
+                        driver.stream.complete() && road.beyond == 0 && driver.beyond == 0;
   // The recording: where this monitor joined, its files, and per topic what arrived.
   std::uint64_t joined_at = 0;
   if (!files.trace_name().empty() && files.trace_name() != "trace.csv") {
     joined_at = std::stoull(files.trace_name().substr(std::string("trace.from").size()));
   }
-  const std::string recording = std::string("{\"complete\": ") + (complete ? "true" : "false") +
-                                ", \"joined_at_step\": " + std::to_string(joined_at) +
-                                ", \"trace_file\": " + JsonString(files.trace_name()) +
-                                ", \"inputs_file\": " + JsonString(files.inputs_name()) +
-                                ", \"topics\": {\"state\": " + TopicJson(state) +
-                                ", \"road\": " + TopicJson(road) +
-                                ", \"driver\": " + TopicJson(driver) +
-                                "}, \"driver_owners\": " + OwnersJson(owners) + "}";
+  const std::string recording =
+      std::string("{\"complete\": ") + (complete ? "true" : "false") +
+      ", \"joined_at_step\": " + std::to_string(joined_at) +
+      ", \"trace_file\": " + JsonString(files.trace_name()) +
+      ", \"inputs_file\": " + JsonString(files.inputs_name()) +
+      ", \"topics\": {\"state\": " + TopicJson(state) + ", \"road\": " + TopicJson(road) +
+      ", \"driver\": " + TopicJson(driver) + "}, \"driver_owners\": " + OwnersJson(owners) + "}";
   if (!run.summary(m, files.trace_name().empty() ? "" : run.sha256_of_file(files.trace_path()),
                    recording, PlantJson(report))) {
     return failed("cannot write the summary");

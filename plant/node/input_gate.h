@@ -15,8 +15,8 @@ namespace roadrig::plant_node {
 
 /// Kinds of refused samples, in the order of msg::kBad* (nan, inf, range, past, future, run id).
 inline constexpr int kBadKinds = 6;
-inline constexpr const char* kBadKindNames[kBadKinds] = {"nan",    "inf",    "range",
-                                                         "past",   "future", "run_id"};
+inline constexpr const char* kBadKindNames[kBadKinds] = {"nan",  "inf",    "range",
+                                                         "past", "future", "run_id"};
 
 /// What the gate does with a step whose sample is missing or was refused.
 struct HoldPolicy {

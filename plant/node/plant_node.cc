@@ -122,9 +122,8 @@ class TopicSource final : public plant::ExchangeSource {
     status_->Tick();  // after the state (the driver waits for it), before the deadline's sleep
     if (options_.realtime) {
       if (k == 0) {
-        clock_.emplace(std::chrono::steady_clock::now() +
-                           std::chrono::nanoseconds(
-                               std::llround(run_.realtime.start_delay_s * 1e9)),
+        clock_.emplace(std::chrono::steady_clock::now() + std::chrono::nanoseconds(std::llround(
+                                                              run_.realtime.start_delay_s * 1e9)),
                        step_ns_);
       }
       bool missed = false;
@@ -276,7 +275,8 @@ class TopicSource final : public plant::ExchangeSource {
   // Checks a sample and offers it to its gate: refused ones are counted by kind, logged at a
   // limited rate and never integrated (the policy covers their step).
   template <class Sample>
-  void Admit(const Sample& s, InputGate<Sample>* gate, std::array<RateLimitedLog, kBadKinds>* logs) {
+  void Admit(const Sample& s, InputGate<Sample>* gate,
+             std::array<RateLimitedLog, kBadKinds>* logs) {
     const std::uint64_t step = s.header().step();
     if (msg::RunId(s.header()) != options_.run_id) {
       gate->OfferForeign();
@@ -298,12 +298,12 @@ class TopicSource final : public plant::ExchangeSource {
     }
     if (kind < 0) return;
     if (!(*logs)[static_cast<std::size_t>(kind)].Due()) return;
-    const std::string what = r.kind >= 0 ? r.what
-                             : kind == msg::kBadPast
-                                 ? "from the past (step " + std::to_string(roads_first_) + " is due)"
-                                 : "beyond the window of 4096 steps";
-    (*logs)[static_cast<std::size_t>(kind)].Print(gate->topic() + ": step " + std::to_string(step) + ": " + what +
-               "; refused, not integrated");
+    const std::string what =
+        r.kind >= 0             ? r.what
+        : kind == msg::kBadPast ? "from the past (step " + std::to_string(roads_first_) + " is due)"
+                                : "beyond the window of 4096 steps";
+    (*logs)[static_cast<std::size_t>(kind)].Print(gate->topic() + ": step " + std::to_string(step) +
+                                                  ": " + what + "; refused, not integrated");
   }
 
   // Every sample there, without blocking (real time).
@@ -336,7 +336,8 @@ class TopicSource final : public plant::ExchangeSource {
       return false;
     }
     if (roads_.hold_run() == 1) {
-      Event(step, msg::kEventHoldBegan, msg::kRoleRoad, "road held (its sample was missing or refused)");
+      Event(step, msg::kEventHoldBegan, msg::kRoleRoad,
+            "road held (its sample was missing or refused)");
     }
     if (drivers_.hold_run() == 1) {
       Event(step, msg::kEventHoldBegan, msg::kRoleDriver,
@@ -480,7 +481,8 @@ int RunPlantNode(const node::NodeOptions& options, const PlantRun& run) {
     // 60 s under a hog).
     warnings = ApplySchedulingSettings(run.realtime);
   }
-  for (const std::string& w : warnings) std::fprintf(stderr, "roadrig plant: warning: %s\n", w.c_str());
+  for (const std::string& w : warnings)
+    std::fprintf(stderr, "roadrig plant: warning: %s\n", w.c_str());
   auto bus = node::JoinBus(options, "roadrig plant", &error);
   if (!bus) return Fail(error);
   auto control = node::Control::Create(bus.get(), msg::kRolePlant, run.parameter_hash,

@@ -23,8 +23,8 @@ struct PlantRun {
   plant::SimulationOptions integration;  ///< integrator, step, output interval
   std::string parameter_hash;
   bool wait_for_monitor = true;
-  HoldPolicy policy;         ///< for a step whose sample is missing (real time) or refused
-  InputLimits limits;        ///< the declared ranges of the inputs
+  HoldPolicy policy;          ///< for a step whose sample is missing (real time) or refused
+  InputLimits limits;         ///< the declared ranges of the inputs
   RealtimeSettings realtime;  ///< used with NodeOptions::realtime
 };
 

@@ -1,8 +1,8 @@
 #include "plant/node/realtime.h"
 
 #include <sched.h>
-#include <sys/prctl.h>
 #include <sys/mman.h>
+#include <sys/prctl.h>
 #include <time.h>
 
 #include <cerrno>
@@ -54,9 +54,8 @@ std::chrono::nanoseconds DeadlineClock::SleepUntil(std::uint64_t k, bool* missed
   const auto deadline = Deadline(k);
   *missed = std::chrono::steady_clock::now() > deadline;
   if (!*missed) {
-    const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
-                        deadline.time_since_epoch())
-                        .count();
+    const auto ns =
+        std::chrono::duration_cast<std::chrono::nanoseconds>(deadline.time_since_epoch()).count();
     timespec ts{static_cast<time_t>(ns / 1000000000), static_cast<long>(ns % 1000000000)};
     // EINTR (a stop signal): sleep on, the caller checks the stop flag after every step.
     while (::clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR) {

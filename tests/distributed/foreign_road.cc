@@ -101,8 +101,7 @@ int main(int argc, char** argv) {
   if (mix) rogue = std::thread([&] { rogue_code = Rogue(options, grid); });
   const runner::Road road = other.road;
   const int code = road_node::RunRoadNode(
-      options, grid, runner::Sha256Hex(runner::CanonicalJson(joined.resolved)),
-      [&](double t) {
+      options, grid, runner::Sha256Hex(runner::CanonicalJson(joined.resolved)), [&](double t) {
         road::WheelRoad w = runner::RoadAt(road, t);
         if (t == nan_t) w.u_m[0] = std::numeric_limits<double>::quiet_NaN();
         if (t == range_t) w.u_m[1] = 5.0;

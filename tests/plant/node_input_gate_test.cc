@@ -1,12 +1,11 @@
 // The plant's input gate (plant/node/input_gate.h): samples by step, refused ones counted by
 // kind, the hold policy for a step without its sample, and what a late or re-sent sample is.
 
-#include "plant/node/input_gate.h"
-
 #include <gtest/gtest.h>
 
 #include <string>
 
+#include "plant/node/input_gate.h"
 #include "plant/node/realtime.h"
 
 namespace roadrig::plant_node {
@@ -81,8 +80,9 @@ TEST(InputGate, StopPolicyEndsTheRunAtTheFirstMissingStep) {
   gate.Offer(0, {1.0}, -1);
   ASSERT_TRUE(gate.Resolve(0, true, &s, &error));
   EXPECT_FALSE(gate.Resolve(1, true, &s, &error));
-  EXPECT_EQ(error, "road: step 1: no sample by its deadline; the input policy (on_missing: stop) "
-                   "ends the run");
+  EXPECT_EQ(error,
+            "road: step 1: no sample by its deadline; the input policy (on_missing: stop) "
+            "ends the run");
 }
 
 TEST(InputGate, ARefusedSampleDecidesItsStepWhichIsHeldNotLate) {

@@ -206,9 +206,9 @@ TEST(Scenario, InputPolicyAndRealtimeDefaultsAreWrittenAndOverridable) {
   EXPECT_EQ(d.resolved["input_policy"]["on_missing"].as<std::string>(), "hold");
   EXPECT_EQ(d.resolved["realtime"]["fifo_priority"].as<int>(), 0);
   // --set reaches into a block the file does not have.
-  const Scenario o = LoadScenario(Paper("step"), {"realtime.fifo_priority=80",
-                                                  "realtime.cpus=[1]", "input_policy.on_missing=stop",
-                                                  "input_policy.max_held_steps=7"});
+  const Scenario o = LoadScenario(
+      Paper("step"), {"realtime.fifo_priority=80", "realtime.cpus=[1]",
+                      "input_policy.on_missing=stop", "input_policy.max_held_steps=7"});
   EXPECT_EQ(o.realtime.fifo_priority, 80);
   EXPECT_EQ(o.realtime.cpus, std::vector<int>{1});
   EXPECT_FALSE(o.input_policy.hold);
