@@ -163,7 +163,7 @@ class Reader {
   /// Wakes a thread blocked in Take (from a signal-watching thread, say).
   void Wake();
   int matched() const;
-  /// Writers alive right now (liveliness).
+  /// Writers alive right now (liveliness) and still matched.
   int alive_writers() const;
 
  private:

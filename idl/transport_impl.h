@@ -1,6 +1,7 @@
 #pragma once
 // Template definitions of idl/transport.h.
 
+#include <algorithm>
 #include <fastdds/dds/core/status/LivelinessChangedStatus.hpp>
 #include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
 #include <fastdds/dds/core/status/SubscriptionMatchedStatus.hpp>
@@ -242,7 +243,9 @@ template <class T>
 int Reader<T>::alive_writers() const {
   eprosima::fastdds::dds::LivelinessChangedStatus status;
   reader_->get_liveliness_changed_status(status);
-  return status.alive_count;
+  // A writer deleted in good order (its process failed and exited) leaves the match but was
+  // seen to stay in the alive count: it is not alive for us once unmatched.
+  return std::min(status.alive_count, matched());
 }
 
 }  // namespace roadrig::transport

@@ -398,7 +398,7 @@ class TopicSource final : public plant::ExchangeSource {
     const char* gone = road_gone ? "road" : driver_gone ? "driver" : nullptr;
     if (gone == nullptr) return false;
     error_ = std::string("the ") + gone +
-             " process vanished (its writer lost liveliness) at step " + std::to_string(step);
+             " process vanished (its writer lost liveliness or left) at step " + std::to_string(step);
     return true;
   }
 
@@ -415,7 +415,7 @@ class TopicSource final : public plant::ExchangeSource {
       if (!*gone) {
         *gone = true;
         Event(step, msg::kEventPeerVanished, role,
-              std::string("the ") + name + " vanished (its writer lost liveliness)");
+              std::string("the ") + name + " vanished (its writer lost liveliness or left)");
       }
     } else if (*gone && alive > 0) {
       *gone = false;

@@ -68,6 +68,7 @@ distributed_test(monitor_killed_restarted 214 monitor_kill_restart ${SC}/paper/s
 distributed_test(realtime_plant_killed 215 rt_plant_killed ${SC}/paper/step.yaml)
 distributed_test(realtime_bad_samples_refused 216 rt_bad_samples ${SC}/paper/step.yaml)
 distributed_test(different_clock_refused 217 clock_mismatch ${SC}/paper/step.yaml)
+distributed_test(keyboard_driver 218 keyboard ${SC}/paper/step.yaml)
 set(realtime_tests distributed.realtime_step distributed.realtime_closed_loop
     distributed.realtime_road_killed distributed.realtime_driver_killed
     distributed.realtime_policy_stop distributed.realtime_monitor_restarted

@@ -159,6 +159,29 @@ PY
       "$WORK/plant.log" || fail "the plant's message does not name the road and give both hashes"
     for p in "${pids[@]:1}"; do wait "$p" && fail "a peer exited 0 after the refusal"; done || true
     pids=() ;;
+  keyboard)
+    # A person at the keyboard (--input keyboard) on a pseudo-terminal (script(1)), the only
+    # driver: 'a' held for a while turns left (delta > 0 in the recording), 'q' quits, and the
+    # plant names the vanished driver.
+    LONG=(--set duration_s=60)
+    node plant "${LONG[@]}"; node road "${LONG[@]}"; node monitor "${LONG[@]}" --out "$WORK/dist"
+    ( sleep 2; for i in $(seq 1 40); do printf 'a'; sleep 0.02; done; sleep 1; printf 'q'; sleep 5 ) |
+      script -qefc "$BIN driver $SCENARIO ${LONG[*]} --domain $DOMAIN --run-id $RUN --qos $QOS --input keyboard --engaged" \
+        /dev/null > "$WORK/human.log" 2>&1 &
+    pids+=($!)
+    if wait "${pids[3]}"; then fail "the keyboard driver exited 0 after q"; fi
+    grep -q "the person at the keyboard quit (q)" "$WORK/human.log" || fail "no quit: $(tail -n 3 "$WORK/human.log")"
+    if wait "${pids[0]}"; then fail "the plant ran on without its driver"; fi
+    grep -q "the driver process vanished" "$WORK/plant.log" || fail "the plant did not name the driver"
+    wait "${pids[1]}" || true; wait "${pids[2]}" || true
+    pids=()
+    python3 - "$WORK/dist/inputs.csv" <<'PY' || fail "the keys did not steer"
+import csv, sys
+d = [float(r["delta"]) for r in csv.DictReader(open(sys.argv[1]))]
+assert d[0] == 0.0 and max(d) > 0.001, (d[0], max(d))  # straight at first, then left
+print(f"{len(d)} steps recorded, delta up to {max(d):.4f} rad by keyboard")
+PY
+    ;;
   clock_mismatch)
     # A road started without --clock realtime in a real-time run: refused by the plant at the
     # barrier, named (DDS alone would match nothing between the two liveliness leases, silently).
