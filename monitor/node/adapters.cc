@@ -23,14 +23,13 @@ monitor::TraceValues ToTraceValues(const msg::VehicleState& v, double t_s) {
   return row;
 }
 
-monitor::InputsRow ToInputsRow(const msg::RoadSample& road, const msg::DriverCommand& driver,
-                               double t_s) {
+monitor::InputsRow ToInputsRow(const msg::VehicleState& state, double t_s) {
   monitor::InputsRow r;
-  r.step = road.header().step();
+  r.step = state.header().step();
   r.t_s = t_s;
-  r.u_m = road.u_m();
-  r.ud_m_per_s = road.ud_m_per_s();
-  r.delta_rad = driver.delta_rad();
+  r.u_m = state.u_m();
+  r.ud_m_per_s = state.ud_m_per_s();
+  r.delta_rad = state.delta_rad();
   return r;
 }
 

@@ -1,6 +1,5 @@
 #pragma once
-// The monitor process's adapters: the state topic into a trace row, the road and driver topics
-// into an inputs row.
+// The monitor process's adapters: the state topic into a trace row and an inputs row.
 
 #include "idl/roadrig.h"
 #include "monitor/core/inputs_file.h"
@@ -12,8 +11,8 @@ namespace roadrig::monitor_node {
 /// step as the plant computes it. Bit for bit the row `roadrig run` writes for the same sample.
 monitor::TraceValues ToTraceValues(const msg::VehicleState& state, double t_s);
 
-/// The inputs.csv row of one exchange step from its road and driver samples.
-monitor::InputsRow ToInputsRow(const msg::RoadSample& road, const msg::DriverCommand& driver,
-                               double t_s);
+/// The inputs.csv row of one exchange step: the sample the plant integrated, from its state
+/// (a held or refused step shows what was used, not what was published).
+monitor::InputsRow ToInputsRow(const msg::VehicleState& state, double t_s);
 
 }  // namespace roadrig::monitor_node

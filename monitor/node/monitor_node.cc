@@ -267,52 +267,6 @@ class Files {
   monitor::InputsWriter inputs_;
 };
 
-// Joins the road and driver samples of a step into its inputs.csv row, in step order. The
-// producers run at most a window ahead, so what waits here stays small; a step that one topic
-// skipped is dropped when the other has passed it (the topic's own record counts the gap).
-class InputsJoin {
- public:
-  static constexpr std::size_t kMaxPending = 8192;
-
-  void Road(const msg::RoadSample& s) { Put(&roads_, s.header().step(), s); }
-  void Driver(const msg::DriverCommand& s) { Put(&drivers_, s.header().step(), s); }
-
-  /// Writes every row that is ready; false with `error` when a write fails.
-  bool Flush(const node::ExchangeGrid& grid, Files* files, std::string* error) {
-    while (!roads_.empty() && !drivers_.empty()) {
-      const std::uint64_t r = roads_.begin()->first;
-      const std::uint64_t d = drivers_.begin()->first;
-      if (r < d) {
-        roads_.erase(roads_.begin());  // the driver skipped step r
-      } else if (d < r) {
-        drivers_.erase(drivers_.begin());
-      } else {
-        if (!written_ || r > last_) {
-          const monitor::InputsRow row =
-              ToInputsRow(roads_.begin()->second, drivers_.begin()->second, grid.Time(r));
-          if (!files->WriteInputsRow(row, error)) return false;
-          written_ = true;
-          last_ = r;
-        }
-        roads_.erase(roads_.begin());
-        drivers_.erase(drivers_.begin());
-      }
-    }
-    return true;
-  }
-
- private:
-  template <class S>
-  void Put(std::map<std::uint64_t, S>* pending, std::uint64_t step, const S& s) {
-    pending->emplace(step, s);
-    if (pending->size() > kMaxPending) pending->erase(pending->begin());
-  }
-  std::map<std::uint64_t, msg::RoadSample> roads_;
-  std::map<std::uint64_t, msg::DriverCommand> drivers_;
-  bool written_ = false;
-  std::uint64_t last_ = 0;
-};
-
 // ---- the live view ----
 
 class LiveView {
@@ -421,7 +375,6 @@ int RunMonitorNode(const node::NodeOptions& options, const MonitorRun& run) {
   Topic state("state");
   Topic road("road");
   Topic driver("driver");
-  InputsJoin join;
   LiveView view(run);
   monitor::TraceValues row{};
   const auto failed = [&](const std::string& what) {
@@ -454,9 +407,7 @@ int RunMonitorNode(const node::NodeOptions& options, const MonitorRun& run) {
       ++road.beyond;
       return;
     }
-    if (road.Note(r.header().step(), latency) != monitor::StepStream::Kind::kDuplicate) {
-      join.Road(r);
-    }
+    road.Note(r.header().step(), latency);
   };
   const auto on_driver = [&](const msg::DriverCommand& d, std::chrono::nanoseconds latency,
                              std::uint64_t writer = 0) {
@@ -484,9 +435,7 @@ int RunMonitorNode(const node::NodeOptions& options, const MonitorRun& run) {
       return;
     }
     newest_delta = d.delta_rad();
-    if (driver.Note(d.header().step(), latency) != monitor::StepStream::Kind::kDuplicate) {
-      join.Driver(d);
-    }
+    driver.Note(d.header().step(), latency);
   };
   constexpr int kBatch = 256;
   const auto take_inputs = [&]() {
@@ -494,7 +443,7 @@ int RunMonitorNode(const node::NodeOptions& options, const MonitorRun& run) {
     }
     while (drivers->TakeAll(on_driver, kBatch) == kBatch) {
     }
-    return join.Flush(run.grid, &files, &error);
+    return true;
   };
   // Every step's state; trace rows at the output interval, in order.
   bool write_failed = false;
@@ -511,6 +460,11 @@ int RunMonitorNode(const node::NodeOptions& options, const MonitorRun& run) {
       row = ToTraceValues(s, run.grid.Time(k));
       if (static_cast<long long>(k) % run.exchange_steps_per_row == 0 &&
           !files.WriteTraceRow(k, row, &error)) {
+        write_failed = true;
+        return;
+      }
+      // inputs.csv: what the plant integrated at this step, as its state says.
+      if (!files.WriteInputsRow(ToInputsRow(s, run.grid.Time(k)), &error)) {
         write_failed = true;
         return;
       }
@@ -589,8 +543,12 @@ int RunMonitorNode(const node::NodeOptions& options, const MonitorRun& run) {
     have_report = reports->Take(&report, std::chrono::milliseconds(100));
   }
   if (!have_report) return failed("the plant's report did not arrive");
-  const bool complete = state.stream.complete() && road.stream.complete() &&
-                        driver.stream.complete() && road.beyond == 0 && driver.beyond == 0;
+  // The recording (trace.csv, inputs.csv) comes from the state topic: complete when every state
+  // arrived once and in order. The road and driver topics are recorded for what arrived (their
+  // gaps are the plant's holds, in its account), not for the files.
+  const bool complete = state.stream.complete();
+  const bool input_topics_complete = road.stream.complete() && driver.stream.complete() &&
+                                     road.beyond == 0 && driver.beyond == 0;
   // The recording: where this monitor joined, its files, and per topic what arrived.
   std::uint64_t joined_at = 0;
   if (!files.trace_name().empty() && files.trace_name() != "trace.csv") {
@@ -598,6 +556,7 @@ int RunMonitorNode(const node::NodeOptions& options, const MonitorRun& run) {
   }
   const std::string recording =
       std::string("{\"complete\": ") + (complete ? "true" : "false") +
+      ", \"input_topics_complete\": " + (input_topics_complete ? "true" : "false") +
       ", \"joined_at_step\": " + std::to_string(joined_at) +
       ", \"trace_file\": " + JsonString(files.trace_name()) +
       ", \"inputs_file\": " + JsonString(files.inputs_name()) +
@@ -626,17 +585,14 @@ int RunMonitorNode(const node::NodeOptions& options, const MonitorRun& run) {
   const std::string status_path = run.out_dir + "/status.json";
   if (!WriteStatuses(status_path, heard)) return Fail("cannot write " + status_path);
   if (!complete) {
-    std::string what;
-    for (const Topic* t : {&state, &road, &driver}) {
-      if (t->stream.complete()) continue;
-      what += std::string(what.empty() ? "" : "; ") + t->name + ": " +
-              std::to_string(t->stream.missing()) + " steps missing, " +
-              std::to_string(t->stream.duplicates()) + " duplicates, " +
-              std::to_string(t->stream.out_of_order()) + " out of order" +
-              (t->stream.notes().empty() ? "" : " (first: " + t->stream.notes()[0] + ")");
-    }
-    return Fail("the recording is incomplete: " + what + "; see " + run.out_dir + "/summary.json");
+    const monitor::StepStream& st = state.stream;
+    return Fail("the recording is incomplete: state: " + std::to_string(st.missing()) +
+                " steps missing, " + std::to_string(st.duplicates()) + " duplicates, " +
+                std::to_string(st.out_of_order()) + " out of order" +
+                (st.notes().empty() ? "" : " (first: " + st.notes()[0] + ")") + "; see " +
+                run.out_dir + "/summary.json");
   }
+
   std::printf("roadrig monitor: %s\n", files.trace_path().c_str());
   return 0;
 }

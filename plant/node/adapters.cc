@@ -13,6 +13,7 @@ msg::VehicleState ToVehicleState(const plant::StepSample& s, const msg::CommonHe
   v.state(state);
   v.delta_rad(s.inputs.delta_rad);
   v.u_m(s.inputs.u_m);
+  v.ud_m_per_s(s.inputs.ud_m_per_s);
   v.ay_m_per_s2(s.outputs.ay);
   v.ay_s_m_per_s2(s.outputs.ay_s);
   v.az_m_per_s2(s.outputs.az);

@@ -306,9 +306,9 @@ PY
     wait "${pids[3]}" || fail "the road failed"
     wait "${pids[2]}" || fail "the monitor failed"
     pids=()
-    # The monitor records the topic as published (the plant's account says what it refused).
-    awk -F, '$1 == 2500 { found = ($3 == "nan") } END { exit !found }' "$WORK/dist/inputs.csv" \
-      || fail "inputs.csv does not show the NaN that was published for step 2500"
+    # inputs.csv has what the plant integrated: step 2500 the held sample of 2499, not the NaN.
+    awk -F, '$1 == 2499 { u = $3 } $1 == 2500 { found = ($3 == u && $3 != "nan") } END { exit !found }' \
+      "$WORK/dist/inputs.csv" || fail "inputs.csv does not show the held sample at step 2500"
     grep -q "road: step 2500: u_m\[0\] = nan is not a finite number; refused, not integrated" \
       "$WORK/plant.log" || fail "the plant's log does not name the topic, step and field: $(cat "$WORK/plant.log")"
     python3 - "$WORK/dist/summary.json" <<'PY' || fail "the plant's account of the NaN"
@@ -472,8 +472,12 @@ PY
     wait "${pids[4]}" || fail "the restarted $ROLE failed"
     other=$([ "$ROLE" = road ] && echo 3 || echo 2)
     wait "${pids[$other]}" || fail "the other producer failed"
-    if wait "${pids[0]}"; then fail "the monitor called a recording with a dead topic complete"; fi
+    wait "${pids[0]}" || fail "the monitor failed: $(tail -n 2 "$WORK/monitor.log")"
     pids=()
+    # The recording has what the plant integrated, held steps included: replayed in one
+    # process, the run with its holds gives the same bits.
+    "$BIN" replay "$WORK/dist" > "$WORK/replay.log" 2>&1 || fail "replay: $(cat "$WORK/replay.log")"
+    grep -q identical "$WORK/replay.log" || fail "replay did not say identical"
     grep -q "rejoining at step" "$WORK/$ROLE.log" || fail "the restarted $ROLE did not rejoin"
     plant_account "
 role = '$ROLE'; other = 'driver' if role == 'road' else 'road'
@@ -483,6 +487,7 @@ i = p['inputs'][role]
 assert i['held'] > 100 and i['late'] > 100 and i['max_hold_steps'] > 100, i
 assert p['inputs'][other]['held'] == 0, p['inputs'][other]
 t = r['topics']
+assert r['complete'] and not r['input_topics_complete'], r
 assert t['state']['missing_steps'] == 0 and t[role]['missing_steps'] > 0, t
 print('held', i['held'], 'steps of the', role, '; events', ev)
 "
@@ -565,7 +570,7 @@ PY
     wait "${pids[0]}" || fail "the plant failed on refused samples"
     wait "${pids[1]}" || fail "the driver failed"
     wait "${pids[3]}" || fail "the road failed"
-    wait "${pids[2]}" || true  # the monitor records the garbage on the topic as problems
+    wait "${pids[2]}" || fail "the monitor failed"  # the garbage is a problem of the road topic
     pids=()
     for what in "road: step 2500: u_m\[0\] = nan is not a finite number" \
                 "road: step 3000: u_m\[1\] = 5 beyond the limit 1" \
@@ -579,6 +584,7 @@ road = p["inputs"]["road"]
 assert road["refused"] == {"nan": 1, "inf": 1, "range": 1, "past": 1, "future": 1, "run_id": 1}, road
 assert road["held"] == 3 and road["max_hold_steps"] == 1 and road["late"] == 0, road
 assert p["hold_starts"] == 3 and p["events"] == [], p
+assert r["complete"] and not r["input_topics_complete"], r
 ' ;;
   takeover)
     # Two drivers: the scripted one (strength 10, answering the states) and a person (strength
