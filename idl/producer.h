@@ -2,7 +2,9 @@
 // The lifecycle the road and driver processes share: ready, the plant's start, publish every
 // exchange step (blocking on the reader's back-pressure, never spinning), then the plant's end.
 
+#include <algorithm>
 #include <cstdint>
+#include <cstdio>
 #include <functional>
 #include <string>
 
@@ -61,6 +63,10 @@ class Pacer {
     *step = latest_;
     return true;
   }
+  /// The first step a producer publishes: 0, or with --rejoin kRejoinMargin steps after the
+  /// plant's progress (said on stderr as `who`). False with `error`.
+  bool FirstStep(const NodeOptions& options, std::uint64_t last_step, const char* who,
+                 std::uint64_t* first, std::string* error);
   /// Blocks until step j may be published; false with `error` on a stop or a silent plant.
   template <class W>
   bool Allow(std::uint64_t j, transport::Writer<W>* watched, double timeout_s, std::string* error) {
@@ -198,6 +204,20 @@ bool AwaitEnd(Control* control, transport::Writer<T>* watched, std::string* erro
     }
     return true;
   }
+}
+
+inline bool Pacer::FirstStep(const NodeOptions& options, std::uint64_t last_step, const char* who,
+                             std::uint64_t* first, std::string* error) {
+  *first = 0;
+  if (!options.rejoin) return true;
+  std::uint64_t progress = 0;
+  if (!Latest(&progress, options.barrier_timeout_s, error)) return false;
+  // The progress heard is a few steps old and the plant runs on meanwhile: a margin ahead of it
+  // that is not yet due (the steps before were held by the plant).
+  *first = std::min(progress + kRejoinMargin, last_step);
+  std::fprintf(stderr, "roadrig %s: rejoining at step %llu (the plant reported %llu)\n", who,
+               static_cast<unsigned long long>(*first), static_cast<unsigned long long>(progress));
+  return true;
 }
 
 }  // namespace roadrig::node

@@ -63,14 +63,7 @@ int RunDriverNode(const node::NodeOptions& options, const node::ExchangeGrid& gr
   };
   if (!answers) {
     std::uint64_t first = 0;
-    if (options.rejoin) {
-      std::uint64_t progress = 0;
-      if (!pacer->Latest(&progress, options.barrier_timeout_s, &error)) return failed(error);
-      first = std::min(progress + node::kRejoinMargin, grid.steps);
-      std::fprintf(stderr, "roadrig driver: rejoining at step %llu (the plant reported %llu)\n",
-                   static_cast<unsigned long long>(first),
-                   static_cast<unsigned long long>(progress));
-    }
+    if (!pacer->FirstStep(options, grid.steps, "driver", &first, &error)) return failed(error);
     for (std::uint64_t k = first; k <= grid.steps; ++k) {
       if (node::StopRequested()) return failed("stopped");  // every step, not only waiting
       if (!pacer->Allow(k, writer.get(), options.peer_timeout_s, &error)) return failed(error);

@@ -40,22 +40,19 @@ class RecordedInput final : public HumanInput {
 // A live evdev device, read without blocking once per step.
 class DeviceInput final : public HumanInput {
  public:
-  DeviceInput(const driver::HumanInputParams& params, bool engaged) : input_(params) {
-    if (engaged) input_.Apply(EngagePress(params));
-  }
+  DeviceInput(const driver::HumanInputParams& params, bool engaged)
+      : params_(params), engaged_(engaged), input_(params) {}
+  /// Opens the device; the axis calibration as the device completes it (its own range).
   bool Open(const std::string& path, driver::AxisCalibration* axis, std::string* error) {
     if (!device_.Open(path, axis, error)) return false;
     // evdev reports changes only: the wheel's position now, or one resting off-centre reads 0.
     driver::InputEvent now;
     if (!device_.ReadAxisState(&now, error)) return false;
-    input_ = driver::SteeringInput(params_with(*axis));
-    if (engaged_at_start_) input_.Apply(EngagePress(params_with(*axis)));
+    params_.axis = *axis;
+    input_ = driver::SteeringInput(params_);
+    if (engaged_) input_.Apply(EngagePress(params_));
     input_.Apply(now);
     return true;
-  }
-  void Configure(const driver::HumanInputParams& params, bool engaged) {
-    params_ = params;
-    engaged_at_start_ = engaged;
   }
   bool Poll(double /*t_s*/, std::string* error) override {
     if (!device_.Read(&events_, error)) return false;
@@ -67,13 +64,8 @@ class DeviceInput final : public HumanInput {
   const std::string& name() const { return device_.name(); }
 
  private:
-  driver::HumanInputParams params_with(const driver::AxisCalibration& axis) const {
-    driver::HumanInputParams p = params_;
-    p.axis = axis;
-    return p;
-  }
   driver::HumanInputParams params_;
-  bool engaged_at_start_ = false;
+  bool engaged_;  // at the start
   driver::EvdevDevice device_;
   driver::SteeringInput input_;
   std::vector<driver::InputEvent> events_;
@@ -139,7 +131,6 @@ std::unique_ptr<HumanInput> OpenHumanInput(const std::string& spec,
   }
   if (spec.rfind("evdev:", 0) == 0) {
     auto device = std::make_unique<DeviceInput>(params, engaged);
-    device->Configure(params, engaged);
     driver::AxisCalibration axis = params.axis;
     if (!device->Open(spec.substr(6), &axis, error)) return nullptr;
     std::fprintf(stderr, "roadrig driver: steering with %s (%s), axis %d %d..%d centre %d\n",

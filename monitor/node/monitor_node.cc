@@ -158,18 +158,17 @@ std::string Quantiles(double p50, double p99, double max,
   return out + "}}";
 }
 
-std::string InputJson(unsigned long long late, unsigned long long held, unsigned long long max_hold,
-                      unsigned long long late_arrivals, unsigned long long duplicates,
-                      unsigned long long first_held, const std::array<std::uint64_t, 6>& bad) {
+std::string InputJson(const msg::InputAccount& a) {
   static constexpr const char* kKinds[6] = {"nan", "inf", "range", "past", "future", "run_id"};
-  std::string out = "{\"late\": " + std::to_string(late) + ", \"held\": " + std::to_string(held) +
-                    ", \"max_hold_steps\": " + std::to_string(max_hold) +
-                    ", \"late_arrivals\": " + std::to_string(late_arrivals) +
-                    ", \"duplicates\": " + std::to_string(duplicates) + ", \"first_held_step\": " +
-                    (first_held == 0 ? std::string("null") : std::to_string(first_held - 1)) +
-                    ", \"refused\": {";
+  std::string out =
+      "{\"late\": " + std::to_string(a.late()) + ", \"held\": " + std::to_string(a.held()) +
+      ", \"max_hold_steps\": " + std::to_string(a.max_hold()) +
+      ", \"late_arrivals\": " + std::to_string(a.late_arrivals()) +
+      ", \"duplicates\": " + std::to_string(a.duplicates()) + ", \"first_held_step\": " +
+      (a.first_held() == 0 ? std::string("null") : std::to_string(a.first_held() - 1)) +
+      ", \"refused\": {";
   for (std::size_t i = 0; i < 6; ++i) {
-    out += std::string(i == 0 ? "" : ", ") + "\"" + kKinds[i] + "\": " + std::to_string(bad[i]);
+    out += std::string(i == 0 ? "" : ", ") + "\"" + kKinds[i] + "\": " + std::to_string(a.bad()[i]);
   }
   return out + "}}";
 }
@@ -191,13 +190,8 @@ std::string PlantJson(const msg::PlantReport& r) {
   return std::string("{\"clock\": \"") + (r.clock() == 2 ? "realtime" : "lockstep") +
          "\", \"input_policy\": {\"on_missing\": \"" + (r.on_missing() == 1 ? "hold" : "stop") +
          "\", \"max_held_steps\": " + std::to_string(r.max_held_steps()) +
-         "}, \"inputs\": {\"road\": " +
-         InputJson(r.road_late(), r.road_held(), r.road_max_hold(), r.road_late_arrivals(),
-                   r.road_duplicates(), r.road_first_held(), r.road_bad()) +
-         ", \"driver\": " +
-         InputJson(r.driver_late(), r.driver_held(), r.driver_max_hold(), r.driver_late_arrivals(),
-                   r.driver_duplicates(), r.driver_first_held(), r.driver_bad()) +
-         "}, \"steps\": " + std::to_string(r.steps()) +
+         "}, \"inputs\": {\"road\": " + InputJson(r.road()) +
+         ", \"driver\": " + InputJson(r.driver()) + "}, \"steps\": " + std::to_string(r.steps()) +
          ", \"deadline_misses\": " + std::to_string(r.deadline_misses()) + ", \"lateness_us\": " +
          Quantiles(r.lateness_p50_us(), r.lateness_p99_us(), r.lateness_max_us(),
                    r.lateness_bins()) +
@@ -547,8 +541,8 @@ int RunMonitorNode(const node::NodeOptions& options, const MonitorRun& run) {
   // arrived once and in order. The road and driver topics are recorded for what arrived (their
   // gaps are the plant's holds, in its account), not for the files.
   const bool complete = state.stream.complete();
-  const bool input_topics_complete = road.stream.complete() && driver.stream.complete() &&
-                                     road.beyond == 0 && driver.beyond == 0;
+  const bool input_topics_complete =
+      road.stream.complete() && driver.stream.complete() && road.beyond == 0 && driver.beyond == 0;
   // The recording: where this monitor joined, its files, and per topic what arrived.
   std::uint64_t joined_at = 0;
   if (!files.trace_name().empty() && files.trace_name() != "trace.csv") {

@@ -113,9 +113,9 @@ class InputGate {
       held_steps_[step % held_steps_.size()] = step + 1;
       ++hold_run_;
       if (hold_run_ > counts_.max_hold) counts_.max_hold = hold_run_;
-      const std::string why = refused ? "its sample was refused" : "no sample by its deadline";
       if (!policy_.hold) {
-        *error = topic_ + ": step " + std::to_string(step) + ": " + why +
+        *error = topic_ + ": step " + std::to_string(step) + ": " +
+                 (refused ? "its sample was refused" : "no sample by its deadline") +
                  "; the input policy (on_missing: stop) ends the run";
         return false;
       }

@@ -38,6 +38,18 @@ std::array<std::uint64_t, 16> Bins(const node::DurationHistogram& h) {
   return bins;
 }
 
+msg::InputAccount ToAccount(const GateCounts& c) {
+  msg::InputAccount a;
+  a.late(c.late);
+  a.held(c.held);
+  a.max_hold(c.max_hold);
+  a.late_arrivals(c.late_arrivals);
+  a.duplicates(c.duplicates);
+  a.first_held(c.first_held);
+  a.bad(c.bad);
+  return a;
+}
+
 std::int64_t WallNs() {
   timespec ts{};
   ::clock_gettime(CLOCK_REALTIME, &ts);
@@ -163,16 +175,8 @@ class TopicSource final : public plant::ExchangeSource {
     r.clock(options_.realtime ? 2 : 1);
     r.on_missing(run_.policy.hold ? 1 : 2);
     r.max_held_steps(run_.policy.max_held_steps);
-    const GateCounts& road = roads_.counts();
-    const GateCounts& driver = drivers_.counts();
-    r.road_late(road.late);
-    r.road_held(road.held);
-    r.road_max_hold(road.max_hold);
-    r.road_bad(road.bad);
-    r.driver_late(driver.late);
-    r.driver_held(driver.held);
-    r.driver_max_hold(driver.max_hold);
-    r.driver_bad(driver.bad);
+    r.road(ToAccount(roads_.counts()));
+    r.driver(ToAccount(drivers_.counts()));
     r.deadline_misses(misses_);
     r.lateness_p50_us(lateness_.QuantileUs(0.5));
     r.lateness_p99_us(lateness_.QuantileUs(0.99));
@@ -184,12 +188,6 @@ class TopicSource final : public plant::ExchangeSource {
     r.compute_max_us(compute.MaxUs());
     r.compute_bins(Bins(compute));
     r.steps(lateness_.count() > 0 ? lateness_.count() : compute.count());
-    r.road_duplicates(road.duplicates);
-    r.road_late_arrivals(road.late_arrivals);
-    r.driver_duplicates(driver.duplicates);
-    r.driver_late_arrivals(driver.late_arrivals);
-    r.road_first_held(road.first_held);
-    r.driver_first_held(driver.first_held);
     r.hold_starts(hold_starts_);
     r.events(static_cast<std::uint32_t>(event_count_));
     r.event(events_);
@@ -298,10 +296,10 @@ class TopicSource final : public plant::ExchangeSource {
     }
     if (kind < 0) return;
     if (!(*logs)[static_cast<std::size_t>(kind)].Due()) return;
-    const std::string what =
-        r.kind >= 0             ? r.what
-        : kind == msg::kBadPast ? "from the past (step " + std::to_string(roads_first_) + " is due)"
-                                : "beyond the window of 4096 steps";
+    const std::string what = r.kind >= 0 ? r.what
+                             : kind == msg::kBadPast
+                                 ? "from the past (step " + std::to_string(step_) + " is due)"
+                                 : "beyond the window of 4096 steps";
     (*logs)[static_cast<std::size_t>(kind)].Print(gate->topic() + ": step " + std::to_string(step) +
                                                   ": " + what + "; refused, not integrated");
   }
@@ -319,7 +317,6 @@ class TopicSource final : public plant::ExchangeSource {
 
   // The samples of `step` by the policy; false with error_ when it stops the run.
   bool Resolve(std::uint64_t step) {
-    roads_first_ = step + 1;
     msg::RoadSample r;
     msg::DriverCommand d;
     const bool late = options_.realtime;
@@ -398,7 +395,8 @@ class TopicSource final : public plant::ExchangeSource {
     const char* gone = road_gone ? "road" : driver_gone ? "driver" : nullptr;
     if (gone == nullptr) return false;
     error_ = std::string("the ") + gone +
-             " process vanished (its writer lost liveliness or left) at step " + std::to_string(step);
+             " process vanished (its writer lost liveliness or left) at step " +
+             std::to_string(step);
     return true;
   }
 
@@ -434,8 +432,7 @@ class TopicSource final : public plant::ExchangeSource {
   node::StatusReporter* status_;
   InputGate<msg::RoadSample> roads_;
   InputGate<msg::DriverCommand> drivers_;
-  std::uint64_t roads_first_ = 0;  // the next step due
-  std::uint64_t step_ = 0;         // the step last asked for
+  std::uint64_t step_ = 0;  // the step last asked for: the one due
   // Real time: the open-loop producers' window moves on every 8 steps, so that they publish a
   // few samples at a time; measured, a burst of 64 road samples every 64 ms (the lockstep
   // setting) made the closed-loop driver's answer late at every burst.

@@ -39,15 +39,7 @@ int RunRoadNode(const node::NodeOptions& options, const node::ExchangeGrid& grid
     return failed(error);
   }
   std::uint64_t first = 0;
-  if (options.rejoin) {
-    std::uint64_t progress = 0;
-    if (!pacer->Latest(&progress, options.barrier_timeout_s, &error)) return failed(error);
-    // The progress heard is a few steps old and the plant runs on meanwhile: a margin ahead of
-    // it that is not yet due (the steps before were held by the plant).
-    first = std::min(progress + node::kRejoinMargin, grid.steps);
-    std::fprintf(stderr, "roadrig road: rejoining at step %llu (the plant reported %llu)\n",
-                 static_cast<unsigned long long>(first), static_cast<unsigned long long>(progress));
-  }
+  if (!pacer->FirstStep(options, grid.steps, "road", &first, &error)) return failed(error);
   for (std::uint64_t k = first; k <= grid.steps; ++k) {
     if (node::StopRequested()) return failed("stopped");  // every step, not only while waiting
     if (!pacer->Allow(k, writer.get(), options.peer_timeout_s, &error)) return failed(error);
