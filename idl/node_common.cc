@@ -90,8 +90,9 @@ bool Control::Announce(Command command) {
 
 bool Control::Pump(std::chrono::milliseconds timeout, std::string* error) {
   msg::RunControl m;
+  std::uint64_t sender = 0;  // the control writer of the process that sent m
   bool first = true;
-  while (first ? reader_->Take(&m, timeout) : reader_->TryTake(&m)) {
+  while (reader_->TakeFrom(&m, first ? timeout : std::chrono::milliseconds::zero(), &sender)) {
     first = false;
     const std::uint32_t from = m.header().source_id();
     const std::string hash(m.parameter_hash_sha256().data(),
@@ -130,7 +131,9 @@ bool Control::Pump(std::chrono::milliseconds timeout, std::string* error) {
           mismatch_.empty() ? std::string("the ") + RoleName(from) + " aborted the run" : mismatch_;
       return false;
     }
-    reads_of_[from] = m.reads();
+    // Per process, not per role: a second driver (a person who may take over) reads the states
+    // too, and the plant must wait for its reader as well as the scripted driver's.
+    reads_of_[sender] = m.reads();
     std::uint32_t& last = last_[from];
     last = std::max(last, m.command());
   }
@@ -139,7 +142,7 @@ bool Control::Pump(std::chrono::milliseconds timeout, std::string* error) {
 
 int Control::Readers(std::uint32_t mask) const {
   int n = 0;
-  for (const auto& [role, reads] : reads_of_) n += (reads & mask) != 0 ? 1 : 0;
+  for (const auto& [sender, reads] : reads_of_) n += (reads & mask) != 0 ? 1 : 0;
   return n;
 }
 

@@ -106,7 +106,8 @@ class Control {
   /// error names the processes that are missing.
   bool WaitFor(std::initializer_list<std::uint32_t> roles, Command command,
                std::chrono::milliseconds timeout, std::string* error);
-  /// How many processes heard so far read any of the topics in `mask`.
+  /// How many processes heard so far read any of the topics in `mask` (each process counted
+  /// once, however many share its role; one killed before the start still counts).
   int Readers(std::uint32_t mask) const;
 
  private:
@@ -119,7 +120,7 @@ class Control {
   std::unique_ptr<transport::Writer<msg::RunControl>> writer_;
   std::unique_ptr<transport::Reader<msg::RunControl>> reader_;
   std::map<std::uint32_t, std::uint32_t> last_;
-  std::map<std::uint32_t, std::uint32_t> reads_of_;
+  std::map<std::uint64_t, std::uint32_t> reads_of_;  // by the sender's control writer
   std::uint32_t reads_ = 0;
   std::uint32_t clock_ = 1;  // RunControl::clock of this process
   std::string mismatch_;     // a plant of another scenario, heard by a peer

@@ -153,6 +153,8 @@ class Reader {
   bool Take(T* sample, std::chrono::milliseconds timeout);
   /// The same, with the sample's publish-to-receive latency (see TryTake).
   bool Take(T* sample, std::chrono::milliseconds timeout, std::chrono::nanoseconds* latency);
+  /// The same, with a hash of the sample's writer (as TakeAll's): which process sent it.
+  bool TakeFrom(T* sample, std::chrono::milliseconds timeout, std::uint64_t* writer);
   /// Takes every sample there (at most `max`) in one call, on loan, and hands each with its
   /// latency and its writer to `each(const T&, std::chrono::nanoseconds, std::uint64_t writer)`
   /// (`writer` a hash of the writer's instance handle: equal for samples of one writer); never
@@ -168,7 +170,9 @@ class Reader {
 
  private:
   Reader() = default;
-  bool TakeWithin(T* sample, std::chrono::milliseconds timeout, std::chrono::nanoseconds* latency);
+  bool TakeNext(T* sample, std::chrono::nanoseconds* latency, std::uint64_t* writer);
+  bool TakeWithin(T* sample, std::chrono::milliseconds timeout, std::chrono::nanoseconds* latency,
+                  std::uint64_t* writer);
   Bus* bus_ = nullptr;
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
   eprosima::fastdds::dds::WaitSet waitset_;

@@ -151,27 +151,40 @@ Reader<T>::~Reader() {
   }
 }
 
+namespace detail {
+/// A hash of a sample's writer (its publication handle): equal for the samples of one writer.
+inline std::uint64_t WriterHash(const eprosima::fastdds::dds::SampleInfo& info) {
+  std::uint64_t writer = 0;
+  const eprosima::fastrtps::rtps::octet* handle = info.publication_handle.value;
+  for (int b = 0; b < 16; ++b) writer = writer * 131 + handle[b];
+  return writer;
+}
+}  // namespace detail
+
 template <class T>
-bool Reader<T>::TryTake(T* sample) {
+bool Reader<T>::TakeNext(T* sample, std::chrono::nanoseconds* latency, std::uint64_t* writer) {
   eprosima::fastdds::dds::SampleInfo info;
   while (reader_->take_next_sample(sample, &info) ==
          eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
-    if (info.valid_data) return true;  // skip disposal and unregistration notices
+    if (!info.valid_data) continue;  // skip disposal and unregistration notices
+    if (latency != nullptr) {
+      *latency = std::chrono::nanoseconds(info.reception_timestamp.to_ns() -
+                                          info.source_timestamp.to_ns());
+    }
+    if (writer != nullptr) *writer = detail::WriterHash(info);
+    return true;
   }
   return false;
 }
 
 template <class T>
+bool Reader<T>::TryTake(T* sample) {
+  return TakeNext(sample, nullptr, nullptr);
+}
+
+template <class T>
 bool Reader<T>::TryTake(T* sample, std::chrono::nanoseconds* latency) {
-  eprosima::fastdds::dds::SampleInfo info;
-  while (reader_->take_next_sample(sample, &info) ==
-         eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
-    if (!info.valid_data) continue;
-    *latency =
-        std::chrono::nanoseconds(info.reception_timestamp.to_ns() - info.source_timestamp.to_ns());
-    return true;
-  }
-  return false;
+  return TakeNext(sample, latency, nullptr);
 }
 
 template <class T>
@@ -185,13 +198,10 @@ int Reader<T>::TakeAll(Each each, int max) {
   int taken = 0;
   for (eprosima::fastdds::dds::LoanableCollection::size_type i = 0; i < infos.length(); ++i) {
     if (!infos[i].valid_data) continue;
-    std::uint64_t writer = 0;
-    const eprosima::fastrtps::rtps::octet* handle = infos[i].publication_handle.value;
-    for (int b = 0; b < 16; ++b) writer = writer * 131 + handle[b];
     each(data[i],
          std::chrono::nanoseconds(infos[i].reception_timestamp.to_ns() -
                                   infos[i].source_timestamp.to_ns()),
-         writer);
+         detail::WriterHash(infos[i]));
     ++taken;
   }
   reader_->return_loan(data, infos);
@@ -200,19 +210,24 @@ int Reader<T>::TakeAll(Each each, int max) {
 
 template <class T>
 bool Reader<T>::Take(T* sample, std::chrono::milliseconds timeout) {
-  return TakeWithin(sample, timeout, nullptr);
+  return TakeWithin(sample, timeout, nullptr, nullptr);
 }
 
 template <class T>
 bool Reader<T>::Take(T* sample, std::chrono::milliseconds timeout,
                      std::chrono::nanoseconds* latency) {
-  return TakeWithin(sample, timeout, latency);
+  return TakeWithin(sample, timeout, latency, nullptr);
+}
+
+template <class T>
+bool Reader<T>::TakeFrom(T* sample, std::chrono::milliseconds timeout, std::uint64_t* writer) {
+  return TakeWithin(sample, timeout, nullptr, writer);
 }
 
 template <class T>
 bool Reader<T>::TakeWithin(T* sample, std::chrono::milliseconds timeout,
-                           std::chrono::nanoseconds* latency) {
-  const auto take = [&] { return latency ? TryTake(sample, latency) : TryTake(sample); };
+                           std::chrono::nanoseconds* latency, std::uint64_t* writer) {
+  const auto take = [&] { return TakeNext(sample, latency, writer); };
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   for (;;) {
     if (take()) return true;

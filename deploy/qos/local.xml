@@ -104,7 +104,7 @@
     <data_writer profile_name="roadrig_driver_writer">
       <qos>
         <!-- Exclusive ownership: of several driver processes only the strongest alive one
-             steers; each sets its strength (roadrig driver --strength). -->
+             steers; each sets its strength (the strength option of roadrig driver). -->
         <ownership><kind>EXCLUSIVE</kind></ownership>
         <!-- Data sharing off: Fast DDS enables it by default for unkeyed types on one host, and
              its listener thread was seen spinning at 100 % CPU after its peer left. Shared
@@ -140,7 +140,7 @@
     <data_reader profile_name="roadrig_driver_reader">
       <qos>
         <!-- Exclusive ownership: of several driver processes only the strongest alive one
-             steers; each sets its strength (roadrig driver --strength). -->
+             steers; each sets its strength (the strength option of roadrig driver). -->
         <ownership><kind>EXCLUSIVE</kind></ownership>
         <!-- Data sharing off: Fast DDS enables it by default for unkeyed types on one host, and
              its listener thread was seen spinning at 100 % CPU after its peer left. Shared
@@ -211,6 +211,12 @@
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
       </topic>
+      <!-- Fast heartbeats: a last word (the plant's end) lost on a flooded UDP socket is repaired
+           within the sender's short flush before exit; with the default 3 s it was not, and a
+           monitor under load waited for an end that never came. -->
+      <times>
+        <heartbeatPeriod><nanosec>50000000</nanosec></heartbeatPeriod>
+      </times>
     </data_writer>
     <data_reader profile_name="roadrig_control_reader">
       <qos>

@@ -147,7 +147,16 @@ int RunDriverNode(const node::NodeOptions& options, const node::ExchangeGrid& gr
                      static_cast<unsigned long long>(s + 1));
       }
       if (s < k) continue;  // state 0: already answered
-      if (s != k) {
+      if (s != k && !sent) {
+        // Nothing of ours on the topic yet (a person watching, not steering): the states before
+        // were not ours to answer. Joined after the plant's start (its barrier waits for one
+        // ready driver, not for every one), or a state writer that dropped some in real time.
+        if (k <= 1) {
+          std::fprintf(stderr, "roadrig driver: watching from step %llu\n",
+                       static_cast<unsigned long long>(s));
+        }
+        k = s;
+      } else if (s != k) {
         // In real time the state writer keeps its last 1024 and never blocks: states may be
         // lost to a driver that fell far behind; it answers from the next one it has (the plant
         // held the steps between). A short backlog is answered state by state, so that the

@@ -55,6 +55,12 @@ void CheckProfileFile(const std::string& name) {
   // max_samples >= max_instances * max_samples_per_instance (DDS_NOTES.md).
   EXPECT_GE(w.resource_limits().max_samples,
             w.resource_limits().max_instances * w.resource_limits().max_samples_per_instance);
+  // The last words of a process (the plant's end) are repaired within its short flush.
+  DataWriterQos c;
+  ASSERT_EQ(pub->get_datawriter_qos_from_profile("roadrig_control_writer", c),
+            ReturnCode_t::RETCODE_OK);
+  EXPECT_EQ(c.reliable_writer_qos().times.heartbeatPeriod.seconds, 0);
+  EXPECT_EQ(c.reliable_writer_qos().times.heartbeatPeriod.nanosec, 50000000u);
   DataReaderQos r;
   ASSERT_EQ(sub->get_datareader_qos_from_profile("roadrig_control_reader", r),
             ReturnCode_t::RETCODE_OK);
