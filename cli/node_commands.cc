@@ -2,6 +2,7 @@
 // process each) and `roadrig launch SCENARIO` (all four, their exit codes and logs collected).
 
 #include <fcntl.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -214,8 +215,14 @@ extern "C" void ForwardStop(int /*signal*/) {
 // Starts argv with stdout and stderr into `log`; with `share_stdout`, this process's stdout is
 // also the child's fd 3 (the monitor's live view on the terminal of `roadrig launch`).
 pid_t Spawn(const std::vector<std::string>& argv, const std::string& log, bool share_stdout) {
+  const pid_t parent = ::getpid();
   const pid_t pid = ::fork();
   if (pid != 0) return pid;
+  // A launch that is itself SIGKILLed (a test's cleanup, a rig's watchdog) stops its processes
+  // as an interrupt would (SIGTERM: the recordings are closed valid), rather than leaving them
+  // to run on until their peer timeouts.
+  ::prctl(PR_SET_PDEATHSIG, SIGTERM);
+  if (::getppid() != parent) ::_exit(1);  // the launch died before the line above
   if (share_stdout) ::dup2(STDOUT_FILENO, 3);
   const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   if (fd >= 0) {

@@ -19,6 +19,11 @@ std::unique_ptr<transport::Bus> JoinBus(const NodeOptions& options,
   if (options.realtime) {
     bus.liveliness_lease = kRealtimeLease;
     bus.never_block = true;
+    // Without shared memory in local.xml: a peer SIGKILLed while it held the lock of its
+    // shared-memory port leaves it locked, and every send to it then blocks for Fast DDS's 1 s
+    // lock timeout, holding the sending endpoint's mutex (seen: the plant stalled 1-5 s after a
+    // driver was killed, and its peers took it for dead). A real-time run must survive a kill.
+    bus.participant_profile = "roadrig_realtime_participant";
   }
   return transport::Bus::Create(bus, error);
 }

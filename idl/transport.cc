@@ -92,8 +92,10 @@ std::unique_ptr<Bus> Bus::Create(const BusOptions& options, std::string* error) 
   }
   std::unique_ptr<Bus> bus(new Bus(options));
   dds::DomainParticipantQos pqos;
-  if (factory->get_participant_qos_from_profile("roadrig_participant", pqos) !=
-      ReturnCode_t::RETCODE_OK) {
+  if (factory->get_participant_qos_from_profile(options.participant_profile, pqos) !=
+          ReturnCode_t::RETCODE_OK &&
+      factory->get_participant_qos_from_profile("roadrig_participant", pqos) !=
+          ReturnCode_t::RETCODE_OK) {
     *error = options.qos_file + ": no participant profile 'roadrig_participant'";
     return nullptr;
   }

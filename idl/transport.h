@@ -64,6 +64,8 @@ struct BusOptions {
   /// loses samples, which it records as gaps, instead of holding the plant's clock).
   std::chrono::nanoseconds liveliness_lease{0};
   bool never_block = false;
+  /// The participant profile of the QoS file; a file without it uses "roadrig_participant".
+  std::string participant_profile = "roadrig_participant";
 };
 
 /// The partition of a run.

@@ -40,6 +40,27 @@
       </rtps>
     </participant>
 
+    <!-- Real time (clock realtime): UDPv4 on loopback only. A process SIGKILLed while it held the
+         lock of its shared-memory port leaves the lock taken; each send to that port then waits
+         Fast DDS's 1 s lock timeout while holding the sending endpoint's mutex, and the plant
+         stalled for seconds after a peer was killed (seen in 1 of 40 kills). Over UDP a dead peer
+         costs nothing but its lease. Lockstep keeps shared memory: about twice the steps/s here. -->
+    <participant profile_name="roadrig_realtime_participant">
+      <rtps>
+        <userTransports>
+          <transport_id>roadrig_udp_loopback</transport_id>
+        </userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <builtin>
+          <discovery_config>
+            <!-- A vanished participant is dropped after 2 s instead of the default 20 s. -->
+            <leaseDuration><sec>2</sec></leaseDuration>
+            <leaseAnnouncement><nanosec>500000000</nanosec></leaseAnnouncement>
+          </discovery_config>
+        </builtin>
+      </rtps>
+    </participant>
+
     <!-- Lockstep data (road, driver, state): reliable, every sample kept within bounded limits so
          that a full reader blocks the writer (back-pressure), fast heartbeats so that one lost
          packet costs milliseconds, not seconds; writer liveliness with a 200 ms lease. -->

@@ -39,6 +39,18 @@ node() {  # node ROLE [ARGS...] &: one process in the background, its log in WOR
       > "$WORK/$role.log" 2>&1 &
   pids+=($!)
 }
+udp_only() {  # QOS without shared memory, for a lockstep test that SIGKILLs a process and times
+              # the others: one killed while it held the lock of its shared-memory port leaves it
+              # locked, and each send to it then blocks for Fast DDS's 1 s lock timeout (seen in
+              # 1 of 40 kills: the plant stalled and its peers took it for dead). Real time runs
+              # without shared memory anyway (roadrig_realtime_participant); README, "Faults".
+  QOS="$WORK/qos_udp.xml"
+  sed "/<userTransports>/,/<\/userTransports>/{/roadrig_shm/d}" "$SRC/deploy/qos/local.xml" > "$QOS"
+  grep -q "<transport_id>roadrig_shm</transport_id>" \
+    <(sed -n '/<participant profile_name="roadrig_participant">/,/<\/participant>/p' "$QOS") \
+    && fail "shared memory not removed"
+  return 0
+}
 
 check_part_files() {  # the part files of the (last) monitor, which joined late: each a slice of
                       # the full in-process file to its end, the steps before it a gap
@@ -196,6 +208,7 @@ PY
   kill_driver)
     # The driver killed mid-run: the plant names it within 1 s, every process exits, and the trace
     # written so far is a valid prefix of the in-process one.
+    udp_only
     node plant; node road; node driver; node monitor --out "$WORK/dist"
     driver=${pids[2]}
     for i in $(seq 1 100); do  # until the run is under way (rows in the trace)
@@ -364,6 +377,7 @@ PY
     # from where it joined, as a late joiner does, and the run goes on without it in between (60 s
     # simulated: about 7 s here, time enough for the second monitor to join).
     LATE=(--set monitor=optional --set duration_s=60)
+    [ "$MODE" = monitor_kill_restart ] && udp_only
     "$BIN" run "$SCENARIO" "${LATE[@]}" --out "$WORK/inproc" --quiet > /dev/null
     node monitor "${LATE[@]}" --out "$WORK/dist"
     node plant "${LATE[@]}"; node road "${LATE[@]}"; node driver "${LATE[@]}"
@@ -426,7 +440,21 @@ PY
     # the step, which a loaded 2-core machine does not always do: then the trace must equal the
     # in-process one up to the first step held, and the held steps are the late ones.
     "$BIN" launch "$SCENARIO" --out "$WORK/dist" --domain "$DOMAIN" --run-id "$RUN" --quiet \
-      --clock realtime > "$WORK/launch.log" || fail "launch --clock realtime failed"
+      --clock realtime > "$WORK/launch.log" &
+    pids+=($!)
+    # No process of a real-time run maps Fast DDS's shared memory (roadrig_realtime_participant:
+    # a SIGKILLed peer could leave its port locked and stall the others for seconds).
+    sleep 2
+    looked=0
+    for p in $(pgrep -f -- "--run-id $RUN( |$)"); do
+      if grep -q "/dev/shm/fastrtps" "/proc/$p/maps" 2>/dev/null; then
+        fail "a real-time process maps shared memory: $(tr '\0' ' ' < "/proc/$p/cmdline")"
+      fi
+      looked=$((looked + 1))
+    done
+    [ "$looked" -ge 5 ] || fail "only $looked processes of the run (launch and four) to look at"
+    wait "${pids[0]}" || fail "launch --clock realtime failed"
+    pids=()
     grep -q "in real time" "$WORK/dist/logs/plant.log" || fail "the plant did not run in real time"
     plant_account 'assert p["clock"] == "realtime" and p["steps"] > 0 and p["lateness_us"]["p50"] > 0, p'
     late=$(python3 -c "import json; p = json.load(open('$WORK/dist/summary.json'))['plant']; print(p['inputs']['driver']['late'] + p['inputs']['road']['late'])")
@@ -521,7 +549,7 @@ PY
     # say so and exit 1 within a few seconds; trace.csv and inputs.csv stay whole-row prefixes
     # of the full run's.
     LONG=(--set duration_s=600)
-    [ "$MODE" = rt_plant_killed ] && LONG+=(--clock realtime)
+    if [ "$MODE" = rt_plant_killed ]; then LONG+=(--clock realtime); else udp_only; fi
     "$BIN" run "$SCENARIO" --set duration_s=600 --out "$WORK/inproc" --quiet > /dev/null
     node monitor "${LONG[@]}" --out "$WORK/dist"; node plant "${LONG[@]}"; node road "${LONG[@]}"; node driver "${LONG[@]}"
     wait_rows "$WORK/dist/trace.csv" 300 || fail "the run did not get going"

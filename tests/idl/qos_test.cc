@@ -2,6 +2,8 @@
 // own process (gtest_discover_tests), so the two files, which use the same profile names, never
 // meet in one profile manager.
 
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -12,6 +14,7 @@
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+#include <memory>
 #include <string>
 
 #include "tests/plant/test_support.h"
@@ -36,6 +39,29 @@ void CheckProfileFile(const std::string& name) {
             ReturnCode_t::RETCODE_OK);
   EXPECT_FALSE(pqos.transport().use_builtin_transports);
   EXPECT_EQ(pqos.wire_protocol().builtin.discovery_config.leaseDuration.seconds, 2);
+  // Real time: no shared memory (a SIGKILLed peer can leave its port locked); a file without the
+  // profile (lab.xml, UDP only anyway) falls back to roadrig_participant.
+  DomainParticipantQos rt;
+  if (factory->get_participant_qos_from_profile("roadrig_realtime_participant", rt) ==
+      ReturnCode_t::RETCODE_OK) {
+    ASSERT_FALSE(rt.transport().user_transports.empty());
+    for (const auto& t : rt.transport().user_transports) {
+      EXPECT_EQ(std::dynamic_pointer_cast<eprosima::fastdds::rtps::SharedMemTransportDescriptor>(t),
+                nullptr);
+      EXPECT_NE(std::dynamic_pointer_cast<eprosima::fastdds::rtps::UDPv4TransportDescriptor>(t),
+                nullptr);
+    }
+    EXPECT_FALSE(rt.transport().use_builtin_transports);
+    EXPECT_EQ(rt.wire_protocol().builtin.discovery_config.leaseDuration.seconds, 2);
+  } else {
+    EXPECT_EQ(name, "lab.xml");
+  }
+  int shm = 0;
+  for (const auto& t : pqos.transport().user_transports) {
+    shm += std::dynamic_pointer_cast<eprosima::fastdds::rtps::SharedMemTransportDescriptor>(t) !=
+           nullptr;
+  }
+  EXPECT_EQ(shm, name == "local.xml" ? 1 : 0);  // lockstep on one machine: shared memory (+ UDP)
   // A participant of its own (domain from the pid, as Fast DDS's tests do) to read the endpoint
   // profiles through.
   const int domain = 100 + static_cast<int>(::getpid() % 100);
