@@ -45,7 +45,8 @@ udp_only() {  # QOS without shared memory, for a lockstep test that SIGKILLs a p
               # 1 of 40 kills: the plant stalled and its peers took it for dead). Real time runs
               # without shared memory anyway (roadrig_realtime_participant); README, "Faults".
   QOS="$WORK/qos_udp.xml"
-  sed "/<userTransports>/,/<\/userTransports>/{/roadrig_shm/d}" "$SRC/deploy/qos/local.xml" > "$QOS"
+  sed '/<participant profile_name="roadrig_participant">/,/<\/participant>/{/roadrig_shm/d}' \
+    "$SRC/deploy/qos/local.xml" > "$QOS"
   grep -q "<transport_id>roadrig_shm</transport_id>" \
     <(sed -n '/<participant profile_name="roadrig_participant">/,/<\/participant>/p' "$QOS") \
     && fail "shared memory not removed"
@@ -127,8 +128,10 @@ PY
     # One transport only: the other taken out of the participant profile.
     QOS="$WORK/qos.xml"
     if [ "$MODE" = shm ]; then drop=roadrig_udp_loopback; else drop=roadrig_shm; fi
-    sed "/<userTransports>/,/<\/userTransports>/{/$drop/d}" "$SRC/deploy/qos/local.xml" > "$QOS"
-    grep -q "<transport_id>$drop</transport_id>" <(sed -n '/<userTransports>/,/<\/userTransports>/p' "$QOS") \
+    sed '/<participant profile_name="roadrig_participant">/,/<\/participant>/{/'"$drop"'/d}' \
+      "$SRC/deploy/qos/local.xml" > "$QOS"
+    grep -q "<transport_id>$drop</transport_id>" \
+      <(sed -n '/<participant profile_name="roadrig_participant">/,/<\/participant>/p' "$QOS") \
       && fail "transport not removed"
     "$BIN" launch "$SCENARIO" --out "$WORK/dist" --domain "$DOMAIN" --run-id "$RUN" --qos "$QOS" \
       > "$WORK/launch.log" || fail "launch failed"
