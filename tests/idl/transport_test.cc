@@ -4,14 +4,19 @@
 
 #include "idl/transport.h"
 
+#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <cstdlib>
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <memory>
+#include <set>
 #include <thread>
 
 #include "idl/header.h"
+#include "idl/node_common.h"
 #include "tests/plant/test_support.h"
 
 namespace roadrig::transport {
@@ -92,6 +97,83 @@ TEST(Transport, WakeReleasesABlockedTake) {
   waker.join();
   // Released by the wake, long before the 10 s timeout (generous margin for a loaded machine).
   EXPECT_LT(std::chrono::steady_clock::now() - start, 5s);
+}
+
+TEST(Transport, TakeFromNamesTheWriter) {
+  std::string error;
+  auto a = Bus::Create(Options("w"), &error);
+  auto b = Bus::Create(Options("w"), &error);
+  auto c = Bus::Create(Options("w"), &error);
+  ASSERT_TRUE(a && b && c) << error;
+  auto wa = Writer<msg::RoadSample>::Create(a.get(), &error);
+  auto wb = Writer<msg::RoadSample>::Create(b.get(), &error);
+  auto reader = Reader<msg::RoadSample>::Create(c.get(), &error);
+  ASSERT_TRUE(wa && wb && reader) << error;
+  ASSERT_TRUE(wa->WaitForReaders(1, 5s) && wb->WaitForReaders(1, 5s));
+  for (std::uint64_t k = 0; k < 3; ++k) {
+    ASSERT_TRUE(wa->Write(Sample(k, a->options().run_id)));
+    ASSERT_TRUE(wb->Write(Sample(100 + k, a->options().run_id)));
+  }
+  std::set<std::uint64_t> of_a, of_b;
+  for (int i = 0; i < 6; ++i) {
+    msg::RoadSample got;
+    std::uint64_t writer = 0;
+    ASSERT_TRUE(reader->TakeFrom(&got, 5s, &writer)) << "sample " << i;
+    (got.header().step() < 100 ? of_a : of_b).insert(writer);
+  }
+  // One hash per writer, and the two differ.
+  ASSERT_EQ(of_a.size(), 1u);
+  ASSERT_EQ(of_b.size(), 1u);
+  EXPECT_NE(*of_a.begin(), *of_b.begin());
+}
+
+TEST(Transport, TheRealTimeProfileHasNoSharedMemory) {
+  std::string error;
+  BusOptions o = Options("rt");
+  o.participant_profile = "roadrig_realtime_participant";
+  auto rt = Bus::Create(o, &error);
+  auto lockstep = Bus::Create(Options("rt"), &error);
+  ASSERT_TRUE(rt && lockstep) << error;
+  const auto shm_transports = [](Bus* bus) {
+    int n = 0;
+    for (const auto& t : bus->participant()->get_qos().transport().user_transports) {
+      n += std::dynamic_pointer_cast<eprosima::fastdds::rtps::SharedMemTransportDescriptor>(t) !=
+           nullptr;
+    }
+    return n;
+  };
+  EXPECT_EQ(shm_transports(rt.get()), 0);
+  EXPECT_EQ(shm_transports(lockstep.get()), 1);
+  // A profile the file lacks: roadrig_participant.
+  o.participant_profile = "no_such_profile";
+  auto fallback = Bus::Create(o, &error);
+  ASSERT_TRUE(fallback) << error;
+  EXPECT_EQ(shm_transports(fallback.get()), 1);
+}
+
+TEST(Control, CountsTheReadersOfATopicPerProcessNotPerRole) {
+  // The plant and two drivers (a scripted one and a person who may take over), both reading the
+  // state topic: the plant must wait for two state readers, not one.
+  std::string error;
+  auto p = Bus::Create(Options("c"), &error);
+  auto d1 = Bus::Create(Options("c"), &error);
+  auto d2 = Bus::Create(Options("c"), &error);
+  ASSERT_TRUE(p && d1 && d2) << error;
+  auto plant = node::Control::Create(p.get(), msg::kRolePlant, "h", 10, 1000000, 0, &error);
+  auto a =
+      node::Control::Create(d1.get(), msg::kRoleDriver, "h", 10, 1000000, msg::kReadsState, &error);
+  auto b =
+      node::Control::Create(d2.get(), msg::kRoleDriver, "h", 10, 1000000, msg::kReadsState, &error);
+  ASSERT_TRUE(plant && a && b) << error;
+  a->Announce(node::kReady);
+  b->Announce(node::kReady);
+  const auto deadline = std::chrono::steady_clock::now() + 10s;
+  while (plant->Readers(msg::kReadsState) < 2 && std::chrono::steady_clock::now() < deadline) {
+    ASSERT_TRUE(plant->Pump(100ms, &error)) << error;
+  }
+  EXPECT_EQ(plant->Readers(msg::kReadsState), 2);
+  EXPECT_EQ(plant->Readers(msg::kReadsProgress), 0);
+  EXPECT_EQ(plant->Last(msg::kRoleDriver), node::kReady);
 }
 
 TEST(Transport, BadOptionsAreRefused) {
