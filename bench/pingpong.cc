@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "idl/header.h"
-#include "idl/transport.h"
+#include "runtime/header.h"
+#include "runtime/transport.h"
 
 int main(int argc, char** argv) {
   using namespace roadrig;

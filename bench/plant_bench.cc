@@ -12,7 +12,7 @@
 #include "plant/core/metrics.h"
 #include "plant/integrator/rk4.h"
 #include "plant/integrator/simulate.h"
-#include "runner/cases.h"
+#include "scenario/cases.h"
 
 namespace roadrig {
 namespace {
@@ -20,9 +20,9 @@ namespace {
 struct Fixture {
   plant::VehicleParams params = plant::LoadVehicleParams(std::string(ROADRIG_SOURCE_DIR) +
                                                          "/scenarios/vehicles/paper_table1.yaml");
-  runner::CaseDefinition step = *runner::PaperCase("step", params.lf_m + params.lr_m);
+  scenario::CaseDefinition step = *scenario::PaperCase("step", params.lf_m + params.lr_m);
   plant::Model model = *plant::Model::Create(params, step.speed_mps, nullptr);
-  runner::ProfileInputs inputs{step.steering, step.road};
+  scenario::ProfileInputs inputs{step.steering, step.road};
   // A state in the middle of the manoeuvre (t = 2 s), so that every tyre is loaded and slipping.
   plant::StateVector mid_state = [this] {
     plant::Rk4Integrator rk4(model, inputs, 0.5e-3);

@@ -6,18 +6,18 @@
 
 #include <benchmark/benchmark.h>
 
-#include "runner/sweep.h"
+#include "sim/sweep.h"
 
 namespace roadrig {
 namespace {
 
 void BM_PaperSweep(benchmark::State& state) {
-  const runner::SweepFile sweep =
-      runner::LoadSweep(std::string(ROADRIG_SOURCE_DIR) + "/scenarios/sweeps/paper.yaml");
-  const std::vector<runner::SweepCase> cases = runner::EnumerateCases(sweep);
+  const sim::SweepFile sweep =
+      sim::LoadSweep(std::string(ROADRIG_SOURCE_DIR) + "/scenarios/sweeps/paper.yaml");
+  const std::vector<sim::SweepCase> cases = sim::EnumerateCases(sweep);
   const int jobs = static_cast<int>(state.range(0));
   for (auto _ : state) {
-    const std::vector<runner::CaseResult> results = runner::RunCases(cases, jobs);
+    const std::vector<sim::CaseResult> results = sim::RunCases(cases, jobs);
     benchmark::DoNotOptimize(results.data());
   }
   state.counters["runs_per_s"] = benchmark::Counter(

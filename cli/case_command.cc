@@ -12,7 +12,7 @@
 #include "plant/config/vehicle_params.h"
 #include "plant/core/model.h"
 #include "plant/integrator/simulate.h"
-#include "runner/cases.h"
+#include "scenario/cases.h"
 
 namespace roadrig::cli {
 
@@ -28,7 +28,7 @@ struct CaseArgs {
 int RunCase(const CaseArgs& args) {
   const std::string vehicle_file = args.vehicle.empty() ? DefaultVehicleFile() : args.vehicle;
   const plant::VehicleParams params = plant::LoadVehicleParams(vehicle_file);
-  const auto definition = runner::PaperCase(args.name, params.lf_m + params.lr_m);
+  const auto definition = scenario::PaperCase(args.name, params.lf_m + params.lr_m);
   if (!definition) {
     std::fprintf(stderr, "roadrig: error: case: unknown case '%s'\n", args.name.c_str());
     return kExitUsage;
@@ -48,7 +48,7 @@ int RunCase(const CaseArgs& args) {
   options.integrator = kinds.at(args.integrator);
   options.step_s = args.step_ms * 1e-3;
   options.keep_trace = false;
-  const runner::ProfileInputs inputs(definition->steering, definition->road);
+  const scenario::ProfileInputs inputs(definition->steering, definition->road);
 
   const auto start = std::chrono::steady_clock::now();
   const plant::SimulationResult result =
@@ -74,7 +74,7 @@ void RegisterCaseCommand(CLI::App& app, CommandRegistry* registry) {
   CLI::App* sub = app.add_subcommand(
       "case", "Run one of the paper's cases of MODEL.md 12.1 in process and print its metrics");
   sub->add_option("name", args->name, "case id")
-      ->check(CLI::IsMember(runner::PaperCaseNames()))
+      ->check(CLI::IsMember(scenario::PaperCaseNames()))
       ->capture_default_str();
   sub->add_option("--vehicle", args->vehicle, "vehicle parameter file (YAML)")
       ->check(CLI::ExistingFile);

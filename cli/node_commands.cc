@@ -28,9 +28,9 @@
 #include "plant/node/adapters.h"
 #include "plant/node/plant_node.h"
 #include "road/node/road_node.h"
-#include "runner/closed_loop.h"
-#include "runner/run.h"
-#include "runner/scenario.h"
+#include "sim/closed_loop.h"
+#include "sim/run.h"
+#include "scenario/scenario.h"
 
 namespace roadrig::cli {
 
@@ -90,7 +90,7 @@ std::string DefaultQos() {
 
 // The scenario as every process loads it, checked for a distributed run.
 struct Loaded {
-  runner::Scenario scenario;
+  scenario::Scenario scenario;
   std::string hash;
   node::ExchangeGrid grid;
 };
@@ -98,13 +98,13 @@ struct Loaded {
 Loaded Load(NodeArgs* a) {
   if (a->options.qos_file.empty()) a->options.qos_file = DefaultQos();
   a->options.realtime = a->clock == "realtime";
-  Loaded l{runner::LoadScenario(a->scenario, a->overrides), "", {}};
-  const runner::Scenario& s = l.scenario;
-  if (s.inputs == runner::InputMode::kAnalytic && !s.closed_loop) {
+  Loaded l{scenario::LoadScenario(a->scenario, a->overrides), "", {}};
+  const scenario::Scenario& s = l.scenario;
+  if (s.inputs == scenario::InputMode::kAnalytic && !s.closed_loop) {
     throw config::ConfigError(a->scenario, "inputs",
                               "a distributed run exchanges samples: only 'sampled' applies");
   }
-  l.hash = runner::Sha256Hex(runner::CanonicalJson(s.resolved));
+  l.hash = scenario::Sha256Hex(scenario::CanonicalJson(s.resolved));
   a->options.monitor_required = s.monitor_required;
   l.grid.steps = static_cast<std::uint64_t>(s.exchange_steps());
   l.grid.integration_per_exchange = plant::WholeSteps(s.exchange_step_s, s.integration_step_s);
@@ -115,7 +115,7 @@ Loaded Load(NodeArgs* a) {
 
 int Plant(NodeArgs* a) {
   const Loaded l = Load(a);
-  const plant::Model model = runner::MakeModel(l.scenario);
+  const plant::Model model = scenario::MakeModel(l.scenario);
   plant_node::PlantRun run;
   run.model = &model;
   run.duration_s = l.scenario.duration_s;
@@ -135,14 +135,14 @@ int Plant(NodeArgs* a) {
 
 int Road(NodeArgs* a) {
   const Loaded l = Load(a);
-  const runner::Road road = l.scenario.road;
+  const scenario::Road road = l.scenario.road;
   return road_node::RunRoadNode(a->options, l.grid, l.hash,
-                                [&road](double t) { return runner::RoadAt(road, t); });
+                                [&road](double t) { return scenario::RoadAt(road, t); });
 }
 
 int Driver(NodeArgs* a) {
   const Loaded l = Load(a);
-  const runner::Scenario& s = l.scenario;
+  const scenario::Scenario& s = l.scenario;
   std::array<double, 19> x0{};  // MODEL.md 4: x(0) = 0
   if (!a->input.empty()) {
     // A person: answers the states with the wheel's angle, stronger than the scripted driver.
@@ -162,16 +162,16 @@ int Driver(NodeArgs* a) {
                                       nullptr, x0, a->driver, human.get());
   }
   if (!s.closed_loop) {
-    const runner::Steering steering = s.steering;
+    const scenario::Steering steering = s.steering;
     return driver_node::RunDriverNode(
         a->options, l.grid, l.hash, s.vehicle.steering_ratio,
-        [&steering](double t) { return runner::SteeringAngle(steering, t); }, nullptr, x0,
+        [&steering](double t) { return scenario::SteeringAngle(steering, t); }, nullptr, x0,
         a->driver);
   }
-  const plant::Model model = runner::MakeModel(s);
-  const runner::ClosedLoopSpec& c = *s.closed_loop;
+  const plant::Model model = scenario::MakeModel(s);
+  const scenario::ClosedLoopSpec& c = *s.closed_loop;
   const driver::PathFollowerParams params =
-      runner::FollowerFor(model, c.preview_s, c.bandwidth_rad_per_s, c.damping, c.max_delta_rad);
+      sim::FollowerFor(model, c.preview_s, c.bandwidth_rad_per_s, c.damping, c.max_delta_rad);
   return driver_node::RunDriverNode(
       a->options, l.grid, l.hash, s.vehicle.steering_ratio, nullptr,
       [&](const std::array<double, 19>& x) {
@@ -194,11 +194,11 @@ int Monitor(NodeArgs* a) {
   run.duration_s = l.scenario.duration_s;
   run.quiet = a->quiet;
   run.view_fd = a->view_fd;
-  run.sha256_of_file = runner::Sha256OfFile;
+  run.sha256_of_file = scenario::Sha256OfFile;
   run.summary = [&](const msg::RunMetrics& m, const std::string& sha, const std::string& recording,
                     const std::string& plant) {
     std::ofstream summary(out + "/summary.json");
-    summary << runner::SummaryJson(l.scenario, plant_node::FromRunMetrics(m), sha, recording,
+    summary << sim::SummaryJson(l.scenario, plant_node::FromRunMetrics(m), sha, recording,
                                    plant);
     return static_cast<bool>(summary);
   };

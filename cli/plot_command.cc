@@ -12,11 +12,11 @@
 #include <vector>
 
 #include "cli/commands.h"
-#include "cli/gnuplot.h"
-#include "monitor/core/trace_plot.h"
+#include "report/gnuplot.h"
+#include "report/trace_plot.h"
 #include "monitor/core/trace_writer.h"
-#include "runner/run.h"
-#include "runner/scenario.h"
+#include "sim/run.h"
+#include "scenario/scenario.h"
 
 namespace roadrig::cli {
 
@@ -65,7 +65,7 @@ std::optional<Speed> SpeedFromSummary(const std::string& summary_path,
     return std::nullopt;
   }
   const YAML::Node sha = summary["trace_csv_sha256"];
-  if (!sha || sha.as<std::string>() != runner::Sha256OfFile(trace_path)) {
+  if (!sha || sha.as<std::string>() != scenario::Sha256OfFile(trace_path)) {
     *why = summary_path +
            (sha ? "'s trace_csv_sha256 is not the SHA-256 of "
                 : " records no trace_csv_sha256 to tie it to ") +
@@ -95,7 +95,7 @@ long long ReadTraceHeader(const std::string& path, std::vector<std::string>* hea
     *error = path + ": cannot read a header line";
     return -1;
   }
-  *header = monitor::SplitCsvHeader(line);
+  *header = report::SplitCsvHeader(line);
   long long rows = 0;
   for (long long number = 2; std::getline(in, line); ++number) {
     if (line.empty()) continue;
@@ -127,12 +127,12 @@ int Plot(const PlotArgs& args) {
   fs::path dir_path(args.dir);
   if (!dir_path.has_filename()) dir_path = dir_path.parent_path();  // DIR/ names DIR
   const std::string dir_name = dir_path.filename().string();
-  if (monitor::TraceFigures(header, "", &missing).empty()) {
+  if (report::TraceFigures(header, "", &missing).empty()) {
     return BadInput(trace_path + ": no column '" + missing + "' in the header");
   }
   std::optional<Speed> speed;
   if (!args.scenario.empty()) {
-    const runner::Scenario scenario = runner::LoadScenario(args.scenario);
+    const scenario::Scenario scenario = scenario::LoadScenario(args.scenario);
     speed = Speed{scenario.speed_mps, args.scenario + " (speed_mps, as given by --scenario)",
                   scenario.name};
   } else {
@@ -143,8 +143,8 @@ int Plot(const PlotArgs& args) {
                       "; give the run's scenario with --scenario FILE");
     }
   }
-  const std::vector<monitor::PlotFigure> figures =
-      monitor::TraceFigures(header, speed->run_name.empty() ? dir_name : speed->run_name, &missing);
+  const std::vector<report::PlotFigure> figures =
+      report::TraceFigures(header, speed->run_name.empty() ? dir_name : speed->run_name, &missing);
 
   const std::string out = args.out.empty() ? args.dir + "/plots" : args.out;
   fs::create_directories(out);
@@ -152,7 +152,7 @@ int Plot(const PlotArgs& args) {
   const std::string script_path = out + "/plots.gp";
   {
     std::ofstream script(script_path);
-    script << monitor::TracePlotScript(figures, fs::absolute(trace_path).string(),
+    script << report::TracePlotScript(figures, fs::absolute(trace_path).string(),
                                        fs::absolute(out).string(), speed->mps, speed->source);
     if (!script) {
       std::fprintf(stderr, "roadrig: failed: cannot write %s\n", script_path.c_str());
@@ -161,8 +161,8 @@ int Plot(const PlotArgs& args) {
   }
   std::printf("plot: V = %s m/s from %s\n", monitor::FormatDouble(speed->mps).c_str(),
               speed->source.c_str());
-  const std::vector<std::string> files = monitor::TracePlotFiles(figures, out);
-  if (!RunGnuplot(script_path, &error) || !CheckFilesWritten(files, &error)) {
+  const std::vector<std::string> files = report::TracePlotFiles(figures, out);
+  if (!report::RunGnuplot(script_path, &error) || !report::CheckFilesWritten(files, &error)) {
     std::fprintf(stderr, "roadrig: failed: %s\n", error.c_str());
     return kExitFailed;
   }

@@ -2,7 +2,7 @@
 
 #include <cstdio>
 
-#include "runner/run.h"
+#include "sim/run.h"
 
 namespace roadrig::cli {
 
@@ -37,7 +37,7 @@ void Progress::Finish() {
 
 void PrintMetricsTable(const plant::Metrics& metrics) {
   std::printf("%-26s %s\n", "metric", "value");
-  for (const auto& [name, value] : runner::MetricRows(metrics)) {
+  for (const auto& [name, value] : sim::MetricRows(metrics)) {
     std::printf("%-26s %.6f\n", name.c_str(), value);
   }
 }

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "cli/commands.h"
-#include "runner/replay.h"
+#include "sim/replay.h"
 
 namespace roadrig::cli {
 
@@ -18,7 +18,7 @@ void RegisterReplayCommand(CLI::App& app, CommandRegistry* registry) {
   sub->add_option("dir", *dir, "a run's folder: summary.json, inputs.csv, trace.csv")->required();
   registry->Add(sub, [dir] {
     // Bad input (config::ConfigError) is turned into exit 2 by main.
-    const runner::ReplayResult r = runner::Replay(*dir);
+    const sim::ReplayResult r = sim::Replay(*dir);
     if (!r.identical) {
       std::fprintf(stderr, "roadrig replay: %s: differs at %s\n", dir->c_str(),
                    r.difference.c_str());

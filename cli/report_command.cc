@@ -1,5 +1,5 @@
 // `roadrig report paper [--out DIR] [--jobs N]`: the sweeps of MODEL.md 12.2 run in process and
-// drawn as the paper's figures, with tables and the verdicts of MODEL.md 11.7 (runner/report.h).
+// drawn as the paper's figures, with tables and the verdicts of MODEL.md 11.7 (report/paper_report.h).
 
 #include <chrono>
 #include <cstdio>
@@ -13,11 +13,11 @@
 #include <vector>
 
 #include "cli/commands.h"
-#include "cli/gnuplot.h"
-#include "runner/report.h"
-#include "runner/run.h"
-#include "runner/scenario.h"
-#include "runner/sweep.h"
+#include "report/gnuplot.h"
+#include "report/paper_report.h"
+#include "sim/run.h"
+#include "scenario/scenario.h"
+#include "sim/sweep.h"
 
 namespace roadrig::cli {
 
@@ -56,19 +56,19 @@ int Report(const ReportArgs& args) {
   }
   const auto start = std::chrono::steady_clock::now();
   const std::string sweep_file = PaperSweepFile();
-  const runner::SweepFile sweep = runner::LoadSweep(sweep_file);
-  const std::vector<runner::SweepCase> cases = runner::EnumerateCases(sweep);
+  const sim::SweepFile sweep = sim::LoadSweep(sweep_file);
+  const std::vector<sim::SweepCase> cases = sim::EnumerateCases(sweep);
 
   // The baseline of each scenario (the sweep's common overrides, none of its own): c_both is
   // drawn as the scale of its dampers, and the report says which input mode the cases used.
-  std::map<std::string, runner::DampingBaseline> baselines;
+  std::map<std::string, report::DampingBaseline> baselines;
   std::string inputs;
-  for (const runner::SweepCase& c : cases) {
+  for (const sim::SweepCase& c : cases) {
     if (baselines.count(c.scenario) != 0) continue;
-    const runner::Scenario s = runner::LoadScenario(c.scenario_file, sweep.overrides);
+    const scenario::Scenario s = scenario::LoadScenario(c.scenario_file, sweep.overrides);
     baselines[c.scenario] = {s.vehicle.cf_n_s_per_m, s.vehicle.cr_n_s_per_m};
     const std::string mode = s.closed_loop                             ? "closed_loop"
-                             : s.inputs == runner::InputMode::kSampled ? "sampled"
+                             : s.inputs == scenario::InputMode::kSampled ? "sampled"
                                                                        : "analytic";
     if (inputs.find(mode) == std::string::npos) inputs += (inputs.empty() ? "" : ", ") + mode;
   }
@@ -77,10 +77,10 @@ int Report(const ReportArgs& args) {
               args.jobs);
   std::fflush(stdout);
   const auto sweep_start = std::chrono::steady_clock::now();
-  const std::vector<runner::CaseResult> results = runner::RunCases(cases, args.jobs);
+  const std::vector<sim::CaseResult> results = sim::RunCases(cases, args.jobs);
   const double sweep_s = SecondsSince(sweep_start);
   int failed = 0;
-  for (const runner::CaseResult& r : results) {
+  for (const sim::CaseResult& r : results) {
     if (r.ok) continue;
     ++failed;
     std::fprintf(stderr, "roadrig: case %s failed: %s\n", r.c.id.c_str(), r.error.c_str());
@@ -91,9 +91,9 @@ int Report(const ReportArgs& args) {
     return kExitFailed;
   }
 
-  runner::PaperReport report;
+  report::PaperReport report;
   try {
-    report = runner::BuildPaperReport(results, baselines);
+    report = report::BuildPaperReport(results, baselines);
   } catch (const std::invalid_argument& e) {
     // The sweep file ran but lacks what the paper's figures need (an edited paper.yaml).
     std::fprintf(stderr, "roadrig: error: %s: %s\n", sweep_file.c_str(), e.what());
@@ -104,10 +104,10 @@ int Report(const ReportArgs& args) {
   fs::create_directories(out);
   const std::string abs_out = fs::absolute(out).string();
   std::vector<std::pair<std::string, std::string>> texts = {
-      {out + "/results.csv", runner::ResultsCsv(results)},
-      {out + "/report.gp", runner::ReportGnuplotScript(report, abs_out)}};
-  for (const runner::Figure& f : report.figures) {
-    texts.emplace_back(out + "/" + f.id + ".csv", runner::FigureCsv(f));
+      {out + "/results.csv", sim::ResultsCsv(results)},
+      {out + "/report.gp", report::ReportGnuplotScript(report, abs_out)}};
+  for (const report::Figure& f : report.figures) {
+    texts.emplace_back(out + "/" + f.id + ".csv", report::FigureCsv(f));
   }
   for (const auto& [path, text] : texts) {
     if (!WriteText(path, text)) {
@@ -117,22 +117,22 @@ int Report(const ReportArgs& args) {
   }
   const auto plot_start = std::chrono::steady_clock::now();
   std::string error;
-  if (!RunGnuplot(out + "/report.gp", &error) ||
-      !CheckFilesWritten(runner::ReportImages(report, out), &error)) {
+  if (!report::RunGnuplot(out + "/report.gp", &error) ||
+      !report::CheckFilesWritten(report::ReportImages(report, out), &error)) {
     std::fprintf(stderr, "roadrig: failed: %s\n", error.c_str());
     return kExitFailed;
   }
   const double plot_s = SecondsSince(plot_start);
   // The page last: a report.html on disk means that its figures are there too.
-  const runner::ReportContext context{sweep_file, inputs, runner::CodeVersion(), results.size()};
+  const report::ReportContext context{sweep_file, inputs, sim::CodeVersion(), results.size()};
   const std::string html_path = out + "/report.html";
-  if (!WriteText(html_path, runner::ReportHtml(report, context))) {
+  if (!WriteText(html_path, report::ReportHtml(report, context))) {
     std::fprintf(stderr, "roadrig: failed: cannot write %s\n", html_path.c_str());
     return kExitFailed;
   }
 
   int holding = 0;
-  for (const runner::ClaimVerdict& v : report.verdicts) {
+  for (const report::ClaimVerdict& v : report.verdicts) {
     holding += v.verdict.holds ? 1 : 0;
     std::printf("%s %-4s %-7s %-31s %s\n", v.claim.id.c_str(), v.key.scenario.c_str(),
                 v.key.sweep.c_str(), v.key.metric.c_str(),

@@ -14,8 +14,8 @@
 #include "cli/progress.h"
 #include "monitor/core/inputs_file.h"
 #include "monitor/core/trace_writer.h"
-#include "runner/run.h"
-#include "runner/scenario.h"
+#include "sim/run.h"
+#include "scenario/scenario.h"
 
 namespace roadrig::cli {
 
@@ -32,8 +32,8 @@ struct RunArgs {
 int RunScenarioCommand(const RunArgs& args) {
   std::vector<std::string> overrides = args.overrides;
   if (!args.inputs.empty()) overrides.push_back("inputs=" + args.inputs);  // the flag wins
-  const runner::Scenario scenario = runner::LoadScenario(args.scenario, overrides);
-  const plant::Model model = runner::MakeModel(scenario);
+  const scenario::Scenario scenario = scenario::LoadScenario(args.scenario, overrides);
+  const plant::Model model = scenario::MakeModel(scenario);
   const std::string out = args.out.empty() ? "results/" + scenario.name : args.out;
   std::filesystem::create_directories(out);
   const std::string trace_path = out + "/trace.csv";
@@ -44,7 +44,7 @@ int RunScenarioCommand(const RunArgs& args) {
     return kExitFailed;
   }
   // Every exchange sample the plant sees, for `roadrig replay` (none with analytic inputs).
-  const bool sampled = scenario.closed_loop || scenario.inputs == runner::InputMode::kSampled;
+  const bool sampled = scenario.closed_loop || scenario.inputs == scenario::InputMode::kSampled;
   const std::string inputs_path = out + "/inputs.csv";
   monitor::InputsWriter inputs;
   if (sampled && !inputs.Open(inputs_path, false, &error)) {
@@ -55,10 +55,10 @@ int RunScenarioCommand(const RunArgs& args) {
   Progress progress(scenario.duration_s, !args.quiet && ::isatty(STDERR_FILENO) == 1);
   const auto start = std::chrono::steady_clock::now();
   bool write_ok = true;
-  const plant::SimulationResult result = runner::RunScenario(
+  const plant::SimulationResult result = sim::RunScenario(
       scenario, model,
       [&](const plant::StepSample& s) {
-        write_ok = trace.Write(runner::TraceRowValues(s)) && write_ok;
+        write_ok = trace.Write(sim::TraceRowValues(s)) && write_ok;
         progress.Update(s.t_s);
       },
       false,
@@ -83,7 +83,7 @@ int RunScenarioCommand(const RunArgs& args) {
   const std::string summary_path = out + "/summary.json";
   {
     std::ofstream summary(summary_path);
-    summary << runner::SummaryJson(scenario, result.metrics, runner::Sha256OfFile(trace_path));
+    summary << sim::SummaryJson(scenario, result.metrics, scenario::Sha256OfFile(trace_path));
     if (!summary) {
       std::fprintf(stderr, "roadrig: failed: cannot write %s\n", summary_path.c_str());
       return kExitFailed;
@@ -93,7 +93,7 @@ int RunScenarioCommand(const RunArgs& args) {
     std::printf("%s: %.6g s at %.6g m/s, %s inputs, %.4g s wall (%.0fx real time)\n",
                 scenario.name.c_str(), scenario.duration_s, scenario.speed_mps,
                 scenario.closed_loop                             ? "closed-loop"
-                : scenario.inputs == runner::InputMode::kSampled ? "sampled"
+                : scenario.inputs == scenario::InputMode::kSampled ? "sampled"
                                                                  : "analytic",
                 wall_s, scenario.duration_s / wall_s);
     PrintMetricsTable(result.metrics);

@@ -13,7 +13,7 @@
 
 #include "cli/commands.h"
 #include "plant/config/config_error.h"
-#include "runner/sweep.h"
+#include "sim/sweep.h"
 
 namespace roadrig::cli {
 
@@ -62,18 +62,18 @@ int RunSweep(const SweepArgs& args) {
     std::fprintf(stderr, "roadrig: error: --jobs must be >= 1\n");
     return kExitUsage;
   }
-  const runner::SweepFile sweep = runner::LoadSweep(args.file);
-  const std::vector<runner::SweepCase> all = runner::EnumerateCases(sweep, args.overrides);
-  const std::vector<runner::SweepCase> mine = runner::ShardCases(all, shard, shards);
+  const sim::SweepFile sweep = sim::LoadSweep(args.file);
+  const std::vector<sim::SweepCase> all = sim::EnumerateCases(sweep, args.overrides);
+  const std::vector<sim::SweepCase> mine = sim::ShardCases(all, shard, shards);
   const std::string out = args.out.empty() ? "results/sweep_" + sweep.name : args.out;
   fs::create_directories(out + "/runs");
   int threads_used = 0;
   std::printf("sweep %s: %zu of %zu cases (shard %d/%d) on %d jobs\n", sweep.name.c_str(),
               mine.size(), all.size(), shard, shards, args.jobs);
   std::fflush(stdout);
-  const std::vector<runner::CaseResult> results = runner::RunCases(mine, args.jobs, &threads_used);
+  const std::vector<sim::CaseResult> results = sim::RunCases(mine, args.jobs, &threads_used);
   int failed = 0;
-  for (const runner::CaseResult& r : results) {
+  for (const sim::CaseResult& r : results) {
     if (!r.ok) {
       ++failed;
       std::fprintf(stderr, "roadrig: case %s failed: %s\n", r.c.id.c_str(), r.error.c_str());
@@ -82,7 +82,7 @@ int RunSweep(const SweepArgs& args) {
     fs::create_directories(out + "/runs/" + r.c.id);
     if (!WriteFile(out + "/runs/" + r.c.id + "/summary.json", r.summary_json)) ++failed;
   }
-  const bool table_ok = WriteFile(out + "/results.csv", runner::ResultsCsv(results));
+  const bool table_ok = WriteFile(out + "/results.csv", sim::ResultsCsv(results));
   std::ostringstream info;
   info << "{\n  \"name\": \"" << sweep.name << "\",\n  \"cases_total\": " << all.size()
        << ",\n  \"cases_run\": " << results.size() << ",\n  \"shard\": \"" << shard << "/" << shards
@@ -108,7 +108,7 @@ int MergeSweep(const SweepArgs& args) {
   }
   std::string merged;
   try {
-    merged = runner::MergeResults(tables, static_cast<int>(total));
+    merged = sim::MergeResults(tables, static_cast<int>(total));
   } catch (const std::runtime_error& e) {
     std::fprintf(stderr, "roadrig: error: sweep merge: %s\n", e.what());
     return kExitUsage;

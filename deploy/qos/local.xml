@@ -76,7 +76,7 @@
           <max_blocking_time><nanosec>100000000</nanosec></max_blocking_time>
         </reliability>
         <!-- Manual by topic, asserted by each process's keeper thread every 50 ms
-             (idl/transport.h). AUTOMATIC was measured not to work here: any live participant's
+             (runtime/transport.h). AUTOMATIC was measured not to work here: any live participant's
              automatic assertion kept a SIGKILLed peer's writer alive until the participant lease
              (2 s); MANUAL_BY_TOPIC on both ends reported the death after 180-200 ms. -->
         <liveliness>
@@ -137,7 +137,7 @@
           <max_blocking_time><nanosec>100000000</nanosec></max_blocking_time>
         </reliability>
         <!-- Manual by topic, asserted by each process's keeper thread every 50 ms
-             (idl/transport.h). AUTOMATIC was measured not to work here: any live participant's
+             (runtime/transport.h). AUTOMATIC was measured not to work here: any live participant's
              automatic assertion kept a SIGKILLed peer's writer alive until the participant lease
              (2 s); MANUAL_BY_TOPIC on both ends reported the death after 180-200 ms. -->
         <liveliness>

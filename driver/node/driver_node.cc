@@ -5,8 +5,8 @@
 #include <cstdio>
 
 #include "driver/node/adapters.h"
-#include "idl/header.h"
-#include "idl/status.h"
+#include "runtime/header.h"
+#include "runtime/status.h"
 
 namespace roadrig::driver_node {
 

@@ -12,7 +12,7 @@
 #include <functional>
 #include <string>
 
-#include "idl/producer.h"
+#include "runtime/producer.h"
 
 namespace roadrig::driver_node {
 

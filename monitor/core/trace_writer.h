@@ -1,7 +1,7 @@
 #pragma once
 // The trace file of MODEL.md Appendix B: one header line, one row per output interval, numbers
 // with 17 significant digits so that a trace round-trips exactly. The one writer of trace.csv,
-// for the in-process runner and the monitor alike.
+// for the in-process run and the monitor alike.
 
 #include <array>
 #include <string>

@@ -9,9 +9,9 @@
 #include <numbers>
 #include <vector>
 
-#include "idl/header.h"
-#include "idl/histogram.h"
-#include "idl/status.h"
+#include "runtime/header.h"
+#include "runtime/histogram.h"
+#include "runtime/status.h"
 #include "monitor/core/inputs_file.h"
 #include "monitor/core/live_view.h"
 #include "monitor/core/step_stream.h"

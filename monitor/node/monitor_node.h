@@ -14,7 +14,7 @@
 #include <functional>
 #include <string>
 
-#include "idl/producer.h"
+#include "runtime/producer.h"
 #include "idl/roadrig.h"
 
 namespace roadrig::monitor_node {

@@ -9,9 +9,9 @@
 #include <optional>
 #include <vector>
 
-#include "idl/header.h"
-#include "idl/producer.h"
-#include "idl/status.h"
+#include "runtime/header.h"
+#include "runtime/producer.h"
+#include "runtime/status.h"
 #include "plant/node/adapters.h"
 #include "plant/node/step_buffer.h"
 

@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "idl/node_common.h"
+#include "runtime/node_common.h"
 #include "plant/core/model.h"
 #include "plant/integrator/simulate.h"
 #include "plant/node/adapters.h"

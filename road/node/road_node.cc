@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "idl/header.h"
-#include "idl/status.h"
+#include "runtime/header.h"
+#include "runtime/status.h"
 #include "road/node/adapters.h"
 
 namespace roadrig::road_node {

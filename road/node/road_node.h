@@ -5,7 +5,7 @@
 #include <functional>
 #include <string>
 
-#include "idl/producer.h"
+#include "runtime/producer.h"
 #include "road/core/pit.h"
 
 namespace roadrig::road_node {

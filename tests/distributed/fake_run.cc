@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "idl/header.h"
-#include "idl/node_common.h"
-#include "idl/transport.h"
-#include "runner/scenario.h"
+#include "runtime/header.h"
+#include "runtime/node_common.h"
+#include "runtime/transport.h"
+#include "scenario/scenario.h"
 
 namespace {
 
@@ -33,7 +33,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: fake_run SCENARIO DOMAIN RUN_ID QOS MODE\n");
     return 2;
   }
-  const runner::Scenario s = runner::LoadScenario(argv[1]);
+  const scenario::Scenario s = scenario::LoadScenario(argv[1]);
   const std::string mode = argv[5];
   node::NodeOptions options;
   options.domain_id = std::atoi(argv[2]);
@@ -45,7 +45,7 @@ int main(int argc, char** argv) {
   auto bus = node::JoinBus(options, "fake run", &error);
   if (!bus) return std::fprintf(stderr, "fake_run: %s\n", error.c_str()), 1;
   auto control = node::Control::Create(bus.get(), msg::kRolePlant,
-                                       runner::Sha256Hex(runner::CanonicalJson(s.resolved)), steps,
+                                       scenario::Sha256Hex(scenario::CanonicalJson(s.resolved)), steps,
                                        step_ns, 0, &error);
   auto state = transport::Writer<msg::VehicleState>::Create(bus.get(), &error);
   auto road = transport::Writer<msg::RoadSample>::Create(bus.get(), &error);

@@ -17,10 +17,10 @@
 #include <thread>
 #include <vector>
 
-#include "idl/header.h"
-#include "idl/producer.h"
+#include "runtime/header.h"
+#include "runtime/producer.h"
 #include "road/node/road_node.h"
-#include "runner/scenario.h"
+#include "scenario/scenario.h"
 
 namespace {
 
@@ -78,9 +78,9 @@ int main(int argc, char** argv) {
       overrides.push_back(argv[next + 1]);
     }
   }
-  const runner::Scenario joined = runner::LoadScenario(argv[1], overrides);
+  const scenario::Scenario joined = scenario::LoadScenario(argv[1], overrides);
   overrides.push_back(argv[2]);
-  const runner::Scenario other = runner::LoadScenario(argv[1], overrides);
+  const scenario::Scenario other = scenario::LoadScenario(argv[1], overrides);
   node::NodeOptions options;
   options.domain_id = std::atoi(argv[3]);
   options.run_id = argv[4];
@@ -99,10 +99,10 @@ int main(int argc, char** argv) {
   int rogue_code = 0;
   std::thread rogue;
   if (mix) rogue = std::thread([&] { rogue_code = Rogue(options, grid); });
-  const runner::Road road = other.road;
+  const scenario::Road road = other.road;
   const int code = road_node::RunRoadNode(
-      options, grid, runner::Sha256Hex(runner::CanonicalJson(joined.resolved)), [&](double t) {
-        road::WheelRoad w = runner::RoadAt(road, t);
+      options, grid, scenario::Sha256Hex(scenario::CanonicalJson(joined.resolved)), [&](double t) {
+        road::WheelRoad w = scenario::RoadAt(road, t);
         if (t == nan_t) w.u_m[0] = std::numeric_limits<double>::quiet_NaN();
         if (t == range_t) w.u_m[1] = 5.0;
         if (t == inf_t) w.ud_m_per_s[2] = std::numeric_limits<double>::infinity();

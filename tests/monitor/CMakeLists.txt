@@ -1,4 +1,3 @@
 roadrig_test(monitor_step_stream_test step_stream_test.cc)
 roadrig_test(monitor_inputs_file_test inputs_file_test.cc)
-roadrig_test(monitor_trace_plot_test trace_plot_test.cc)
 roadrig_test(monitor_live_view_test live_view_test.cc)

@@ -10,7 +10,7 @@
 
 #include "plant/core/metrics.h"
 #include "plant/integrator/rk4.h"
-#include "runner/cases.h"
+#include "scenario/cases.h"
 #include "tests/plant/test_support.h"
 
 namespace {
@@ -56,9 +56,9 @@ TEST(Allocation, CountingWorks) {
 TEST(Allocation, PlantStepsAllocateNothing) {
   const VehicleParams p = testing::PaperParams();
   for (const std::string name : {"step", "pit"}) {
-    const auto c = runner::PaperCase(name, p.lf_m + p.lr_m);
+    const auto c = scenario::PaperCase(name, p.lf_m + p.lr_m);
     const Model m = testing::MakeModel(p, c->speed_mps);
-    const runner::ProfileInputs inputs(c->steering, c->road);
+    const scenario::ProfileInputs inputs(c->steering, c->road);
     Rk4Integrator rk4(m, inputs, 0.5e-3);
     rk4.Reset(StateVector::Zero());
     MetricsObserver observer;

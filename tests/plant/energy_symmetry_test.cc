@@ -7,8 +7,8 @@
 
 #include "plant/integrator/rk4.h"
 #include "plant/integrator/simulate.h"
-#include "runner/cases.h"
-#include "runner/profile_inputs.h"
+#include "scenario/cases.h"
+#include "scenario/profile_inputs.h"
 #include "tests/plant/test_support.h"
 
 namespace roadrig::plant {
@@ -62,7 +62,7 @@ TEST(EnergyConservation, Model11_5) {
   x0[kR] = 0.05;
   const double e0 = Energy(m, x0);
   EXPECT_NEAR(e0, 20.10661, 5e-6);
-  const runner::ProfileInputs none{runner::NoSteer{}, runner::SmoothRoad{}};
+  const scenario::ProfileInputs none{scenario::NoSteer{}, scenario::SmoothRoad{}};
   Rk4Integrator rk4(m, none, 0.25e-3);
   rk4.Reset(x0);
   MinLoadObserver loads;
@@ -90,8 +90,8 @@ StateVector Mirror(const StateVector& x) {
 
 plant::SimulationResult StepRun(const VehicleParams& p, double delta_deg) {
   const Model m = testing::MakeModel(p, 30.0);
-  const runner::ProfileInputs in{driver::StepSteer{delta_deg * kRadPerDeg, 0.5, 0.15},
-                                 runner::SmoothRoad{}};
+  const scenario::ProfileInputs in{driver::StepSteer{delta_deg * kRadPerDeg, 0.5, 0.15},
+                                 scenario::SmoothRoad{}};
   return plant::Simulate(m, in, 4.0, plant::SimulationOptions{});
 }
 
@@ -116,13 +116,13 @@ TEST(MirrorSymmetry, LeftAndRightStepSteersWithIyzZero) {
 TEST(MirrorSymmetry, RightAndLeftPits) {
   VehicleParams p = testing::PaperParams();
   p.iyz_kg_m2 = 0.0;
-  const auto pit = runner::PaperCase("pit", p.lf_m + p.lr_m);
+  const auto pit = scenario::PaperCase("pit", p.lf_m + p.lr_m);
   const Model m = testing::MakeModel(p, pit->speed_mps);
   road::PitRoad right = std::get<road::PitRoad>(pit->road);
   road::PitRoad left = right;
   left.side = road::PitSide::kLeft;
-  const auto a = plant::Simulate(m, runner::ProfileInputs{runner::NoSteer{}, right}, 5.0, {});
-  const auto b = plant::Simulate(m, runner::ProfileInputs{runner::NoSteer{}, left}, 5.0, {});
+  const auto a = plant::Simulate(m, scenario::ProfileInputs{scenario::NoSteer{}, right}, 5.0, {});
+  const auto b = plant::Simulate(m, scenario::ProfileInputs{scenario::NoSteer{}, left}, 5.0, {});
   ExpectMirrored(a, b);
 }
 

@@ -12,7 +12,7 @@
 #include "plant/integrator/cvode.h"
 #include "plant/integrator/rk4.h"
 #include "plant/integrator/simulate.h"
-#include "runner/cases.h"
+#include "scenario/cases.h"
 #include "tests/plant/test_support.h"
 
 namespace roadrig::plant {
@@ -20,14 +20,14 @@ namespace {
 
 struct Case {
   Model model;
-  runner::ProfileInputs inputs;
+  scenario::ProfileInputs inputs;
   double duration_s;
 };
 
 Case MakeCase(const std::string& name) {
   const VehicleParams p = testing::PaperParams();
-  const auto c = runner::PaperCase(name, p.lf_m + p.lr_m);
-  return {testing::MakeModel(p, c->speed_mps), runner::ProfileInputs(c->steering, c->road),
+  const auto c = scenario::PaperCase(name, p.lf_m + p.lr_m);
+  return {testing::MakeModel(p, c->speed_mps), scenario::ProfileInputs(c->steering, c->road),
           c->duration_s};
 }
 
@@ -40,7 +40,7 @@ TEST(Rk4, FourthOrderConvergence) {
   p.tyre.mu0 = 0.0;
   p.tyre.cgam_per_rad = 0.0;
   const Model m = testing::MakeModel(p, 20.0);
-  const runner::ProfileInputs none{runner::NoSteer{}, runner::SmoothRoad{}};
+  const scenario::ProfileInputs none{scenario::NoSteer{}, scenario::SmoothRoad{}};
   StateVector x0 = StateVector::Zero();
   x0[kZ] = 0.02;
   x0[kPhi] = 0.02;

@@ -9,7 +9,7 @@
 
 #include "plant/core/tyre.h"
 #include "plant/integrator/rk4.h"
-#include "runner/profile_inputs.h"
+#include "scenario/profile_inputs.h"
 #include "tests/plant/test_support.h"
 
 namespace roadrig::plant {
@@ -130,7 +130,7 @@ TEST(StaticEquilibrium, StaysAtRestFor10s) {
   const VehicleParams p = testing::PaperParams();
   for (const double speed : {10.0, 30.0}) {
     const Model m = testing::MakeModel(p, speed);
-    const runner::ProfileInputs none{runner::NoSteer{}, runner::SmoothRoad{}};
+    const scenario::ProfileInputs none{scenario::NoSteer{}, scenario::SmoothRoad{}};
     Rk4Integrator rk4(m, none, 0.5e-3);
     rk4.Reset(StateVector::Zero());
     ASSERT_TRUE(rk4.AdvanceTo(20000, nullptr));

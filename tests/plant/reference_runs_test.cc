@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "plant/integrator/simulate.h"
-#include "runner/cases.h"
+#include "scenario/cases.h"
 #include "tests/plant/reference_values.h"
 #include "tests/plant/test_support.h"
 
@@ -21,9 +21,9 @@ using testing::ParsePrinted;
 
 plant::SimulationResult RunCase(const std::string& name) {
   const VehicleParams p = testing::PaperParams();
-  const auto c = runner::PaperCase(name, p.lf_m + p.lr_m);
+  const auto c = scenario::PaperCase(name, p.lf_m + p.lr_m);
   const Model m = testing::MakeModel(p, c->speed_mps);
-  const runner::ProfileInputs inputs(c->steering, c->road);
+  const scenario::ProfileInputs inputs(c->steering, c->road);
   plant::SimulationResult r = plant::Simulate(m, inputs, c->duration_s, {});
   EXPECT_TRUE(r.ok) << r.error;
   return r;
@@ -54,7 +54,7 @@ TEST(ReferenceRuns, MetricsOfModel12_3) {
     const plant::SimulationResult run = RunCase(row.scenario);
     const std::vector<double> got = MetricValues(run.metrics);
     // Every 0.5 ms step from 0 to T_end inclusive.
-    const auto c = runner::PaperCase(row.scenario, 2.8);
+    const auto c = scenario::PaperCase(row.scenario, 2.8);
     EXPECT_EQ(run.metrics.samples, std::lround(c->duration_s / 0.5e-3) + 1);
     for (int i = 0; i < 11; ++i) {
       const testing::Printed want = ParsePrinted(row.values[i]);

@@ -1,5 +1,5 @@
 #pragma once
-// Reference values of MODEL.md 12.3, shared by the plant and runner tests: sample states of the
+// Reference values of MODEL.md 12.3, shared by the plant and sim tests: sample states of the
 // step, lc and pit runs and the section-9 metrics of step, lc, dlc and pit.
 
 #include <vector>

@@ -7,7 +7,7 @@
 
 #include "plant/core/tyre.h"
 #include "plant/integrator/simulate.h"
-#include "runner/profile_inputs.h"
+#include "scenario/profile_inputs.h"
 #include "tests/plant/test_support.h"
 
 namespace roadrig::plant {
@@ -30,8 +30,8 @@ struct SteadyState {
 
 SteadyState RunStep(const VehicleParams& p, double speed, double delta0_deg, double t_end) {
   const Model m = testing::MakeModel(p, speed);
-  const runner::ProfileInputs inputs{driver::StepSteer{delta0_deg * kRadPerDeg, 0.1, 0.15},
-                                     runner::SmoothRoad{}};
+  const scenario::ProfileInputs inputs{driver::StepSteer{delta0_deg * kRadPerDeg, 0.1, 0.15},
+                                     scenario::SmoothRoad{}};
   plant::SimulationOptions options;
   options.output_interval_s = 0.5e-3 * 200;
   const plant::SimulationResult r = plant::Simulate(m, inputs, t_end, options);

@@ -1,0 +1,10 @@
+# runtime: the process layer every role's node/ stands on: the message header helpers, the bus
+# (participant, partition per run, typed writers and readers over Fast DDS), the run-control
+# protocol (ready, start, end, abort and the start-up barrier), status, pacing of producers.
+add_library(roadrig_msg STATIC header.cc)
+target_include_directories(roadrig_msg PUBLIC ${ROADRIG_SOURCE_ROOT})
+target_link_libraries(roadrig_msg PUBLIC roadrig_types)
+
+add_library(roadrig_transport STATIC transport.cc node_common.cc status.cc)
+target_include_directories(roadrig_transport PUBLIC ${ROADRIG_SOURCE_ROOT})
+target_link_libraries(roadrig_transport PUBLIC roadrig_msg)

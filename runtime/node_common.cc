@@ -1,0 +1,184 @@
+#include "runtime/node_common.h"
+
+#include <csignal>
+#include <cstring>
+
+#include "runtime/header.h"
+
+namespace roadrig::node {
+
+namespace {
+std::atomic<bool> g_stop{false};
+extern "C" void OnStopSignal(int /*signal*/) { g_stop.store(true); }
+}  // namespace
+
+std::unique_ptr<transport::Bus> JoinBus(const NodeOptions& options,
+                                        const std::string& participant_name, std::string* error) {
+  transport::BusOptions bus{options.domain_id, options.run_id, options.topic_prefix,
+                            options.qos_file, participant_name};
+  if (options.realtime) {
+    bus.liveliness_lease = kRealtimeLease;
+    bus.never_block = true;
+    // Without shared memory in local.xml: a peer SIGKILLed while it held the lock of its
+    // shared-memory port leaves it locked, and every send to it then blocks for Fast DDS's 1 s
+    // lock timeout, holding the sending endpoint's mutex (seen: the plant stalled 1-5 s after a
+    // driver was killed, and its peers took it for dead). A real-time run must survive a kill.
+    bus.participant_profile = "roadrig_realtime_participant";
+  }
+  return transport::Bus::Create(bus, error);
+}
+
+void InstallStopHandlers() {
+  struct sigaction action {};
+  action.sa_handler = &OnStopSignal;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+}
+
+bool StopRequested() { return g_stop.load(); }
+
+const char* RoleName(std::uint32_t role) {
+  switch (role) {
+    case msg::kRolePlant:
+      return "plant";
+    case msg::kRoleRoad:
+      return "road";
+    case msg::kRoleDriver:
+      return "driver";
+    case msg::kRoleMonitor:
+      return "monitor";
+    default:
+      return "unknown";
+  }
+}
+
+std::unique_ptr<Control> Control::Create(transport::Bus* bus, std::uint32_t role,
+                                         const std::string& parameter_hash,
+                                         std::uint64_t exchange_steps,
+                                         std::int64_t exchange_step_ns, std::uint32_t reads,
+                                         std::string* error) {
+  std::unique_ptr<Control> c(new Control());
+  c->reads_ = reads;
+  c->role_ = role;
+  c->hash_ = parameter_hash;
+  c->steps_ = exchange_steps;
+  c->step_ns_ = exchange_step_ns;
+  c->run_id_ = bus->options().run_id;
+  c->clock_ = bus->options().liveliness_lease.count() > 0 ? 2 : 1;  // JoinBus: real time
+  c->writer_ = transport::Writer<msg::RunControl>::Create(bus, error);
+  c->reader_ = transport::Reader<msg::RunControl>::Create(bus, error);
+  if (!c->writer_ || !c->reader_) return nullptr;
+  return c;
+}
+
+bool Control::Announce(Command command) {
+  msg::RunControl m;
+  m.header(msg::MakeHeader(run_id_, 0, step_ns_, role_));
+  m.command(command);
+  std::array<char, 65> hash{};
+  std::memcpy(hash.data(), hash_.data(), std::min<std::size_t>(hash_.size(), 64));
+  m.parameter_hash_sha256(hash);
+  m.exchange_steps(steps_);
+  m.exchange_step_ns(step_ns_);
+  m.reads(reads_);
+  m.clock(clock_);
+  last_[role_] = command;
+  const bool written = writer_->Write(m);
+  // The last words of a process must reach the peers before its participant goes. An abort
+  // often follows a dead peer, whose reader stays matched (and never acknowledges) until its
+  // participant's lease ends: a short flush there, or the exit would wait the whole timeout.
+  if (command == kEnd) writer_->Flush(std::chrono::seconds(1));
+  if (command == kAbort) writer_->Flush(std::chrono::milliseconds(250));
+  return written;
+}
+
+bool Control::Pump(std::chrono::milliseconds timeout, std::string* error) {
+  msg::RunControl m;
+  std::uint64_t sender = 0;  // the control writer of the process that sent m
+  bool first = true;
+  while (reader_->TakeFrom(&m, first ? timeout : std::chrono::milliseconds::zero(), &sender)) {
+    first = false;
+    const std::uint32_t from = m.header().source_id();
+    const std::string hash(m.parameter_hash_sha256().data(),
+                           strnlen(m.parameter_hash_sha256().data(), 65));
+    // A peer of another clock: its liveliness lease differs, and DDS would match nothing
+    // between the two, silently. Refused like another scenario.
+    const auto clock_name = [](std::uint32_t c) { return c == 2 ? "realtime" : "lockstep"; };
+    const std::uint32_t their_clock = m.clock() == 2 ? 2 : 1;  // 0 (a field left out): lockstep
+    if (hash != hash_ || their_clock != clock_) {
+      const std::string mismatch =
+          hash != hash_
+              ? std::string("the ") + RoleName(from) +
+                    " runs another scenario: its parameter hash " + hash + ", ours " + hash_
+              : std::string("the ") + RoleName(from) + " runs with --clock " +
+                    clock_name(their_clock) + ", this process with --clock " + clock_name(clock_);
+      if (role_ != msg::kRolePlant) {
+        // A peer leaves the judgement to the plant (it sees every peer's ready, kept for late
+        // joiners) and waits for its abort, which then names both hashes here too.
+        if (from == msg::kRolePlant) mismatch_ = mismatch;
+        if (from == msg::kRolePlant && m.command() == kAbort) {
+          *error = mismatch;
+          return false;
+        }
+        continue;
+      }
+      // The plant refuses the run. First every process heard so far must match its control
+      // writer, or the abort could leave with the plant, unread.
+      last_[from] = std::max(last_[from], m.command());
+      writer_->WaitForReaders(static_cast<int>(last_.size()) - 1, std::chrono::seconds(2));
+      Announce(kAbort);
+      *error = mismatch;
+      return false;
+    }
+    if (m.command() == kAbort) {
+      *error =
+          mismatch_.empty() ? std::string("the ") + RoleName(from) + " aborted the run" : mismatch_;
+      return false;
+    }
+    // Per process, not per role: a second driver (a person who may take over) reads the states
+    // too, and the plant must wait for its reader as well as the scripted driver's.
+    reads_of_[sender] = m.reads();
+    std::uint32_t& last = last_[from];
+    last = std::max(last, m.command());
+  }
+  return true;
+}
+
+int Control::Readers(std::uint32_t mask) const {
+  int n = 0;
+  for (const auto& [sender, reads] : reads_of_) n += (reads & mask) != 0 ? 1 : 0;
+  return n;
+}
+
+std::uint32_t Control::Last(std::uint32_t role) const {
+  const auto it = last_.find(role);
+  return it == last_.end() ? 0 : it->second;
+}
+
+bool Control::WaitFor(std::initializer_list<std::uint32_t> roles, Command command,
+                      std::chrono::milliseconds timeout, std::string* error) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  for (;;) {
+    bool all = true;
+    for (const std::uint32_t r : roles) all = all && Last(r) >= command;
+    if (all) return true;
+    const auto left = deadline - std::chrono::steady_clock::now();
+    if (left <= std::chrono::nanoseconds::zero() || StopRequested()) {
+      std::string missing;
+      for (const std::uint32_t r : roles) {
+        if (Last(r) < command) missing += std::string(missing.empty() ? "" : ", ") + RoleName(r);
+      }
+      *error = StopRequested() ? "stopped while waiting for " + missing
+                               : "timed out waiting for " + missing;
+      return false;
+    }
+    if (!Pump(std::min(std::chrono::duration_cast<std::chrono::milliseconds>(left),
+                       std::chrono::milliseconds(250)),
+              error)) {
+      return false;
+    }
+  }
+}
+
+}  // namespace roadrig::node

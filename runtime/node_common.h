@@ -1,0 +1,129 @@
+#pragma once
+// What the four processes share beyond the transport: their command-line options, the stop flag
+// of SIGINT/SIGTERM, and the run-control channel (ready, start, end, abort) with the
+// start-up barrier's checks.
+
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <string>
+
+#include "runtime/transport.h"
+
+namespace roadrig::node {
+
+/// Options every process takes (flags of `roadrig road|driver|plant|monitor`).
+struct NodeOptions {
+  int domain_id = 0;
+  std::string run_id = "run";
+  std::string topic_prefix = "roadrig";
+  std::string qos_file;             ///< default: deploy/qos/local.xml of the source tree
+  double barrier_timeout_s = 30.0;  ///< how long to wait for the peers at start
+  double peer_timeout_s = 5.0;      ///< how long a step may wait for a live peer's sample
+  /// From the scenario: whether the run waits for a monitor at the start (so that the producers
+  /// wait for its readers too) or lets one join late.
+  bool monitor_required = true;
+  /// `--clock realtime`: the plant paces itself on the wall clock; every process offers a
+  /// shorter liveliness lease (kRealtimeLease) and its writers never block on a reader.
+  bool realtime = false;
+  /// `--rejoin`: a producer restarted while its run goes on takes up at the plant's progress
+  /// (plus the producers' window) instead of step 0; the steps it missed were held by the plant.
+  bool rejoin = false;
+};
+
+/// Run-control commands (RunControl::command).
+enum Command : std::uint32_t { kReady = 1, kStart = 2, kEnd = 3, kAbort = 4 };
+
+/// The bus of the run in `options`, joined as `participant_name`.
+std::unique_ptr<transport::Bus> JoinBus(const NodeOptions& options,
+                                        const std::string& participant_name, std::string* error);
+
+/// Installs handlers that set the stop flag on SIGINT and SIGTERM.
+void InstallStopHandlers();
+/// True once a stop was asked for.
+bool StopRequested();
+
+/// How long a peer that was alive must stay not alive before it counts as vanished: its writers'
+/// liveliness lease (200 ms, deploy/qos) can lapse once in a process starved of CPU (seen with
+/// eight sanitizer-built processes on two cores), while a dead one stays gone.
+inline constexpr std::chrono::milliseconds kVanishGrace{300};
+
+/// Real-time mode: the lease offered by every process's manual-by-topic writers, and the grace
+/// after it. A dead peer is noticed within 100 + 50 ms (plus the reader's own check), inside the
+/// 250 ms a HIL rig asks for; the plant does not wait for it meanwhile (its input policy holds).
+inline constexpr std::chrono::milliseconds kRealtimeLease{100};
+inline constexpr std::chrono::milliseconds kRealtimeVanishGrace{50};
+
+/// Watches one peer's liveliness: vanished once it was alive and then not for the grace.
+class VanishWatch {
+ public:
+  explicit VanishWatch(std::chrono::milliseconds grace = kVanishGrace) : grace_(grace) {}
+  /// `alive_writers`: the peer's writers alive now (Reader::alive_writers).
+  bool Vanished(int alive_writers) {
+    const auto now = std::chrono::steady_clock::now();
+    if (alive_writers > 0) {
+      seen_ = true;
+      lost_ = false;
+      return false;
+    }
+    if (!seen_) return false;
+    if (!lost_) {
+      lost_ = true;
+      lost_at_ = now;
+    }
+    return now - lost_at_ >= grace_;
+  }
+
+ private:
+  std::chrono::milliseconds grace_;
+  bool seen_ = false;
+  bool lost_ = false;
+  std::chrono::steady_clock::time_point lost_at_;
+};
+
+/// The role names of the processes, for messages: "plant", "road", "driver", "monitor".
+const char* RoleName(std::uint32_t role);
+
+/// One process's view of the control topic.
+class Control {
+ public:
+  /// `reads`: the msg::kReads* bits of the topics this process reads.
+  static std::unique_ptr<Control> Create(transport::Bus* bus, std::uint32_t role,
+                                         const std::string& parameter_hash,
+                                         std::uint64_t exchange_steps,
+                                         std::int64_t exchange_step_ns, std::uint32_t reads,
+                                         std::string* error);
+  /// Publishes `command` for this process.
+  bool Announce(Command command);
+  /// Reads control messages for up to `timeout`; false (with error) when a peer announced a run
+  /// with another parameter hash, or aborted.
+  bool Pump(std::chrono::milliseconds timeout, std::string* error);
+  /// The last command heard from `role` (0 when none).
+  std::uint32_t Last(std::uint32_t role) const;
+  /// Waits until every role in `roles` announced `command` (or a later one). On a timeout the
+  /// error names the processes that are missing.
+  bool WaitFor(std::initializer_list<std::uint32_t> roles, Command command,
+               std::chrono::milliseconds timeout, std::string* error);
+  /// How many processes heard so far read any of the topics in `mask` (each process counted
+  /// once, however many share its role; one killed before the start still counts).
+  int Readers(std::uint32_t mask) const;
+
+ private:
+  Control() = default;
+  std::uint32_t role_ = 0;
+  std::string hash_;
+  std::uint64_t steps_ = 0;
+  std::int64_t step_ns_ = 0;
+  std::string run_id_;
+  std::unique_ptr<transport::Writer<msg::RunControl>> writer_;
+  std::unique_ptr<transport::Reader<msg::RunControl>> reader_;
+  std::map<std::uint32_t, std::uint32_t> last_;
+  std::map<std::uint64_t, std::uint32_t> reads_of_;  // by the sender's control writer
+  std::uint32_t reads_ = 0;
+  std::uint32_t clock_ = 1;  // RunControl::clock of this process
+  std::string mismatch_;     // a plant of another scenario, heard by a peer
+};
+
+}  // namespace roadrig::node

@@ -1,0 +1,223 @@
+#pragma once
+// The lifecycle the road and driver processes share: ready, the plant's start, publish every
+// exchange step (blocking on the reader's back-pressure, never spinning), then the plant's end.
+
+#include <algorithm>
+#include <cstdint>
+#include <cstdio>
+#include <functional>
+#include <string>
+
+#include "runtime/node_common.h"
+#include "runtime/status.h"
+
+namespace roadrig::node {
+
+/// The exchange grid of a run, as the plant computes it: step k at GridTime(k * m, h).
+struct ExchangeGrid {
+  std::uint64_t steps = 0;                 ///< N
+  long long integration_per_exchange = 0;  ///< m
+  double integration_step_s = 0.0;         ///< h
+  std::int64_t exchange_step_ns = 0;
+  double Time(std::uint64_t k) const {
+    return static_cast<double>(static_cast<long long>(k) * integration_per_exchange) *
+           integration_step_s;
+  }
+};
+
+/// Keeps an open-loop producer inside a bounded window ahead of the plant: step j is published
+/// only once the plant has reported progress to step j - window. The plant takes its inputs
+/// by step and leaves the rest in the DDS history, so this window, not the history size, is what
+/// bounds how far a producer runs ahead (MODEL.md 10: "open-loop producers may run ahead inside a
+/// bounded window"). Reads the progress topic (every kProgressEvery steps), not the state topic:
+/// measured, a state sample per step to each producer cost more than the plant's work, and
+/// leaving the bound to the DDS history (a full reader) was slower still. Blocks on a WaitSet.
+class Pacer {
+ public:
+  static std::unique_ptr<Pacer> Create(transport::Bus* bus, std::uint64_t window,
+                                       std::string* error) {
+    std::unique_ptr<Pacer> p(new Pacer());
+    p->window_ = window;
+    p->progress_ = transport::Reader<msg::Progress>::Create(bus, error);
+    if (!p->progress_) return nullptr;
+    return p;
+  }
+  /// Blocks until the plant's progress is heard (its last value is kept for late joiners) and
+  /// returns it: where a producer restarted mid-run (--rejoin) takes up. False with `error`.
+  bool Latest(std::uint64_t* step, double timeout_s, std::string* error) {
+    const auto start = std::chrono::steady_clock::now();
+    Drain();
+    while (!seen_) {
+      if (StopRequested()) {
+        *error = "stopped";
+        return false;
+      }
+      if (std::chrono::steady_clock::now() - start > std::chrono::duration<double>(timeout_s)) {
+        *error = "no progress of the plant heard within " + std::to_string(timeout_s) +
+                 " s: is the run under way?";
+        return false;
+      }
+      msg::Progress s;
+      if (progress_->Take(&s, std::chrono::milliseconds(100))) Note(s);
+    }
+    *step = latest_;
+    return true;
+  }
+  /// The first step a producer publishes: 0, or with --rejoin kRejoinMargin steps after the
+  /// plant's progress (said on stderr as `who`). False with `error`.
+  bool FirstStep(const NodeOptions& options, std::uint64_t last_step, const char* who,
+                 std::uint64_t* first, std::string* error);
+  /// Blocks until step j may be published; false with `error` on a stop or a silent plant.
+  template <class W>
+  bool Allow(std::uint64_t j, transport::Writer<W>* watched, double timeout_s, std::string* error) {
+    Drain();
+    const auto start = std::chrono::steady_clock::now();
+    while (j > window_ && (!seen_ || latest_ + window_ < j)) {
+      if (StopRequested()) {
+        *error = "stopped";
+        return false;
+      }
+      // The plant's progress writer lost liveliness (200 ms lease) after it was alive, or its
+      // reader left with its participant.
+      const bool vanished = plant_watch_.Vanished(progress_->alive_writers());
+      if (watched->matched() == 0 || vanished) {
+        *error = watched->matched() == 0
+                     ? "the plant vanished (its reader is gone)"
+                     : "the plant vanished (its progress writer lost liveliness)";
+        return false;
+      }
+      if (std::chrono::steady_clock::now() - start > std::chrono::duration<double>(timeout_s)) {
+        *error = "the plant made no progress for " + std::to_string(timeout_s) + " s (step " +
+                 std::to_string(j) + ")";
+        return false;
+      }
+      msg::Progress s;
+      if (progress_->Take(&s, std::chrono::milliseconds(100))) Note(s);
+      Drain();
+    }
+    return true;
+  }
+
+ private:
+  Pacer() = default;
+  void Note(const msg::Progress& s) {
+    latest_ = seen_ ? std::max(latest_, s.header().step()) : s.header().step();
+    seen_ = true;
+  }
+  void Drain() {
+    msg::Progress s;
+    while (progress_->TryTake(&s)) Note(s);
+  }
+  std::unique_ptr<transport::Reader<msg::Progress>> progress_;
+  std::uint64_t window_ = 0;
+  std::uint64_t latest_ = 0;
+  bool seen_ = false;
+  VanishWatch plant_watch_;
+};
+
+/// Exchange steps an open-loop producer may run ahead of the plant.
+inline constexpr std::uint64_t kProducerWindow = 256;
+/// Where a producer restarted mid-run (--rejoin) takes up: this many steps after the plant's
+/// last reported progress (every 8 steps in real time, where a rejoin matters; 32 ms at 1 kHz of
+/// margin for the report's age and the producer's first samples).
+inline constexpr std::uint64_t kRejoinMargin = 32;
+/// The plant reports its progress every this many steps (a quarter of the window, so that a
+/// producer is never held back by the reporting alone).
+inline constexpr std::uint64_t kProgressEvery = 64;
+
+/// Blocks until `writer` is matched by every process that reads the topics of `mask`: the plant,
+/// and the monitor when the run requires one (its ready heard first; the control topic is
+/// transient local, but the plant's start may arrive before it). A monitor that is optional may
+/// join late and misses what came before (it records that as a gap).
+template <class T>
+bool AwaitReaders(Control* control, transport::Writer<T>* writer, std::uint32_t mask,
+                  bool monitor_required, std::chrono::milliseconds timeout, std::string* error) {
+  if (monitor_required && !control->WaitFor({msg::kRoleMonitor}, kReady, timeout, error)) {
+    return false;
+  }
+  const int readers = control->Readers(mask);
+  if (writer->WaitForReaders(readers, timeout)) return true;
+  *error = std::to_string(writer->matched()) + " of " + std::to_string(readers) +
+           " readers of this process's topic matched";
+  return false;
+}
+
+/// The start of a producer (road or driver), after its entities exist: ready, the plant's start,
+/// every reader of its topic (`mask`) matched, running. False with `error`.
+template <class T>
+bool StartProducing(const NodeOptions& options, Control* control, StatusReporter* status,
+                    transport::Writer<T>* writer, std::uint32_t mask, std::string* error) {
+  control->Announce(kReady);
+  status->Set(kStatusReady);
+  const auto barrier = std::chrono::milliseconds(std::llround(options.barrier_timeout_s * 1000));
+  if (!control->WaitFor({msg::kRolePlant}, kStart, barrier, error)) return false;
+  // Every reader heard so far (the plant, a monitor) matched before step 0, so that none misses
+  // the first samples.
+  if (!AwaitReaders(control, writer, mask, options.monitor_required, barrier, error)) return false;
+  status->Set(kStatusRunning);
+  return true;
+}
+
+/// The end of a producer, once it published step N: done, the plant's end, and every sample
+/// acknowledged by every reader before the writer goes (the plant has them all by its end; a
+/// monitor may still be catching up, and over UDP repairing a lost packet). False with `error`.
+template <class T>
+bool FinishProducing(const ExchangeGrid& grid, Control* control, StatusReporter* status,
+                     transport::Writer<T>* writer, std::string* error) {
+  status->Set(kStatusDone, grid.steps + 1);
+  status->Flush();
+  if (!AwaitEnd(control, writer, error)) return false;
+  if (writer->Flush(std::chrono::seconds(5))) return true;
+  *error = "the last samples were not acknowledged";
+  return false;
+}
+
+/// Publishes `sample` through `writer`, retrying while the plant is alive and no stop was asked;
+/// false with `error` when the plant is gone.
+template <class T>
+bool PublishBlocking(transport::Writer<T>* writer, const T& sample, std::string* error) {
+  while (!writer->Write(sample)) {
+    if (StopRequested()) {
+      *error = "stopped";
+      return false;
+    }
+    if (writer->matched() == 0) {
+      *error = "the plant vanished (its reader is gone)";
+      return false;
+    }
+  }
+  return true;
+}
+
+/// Waits for the plant's end of run, watching that it is still there. `watched` is any writer of
+/// this process that the plant reads.
+template <class T>
+bool AwaitEnd(Control* control, transport::Writer<T>* watched, std::string* error) {
+  for (;;) {
+    if (!control->WaitFor({msg::kRolePlant}, kEnd, std::chrono::milliseconds(500), error)) {
+      if (error->rfind("timed out", 0) != 0) return false;  // stop, abort or a foreign hash
+      if (watched->matched() == 0) {
+        *error = "the plant vanished before the end of the run";
+        return false;
+      }
+      continue;
+    }
+    return true;
+  }
+}
+
+inline bool Pacer::FirstStep(const NodeOptions& options, std::uint64_t last_step, const char* who,
+                             std::uint64_t* first, std::string* error) {
+  *first = 0;
+  if (!options.rejoin) return true;
+  std::uint64_t progress = 0;
+  if (!Latest(&progress, options.barrier_timeout_s, error)) return false;
+  // The progress heard is a few steps old and the plant runs on meanwhile: a margin ahead of it
+  // that is not yet due (the steps before were held by the plant).
+  *first = std::min(progress + kRejoinMargin, last_step);
+  std::fprintf(stderr, "roadrig %s: rejoining at step %llu (the plant reported %llu)\n", who,
+               static_cast<unsigned long long>(*first), static_cast<unsigned long long>(progress));
+  return true;
+}
+
+}  // namespace roadrig::node

@@ -1,0 +1,190 @@
+#include "runtime/transport.h"
+
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/publisher/qos/PublisherQos.hpp>
+#include <fastdds/dds/subscriber/qos/SubscriberQos.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+#include <filesystem>
+#include <mutex>
+#include <set>
+
+namespace roadrig::transport {
+
+namespace dds = eprosima::fastdds::dds;
+using eprosima::fastrtps::types::ReturnCode_t;
+
+std::string RunPartition(const std::string& run_id) { return "roadrig." + run_id; }
+
+namespace {
+
+// True when UDP port `port` on any address can be bound now (nobody listens there).
+bool UdpPortFree(int port) {
+  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
+  if (fd < 0) return false;
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_addr.s_addr = htonl(INADDR_ANY);
+  addr.sin_port = htons(static_cast<std::uint16_t>(port));
+  const bool free = ::bind(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr) == 0;
+  ::close(fd);
+  return free;
+}
+
+// A participant id whose unicast ports (RTPS port mapping: 7400 + 250 d + 10 + 2 p for
+// discovery, + 11 + 2 p for data) are free, searched from a place that depends on this process's
+// pid, avoiding ids whose shared-memory ports a killed process left behind. Fast DDS's own choice
+// is the lowest free id, which after a SIGKILL is the dead process's: its shared-memory port
+// (named by the same number) is left behind, and a peer that had it open kept pushing into the
+// dead one's queue, so a restarted monitor was never heard (measured). -1 (Fast DDS chooses)
+// when none is free.
+// Ids of this process's own participants (a test process may hold two), under the mutex that
+// also covers their creation, so that two threads never pick the same one.
+std::mutex g_ids_mutex;
+std::set<int> g_ids;
+
+// True when the shared-memory port files of RTPS port `port` exist: a process that exits
+// normally removes them, one that was killed leaves them behind.
+bool ShmPortLeftBehind(int port) {
+  return std::filesystem::exists("/dev/shm/fastrtps_port" + std::to_string(port));
+}
+
+int ParticipantIdFor(int domain_id) {
+  constexpr int kIds = 60;  // domain 232 leaves room for 62 below port 65535
+  const int start = static_cast<int>(::getpid() % kIds);
+  const int base = 7400 + 250 * domain_id;
+  // First an id whose shared-memory ports a killed process did not leave behind; else any
+  // whose UDP ports are free.
+  for (const bool avoid_left_behind : {true, false}) {
+    for (int i = 0; i < kIds; ++i) {
+      const int id = (start + i) % kIds;
+      const int meta = base + 10 + 2 * id;
+      const int user = base + 11 + 2 * id;
+      if (g_ids.count(id) != 0 || !UdpPortFree(meta) || !UdpPortFree(user)) continue;
+      if (avoid_left_behind && (ShmPortLeftBehind(meta) || ShmPortLeftBehind(user))) continue;
+      return id;
+    }
+  }
+  return -1;
+}
+
+}  // namespace
+
+std::unique_ptr<Bus> Bus::Create(const BusOptions& options, std::string* error) {
+  if (options.domain_id < 0 || options.domain_id > 232) {
+    *error = "domain id " + std::to_string(options.domain_id) + " is outside 0..232";
+    return nullptr;
+  }
+  if (options.run_id.empty() || options.run_id.size() > 31) {
+    *error = "run id '" + options.run_id + "' must have 1 to 31 characters";
+    return nullptr;
+  }
+  auto* factory = dds::DomainParticipantFactory::get_instance();
+  // The profiles first: the default file is loaded lazily, and reading QoS before that gives the
+  // built-in defaults silently (DDS_NOTES.md).
+  if (factory->load_XML_profiles_file(options.qos_file) != ReturnCode_t::RETCODE_OK) {
+    *error = "cannot load the QoS profiles of " + options.qos_file;
+    return nullptr;
+  }
+  std::unique_ptr<Bus> bus(new Bus(options));
+  dds::DomainParticipantQos pqos;
+  if (factory->get_participant_qos_from_profile(options.participant_profile, pqos) !=
+          ReturnCode_t::RETCODE_OK &&
+      factory->get_participant_qos_from_profile("roadrig_participant", pqos) !=
+          ReturnCode_t::RETCODE_OK) {
+    *error = options.qos_file + ": no participant profile 'roadrig_participant'";
+    return nullptr;
+  }
+  pqos.name(options.participant_name.empty() ? "roadrig" : options.participant_name);
+  {
+    std::lock_guard<std::mutex> lock(g_ids_mutex);
+    pqos.wire_protocol().participant_id = ParticipantIdFor(options.domain_id);
+    bus->participant_ = factory->create_participant(options.domain_id, pqos);
+    if ((bus->participant_ == nullptr || !bus->participant_->is_enabled()) &&
+        pqos.wire_protocol().participant_id >= 0) {
+      // Taken meanwhile by another process: let Fast DDS choose.
+      if (bus->participant_ != nullptr) factory->delete_participant(bus->participant_);
+      pqos.wire_protocol().participant_id = -1;
+      bus->participant_ = factory->create_participant(options.domain_id, pqos);
+    }
+    if (bus->participant_ != nullptr) {
+      bus->participant_id_ = pqos.wire_protocol().participant_id;
+      if (bus->participant_id_ >= 0) g_ids.insert(bus->participant_id_);
+    }
+  }
+  if (bus->participant_ == nullptr) {
+    *error = "cannot create a participant on domain " + std::to_string(options.domain_id);
+    return nullptr;
+  }
+  dds::PublisherQos pub_qos = dds::PUBLISHER_QOS_DEFAULT;
+  pub_qos.partition().push_back(RunPartition(options.run_id).c_str());
+  bus->publisher_ = bus->participant_->create_publisher(pub_qos);
+  dds::SubscriberQos sub_qos = dds::SUBSCRIBER_QOS_DEFAULT;
+  sub_qos.partition().push_back(RunPartition(options.run_id).c_str());
+  bus->subscriber_ = bus->participant_->create_subscriber(sub_qos);
+  if (bus->publisher_ == nullptr || bus->subscriber_ == nullptr) {
+    *error = "cannot create the publisher and subscriber of run " + options.run_id;
+    return nullptr;
+  }
+  return bus;
+}
+
+Bus::~Bus() {
+  {
+    std::lock_guard<std::mutex> lock(keep_mutex_);
+    keep_stop_ = true;
+  }
+  keep_wake_.notify_all();
+  if (keeper_.joinable()) keeper_.join();
+  if (participant_ == nullptr) return;
+  participant_->delete_contained_entities();
+  dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+  std::lock_guard<std::mutex> lock(g_ids_mutex);
+  g_ids.erase(participant_id_);
+}
+
+void Bus::KeepAlive(dds::DataWriter* writer, std::chrono::nanoseconds lease) {
+  std::lock_guard<std::mutex> lock(keep_mutex_);
+  kept_.push_back(writer);
+  const std::chrono::nanoseconds period = lease / 4;
+  if (keep_period_.count() == 0 || period < keep_period_) keep_period_ = period;
+  if (!keeper_.joinable()) keeper_ = std::thread([this] { KeepLoop(); });
+  keep_wake_.notify_all();
+}
+
+void Bus::Forget(dds::DataWriter* writer) {
+  std::lock_guard<std::mutex> lock(keep_mutex_);
+  std::erase(kept_, writer);
+}
+
+void Bus::KeepLoop() {
+  std::unique_lock<std::mutex> lock(keep_mutex_);
+  while (!keep_stop_) {
+    // Under the lock, so that Forget (before a writer is deleted) waits for this round.
+    for (dds::DataWriter* w : kept_) w->assert_liveliness();
+    keep_wake_.wait_for(lock, keep_period_, [this] { return keep_stop_; });
+  }
+}
+
+dds::Topic* Bus::FindOrCreateTopic(const std::string& name, dds::TopicDataType* type,
+                                   std::string* error) {
+  dds::TypeSupport support(type);  // owns `type`
+  if (participant_->find_type(support.get_type_name()).empty() &&
+      support.register_type(participant_) != ReturnCode_t::RETCODE_OK) {
+    *error = "cannot register type " + support.get_type_name();
+    return nullptr;
+  }
+  if (auto* existing = dynamic_cast<dds::Topic*>(participant_->lookup_topicdescription(name))) {
+    return existing;
+  }
+  dds::Topic* topic =
+      participant_->create_topic(name, support.get_type_name(), dds::TOPIC_QOS_DEFAULT);
+  if (topic == nullptr) *error = "cannot create topic " + name;
+  return topic;
+}
+
+}  // namespace roadrig::transport

@@ -1,0 +1,186 @@
+#pragma once
+// The DDS edge shared by every node: one participant per process from the project's QoS file,
+// the run id as a DDS partition (runs on one domain neither see nor slow each other), topic
+// names behind one prefix, and typed writers and readers that block on WaitSets, never spin.
+// Lifecycle of STYLE.md: Create (configure: every entity made here, failing loudly), use, and
+// the destructor deletes what was made.
+
+#include <chrono>
+#include <condition_variable>
+#include <fastdds/dds/core/LoanableSequence.hpp>
+#include <fastdds/dds/core/condition/GuardCondition.hpp>
+#include <fastdds/dds/core/condition/WaitSet.hpp>
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "idl/roadrigPubSubTypes.h"
+
+namespace roadrig::transport {
+
+/// Where a topic lives: its name under the prefix and the QoS profiles of its endpoints.
+template <class T>
+struct TopicTraits;
+
+#define ROADRIG_TOPIC(Type, topic_name, writer_profile, reader_profile) \
+  template <>                                                           \
+  struct TopicTraits<msg::Type> {                                       \
+    using PubSubType = msg::Type##PubSubType;                           \
+    static constexpr const char* kName = topic_name;                    \
+    static constexpr const char* kWriterProfile = writer_profile;       \
+    static constexpr const char* kReaderProfile = reader_profile;       \
+  };
+ROADRIG_TOPIC(RoadSample, "road", "roadrig_lockstep_writer", "roadrig_lockstep_reader")
+// Exclusive ownership: of several drivers only the strongest alive one steers (a person takes
+// over from the scripted driver and hands back).
+ROADRIG_TOPIC(DriverCommand, "driver", "roadrig_driver_writer", "roadrig_driver_reader")
+ROADRIG_TOPIC(VehicleState, "state", "roadrig_lockstep_writer", "roadrig_lockstep_reader")
+ROADRIG_TOPIC(Progress, "progress", "roadrig_progress_writer", "roadrig_progress_reader")
+ROADRIG_TOPIC(RunControl, "control", "roadrig_control_writer", "roadrig_control_reader")
+ROADRIG_TOPIC(RunMetrics, "metrics", "roadrig_control_writer", "roadrig_control_reader")
+ROADRIG_TOPIC(PlantReport, "plant_report", "roadrig_control_writer", "roadrig_control_reader")
+ROADRIG_TOPIC(ProcessStatus, "status", "roadrig_control_writer", "roadrig_control_reader")
+#undef ROADRIG_TOPIC
+
+/// How a process joins the bus.
+struct BusOptions {
+  int domain_id = 0;   ///< 0 to 232
+  std::string run_id;  ///< the partition; at most 31 characters
+  std::string topic_prefix = "roadrig";
+  std::string qos_file;          ///< deploy/qos/local.xml or lab.xml
+  std::string participant_name;  ///< shown to discovery tools
+  /// Real-time mode: the liveliness lease offered by this process's manual-by-topic writers in
+  /// place of the profile's (0: the profile's), and writers that never block on a reader (the
+  /// lockstep profiles' KEEP_ALL becomes KEEP_LAST of the same depth: a slow or dead reader
+  /// loses samples, which it records as gaps, instead of holding the plant's clock).
+  std::chrono::nanoseconds liveliness_lease{0};
+  bool never_block = false;
+  /// The participant profile of the QoS file; a file without it uses "roadrig_participant".
+  std::string participant_profile = "roadrig_participant";
+};
+
+/// The partition of a run.
+std::string RunPartition(const std::string& run_id);
+
+/// One process's participant, publisher and subscriber in the partition of its run.
+class Bus {
+ public:
+  /// Loads the QoS file, creates the participant and the partitioned publisher and subscriber.
+  /// nullptr with `error` naming what failed.
+  static std::unique_ptr<Bus> Create(const BusOptions& options, std::string* error);
+  ~Bus();
+  Bus(const Bus&) = delete;
+  Bus& operator=(const Bus&) = delete;
+
+  const BusOptions& options() const { return options_; }
+  eprosima::fastdds::dds::DomainParticipant* participant() { return participant_; }
+  eprosima::fastdds::dds::Publisher* publisher() { return publisher_; }
+  eprosima::fastdds::dds::Subscriber* subscriber() { return subscriber_; }
+  /// The topic of T, registered once; nullptr with `error` on failure.
+  template <class T>
+  eprosima::fastdds::dds::Topic* TopicOf(std::string* error);
+
+  /// Asserts the liveliness of `writer` (MANUAL_BY_TOPIC) every quarter of `lease` from the
+  /// bus's keeper thread until Forget, so that a process blocked on its peers stays alive and
+  /// one that dies or hangs is reported within the lease. The thread sleeps on a condition
+  /// variable between rounds.
+  void KeepAlive(eprosima::fastdds::dds::DataWriter* writer, std::chrono::nanoseconds lease);
+  void Forget(eprosima::fastdds::dds::DataWriter* writer);
+
+ private:
+  explicit Bus(BusOptions options) : options_(std::move(options)) {}
+  void KeepLoop();
+  eprosima::fastdds::dds::Topic* FindOrCreateTopic(const std::string& name,
+                                                   eprosima::fastdds::dds::TopicDataType* type,
+                                                   std::string* error);
+  BusOptions options_;
+  eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
+  int participant_id_ = -1;  // chosen by ParticipantIdFor (transport.cc), -1: by Fast DDS
+  eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
+  eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  std::mutex keep_mutex_;
+  std::condition_variable keep_wake_;
+  std::vector<eprosima::fastdds::dds::DataWriter*> kept_;
+  std::chrono::nanoseconds keep_period_{0};
+  bool keep_stop_ = false;
+  std::thread keeper_;
+};
+
+/// A typed writer of T on its topic.
+template <class T>
+class Writer {
+ public:
+  /// `ownership_strength`: for a topic of exclusive ownership (the driver's), this writer's
+  /// strength; ignored otherwise.
+  static std::unique_ptr<Writer> Create(Bus* bus, std::string* error,
+                                        std::uint32_t ownership_strength = 0);
+  ~Writer();
+  /// Publishes; with the lockstep profile a full reader blocks this call (back-pressure).
+  bool Write(const T& sample);
+  /// Readers matched right now.
+  int matched() const;
+  /// Blocks (on a WaitSet, no polling) until at least `count` readers are matched, or `timeout`.
+  bool WaitForReaders(int count, std::chrono::milliseconds timeout);
+  /// Waits until every matched reader acknowledged what was written (the flush before exit).
+  bool Flush(std::chrono::milliseconds timeout);
+
+ private:
+  Writer() = default;
+  Bus* bus_ = nullptr;
+  eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
+};
+
+/// A typed reader of T with a WaitSet on data arrival and a guard condition to wake it.
+template <class T>
+class Reader {
+ public:
+  static std::unique_ptr<Reader> Create(Bus* bus, std::string* error);
+  ~Reader();
+  /// Takes the next sample if one is there (never blocks).
+  bool TryTake(T* sample);
+  /// The same, with the sample's publish-to-receive latency (the writer's source timestamp to
+  /// this reader's reception timestamp; both host clocks, so across machines only as good as
+  /// their synchronization).
+  bool TryTake(T* sample, std::chrono::nanoseconds* latency);
+  /// Blocks until a sample is there, Wake() is called, or `timeout` passes. True with a sample.
+  bool Take(T* sample, std::chrono::milliseconds timeout);
+  /// The same, with the sample's publish-to-receive latency (see TryTake).
+  bool Take(T* sample, std::chrono::milliseconds timeout, std::chrono::nanoseconds* latency);
+  /// The same, with a hash of the sample's writer (as TakeAll's): which process sent it.
+  bool TakeFrom(T* sample, std::chrono::milliseconds timeout, std::uint64_t* writer);
+  /// Takes every sample there (at most `max`) in one call, on loan, and hands each with its
+  /// latency and its writer to `each(const T&, std::chrono::nanoseconds, std::uint64_t writer)`
+  /// (`writer` a hash of the writer's instance handle: equal for samples of one writer); never
+  /// blocks. The number taken.
+  /// Much cheaper than one take per sample when many are queued (a recorder that catches up).
+  template <class Each>
+  int TakeAll(Each each, int max = 256);
+  /// Wakes a thread blocked in Take (from a signal-watching thread, say).
+  void Wake();
+  int matched() const;
+  /// Writers alive right now (liveliness) and still matched.
+  int alive_writers() const;
+
+ private:
+  Reader() = default;
+  bool TakeNext(T* sample, std::chrono::nanoseconds* latency, std::uint64_t* writer);
+  bool TakeWithin(T* sample, std::chrono::milliseconds timeout, std::chrono::nanoseconds* latency,
+                  std::uint64_t* writer);
+  Bus* bus_ = nullptr;
+  eprosima::fastdds::dds::DataReader* reader_ = nullptr;
+  eprosima::fastdds::dds::WaitSet waitset_;
+  eprosima::fastdds::dds::GuardCondition wake_;
+};
+
+}  // namespace roadrig::transport
+
+#include "runtime/transport_impl.h"

@@ -1,0 +1,266 @@
+#pragma once
+// Template definitions of runtime/transport.h.
+
+#include <algorithm>
+#include <fastdds/dds/core/status/LivelinessChangedStatus.hpp>
+#include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
+#include <fastdds/dds/core/status/SubscriptionMatchedStatus.hpp>
+
+namespace roadrig::transport {
+
+// A Duration_t from a std::chrono duration.
+inline eprosima::fastrtps::Duration_t ToDuration(std::chrono::nanoseconds d) {
+  const auto ns = d.count() < 0 ? 0 : d.count();
+  return eprosima::fastrtps::Duration_t(static_cast<int32_t>(ns / 1000000000),
+                                        static_cast<uint32_t>(ns % 1000000000));
+}
+
+template <class T>
+eprosima::fastdds::dds::Topic* Bus::TopicOf(std::string* error) {
+  using Traits = TopicTraits<T>;
+  return FindOrCreateTopic(options_.topic_prefix + "/" + Traits::kName,
+                           new typename Traits::PubSubType(), error);
+}
+
+template <class T>
+std::unique_ptr<Writer<T>> Writer<T>::Create(Bus* bus, std::string* error,
+                                             std::uint32_t ownership_strength) {
+  namespace dds = eprosima::fastdds::dds;
+  dds::Topic* topic = bus->TopicOf<T>(error);
+  if (topic == nullptr) return nullptr;
+  dds::DataWriterQos qos;
+  if (bus->publisher()->get_datawriter_qos_from_profile(TopicTraits<T>::kWriterProfile, qos) !=
+      eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+    *error = bus->options().qos_file + ": no data_writer profile '" +
+             TopicTraits<T>::kWriterProfile + "'";
+    return nullptr;
+  }
+  if (qos.ownership().kind == dds::EXCLUSIVE_OWNERSHIP_QOS) {
+    qos.ownership_strength().value = ownership_strength;
+  }
+  const bool manual = qos.liveliness().kind == dds::MANUAL_BY_TOPIC_LIVELINESS_QOS &&
+                      qos.liveliness().lease_duration != eprosima::fastrtps::c_TimeInfinite;
+  if (manual && bus->options().liveliness_lease.count() > 0) {
+    qos.liveliness().lease_duration = ToDuration(bus->options().liveliness_lease);
+  }
+  if (bus->options().never_block && qos.history().kind == dds::KEEP_ALL_HISTORY_QOS) {
+    qos.history().kind = dds::KEEP_LAST_HISTORY_QOS;
+    qos.history().depth = qos.resource_limits().max_samples_per_instance;
+  }
+  std::unique_ptr<Writer> w(new Writer());
+  w->bus_ = bus;
+  w->writer_ = bus->publisher()->create_datawriter(topic, qos);
+  if (w->writer_ == nullptr) {
+    *error = std::string("cannot create the writer of ") + topic->get_name() + " (profile " +
+             TopicTraits<T>::kWriterProfile + ")";
+    return nullptr;
+  }
+  if (manual) {
+    const auto& lease = w->writer_->get_qos().liveliness().lease_duration;
+    bus->KeepAlive(w->writer_,
+                   std::chrono::seconds(lease.seconds) + std::chrono::nanoseconds(lease.nanosec));
+  }
+  return w;
+}
+
+template <class T>
+Writer<T>::~Writer() {
+  if (writer_ == nullptr) return;
+  bus_->Forget(writer_);
+  bus_->publisher()->delete_datawriter(writer_);
+}
+
+template <class T>
+bool Writer<T>::Write(const T& sample) {
+  T copy = sample;  // the DDS API takes a non-const pointer
+  return writer_->write(&copy);
+}
+
+template <class T>
+int Writer<T>::matched() const {
+  eprosima::fastdds::dds::PublicationMatchedStatus status;
+  writer_->get_publication_matched_status(status);
+  return status.current_count;
+}
+
+template <class T>
+bool Writer<T>::WaitForReaders(int count, std::chrono::milliseconds timeout) {
+  eprosima::fastdds::dds::WaitSet waitset;
+  auto& condition = writer_->get_statuscondition();
+  condition.set_enabled_statuses(eprosima::fastdds::dds::StatusMask::publication_matched());
+  waitset.attach_condition(condition);
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  bool ok = matched() >= count;
+  while (!ok) {
+    const auto left = deadline - std::chrono::steady_clock::now();
+    if (left <= std::chrono::nanoseconds::zero()) break;
+    eprosima::fastdds::dds::ConditionSeq active;
+    waitset.wait(active, ToDuration(left));
+    ok = matched() >= count;
+  }
+  waitset.detach_condition(condition);
+  return ok;
+}
+
+template <class T>
+bool Writer<T>::Flush(std::chrono::milliseconds timeout) {
+  return writer_->wait_for_acknowledgments(ToDuration(timeout)) ==
+         eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
+}
+
+template <class T>
+std::unique_ptr<Reader<T>> Reader<T>::Create(Bus* bus, std::string* error) {
+  eprosima::fastdds::dds::Topic* topic = bus->TopicOf<T>(error);
+  if (topic == nullptr) return nullptr;
+  namespace dds = eprosima::fastdds::dds;
+  dds::DataReaderQos qos;
+  if (bus->subscriber()->get_datareader_qos_from_profile(TopicTraits<T>::kReaderProfile, qos) !=
+      eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+    *error = bus->options().qos_file + ": no data_reader profile '" +
+             TopicTraits<T>::kReaderProfile + "'";
+    return nullptr;
+  }
+  // Real time: the reader judges a writer by its own lease (measured: a 100 ms writer lease read
+  // with a 200 ms reader lease was reported after ~200 ms), so both ends get the short one.
+  if (qos.liveliness().kind == dds::MANUAL_BY_TOPIC_LIVELINESS_QOS &&
+      qos.liveliness().lease_duration != eprosima::fastrtps::c_TimeInfinite &&
+      bus->options().liveliness_lease.count() > 0) {
+    qos.liveliness().lease_duration = ToDuration(bus->options().liveliness_lease);
+  }
+  std::unique_ptr<Reader> r(new Reader());
+  r->bus_ = bus;
+  r->reader_ = bus->subscriber()->create_datareader(topic, qos);
+  if (r->reader_ == nullptr) {
+    *error = std::string("cannot create the reader of ") + topic->get_name() + " (profile " +
+             TopicTraits<T>::kReaderProfile + ")";
+    return nullptr;
+  }
+  r->reader_->get_statuscondition().set_enabled_statuses(
+      eprosima::fastdds::dds::StatusMask::data_available());
+  r->waitset_.attach_condition(r->reader_->get_statuscondition());
+  r->waitset_.attach_condition(r->wake_);
+  return r;
+}
+
+template <class T>
+Reader<T>::~Reader() {
+  if (reader_ != nullptr) {
+    waitset_.detach_condition(reader_->get_statuscondition());
+    waitset_.detach_condition(wake_);
+    bus_->subscriber()->delete_datareader(reader_);
+  }
+}
+
+namespace detail {
+/// A hash of a sample's writer (its publication handle): equal for the samples of one writer.
+inline std::uint64_t WriterHash(const eprosima::fastdds::dds::SampleInfo& info) {
+  std::uint64_t writer = 0;
+  const eprosima::fastrtps::rtps::octet* handle = info.publication_handle.value;
+  for (int b = 0; b < 16; ++b) writer = writer * 131 + handle[b];
+  return writer;
+}
+}  // namespace detail
+
+template <class T>
+bool Reader<T>::TakeNext(T* sample, std::chrono::nanoseconds* latency, std::uint64_t* writer) {
+  eprosima::fastdds::dds::SampleInfo info;
+  while (reader_->take_next_sample(sample, &info) ==
+         eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+    if (!info.valid_data) continue;  // skip disposal and unregistration notices
+    if (latency != nullptr) {
+      *latency = std::chrono::nanoseconds(info.reception_timestamp.to_ns() -
+                                          info.source_timestamp.to_ns());
+    }
+    if (writer != nullptr) *writer = detail::WriterHash(info);
+    return true;
+  }
+  return false;
+}
+
+template <class T>
+bool Reader<T>::TryTake(T* sample) {
+  return TakeNext(sample, nullptr, nullptr);
+}
+
+template <class T>
+bool Reader<T>::TryTake(T* sample, std::chrono::nanoseconds* latency) {
+  return TakeNext(sample, latency, nullptr);
+}
+
+template <class T>
+template <class Each>
+int Reader<T>::TakeAll(Each each, int max) {
+  eprosima::fastdds::dds::LoanableSequence<T> data;
+  eprosima::fastdds::dds::SampleInfoSeq infos;
+  if (reader_->take(data, infos, max) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+    return 0;
+  }
+  int taken = 0;
+  for (eprosima::fastdds::dds::LoanableCollection::size_type i = 0; i < infos.length(); ++i) {
+    if (!infos[i].valid_data) continue;
+    each(data[i],
+         std::chrono::nanoseconds(infos[i].reception_timestamp.to_ns() -
+                                  infos[i].source_timestamp.to_ns()),
+         detail::WriterHash(infos[i]));
+    ++taken;
+  }
+  reader_->return_loan(data, infos);
+  return taken;
+}
+
+template <class T>
+bool Reader<T>::Take(T* sample, std::chrono::milliseconds timeout) {
+  return TakeWithin(sample, timeout, nullptr, nullptr);
+}
+
+template <class T>
+bool Reader<T>::Take(T* sample, std::chrono::milliseconds timeout,
+                     std::chrono::nanoseconds* latency) {
+  return TakeWithin(sample, timeout, latency, nullptr);
+}
+
+template <class T>
+bool Reader<T>::TakeFrom(T* sample, std::chrono::milliseconds timeout, std::uint64_t* writer) {
+  return TakeWithin(sample, timeout, nullptr, writer);
+}
+
+template <class T>
+bool Reader<T>::TakeWithin(T* sample, std::chrono::milliseconds timeout,
+                           std::chrono::nanoseconds* latency, std::uint64_t* writer) {
+  const auto take = [&] { return TakeNext(sample, latency, writer); };
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  for (;;) {
+    if (take()) return true;
+    const auto left = deadline - std::chrono::steady_clock::now();
+    if (left <= std::chrono::nanoseconds::zero()) return false;
+    eprosima::fastdds::dds::ConditionSeq active;
+    waitset_.wait(active, ToDuration(left));
+    if (wake_.get_trigger_value()) {
+      wake_.set_trigger_value(false);
+      return take();
+    }
+  }
+}
+
+template <class T>
+void Reader<T>::Wake() {
+  wake_.set_trigger_value(true);
+}
+
+template <class T>
+int Reader<T>::matched() const {
+  eprosima::fastdds::dds::SubscriptionMatchedStatus status;
+  reader_->get_subscription_matched_status(status);
+  return status.current_count;
+}
+
+template <class T>
+int Reader<T>::alive_writers() const {
+  eprosima::fastdds::dds::LivelinessChangedStatus status;
+  reader_->get_liveliness_changed_status(status);
+  // A writer deleted in good order (its process failed and exited) leaves the match but was
+  // seen to stay in the alive count: it is not alive for us once unmatched.
+  return std::min(status.alive_count, matched());
+}
+
+}  // namespace roadrig::transport

@@ -1,0 +1,107 @@
+#pragma once
+// Scenario files (scenarios/README.md): one run's vehicle, speed, duration, inputs and
+// integration, with units in the key names, resolved (file references inlined, defaults filled,
+// --set overrides applied) and validated once at load.
+
+#include <yaml-cpp/yaml.h>
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "driver/core/path_follower.h"
+#include "plant/core/model.h"
+#include "plant/integrator/simulate.h"
+#include "scenario/profile_inputs.h"
+
+namespace roadrig::scenario {
+
+/// How the plant sees its inputs (MODEL.md 10).
+enum class InputMode {
+  kSampled,   ///< the exchange contract: samples per exchange step (class C); the default
+  kAnalytic,  ///< profiles evaluated at the integrator's stage times (class A with RK4)
+};
+
+/// The closed-loop driver of a scenario.
+struct ClosedLoopSpec {
+  driver::Path path;
+  std::string path_name;         ///< "iso3888" or the path file
+  double vehicle_width_m = 0.0;  ///< for the ISO 3888-1 lane widths and the lane check
+  double preview_s = 0.0;
+  double bandwidth_rad_per_s = 0.0;
+  double damping = 0.0;
+  double max_delta_rad = 0.0;
+  std::optional<driver::Track> track;  ///< the gates, for the built-in ISO 3888-1 path
+};
+
+/// What the plant does with an input sample that is not there by its deadline (real-time mode)
+/// or is refused (not a number, out of the ranges below, a foreign run, a step from the past or
+/// the far future): a bad sample is never integrated.
+struct InputPolicySpec {
+  bool hold = true;                    ///< hold the last good sample (else stop the run at once)
+  std::uint64_t max_held_steps = 250;  ///< consecutive held steps of one topic that stop the run
+  double max_abs_delta_rad = 0.0;      ///< a driver command beyond is out of range
+  double max_abs_road_m = 0.0;         ///< a road height beyond is out of range
+};
+
+/// How the plant process runs in real-time mode (`--clock realtime`); each setting that is not
+/// permitted on the machine is a warning, not an error.
+struct RealtimeSpec {
+  double start_delay_s = 0.5;  ///< from the start announcement to the deadline of step 0
+  bool lock_memory = false;    ///< mlockall
+  int fifo_priority = 0;       ///< SCHED_FIFO priority 1-99; 0 keeps the normal scheduler
+  std::vector<int> cpus;       ///< CPU affinity of the plant; empty: any
+};
+
+/// A resolved, validated scenario.
+struct Scenario {
+  std::string name;
+  std::string file;     ///< where it was read from
+  YAML::Node resolved;  ///< the whole scenario as run (vehicle inlined, defaults in)
+  plant::VehicleParams vehicle;
+  double speed_mps = 0.0;
+  double duration_s = 0.0;
+  plant::IntegratorKind integrator = plant::IntegratorKind::kRk4;
+  double integration_step_s = 0.0;
+  double exchange_step_s = 0.0;
+  double output_interval_s = 0.0;
+  InputMode inputs = InputMode::kSampled;
+  std::uint64_t seed = 1;
+  /// A distributed run starts only once a monitor is ready (the default), or without one, which
+  /// may then join late ("monitor: optional").
+  bool monitor_required = true;
+  Steering steering;  ///< open-loop steering (NoSteer when closed loop)
+  std::optional<ClosedLoopSpec> closed_loop;
+  Road road;
+  InputPolicySpec input_policy;
+  RealtimeSpec realtime;
+
+  long long steps() const;           ///< integration steps in the run
+  long long exchange_steps() const;  ///< exchange steps N = T_end / h_x
+};
+
+/// Loads SCENARIO, applies `overrides` ("KEY=VALUE", KEY a dotted path of the resolved scenario,
+/// VALUE in YAML), and validates. Throws config::ConfigError naming the file (or the --set) and
+/// the key for a missing or broken file, an unknown key, a wrong type, a value out of range, or
+/// steps that do not divide each other.
+Scenario LoadScenario(const std::string& path, const std::vector<std::string>& overrides = {});
+
+/// The same from a parsed tree; relative file names are resolved against `base_dir`.
+Scenario ResolveScenario(YAML::Node root, const std::string& source, const std::string& base_dir,
+                         const std::vector<std::string>& overrides = {});
+
+/// The model of a scenario (its vehicle at its speed).
+plant::Model MakeModel(const Scenario& scenario);
+
+/// A reproducible description of `node` (sorted keys, numbers as %.17g) and its SHA-256, the
+/// parameter hash of a run.
+std::string CanonicalJson(const YAML::Node& node);
+std::string Sha256Hex(const std::string& bytes);
+/// SHA-256 of a file's bytes, hex, read in pieces (flat memory for any size); empty when it
+/// cannot be read.
+std::string Sha256OfFile(const std::string& path);
+
+}  // namespace roadrig::scenario

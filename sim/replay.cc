@@ -1,0 +1,151 @@
+#include "sim/replay.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "monitor/core/trace_writer.h"
+#include "plant/config/config_error.h"
+#include "sim/run.h"
+#include "scenario/scenario.h"
+
+namespace roadrig::sim {
+
+using config::ConfigError;
+
+plant::InputSample RecordedSource::Sample(long long k, double /*t_k*/,
+                                          const plant::StateVector& /*latest*/) {
+  // Replay checked that row k is step k for every k of the run.
+  const monitor::InputsRow& r = rows_[static_cast<std::size_t>(k)];
+  plant::InputSample s;
+  s.delta_rad = r.delta_rad;
+  s.u_m = r.u_m;
+  s.ud_m_per_s = r.ud_m_per_s;
+  return s;
+}
+
+namespace {
+
+YAML::Node LoadSummary(const std::string& path) {
+  if (!std::filesystem::exists(path)) throw ConfigError(path, "", "no such file");
+  try {
+    return YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(path, "", std::string("does not parse: ") + e.what());
+  }
+}
+
+}  // namespace
+
+ReplayResult Replay(const std::string& dir) {
+  const std::string summary_path = dir + "/summary.json";
+  const std::string inputs_path = dir + "/inputs.csv";
+  const std::string trace_path = dir + "/trace.csv";
+  const YAML::Node summary = LoadSummary(summary_path);
+  if (!summary.IsMap() || !summary["scenario"] || !summary["scenario"].IsMap()) {
+    throw ConfigError(summary_path, "scenario", "missing: the resolved scenario of the run");
+  }
+  // The resolved scenario has its vehicle inlined; relative files (a path) resolve against DIR.
+  const scenario::Scenario s =
+      scenario::ResolveScenario(YAML::Clone(summary["scenario"]), summary_path + ": scenario", dir);
+  const std::string hash = scenario::Sha256Hex(scenario::CanonicalJson(s.resolved));
+  const std::string recorded_hash =
+      summary["parameter_hash_sha256"] ? summary["parameter_hash_sha256"].as<std::string>() : "";
+  if (hash != recorded_hash) {
+    throw ConfigError(
+        summary_path, "parameter_hash_sha256",
+        "is '" + recorded_hash + "', but the scenario recorded beside it hashes to " + hash);
+  }
+  if (s.inputs == scenario::InputMode::kAnalytic && !s.closed_loop) {
+    throw ConfigError(summary_path, "scenario.inputs",
+                      "analytic: the plant saw no exchange samples, so there is nothing to replay");
+  }
+  std::vector<monitor::InputsRow> inputs;
+  std::string error;
+  if (!monitor::ReadInputs(inputs_path, &inputs, &error)) {
+    const std::size_t colon = error.find(": ");  // "FILE:LINE: reason"
+    throw ConfigError(error.substr(0, colon), "", error.substr(colon + 2));
+  }
+  const long long steps = s.exchange_steps();
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    if (inputs[i].step != i) {
+      throw ConfigError(inputs_path + ":" + std::to_string(i + 2), "step",
+                        std::to_string(inputs[i].step) + " where step " + std::to_string(i) +
+                            " belongs (a sample missing, repeated or out of order)");
+    }
+  }
+  if (static_cast<long long>(inputs.size()) != steps + 1) {
+    throw ConfigError(inputs_path, "step",
+                      std::to_string(inputs.size()) + " samples; the run has " +
+                          std::to_string(steps + 1) + " (steps 0 to " + std::to_string(steps) +
+                          ")");
+  }
+  std::ifstream recorded(trace_path);
+  std::string line;
+  if (!recorded || !std::getline(recorded, line)) throw ConfigError(trace_path, "", "cannot read");
+
+  ReplayResult result;
+  result.steps = steps;
+  const long long per_row = plant::WholeSteps(s.output_interval_s, s.exchange_step_s);
+  plant::SimulationOptions options;
+  options.integrator = s.integrator;
+  options.step_s = s.integration_step_s;
+  options.output_interval_s = s.output_interval_s;
+  options.keep_trace = false;
+  long long row = 0;
+  options.on_row = [&](const plant::StepSample& sample) {
+    const long long this_row = row++;
+    if (!result.difference.empty()) return;
+    const monitor::TraceValues values = TraceRowValues(sample);
+    const std::string where = "step " + std::to_string(this_row * per_row) +
+                              " (t = " + monitor::FormatDouble(sample.t_s) + " s), ";
+    if (!std::getline(recorded, line)) {
+      result.difference =
+          where + "the recorded trace ends before it (" + std::to_string(this_row) + " rows)";
+      return;
+    }
+    const std::vector<std::string> cells = monitor::SplitCsvLine(line);
+    for (std::size_t c = 0; c < values.size(); ++c) {
+      const std::string replayed = monitor::FormatDouble(values[c]);
+      const std::string got = c < cells.size() ? cells[c] : "(missing)";
+      if (got != replayed) {
+        result.difference = where + "column " + monitor::kTraceHeader[c] + ": recorded " + got +
+                            ", replayed " + replayed;
+        return;
+      }
+    }
+    if (cells.size() != values.size()) {
+      result.difference = where + "the recorded row has " + std::to_string(cells.size()) +
+                          " columns, not " + std::to_string(values.size());
+      return;
+    }
+    ++result.rows_compared;
+  };
+  RecordedSource source(inputs);
+  const plant::SimulationResult sim =
+      plant::SimulateSampled(scenario::MakeModel(s), source, s.duration_s, s.exchange_step_s, options);
+  if (!sim.ok) throw ConfigError(dir, "", "the replay failed: " + sim.error);
+  if (result.difference.empty() && std::getline(recorded, line) && !line.empty()) {
+    result.difference = "the recorded trace has rows after the last step of the run (" +
+                        std::to_string(row) + " rows replayed)";
+  }
+  // The metrics, over every integration step, as summary.json wrote them.
+  if (result.difference.empty()) {
+    const YAML::Node metrics = summary["metrics"];
+    for (const auto& [name, value] : MetricRows(sim.metrics)) {
+      const std::string replayed = monitor::FormatDouble(value);
+      const std::string got =
+          metrics && metrics[name] ? metrics[name].as<std::string>() : "(missing)";
+      if (got != replayed) {
+        result.difference =
+            "metric " + name + ": recorded " + got + ", replayed " + replayed + " (summary.json)";
+        break;
+      }
+    }
+  }
+  result.identical = result.difference.empty();
+  return result;
+}
+
+}  // namespace roadrig::sim

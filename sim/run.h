@@ -1,0 +1,63 @@
+#pragma once
+// One scenario run in process (`roadrig run`): the inputs as the scenario says (analytic
+// profiles, the sampled exchange contract, or the closed-loop driver), trace rows in the columns
+// of Appendix B, and the summary.
+
+#include <functional>
+#include <string>
+
+#include "monitor/core/trace_writer.h"
+#include "plant/core/metrics.h"
+#include "plant/integrator/simulate.h"
+#include "scenario/scenario.h"
+
+namespace roadrig::sim {
+
+/// Sees every exchange-step sample the plant is given (sampled and closed-loop inputs): what
+/// inputs.csv records.
+using InputObserver = std::function<void(long long k, double t_k, const plant::InputSample&)>;
+
+/// Runs `scenario` on `model` (MakeModel(scenario)). `on_row` sees every output row; with
+/// keep_trace the rows are also returned. `on_input` (may be empty) sees every exchange sample;
+/// analytic inputs have none.
+plant::SimulationResult RunScenario(const scenario::Scenario& scenario, const plant::Model& model,
+                                    const std::function<void(const plant::StepSample&)>& on_row,
+                                    bool keep_trace = false, const InputObserver& on_input = {});
+
+/// An exchange source that shows every sample of another to an observer.
+class ObservedSource final : public plant::ExchangeSource {
+ public:
+  ObservedSource(plant::ExchangeSource& inner, const InputObserver& observer)
+      : inner_(inner), observer_(observer) {}
+  plant::InputSample Sample(long long k, double t_k, const plant::StateVector& latest) override {
+    const plant::InputSample s = inner_.Sample(k, t_k, latest);
+    if (observer_ && inner_.ok()) observer_(k, t_k, s);
+    return s;
+  }
+  bool ok() const override { return inner_.ok(); }
+
+ private:
+  plant::ExchangeSource& inner_;
+  const InputObserver& observer_;
+};
+
+/// The values of one trace row (MODEL.md Appendix B) from an observed sample.
+monitor::TraceValues TraceRowValues(const plant::StepSample& sample);
+
+/// The section-9 metrics as (name with unit, value) pairs, in MODEL.md's order.
+std::vector<std::pair<std::string, double>> MetricRows(const plant::Metrics& metrics);
+
+/// summary.json of a run: the metrics with units in their names, the scenario as resolved, its
+/// SHA-256 parameter hash, the code version, the seed, and (when given) the SHA-256 of trace.csv.
+/// Deterministic: the same run gives the same bytes. `recording_json` (a JSON object; the
+/// monitor's record of what arrived, with wall-clock latencies) is written as "recording" and
+/// `plant_json` (the distributed plant's account of its clock and inputs) as "plant" when
+/// given; `roadrig run` has none, so the rest of the file is the same bytes in both.
+std::string SummaryJson(const scenario::Scenario& scenario, const plant::Metrics& metrics,
+                        const std::string& trace_sha256, const std::string& recording_json = "",
+                        const std::string& plant_json = "");
+
+/// The version of this build (project version and git description).
+std::string CodeVersion();
+
+}  // namespace roadrig::sim

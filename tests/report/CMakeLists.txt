@@ -1,0 +1,4 @@
+roadrig_test(report_paper_report_test paper_report_test.cc)
+target_link_libraries(report_paper_report_test PRIVATE roadrig_report GTest::gmock)
+roadrig_test(report_trace_plot_test trace_plot_test.cc)
+target_link_libraries(report_trace_plot_test PRIVATE roadrig_report)

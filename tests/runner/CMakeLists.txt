@@ -1,5 +1,0 @@
-roadrig_test(runner_scenario_test scenario_test.cc)
-roadrig_test(runner_sweep_test sweep_test.cc)
-roadrig_test(runner_closed_loop_test closed_loop_test.cc)
-roadrig_test(runner_report_test report_test.cc)
-target_link_libraries(runner_report_test PRIVATE roadrig_report GTest::gmock)

@@ -1,0 +1,17 @@
+roadrig_test(runtime_adapters_test adapters_test.cc)
+target_link_libraries(runtime_adapters_test PRIVATE roadrig_plant_node roadrig_monitor_node
+                      roadrig_road_node roadrig_driver_node)
+roadrig_test(runtime_qos_test qos_test.cc)
+target_link_libraries(runtime_qos_test PRIVATE roadrig_types)
+roadrig_test(runtime_transport_test transport_test.cc)
+target_link_libraries(runtime_transport_test PRIVATE roadrig_transport roadrig_msg)
+roadrig_test(runtime_histogram_test histogram_test.cc)
+# Fast DDS's parser forgives XML that is not well formed (a "--" inside a comment was); other
+# tools that read the profiles (xmllint, editors, another vendor's loader) do not.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+foreach(file local lab)
+  add_test(NAME QosProfiles.${file}_is_well_formed_xml
+           COMMAND ${Python3_EXECUTABLE} -c
+                   "import sys, xml.etree.ElementTree as E; E.parse(sys.argv[1])"
+                   ${ROADRIG_SOURCE_ROOT}/deploy/qos/${file}.xml)
+endforeach()

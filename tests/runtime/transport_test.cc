@@ -1,0 +1,196 @@
+// The DDS edge over real Fast DDS in one process: samples cross between two participants of one
+// run, bit for bit; a run with another id on the same domain sees nothing of it (partitions);
+// bad options are refused. Each test has its own domain id (from its pid) and run ids.
+
+#include "runtime/transport.h"
+
+#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <memory>
+#include <set>
+#include <thread>
+
+#include "runtime/header.h"
+#include "runtime/node_common.h"
+#include "tests/plant/test_support.h"
+
+namespace roadrig::transport {
+namespace {
+
+using namespace std::chrono_literals;
+
+BusOptions Options(const std::string& run_id) {
+  ::setenv("SKIP_DEFAULT_XML", "1", 1);
+  BusOptions o;
+  o.domain_id = 20 + static_cast<int>(::getpid() % 200);
+  o.run_id = run_id + "-" + std::to_string(::getpid());
+  o.qos_file = testing::SourcePath("deploy/qos/local.xml");
+  return o;
+}
+
+msg::RoadSample Sample(std::uint64_t k, const std::string& run) {
+  msg::RoadSample s;
+  s.header(msg::MakeHeader(run, k, 1000000, msg::kRoleRoad));
+  s.u_m({0.1 * static_cast<double>(k), 1.0 / 3.0, -2e-300, 0.0});
+  s.ud_m_per_s({1.0, 2.0, 3.0, static_cast<double>(k)});
+  return s;
+}
+
+TEST(Transport, SamplesCrossBetweenParticipantsOfOneRun) {
+  std::string error;
+  auto a = Bus::Create(Options("a"), &error);
+  auto b = Bus::Create(Options("a"), &error);
+  ASSERT_TRUE(a && b) << error;
+  auto writer = Writer<msg::RoadSample>::Create(a.get(), &error);
+  auto reader = Reader<msg::RoadSample>::Create(b.get(), &error);
+  ASSERT_TRUE(writer && reader) << error;
+  ASSERT_TRUE(writer->WaitForReaders(1, 5s)) << "no reader matched within 5 s";
+  for (std::uint64_t k = 0; k < 50; ++k) ASSERT_TRUE(writer->Write(Sample(k, a->options().run_id)));
+  for (std::uint64_t k = 0; k < 50; ++k) {
+    msg::RoadSample got;
+    ASSERT_TRUE(reader->Take(&got, 5s)) << "sample " << k;
+    EXPECT_EQ(got.header().step(), k);  // in order, none lost
+    EXPECT_EQ(got.u_m(), Sample(k, "").u_m());
+    EXPECT_EQ(got.ud_m_per_s(), Sample(k, "").ud_m_per_s());
+    EXPECT_EQ(msg::RunId(got.header()), a->options().run_id);
+  }
+  EXPECT_TRUE(writer->Flush(2s));
+}
+
+TEST(Transport, AnotherRunOnTheSameDomainSeesNothing) {
+  std::string error;
+  auto a = Bus::Create(Options("a"), &error);
+  auto a_peer = Bus::Create(Options("a"), &error);
+  auto other = Bus::Create(Options("other"), &error);
+  ASSERT_TRUE(a && a_peer && other) << error;
+  auto writer = Writer<msg::RoadSample>::Create(a.get(), &error);
+  auto reader = Reader<msg::RoadSample>::Create(a_peer.get(), &error);
+  auto stranger = Reader<msg::RoadSample>::Create(other.get(), &error);
+  ASSERT_TRUE(writer && reader && stranger) << error;
+  ASSERT_TRUE(writer->WaitForReaders(1, 5s));
+  for (std::uint64_t k = 0; k < 20; ++k) writer->Write(Sample(k, a->options().run_id));
+  msg::RoadSample got;
+  ASSERT_TRUE(reader->Take(&got, 5s));
+  EXPECT_FALSE(stranger->Take(&got, 500ms)) << "a reader of another run received a sample";
+  EXPECT_EQ(writer->matched(), 1);  // only the reader of its own run
+  EXPECT_EQ(stranger->matched(), 0);
+}
+
+TEST(Transport, WakeReleasesABlockedTake) {
+  std::string error;
+  auto bus = Bus::Create(Options("wake"), &error);
+  ASSERT_TRUE(bus) << error;
+  auto reader = Reader<msg::RoadSample>::Create(bus.get(), &error);
+  ASSERT_TRUE(reader) << error;
+  const auto start = std::chrono::steady_clock::now();
+  std::thread waker([&] {
+    std::this_thread::sleep_for(100ms);
+    reader->Wake();
+  });
+  msg::RoadSample got;
+  EXPECT_FALSE(reader->Take(&got, 10s));
+  waker.join();
+  // Released by the wake, long before the 10 s timeout (generous margin for a loaded machine).
+  EXPECT_LT(std::chrono::steady_clock::now() - start, 5s);
+}
+
+TEST(Transport, TakeFromNamesTheWriter) {
+  std::string error;
+  auto a = Bus::Create(Options("w"), &error);
+  auto b = Bus::Create(Options("w"), &error);
+  auto c = Bus::Create(Options("w"), &error);
+  ASSERT_TRUE(a && b && c) << error;
+  auto wa = Writer<msg::RoadSample>::Create(a.get(), &error);
+  auto wb = Writer<msg::RoadSample>::Create(b.get(), &error);
+  auto reader = Reader<msg::RoadSample>::Create(c.get(), &error);
+  ASSERT_TRUE(wa && wb && reader) << error;
+  ASSERT_TRUE(wa->WaitForReaders(1, 5s) && wb->WaitForReaders(1, 5s));
+  for (std::uint64_t k = 0; k < 3; ++k) {
+    ASSERT_TRUE(wa->Write(Sample(k, a->options().run_id)));
+    ASSERT_TRUE(wb->Write(Sample(100 + k, a->options().run_id)));
+  }
+  std::set<std::uint64_t> of_a, of_b;
+  for (int i = 0; i < 6; ++i) {
+    msg::RoadSample got;
+    std::uint64_t writer = 0;
+    ASSERT_TRUE(reader->TakeFrom(&got, 5s, &writer)) << "sample " << i;
+    (got.header().step() < 100 ? of_a : of_b).insert(writer);
+  }
+  // One hash per writer, and the two differ.
+  ASSERT_EQ(of_a.size(), 1u);
+  ASSERT_EQ(of_b.size(), 1u);
+  EXPECT_NE(*of_a.begin(), *of_b.begin());
+}
+
+TEST(Transport, TheRealTimeProfileHasNoSharedMemory) {
+  std::string error;
+  BusOptions o = Options("rt");
+  o.participant_profile = "roadrig_realtime_participant";
+  auto rt = Bus::Create(o, &error);
+  auto lockstep = Bus::Create(Options("rt"), &error);
+  ASSERT_TRUE(rt && lockstep) << error;
+  const auto shm_transports = [](Bus* bus) {
+    int n = 0;
+    for (const auto& t : bus->participant()->get_qos().transport().user_transports) {
+      n += std::dynamic_pointer_cast<eprosima::fastdds::rtps::SharedMemTransportDescriptor>(t) !=
+           nullptr;
+    }
+    return n;
+  };
+  EXPECT_EQ(shm_transports(rt.get()), 0);
+  EXPECT_EQ(shm_transports(lockstep.get()), 1);
+  // A profile the file lacks: roadrig_participant.
+  o.participant_profile = "no_such_profile";
+  auto fallback = Bus::Create(o, &error);
+  ASSERT_TRUE(fallback) << error;
+  EXPECT_EQ(shm_transports(fallback.get()), 1);
+}
+
+TEST(Control, CountsTheReadersOfATopicPerProcessNotPerRole) {
+  // The plant and two drivers (a scripted one and a person who may take over), both reading the
+  // state topic: the plant must wait for two state readers, not one.
+  std::string error;
+  auto p = Bus::Create(Options("c"), &error);
+  auto d1 = Bus::Create(Options("c"), &error);
+  auto d2 = Bus::Create(Options("c"), &error);
+  ASSERT_TRUE(p && d1 && d2) << error;
+  auto plant = node::Control::Create(p.get(), msg::kRolePlant, "h", 10, 1000000, 0, &error);
+  auto a =
+      node::Control::Create(d1.get(), msg::kRoleDriver, "h", 10, 1000000, msg::kReadsState, &error);
+  auto b =
+      node::Control::Create(d2.get(), msg::kRoleDriver, "h", 10, 1000000, msg::kReadsState, &error);
+  ASSERT_TRUE(plant && a && b) << error;
+  a->Announce(node::kReady);
+  b->Announce(node::kReady);
+  const auto deadline = std::chrono::steady_clock::now() + 10s;
+  while (plant->Readers(msg::kReadsState) < 2 && std::chrono::steady_clock::now() < deadline) {
+    ASSERT_TRUE(plant->Pump(100ms, &error)) << error;
+  }
+  EXPECT_EQ(plant->Readers(msg::kReadsState), 2);
+  EXPECT_EQ(plant->Readers(msg::kReadsProgress), 0);
+  EXPECT_EQ(plant->Last(msg::kRoleDriver), node::kReady);
+}
+
+TEST(Transport, BadOptionsAreRefused) {
+  std::string error;
+  BusOptions o = Options("bad");
+  o.domain_id = 300;
+  EXPECT_FALSE(Bus::Create(o, &error));
+  EXPECT_NE(error.find("domain id 300"), std::string::npos) << error;
+  o = Options("bad");
+  o.qos_file = "/nonexistent/qos.xml";
+  EXPECT_FALSE(Bus::Create(o, &error));
+  EXPECT_NE(error.find("/nonexistent/qos.xml"), std::string::npos) << error;
+  o = Options("bad");
+  o.run_id = std::string(40, 'r');
+  EXPECT_FALSE(Bus::Create(o, &error));
+  EXPECT_NE(error.find("1 to 31"), std::string::npos) << error;
+}
+
+}  // namespace
+}  // namespace roadrig::transport

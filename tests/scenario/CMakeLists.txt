@@ -1,0 +1,1 @@
+roadrig_test(scenario_test scenario_test.cc)
