@@ -2,9 +2,9 @@
 // and with two threads: wall time, runs per second, and (from the two in the same run) the
 // parallel efficiency t(1 job) / (2 t(2 jobs)).
 
-#include <string>
-
 #include <benchmark/benchmark.h>
+
+#include <string>
 
 #include "sim/sweep.h"
 
@@ -24,7 +24,11 @@ void BM_PaperSweep(benchmark::State& state) {
       static_cast<double>(cases.size()) * static_cast<double>(state.iterations()),
       benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_PaperSweep)->ArgName("jobs")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)
+BENCHMARK(BM_PaperSweep)
+    ->ArgName("jobs")
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
 }  // namespace

@@ -28,9 +28,9 @@
 #include "plant/node/adapters.h"
 #include "plant/node/plant_node.h"
 #include "road/node/road_node.h"
+#include "scenario/scenario.h"
 #include "sim/closed_loop.h"
 #include "sim/run.h"
-#include "scenario/scenario.h"
 
 namespace roadrig::cli {
 
@@ -198,8 +198,7 @@ int Monitor(NodeArgs* a) {
   run.summary = [&](const msg::RunMetrics& m, const std::string& sha, const std::string& recording,
                     const std::string& plant) {
     std::ofstream summary(out + "/summary.json");
-    summary << sim::SummaryJson(l.scenario, plant_node::FromRunMetrics(m), sha, recording,
-                                   plant);
+    summary << sim::SummaryJson(l.scenario, plant_node::FromRunMetrics(m), sha, recording, plant);
     return static_cast<bool>(summary);
   };
   return monitor_node::RunMonitorNode(a->options, run);

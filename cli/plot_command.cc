@@ -12,11 +12,11 @@
 #include <vector>
 
 #include "cli/commands.h"
+#include "monitor/core/trace_writer.h"
 #include "report/gnuplot.h"
 #include "report/trace_plot.h"
-#include "monitor/core/trace_writer.h"
-#include "sim/run.h"
 #include "scenario/scenario.h"
+#include "sim/run.h"
 
 namespace roadrig::cli {
 
@@ -153,7 +153,7 @@ int Plot(const PlotArgs& args) {
   {
     std::ofstream script(script_path);
     script << report::TracePlotScript(figures, fs::absolute(trace_path).string(),
-                                       fs::absolute(out).string(), speed->mps, speed->source);
+                                      fs::absolute(out).string(), speed->mps, speed->source);
     if (!script) {
       std::fprintf(stderr, "roadrig: failed: cannot write %s\n", script_path.c_str());
       return kExitFailed;

@@ -1,5 +1,6 @@
 // `roadrig report paper [--out DIR] [--jobs N]`: the sweeps of MODEL.md 12.2 run in process and
-// drawn as the paper's figures, with tables and the verdicts of MODEL.md 11.7 (report/paper_report.h).
+// drawn as the paper's figures, with tables and the verdicts of MODEL.md 11.7
+// (report/paper_report.h).
 
 #include <chrono>
 #include <cstdio>
@@ -15,8 +16,8 @@
 #include "cli/commands.h"
 #include "report/gnuplot.h"
 #include "report/paper_report.h"
-#include "sim/run.h"
 #include "scenario/scenario.h"
+#include "sim/run.h"
 #include "sim/sweep.h"
 
 namespace roadrig::cli {
@@ -67,9 +68,9 @@ int Report(const ReportArgs& args) {
     if (baselines.count(c.scenario) != 0) continue;
     const scenario::Scenario s = scenario::LoadScenario(c.scenario_file, sweep.overrides);
     baselines[c.scenario] = {s.vehicle.cf_n_s_per_m, s.vehicle.cr_n_s_per_m};
-    const std::string mode = s.closed_loop                             ? "closed_loop"
+    const std::string mode = s.closed_loop                               ? "closed_loop"
                              : s.inputs == scenario::InputMode::kSampled ? "sampled"
-                                                                       : "analytic";
+                                                                         : "analytic";
     if (inputs.find(mode) == std::string::npos) inputs += (inputs.empty() ? "" : ", ") + mode;
   }
 

@@ -14,8 +14,8 @@
 #include "cli/progress.h"
 #include "monitor/core/inputs_file.h"
 #include "monitor/core/trace_writer.h"
-#include "sim/run.h"
 #include "scenario/scenario.h"
+#include "sim/run.h"
 
 namespace roadrig::cli {
 
@@ -92,9 +92,9 @@ int RunScenarioCommand(const RunArgs& args) {
   if (!args.quiet) {
     std::printf("%s: %.6g s at %.6g m/s, %s inputs, %.4g s wall (%.0fx real time)\n",
                 scenario.name.c_str(), scenario.duration_s, scenario.speed_mps,
-                scenario.closed_loop                             ? "closed-loop"
+                scenario.closed_loop                               ? "closed-loop"
                 : scenario.inputs == scenario::InputMode::kSampled ? "sampled"
-                                                                 : "analytic",
+                                                                   : "analytic",
                 wall_s, scenario.duration_s / wall_s);
     PrintMetricsTable(result.metrics);
   }

@@ -9,8 +9,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "report/gnuplot_text.h"
 #include "monitor/core/trace_writer.h"
+#include "report/gnuplot_text.h"
 #include "sim/run.h"
 
 namespace roadrig::report {

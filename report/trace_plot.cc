@@ -2,8 +2,8 @@
 
 #include <algorithm>
 
-#include "report/gnuplot_text.h"
 #include "monitor/core/trace_writer.h"
+#include "report/gnuplot_text.h"
 
 namespace roadrig::report {
 
@@ -190,8 +190,8 @@ std::string TracePlotScript(const std::vector<PlotFigure>& figures, const std::s
                             const std::string& out_dir, double speed_mps,
                             const std::string& speed_source) {
   std::string s = "# Written by roadrig plot: the figures of " + data_path + ".\n";
-  s += "# The forward speed V [m/s], from " + speed_source + ".\nV = " + monitor::FormatDouble(speed_mps) +
-       "\n";
+  s += "# The forward speed V [m/s], from " + speed_source +
+       ".\nV = " + monitor::FormatDouble(speed_mps) + "\n";
   for (const PlotFigure& f : figures) {
     // reset: nothing of the previous figure (y2 axis, equal scales) leaks into the next. The
     // key sits outside the axes, so that it never hides data; the offsets keep a held value

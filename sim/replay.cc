@@ -7,8 +7,8 @@
 
 #include "monitor/core/trace_writer.h"
 #include "plant/config/config_error.h"
-#include "sim/run.h"
 #include "scenario/scenario.h"
+#include "sim/run.h"
 
 namespace roadrig::sim {
 
@@ -123,8 +123,8 @@ ReplayResult Replay(const std::string& dir) {
     ++result.rows_compared;
   };
   RecordedSource source(inputs);
-  const plant::SimulationResult sim =
-      plant::SimulateSampled(scenario::MakeModel(s), source, s.duration_s, s.exchange_step_s, options);
+  const plant::SimulationResult sim = plant::SimulateSampled(
+      scenario::MakeModel(s), source, s.duration_s, s.exchange_step_s, options);
   if (!sim.ok) throw ConfigError(dir, "", "the replay failed: " + sim.error);
   if (result.difference.empty() && std::getline(recorded, line) && !line.empty()) {
     result.difference = "the recorded trace has rows after the last step of the run (" +

@@ -62,16 +62,17 @@ std::vector<std::pair<std::string, double>> MetricRows(const plant::Metrics& m) 
           {"min_fz_n", m.min_fz_n}};
 }
 
-std::string SummaryJson(const scenario::Scenario& s, const plant::Metrics& m, const std::string& trace_sha256,
-                        const std::string& recording_json, const std::string& plant_json) {
+std::string SummaryJson(const scenario::Scenario& s, const plant::Metrics& m,
+                        const std::string& trace_sha256, const std::string& recording_json,
+                        const std::string& plant_json) {
   const std::string scenario = scenario::CanonicalJson(s.resolved);
   std::ostringstream out;
   out << "{\n";
   out << "  \"code_version\": \"" << CodeVersion() << "\",\n";
   out << "  \"inputs\": \""
-      << (s.closed_loop                     ? "closed_loop"
+      << (s.closed_loop                               ? "closed_loop"
           : s.inputs == scenario::InputMode::kSampled ? "sampled"
-                                            : "analytic")
+                                                      : "analytic")
       << "\",\n";
   out << "  \"metrics\": {\n";
   for (const auto& [name, value] : MetricRows(m)) {

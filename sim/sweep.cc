@@ -13,8 +13,8 @@
 #include "monitor/core/trace_writer.h"
 #include "plant/config/config_error.h"
 #include "plant/config/yaml_file.h"
-#include "sim/run.h"
 #include "scenario/scenario.h"
+#include "sim/run.h"
 
 namespace roadrig::sim {
 

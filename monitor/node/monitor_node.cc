@@ -9,14 +9,14 @@
 #include <numbers>
 #include <vector>
 
-#include "runtime/header.h"
-#include "runtime/histogram.h"
-#include "runtime/status.h"
 #include "monitor/core/inputs_file.h"
 #include "monitor/core/live_view.h"
 #include "monitor/core/step_stream.h"
 #include "monitor/core/trace_writer.h"
 #include "monitor/node/adapters.h"
+#include "runtime/header.h"
+#include "runtime/histogram.h"
+#include "runtime/status.h"
 
 namespace roadrig::monitor_node {
 

@@ -14,8 +14,8 @@
 #include <functional>
 #include <string>
 
-#include "runtime/producer.h"
 #include "idl/roadrig.h"
+#include "runtime/producer.h"
 
 namespace roadrig::monitor_node {
 

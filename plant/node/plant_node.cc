@@ -9,11 +9,11 @@
 #include <optional>
 #include <vector>
 
+#include "plant/node/adapters.h"
+#include "plant/node/step_buffer.h"
 #include "runtime/header.h"
 #include "runtime/producer.h"
 #include "runtime/status.h"
-#include "plant/node/adapters.h"
-#include "plant/node/step_buffer.h"
 
 namespace roadrig::plant_node {
 

@@ -5,12 +5,12 @@
 
 #include <string>
 
-#include "runtime/node_common.h"
 #include "plant/core/model.h"
 #include "plant/integrator/simulate.h"
 #include "plant/node/adapters.h"
 #include "plant/node/input_gate.h"
 #include "plant/node/realtime.h"
+#include "runtime/node_common.h"
 
 namespace roadrig::plant_node {
 

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "road/node/adapters.h"
 #include "runtime/header.h"
 #include "runtime/status.h"
-#include "road/node/adapters.h"
 
 namespace roadrig::road_node {
 

@@ -5,8 +5,8 @@
 #include <functional>
 #include <string>
 
-#include "runtime/producer.h"
 #include "road/core/pit.h"
+#include "runtime/producer.h"
 
 namespace roadrig::road_node {
 

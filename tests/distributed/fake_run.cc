@@ -45,8 +45,8 @@ int main(int argc, char** argv) {
   auto bus = node::JoinBus(options, "fake run", &error);
   if (!bus) return std::fprintf(stderr, "fake_run: %s\n", error.c_str()), 1;
   auto control = node::Control::Create(bus.get(), msg::kRolePlant,
-                                       scenario::Sha256Hex(scenario::CanonicalJson(s.resolved)), steps,
-                                       step_ns, 0, &error);
+                                       scenario::Sha256Hex(scenario::CanonicalJson(s.resolved)),
+                                       steps, step_ns, 0, &error);
   auto state = transport::Writer<msg::VehicleState>::Create(bus.get(), &error);
   auto road = transport::Writer<msg::RoadSample>::Create(bus.get(), &error);
   auto driver = transport::Writer<msg::DriverCommand>::Create(bus.get(), &error);

@@ -17,9 +17,9 @@
 #include <thread>
 #include <vector>
 
+#include "road/node/road_node.h"
 #include "runtime/header.h"
 #include "runtime/producer.h"
-#include "road/node/road_node.h"
 #include "scenario/scenario.h"
 
 namespace {

@@ -91,7 +91,7 @@ StateVector Mirror(const StateVector& x) {
 plant::SimulationResult StepRun(const VehicleParams& p, double delta_deg) {
   const Model m = testing::MakeModel(p, 30.0);
   const scenario::ProfileInputs in{driver::StepSteer{delta_deg * kRadPerDeg, 0.5, 0.15},
-                                 scenario::SmoothRoad{}};
+                                   scenario::SmoothRoad{}};
   return plant::Simulate(m, in, 4.0, plant::SimulationOptions{});
 }
 

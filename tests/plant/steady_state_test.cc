@@ -31,7 +31,7 @@ struct SteadyState {
 SteadyState RunStep(const VehicleParams& p, double speed, double delta0_deg, double t_end) {
   const Model m = testing::MakeModel(p, speed);
   const scenario::ProfileInputs inputs{driver::StepSteer{delta0_deg * kRadPerDeg, 0.1, 0.15},
-                                     scenario::SmoothRoad{}};
+                                       scenario::SmoothRoad{}};
   plant::SimulationOptions options;
   options.output_interval_s = 0.5e-3 * 200;
   const plant::SimulationResult r = plant::Simulate(m, inputs, t_end, options);

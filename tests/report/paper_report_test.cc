@@ -1,5 +1,5 @@
-// The paper report (report/paper_report.h): the trend test of MODEL.md 11.7 on synthetic series, and
-// the figures, verdicts and HTML built from the real cases of scenarios/sweeps/paper.yaml with
+// The paper report (report/paper_report.h): the trend test of MODEL.md 11.7 on synthetic series,
+// and the figures, verdicts and HTML built from the real cases of scenarios/sweeps/paper.yaml with
 // metrics made up here, so that every verdict is known in advance. The report as the CLI writes
 // it, on the real sweep, is checked by tests/cli/report_cli.py.
 
@@ -146,7 +146,9 @@ std::vector<sim::CaseResult> SyntheticResults(const ValueOf& value) {
 }
 
 // Position of a case in its sweep, 0..4 (its id ends in -1..-5).
-int PositionInSweep(const sim::SweepCase& c) { return std::stoi(c.id.substr(c.id.rfind('-') + 1)) - 1; }
+int PositionInSweep(const sim::SweepCase& c) {
+  return std::stoi(c.id.substr(c.id.rfind('-') + 1)) - 1;
+}
 
 const std::map<std::string, DampingBaseline> kBaselines = {
     {"step", {2000, 1500}}, {"lc", {2000, 1500}}, {"pit", {2000, 1500}}};
@@ -185,9 +187,11 @@ TEST(PaperReport, EveryClaimSeriesIsDrawnOnceAndJudgedOnItsOwnValues) {
 }
 
 TEST(PaperReport, FactorsAreInTheUnitsOfTheirAxes) {
-  const PaperReport report = BuildPaperReport(
-      SyntheticResults([](const sim::SweepCase& c, const std::string&) { return PositionInSweep(c); }),
-      kBaselines);
+  const PaperReport report =
+      BuildPaperReport(SyntheticResults([](const sim::SweepCase& c, const std::string&) {
+                         return PositionInSweep(c);
+                       }),
+                       kBaselines);
   auto xs = [&](const std::string& figure) {
     for (const Figure& f : report.figures) {
       if (f.id == figure) return f.series.front().x;
@@ -282,9 +286,11 @@ TEST(PaperReport, CsvHoldsTheFullValues) {
 }
 
 TEST(PaperReport, HtmlHasEveryFigureTableAndVerdict) {
-  const PaperReport report = BuildPaperReport(
-      SyntheticResults([](const sim::SweepCase& c, const std::string&) { return PositionInSweep(c); }),
-      kBaselines);
+  const PaperReport report =
+      BuildPaperReport(SyntheticResults([](const sim::SweepCase& c, const std::string&) {
+                         return PositionInSweep(c);
+                       }),
+                       kBaselines);
   const std::string html = ReportHtml(report, {"paper.yaml", "sampled", "test", 75});
   for (const Figure& f : report.figures) {
     EXPECT_THAT(html, HasSubstr("<img src=\"" + f.id + ".png\" width=\"1000\" height=\"600\""));

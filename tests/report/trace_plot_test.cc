@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "report/gnuplot_text.h"
 #include "monitor/core/trace_writer.h"
+#include "report/gnuplot_text.h"
 
 namespace roadrig::report {
 namespace {

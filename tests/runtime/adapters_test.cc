@@ -10,13 +10,13 @@
 #include <limits>
 #include <map>
 
-#include "runtime/header.h"
 #include "idl/roadrigPubSubTypes.h"
 #include "monitor/node/adapters.h"
 #include "plant/node/adapters.h"
 #include "road/node/adapters.h"
-#include "sim/run.h"
+#include "runtime/header.h"
 #include "scenario/scenario.h"
+#include "sim/run.h"
 #include "tests/plant/test_support.h"
 
 namespace roadrig {
@@ -50,7 +50,8 @@ TEST(CommonHeader, StepTimeRunIdAndRole) {
 
 TEST(Adapters, StateTopicGivesTheTraceRowOfRoadrigRunBitForBit) {
   // Every output row of the pit run (wheel loads, slip angles and all) through the state topic.
-  const scenario::Scenario s = scenario::LoadScenario(testing::SourcePath("scenarios/paper/pit.yaml"));
+  const scenario::Scenario s =
+      scenario::LoadScenario(testing::SourcePath("scenarios/paper/pit.yaml"));
   const plant::Model model = scenario::MakeModel(s);
   int rows = 0;
   sim::RunScenario(s, model, [&](const plant::StepSample& sample) {
@@ -113,7 +114,8 @@ TEST(Adapters, RefusedSamplesAreNamedByKind) {
 TEST(Adapters, MetricsTopicRoundTripsEveryMetricBitForBit) {
   // The metrics of a real run (every field distinct and non-trivial) through CDR and back: the
   // monitor's summary.json must equal the one of `roadrig run`.
-  const scenario::Scenario s = scenario::LoadScenario(testing::SourcePath("scenarios/paper/pit.yaml"));
+  const scenario::Scenario s =
+      scenario::LoadScenario(testing::SourcePath("scenarios/paper/pit.yaml"));
   const plant::Model model = scenario::MakeModel(s);
   const plant::Metrics m = sim::RunScenario(s, model, nullptr).metrics;
   const plant::Metrics back = plant_node::FromRunMetrics(ThroughCdr<msg::RunMetricsPubSubType>(

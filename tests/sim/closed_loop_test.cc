@@ -12,8 +12,8 @@
 #include <limits>
 
 #include "monitor/core/trace_writer.h"
-#include "sim/run.h"
 #include "scenario/scenario.h"
+#include "sim/run.h"
 #include "tests/plant/test_support.h"
 
 namespace roadrig::sim {
