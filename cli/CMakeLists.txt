@@ -1,11 +1,16 @@
 # cli: the one roadrig binary (build/bin/roadrig) and its subcommands.
+# The four roles as a scenario configures them (roles.h): shared by the binary and the tests
+# that run the roles in one process.
+add_library(roadrig_roles STATIC roles.cc)
+target_include_directories(roadrig_roles PUBLIC ${ROADRIG_SOURCE_ROOT})
+target_link_libraries(roadrig_roles PUBLIC roadrig_sim roadrig_plant_config roadrig_plant_node
+  roadrig_road_node roadrig_driver_node roadrig_monitor_node)
 add_executable(roadrig main.cc commands.cc case_command.cc run_command.cc replay_command.cc progress.cc sweep_command.cc node_commands.cc)
 target_include_directories(roadrig PRIVATE ${ROADRIG_SOURCE_ROOT})
 target_compile_definitions(roadrig PRIVATE
   ROADRIG_VERSION="${PROJECT_VERSION}+${ROADRIG_GIT_VERSION}"
   ROADRIG_SOURCE_DIR="${ROADRIG_SOURCE_ROOT}")
-target_link_libraries(roadrig PRIVATE roadrig_sim roadrig_plant_config roadrig_plant_node
-  roadrig_road_node roadrig_driver_node roadrig_monitor_node CLI11::CLI11)
+target_link_libraries(roadrig PRIVATE roadrig_roles CLI11::CLI11)
 # The figures: `roadrig plot` and `roadrig report`, gnuplot run as a child process.
 target_sources(roadrig PRIVATE plot_command.cc report_command.cc)
 target_link_libraries(roadrig PRIVATE roadrig_report)

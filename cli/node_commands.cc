@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "cli/commands.h"
+#include "cli/roles.h"
 #include "driver/core/path_follower.h"
 #include "driver/node/driver_node.h"
 #include "driver/node/human_sources.h"
@@ -89,61 +90,26 @@ std::string DefaultQos() {
 }
 
 // The scenario as every process loads it, checked for a distributed run.
-struct Loaded {
-  scenario::Scenario scenario;
-  std::string hash;
-  node::ExchangeGrid grid;
-};
-
-Loaded Load(NodeArgs* a) {
+RoleScenario Load(NodeArgs* a) {
   if (a->options.qos_file.empty()) a->options.qos_file = DefaultQos();
   a->options.realtime = a->clock == "realtime";
-  Loaded l{scenario::LoadScenario(a->scenario, a->overrides), "", {}};
-  const scenario::Scenario& s = l.scenario;
-  if (s.inputs == scenario::InputMode::kAnalytic && !s.closed_loop) {
-    throw config::ConfigError(a->scenario, "inputs",
-                              "a distributed run exchanges samples: only 'sampled' applies");
-  }
-  l.hash = scenario::Sha256Hex(scenario::CanonicalJson(s.resolved));
-  a->options.monitor_required = s.monitor_required;
-  l.grid.steps = static_cast<std::uint64_t>(s.exchange_steps());
-  l.grid.integration_per_exchange = plant::WholeSteps(s.exchange_step_s, s.integration_step_s);
-  l.grid.integration_step_s = s.integration_step_s;
-  l.grid.exchange_step_ns = std::llround(s.exchange_step_s * 1e9);
-  return l;
+  return LoadRoleScenario(a->scenario, a->overrides, &a->options);
 }
 
 int Plant(NodeArgs* a) {
-  const Loaded l = Load(a);
-  const plant::Model model = scenario::MakeModel(l.scenario);
-  plant_node::PlantRun run;
-  run.model = &model;
-  run.duration_s = l.scenario.duration_s;
-  run.wait_for_monitor = l.scenario.monitor_required;
-  run.exchange_step_s = l.scenario.exchange_step_s;
-  run.integration.integrator = l.scenario.integrator;
-  run.integration.step_s = l.scenario.integration_step_s;
-  run.integration.output_interval_s = l.scenario.output_interval_s;
-  run.integration.keep_trace = false;
-  run.parameter_hash = l.hash;
-  run.policy = {l.scenario.input_policy.hold, l.scenario.input_policy.max_held_steps};
-  run.limits = {l.scenario.input_policy.max_abs_delta_rad, l.scenario.input_policy.max_abs_road_m};
-  run.realtime = {l.scenario.realtime.start_delay_s, l.scenario.realtime.lock_memory,
-                  l.scenario.realtime.fifo_priority, l.scenario.realtime.cpus};
-  return plant_node::RunPlantNode(a->options, run);
+  const RoleScenario l = Load(a);
+  const PlantSetup p = PlantSetupOf(l);
+  return plant_node::RunPlantNode(a->options, p.run);
 }
 
 int Road(NodeArgs* a) {
-  const Loaded l = Load(a);
-  const scenario::Road road = l.scenario.road;
-  return road_node::RunRoadNode(a->options, l.grid, l.hash,
-                                [&road](double t) { return scenario::RoadAt(road, t); });
+  const RoleScenario l = Load(a);
+  return road_node::RunRoadNode(a->options, l.grid, l.hash, RoadProfileOf(l));
 }
 
 int Driver(NodeArgs* a) {
-  const Loaded l = Load(a);
+  const RoleScenario l = Load(a);
   const scenario::Scenario& s = l.scenario;
-  std::array<double, 19> x0{};  // MODEL.md 4: x(0) = 0
   if (!a->input.empty()) {
     // A person: answers the states with the wheel's angle, stronger than the scripted driver.
     driver::HumanInputParams params;
@@ -158,49 +124,19 @@ int Driver(NodeArgs* a) {
     std::string error;
     auto human = driver_node::OpenHumanInput(a->input, params, a->engaged, &error);
     if (!human) throw config::ConfigError(a->input, "", error);
-    return driver_node::RunDriverNode(a->options, l.grid, l.hash, s.vehicle.steering_ratio, nullptr,
-                                      nullptr, x0, a->driver, human.get());
+    driver_node::DriverRun run = DriverRunOf(l, a->driver);
+    run.law = human.get();
+    return driver_node::RunDriverNode(a->options, run);
   }
-  if (!s.closed_loop) {
-    const scenario::Steering steering = s.steering;
-    return driver_node::RunDriverNode(
-        a->options, l.grid, l.hash, s.vehicle.steering_ratio,
-        [&steering](double t) { return scenario::SteeringAngle(steering, t); }, nullptr, x0,
-        a->driver);
-  }
-  const plant::Model model = scenario::MakeModel(s);
-  const scenario::ClosedLoopSpec& c = *s.closed_loop;
-  const driver::PathFollowerParams params =
-      sim::FollowerFor(model, c.preview_s, c.bandwidth_rad_per_s, c.damping, c.max_delta_rad);
-  return driver_node::RunDriverNode(
-      a->options, l.grid, l.hash, s.vehicle.steering_ratio, nullptr,
-      [&](const std::array<double, 19>& x) {
-        return driver::PathFollowerCommand(params, c.path,
-                                           {x[plant::kX], x[plant::kY], x[plant::kPsi]});
-      },
-      x0, a->driver);
+  return driver_node::RunDriverNode(a->options, DriverRunOf(l, a->driver));
 }
 
 int Monitor(NodeArgs* a) {
-  const Loaded l = Load(a);
-  const std::string out = a->out.empty() ? "results/" + l.scenario.name : a->out;
-  fs::create_directories(out);
-  monitor_node::MonitorRun run;
-  run.grid = l.grid;
-  run.parameter_hash = l.hash;
-  run.exchange_steps_per_row =
-      plant::WholeSteps(l.scenario.output_interval_s, l.scenario.exchange_step_s);
-  run.out_dir = out;
-  run.duration_s = l.scenario.duration_s;
+  const RoleScenario l = Load(a);
+  monitor_node::MonitorRun run =
+      MonitorRunOf(l, a->out.empty() ? "results/" + l.scenario.name : a->out);
   run.quiet = a->quiet;
   run.view_fd = a->view_fd;
-  run.sha256_of_file = scenario::Sha256OfFile;
-  run.summary = [&](const msg::RunMetrics& m, const std::string& sha, const std::string& recording,
-                    const std::string& plant) {
-    std::ofstream summary(out + "/summary.json");
-    summary << sim::SummaryJson(l.scenario, plant_node::FromRunMetrics(m), sha, recording, plant);
-    return static_cast<bool>(summary);
-  };
   return monitor_node::RunMonitorNode(a->options, run);
 }
 
@@ -238,7 +174,7 @@ pid_t Spawn(const std::vector<std::string>& argv, const std::string& log, bool s
 }
 
 int Launch(NodeArgs* a) {
-  const Loaded l = Load(a);  // refuse a bad scenario before starting anything
+  const RoleScenario l = Load(a);  // refuse a bad scenario before starting anything
   const std::string out = a->out.empty() ? "results/" + l.scenario.name : a->out;
   fs::create_directories(out + "/logs");
   const std::string exe = fs::read_symlink("/proc/self/exe").string();

@@ -5,6 +5,7 @@ add_library(roadrig_msg STATIC header.cc)
 target_include_directories(roadrig_msg PUBLIC ${ROADRIG_SOURCE_ROOT})
 target_link_libraries(roadrig_msg PUBLIC roadrig_types)
 
-add_library(roadrig_transport STATIC transport.cc node_common.cc status.cc)
+add_library(roadrig_transport STATIC clock.cc bus.cc dds_bus.cc memory_bus.cc transport.cc
+  node_common.cc status.cc)
 target_include_directories(roadrig_transport PUBLIC ${ROADRIG_SOURCE_ROOT})
 target_link_libraries(roadrig_transport PUBLIC roadrig_msg)

@@ -3,6 +3,7 @@
 #include <csignal>
 #include <cstring>
 
+#include "runtime/dds_bus.h"
 #include "runtime/header.h"
 
 namespace roadrig::node {
@@ -12,8 +13,8 @@ std::atomic<bool> g_stop{false};
 extern "C" void OnStopSignal(int /*signal*/) { g_stop.store(true); }
 }  // namespace
 
-std::unique_ptr<transport::Bus> JoinBus(const NodeOptions& options,
-                                        const std::string& participant_name, std::string* error) {
+std::unique_ptr<runtime::Bus> JoinBus(const NodeOptions& options,
+                                      const std::string& participant_name) {
   transport::BusOptions bus{options.domain_id, options.run_id, options.topic_prefix,
                             options.qos_file, participant_name};
   if (options.realtime) {
@@ -25,7 +26,7 @@ std::unique_ptr<transport::Bus> JoinBus(const NodeOptions& options,
     // driver was killed, and its peers took it for dead). A real-time run must survive a kill.
     bus.participant_profile = "roadrig_realtime_participant";
   }
-  return transport::Bus::Create(bus, error);
+  return std::make_unique<runtime::DdsBus>(bus);
 }
 
 void InstallStopHandlers() {
@@ -53,22 +54,22 @@ const char* RoleName(std::uint32_t role) {
   }
 }
 
-std::unique_ptr<Control> Control::Create(transport::Bus* bus, std::uint32_t role,
+std::unique_ptr<Control> Control::Create(runtime::Bus* bus, std::uint32_t role,
                                          const std::string& parameter_hash,
                                          std::uint64_t exchange_steps,
                                          std::int64_t exchange_step_ns, std::uint32_t reads,
-                                         std::string* error) {
+                                         bool realtime) {
   std::unique_ptr<Control> c(new Control());
   c->reads_ = reads;
   c->role_ = role;
   c->hash_ = parameter_hash;
   c->steps_ = exchange_steps;
   c->step_ns_ = exchange_step_ns;
-  c->run_id_ = bus->options().run_id;
-  c->clock_ = bus->options().liveliness_lease.count() > 0 ? 2 : 1;  // JoinBus: real time
-  c->writer_ = transport::Writer<msg::RunControl>::Create(bus, error);
-  c->reader_ = transport::Reader<msg::RunControl>::Create(bus, error);
-  if (!c->writer_ || !c->reader_) return nullptr;
+  c->run_id_ = bus->run_id();
+  c->clock_ = realtime ? 2 : 1;
+  c->bus_ = bus;
+  c->writer_ = std::make_unique<runtime::Writer<msg::RunControl>>(bus);
+  c->reader_ = std::make_unique<runtime::Reader<msg::RunControl>>(bus);
   return c;
 }
 
@@ -97,8 +98,10 @@ bool Control::Pump(std::chrono::milliseconds timeout, std::string* error) {
   msg::RunControl m;
   std::uint64_t sender = 0;  // the control writer of the process that sent m
   bool first = true;
-  while (reader_->TakeFrom(&m, first ? timeout : std::chrono::milliseconds::zero(), &sender)) {
+  runtime::SampleInfo info;
+  while (reader_->Take(&m, first ? timeout : std::chrono::milliseconds::zero(), &info)) {
     first = false;
+    sender = info.writer;
     const std::uint32_t from = m.header().source_id();
     const std::string hash(m.parameter_hash_sha256().data(),
                            strnlen(m.parameter_hash_sha256().data(), 65));
@@ -158,19 +161,19 @@ std::uint32_t Control::Last(std::uint32_t role) const {
 
 bool Control::WaitFor(std::initializer_list<std::uint32_t> roles, Command command,
                       std::chrono::milliseconds timeout, std::string* error) {
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  const auto deadline = bus_->clock().Now() + timeout;
   for (;;) {
     bool all = true;
     for (const std::uint32_t r : roles) all = all && Last(r) >= command;
     if (all) return true;
-    const auto left = deadline - std::chrono::steady_clock::now();
-    if (left <= std::chrono::nanoseconds::zero() || StopRequested()) {
+    const auto left = deadline - bus_->clock().Now();
+    if (left <= std::chrono::nanoseconds::zero() || bus_->stop_requested()) {
       std::string missing;
       for (const std::uint32_t r : roles) {
         if (Last(r) < command) missing += std::string(missing.empty() ? "" : ", ") + RoleName(r);
       }
-      *error = StopRequested() ? "stopped while waiting for " + missing
-                               : "timed out waiting for " + missing;
+      *error = bus_->stop_requested() ? "stopped while waiting for " + missing
+                                      : "timed out waiting for " + missing;
       return false;
     }
     if (!Pump(std::min(std::chrono::duration_cast<std::chrono::milliseconds>(left),

@@ -10,6 +10,7 @@
 #include <memory>
 #include <string>
 
+#include "runtime/bus.h"
 #include "runtime/transport.h"
 
 namespace roadrig::node {
@@ -36,13 +37,14 @@ struct NodeOptions {
 /// Run-control commands (RunControl::command).
 enum Command : std::uint32_t { kReady = 1, kStart = 2, kEnd = 3, kAbort = 4 };
 
-/// The bus of the run in `options`, joined as `participant_name`.
-std::unique_ptr<transport::Bus> JoinBus(const NodeOptions& options,
-                                        const std::string& participant_name, std::string* error);
+/// The Fast DDS bus of the run in `options`, joined as `participant_name`; throws
+/// runtime::Error naming what failed.
+std::unique_ptr<runtime::Bus> JoinBus(const NodeOptions& options,
+                                      const std::string& participant_name);
 
 /// Installs handlers that set the stop flag on SIGINT and SIGTERM.
 void InstallStopHandlers();
-/// True once a stop was asked for.
+/// True once SIGINT or SIGTERM arrived (a process's bus reports it: runtime::Bus::stop_requested).
 bool StopRequested();
 
 /// How long a peer that was alive must stay not alive before it counts as vanished: its writers'
@@ -59,10 +61,11 @@ inline constexpr std::chrono::milliseconds kRealtimeVanishGrace{50};
 /// Watches one peer's liveliness: vanished once it was alive and then not for the grace.
 class VanishWatch {
  public:
-  explicit VanishWatch(std::chrono::milliseconds grace = kVanishGrace) : grace_(grace) {}
+  VanishWatch(const runtime::Clock* clock, std::chrono::milliseconds grace)
+      : clock_(clock), grace_(grace) {}
   /// `alive_writers`: the peer's writers alive now (Reader::alive_writers).
   bool Vanished(int alive_writers) {
-    const auto now = std::chrono::steady_clock::now();
+    const auto now = clock_->Now();
     if (alive_writers > 0) {
       seen_ = true;
       lost_ = false;
@@ -77,6 +80,7 @@ class VanishWatch {
   }
 
  private:
+  const runtime::Clock* clock_;
   std::chrono::milliseconds grace_;
   bool seen_ = false;
   bool lost_ = false;
@@ -89,12 +93,13 @@ const char* RoleName(std::uint32_t role);
 /// One process's view of the control topic.
 class Control {
  public:
-  /// `reads`: the msg::kReads* bits of the topics this process reads.
-  static std::unique_ptr<Control> Create(transport::Bus* bus, std::uint32_t role,
+  /// `reads`: the msg::kReads* bits of the topics this process reads; `realtime`: this process
+  /// runs with --clock realtime. Throws runtime::Error.
+  static std::unique_ptr<Control> Create(runtime::Bus* bus, std::uint32_t role,
                                          const std::string& parameter_hash,
                                          std::uint64_t exchange_steps,
                                          std::int64_t exchange_step_ns, std::uint32_t reads,
-                                         std::string* error);
+                                         bool realtime);
   /// Publishes `command` for this process.
   bool Announce(Command command);
   /// Reads control messages for up to `timeout`; false (with error) when a peer announced a run
@@ -117,8 +122,9 @@ class Control {
   std::uint64_t steps_ = 0;
   std::int64_t step_ns_ = 0;
   std::string run_id_;
-  std::unique_ptr<transport::Writer<msg::RunControl>> writer_;
-  std::unique_ptr<transport::Reader<msg::RunControl>> reader_;
+  runtime::Bus* bus_ = nullptr;
+  std::unique_ptr<runtime::Writer<msg::RunControl>> writer_;
+  std::unique_ptr<runtime::Reader<msg::RunControl>> reader_;
   std::map<std::uint32_t, std::uint32_t> last_;
   std::map<std::uint64_t, std::uint32_t> reads_of_;  // by the sender's control writer
   std::uint32_t reads_ = 0;

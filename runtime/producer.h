@@ -34,25 +34,24 @@ struct ExchangeGrid {
 /// leaving the bound to the DDS history (a full reader) was slower still. Blocks on a WaitSet.
 class Pacer {
  public:
-  static std::unique_ptr<Pacer> Create(transport::Bus* bus, std::uint64_t window,
-                                       std::string* error) {
-    std::unique_ptr<Pacer> p(new Pacer());
+  /// Throws runtime::Error. `realtime`: the peers' vanish grace of --clock realtime.
+  static std::unique_ptr<Pacer> Create(runtime::Bus* bus, std::uint64_t window, bool realtime) {
+    std::unique_ptr<Pacer> p(new Pacer(bus, realtime));
     p->window_ = window;
-    p->progress_ = transport::Reader<msg::Progress>::Create(bus, error);
-    if (!p->progress_) return nullptr;
+    p->progress_ = std::make_unique<runtime::Reader<msg::Progress>>(bus);
     return p;
   }
   /// Blocks until the plant's progress is heard (its last value is kept for late joiners) and
   /// returns it: where a producer restarted mid-run (--rejoin) takes up. False with `error`.
   bool Latest(std::uint64_t* step, double timeout_s, std::string* error) {
-    const auto start = std::chrono::steady_clock::now();
+    const auto start = bus_->clock().Now();
     Drain();
     while (!seen_) {
-      if (StopRequested()) {
+      if (bus_->stop_requested()) {
         *error = "stopped";
         return false;
       }
-      if (std::chrono::steady_clock::now() - start > std::chrono::duration<double>(timeout_s)) {
+      if (bus_->clock().Now() - start > std::chrono::duration<double>(timeout_s)) {
         *error = "no progress of the plant heard within " + std::to_string(timeout_s) +
                  " s: is the run under way?";
         return false;
@@ -69,11 +68,11 @@ class Pacer {
                  std::uint64_t* first, std::string* error);
   /// Blocks until step j may be published; false with `error` on a stop or a silent plant.
   template <class W>
-  bool Allow(std::uint64_t j, transport::Writer<W>* watched, double timeout_s, std::string* error) {
+  bool Allow(std::uint64_t j, runtime::Writer<W>* watched, double timeout_s, std::string* error) {
     Drain();
-    const auto start = std::chrono::steady_clock::now();
+    const auto start = bus_->clock().Now();
     while (j > window_ && (!seen_ || latest_ + window_ < j)) {
-      if (StopRequested()) {
+      if (bus_->stop_requested()) {
         *error = "stopped";
         return false;
       }
@@ -86,7 +85,7 @@ class Pacer {
                      : "the plant vanished (its progress writer lost liveliness)";
         return false;
       }
-      if (std::chrono::steady_clock::now() - start > std::chrono::duration<double>(timeout_s)) {
+      if (bus_->clock().Now() - start > std::chrono::duration<double>(timeout_s)) {
         *error = "the plant made no progress for " + std::to_string(timeout_s) + " s (step " +
                  std::to_string(j) + ")";
         return false;
@@ -99,7 +98,8 @@ class Pacer {
   }
 
  private:
-  Pacer() = default;
+  Pacer(runtime::Bus* bus, bool realtime)
+      : bus_(bus), plant_watch_(&bus->clock(), realtime ? kRealtimeVanishGrace : kVanishGrace) {}
   void Note(const msg::Progress& s) {
     latest_ = seen_ ? std::max(latest_, s.header().step()) : s.header().step();
     seen_ = true;
@@ -108,7 +108,8 @@ class Pacer {
     msg::Progress s;
     while (progress_->TryTake(&s)) Note(s);
   }
-  std::unique_ptr<transport::Reader<msg::Progress>> progress_;
+  runtime::Bus* bus_;
+  std::unique_ptr<runtime::Reader<msg::Progress>> progress_;
   std::uint64_t window_ = 0;
   std::uint64_t latest_ = 0;
   bool seen_ = false;
@@ -130,7 +131,7 @@ inline constexpr std::uint64_t kProgressEvery = 64;
 /// transient local, but the plant's start may arrive before it). A monitor that is optional may
 /// join late and misses what came before (it records that as a gap).
 template <class T>
-bool AwaitReaders(Control* control, transport::Writer<T>* writer, std::uint32_t mask,
+bool AwaitReaders(Control* control, runtime::Writer<T>* writer, std::uint32_t mask,
                   bool monitor_required, std::chrono::milliseconds timeout, std::string* error) {
   if (monitor_required && !control->WaitFor({msg::kRoleMonitor}, kReady, timeout, error)) {
     return false;
@@ -146,7 +147,7 @@ bool AwaitReaders(Control* control, transport::Writer<T>* writer, std::uint32_t 
 /// every reader of its topic (`mask`) matched, running. False with `error`.
 template <class T>
 bool StartProducing(const NodeOptions& options, Control* control, StatusReporter* status,
-                    transport::Writer<T>* writer, std::uint32_t mask, std::string* error) {
+                    runtime::Writer<T>* writer, std::uint32_t mask, std::string* error) {
   control->Announce(kReady);
   status->Set(kStatusReady);
   const auto barrier = std::chrono::milliseconds(std::llround(options.barrier_timeout_s * 1000));
@@ -163,7 +164,7 @@ bool StartProducing(const NodeOptions& options, Control* control, StatusReporter
 /// monitor may still be catching up, and over UDP repairing a lost packet). False with `error`.
 template <class T>
 bool FinishProducing(const ExchangeGrid& grid, Control* control, StatusReporter* status,
-                     transport::Writer<T>* writer, std::string* error) {
+                     runtime::Writer<T>* writer, std::string* error) {
   status->Set(kStatusDone, grid.steps + 1);
   status->Flush();
   if (!AwaitEnd(control, writer, error)) return false;
@@ -175,9 +176,10 @@ bool FinishProducing(const ExchangeGrid& grid, Control* control, StatusReporter*
 /// Publishes `sample` through `writer`, retrying while the plant is alive and no stop was asked;
 /// false with `error` when the plant is gone.
 template <class T>
-bool PublishBlocking(transport::Writer<T>* writer, const T& sample, std::string* error) {
+bool PublishBlocking(const runtime::Bus& bus, runtime::Writer<T>* writer, const T& sample,
+                     std::string* error) {
   while (!writer->Write(sample)) {
-    if (StopRequested()) {
+    if (bus.stop_requested()) {
       *error = "stopped";
       return false;
     }
@@ -192,7 +194,7 @@ bool PublishBlocking(transport::Writer<T>* writer, const T& sample, std::string*
 /// Waits for the plant's end of run, watching that it is still there. `watched` is any writer of
 /// this process that the plant reads.
 template <class T>
-bool AwaitEnd(Control* control, transport::Writer<T>* watched, std::string* error) {
+bool AwaitEnd(Control* control, runtime::Writer<T>* watched, std::string* error) {
   for (;;) {
     if (!control->WaitFor({msg::kRolePlant}, kEnd, std::chrono::milliseconds(500), error)) {
       if (error->rfind("timed out", 0) != 0) return false;  // stop, abort or a foreign hash

@@ -21,15 +21,14 @@ const char* StatusStateName(std::uint32_t state) {
   }
 }
 
-std::unique_ptr<StatusReporter> StatusReporter::Create(transport::Bus* bus, std::uint32_t role,
-                                                       std::int64_t exchange_step_ns,
-                                                       std::string* error) {
+std::unique_ptr<StatusReporter> StatusReporter::Create(runtime::Bus* bus, std::uint32_t role,
+                                                       std::int64_t exchange_step_ns) {
   std::unique_ptr<StatusReporter> r(new StatusReporter());
-  r->writer_ = transport::Writer<msg::ProcessStatus>::Create(bus, error);
-  if (!r->writer_) return nullptr;
+  r->clock_ = &bus->clock();
+  r->writer_ = std::make_unique<runtime::Writer<msg::ProcessStatus>>(bus);
   r->role_ = role;
   r->step_ns_ = exchange_step_ns;
-  r->run_id_ = bus->options().run_id;
+  r->run_id_ = bus->run_id();
   r->Publish();
   return r;
 }
@@ -40,12 +39,12 @@ void StatusReporter::Set(StatusState state) {
 }
 
 void StatusReporter::Measure(std::uint64_t steps_done) {
-  times_.Add(std::chrono::steady_clock::now() - begin_);
+  times_.Add(clock_->Now() - begin_);
   steps_done_ = steps_done;
 }
 
 void StatusReporter::Tick() {
-  if (std::chrono::steady_clock::now() - last_publish_ >= std::chrono::milliseconds(500)) {
+  if (clock_->Now() - last_publish_ >= std::chrono::milliseconds(500)) {
     Publish();
   }
 }
@@ -61,7 +60,7 @@ void StatusReporter::Publish() {
   s.late_samples(late_);
   if (extra_) extra_(&s);
   writer_->Write(s);  // the control profile does not block: keep last 1
-  last_publish_ = std::chrono::steady_clock::now();
+  last_publish_ = clock_->Now();
 }
 
 }  // namespace roadrig::node

@@ -11,8 +11,8 @@
 #include <memory>
 #include <string>
 
+#include "runtime/bus.h"
 #include "runtime/histogram.h"
-#include "runtime/transport.h"
 
 namespace roadrig::node {
 
@@ -30,8 +30,9 @@ const char* StatusStateName(std::uint32_t state);
 
 class StatusReporter {
  public:
-  static std::unique_ptr<StatusReporter> Create(transport::Bus* bus, std::uint32_t role,
-                                                std::int64_t exchange_step_ns, std::string* error);
+  /// Throws runtime::Error.
+  static std::unique_ptr<StatusReporter> Create(runtime::Bus* bus, std::uint32_t role,
+                                                std::int64_t exchange_step_ns);
   /// Publishes `state` now.
   void Set(StatusState state);
   /// Publishes `state` with `steps_done` now.
@@ -40,7 +41,7 @@ class StatusReporter {
     Set(state);
   }
   /// The work of one step begins (compute time, not the wait for peers, is what is counted).
-  void BeginStep() { begin_ = std::chrono::steady_clock::now(); }
+  void BeginStep() { begin_ = clock_->Now(); }
   /// The step's work ended and `steps_done` steps are done; publishes when 0.5 s has passed.
   void EndStep(std::uint64_t steps_done) {
     Measure(steps_done);
@@ -65,7 +66,8 @@ class StatusReporter {
  private:
   StatusReporter() = default;
   void Publish();
-  std::unique_ptr<transport::Writer<msg::ProcessStatus>> writer_;
+  const runtime::Clock* clock_ = nullptr;
+  std::unique_ptr<runtime::Writer<msg::ProcessStatus>> writer_;
   std::uint32_t role_ = 0;
   std::int64_t step_ns_ = 0;
   std::string run_id_;
@@ -74,8 +76,8 @@ class StatusReporter {
   std::uint64_t late_ = 0;
   DurationHistogram times_;
   std::function<void(msg::ProcessStatus*)> extra_;
-  std::chrono::steady_clock::time_point begin_;
-  std::chrono::steady_clock::time_point last_publish_;
+  runtime::TimePoint begin_;
+  runtime::TimePoint last_publish_;
 };
 
 }  // namespace roadrig::node

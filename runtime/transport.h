@@ -164,6 +164,15 @@ class Reader {
   /// Much cheaper than one take per sample when many are queued (a recorder that catches up).
   template <class Each>
   int TakeAll(Each each, int max = 256);
+  /// Latency and writer of the next sample, without blocking (runtime/dds_bus.cc).
+  bool TryTakeFrom(T* sample, std::chrono::nanoseconds* latency, std::uint64_t* writer) {
+    return TakeNext(sample, latency, writer);
+  }
+  /// The same, blocking up to `timeout`.
+  bool TakeWithinFrom(T* sample, std::chrono::milliseconds timeout,
+                      std::chrono::nanoseconds* latency, std::uint64_t* writer) {
+    return TakeWithin(sample, timeout, latency, writer);
+  }
   /// Wakes a thread blocked in Take (from a signal-watching thread, say).
   void Wake();
   int matched() const;

@@ -17,31 +17,37 @@ int Fail(const std::string& what) {
 }
 }  // namespace
 
-int RunDriverNode(const node::NodeOptions& options, const node::ExchangeGrid& grid,
-                  const std::string& parameter_hash, double steering_ratio,
-                  const OpenLoop& open_loop, const ClosedLoop& closed_loop,
-                  const std::array<double, 19>& initial_state, const DriverSetup& setup,
-                  HumanInput* human) {
-  node::InstallStopHandlers();
-  const bool answers = closed_loop || human != nullptr || setup.answer_states;
+int RunDriver(runtime::Bus* bus, const node::NodeOptions& options, const DriverRun& run) {
+  const node::ExchangeGrid& grid = run.grid;
+  const DriverSetup& setup = run.setup;
+  const double steering_ratio = run.steering_ratio;
+  const std::array<double, 19>& initial_state = run.initial_state;
+  const OpenLoop* open_loop_law = std::get_if<OpenLoop>(&run.law);
+  const ClosedLoop* closed_loop_law = std::get_if<ClosedLoop>(&run.law);
+  HumanInput* human =
+      std::holds_alternative<HumanInput*>(run.law) ? std::get<HumanInput*>(run.law) : nullptr;
+  const bool answers = closed_loop_law != nullptr || human != nullptr || setup.answer_states;
   std::string error;
-  auto bus = node::JoinBus(options, "roadrig driver", &error);
-  if (!bus) return Fail(error);
-  auto control = node::Control::Create(bus.get(), msg::kRoleDriver, parameter_hash, grid.steps,
-                                       grid.exchange_step_ns,
-                                       answers ? msg::kReadsState : msg::kReadsProgress, &error);
-  auto writer = transport::Writer<msg::DriverCommand>::Create(bus.get(), &error, setup.strength);
+  std::unique_ptr<node::Control> control;
+  std::unique_ptr<runtime::Writer<msg::DriverCommand>> writer;
   // Every reader exists before this process reports ready (the plant waits for them).
-  std::unique_ptr<transport::Reader<msg::VehicleState>> states;
+  std::unique_ptr<runtime::Reader<msg::VehicleState>> states;
   std::unique_ptr<node::Pacer> pacer;
-  if (answers) {
-    states = transport::Reader<msg::VehicleState>::Create(bus.get(), &error);
-  } else {
-    pacer = node::Pacer::Create(bus.get(), node::kProducerWindow, &error);
+  std::unique_ptr<node::StatusReporter> status;
+  try {
+    control = node::Control::Create(
+        bus, msg::kRoleDriver, run.parameter_hash, grid.steps, grid.exchange_step_ns,
+        answers ? msg::kReadsState : msg::kReadsProgress, options.realtime);
+    writer = std::make_unique<runtime::Writer<msg::DriverCommand>>(bus, setup.strength);
+    if (answers) {
+      states = std::make_unique<runtime::Reader<msg::VehicleState>>(bus);
+    } else {
+      pacer = node::Pacer::Create(bus, node::kProducerWindow, options.realtime);
+    }
+    status = node::StatusReporter::Create(bus, msg::kRoleDriver, grid.exchange_step_ns);
+  } catch (const runtime::Error& e) {
+    return Fail(e.what());
   }
-  auto status =
-      node::StatusReporter::Create(bus.get(), msg::kRoleDriver, grid.exchange_step_ns, &error);
-  if (!control || !writer || (answers ? !states : !pacer) || !status) return Fail(error);
   const auto failed = [&status](const std::string& what) {
     status->Set(node::kStatusFailed);
     return Fail(what);
@@ -59,16 +65,16 @@ int RunDriverNode(const node::NodeOptions& options, const node::ExchangeGrid& gr
         msg::MakeHeader(options.run_id, k, grid.exchange_step_ns, msg::kRoleDriver));
     last.ownership_strength(setup.strength);
     sent = true;
-    return node::PublishBlocking(writer.get(), last, &error);
+    return node::PublishBlocking(*bus, writer.get(), last, &error);
   };
   if (!answers) {
     std::uint64_t first = 0;
     if (!pacer->FirstStep(options, grid.steps, "driver", &first, &error)) return failed(error);
     for (std::uint64_t k = first; k <= grid.steps; ++k) {
-      if (node::StopRequested()) return failed("stopped");  // every step, not only waiting
+      if (bus->stop_requested()) return failed("stopped");  // every step, not only waiting
       if (!pacer->Allow(k, writer.get(), options.peer_timeout_s, &error)) return failed(error);
       status->BeginStep();
-      const double delta = open_loop(grid.Time(k));
+      const double delta = (*open_loop_law)(grid.Time(k));
       status->Measure(k);
       if (!publish(k, delta)) return failed(error);
       status->Tick();
@@ -77,16 +83,20 @@ int RunDriverNode(const node::NodeOptions& options, const node::ExchangeGrid& gr
   } else {
     // The command of step k for the state of step k - 1 (x_0 for steps 0 and 1).
     const auto command = [&](std::uint64_t k, const std::array<double, 19>& x) {
-      if (closed_loop) return closed_loop(x);
+      if (closed_loop_law != nullptr) return (*closed_loop_law)(x);
       if (human != nullptr) return human->delta_rad();
-      return open_loop(grid.Time(k));
+      return (*open_loop_law)(grid.Time(k));
     };
     const auto poll = [&](std::uint64_t k) {
       if (human == nullptr) return true;
       if (!human->Poll(grid.Time(k), &error)) return false;
       if (human->engaged() && !writer) {
-        writer = transport::Writer<msg::DriverCommand>::Create(bus.get(), &error, setup.strength);
-        if (!writer) return false;
+        try {
+          writer = std::make_unique<runtime::Writer<msg::DriverCommand>>(bus, setup.strength);
+        } catch (const runtime::Error& e) {
+          error = e.what();
+          return false;
+        }
         std::fprintf(stderr, "roadrig driver: taking over at step %llu (strength %u)\n",
                      static_cast<unsigned long long>(k), setup.strength);
       } else if (!human->engaged() && writer) {
@@ -114,20 +124,20 @@ int RunDriverNode(const node::NodeOptions& options, const node::ExchangeGrid& gr
     } else {
       k = 0;  // taken up from the first state heard
     }
-    node::VanishWatch plant_watch(options.realtime ? node::kRealtimeVanishGrace
-                                                   : node::kVanishGrace);
+    node::VanishWatch plant_watch(
+        &bus->clock(), options.realtime ? node::kRealtimeVanishGrace : node::kVanishGrace);
     const auto timeout = std::chrono::duration<double>(options.peer_timeout_s);
     while (k < grid.steps) {
       msg::VehicleState x;
-      const auto start = std::chrono::steady_clock::now();
+      const auto start = bus->clock().Now();
       bool got = false;
       while (!got) {
-        if (node::StopRequested()) return failed("stopped");
+        if (bus->stop_requested()) return failed("stopped");
         got = states->Take(&x, std::chrono::milliseconds(100));
         // No state for 100 ms: the plant may be waiting for our last command, dropped by its
         // reader while another driver still owned the topic (a person handing back). Sent
         // again; a reader that has it counts the copy as a re-send, not a second sample.
-        if (!got && sent && writer && !node::PublishBlocking(writer.get(), last, &error)) {
+        if (!got && sent && writer && !node::PublishBlocking(*bus, writer.get(), last, &error)) {
           return failed(error);
         }
         // The plant's state writer lost liveliness after it was alive.
@@ -135,7 +145,7 @@ int RunDriverNode(const node::NodeOptions& options, const node::ExchangeGrid& gr
           return failed("the plant vanished (its state writer lost liveliness) at step " +
                         std::to_string(k));
         }
-        if (!got && std::chrono::steady_clock::now() - start > timeout) {
+        if (!got && bus->clock().Now() - start > timeout) {
           return failed("no state for step " + std::to_string(k) + " within " +
                         std::to_string(options.peer_timeout_s) + " s");
         }
@@ -192,6 +202,17 @@ int RunDriverNode(const node::NodeOptions& options, const node::ExchangeGrid& gr
     return failed(error);
   }
   return 0;
+}
+
+int RunDriverNode(const node::NodeOptions& options, const DriverRun& run) {
+  node::InstallStopHandlers();
+  std::unique_ptr<runtime::Bus> bus;
+  try {
+    bus = node::JoinBus(options, "roadrig driver");
+  } catch (const runtime::Error& e) {
+    return Fail(e.what());
+  }
+  return RunDriver(bus.get(), options, run);
 }
 
 }  // namespace roadrig::driver_node

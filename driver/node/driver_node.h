@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <variant>
 
 #include "runtime/producer.h"
 
@@ -40,14 +41,26 @@ struct DriverSetup {
   bool answer_states = false;   ///< open loop: answer every state rather than run ahead
 };
 
-/// Runs the driver process with one of the laws (the others empty or null). `initial_state` is
-/// x_0 of the scenario. A human input answers the states; its writer exists only while the
-/// person is engaged (deleting it hands the topic back to the next strongest driver at once).
-/// Exit codes: 0 done, 1 failed.
-int RunDriverNode(const node::NodeOptions& options, const node::ExchangeGrid& grid,
-                  const std::string& parameter_hash, double steering_ratio,
-                  const OpenLoop& open_loop, const ClosedLoop& closed_loop,
-                  const std::array<double, 19>& initial_state, const DriverSetup& setup = {},
-                  HumanInput* human = nullptr);
+/// What steers: an open-loop profile, a closed-loop law, or a person (not owned).
+using SteeringLaw = std::variant<OpenLoop, ClosedLoop, HumanInput*>;
+
+/// What the driver role needs of a scenario.
+struct DriverRun {
+  node::ExchangeGrid grid;
+  std::string parameter_hash;
+  double steering_ratio = 1.0;             ///< i_s: DriverCommand reports i_s * delta
+  std::array<double, 19> initial_state{};  ///< x_0 of the scenario
+  SteeringLaw law;
+  DriverSetup setup;
+};
+
+/// Runs the driver role on `bus`. A closed-loop law and a person answer the plant's states
+/// (command k + 1 on state k); an open-loop profile runs ahead inside the producers' window
+/// unless setup.answer_states. A person's writer exists only while engaged (deleting it hands
+/// the topic back to the next strongest driver at once). Exit codes: 0 done, 1 failed.
+int RunDriver(runtime::Bus* bus, const node::NodeOptions& options, const DriverRun& run);
+
+/// The driver process: joins the Fast DDS bus of `options` and runs the driver role on it.
+int RunDriverNode(const node::NodeOptions& options, const DriverRun& run);
 
 }  // namespace roadrig::driver_node

@@ -22,6 +22,8 @@ namespace roadrig::monitor_node {
 
 namespace {
 
+// The live view and the late-peer hint are for a person watching: wall clock. The protocol's
+// waits are on the bus's clock.
 using Clock = std::chrono::steady_clock;
 
 int Fail(const std::string& what) {
@@ -34,8 +36,7 @@ int Fail(const std::string& what) {
 // The last status heard from each process, by role.
 using Statuses = std::map<std::uint32_t, msg::ProcessStatus>;
 
-void Hear(transport::Reader<msg::ProcessStatus>* reader, const std::string& run_id,
-          Statuses* heard) {
+void Hear(runtime::Reader<msg::ProcessStatus>* reader, const std::string& run_id, Statuses* heard) {
   msg::ProcessStatus s;
   while (reader->TryTake(&s)) {
     if (msg::RunId(s.header()) == run_id) (*heard)[s.header().source_id()] = s;
@@ -338,24 +339,30 @@ std::string LatePeers(const Topic& state, const Topic& road, const Topic& driver
 
 }  // namespace
 
-int RunMonitorNode(const node::NodeOptions& options, const MonitorRun& run) {
-  node::InstallStopHandlers();
+int RunMonitor(runtime::Bus* bus, const node::NodeOptions& options, const MonitorRun& run) {
   std::string error;
-  auto bus = node::JoinBus(options, "roadrig monitor", &error);
-  if (!bus) return Fail(error);
-  auto control = node::Control::Create(
-      bus.get(), msg::kRoleMonitor, run.parameter_hash, run.grid.steps, run.grid.exchange_step_ns,
-      msg::kReadsState | msg::kReadsRoad | msg::kReadsDriver | msg::kReadsMetrics, &error);
-  auto states = transport::Reader<msg::VehicleState>::Create(bus.get(), &error);
-  auto roads = transport::Reader<msg::RoadSample>::Create(bus.get(), &error);
-  auto drivers = transport::Reader<msg::DriverCommand>::Create(bus.get(), &error);
-  auto metrics = transport::Reader<msg::RunMetrics>::Create(bus.get(), &error);
-  auto reports = transport::Reader<msg::PlantReport>::Create(bus.get(), &error);
-  auto statuses = transport::Reader<msg::ProcessStatus>::Create(bus.get(), &error);
-  auto status =
-      node::StatusReporter::Create(bus.get(), msg::kRoleMonitor, run.grid.exchange_step_ns, &error);
-  if (!control || !states || !roads || !drivers || !metrics || !reports || !statuses || !status) {
-    return Fail(error);
+  std::unique_ptr<node::Control> control;
+  std::unique_ptr<runtime::Reader<msg::VehicleState>> states;
+  std::unique_ptr<runtime::Reader<msg::RoadSample>> roads;
+  std::unique_ptr<runtime::Reader<msg::DriverCommand>> drivers;
+  std::unique_ptr<runtime::Reader<msg::RunMetrics>> metrics;
+  std::unique_ptr<runtime::Reader<msg::PlantReport>> reports;
+  std::unique_ptr<runtime::Reader<msg::ProcessStatus>> statuses;
+  std::unique_ptr<node::StatusReporter> status;
+  try {
+    control = node::Control::Create(
+        bus, msg::kRoleMonitor, run.parameter_hash, run.grid.steps, run.grid.exchange_step_ns,
+        msg::kReadsState | msg::kReadsRoad | msg::kReadsDriver | msg::kReadsMetrics,
+        options.realtime);
+    states = std::make_unique<runtime::Reader<msg::VehicleState>>(bus);
+    roads = std::make_unique<runtime::Reader<msg::RoadSample>>(bus);
+    drivers = std::make_unique<runtime::Reader<msg::DriverCommand>>(bus);
+    metrics = std::make_unique<runtime::Reader<msg::RunMetrics>>(bus);
+    reports = std::make_unique<runtime::Reader<msg::PlantReport>>(bus);
+    statuses = std::make_unique<runtime::Reader<msg::ProcessStatus>>(bus);
+    status = node::StatusReporter::Create(bus, msg::kRoleMonitor, run.grid.exchange_step_ns);
+  } catch (const runtime::Error& e) {
+    return Fail(e.what());
   }
   Statuses heard;
   Files files(run.out_dir);
@@ -433,9 +440,15 @@ int RunMonitorNode(const node::NodeOptions& options, const MonitorRun& run) {
   };
   constexpr int kBatch = 256;
   const auto take_inputs = [&]() {
-    while (roads->TakeAll(on_road, kBatch) == kBatch) {
+    const auto road_sample = [&](const msg::RoadSample& r, const runtime::SampleInfo& i) {
+      on_road(r, i.latency, i.writer);
+    };
+    const auto driver_sample = [&](const msg::DriverCommand& d, const runtime::SampleInfo& i) {
+      on_driver(d, i.latency, i.writer);
+    };
+    while (roads->TakeAll(road_sample, kBatch) == kBatch) {
     }
-    while (drivers->TakeAll(on_driver, kBatch) == kBatch) {
+    while (drivers->TakeAll(driver_sample, kBatch) == kBatch) {
     }
     return true;
   };
@@ -468,24 +481,27 @@ int RunMonitorNode(const node::NodeOptions& options, const MonitorRun& run) {
   };
 
   const auto timeout = std::chrono::duration<double>(options.peer_timeout_s);
-  auto last_progress = Clock::now();
-  node::VanishWatch plant_watch(options.realtime ? node::kRealtimeVanishGrace : node::kVanishGrace);
+  auto last_progress = bus->clock().Now();
+  node::VanishWatch plant_watch(&bus->clock(),
+                                options.realtime ? node::kRealtimeVanishGrace : node::kVanishGrace);
   while (!state.Reached(last_step)) {
-    if (node::StopRequested()) return failed("stopped");  // SIGINT/SIGTERM, even while data flows
+    if (bus->stop_requested()) return failed("stopped");  // SIGINT/SIGTERM, even while data flows
     if (!take_inputs()) return failed(error);
-    if (states->TakeAll(on_state) > 0) {
+    if (states->TakeAll([&](const msg::VehicleState& s, const runtime::SampleInfo& i) {
+          on_state(s, i.latency, i.writer);
+        }) > 0) {
       if (write_failed) return failed(error);
-      last_progress = Clock::now();
+      last_progress = bus->clock().Now();
       continue;
     }
     // Nothing there: block on the state topic's WaitSet a little at a time, looking at the rest
     // in between.
     msg::VehicleState s;
-    std::chrono::nanoseconds latency{};
-    if (states->Take(&s, std::chrono::milliseconds(100), &latency)) {
-      on_state(s, latency);
+    runtime::SampleInfo info;
+    if (states->Take(&s, std::chrono::milliseconds(100), &info)) {
+      on_state(s, info.latency);
       if (write_failed) return failed(error);
-      last_progress = Clock::now();
+      last_progress = bus->clock().Now();
       continue;
     }
     std::string control_error;
@@ -499,24 +515,24 @@ int RunMonitorNode(const node::NodeOptions& options, const MonitorRun& run) {
       return failed("the plant vanished (its state writer lost liveliness) after step " +
                     std::to_string(state.newest));
     }
-    if (Clock::now() - last_progress > timeout) {
+    if (bus->clock().Now() - last_progress > timeout) {
       return failed("no state for step " + std::to_string(state.seen ? state.newest + 1 : 0) +
                     " within " + std::to_string(options.peer_timeout_s) + " s");
     }
   }
   // The inputs of the last steps may still be on their way to this reader: wait for them on
   // the WaitSet of the one behind.
-  const auto inputs_deadline = Clock::now() + timeout;
+  const auto inputs_deadline = bus->clock().Now() + timeout;
   while (!(road.Reached(last_step) && driver.Reached(last_step)) &&
-         Clock::now() < inputs_deadline && !node::StopRequested()) {
+         bus->clock().Now() < inputs_deadline && !bus->stop_requested()) {
     if (!take_inputs()) return failed(error);
-    std::chrono::nanoseconds latency{};
+    runtime::SampleInfo info;
     if (!road.Reached(last_step)) {
       msg::RoadSample r;
-      if (roads->Take(&r, std::chrono::milliseconds(100), &latency)) on_road(r, latency);
+      if (roads->Take(&r, std::chrono::milliseconds(100), &info)) on_road(r, info.latency);
     } else if (!driver.Reached(last_step)) {
       msg::DriverCommand d;
-      if (drivers->Take(&d, std::chrono::milliseconds(100), &latency)) on_driver(d, latency);
+      if (drivers->Take(&d, std::chrono::milliseconds(100), &info)) on_driver(d, info.latency);
     }
   }
   if (!take_inputs()) return failed(error);
@@ -526,14 +542,14 @@ int RunMonitorNode(const node::NodeOptions& options, const MonitorRun& run) {
 
   msg::RunMetrics m;
   bool have_metrics = false;
-  const auto metrics_deadline = Clock::now() + timeout;
-  while (!have_metrics && Clock::now() < metrics_deadline) {
+  const auto metrics_deadline = bus->clock().Now() + timeout;
+  while (!have_metrics && bus->clock().Now() < metrics_deadline) {
     have_metrics = metrics->Take(&m, std::chrono::milliseconds(100));
   }
   if (!have_metrics) return failed("the plant's metrics did not arrive");
   msg::PlantReport report;
   bool have_report = false;
-  while (!have_report && Clock::now() < metrics_deadline) {
+  while (!have_report && bus->clock().Now() < metrics_deadline) {
     have_report = reports->Take(&report, std::chrono::milliseconds(100));
   }
   if (!have_report) return failed("the plant's report did not arrive");
@@ -564,9 +580,9 @@ int RunMonitorNode(const node::NodeOptions& options, const MonitorRun& run) {
   // The plant said done before its end; the producers said it after their last sample. A short
   // wait for whatever is still on its way, then the file (what was heard, named by role).
   status->Set(complete ? node::kStatusDone : node::kStatusFailed, state.stream.samples());
-  const auto status_deadline = Clock::now() + std::chrono::seconds(2);
+  const auto status_deadline = bus->clock().Now() + std::chrono::seconds(2);
   Hear(statuses.get(), options.run_id, &heard);
-  while (Clock::now() < status_deadline) {
+  while (bus->clock().Now() < status_deadline) {
     bool all_ended = heard.size() >= 4;
     for (const auto& [role, s] : heard) all_ended = all_ended && s.state() >= node::kStatusDone;
     if (all_ended) break;
@@ -589,6 +605,17 @@ int RunMonitorNode(const node::NodeOptions& options, const MonitorRun& run) {
 
   std::printf("roadrig monitor: %s\n", files.trace_path().c_str());
   return 0;
+}
+
+int RunMonitorNode(const node::NodeOptions& options, const MonitorRun& run) {
+  node::InstallStopHandlers();
+  std::unique_ptr<runtime::Bus> bus;
+  try {
+    bus = node::JoinBus(options, "roadrig monitor");
+  } catch (const runtime::Error& e) {
+    return Fail(e.what());
+  }
+  return RunMonitor(bus.get(), options, run);
 }
 
 }  // namespace roadrig::monitor_node

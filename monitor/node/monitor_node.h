@@ -41,4 +41,7 @@ struct MonitorRun {
 /// Runs the monitor process. Exit codes: 0 done and complete, 1 failed or incomplete.
 int RunMonitorNode(const node::NodeOptions& options, const MonitorRun& run);
 
+/// The monitor role on `bus` (the process's Fast DDS bus, or an in-memory one in a test).
+int RunMonitor(runtime::Bus* bus, const node::NodeOptions& options, const MonitorRun& run);
+
 }  // namespace roadrig::monitor_node

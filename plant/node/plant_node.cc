@@ -93,12 +93,13 @@ class RateLimitedLog {
 // what is there, the input policy covering the rest.
 class TopicSource final : public plant::ExchangeSource {
  public:
-  TopicSource(const plant::Model& model, const node::NodeOptions& options, const PlantRun& run,
-              std::int64_t exchange_step_ns, transport::Writer<msg::VehicleState>* state,
-              transport::Reader<msg::RoadSample>* road,
-              transport::Reader<msg::DriverCommand>* driver,
-              transport::Writer<msg::Progress>* progress, node::StatusReporter* status)
-      : model_(model),
+  TopicSource(runtime::Bus* bus, const plant::Model& model, const node::NodeOptions& options,
+              const PlantRun& run, std::int64_t exchange_step_ns,
+              runtime::Writer<msg::VehicleState>* state, runtime::Reader<msg::RoadSample>* road,
+              runtime::Reader<msg::DriverCommand>* driver, runtime::Writer<msg::Progress>* progress,
+              node::StatusReporter* status)
+      : bus_(bus),
+        model_(model),
         options_(options),
         run_(run),
         step_ns_(exchange_step_ns),
@@ -109,8 +110,10 @@ class TopicSource final : public plant::ExchangeSource {
         status_(status),
         roads_("road", 4096, run.policy),
         drivers_("driver", 4096, run.policy),
-        road_watch_(options.realtime ? node::kRealtimeVanishGrace : node::kVanishGrace),
-        driver_watch_(options.realtime ? node::kRealtimeVanishGrace : node::kVanishGrace) {
+        road_watch_(&bus->clock(),
+                    options.realtime ? node::kRealtimeVanishGrace : node::kVanishGrace),
+        driver_watch_(&bus->clock(),
+                      options.realtime ? node::kRealtimeVanishGrace : node::kVanishGrace) {
     status_->SetExtra([this](msg::ProcessStatus* s) { FillStatus(s); });
     if (options.realtime) progress_every_ = 8;
   }
@@ -118,7 +121,7 @@ class TopicSource final : public plant::ExchangeSource {
   plant::InputSample Sample(long long k, double /*t_k*/,
                             const plant::StateVector& latest) override {
     if (!error_.empty()) return last_;
-    if (node::StopRequested()) {  // checked every step, not only while waiting
+    if (bus_->stop_requested()) {  // checked every step, not only while waiting
       error_ = "stopped";
       return last_;
     }
@@ -127,15 +130,16 @@ class TopicSource final : public plant::ExchangeSource {
     // The integration since the last sample is this process's compute time of a step.
     if (k >= 1) status_->Measure(step);
     // Communicate first: the state of step k - 1 (the closed-loop driver answers it with k).
-    const auto publish_start = std::chrono::steady_clock::now();
+    const auto publish_start = bus_->clock().Now();
     if (k >= 1) PublishState(step - 1, latest);
     if (!error_.empty()) return last_;
-    publish_.Add(std::chrono::steady_clock::now() - publish_start);
+    publish_.Add(bus_->clock().Now() - publish_start);
     status_->Tick();  // after the state (the driver waits for it), before the deadline's sleep
     if (options_.realtime) {
       if (k == 0) {
-        clock_.emplace(std::chrono::steady_clock::now() + std::chrono::nanoseconds(std::llround(
-                                                              run_.realtime.start_delay_s * 1e9)),
+        clock_.emplace(&bus_->clock(),
+                       bus_->clock().Now() + std::chrono::nanoseconds(
+                                                 std::llround(run_.realtime.start_delay_s * 1e9)),
                        step_ns_);
       }
       bool missed = false;
@@ -217,9 +221,9 @@ class TopicSource final : public plant::ExchangeSource {
     e.step(step);
     e.kind(kind);
     e.role(role);
-    e.wall_ns(std::chrono::duration_cast<std::chrono::nanoseconds>(
-                  std::chrono::steady_clock::now().time_since_epoch())
-                  .count());
+    e.wall_ns(
+        std::chrono::duration_cast<std::chrono::nanoseconds>(bus_->clock().Now().time_since_epoch())
+            .count());
     if (kind == msg::kEventHoldBegan) {
       // May come often (a closed-loop driver late now and then): counted, logged at a limited
       // rate, not stored, so that the events that matter keep their places.
@@ -254,7 +258,7 @@ class TopicSource final : public plant::ExchangeSource {
       // A reader that died holds the history until its participant's lease ends; a vanished
       // input peer is found sooner by its liveliness.
       if (PeerVanished(step)) return;
-      if (node::StopRequested() || state_->matched() == 0) {
+      if (bus_->stop_requested() || state_->matched() == 0) {
         error_ = "cannot publish the state of step " + std::to_string(step) +
                  (state_->matched() == 0 ? ": its readers are gone" : "");
         return;
@@ -347,7 +351,7 @@ class TopicSource final : public plant::ExchangeSource {
   // Blocks until road and driver samples of `step` are held or refused, a peer vanished, or the
   // timeout (lockstep).
   bool Await(std::uint64_t step) {
-    auto last_progress = std::chrono::steady_clock::now();
+    auto last_progress = bus_->clock().Now();
     const auto timeout = std::chrono::duration<double>(options_.peer_timeout_s);
     for (;;) {
       // Take only what the step needs: samples beyond it stay in the DDS history, whose bounded
@@ -356,14 +360,14 @@ class TopicSource final : public plant::ExchangeSource {
       const bool have_road = roads_.Decided(step);
       const bool have_driver = drivers_.Decided(step);
       if (have_road && have_driver) return true;
-      if (node::StopRequested()) {
+      if (bus_->stop_requested()) {
         error_ = "stopped";
         return false;
       }
       // A vanished peer ends the run, named: its writer's liveliness (200 ms lease, DDS_NOTES.md)
       // is lost, or its participant is gone.
       if (PeerVanished(step)) return false;
-      if (std::chrono::steady_clock::now() - last_progress > timeout) {
+      if (bus_->clock().Now() - last_progress > timeout) {
         error_ = std::string("no ") + (have_road ? "driver" : "road") + " sample for step " +
                  std::to_string(step) + " within " + std::to_string(options_.peer_timeout_s) + " s";
         return false;
@@ -374,13 +378,13 @@ class TopicSource final : public plant::ExchangeSource {
         msg::RoadSample s;
         if (road_->Take(&s, 100ms)) {
           Admit(s, &roads_, &road_log_);
-          last_progress = std::chrono::steady_clock::now();
+          last_progress = bus_->clock().Now();
         }
       } else {
         msg::DriverCommand s;
         if (driver_->Take(&s, 100ms)) {
           Admit(s, &drivers_, &driver_log_);
-          last_progress = std::chrono::steady_clock::now();
+          last_progress = bus_->clock().Now();
         }
       }
     }
@@ -421,14 +425,15 @@ class TopicSource final : public plant::ExchangeSource {
     }
   }
 
+  runtime::Bus* bus_;
   const plant::Model& model_;
   const node::NodeOptions& options_;
   const PlantRun& run_;
   std::int64_t step_ns_;
-  transport::Writer<msg::VehicleState>* state_;
-  transport::Reader<msg::RoadSample>* road_;
-  transport::Reader<msg::DriverCommand>* driver_;
-  transport::Writer<msg::Progress>* progress_;
+  runtime::Writer<msg::VehicleState>* state_;
+  runtime::Reader<msg::RoadSample>* road_;
+  runtime::Reader<msg::DriverCommand>* driver_;
+  runtime::Writer<msg::Progress>* progress_;
   node::StatusReporter* status_;
   InputGate<msg::RoadSample> roads_;
   InputGate<msg::DriverCommand> drivers_;
@@ -465,35 +470,31 @@ int Fail(const std::string& what) {
 
 }  // namespace
 
-int RunPlantNode(const node::NodeOptions& options, const PlantRun& run) {
-  node::InstallStopHandlers();
+int RunPlant(runtime::Bus* bus, const node::NodeOptions& options, const PlantRun& run) {
   const long long steps = plant::WholeSteps(run.duration_s, run.exchange_step_s);
   const auto step_ns = static_cast<std::int64_t>(std::llround(run.exchange_step_s * 1e9));
   std::string error;
-  std::vector<std::string> warnings;
-  if (options.realtime) {
-    // Before the participant: its threads (receive, events, the liveliness keeper) inherit
-    // SCHED_FIFO, so that the loop never waits on a lock held by a thread that a CPU hog has
-    // preempted (measured: with only the loop thread at SCHED_FIFO 80, 1665 deadline misses in
-    // 60 s under a hog).
-    warnings = ApplySchedulingSettings(run.realtime);
-  }
-  for (const std::string& w : warnings)
-    std::fprintf(stderr, "roadrig plant: warning: %s\n", w.c_str());
-  auto bus = node::JoinBus(options, "roadrig plant", &error);
-  if (!bus) return Fail(error);
-  auto control = node::Control::Create(bus.get(), msg::kRolePlant, run.parameter_hash,
-                                       static_cast<std::uint64_t>(steps), step_ns,
-                                       msg::kReadsRoad | msg::kReadsDriver, &error);
-  auto state = transport::Writer<msg::VehicleState>::Create(bus.get(), &error);
-  auto metrics = transport::Writer<msg::RunMetrics>::Create(bus.get(), &error);
-  auto road = transport::Reader<msg::RoadSample>::Create(bus.get(), &error);
-  auto driver = transport::Reader<msg::DriverCommand>::Create(bus.get(), &error);
-  auto progress = transport::Writer<msg::Progress>::Create(bus.get(), &error);
-  auto report = transport::Writer<msg::PlantReport>::Create(bus.get(), &error);
-  auto status = node::StatusReporter::Create(bus.get(), msg::kRolePlant, step_ns, &error);
-  if (!control || !state || !metrics || !road || !driver || !progress || !report || !status) {
-    return Fail(error);
+  std::unique_ptr<node::Control> control;
+  std::unique_ptr<runtime::Writer<msg::VehicleState>> state;
+  std::unique_ptr<runtime::Writer<msg::RunMetrics>> metrics;
+  std::unique_ptr<runtime::Reader<msg::RoadSample>> road;
+  std::unique_ptr<runtime::Reader<msg::DriverCommand>> driver;
+  std::unique_ptr<runtime::Writer<msg::Progress>> progress;
+  std::unique_ptr<runtime::Writer<msg::PlantReport>> report;
+  std::unique_ptr<node::StatusReporter> status;
+  try {
+    control = node::Control::Create(bus, msg::kRolePlant, run.parameter_hash,
+                                    static_cast<std::uint64_t>(steps), step_ns,
+                                    msg::kReadsRoad | msg::kReadsDriver, options.realtime);
+    state = std::make_unique<runtime::Writer<msg::VehicleState>>(bus);
+    metrics = std::make_unique<runtime::Writer<msg::RunMetrics>>(bus);
+    road = std::make_unique<runtime::Reader<msg::RoadSample>>(bus);
+    driver = std::make_unique<runtime::Reader<msg::DriverCommand>>(bus);
+    progress = std::make_unique<runtime::Writer<msg::Progress>>(bus);
+    report = std::make_unique<runtime::Writer<msg::PlantReport>>(bus);
+    status = node::StatusReporter::Create(bus, msg::kRolePlant, step_ns);
+  } catch (const runtime::Error& e) {
+    return Fail(e.what());
   }
   if (options.realtime) {
     // After every entity (and the shared-memory segments) exists: a small RLIMIT_MEMLOCK then
@@ -534,8 +535,8 @@ int RunPlantNode(const node::NodeOptions& options, const PlantRun& run) {
   control->Announce(node::kStart);
   status->Set(node::kStatusRunning);
 
-  const auto loop_start = std::chrono::steady_clock::now();
-  TopicSource source(*run.model, options, run, step_ns, state.get(), road.get(), driver.get(),
+  const auto loop_start = bus->clock().Now();
+  TopicSource source(bus, *run.model, options, run, step_ns, state.get(), road.get(), driver.get(),
                      progress.get(), status.get());
   const plant::SimulationResult result = plant::SimulateSampled(
       *run.model, source, run.duration_s, run.exchange_step_s, run.integration);
@@ -564,8 +565,7 @@ int RunPlantNode(const node::NodeOptions& options, const PlantRun& run) {
   control->Announce(node::kEnd);
   // Let the peers hear the end before the participant goes.
   control->Pump(200ms, &error);
-  const double loop_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - loop_start).count();
+  const double loop_s = std::chrono::duration<double>(bus->clock().Now() - loop_start).count();
   if (options.realtime) {
     std::printf(
         "roadrig plant: run %s done, %lld exchange steps in real time, %.3f s; deadline misses "
@@ -581,6 +581,26 @@ int RunPlantNode(const node::NodeOptions& options, const PlantRun& run) {
         options.run_id.c_str(), steps, loop_s, static_cast<double>(steps) / loop_s);
   }
   return 0;
+}
+
+int RunPlantNode(const node::NodeOptions& options, const PlantRun& run) {
+  node::InstallStopHandlers();
+  if (options.realtime) {
+    // Before the participant: its threads (receive, events, the liveliness keeper) inherit
+    // SCHED_FIFO, so that the loop never waits on a lock held by a thread that a CPU hog has
+    // preempted (measured: with only the loop thread at SCHED_FIFO 80, 1665 deadline misses in
+    // 60 s under a hog).
+    for (const std::string& w : ApplySchedulingSettings(run.realtime)) {
+      std::fprintf(stderr, "roadrig plant: warning: %s\n", w.c_str());
+    }
+  }
+  std::unique_ptr<runtime::Bus> bus;
+  try {
+    bus = node::JoinBus(options, "roadrig plant");
+  } catch (const runtime::Error& e) {
+    return Fail(e.what());
+  }
+  return RunPlant(bus.get(), options, run);
 }
 
 }  // namespace roadrig::plant_node

@@ -34,4 +34,8 @@ struct PlantRun {
 /// input policy stopped the run, a step waited beyond the peer timeout, the integrator failed).
 int RunPlantNode(const node::NodeOptions& options, const PlantRun& run);
 
+/// The plant role on `bus` (the process's Fast DDS bus, or an in-memory one in a test); the
+/// process's own settings (scheduling, signal handlers) are RunPlantNode's.
+int RunPlant(runtime::Bus* bus, const node::NodeOptions& options, const PlantRun& run);
+
 }  // namespace roadrig::plant_node

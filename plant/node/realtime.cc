@@ -52,16 +52,9 @@ std::vector<std::string> ApplySchedulingSettings(const RealtimeSettings& s) {
 
 std::chrono::nanoseconds DeadlineClock::SleepUntil(std::uint64_t k, bool* missed) const {
   const auto deadline = Deadline(k);
-  *missed = std::chrono::steady_clock::now() > deadline;
-  if (!*missed) {
-    const auto ns =
-        std::chrono::duration_cast<std::chrono::nanoseconds>(deadline.time_since_epoch()).count();
-    timespec ts{static_cast<time_t>(ns / 1000000000), static_cast<long>(ns % 1000000000)};
-    // EINTR (a stop signal): sleep on, the caller checks the stop flag after every step.
-    while (::clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR) {
-    }
-  }
-  return std::chrono::steady_clock::now() - deadline;
+  *missed = clock_->Now() > deadline;
+  if (!*missed) clock_->SleepUntil(deadline);
+  return clock_->Now() - deadline;
 }
 
 }  // namespace roadrig::plant_node

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "runtime/clock.h"
+
 namespace roadrig::plant_node {
 
 /// The process settings of scenario key `realtime`.
@@ -25,22 +27,24 @@ std::vector<std::string> ApplySchedulingSettings(const RealtimeSettings& setting
 /// Locks the process's memory when `settings` asks; a warning when it cannot.
 std::vector<std::string> LockMemory(const RealtimeSettings& settings);
 
-/// Step deadlines on CLOCK_MONOTONIC (std::chrono::steady_clock on Linux).
+/// Step deadlines on a runtime::Clock (CLOCK_MONOTONIC in a process, simulated in a test).
 class DeadlineClock {
  public:
-  DeadlineClock(std::chrono::steady_clock::time_point start, std::int64_t step_ns)
-      : start_(start), step_ns_(step_ns) {}
+  DeadlineClock(runtime::Clock* clock, runtime::TimePoint start, std::int64_t step_ns)
+      : clock_(clock), start_(start), step_ns_(step_ns) {}
   /// Step k's absolute deadline.
-  std::chrono::steady_clock::time_point Deadline(std::uint64_t k) const {
+  runtime::TimePoint Deadline(std::uint64_t k) const {
     return start_ + std::chrono::nanoseconds(static_cast<std::int64_t>(k) * step_ns_);
   }
-  /// Sleeps (clock_nanosleep, TIMER_ABSTIME) until step k's deadline, unless it has passed.
+  /// Sleeps (on the wall clock: clock_nanosleep, TIMER_ABSTIME) until step k's deadline, unless
+  /// it has passed.
   /// Returns the lateness: how long after the deadline this thread runs again (>= 0), and sets
   /// `missed` when the deadline had passed before the call (the previous step's work overran).
   std::chrono::nanoseconds SleepUntil(std::uint64_t k, bool* missed) const;
 
  private:
-  std::chrono::steady_clock::time_point start_;
+  runtime::Clock* clock_;
+  runtime::TimePoint start_;
   std::int64_t step_ns_;
 };
 

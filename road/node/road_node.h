@@ -10,9 +10,16 @@
 
 namespace roadrig::road_node {
 
-/// Runs the road process with `profile` (the road at time t). Exit codes: 0 done, 1 failed.
+/// The road at time t.
+using RoadProfile = std::function<road::WheelRoad(double t_s)>;
+
+/// Runs the road role on `bus` (a process's Fast DDS bus, or an in-memory one in a test) with
+/// `profile`. Exit codes: 0 done, 1 failed.
+int RunRoad(runtime::Bus* bus, const node::NodeOptions& options, const node::ExchangeGrid& grid,
+            const std::string& parameter_hash, const RoadProfile& profile);
+
+/// The road process: joins the Fast DDS bus of `options` and runs the road role on it.
 int RunRoadNode(const node::NodeOptions& options, const node::ExchangeGrid& grid,
-                const std::string& parameter_hash,
-                const std::function<road::WheelRoad(double t_s)>& profile);
+                const std::string& parameter_hash, const RoadProfile& profile);
 
 }  // namespace roadrig::road_node

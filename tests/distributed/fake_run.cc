@@ -17,7 +17,7 @@
 namespace {
 
 template <class T>
-bool Publish(roadrig::transport::Writer<T>* w, const T& sample) {
+bool Publish(roadrig::runtime::Writer<T>* w, const T& sample) {
   for (int tries = 0; tries < 100; ++tries) {  // each try blocks at most 100 ms (QoS)
     if (w->Write(sample)) return true;
   }
@@ -42,18 +42,25 @@ int main(int argc, char** argv) {
   const auto steps = static_cast<std::uint64_t>(s.exchange_steps());
   const std::int64_t step_ns = std::llround(s.exchange_step_s * 1e9);
   std::string error;
-  auto bus = node::JoinBus(options, "fake run", &error);
-  if (!bus) return std::fprintf(stderr, "fake_run: %s\n", error.c_str()), 1;
-  auto control = node::Control::Create(bus.get(), msg::kRolePlant,
-                                       scenario::Sha256Hex(scenario::CanonicalJson(s.resolved)),
-                                       steps, step_ns, 0, &error);
-  auto state = transport::Writer<msg::VehicleState>::Create(bus.get(), &error);
-  auto road = transport::Writer<msg::RoadSample>::Create(bus.get(), &error);
-  auto driver = transport::Writer<msg::DriverCommand>::Create(bus.get(), &error);
-  auto metrics = transport::Writer<msg::RunMetrics>::Create(bus.get(), &error);
-  auto report = transport::Writer<msg::PlantReport>::Create(bus.get(), &error);
-  if (!control || !state || !road || !driver || !metrics || !report) {
-    return std::fprintf(stderr, "fake_run: %s\n", error.c_str()), 1;
+  std::unique_ptr<runtime::Bus> bus;
+  std::unique_ptr<node::Control> control;
+  std::unique_ptr<runtime::Writer<msg::VehicleState>> state;
+  std::unique_ptr<runtime::Writer<msg::RoadSample>> road;
+  std::unique_ptr<runtime::Writer<msg::DriverCommand>> driver;
+  std::unique_ptr<runtime::Writer<msg::RunMetrics>> metrics;
+  std::unique_ptr<runtime::Writer<msg::PlantReport>> report;
+  try {
+    bus = node::JoinBus(options, "fake run");
+    control = node::Control::Create(bus.get(), msg::kRolePlant,
+                                    scenario::Sha256Hex(scenario::CanonicalJson(s.resolved)), steps,
+                                    step_ns, 0, false);
+    state = std::make_unique<runtime::Writer<msg::VehicleState>>(bus.get());
+    road = std::make_unique<runtime::Writer<msg::RoadSample>>(bus.get());
+    driver = std::make_unique<runtime::Writer<msg::DriverCommand>>(bus.get());
+    metrics = std::make_unique<runtime::Writer<msg::RunMetrics>>(bus.get());
+    report = std::make_unique<runtime::Writer<msg::PlantReport>>(bus.get());
+  } catch (const runtime::Error& e) {
+    return std::fprintf(stderr, "fake_run: %s\n", e.what()), 1;
   }
   control->Announce(node::kReady);
   if (!control->WaitFor({msg::kRoleMonitor}, node::kReady, 20s, &error) ||

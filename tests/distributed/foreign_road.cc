@@ -29,11 +29,15 @@ using namespace roadrig;
 // The second writer of "mix": the samples whose step or run id is wrong.
 int Rogue(const node::NodeOptions& options, const node::ExchangeGrid& grid) {
   std::string error;
-  auto bus = node::JoinBus(options, "roadrig rogue road", &error);
-  auto writer = bus ? transport::Writer<msg::RoadSample>::Create(bus.get(), &error) : nullptr;
-  auto pacer = bus ? node::Pacer::Create(bus.get(), 0, &error) : nullptr;
-  if (!writer || !pacer) {
-    std::fprintf(stderr, "rogue: %s\n", error.c_str());
+  std::unique_ptr<runtime::Bus> bus;
+  std::unique_ptr<runtime::Writer<msg::RoadSample>> writer;
+  std::unique_ptr<node::Pacer> pacer;
+  try {
+    bus = node::JoinBus(options, "roadrig rogue road");
+    writer = std::make_unique<runtime::Writer<msg::RoadSample>>(bus.get());
+    pacer = node::Pacer::Create(bus.get(), 0, false);
+  } catch (const runtime::Error& e) {
+    std::fprintf(stderr, "rogue: %s\n", e.what());
     return 1;
   }
   writer->WaitForReaders(2, std::chrono::seconds(30));  // the plant and the monitor

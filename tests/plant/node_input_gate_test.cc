@@ -135,12 +135,13 @@ TEST(InputGate, PastFutureForeignAndResentSamples) {
 }
 
 TEST(DeadlineClock, DeadlinesAreAbsoluteAndAPassedOneIsMissed) {
+  runtime::WallClock wall;
   const auto start = std::chrono::steady_clock::now();
-  const DeadlineClock clock(start, 1000000);
+  const DeadlineClock clock(&wall, start, 1000000);
   EXPECT_EQ(clock.Deadline(2500) - start, std::chrono::microseconds(2500000));
   bool missed = false;
   // A deadline before now: missed, no sleep, the lateness at least the time since it.
-  const DeadlineClock past(start - std::chrono::seconds(1), 1000000);
+  const DeadlineClock past(&wall, start - std::chrono::seconds(1), 1000000);
   EXPECT_GE(past.SleepUntil(0, &missed), std::chrono::seconds(1));
   EXPECT_TRUE(missed);
   // One ahead: slept to, not missed, and never woken before it.

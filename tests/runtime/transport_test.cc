@@ -15,6 +15,7 @@
 #include <set>
 #include <thread>
 
+#include "runtime/dds_bus.h"
 #include "runtime/header.h"
 #include "runtime/node_common.h"
 #include "tests/plant/test_support.h"
@@ -155,16 +156,12 @@ TEST(Control, CountsTheReadersOfATopicPerProcessNotPerRole) {
   // The plant and two drivers (a scripted one and a person who may take over), both reading the
   // state topic: the plant must wait for two state readers, not one.
   std::string error;
-  auto p = Bus::Create(Options("c"), &error);
-  auto d1 = Bus::Create(Options("c"), &error);
-  auto d2 = Bus::Create(Options("c"), &error);
-  ASSERT_TRUE(p && d1 && d2) << error;
-  auto plant = node::Control::Create(p.get(), msg::kRolePlant, "h", 10, 1000000, 0, &error);
-  auto a =
-      node::Control::Create(d1.get(), msg::kRoleDriver, "h", 10, 1000000, msg::kReadsState, &error);
-  auto b =
-      node::Control::Create(d2.get(), msg::kRoleDriver, "h", 10, 1000000, msg::kReadsState, &error);
-  ASSERT_TRUE(plant && a && b) << error;
+  runtime::DdsBus p(Options("c"));
+  runtime::DdsBus d1(Options("c"));
+  runtime::DdsBus d2(Options("c"));
+  auto plant = node::Control::Create(&p, msg::kRolePlant, "h", 10, 1000000, 0, false);
+  auto a = node::Control::Create(&d1, msg::kRoleDriver, "h", 10, 1000000, msg::kReadsState, false);
+  auto b = node::Control::Create(&d2, msg::kRoleDriver, "h", 10, 1000000, msg::kReadsState, false);
   a->Announce(node::kReady);
   b->Announce(node::kReady);
   const auto deadline = std::chrono::steady_clock::now() + 10s;

@@ -1,0 +1,198 @@
+#pragma once
+// The bus seam of the runtime: what a role's node does with its topics (write a sample, take
+// samples, wait for readers, flush, watch a peer's liveliness) as interfaces, implemented over
+// Fast DDS for processes (runtime/dds_bus.h) and in memory on a simulated clock for tests
+// (runtime/memory_bus.h). The QoS each topic has (deploy/qos) is the contract both keep:
+//   road, state       reliable, KEEP_ALL 1024 (a full reader blocks the writer; in real time
+//                     KEEP_LAST 1024, never blocking), writer liveliness MANUAL_BY_TOPIC
+//   driver            the same, with exclusive ownership (the strongest alive writer steers)
+//   progress          reliable, transient local, KEEP_LAST 1, writer liveliness
+//   control, metrics, plant report, status
+//                     reliable, transient local, KEEP_LAST 1 per writer (a reader keeps 32)
+// Errors of construction are exceptions (runtime::Error); calls on the step path return a
+// status and never throw (but for ProcessKilled, which only a simulated kill raises).
+
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "idl/roadrig.h"
+#include "runtime/clock.h"
+
+namespace roadrig::runtime {
+
+/// A failure to set up the bus or an endpoint; the message names what failed.
+class Error : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Thrown out of every bus call of a process that a test killed (runtime/memory_bus.h), so that
+/// its role stops where it is, as a SIGKILLed process would. Not a std::exception: no handler of
+/// errors catches it.
+struct ProcessKilled {};
+
+/// The topics of a run.
+enum class TopicId : int {
+  kRoad,
+  kDriver,
+  kState,
+  kProgress,
+  kControl,
+  kMetrics,
+  kPlantReport,
+  kStatus,
+};
+inline constexpr int kTopicCount = 8;
+
+/// The topic of a message type.
+template <class T>
+struct TopicOf;
+template <>
+struct TopicOf<msg::RoadSample> {
+  static constexpr TopicId kId = TopicId::kRoad;
+};
+template <>
+struct TopicOf<msg::DriverCommand> {
+  static constexpr TopicId kId = TopicId::kDriver;
+};
+template <>
+struct TopicOf<msg::VehicleState> {
+  static constexpr TopicId kId = TopicId::kState;
+};
+template <>
+struct TopicOf<msg::Progress> {
+  static constexpr TopicId kId = TopicId::kProgress;
+};
+template <>
+struct TopicOf<msg::RunControl> {
+  static constexpr TopicId kId = TopicId::kControl;
+};
+template <>
+struct TopicOf<msg::RunMetrics> {
+  static constexpr TopicId kId = TopicId::kMetrics;
+};
+template <>
+struct TopicOf<msg::PlantReport> {
+  static constexpr TopicId kId = TopicId::kPlantReport;
+};
+template <>
+struct TopicOf<msg::ProcessStatus> {
+  static constexpr TopicId kId = TopicId::kStatus;
+};
+
+/// The name of a topic under the prefix: "road", "driver", "state", ...
+const char* TopicName(TopicId topic);
+
+/// What a reader learns of a sample besides its data.
+struct SampleInfo {
+  /// Publish to receive (the writer's and this reader's host clocks: across machines only as
+  /// good as their synchronization).
+  std::chrono::nanoseconds latency{0};
+  /// A hash of the sample's writer: equal for the samples of one writer.
+  std::uint64_t writer = 0;
+};
+
+/// A writer of one topic, its samples passed untyped (Writer<T> types them).
+class UntypedWriter {
+ public:
+  virtual ~UntypedWriter() = default;
+  /// Publishes; a full reader of a KEEP_ALL topic blocks the call up to 100 ms (back-pressure),
+  /// then false.
+  virtual bool Write(const void* sample) = 0;
+  /// Readers matched now.
+  virtual int matched() const = 0;
+  /// Blocks until at least `count` readers are matched, or `timeout`.
+  virtual bool WaitForReaders(int count, std::chrono::nanoseconds timeout) = 0;
+  /// Blocks until every matched reader acknowledged what was written, or `timeout`.
+  virtual bool Flush(std::chrono::nanoseconds timeout) = 0;
+};
+
+/// A reader of one topic, its samples passed untyped (Reader<T> types them).
+class UntypedReader {
+ public:
+  using Each = void (*)(const void* sample, const SampleInfo& info, void* context);
+  virtual ~UntypedReader() = default;
+  /// Takes the next sample; blocks up to `timeout` (zero: never) until one is there or Wake().
+  virtual bool Take(void* sample, std::chrono::nanoseconds timeout, SampleInfo* info) = 0;
+  /// Hands every sample there (at most `max`) to `each`; never blocks. The number taken.
+  virtual int TakeAll(Each each, void* context, int max) = 0;
+  /// Wakes a Take blocked on this reader.
+  virtual void Wake() = 0;
+  virtual int matched() const = 0;
+  /// Writers alive now (liveliness) and matched.
+  virtual int alive_writers() const = 0;
+};
+
+/// How a writer takes part in its topic.
+struct WriterOptions {
+  /// For the topic of exclusive ownership (the driver's): this writer's strength.
+  std::uint32_t ownership_strength = 0;
+};
+
+/// One process's view of the bus of its run: endpoints in the run's partition, the process's
+/// clock and its stop request.
+class Bus {
+ public:
+  virtual ~Bus() = default;
+  /// Throws Error when the endpoint cannot be made.
+  virtual std::unique_ptr<UntypedWriter> CreateWriter(TopicId topic,
+                                                      const WriterOptions& options) = 0;
+  virtual std::unique_ptr<UntypedReader> CreateReader(TopicId topic) = 0;
+  /// The clock every loop of this process reads and sleeps on.
+  virtual Clock& clock() = 0;
+  virtual const std::string& run_id() const = 0;
+  /// Whether this process was asked to stop (SIGINT/SIGTERM, or a test's stop).
+  virtual bool stop_requested() const = 0;
+};
+
+/// A typed writer of T on its topic.
+template <class T>
+class Writer {
+ public:
+  explicit Writer(Bus* bus, std::uint32_t ownership_strength = 0)
+      : impl_(bus->CreateWriter(TopicOf<T>::kId, WriterOptions{ownership_strength})) {}
+  bool Write(const T& sample) { return impl_->Write(&sample); }
+  int matched() const { return impl_->matched(); }
+  bool WaitForReaders(int count, std::chrono::nanoseconds timeout) {
+    return impl_->WaitForReaders(count, timeout);
+  }
+  bool Flush(std::chrono::nanoseconds timeout) { return impl_->Flush(timeout); }
+
+ private:
+  std::unique_ptr<UntypedWriter> impl_;
+};
+
+/// A typed reader of T on its topic.
+template <class T>
+class Reader {
+ public:
+  explicit Reader(Bus* bus) : impl_(bus->CreateReader(TopicOf<T>::kId)) {}
+  /// Never blocks.
+  bool TryTake(T* sample, SampleInfo* info = nullptr) {
+    return impl_->Take(sample, std::chrono::nanoseconds::zero(), info);
+  }
+  /// Blocks up to `timeout` for a sample (or a Wake); true with one.
+  bool Take(T* sample, std::chrono::nanoseconds timeout, SampleInfo* info = nullptr) {
+    return impl_->Take(sample, timeout, info);
+  }
+  /// Every sample there (at most `max`) to `each(const T&, const SampleInfo&)`; never blocks.
+  template <class Each>
+  int TakeAll(Each each, int max = 256) {
+    return impl_->TakeAll(
+        [](const void* s, const SampleInfo& info, void* context) {
+          (*static_cast<Each*>(context))(*static_cast<const T*>(s), info);
+        },
+        &each, max);
+  }
+  void Wake() { impl_->Wake(); }
+  int matched() const { return impl_->matched(); }
+  int alive_writers() const { return impl_->alive_writers(); }
+
+ private:
+  std::unique_ptr<UntypedReader> impl_;
+};
+
+}  // namespace roadrig::runtime

@@ -1,0 +1,30 @@
+#pragma once
+// The bus of a process over Fast DDS (runtime/transport.h): one participant from the project's
+// QoS file, the run id as its partition, the wall clock, and the stop flag of SIGINT/SIGTERM.
+
+#include <memory>
+#include <string>
+
+#include "runtime/bus.h"
+#include "runtime/transport.h"
+
+namespace roadrig::runtime {
+
+class DdsBus final : public Bus {
+ public:
+  /// Joins the domain; throws Error naming what failed.
+  explicit DdsBus(const transport::BusOptions& options);
+  ~DdsBus() override;
+  std::unique_ptr<UntypedWriter> CreateWriter(TopicId topic, const WriterOptions& options) override;
+  std::unique_ptr<UntypedReader> CreateReader(TopicId topic) override;
+  Clock& clock() override { return clock_; }
+  const std::string& run_id() const override { return participant_->options().run_id; }
+  bool stop_requested() const override;
+  transport::Bus& participant() { return *participant_; }
+
+ private:
+  std::unique_ptr<transport::Bus> participant_;
+  WallClock clock_;
+};
+
+}  // namespace roadrig::runtime
