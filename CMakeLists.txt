@@ -33,6 +33,7 @@ find_package(spdlog REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(SUNDIALS 6.4 REQUIRED)
 find_package(OpenSSL REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 
 # Source tree root on the include path: includes read "plant/core/model.h".
 set(ROADRIG_SOURCE_ROOT ${CMAKE_CURRENT_SOURCE_DIR})

@@ -15,3 +15,8 @@ foreach(file local lab)
                    "import sys, xml.etree.ElementTree as E; E.parse(sys.argv[1])"
                    ${ROADRIG_SOURCE_ROOT}/deploy/qos/${file}.xml)
 endforeach()
+# The four roles in one process over the in-memory bus, on the simulated clock.
+roadrig_test(runtime_memory_run_test memory_run_test.cc)
+target_link_libraries(runtime_memory_run_test PRIVATE roadrig_roles nlohmann_json::nlohmann_json)
+target_compile_definitions(runtime_memory_run_test PRIVATE ROADRIG_BIN="$<TARGET_FILE:roadrig>")
+add_dependencies(runtime_memory_run_test roadrig)

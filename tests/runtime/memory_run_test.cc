@@ -1,0 +1,266 @@
+// The four roles in one process over the in-memory bus, on the simulated clock
+// (runtime/memory_bus.h): the same role code the processes run (cli/roles.h), so that the
+// protocol's cases (barrier, lockstep, real-time pacing, the input policy, late and bad samples,
+// a peer that dies, another scenario) are deterministic tests that no load can starve. The
+// simulated clock only moves when every role waits, so every time asserted here is exact.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+#include "cli/roles.h"
+#include "runtime/memory_bus.h"
+
+namespace roadrig::runtime {
+namespace {
+
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+
+std::string Source(const std::string& relative) {
+  return std::string(ROADRIG_SOURCE_DIR) + "/" + relative;
+}
+
+std::string Slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+nlohmann::json Json(const std::string& path) { return nlohmann::json::parse(Slurp(path)); }
+
+// A fresh folder under the test's working directory.
+std::string Dir(const std::string& name) {
+  const std::string dir = (fs::current_path() / "memory_run" / name).string();
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+// `roadrig run SCENARIO --out DIR`: the in-process face of the plant.
+std::string RunInProcess(const std::string& scenario, const std::string& name) {
+  const std::string dir = Dir(name + "_run");
+  const std::string command =
+      std::string(ROADRIG_BIN) + " run " + scenario + " --quiet --out " + dir + " > /dev/null";
+  EXPECT_EQ(std::system(command.c_str()), 0) << command;
+  return dir;
+}
+
+// What a test changes in the four roles.
+struct Faults {
+  std::function<road::WheelRoad(double t, const road::WheelRoad& w)> road;  // a faulty road
+  double stall_road_at_s = -1.0;          // the road stalls before its sample of this time ...
+  std::chrono::nanoseconds stall_for{0};  // ... for this long (simulated)
+  bool no_driver = false;
+  std::string road_hash;  // a road of another scenario
+};
+
+struct MemoryRun {
+  std::map<std::string, int> codes;
+  std::string dir;
+  double sim_seconds = 0.0;  // simulated time the run took
+};
+
+// The four roles of `scenario` on one simulated bus; `during` runs as one more actor (it may
+// watch the states and kill or stop a role).
+MemoryRun RunInMemory(const std::string& scenario, const std::string& name, bool realtime,
+                      const Faults& faults = {},
+                      const std::function<void(SimWorld*, Bus*)>& during = {}) {
+  MemoryRun result;
+  result.dir = Dir(name + "_memory");
+  node::NodeOptions options;
+  options.run_id = "mem";
+  options.realtime = realtime;
+  const cli::RoleScenario l = cli::LoadRoleScenario(scenario, {}, &options);
+  const cli::PlantSetup plant = cli::PlantSetupOf(l);
+  road_node::RoadProfile road = cli::RoadProfileOf(l);
+  if (faults.road) road = [road, f = faults.road](double t) { return f(t, road(t)); };
+  const driver_node::DriverRun driver = cli::DriverRunOf(l, {});
+  monitor_node::MonitorRun monitor = cli::MonitorRunOf(l, result.dir);
+  monitor.quiet = true;
+
+  SimWorld world;
+  if (faults.stall_road_at_s >= 0.0) {
+    road = [road, &world, &faults](double t) {
+      if (t == faults.stall_road_at_s) world.SleepUntil(world.Now() + faults.stall_for);
+      return road(t);
+    };
+  }
+  const TimePoint start = world.Now();
+  auto plant_bus = world.Join("plant", "mem", realtime);
+  auto road_bus = world.Join("road", "mem", realtime);
+  auto driver_bus = world.Join("driver", "mem", realtime);
+  auto monitor_bus = world.Join("monitor", "mem", realtime);
+  auto watcher_bus = world.Join("watcher", "mem", realtime);
+  world.Spawn("monitor",
+              [&] { return monitor_node::RunMonitor(monitor_bus.get(), options, monitor); });
+  world.Spawn("plant", [&] { return plant_node::RunPlant(plant_bus.get(), options, plant.run); });
+  world.Spawn("road", [&] {
+    return road_node::RunRoad(road_bus.get(), options, l.grid,
+                              faults.road_hash.empty() ? l.hash : faults.road_hash, road);
+  });
+  if (!faults.no_driver) {
+    world.Spawn("driver",
+                [&] { return driver_node::RunDriver(driver_bus.get(), options, driver); });
+  }
+  if (during) {
+    world.Spawn("watcher", [&] {
+      during(&world, watcher_bus.get());
+      return 0;
+    });
+  }
+  result.codes = world.JoinAll();
+  result.sim_seconds = std::chrono::duration<double>(world.Now() - start).count();
+  return result;
+}
+
+// Blocks (an actor) until the state of `step` is published.
+void AwaitState(Bus* bus, std::uint64_t step) {
+  Reader<msg::VehicleState> states(bus);
+  msg::VehicleState s;
+  for (;;) {
+    if (states.Take(&s, 1s) && s.header().step() >= step) return;
+  }
+}
+
+void ExpectSameRecording(const std::string& run_dir, const std::string& memory_dir) {
+  EXPECT_EQ(Slurp(run_dir + "/trace.csv"), Slurp(memory_dir + "/trace.csv"));
+  EXPECT_EQ(Slurp(run_dir + "/inputs.csv"), Slurp(memory_dir + "/inputs.csv"));
+  nlohmann::json a = Json(run_dir + "/summary.json");
+  nlohmann::json b = Json(memory_dir + "/summary.json");
+  EXPECT_TRUE(b["recording"]["complete"].get<bool>());
+  EXPECT_TRUE(b["recording"]["input_topics_complete"].get<bool>());
+  for (nlohmann::json* j : {&a, &b}) {
+    j->erase("recording");
+    j->erase("plant");
+  }
+  EXPECT_EQ(a, b);
+}
+
+TEST(MemoryRun, StepSteerInLockstepEqualsTheInProcessRunAndTakesNoSimulatedTime) {
+  const std::string scenario = Source("scenarios/paper/step.yaml");
+  const MemoryRun m = RunInMemory(scenario, "step", false);
+  for (const auto& [role, code] : m.codes) EXPECT_EQ(code, 0) << role;
+  ExpectSameRecording(RunInProcess(scenario, "step"), m.dir);
+  // Nothing waited for a timeout: in lockstep a healthy run takes no simulated time.
+  EXPECT_LT(m.sim_seconds, 0.1);
+}
+
+TEST(MemoryRun, ClosedLoopLaneChangeEqualsTheInProcessRun) {
+  const std::string scenario = Source("scenarios/dlc_closed_loop_60kph.yaml");
+  const MemoryRun m = RunInMemory(scenario, "closed_loop", false);
+  for (const auto& [role, code] : m.codes) EXPECT_EQ(code, 0) << role;
+  ExpectSameRecording(RunInProcess(scenario, "closed_loop"), m.dir);
+}
+
+TEST(MemoryRun, RealTimeRunsOnItsDeadlinesAndEqualsTheInProcessRun) {
+  const std::string scenario = Source("scenarios/paper/pit.yaml");
+  const MemoryRun m = RunInMemory(scenario, "pit_rt", true);
+  for (const auto& [role, code] : m.codes) EXPECT_EQ(code, 0) << role;
+  ExpectSameRecording(RunInProcess(scenario, "pit_rt"), m.dir);
+  const nlohmann::json plant = Json(m.dir + "/summary.json")["plant"];
+  EXPECT_EQ(plant["clock"], "realtime");
+  EXPECT_EQ(plant["deadline_misses"], 0);
+  EXPECT_EQ(plant["inputs"]["road"]["late"], 0);
+  // 5 s of simulated time paced at its deadlines, after the start delay of 0.5 s.
+  EXPECT_GE(m.sim_seconds, 5.5);
+  EXPECT_LT(m.sim_seconds, 7.0);
+}
+
+TEST(MemoryRun, AMissingDriverEndsTheBarrierAtItsTimeoutNamingIt) {
+  Faults f;
+  f.no_driver = true;
+  const MemoryRun m = RunInMemory(Source("scenarios/paper/step.yaml"), "no_driver", false, f);
+  EXPECT_EQ(m.codes.at("plant"), 1);
+  EXPECT_EQ(m.codes.at("road"), 1);
+  EXPECT_EQ(m.codes.at("monitor"), 1);
+  // The barrier's 30 s, to the simulated millisecond, whatever the machine does meanwhile.
+  EXPECT_GE(m.sim_seconds, 30.0);
+  EXPECT_LT(m.sim_seconds, 31.0);
+}
+
+TEST(MemoryRun, ARoadOfAnotherScenarioIsRefusedAtTheBarrier) {
+  Faults f;
+  f.road_hash = std::string(64, 'a');
+  const MemoryRun m = RunInMemory(Source("scenarios/paper/step.yaml"), "other_hash", false, f);
+  for (const auto& [role, code] : m.codes) EXPECT_EQ(code, 1) << role;
+  EXPECT_FALSE(fs::exists(m.dir + "/trace.csv"));
+}
+
+TEST(MemoryRun, ANaNFromTheRoadIsRefusedHeldAndCounted) {
+  const std::string scenario = Source("scenarios/paper/step.yaml");
+  Faults f;
+  f.road = [](double t, road::WheelRoad w) {
+    if (t == 2.5) w.u_m[0] = std::numeric_limits<double>::quiet_NaN();
+    return w;
+  };
+  const MemoryRun m = RunInMemory(scenario, "nan_road", false, f);
+  for (const auto& [role, code] : m.codes) EXPECT_EQ(code, 0) << role;
+  const nlohmann::json road = Json(m.dir + "/summary.json")["plant"]["inputs"]["road"];
+  EXPECT_EQ(road["refused"]["nan"], 1);
+  EXPECT_EQ(road["held"], 1);
+  EXPECT_EQ(road["first_held_step"], 2500);
+  // The smooth road is zero: the held sample equals the refused one's, so the trace does not
+  // change; what changes is the record.
+  EXPECT_EQ(Slurp(RunInProcess(scenario, "nan_road") + "/trace.csv"), Slurp(m.dir + "/trace.csv"));
+}
+
+TEST(MemoryRun, ALateRoadInRealTimeIsHeldAndTheCountIsTheSameEveryTime) {
+  // The road stalls 400 ms (simulated) before its sample of t = 1 s, longer than its window of
+  // 256 steps ahead: at 1 kHz the plant holds the road until the samples come again.
+  Faults f;
+  f.stall_road_at_s = 1.0;
+  f.stall_for = 400ms;
+  const std::string scenario = Source("scenarios/paper/pit.yaml");
+  const MemoryRun a = RunInMemory(scenario, "late_road_a", true, f);
+  const MemoryRun b = RunInMemory(scenario, "late_road_b", true, f);
+  for (const auto& [role, code] : a.codes) EXPECT_EQ(code, 0) << role;
+  const nlohmann::json ra = Json(a.dir + "/summary.json")["plant"]["inputs"]["road"];
+  const nlohmann::json rb = Json(b.dir + "/summary.json")["plant"]["inputs"]["road"];
+  // The road reaches t = 1 s when the plant is 256 steps (its window) behind, and stalls for
+  // 400: the plant holds the 400 - 256 steps whose deadlines pass before it publishes again.
+  EXPECT_EQ(ra["held"], 144);
+  EXPECT_EQ(ra["late"], 144);
+  EXPECT_EQ(ra["max_hold_steps"], 144);
+  EXPECT_EQ(ra["first_held_step"], 1000);
+  // Deterministic: the same holds, the same late arrivals, the same trace, every time.
+  EXPECT_EQ(ra, rb);
+  EXPECT_EQ(Slurp(a.dir + "/trace.csv"), Slurp(b.dir + "/trace.csv"));
+  EXPECT_EQ(Slurp(a.dir + "/inputs.csv"), Slurp(b.dir + "/inputs.csv"));
+  // The recording shows what the plant integrated: it differs from the in-process run.
+  EXPECT_NE(Slurp(RunInProcess(scenario, "late_road") + "/inputs.csv"),
+            Slurp(a.dir + "/inputs.csv"));
+}
+
+TEST(MemoryRun, AKilledRoadEndsTheRunAndTheRecordingIsAPrefix) {
+  const std::string scenario = Source("scenarios/paper/random_C.yaml");
+  TimePoint killed_at;
+  const MemoryRun m =
+      RunInMemory(scenario, "road_killed", false, {}, [&](SimWorld* world, Bus* bus) {
+        AwaitState(bus, 2000);
+        killed_at = world->Now();
+        world->Kill("road");
+      });
+  EXPECT_EQ(m.codes.at("road"), 137);
+  EXPECT_EQ(m.codes.at("plant"), 1);
+  EXPECT_EQ(m.codes.at("driver"), 1);
+  EXPECT_EQ(m.codes.at("monitor"), 1);
+  const std::string trace = Slurp(m.dir + "/trace.csv");
+  const std::string full = Slurp(RunInProcess(scenario, "road_killed") + "/trace.csv");
+  ASSERT_FALSE(trace.empty());
+  EXPECT_EQ(full.compare(0, trace.size(), trace), 0) << "not a prefix of the full trace";
+  EXPECT_TRUE(fs::exists(m.dir + "/failure.json"));
+  EXPECT_NE(Json(m.dir + "/failure.json")["error"].get<std::string>().find("plant"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace roadrig::runtime
