@@ -9,7 +9,9 @@
 // Quiescence: a thread spawned here is an actor of the world. Every blocking call of an actor
 // (a take, a wait for readers, a flush, a sleep) registers its deadline; when every actor is
 // blocked, the clock jumps to the earliest deadline. Any change (a sample, a match, a kill)
-// wakes every waiter to check its condition again.
+// wakes every waiter to check its condition again. Actors woken at the same simulated instant
+// run in any order: a case whose outcome hangs on such a tie (a producer returning exactly at
+// one of the plant's deadlines) is a race in a real process too; a test offsets its times.
 
 #include <chrono>
 #include <functional>

@@ -214,22 +214,25 @@ TEST(MemoryRun, ANaNFromTheRoadIsRefusedHeldAndCounted) {
 }
 
 TEST(MemoryRun, ALateRoadInRealTimeIsHeldAndTheCountIsTheSameEveryTime) {
-  // The road stalls 400 ms (simulated) before its sample of t = 1 s, longer than its window of
-  // 256 steps ahead: at 1 kHz the plant holds the road until the samples come again.
+  // The road stalls 400.5 ms (simulated) before its sample of t = 1 s, longer than its window
+  // of 256 steps ahead: at 1 kHz the plant holds the road until the samples come again. Half a
+  // step more than 400, so that the road's return never ties with one of the plant's deadlines
+  // (actors that wake at the same simulated instant run in any order).
   Faults f;
   f.stall_road_at_s = 1.0;
-  f.stall_for = 400ms;
+  f.stall_for = 400500us;
   const std::string scenario = Source("scenarios/paper/pit.yaml");
   const MemoryRun a = RunInMemory(scenario, "late_road_a", true, f);
   const MemoryRun b = RunInMemory(scenario, "late_road_b", true, f);
   for (const auto& [role, code] : a.codes) EXPECT_EQ(code, 0) << role;
   const nlohmann::json ra = Json(a.dir + "/summary.json")["plant"]["inputs"]["road"];
   const nlohmann::json rb = Json(b.dir + "/summary.json")["plant"]["inputs"]["road"];
-  // The road reaches t = 1 s when the plant is 256 steps (its window) behind, and stalls for
-  // 400: the plant holds the 400 - 256 steps whose deadlines pass before it publishes again.
-  EXPECT_EQ(ra["held"], 144);
-  EXPECT_EQ(ra["late"], 144);
-  EXPECT_EQ(ra["max_hold_steps"], 144);
+  // The road may publish step 1000 once the plant's progress reaches 1000 - 256 = 744 (its
+  // window), heard at the deadline of step 744, and returns 400.5 ms later, between the
+  // deadlines of steps 1144 and 1145: the plant holds steps 1000 to 1144.
+  EXPECT_EQ(ra["held"], 145);
+  EXPECT_EQ(ra["late"], 145);
+  EXPECT_EQ(ra["max_hold_steps"], 145);
   EXPECT_EQ(ra["first_held_step"], 1000);
   // Deterministic: the same holds, the same late arrivals, the same trace, every time.
   EXPECT_EQ(ra, rb);
