@@ -3,53 +3,11 @@
 #include <cmath>
 #include <memory>
 
-#include "plant/integrator/rk4.h"
+#include "plant/integrator/run_support.h"
 
 namespace roadrig::plant {
 
 namespace {
-
-class RunObserver final : public plant::StepObserver {
- public:
-  RunObserver(long long stride, const SimulationOptions& options, std::vector<TraceRow>* rows)
-      : stride_(stride), keep_(options.keep_trace), on_row_(options.on_row), rows_(rows) {}
-  void OnSample(const plant::StepSample& s) override {
-    metrics_.Add(s.x, s.outputs);
-    if (s.index % stride_ != 0) return;
-    if (keep_) rows_->push_back({s.t_s, s.x, s.inputs, s.outputs});
-    if (on_row_) on_row_(s);
-  }
-  bool NeedsSlipAngles(std::int64_t index) const override {
-    return (keep_ || on_row_) && index % stride_ == 0;
-  }
-  plant::Metrics metrics() const { return metrics_.metrics(); }
-
- private:
-  long long stride_;
-  bool keep_;
-  const std::function<void(const plant::StepSample&)>& on_row_;
-  std::vector<TraceRow>* rows_;
-  plant::MetricsAccumulator metrics_;
-};
-
-std::unique_ptr<plant::Integrator> MakeIntegrator(const plant::Model& model,
-                                                  const plant::InputSource& inputs,
-                                                  const SimulationOptions& options,
-                                                  std::string* error) {
-  if (options.integrator == IntegratorKind::kRk4) {
-    return std::make_unique<plant::Rk4Integrator>(model, inputs, options.step_s);
-  }
-  plant::CvodeOptions cv = options.cvode;
-  cv.grid_step_s = options.step_s;
-  cv.method = options.integrator == IntegratorKind::kCvodeBdf ? plant::CvodeOptions::Method::kBdf
-                                                              : plant::CvodeOptions::Method::kAdams;
-  auto cvode = std::make_unique<plant::CvodeIntegrator>(model, inputs, cv);
-  if (!cvode->ok()) {
-    *error = cvode->error();
-    return nullptr;
-  }
-  return cvode;
-}
 
 // Runs `advance` (which drives the integrator to `steps`) with the metrics and trace observer.
 template <class Advance>
@@ -68,10 +26,10 @@ SimulationResult Run(const plant::Model& model, const plant::InputSource& inputs
     return result;
   }
   std::unique_ptr<plant::Integrator> integrator =
-      MakeIntegrator(model, inputs, options, &result.error);
+      internal::MakeIntegrator(model, inputs, options, &result.error);
   if (!integrator) return result;
   if (options.keep_trace) result.trace.reserve(static_cast<std::size_t>(steps / stride + 1));
-  RunObserver observer(stride, options, &result.trace);
+  internal::RunObserver observer(stride, options, &result.trace);
   if (!integrator->Reset(x0) || !advance(*integrator, steps, &observer)) {
     result.error = integrator->error();
     return result;
