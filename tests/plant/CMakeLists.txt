@@ -5,6 +5,7 @@ roadrig_test(plant_steady_state_test steady_state_test.cc)
 roadrig_test(plant_energy_symmetry_test energy_symmetry_test.cc)
 roadrig_test(plant_reference_runs_test reference_runs_test.cc)
 roadrig_test(plant_integrator_test integrator_test.cc)
+roadrig_test(plant_stepper_test stepper_test.cc)
 roadrig_test(plant_config_test vehicle_params_test.cc)
 # Counts heap allocations through a replaced global operator new: its own binary.
 roadrig_test(plant_allocation_test allocation_test.cc)

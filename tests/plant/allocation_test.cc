@@ -6,10 +6,13 @@
 #include <atomic>
 #include <cstdlib>
 #include <functional>
+#include <memory>
 #include <new>
+#include <string>
 
 #include "plant/core/metrics.h"
 #include "plant/integrator/rk4.h"
+#include "plant/integrator/stepper.h"
 #include "scenario/cases.h"
 #include "tests/plant/test_support.h"
 
@@ -74,6 +77,41 @@ TEST(Allocation, PlantStepsAllocateNothing) {
     EXPECT_EQ(count, 0) << name;
     EXPECT_EQ(observer.metrics.metrics().samples, 4000);
   }
+}
+
+TEST(Allocation, ExchangeStepsAllocateNothing) {
+  // The stepper with RK4, keeping every trace row: Reset reserves them, so that neither Advance
+  // nor Finish allocates (the node loop's compute phase).
+  const VehicleParams p = testing::PaperParams();
+  const auto c = scenario::PaperCase("pit", p.lf_m + p.lr_m);
+  const Model m = testing::MakeModel(p, c->speed_mps);
+  const scenario::ProfileInputs inputs(c->steering, c->road);
+  ExchangeStepperConfig config;
+  config.options.step_s = 0.5e-3;
+  config.options.output_interval_s = 0.5e-3;  // a row at every step: the most pushes
+  config.exchange_step_s = 1e-3;
+  config.duration_s = 2.0;  // through the pothole
+  std::string error;
+  const std::unique_ptr<ExchangeStepper> stepper = ExchangeStepper::Create(m, config, &error);
+  ASSERT_NE(stepper, nullptr) << error;
+  ASSERT_TRUE(stepper->Reset(StateVector::Zero()));
+  ProfileSampler source(inputs);
+  SimulationResult result;
+  const long count = CountAllocations([&] {
+    InputSample next = source.Sample(0, stepper->time_s(0), stepper->state());
+    while (stepper->step() < stepper->exchange_steps()) {
+      const long long k = stepper->step();
+      const InputSample current = next;
+      next = source.Sample(k + 1, stepper->time_s(k + 1), stepper->state());
+      if (!stepper->Advance(current, next)) break;
+    }
+    result = stepper->Finish();
+  });
+  EXPECT_EQ(count, 0);
+  ASSERT_TRUE(result.ok) << result.error;
+  EXPECT_EQ(stepper->step(), 2000);
+  EXPECT_EQ(result.metrics.samples, 4001);
+  EXPECT_EQ(result.trace.size(), 4001u);
 }
 
 }  // namespace
