@@ -15,3 +15,5 @@ foreach(file local lab)
                    "import sys, xml.etree.ElementTree as E; E.parse(sys.argv[1])"
                    ${ROADRIG_SOURCE_ROOT}/deploy/qos/${file}.xml)
 endforeach()
+roadrig_test(runtime_log_test log_test.cc)
+target_link_libraries(runtime_log_test PRIVATE roadrig_log)
