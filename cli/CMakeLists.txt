@@ -5,7 +5,7 @@ target_compile_definitions(roadrig PRIVATE
   ROADRIG_VERSION="${PROJECT_VERSION}+${ROADRIG_GIT_VERSION}"
   ROADRIG_SOURCE_DIR="${ROADRIG_SOURCE_ROOT}")
 target_link_libraries(roadrig PRIVATE roadrig_sim roadrig_plant_config roadrig_plant_node
-  roadrig_road_node roadrig_driver_node roadrig_monitor_node CLI11::CLI11)
+  roadrig_road_node roadrig_driver_node roadrig_monitor_node roadrig_log CLI11::CLI11)
 # The figures: `roadrig plot` and `roadrig report`, gnuplot run as a child process.
 target_sources(roadrig PRIVATE plot_command.cc report_command.cc)
 target_link_libraries(roadrig PRIVATE roadrig_report)

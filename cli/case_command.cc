@@ -12,6 +12,7 @@
 #include "plant/config/vehicle_params.h"
 #include "plant/core/model.h"
 #include "plant/integrator/simulate.h"
+#include "runtime/log.h"
 #include "scenario/cases.h"
 
 namespace roadrig::cli {
@@ -30,14 +31,13 @@ int RunCase(const CaseArgs& args) {
   const plant::VehicleParams params = plant::LoadVehicleParams(vehicle_file);
   const auto definition = scenario::PaperCase(args.name, params.lf_m + params.lr_m);
   if (!definition) {
-    std::fprintf(stderr, "roadrig: error: case: unknown case '%s'\n", args.name.c_str());
+    log::Error("case: unknown case '{}'", args.name);
     return kExitUsage;
   }
   plant::ModelError model_error;
   const auto model = plant::Model::Create(params, definition->speed_mps, &model_error);
   if (!model) {
-    std::fprintf(stderr, "roadrig: error: %s: %s: %s\n", vehicle_file.c_str(),
-                 model_error.key.c_str(), model_error.reason.c_str());
+    log::Error("{}: {}: {}", vehicle_file, model_error.key, model_error.reason);
     return kExitUsage;
   }
   const std::map<std::string, plant::IntegratorKind> kinds = {
@@ -56,7 +56,7 @@ int RunCase(const CaseArgs& args) {
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!result.ok) {
-    std::fprintf(stderr, "roadrig: failed: case %s: %s\n", args.name.c_str(), result.error.c_str());
+    log::Error("failed: case {}: {}", args.name, result.error);
     return kExitFailed;
   }
   std::printf("case %s: %.3f s at %.4g m/s, %s, step %.4g ms, vehicle %s\n", args.name.c_str(),

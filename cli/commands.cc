@@ -1,7 +1,8 @@
 #include "cli/commands.h"
 
-#include <cstdio>
 #include <filesystem>
+
+#include "runtime/log.h"
 
 namespace roadrig::cli {
 
@@ -13,7 +14,7 @@ int CommandRegistry::Run() const {
   for (const Entry& e : entries_) {
     if (e.sub->parsed()) return e.action();
   }
-  std::fprintf(stderr, "roadrig: no subcommand given (see --help)\n");
+  log::Error("no subcommand given (see --help)");
   return kExitUsage;
 }
 

@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <csignal>
@@ -28,6 +29,7 @@
 #include "plant/node/adapters.h"
 #include "plant/node/plant_node.h"
 #include "road/node/road_node.h"
+#include "runtime/log.h"
 #include "scenario/scenario.h"
 #include "sim/closed_loop.h"
 #include "sim/run.h"
@@ -96,6 +98,7 @@ struct Loaded {
 };
 
 Loaded Load(NodeArgs* a) {
+  log::SetRunId(a->options.run_id);
   if (a->options.qos_file.empty()) a->options.qos_file = DefaultQos();
   a->options.realtime = a->clock == "realtime";
   Loaded l{scenario::LoadScenario(a->scenario, a->overrides), "", {}};
@@ -233,7 +236,15 @@ pid_t Spawn(const std::vector<std::string>& argv, const std::string& log, bool s
   for (const std::string& s : argv) args.push_back(const_cast<char*>(s.c_str()));
   args.push_back(nullptr);
   ::execv(args[0], args.data());
-  std::fprintf(stderr, "roadrig launch: cannot start %s: %s\n", args[0], std::strerror(errno));
+  // Not the log: this is the child between fork and exec, where the log's writer thread does
+  // not exist and its mutexes may have been held at the fork. Straight into the role's log file.
+  char text[512];
+  const int n = std::snprintf(text, sizeof text, "roadrig launch: cannot start %s: %s\n", args[0],
+                              std::strerror(errno));
+  if (n > 0) {
+    [[maybe_unused]] const ssize_t written = ::write(
+        STDERR_FILENO, text, std::min<std::size_t>(static_cast<std::size_t>(n), sizeof text - 1));
+  }
   ::_exit(127);
 }
 
@@ -262,8 +273,10 @@ int Launch(NodeArgs* a) {
   sigaction(SIGTERM, &action, nullptr);
   const std::vector<std::string> roles = {"monitor", "plant", "road", "driver"};
   std::vector<pid_t> pids;
+  // The children log at the level of this process (the global option, before the subcommand).
+  const std::string log_level = log::LevelName(log::GetLevel());
   for (const std::string& role : roles) {
-    std::vector<std::string> argv = {exe, role};
+    std::vector<std::string> argv = {exe, "--log-level", log_level, role};
     argv.insert(argv.end(), common.begin(), common.end());
     const bool monitor = role == "monitor";
     if (monitor) {

@@ -15,6 +15,7 @@
 #include "monitor/core/trace_writer.h"
 #include "report/gnuplot.h"
 #include "report/trace_plot.h"
+#include "runtime/log.h"
 #include "scenario/scenario.h"
 #include "sim/run.h"
 
@@ -31,7 +32,7 @@ struct PlotArgs {
 };
 
 int BadInput(const std::string& message) {
-  std::fprintf(stderr, "roadrig: error: %s\n", message.c_str());
+  log::Error("{}", message);
   return kExitUsage;
 }
 
@@ -155,7 +156,7 @@ int Plot(const PlotArgs& args) {
     script << report::TracePlotScript(figures, fs::absolute(trace_path).string(),
                                       fs::absolute(out).string(), speed->mps, speed->source);
     if (!script) {
-      std::fprintf(stderr, "roadrig: failed: cannot write %s\n", script_path.c_str());
+      log::Error("failed: cannot write {}", script_path);
       return kExitFailed;
     }
   }
@@ -163,7 +164,7 @@ int Plot(const PlotArgs& args) {
               speed->source.c_str());
   const std::vector<std::string> files = report::TracePlotFiles(figures, out);
   if (!report::RunGnuplot(script_path, &error) || !report::CheckFilesWritten(files, &error)) {
-    std::fprintf(stderr, "roadrig: failed: %s\n", error.c_str());
+    log::Error("failed: {}", error);
     return kExitFailed;
   }
   for (const std::string& f : files) std::printf("wrote %s\n", f.c_str());

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "cli/commands.h"
+#include "runtime/log.h"
 #include "sim/replay.h"
 
 namespace roadrig::cli {
@@ -20,8 +21,7 @@ void RegisterReplayCommand(CLI::App& app, CommandRegistry* registry) {
     // Bad input (config::ConfigError) is turned into exit 2 by main.
     const sim::ReplayResult r = sim::Replay(*dir);
     if (!r.identical) {
-      std::fprintf(stderr, "roadrig replay: %s: differs at %s\n", dir->c_str(),
-                   r.difference.c_str());
+      log::Error("{}: differs at {}", *dir, r.difference);
       return kExitFailed;
     }
     std::printf(

@@ -16,6 +16,7 @@
 #include "cli/commands.h"
 #include "report/gnuplot.h"
 #include "report/paper_report.h"
+#include "runtime/log.h"
 #include "scenario/scenario.h"
 #include "sim/run.h"
 #include "sim/sweep.h"
@@ -52,7 +53,7 @@ double SecondsSince(std::chrono::steady_clock::time_point start) {
 
 int Report(const ReportArgs& args) {
   if (args.jobs < 1) {
-    std::fprintf(stderr, "roadrig: error: --jobs must be >= 1\n");
+    log::Error("--jobs must be >= 1");
     return kExitUsage;
   }
   const auto start = std::chrono::steady_clock::now();
@@ -84,11 +85,10 @@ int Report(const ReportArgs& args) {
   for (const sim::CaseResult& r : results) {
     if (r.ok) continue;
     ++failed;
-    std::fprintf(stderr, "roadrig: case %s failed: %s\n", r.c.id.c_str(), r.error.c_str());
+    log::Error("case {} failed: {}", r.c.id, r.error);
   }
   if (failed > 0) {
-    std::fprintf(stderr, "roadrig: failed: %d of %zu cases failed; no report written\n", failed,
-                 results.size());
+    log::Error("failed: {} of {} cases failed; no report written", failed, results.size());
     return kExitFailed;
   }
 
@@ -97,7 +97,7 @@ int Report(const ReportArgs& args) {
     report = report::BuildPaperReport(results, baselines);
   } catch (const std::invalid_argument& e) {
     // The sweep file ran but lacks what the paper's figures need (an edited paper.yaml).
-    std::fprintf(stderr, "roadrig: error: %s: %s\n", sweep_file.c_str(), e.what());
+    log::Error("{}: {}", sweep_file, e.what());
     return kExitUsage;
   }
 
@@ -112,7 +112,7 @@ int Report(const ReportArgs& args) {
   }
   for (const auto& [path, text] : texts) {
     if (!WriteText(path, text)) {
-      std::fprintf(stderr, "roadrig: failed: cannot write %s\n", path.c_str());
+      log::Error("failed: cannot write {}", path);
       return kExitFailed;
     }
   }
@@ -120,7 +120,7 @@ int Report(const ReportArgs& args) {
   std::string error;
   if (!report::RunGnuplot(out + "/report.gp", &error) ||
       !report::CheckFilesWritten(report::ReportImages(report, out), &error)) {
-    std::fprintf(stderr, "roadrig: failed: %s\n", error.c_str());
+    log::Error("failed: {}", error);
     return kExitFailed;
   }
   const double plot_s = SecondsSince(plot_start);
@@ -128,7 +128,7 @@ int Report(const ReportArgs& args) {
   const report::ReportContext context{sweep_file, inputs, sim::CodeVersion(), results.size()};
   const std::string html_path = out + "/report.html";
   if (!WriteText(html_path, report::ReportHtml(report, context))) {
-    std::fprintf(stderr, "roadrig: failed: cannot write %s\n", html_path.c_str());
+    log::Error("failed: cannot write {}", html_path);
     return kExitFailed;
   }
 

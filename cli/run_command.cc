@@ -14,6 +14,7 @@
 #include "cli/progress.h"
 #include "monitor/core/inputs_file.h"
 #include "monitor/core/trace_writer.h"
+#include "runtime/log.h"
 #include "scenario/scenario.h"
 #include "sim/run.h"
 
@@ -40,7 +41,7 @@ int RunScenarioCommand(const RunArgs& args) {
   monitor::TraceWriter trace;
   std::string error;
   if (!trace.Open(trace_path, false, &error)) {
-    std::fprintf(stderr, "roadrig: failed: %s\n", error.c_str());
+    log::Error("failed: {}", error);
     return kExitFailed;
   }
   // Every exchange sample the plant sees, for `roadrig replay` (none with analytic inputs).
@@ -48,7 +49,7 @@ int RunScenarioCommand(const RunArgs& args) {
   const std::string inputs_path = out + "/inputs.csv";
   monitor::InputsWriter inputs;
   if (sampled && !inputs.Open(inputs_path, false, &error)) {
-    std::fprintf(stderr, "roadrig: failed: %s\n", error.c_str());
+    log::Error("failed: {}", error);
     return kExitFailed;
   }
   if (!sampled) std::filesystem::remove(inputs_path);  // not one of an earlier run
@@ -71,13 +72,12 @@ int RunScenarioCommand(const RunArgs& args) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   progress.Finish();
   if (!trace.Close(&error) || !inputs.Close(&error) || !write_ok) {
-    std::fprintf(stderr, "roadrig: failed: %s\n",
-                 error.empty() ? trace_path.c_str() : error.c_str());
+    log::Error("failed: {}", error.empty() ? trace_path : error);
     return kExitFailed;
   }
   if (!result.ok) {
-    std::fprintf(stderr, "roadrig: failed: %s: %s (the trace up to there is in %s)\n",
-                 args.scenario.c_str(), result.error.c_str(), trace_path.c_str());
+    log::Error("failed: {}: {} (the trace up to there is in {})", args.scenario, result.error,
+               trace_path);
     return kExitFailed;
   }
   const std::string summary_path = out + "/summary.json";
@@ -85,7 +85,7 @@ int RunScenarioCommand(const RunArgs& args) {
     std::ofstream summary(summary_path);
     summary << sim::SummaryJson(scenario, result.metrics, scenario::Sha256OfFile(trace_path));
     if (!summary) {
-      std::fprintf(stderr, "roadrig: failed: cannot write %s\n", summary_path.c_str());
+      log::Error("failed: cannot write {}", summary_path);
       return kExitFailed;
     }
   }

@@ -13,6 +13,7 @@
 
 #include "cli/commands.h"
 #include "plant/config/config_error.h"
+#include "runtime/log.h"
 #include "sim/sweep.h"
 
 namespace roadrig::cli {
@@ -47,19 +48,18 @@ std::string ReadFile(const std::string& path) {
 
 int RunSweep(const SweepArgs& args) {
   if (args.file.empty()) {
-    std::fprintf(stderr, "roadrig: error: sweep: give a SWEEPFILE (or: sweep merge DIR...)\n");
+    log::Error("sweep: give a SWEEPFILE (or: sweep merge DIR...)");
     return kExitUsage;
   }
   int shard = 0, shards = 0;
   char rest = 0;
   if (std::sscanf(args.shard.c_str(), "%d/%d%c", &shard, &shards, &rest) != 2 || shards < 1 ||
       shard < 1 || shard > shards) {
-    std::fprintf(stderr, "roadrig: error: --shard: '%s' is not I/N with 1 <= I <= N\n",
-                 args.shard.c_str());
+    log::Error("--shard: '{}' is not I/N with 1 <= I <= N", args.shard);
     return kExitUsage;
   }
   if (args.jobs < 1) {
-    std::fprintf(stderr, "roadrig: error: --jobs must be >= 1\n");
+    log::Error("--jobs must be >= 1");
     return kExitUsage;
   }
   const sim::SweepFile sweep = sim::LoadSweep(args.file);
@@ -76,7 +76,7 @@ int RunSweep(const SweepArgs& args) {
   for (const sim::CaseResult& r : results) {
     if (!r.ok) {
       ++failed;
-      std::fprintf(stderr, "roadrig: case %s failed: %s\n", r.c.id.c_str(), r.error.c_str());
+      log::Error("case {} failed: {}", r.c.id, r.error);
       continue;
     }
     fs::create_directories(out + "/runs/" + r.c.id);
@@ -110,7 +110,7 @@ int MergeSweep(const SweepArgs& args) {
   try {
     merged = sim::MergeResults(tables, static_cast<int>(total));
   } catch (const std::runtime_error& e) {
-    std::fprintf(stderr, "roadrig: error: sweep merge: %s\n", e.what());
+    log::Error("sweep merge: {}", e.what());
     return kExitUsage;
   }
   fs::create_directories(args.merge_out + "/runs");
