@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "runtime/log.h"
+
 namespace roadrig::driver_node {
 
 namespace {
@@ -133,9 +135,8 @@ std::unique_ptr<HumanInput> OpenHumanInput(const std::string& spec,
     auto device = std::make_unique<DeviceInput>(params, engaged);
     driver::AxisCalibration axis = params.axis;
     if (!device->Open(spec.substr(6), &axis, error)) return nullptr;
-    std::fprintf(stderr, "roadrig driver: steering with %s (%s), axis %d %d..%d centre %d\n",
-                 spec.substr(6).c_str(), device->name().c_str(), axis.code, axis.min, axis.max,
-                 axis.center);
+    log::Info("steering with {} ({}), axis {} {}..{} centre {}", spec.substr(6), device->name(),
+              axis.code, axis.min, axis.max, axis.center);
     return device;
   }
   if (spec == "keyboard") {
