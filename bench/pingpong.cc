@@ -10,22 +10,25 @@
 #include <vector>
 
 #include "runtime/header.h"
+#include "runtime/log.h"
 #include "runtime/transport.h"
 
 int main(int argc, char** argv) {
   using namespace roadrig;
   using namespace std::chrono_literals;
+  log::Init("pingpong", log::Level::kInfo);
   if (argc < 5) {
-    std::fprintf(stderr, "usage: pingpong ping|pong DOMAIN RUN_ID QOS [ROUNDS]\n");
+    log::Error("usage: pingpong ping|pong DOMAIN RUN_ID QOS [ROUNDS]");
     return 2;
   }
+  log::SetRunId(argv[3]);
   const std::string mode = argv[1];
   const int rounds = argc > 5 ? std::atoi(argv[5]) : 5000;
   std::string error;
   auto bus =
       transport::Bus::Create({std::atoi(argv[2]), argv[3], "pingpong", argv[4], mode}, &error);
   if (!bus) {
-    std::fprintf(stderr, "pingpong: %s\n", error.c_str());
+    log::Error("{}", error);
     return 1;
   }
   // ping writes "road" samples and reads "driver" samples; pong the other way round.

@@ -4,12 +4,12 @@
 // real DDS delivery. The values are zeros: the monitor checks steps, not physics.
 // usage: fake_run SCENARIO DOMAIN RUN_ID QOS MODE   (MODE: clean, gap, duplicate, reorder)
 
-#include <cstdio>
 #include <cstdlib>
 #include <string>
 #include <vector>
 
 #include "runtime/header.h"
+#include "runtime/log.h"
 #include "runtime/node_common.h"
 #include "runtime/transport.h"
 #include "scenario/scenario.h"
@@ -29,10 +29,12 @@ bool Publish(roadrig::transport::Writer<T>* w, const T& sample) {
 int main(int argc, char** argv) {
   using namespace roadrig;
   using namespace std::chrono_literals;
+  log::Init("fake_run", log::Level::kInfo);
   if (argc != 6) {
-    std::fprintf(stderr, "usage: fake_run SCENARIO DOMAIN RUN_ID QOS MODE\n");
+    log::Error("usage: fake_run SCENARIO DOMAIN RUN_ID QOS MODE");
     return 2;
   }
+  log::SetRunId(argv[3]);
   const scenario::Scenario s = scenario::LoadScenario(argv[1]);
   const std::string mode = argv[5];
   node::NodeOptions options;
@@ -43,7 +45,10 @@ int main(int argc, char** argv) {
   const std::int64_t step_ns = std::llround(s.exchange_step_s * 1e9);
   std::string error;
   auto bus = node::JoinBus(options, "fake run", &error);
-  if (!bus) return std::fprintf(stderr, "fake_run: %s\n", error.c_str()), 1;
+  if (!bus) {
+    log::Error("{}", error);
+    return 1;
+  }
   auto control = node::Control::Create(bus.get(), msg::kRolePlant,
                                        scenario::Sha256Hex(scenario::CanonicalJson(s.resolved)),
                                        steps, step_ns, 0, &error);
@@ -53,13 +58,15 @@ int main(int argc, char** argv) {
   auto metrics = transport::Writer<msg::RunMetrics>::Create(bus.get(), &error);
   auto report = transport::Writer<msg::PlantReport>::Create(bus.get(), &error);
   if (!control || !state || !road || !driver || !metrics || !report) {
-    return std::fprintf(stderr, "fake_run: %s\n", error.c_str()), 1;
+    log::Error("{}", error);
+    return 1;
   }
   control->Announce(node::kReady);
   if (!control->WaitFor({msg::kRoleMonitor}, node::kReady, 20s, &error) ||
       !state->WaitForReaders(1, 20s) || !road->WaitForReaders(1, 20s) ||
       !driver->WaitForReaders(1, 20s)) {
-    return std::fprintf(stderr, "fake_run: no monitor: %s\n", error.c_str()), 1;
+    log::Error("no monitor: {}", error);
+    return 1;
   }
   control->Announce(node::kStart);
   // The state topic's steps, with the fault of MODE.

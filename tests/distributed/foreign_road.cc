@@ -19,6 +19,7 @@
 
 #include "road/node/road_node.h"
 #include "runtime/header.h"
+#include "runtime/log.h"
 #include "runtime/producer.h"
 #include "scenario/scenario.h"
 
@@ -33,14 +34,14 @@ int Rogue(const node::NodeOptions& options, const node::ExchangeGrid& grid) {
   auto writer = bus ? transport::Writer<msg::RoadSample>::Create(bus.get(), &error) : nullptr;
   auto pacer = bus ? node::Pacer::Create(bus.get(), 0, &error) : nullptr;
   if (!writer || !pacer) {
-    std::fprintf(stderr, "rogue: %s\n", error.c_str());
+    log::Error("rogue: {}", error);
     return 1;
   }
   writer->WaitForReaders(2, std::chrono::seconds(30));  // the plant and the monitor
   std::uint64_t progress = 0;
   while (progress < 1000) {
     if (!pacer->Latest(&progress, 30.0, &error)) {
-      std::fprintf(stderr, "rogue: %s\n", error.c_str());
+      log::Error("rogue: {}", error);
       return 1;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
@@ -61,12 +62,14 @@ int Rogue(const node::NodeOptions& options, const node::ExchangeGrid& grid) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  log::Init("foreign_road", log::Level::kInfo);
   if (argc < 6) {
-    std::fprintf(stderr,
-                 "usage: foreign_road SCENARIO ROAD_OVERRIDE DOMAIN RUN_ID QOS [BAD] "
-                 "[--set KEY=VALUE ...]\n");
+    log::Error(
+        "usage: foreign_road SCENARIO ROAD_OVERRIDE DOMAIN RUN_ID QOS [BAD] "
+        "[--set KEY=VALUE ...]");
     return 2;
   }
+  log::SetRunId(argv[4]);
   int next = 6;
   const std::string bad = argc > 6 && std::strcmp(argv[6], "--set") != 0 ? argv[next++] : "";
   std::vector<std::string> overrides;
