@@ -10,7 +10,7 @@ target_include_directories(roadrig PRIVATE ${ROADRIG_SOURCE_ROOT})
 target_compile_definitions(roadrig PRIVATE
   ROADRIG_VERSION="${PROJECT_VERSION}+${ROADRIG_GIT_VERSION}"
   ROADRIG_SOURCE_DIR="${ROADRIG_SOURCE_ROOT}")
-target_link_libraries(roadrig PRIVATE roadrig_roles CLI11::CLI11)
+target_link_libraries(roadrig PRIVATE roadrig_roles roadrig_log CLI11::CLI11)
 # The figures: `roadrig plot` and `roadrig report`, gnuplot run as a child process.
 target_sources(roadrig PRIVATE plot_command.cc report_command.cc)
 target_link_libraries(roadrig PRIVATE roadrig_report)

@@ -4,12 +4,12 @@
 // real DDS delivery. The values are zeros: the monitor checks steps, not physics.
 // usage: fake_run SCENARIO DOMAIN RUN_ID QOS MODE   (MODE: clean, gap, duplicate, reorder)
 
-#include <cstdio>
 #include <cstdlib>
 #include <string>
 #include <vector>
 
 #include "runtime/header.h"
+#include "runtime/log.h"
 #include "runtime/node_common.h"
 #include "runtime/transport.h"
 #include "scenario/scenario.h"
@@ -29,10 +29,12 @@ bool Publish(roadrig::runtime::Writer<T>* w, const T& sample) {
 int main(int argc, char** argv) {
   using namespace roadrig;
   using namespace std::chrono_literals;
+  log::Init("fake_run", log::Level::kInfo);
   if (argc != 6) {
-    std::fprintf(stderr, "usage: fake_run SCENARIO DOMAIN RUN_ID QOS MODE\n");
+    log::Error("usage: fake_run SCENARIO DOMAIN RUN_ID QOS MODE");
     return 2;
   }
+  log::SetRunId(argv[3]);
   const scenario::Scenario s = scenario::LoadScenario(argv[1]);
   const std::string mode = argv[5];
   node::NodeOptions options;
@@ -60,13 +62,15 @@ int main(int argc, char** argv) {
     metrics = std::make_unique<runtime::Writer<msg::RunMetrics>>(bus.get());
     report = std::make_unique<runtime::Writer<msg::PlantReport>>(bus.get());
   } catch (const runtime::Error& e) {
-    return std::fprintf(stderr, "fake_run: %s\n", e.what()), 1;
+    log::Error("{}", e.what());
+    return 1;
   }
   control->Announce(node::kReady);
   if (!control->WaitFor({msg::kRoleMonitor}, node::kReady, 20s, &error) ||
       !state->WaitForReaders(1, 20s) || !road->WaitForReaders(1, 20s) ||
       !driver->WaitForReaders(1, 20s)) {
-    return std::fprintf(stderr, "fake_run: no monitor: %s\n", error.c_str()), 1;
+    log::Error("no monitor: {}", error);
+    return 1;
   }
   control->Announce(node::kStart);
   // The state topic's steps, with the fault of MODE.
