@@ -5,4 +5,5 @@ add_library(roadrig_scenario STATIC scenario.cc profile_inputs.cc cases.cc)
 target_include_directories(roadrig_scenario PUBLIC ${ROADRIG_SOURCE_ROOT})
 target_link_libraries(roadrig_scenario
   PUBLIC roadrig_plant_integrator roadrig_plant_config roadrig_road_core roadrig_driver_core
+         nlohmann_json::nlohmann_json
   PRIVATE OpenSSL::Crypto)

@@ -1,0 +1,15 @@
+#pragma once
+// Reading a JSON file the project wrote (summary.json, sweep.json), with the errors of
+// config::ConfigError.
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace roadrig::config {
+
+/// Parses the JSON file at `path`. Throws ConfigError naming the file when it does not exist
+/// ("no such file"), cannot be read ("cannot open the file") or is not valid JSON ("JSON syntax
+/// error: ...", with the byte, line and column).
+nlohmann::json LoadJsonFile(const std::string& path);
+
+}  // namespace roadrig::config
