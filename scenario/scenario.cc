@@ -10,6 +10,7 @@
 #include <map>
 #include <memory>
 #include <numbers>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <vector>
@@ -383,92 +384,64 @@ long long Ratio(double big, double small, const Context& ctx, const std::string&
   return n;
 }
 
-void JsonString(const std::string& s, std::string* out) {
-  *out += '"';
-  for (const char c : s) {
-    switch (c) {
-      case '"':
-        *out += "\\\"";
-        break;
-      case '\\':
-        *out += "\\\\";
-        break;
-      case '\n':
-        *out += "\\n";
-        break;
-      case '\t':
-        *out += "\\t";
-        break;
-      case '\r':
-        *out += "\\r";
-        break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) {
-          char esc[8];
-          std::snprintf(esc, sizeof esc, "\\u%04x", c);
-          *out += esc;
-        } else {
-          *out += c;
-        }
+// A plain (unquoted) YAML scalar as a JSON value when it reads as a boolean, a whole number (all
+// 64 bits kept: seeds) or a finite number; nullopt when it stays a string.
+std::optional<nlohmann::json> PlainScalar(const YAML::Node& node) {
+  const std::string& text = node.Scalar();
+  if (text == "true" || text == "false") return nlohmann::json(text == "true");
+  if (!text.empty() && text.size() <= 20 &&
+      text.find_first_not_of("0123456789") == std::string::npos) {
+    try {
+      return nlohmann::json(static_cast<std::uint64_t>(std::stoull(text)));
+    } catch (const std::exception&) {  // beyond 64 bits: a floating-point number, below
     }
   }
-  *out += '"';
+  try {
+    const double v = node.as<double>();
+    if (std::isfinite(v)) return nlohmann::json(v);
+  } catch (const YAML::Exception&) {
+  }
+  return std::nullopt;
 }
 
-void Canonical(const YAML::Node& node, std::string* out) {
-  if (node.IsMap()) {
-    std::map<std::string, YAML::Node> sorted;
-    for (const auto& e : node) sorted.emplace(e.first.as<std::string>(), e.second);
-    *out += '{';
-    bool first = true;
-    for (const auto& [key, value] : sorted) {
-      if (!first) *out += ',';
-      first = false;
-      JsonString(key, out);
-      *out += ':';
-      Canonical(value, out);
-    }
-    *out += '}';
-    return;
-  }
-  if (node.IsSequence()) {
-    *out += '[';
-    for (std::size_t i = 0; i < node.size(); ++i) {
-      if (i > 0) *out += ',';
-      Canonical(node[i], out);
-    }
-    *out += ']';
-    return;
-  }
-  if (!node.IsScalar()) {
-    *out += "null";
-    return;
-  }
-  const std::string& text = node.Scalar();
-  if (node.Tag() != "!") {  // a plain (unquoted) scalar may be a number or a boolean
-    if (text == "true" || text == "false") {
-      *out += text;
+// The canonical text of `value`: compact, keys sorted (nlohmann::json keeps objects sorted),
+// floating-point numbers as %.17g; every other scalar as nlohmann writes it.
+void Canonical(const nlohmann::json& value, std::string* out) {
+  constexpr auto kReplace = nlohmann::json::error_handler_t::replace;
+  switch (value.type()) {
+    case nlohmann::json::value_t::object: {
+      *out += '{';
+      bool first = true;
+      for (const auto& [key, item] : value.items()) {
+        if (!first) *out += ',';
+        first = false;
+        *out += nlohmann::json(key).dump(-1, ' ', false, kReplace);
+        *out += ':';
+        Canonical(item, out);
+      }
+      *out += '}';
       return;
     }
-    if (!text.empty() && text.size() <= 20 &&
-        text.find_first_not_of("0123456789") == std::string::npos) {
-      // A whole number, all 64 bits kept (seeds), written without leading zeros.
-      try {
-        *out += std::to_string(std::stoull(text));
-        return;
-      } catch (const std::exception&) {
+    case nlohmann::json::value_t::array: {
+      *out += '[';
+      bool first = true;
+      for (const nlohmann::json& item : value) {
+        if (!first) *out += ',';
+        first = false;
+        Canonical(item, out);
       }
+      *out += ']';
+      return;
     }
-    try {
-      const double v = node.as<double>();
-      if (std::isfinite(v)) {
-        *out += Format(v);
-        return;
-      }
-    } catch (const YAML::Exception&) {
+    case nlohmann::json::value_t::number_float: {
+      // %.17g, not nlohmann's shortest form: the parameter hashes of every recorded run stay.
+      const double v = value.get<double>();
+      *out += std::isfinite(v) ? Format(v) : std::string("null");
+      return;
     }
+    default:
+      *out += value.dump(-1, ' ', false, kReplace);
   }
-  JsonString(text, out);
 }
 
 }  // namespace
@@ -478,11 +451,60 @@ long long Scenario::exchange_steps() const {
   return plant::WholeSteps(duration_s, exchange_step_s);
 }
 
-std::string CanonicalJson(const YAML::Node& node) {
+nlohmann::json ScenarioJson(const YAML::Node& node) {
+  if (node.IsMap()) {
+    nlohmann::json object = nlohmann::json::object();
+    // emplace: the first of repeated keys counts
+    for (const auto& e : node) object.emplace(e.first.as<std::string>(), ScenarioJson(e.second));
+    return object;
+  }
+  if (node.IsSequence()) {
+    nlohmann::json array = nlohmann::json::array();
+    for (std::size_t i = 0; i < node.size(); ++i) array.push_back(ScenarioJson(node[i]));
+    return array;
+  }
+  if (!node.IsScalar()) return nullptr;
+  if (node.Tag() != "!") {  // a plain (unquoted) scalar may be a number or a boolean
+    if (std::optional<nlohmann::json> v = PlainScalar(node)) return *std::move(v);
+  }
+  return node.Scalar();
+}
+
+YAML::Node ScenarioYaml(const nlohmann::json& value) {
+  switch (value.type()) {
+    case nlohmann::json::value_t::object: {
+      YAML::Node map(YAML::NodeType::Map);
+      for (const auto& [key, item] : value.items()) map[key] = ScenarioYaml(item);
+      return map;
+    }
+    case nlohmann::json::value_t::array: {
+      YAML::Node seq(YAML::NodeType::Sequence);
+      for (const nlohmann::json& item : value) seq.push_back(ScenarioYaml(item));
+      return seq;
+    }
+    case nlohmann::json::value_t::string: {
+      // Quoted, as YAML reads a JSON string: never taken for a number or a boolean.
+      YAML::Node text(value.get<std::string>());
+      text.SetTag("!");
+      return text;
+    }
+    case nlohmann::json::value_t::number_float:
+      return YAML::Node(Format(value.get<double>()));
+    case nlohmann::json::value_t::null:
+    case nlohmann::json::value_t::discarded:
+      return YAML::Node(YAML::NodeType::Null);
+    default:  // booleans and whole numbers: their JSON text is their plain YAML text
+      return YAML::Node(value.dump());
+  }
+}
+
+std::string CanonicalJson(const nlohmann::json& value) {
   std::string out;
-  Canonical(node, &out);
+  Canonical(value, &out);
   return out;
 }
+
+std::string CanonicalJson(const YAML::Node& node) { return CanonicalJson(ScenarioJson(node)); }
 
 std::string HexDigest(const unsigned char* digest, unsigned int size);
 

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <variant>
@@ -96,8 +97,21 @@ Scenario ResolveScenario(YAML::Node root, const std::string& source, const std::
 /// The model of a scenario (its vehicle at its speed).
 plant::Model MakeModel(const Scenario& scenario);
 
-/// A reproducible description of `node` (sorted keys, numbers as %.17g) and its SHA-256, the
-/// parameter hash of a run.
+/// A resolved scenario (or any YAML tree) as JSON: mappings as objects, sequences as arrays, and
+/// plain (unquoted) scalars that read as true/false, a whole number of up to 64 bits or a finite
+/// number as booleans and numbers; every other scalar is a string and an empty node null.
+nlohmann::json ScenarioJson(const YAML::Node& node);
+
+/// The inverse of ScenarioJson, as YAML reads the JSON text: strings quoted (tag "!"), numbers
+/// (floating point as %.17g, exact), booleans and null plain. How a recorded scenario (the
+/// "scenario" of summary.json) is resolved again.
+YAML::Node ScenarioYaml(const nlohmann::json& value);
+
+/// The canonical text of a JSON value: compact, keys sorted, floating-point numbers as %.17g
+/// (17 significant digits: exact), strings escaped as nlohmann writes them (invalid UTF-8
+/// replaced by U+FFFD). Its SHA-256 is the parameter hash of a run.
+std::string CanonicalJson(const nlohmann::json& value);
+/// CanonicalJson(ScenarioJson(node)).
 std::string CanonicalJson(const YAML::Node& node);
 std::string Sha256Hex(const std::string& bytes);
 /// SHA-256 of a file's bytes, hex, read in pieces (flat memory for any size); empty when it

@@ -140,6 +140,53 @@ TEST(CanonicalJson, SortsKeysAndPrintsNumbersExactly) {
             "{\"a\":[1,\"x\",true],\"b\":0.10000000000000001,\"c\":{\"y\":\"3\",\"z\":2}}");
 }
 
+// A fixed test vector of the parameter hash: the canonical text and its SHA-256 as the hand-
+// written form before nlohmann-json gave them (checked against that build). A change here changes
+// the parameter hash of every recorded run.
+TEST(CanonicalJson, FixedTestVector) {
+  const YAML::Node n = YAML::Load(
+      "z: 0.1\n"
+      "a: [1, \"2\", -3, 1e3, 2.5e-8, true, ~, '']\n"
+      "m: {y: \"q\\\"b\\\\s\\n\\t\\x01/\", x: .inf, big: 123456789012345678901234,\n"
+      "    seed: 18446744073709551615, zero: 007, name: step}\n");
+  const std::string expected =
+      R"({"a":[1,"2",-3,1000,2.4999999999999999e-08,true,null,""],"m":{"big":)"
+      R"(1.2345678901234569e+23,"name":"step","seed":18446744073709551615,"x":".inf",)"
+      R"("y":"q\"b\\s\n\t\u0001/","zero":7},"z":0.10000000000000001})";
+  EXPECT_EQ(CanonicalJson(n), expected);
+  EXPECT_EQ(Sha256Hex(CanonicalJson(n)),
+            "cb8c7af1c00a051fbc40d8464f0e998b95a948edd18961de0542718f34b5caac");
+  // The same from the JSON value, and from that value back in YAML (how replay reads a
+  // recorded scenario).
+  EXPECT_EQ(CanonicalJson(ScenarioJson(n)), expected);
+  EXPECT_EQ(CanonicalJson(ScenarioYaml(ScenarioJson(n))), expected);
+  EXPECT_EQ(CanonicalJson(ScenarioYaml(nlohmann::json::parse(ScenarioJson(n).dump()))), expected);
+}
+
+// Invalid UTF-8 in a string cannot make the canonical text invalid JSON: it is replaced.
+TEST(CanonicalJson, InvalidUtf8IsReplaced) {
+  YAML::Node n;
+  n["name"] = std::string(
+      "a\xff\xfe"
+      "b");
+  const std::string replaced =
+      "a\xef\xbf\xbd\xef\xbf\xbd"
+      "b";  // U+FFFD twice
+  const std::string text = CanonicalJson(n);
+  EXPECT_EQ(text, "{\"name\":\"" + replaced + "\"}");
+  EXPECT_EQ(nlohmann::json::parse(text)["name"], replaced);
+}
+
+// The hash of the paper's scenarios survives summary.json: its "scenario" read back gives the
+// same canonical text.
+TEST(CanonicalJson, RoundTripsThroughJsonText) {
+  for (const char* name : {"step", "pit", "random_C", "dlc"}) {
+    const Scenario s = LoadScenario(Paper(name));
+    const nlohmann::json back = nlohmann::json::parse(ScenarioJson(s.resolved).dump(2));
+    EXPECT_EQ(CanonicalJson(ScenarioYaml(back)), CanonicalJson(s.resolved)) << name;
+  }
+}
+
 // Writes the paper's step scenario, changed by `edit`, next to the paper files, and expects it
 // refused naming `key` and `reason`.
 void ExpectRefused(const std::function<void(YAML::Node&)>& edit, const std::string& key,
