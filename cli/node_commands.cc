@@ -195,10 +195,10 @@ int Monitor(NodeArgs* a) {
   run.quiet = a->quiet;
   run.view_fd = a->view_fd;
   run.sha256_of_file = scenario::Sha256OfFile;
-  run.summary = [&](const msg::RunMetrics& m, const std::string& sha, const std::string& recording,
-                    const std::string& plant) {
+  run.summary = [&](const msg::RunMetrics& m, const std::string& sha,
+                    const nlohmann::ordered_json& recording, const nlohmann::ordered_json& plant) {
     std::ofstream summary(out + "/summary.json");
-    summary << sim::SummaryJson(l.scenario, plant_node::FromRunMetrics(m), sha, recording, plant);
+    summary << sim::SummaryJson(l.scenario, plant_node::FromRunMetrics(m), sha, &recording, &plant);
     return static_cast<bool>(summary);
   };
   return monitor_node::RunMonitorNode(a->options, run);

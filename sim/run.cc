@@ -1,9 +1,5 @@
 #include "sim/run.h"
 
-#include <cstdio>
-#include <fstream>
-#include <sstream>
-
 #include "sim/closed_loop.h"
 
 namespace roadrig::sim {
@@ -63,31 +59,25 @@ std::vector<std::pair<std::string, double>> MetricRows(const plant::Metrics& m) 
 }
 
 std::string SummaryJson(const scenario::Scenario& s, const plant::Metrics& m,
-                        const std::string& trace_sha256, const std::string& recording_json,
-                        const std::string& plant_json) {
-  const std::string scenario = scenario::CanonicalJson(s.resolved);
-  std::ostringstream out;
-  out << "{\n";
-  out << "  \"code_version\": \"" << CodeVersion() << "\",\n";
-  out << "  \"inputs\": \""
-      << (s.closed_loop                               ? "closed_loop"
-          : s.inputs == scenario::InputMode::kSampled ? "sampled"
-                                                      : "analytic")
-      << "\",\n";
-  out << "  \"metrics\": {\n";
-  for (const auto& [name, value] : MetricRows(m)) {
-    out << "    \"" << name << "\": " << monitor::FormatDouble(value) << ",\n";
-  }
-  out << "    \"samples\": " << m.samples << "\n  },\n";
-  out << "  \"name\": \"" << s.name << "\",\n";
-  out << "  \"parameter_hash_sha256\": \"" << scenario::Sha256Hex(scenario) << "\",\n";
-  if (!plant_json.empty()) out << "  \"plant\": " << plant_json << ",\n";
-  if (!recording_json.empty()) out << "  \"recording\": " << recording_json << ",\n";
-  out << "  \"scenario\": " << scenario << ",\n";
-  out << "  \"seed\": " << s.seed;
-  if (!trace_sha256.empty()) out << ",\n  \"trace_csv_sha256\": \"" << trace_sha256 << "\"";
-  out << "\n}\n";
-  return out.str();
+                        const std::string& trace_sha256, const nlohmann::ordered_json* recording,
+                        const nlohmann::ordered_json* plant) {
+  const nlohmann::json scenario = scenario::ScenarioJson(s.resolved);
+  nlohmann::ordered_json out;
+  out["code_version"] = CodeVersion();
+  out["inputs"] = s.closed_loop                               ? "closed_loop"
+                  : s.inputs == scenario::InputMode::kSampled ? "sampled"
+                                                              : "analytic";
+  nlohmann::ordered_json& metrics = out["metrics"];
+  for (const auto& [name, value] : MetricRows(m)) metrics[name] = value;
+  metrics["samples"] = m.samples;
+  out["name"] = s.name;
+  out["parameter_hash_sha256"] = scenario::Sha256Hex(scenario::CanonicalJson(scenario));
+  if (plant != nullptr) out["plant"] = *plant;
+  if (recording != nullptr) out["recording"] = *recording;
+  out["scenario"] = scenario;
+  out["seed"] = s.seed;
+  if (!trace_sha256.empty()) out["trace_csv_sha256"] = trace_sha256;
+  return out.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
 }
 
 std::string CodeVersion() { return ROADRIG_VERSION; }

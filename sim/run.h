@@ -4,6 +4,7 @@
 // of Appendix B, and the summary.
 
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "monitor/core/trace_writer.h"
@@ -48,14 +49,17 @@ monitor::TraceValues TraceRowValues(const plant::StepSample& sample);
 std::vector<std::pair<std::string, double>> MetricRows(const plant::Metrics& metrics);
 
 /// summary.json of a run: the metrics with units in their names, the scenario as resolved, its
-/// SHA-256 parameter hash, the code version, the seed, and (when given) the SHA-256 of trace.csv.
-/// Deterministic: the same run gives the same bytes. `recording_json` (a JSON object; the
-/// monitor's record of what arrived, with wall-clock latencies) is written as "recording" and
-/// `plant_json` (the distributed plant's account of its clock and inputs) as "plant" when
-/// given; `roadrig run` has none, so the rest of the file is the same bytes in both.
+/// SHA-256 parameter hash, the code version, the seed, and (when given) the SHA-256 of trace.csv;
+/// JSON with a 2-space indent and a final newline, numbers as nlohmann writes them (shortest
+/// text that reads back as the same double; a metric that is not finite as null).
+/// Deterministic: the same run gives the same bytes. `recording` (the monitor's record of what
+/// arrived, with wall-clock latencies) is written as "recording" and `plant` (the distributed
+/// plant's account of its clock and inputs) as "plant" when not null; `roadrig run` has none, so
+/// the rest of the file is the same in both.
 std::string SummaryJson(const scenario::Scenario& scenario, const plant::Metrics& metrics,
-                        const std::string& trace_sha256, const std::string& recording_json = "",
-                        const std::string& plant_json = "");
+                        const std::string& trace_sha256,
+                        const nlohmann::ordered_json* recording = nullptr,
+                        const nlohmann::ordered_json* plant = nullptr);
 
 /// The version of this build (project version and git description).
 std::string CodeVersion();

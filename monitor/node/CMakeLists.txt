@@ -1,3 +1,4 @@
-# monitor/node: the monitor process's DDS edge (adapters so far).
-add_library(roadrig_monitor_node STATIC adapters.cc monitor_node.cc)
-target_link_libraries(roadrig_monitor_node PUBLIC roadrig_transport roadrig_monitor_core)
+# monitor/node: the monitor process's DDS edge: adapters, its JSON records, the process.
+add_library(roadrig_monitor_node STATIC adapters.cc records.cc monitor_node.cc)
+target_link_libraries(roadrig_monitor_node
+  PUBLIC roadrig_transport roadrig_monitor_core nlohmann_json::nlohmann_json)

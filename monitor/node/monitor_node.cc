@@ -14,6 +14,7 @@
 #include "monitor/core/step_stream.h"
 #include "monitor/core/trace_writer.h"
 #include "monitor/node/adapters.h"
+#include "monitor/node/records.h"
 #include "runtime/header.h"
 #include "runtime/histogram.h"
 #include "runtime/status.h"
@@ -42,35 +43,6 @@ void Hear(transport::Reader<msg::ProcessStatus>* reader, const std::string& run_
   }
 }
 
-// status.json: every process's last state, steps done and step compute times (wall clock, so
-// not part of the deterministic results; microseconds to the nanosecond they were measured in).
-bool WriteStatuses(const std::string& path, const Statuses& heard) {
-  std::FILE* f = std::fopen(path.c_str(), "w");
-  if (f == nullptr) return false;
-  std::fprintf(f, "{\n  \"processes\": {");
-  const char* sep = "\n";
-  for (const auto& [role, s] : heard) {
-    std::fprintf(f,
-                 "%s    \"%s\": {\"state\": \"%s\", \"steps_done\": %llu, "
-                 "\"step_compute_us\": {\"p50\": %.3f, \"p99\": %.3f, \"max\": %.3f}, "
-                 "\"late_samples\": %llu, \"deadline_misses\": %llu, "
-                 "\"lateness_us\": {\"p50\": %.3f, \"p99\": %.3f, \"max\": %.3f}, "
-                 "\"held_steps\": %llu, \"refused_samples\": %llu, \"events\": %llu}",
-                 sep, node::RoleName(role), node::StatusStateName(s.state()),
-                 static_cast<unsigned long long>(s.steps_done()), s.step_compute_p50_us(),
-                 s.step_compute_p99_us(), s.step_compute_max_us(),
-                 static_cast<unsigned long long>(s.late_samples()),
-                 static_cast<unsigned long long>(s.deadline_misses()), s.lateness_p50_us(),
-                 s.lateness_p99_us(), s.lateness_max_us(),
-                 static_cast<unsigned long long>(s.held_steps()),
-                 static_cast<unsigned long long>(s.bad_samples()),
-                 static_cast<unsigned long long>(s.events()));
-    sep = ",\n";
-  }
-  std::fprintf(f, "\n  }\n}\n");
-  return std::fclose(f) == 0;
-}
-
 // ---- one recorded topic ----
 
 struct Topic {
@@ -93,129 +65,6 @@ struct Topic {
   }
   bool Reached(std::uint64_t step) const { return seen && newest >= step; }
 };
-
-std::string JsonString(const std::string& s) {
-  std::string out = "\"";
-  for (const char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
-}
-
-std::string TopicJson(const Topic& t) {
-  const monitor::StepStream& s = t.stream;
-  std::string notes;
-  for (const std::string& n : s.notes()) notes += (notes.empty() ? "" : ", ") + JsonString(n);
-  if (t.beyond > 0) {
-    notes += (notes.empty() ? "" : ", ") +
-             JsonString(std::to_string(t.beyond) + " samples of steps after the run's last");
-  }
-  char text[512];
-  std::snprintf(
-      text, sizeof text,
-      "{\"samples\": %llu, \"gaps\": %llu, \"missing_steps\": %llu, \"duplicates\": "
-      "%llu, \"out_of_order\": %llu, \"latency_us\": {\"p50\": %.3f, \"p99\": %.3f, "
-      "\"max\": %.3f}, \"problems\": [",
-      static_cast<unsigned long long>(s.samples()), static_cast<unsigned long long>(s.gaps()),
-      static_cast<unsigned long long>(s.missing()), static_cast<unsigned long long>(s.duplicates()),
-      static_cast<unsigned long long>(s.out_of_order()), t.latency.QuantileUs(0.5),
-      t.latency.QuantileUs(0.99), t.latency.MaxUs());
-  return text + notes + "]}";
-}
-
-// ---- the plant's account (summary.json "plant") ----
-
-const char* EventName(std::uint32_t kind) {
-  switch (kind) {
-    case msg::kEventPeerVanished:
-      return "peer_vanished";
-    case msg::kEventPeerRejoined:
-      return "peer_rejoined";
-    case msg::kEventPolicyStop:
-      return "policy_stop";
-    case msg::kEventHoldBegan:
-      return "hold_began";
-    default:
-      return "unknown";
-  }
-}
-
-std::string Quantiles(double p50, double p99, double max,
-                      const std::array<std::uint64_t, 16>& bins) {
-  static constexpr const char* kEdges[16] = {"1",     "2",      "5",       "10",   "20",   "50",
-                                             "100",   "200",    "500",     "1000", "2000", "5000",
-                                             "10000", "100000", "1000000", "inf"};
-  char text[160];
-  std::snprintf(text, sizeof text, "{\"p50\": %.3f, \"p99\": %.3f, \"max\": %.3f, \"histogram\": {",
-                p50, p99, max);
-  std::string out = text;
-  for (std::size_t i = 0; i < 16; ++i) {
-    // Bin i counts durations below its edge (and at or above the one before).
-    out += std::string(i == 0 ? "" : ", ") + "\"" + (i == 15 ? ">=" : "<") +
-           kEdges[i == 15 ? 14 : i] + "\": " + std::to_string(bins[i]);
-  }
-  return out + "}}";
-}
-
-std::string InputJson(const msg::InputAccount& a) {
-  static constexpr const char* kKinds[6] = {"nan", "inf", "range", "past", "future", "run_id"};
-  std::string out =
-      "{\"late\": " + std::to_string(a.late()) + ", \"held\": " + std::to_string(a.held()) +
-      ", \"max_hold_steps\": " + std::to_string(a.max_hold()) +
-      ", \"late_arrivals\": " + std::to_string(a.late_arrivals()) +
-      ", \"duplicates\": " + std::to_string(a.duplicates()) + ", \"first_held_step\": " +
-      (a.first_held() == 0 ? std::string("null") : std::to_string(a.first_held() - 1)) +
-      ", \"refused\": {";
-  for (std::size_t i = 0; i < 6; ++i) {
-    out += std::string(i == 0 ? "" : ", ") + "\"" + kKinds[i] + "\": " + std::to_string(a.bad()[i]);
-  }
-  return out + "}}";
-}
-
-// The plant's account of its clock and inputs, one JSON object (wall-clock figures: not part of
-// the deterministic results).
-std::string PlantJson(const msg::PlantReport& r) {
-  std::string events;
-  const std::size_t shown = std::min<std::size_t>(r.events(), r.event().size());
-  for (std::size_t i = 0; i < shown; ++i) {
-    const msg::RunEvent& e = r.event()[i];
-    events +=
-        std::string(i == 0 ? "" : ", ") + "{\"step\": " + std::to_string(e.step()) +
-        ", \"kind\": \"" + EventName(e.kind()) + "\", \"peer\": \"" +
-        (e.role() == 0 ? "" : node::RoleName(e.role())) + "\", \"after_s\": " +
-        monitor::FormatDouble(static_cast<double>(e.wall_ns() - r.event()[0].wall_ns()) * 1e-9) +
-        "}";
-  }
-  return std::string("{\"clock\": \"") + (r.clock() == 2 ? "realtime" : "lockstep") +
-         "\", \"input_policy\": {\"on_missing\": \"" + (r.on_missing() == 1 ? "hold" : "stop") +
-         "\", \"max_held_steps\": " + std::to_string(r.max_held_steps()) +
-         "}, \"inputs\": {\"road\": " + InputJson(r.road()) +
-         ", \"driver\": " + InputJson(r.driver()) + "}, \"steps\": " + std::to_string(r.steps()) +
-         ", \"deadline_misses\": " + std::to_string(r.deadline_misses()) + ", \"lateness_us\": " +
-         Quantiles(r.lateness_p50_us(), r.lateness_p99_us(), r.lateness_max_us(),
-                   r.lateness_bins()) +
-         ", \"step_compute_us\": " +
-         Quantiles(r.compute_p50_us(), r.compute_p99_us(), r.compute_max_us(), r.compute_bins()) +
-         ", \"hold_starts\": " + std::to_string(r.hold_starts()) +
-         ", \"events_total\": " + std::to_string(r.events()) + ", \"events\": [" + events + "]}";
-}
-
-// Who steers: the driver topic has exclusive ownership, and a switch of its writer is recorded
-// (a person taking over from the scripted driver, and handing back).
-struct OwnerChange {
-  std::uint64_t step;
-  std::uint32_t strength;
-};
-
-std::string OwnersJson(const std::vector<OwnerChange>& owners) {
-  std::string out = "[";
-  for (std::size_t i = 0; i < owners.size(); ++i) {
-    out += std::string(i == 0 ? "" : ", ") + "{\"from_step\": " + std::to_string(owners[i].step) +
-           ", \"strength\": " + std::to_string(owners[i].strength) + "}";
-  }
-  return out + "]";
-}
 
 // ---- the recording ----
 
@@ -379,12 +228,8 @@ int RunMonitorNode(const node::NodeOptions& options, const MonitorRun& run) {
     // abort: the policy's stop, a vanished peer).
     msg::PlantReport report;
     const bool have_report = reports->Take(&report, std::chrono::milliseconds(300));
-    if (std::FILE* f = std::fopen((run.out_dir + "/failure.json").c_str(), "w")) {
-      std::fprintf(f, "{\n  \"error\": %s,\n  \"plant\": %s,\n  \"trace_file\": %s\n}\n",
-                   JsonString(what).c_str(), have_report ? PlantJson(report).c_str() : "null",
-                   JsonString(files.trace_name()).c_str());
-      std::fclose(f);
-    }
+    WriteJsonFile(run.out_dir + "/failure.json",
+                  FailureJson(what, have_report ? &report : nullptr, files.trace_name()));
     return Fail(what + (files.trace_name().empty()
                             ? ""
                             : "; the trace up to here is in " + files.trace_path()));
@@ -548,16 +393,14 @@ int RunMonitorNode(const node::NodeOptions& options, const MonitorRun& run) {
   if (!files.trace_name().empty() && files.trace_name() != "trace.csv") {
     joined_at = std::stoull(files.trace_name().substr(std::string("trace.from").size()));
   }
-  const std::string recording =
-      std::string("{\"complete\": ") + (complete ? "true" : "false") +
-      ", \"input_topics_complete\": " + (input_topics_complete ? "true" : "false") +
-      ", \"joined_at_step\": " + std::to_string(joined_at) +
-      ", \"trace_file\": " + JsonString(files.trace_name()) +
-      ", \"inputs_file\": " + JsonString(files.inputs_name()) +
-      ", \"topics\": {\"state\": " + TopicJson(state) + ", \"road\": " + TopicJson(road) +
-      ", \"driver\": " + TopicJson(driver) + "}, \"driver_owners\": " + OwnersJson(owners) + "}";
+  RecordingInfo recording{
+      complete, input_topics_complete, joined_at, files.trace_name(), files.inputs_name(), {},
+      owners};
+  for (const Topic* t : {&state, &road, &driver}) {
+    recording.topics.push_back({t->name, &t->stream, &t->latency, t->beyond});
+  }
   if (!run.summary(m, files.trace_name().empty() ? "" : run.sha256_of_file(files.trace_path()),
-                   recording, PlantJson(report))) {
+                   RecordingJson(recording), PlantAccountJson(report))) {
     return failed("cannot write the summary");
   }
   if (!control->WaitFor({msg::kRolePlant}, node::kEnd, barrier, &error)) return failed(error);
@@ -577,7 +420,7 @@ int RunMonitorNode(const node::NodeOptions& options, const MonitorRun& run) {
     }
   }
   const std::string status_path = run.out_dir + "/status.json";
-  if (!WriteStatuses(status_path, heard)) return Fail("cannot write " + status_path);
+  if (!WriteJsonFile(status_path, StatusesJson(heard))) return Fail("cannot write " + status_path);
   if (!complete) {
     const monitor::StepStream& st = state.stream;
     return Fail("the recording is incomplete: state: " + std::to_string(st.missing()) +

@@ -12,6 +12,7 @@
 // any gap, duplicate or reordering is incomplete and the monitor exits 1.
 
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "idl/roadrig.h"
@@ -27,9 +28,9 @@ struct MonitorRun {
   double duration_s = 0.0;
   std::string out_dir;
   /// Writes summary.json from the plant's metrics, the trace's SHA-256, the recording section
-  /// and the plant's account (JSON objects); false on failure.
+  /// and the plant's account (monitor/node/records.h); false on failure.
   std::function<bool(const msg::RunMetrics& metrics, const std::string& trace_sha256,
-                     const std::string& recording_json, const std::string& plant_json)>
+                     const nlohmann::ordered_json& recording, const nlohmann::ordered_json& plant)>
       summary;
   std::function<std::string(const std::string& path)> sha256_of_file;
   /// The live view: off with `quiet`; else to `view_fd`, redrawn in place at most 10 times a

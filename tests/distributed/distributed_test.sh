@@ -21,12 +21,11 @@ same() {  # same INPROC DIST [CLOCK]: trace.csv and inputs.csv identical, summar
   cmp "$1/inputs.csv" "$2/inputs.csv" || fail "inputs.csv differs ($1 vs $2)"
   python3 - "$1/summary.json" "$2/summary.json" "${3:-lockstep}" <<'PY' || fail "summary.json differs ($1 vs $2)"
 import json, sys
-a, b = (open(p).read().splitlines(keepends=True) for p in sys.argv[1:3])
-rec = [l for l in b if l.startswith('  "recording": ')]
-plant = [l for l in b if l.startswith('  "plant": ')]
-assert len(rec) == 1 and '"complete": true' in rec[0], rec
-assert a == [l for l in b if l not in rec + plant], "the rest of summary.json differs"
-p = json.loads(plant[0].split(": ", 1)[1].rstrip().rstrip(","))
+a, b = (json.load(open(p)) for p in sys.argv[1:3])
+rec, p = b.pop("recording", None), b.pop("plant", None)
+assert rec is not None and rec["complete"] is True, rec
+# json.dumps keeps key order and tells 5 from 5.0 and -0.0 from 0: the rest is the same text
+assert json.dumps(a) == json.dumps(b), "the rest of summary.json differs"
 assert p["clock"] == sys.argv[3], p["clock"]
 for topic, i in p["inputs"].items():
     assert i["late"] == i["held"] == sum(i["refused"].values()) == 0, (topic, i)

@@ -1,0 +1,181 @@
+#include "monitor/node/records.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+
+#include "runtime/node_common.h"
+#include "runtime/status.h"
+
+namespace roadrig::monitor_node {
+
+double RoundedMicroseconds(double us) {
+  // Beyond 1e15 us (not finite, or 30 years) a double has no 3 decimals to round.
+  if (!(std::abs(us) < 1e15)) return us;
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3f", us);
+  return std::strtod(text, nullptr);
+}
+
+const char* EventName(std::uint32_t kind) {
+  switch (kind) {
+    case msg::kEventPeerVanished:
+      return "peer_vanished";
+    case msg::kEventPeerRejoined:
+      return "peer_rejoined";
+    case msg::kEventPolicyStop:
+      return "policy_stop";
+    case msg::kEventHoldBegan:
+      return "hold_began";
+    default:
+      return "unknown";
+  }
+}
+
+nlohmann::ordered_json QuantilesJson(double p50_us, double p99_us, double max_us,
+                                     const std::array<std::uint64_t, 16>& bins) {
+  static constexpr const char* kEdges[16] = {"1",     "2",      "5",       "10",   "20",   "50",
+                                             "100",   "200",    "500",     "1000", "2000", "5000",
+                                             "10000", "100000", "1000000", "inf"};
+  nlohmann::ordered_json out;
+  out["p50"] = RoundedMicroseconds(p50_us);
+  out["p99"] = RoundedMicroseconds(p99_us);
+  out["max"] = RoundedMicroseconds(max_us);
+  nlohmann::ordered_json& histogram = out["histogram"] = nlohmann::ordered_json::object();
+  for (std::size_t i = 0; i < 16; ++i) {
+    // Bin i counts durations below its edge (and at or above the one before).
+    histogram[std::string(i == 15 ? ">=" : "<") + kEdges[i == 15 ? 14 : i]] = bins[i];
+  }
+  return out;
+}
+
+nlohmann::ordered_json InputJson(const msg::InputAccount& a) {
+  static constexpr const char* kKinds[6] = {"nan", "inf", "range", "past", "future", "run_id"};
+  nlohmann::ordered_json out;
+  out["late"] = a.late();
+  out["held"] = a.held();
+  out["max_hold_steps"] = a.max_hold();
+  out["late_arrivals"] = a.late_arrivals();
+  out["duplicates"] = a.duplicates();
+  // first_held is the step plus one, 0 for none
+  out["first_held_step"] = a.first_held() == 0 ? nlohmann::ordered_json(nullptr)
+                                               : nlohmann::ordered_json(a.first_held() - 1);
+  nlohmann::ordered_json& refused = out["refused"] = nlohmann::ordered_json::object();
+  for (std::size_t i = 0; i < 6; ++i) refused[kKinds[i]] = a.bad()[i];
+  return out;
+}
+
+nlohmann::ordered_json PlantAccountJson(const msg::PlantReport& r) {
+  nlohmann::ordered_json out;
+  out["clock"] = r.clock() == 2 ? "realtime" : "lockstep";
+  out["input_policy"] = {{"on_missing", r.on_missing() == 1 ? "hold" : "stop"},
+                         {"max_held_steps", r.max_held_steps()}};
+  out["inputs"] = {{"road", InputJson(r.road())}, {"driver", InputJson(r.driver())}};
+  out["steps"] = r.steps();
+  out["deadline_misses"] = r.deadline_misses();
+  out["lateness_us"] = QuantilesJson(r.lateness_p50_us(), r.lateness_p99_us(), r.lateness_max_us(),
+                                     r.lateness_bins());
+  out["step_compute_us"] =
+      QuantilesJson(r.compute_p50_us(), r.compute_p99_us(), r.compute_max_us(), r.compute_bins());
+  out["hold_starts"] = r.hold_starts();
+  out["events_total"] = r.events();
+  nlohmann::ordered_json& events = out["events"] = nlohmann::ordered_json::array();
+  // The report holds the first few events of the run; after_s is wall clock from the first.
+  const std::size_t shown = std::min<std::size_t>(r.events(), r.event().size());
+  for (std::size_t i = 0; i < shown; ++i) {
+    const msg::RunEvent& e = r.event()[i];
+    nlohmann::ordered_json event;
+    event["step"] = e.step();
+    event["kind"] = EventName(e.kind());
+    event["peer"] = e.role() == 0 ? "" : node::RoleName(e.role());
+    event["after_s"] = static_cast<double>(e.wall_ns() - r.event()[0].wall_ns()) * 1e-9;
+    events.push_back(std::move(event));
+  }
+  return out;
+}
+
+nlohmann::ordered_json TopicJson(const TopicRecord& t) {
+  const monitor::StepStream& s = *t.stream;
+  nlohmann::ordered_json out;
+  out["samples"] = s.samples();
+  out["gaps"] = s.gaps();
+  out["missing_steps"] = s.missing();
+  out["duplicates"] = s.duplicates();
+  out["out_of_order"] = s.out_of_order();
+  out["latency_us"] = {{"p50", RoundedMicroseconds(t.latency->QuantileUs(0.5))},
+                       {"p99", RoundedMicroseconds(t.latency->QuantileUs(0.99))},
+                       {"max", RoundedMicroseconds(t.latency->MaxUs())}};
+  nlohmann::ordered_json& problems = out["problems"] = s.notes();
+  if (t.beyond > 0) {
+    problems.push_back(std::to_string(t.beyond) + " samples of steps after the run's last");
+  }
+  return out;
+}
+
+nlohmann::ordered_json OwnersJson(const std::vector<OwnerChange>& owners) {
+  nlohmann::ordered_json out = nlohmann::ordered_json::array();
+  for (const OwnerChange& o : owners) {
+    out.push_back({{"from_step", o.step}, {"strength", o.strength}});
+  }
+  return out;
+}
+
+nlohmann::ordered_json RecordingJson(const RecordingInfo& r) {
+  nlohmann::ordered_json out;
+  out["complete"] = r.complete;
+  out["input_topics_complete"] = r.input_topics_complete;
+  out["joined_at_step"] = r.joined_at_step;
+  out["trace_file"] = r.trace_file;
+  out["inputs_file"] = r.inputs_file;
+  nlohmann::ordered_json& topics = out["topics"] = nlohmann::ordered_json::object();
+  for (const TopicRecord& t : r.topics) topics[t.name] = TopicJson(t);
+  out["driver_owners"] = OwnersJson(r.driver_owners);
+  return out;
+}
+
+nlohmann::ordered_json StatusesJson(const std::map<std::uint32_t, msg::ProcessStatus>& heard) {
+  nlohmann::ordered_json processes = nlohmann::ordered_json::object();
+  for (const auto& [role, s] : heard) {
+    nlohmann::ordered_json p;
+    p["state"] = node::StatusStateName(s.state());
+    p["steps_done"] = s.steps_done();
+    p["step_compute_us"] = {{"p50", RoundedMicroseconds(s.step_compute_p50_us())},
+                            {"p99", RoundedMicroseconds(s.step_compute_p99_us())},
+                            {"max", RoundedMicroseconds(s.step_compute_max_us())}};
+    p["late_samples"] = s.late_samples();
+    p["deadline_misses"] = s.deadline_misses();
+    p["lateness_us"] = {{"p50", RoundedMicroseconds(s.lateness_p50_us())},
+                        {"p99", RoundedMicroseconds(s.lateness_p99_us())},
+                        {"max", RoundedMicroseconds(s.lateness_max_us())}};
+    p["held_steps"] = s.held_steps();
+    p["refused_samples"] = s.bad_samples();
+    p["events"] = s.events();
+    processes[node::RoleName(role)] = std::move(p);
+  }
+  nlohmann::ordered_json out;
+  out["processes"] = std::move(processes);
+  return out;
+}
+
+nlohmann::ordered_json FailureJson(const std::string& error, const msg::PlantReport* report,
+                                   const std::string& trace_file) {
+  nlohmann::ordered_json out;
+  out["error"] = error;
+  out["plant"] = report == nullptr ? nlohmann::ordered_json(nullptr) : PlantAccountJson(*report);
+  out["trace_file"] = trace_file;
+  return out;
+}
+
+std::string JsonText(const nlohmann::ordered_json& value) {
+  return value.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
+}
+
+bool WriteJsonFile(const std::string& path, const nlohmann::ordered_json& value) {
+  std::ofstream out(path, std::ios::binary);
+  out << JsonText(value);
+  out.close();
+  return static_cast<bool>(out);
+}
+
+}  // namespace roadrig::monitor_node

@@ -1,0 +1,90 @@
+#pragma once
+// The monitor's JSON records (README "The monitor"): the process statuses (status.json), the
+// failure of a run (failure.json), the recording section and the plant's account (the
+// "recording" and "plant" of summary.json). Pure functions of what the monitor heard; objects
+// keep their keys in the order written. Wall-clock figures (latencies, compute times,
+// microseconds) are rounded to the nanosecond they were measured in; they are not part of the
+// deterministic results.
+
+#include <cstdint>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "idl/roadrig.h"
+#include "monitor/core/step_stream.h"
+#include "runtime/histogram.h"
+
+namespace roadrig::monitor_node {
+
+/// A switch of the driver topic's owner (exclusive ownership): from this step on, the writer of
+/// this strength steers (a person taking over from the scripted driver, and handing back).
+struct OwnerChange {
+  std::uint64_t step;
+  std::uint32_t strength;
+};
+
+/// What arrived on one recorded topic. Views: the stream and histogram must outlive the record.
+struct TopicRecord {
+  const char* name = "";
+  const monitor::StepStream* stream = nullptr;
+  const node::DurationHistogram* latency = nullptr;  ///< publish to receive, wall clock
+  std::uint64_t beyond = 0;  ///< samples of steps after the run's last (not of this run)
+};
+
+/// The recording of a run: where the monitor joined, its files, and per topic what arrived.
+struct RecordingInfo {
+  bool complete = false;               ///< the state topic: every step once and in order
+  bool input_topics_complete = false;  ///< the road and driver topics likewise
+  std::uint64_t joined_at_step = 0;
+  std::string trace_file;           ///< as named in the run's folder; empty when none was written
+  std::string inputs_file;          ///< likewise
+  std::vector<TopicRecord> topics;  ///< in the order shown (state, road, driver)
+  std::vector<OwnerChange> driver_owners;
+};
+
+/// A wall-clock figure in microseconds as written: rounded to 3 decimals (the nanosecond), the
+/// double that "%.3f" reads back as.
+double RoundedMicroseconds(double us);
+
+/// The name of a run event kind of the plant's report ("peer_vanished", ...; "unknown").
+const char* EventName(std::uint32_t kind);
+
+/// p50, p99 and max of a duration (microseconds) and its histogram of 16 bins: bin i counts
+/// durations below edge i ("<1", "<2", "<5", ... "<1000000") and the last those at or above 1 s.
+nlohmann::ordered_json QuantilesJson(double p50_us, double p99_us, double max_us,
+                                     const std::array<std::uint64_t, 16>& bins);
+
+/// The plant's account of one input topic: late, held, refused by kind, ...
+nlohmann::ordered_json InputJson(const msg::InputAccount& account);
+
+/// The plant's account of its clock and inputs (summary.json "plant", failure.json "plant").
+nlohmann::ordered_json PlantAccountJson(const msg::PlantReport& report);
+
+/// One recorded topic: samples, gaps, missing steps, duplicates, reorderings, latency and the
+/// first problems as text.
+nlohmann::ordered_json TopicJson(const TopicRecord& topic);
+
+/// The changes of the driver topic's owner.
+nlohmann::ordered_json OwnersJson(const std::vector<OwnerChange>& owners);
+
+/// The recording section of summary.json.
+nlohmann::ordered_json RecordingJson(const RecordingInfo& recording);
+
+/// status.json: every process's last status, keyed by role name, in the order of the roles.
+nlohmann::ordered_json StatusesJson(const std::map<std::uint32_t, msg::ProcessStatus>& heard);
+
+/// failure.json: the error, the plant's account when it sent one (null otherwise) and the trace
+/// file written up to the failure (empty when none).
+nlohmann::ordered_json FailureJson(const std::string& error, const msg::PlantReport* report,
+                                   const std::string& trace_file);
+
+/// The text of a JSON file: 2-space indent and a final newline; invalid UTF-8 in strings is
+/// replaced by U+FFFD, so the text is always valid JSON.
+std::string JsonText(const nlohmann::ordered_json& value);
+
+/// Writes JsonText(value) to `path`; false when the file cannot be written.
+bool WriteJsonFile(const std::string& path, const nlohmann::ordered_json& value);
+
+}  // namespace roadrig::monitor_node
