@@ -1,7 +1,5 @@
 // `roadrig plot DIR [--out PLOTDIR]`: the figures of a run's trace.csv (PNG and SVG, gnuplot).
 
-#include <yaml-cpp/yaml.h>
-
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -13,6 +11,8 @@
 
 #include "cli/commands.h"
 #include "monitor/core/trace_writer.h"
+#include "plant/config/config_error.h"
+#include "plant/config/json_file.h"
 #include "report/gnuplot.h"
 #include "report/trace_plot.h"
 #include "scenario/scenario.h"
@@ -42,6 +42,13 @@ struct Speed {
   std::string run_name;
 };
 
+// The member `key` of `object`, or nullptr when `object` is no object or has none.
+const nlohmann::json* JsonAt(const nlohmann::json& object, const std::string& key) {
+  if (!object.is_object()) return nullptr;
+  const auto it = object.find(key);
+  return it == object.end() ? nullptr : &*it;
+}
+
 // V from the run's own summary.json: the scenario as it was resolved for the run (overrides
 // included), which is what produced the trace. Only trusted when its trace_csv_sha256 is the
 // SHA-256 of this trace.csv: a summary left over from another run in the same folder would give
@@ -52,35 +59,38 @@ std::optional<Speed> SpeedFromSummary(const std::string& summary_path,
     *why = summary_path + " does not exist";
     return std::nullopt;
   }
-  YAML::Node summary;
+  nlohmann::json summary;
   try {
-    summary = YAML::LoadFile(summary_path);
-  } catch (const YAML::Exception& e) {
-    *why = summary_path + " does not parse: " + e.what();
+    summary = config::LoadJsonFile(summary_path);
+  } catch (const config::ConfigError& e) {
+    *why = e.what();
     return std::nullopt;
   }
-  const YAML::Node speed = summary["scenario"]["speed_mps"];
-  if (!speed || !speed.IsScalar()) {
+  const nlohmann::json* scenario = JsonAt(summary, "scenario");
+  const nlohmann::json* speed = scenario == nullptr ? nullptr : JsonAt(*scenario, "speed_mps");
+  if (speed == nullptr) {
     *why = summary_path + " has no scenario.speed_mps";
     return std::nullopt;
   }
-  const YAML::Node sha = summary["trace_csv_sha256"];
-  if (!sha || sha.as<std::string>() != scenario::Sha256OfFile(trace_path)) {
+  const nlohmann::json* sha = JsonAt(summary, "trace_csv_sha256");
+  if (sha == nullptr || !sha->is_string() ||
+      sha->get<std::string>() != scenario::Sha256OfFile(trace_path)) {
     *why = summary_path +
-           (sha ? "'s trace_csv_sha256 is not the SHA-256 of "
-                : " records no trace_csv_sha256 to tie it to ") +
+           (sha != nullptr ? "'s trace_csv_sha256 is not the SHA-256 of "
+                           : " records no trace_csv_sha256 to tie it to ") +
            trace_path;
     return std::nullopt;
   }
-  Speed s;
-  try {
-    s.mps = speed.as<double>();
-  } catch (const YAML::Exception&) {
+  if (!speed->is_number()) {
     *why = summary_path + ": scenario.speed_mps is not a number";
     return std::nullopt;
   }
+  Speed s;
+  s.mps = speed->get<double>();
   s.source = summary_path + " (scenario.speed_mps; its trace_csv_sha256 matches the trace)";
-  if (summary["name"]) s.run_name = summary["name"].as<std::string>();
+  if (const nlohmann::json* name = JsonAt(summary, "name"); name != nullptr && name->is_string()) {
+    s.run_name = name->get<std::string>();
+  }
   return s;
 }
 

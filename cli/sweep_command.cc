@@ -1,11 +1,10 @@
 // `roadrig sweep SWEEPFILE` and `roadrig sweep merge DIR...`: parameter sweeps in process.
 
-#include <yaml-cpp/yaml.h>
-
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -13,6 +12,7 @@
 
 #include "cli/commands.h"
 #include "plant/config/config_error.h"
+#include "plant/config/json_file.h"
 #include "sim/sweep.h"
 
 namespace roadrig::cli {
@@ -83,12 +83,16 @@ int RunSweep(const SweepArgs& args) {
     if (!WriteFile(out + "/runs/" + r.c.id + "/summary.json", r.summary_json)) ++failed;
   }
   const bool table_ok = WriteFile(out + "/results.csv", sim::ResultsCsv(results));
-  std::ostringstream info;
-  info << "{\n  \"name\": \"" << sweep.name << "\",\n  \"cases_total\": " << all.size()
-       << ",\n  \"cases_run\": " << results.size() << ",\n  \"shard\": \"" << shard << "/" << shards
-       << "\",\n  \"jobs\": " << args.jobs << ",\n  \"threads_used\": " << threads_used
-       << ",\n  \"failed\": " << failed << "\n}\n";
-  WriteFile(out + "/sweep.json", info.str());
+  nlohmann::ordered_json info;
+  info["name"] = sweep.name;
+  info["cases_total"] = all.size();
+  info["cases_run"] = results.size();
+  info["shard"] = std::to_string(shard) + "/" + std::to_string(shards);
+  info["jobs"] = args.jobs;
+  info["threads_used"] = threads_used;
+  info["failed"] = failed;
+  WriteFile(out + "/sweep.json",
+            info.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n");
   std::printf("results: %s/results.csv (%d threads ran cases, %d failed)\n", out.c_str(),
               threads_used, failed);
   return failed == 0 && table_ok ? kExitDone : kExitFailed;
@@ -98,8 +102,13 @@ int MergeSweep(const SweepArgs& args) {
   std::vector<std::string> tables;
   long long total = -1;
   for (const std::string& dir : args.merge_dirs) {
-    const YAML::Node info = YAML::Load(ReadFile(dir + "/sweep.json"));
-    const long long t = info["cases_total"].as<long long>();
+    const std::string info_path = dir + "/sweep.json";
+    const nlohmann::json info = config::LoadJsonFile(info_path);
+    const auto cases_total = info.is_object() ? info.find("cases_total") : info.end();
+    if (cases_total == info.end() || !cases_total->is_number_unsigned()) {
+      throw config::ConfigError(info_path, "cases_total", "missing, or not a whole number");
+    }
+    const auto t = cases_total->get<long long>();
     if (total >= 0 && t != total) {
       throw config::ConfigError(dir + "/sweep.json", "cases_total", "shards of different sweeps");
     }

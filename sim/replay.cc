@@ -1,12 +1,12 @@
 #include "sim/replay.h"
 
-#include <yaml-cpp/yaml.h>
-
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
 #include "monitor/core/trace_writer.h"
 #include "plant/config/config_error.h"
+#include "plant/config/json_file.h"
 #include "scenario/scenario.h"
 #include "sim/run.h"
 
@@ -25,33 +25,20 @@ plant::InputSample RecordedSource::Sample(long long k, double /*t_k*/,
   return s;
 }
 
-namespace {
-
-YAML::Node LoadSummary(const std::string& path) {
-  if (!std::filesystem::exists(path)) throw ConfigError(path, "", "no such file");
-  try {
-    return YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    throw ConfigError(path, "", std::string("does not parse: ") + e.what());
-  }
-}
-
-}  // namespace
-
 ReplayResult Replay(const std::string& dir) {
   const std::string summary_path = dir + "/summary.json";
   const std::string inputs_path = dir + "/inputs.csv";
   const std::string trace_path = dir + "/trace.csv";
-  const YAML::Node summary = LoadSummary(summary_path);
-  if (!summary.IsMap() || !summary["scenario"] || !summary["scenario"].IsMap()) {
+  const nlohmann::json summary = config::LoadJsonFile(summary_path);
+  if (!summary.is_object() || !summary.contains("scenario") || !summary["scenario"].is_object()) {
     throw ConfigError(summary_path, "scenario", "missing: the resolved scenario of the run");
   }
   // The resolved scenario has its vehicle inlined; relative files (a path) resolve against DIR.
-  const scenario::Scenario s =
-      scenario::ResolveScenario(YAML::Clone(summary["scenario"]), summary_path + ": scenario", dir);
+  const scenario::Scenario s = scenario::ResolveScenario(
+      scenario::ScenarioYaml(summary["scenario"]), summary_path + ": scenario", dir);
   const std::string hash = scenario::Sha256Hex(scenario::CanonicalJson(s.resolved));
-  const std::string recorded_hash =
-      summary["parameter_hash_sha256"] ? summary["parameter_hash_sha256"].as<std::string>() : "";
+  const nlohmann::json hash_value = summary.value("parameter_hash_sha256", nlohmann::json());
+  const std::string recorded_hash = hash_value.is_string() ? hash_value.get<std::string>() : "";
   if (hash != recorded_hash) {
     throw ConfigError(
         summary_path, "parameter_hash_sha256",
@@ -132,12 +119,20 @@ ReplayResult Replay(const std::string& dir) {
   }
   // The metrics, over every integration step, as summary.json wrote them.
   if (result.difference.empty()) {
-    const YAML::Node metrics = summary["metrics"];
+    const nlohmann::json metrics = summary.value("metrics", nlohmann::json::object());
     for (const auto& [name, value] : MetricRows(sim.metrics)) {
+      // Bit for bit: summary.json's numbers read back as the doubles written (%.17g tells -0
+      // from 0); a metric that is not finite is written as null.
       const std::string replayed = monitor::FormatDouble(value);
-      const std::string got =
-          metrics && metrics[name] ? metrics[name].as<std::string>() : "(missing)";
-      if (got != replayed) {
+      const bool present = metrics.is_object() && metrics.contains(name);
+      const nlohmann::json recorded_value = present ? metrics[name] : nlohmann::json();
+      const std::string got = recorded_value.is_number()
+                                  ? monitor::FormatDouble(recorded_value.get<double>())
+                              : recorded_value.is_null() && present ? std::string("null")
+                              : present                             ? recorded_value.dump()
+                                                                    : std::string("(missing)");
+      const bool same = got == replayed || (got == "null" && !std::isfinite(value));
+      if (!same) {
         result.difference =
             "metric " + name + ": recorded " + got + ", replayed " + replayed + " (summary.json)";
         break;
