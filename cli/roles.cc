@@ -88,10 +88,10 @@ monitor_node::MonitorRun MonitorRunOf(const RoleScenario& l, const std::string& 
   run.duration_s = l.scenario.duration_s;
   run.sha256_of_file = scenario::Sha256OfFile;
   run.summary = [scenario = l.scenario, out_dir](const msg::RunMetrics& m, const std::string& sha,
-                                                 const std::string& recording,
-                                                 const std::string& plant) {
+                                                 const nlohmann::ordered_json& recording,
+                                                 const nlohmann::ordered_json& plant) {
     std::ofstream summary(out_dir + "/summary.json");
-    summary << sim::SummaryJson(scenario, plant_node::FromRunMetrics(m), sha, recording, plant);
+    summary << sim::SummaryJson(scenario, plant_node::FromRunMetrics(m), sha, &recording, &plant);
     return static_cast<bool>(summary);
   };
   return run;
