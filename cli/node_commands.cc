@@ -55,7 +55,7 @@ struct NodeArgs {
   std::string axis_positive = "right";
   driver::AxisCalibration axis;
   bool axis_range_given = false;
-  int engage_button = BTN_SOUTH;
+  int engage_button = driver::kBtnSouth;
 };
 
 void AddNodeOptions(CLI::App* sub, NodeArgs* a) {

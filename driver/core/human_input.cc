@@ -1,17 +1,9 @@
 #include "driver/core/human_input.h"
 
-#include <fcntl.h>
-#include <sys/ioctl.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <cerrno>
-#include <climits>
 #include <cmath>
 #include <cstring>
-#include <ctime>
 #include <limits>
-#include <stdexcept>
 
 namespace roadrig::driver {
 
@@ -19,19 +11,18 @@ namespace {
 
 constexpr std::int64_t kNsPerS = 1'000'000'000;
 constexpr std::int64_t kNsPerUs = 1'000;
-constexpr std::size_t kRecordBytes = sizeof(struct input_event);
-
-std::string ErrnoText(int err) { return std::strerror(err); }
 
 bool PositiveFinite(double x) { return std::isfinite(x) && x > 0.0; }
 
-InputEvent FromRaw(const struct input_event& raw) {
-  return {static_cast<std::int64_t>(raw.input_event_sec) * kNsPerS +
-              static_cast<std::int64_t>(raw.input_event_usec) * kNsPerUs,
-          raw.type, raw.code, raw.value};
+}  // namespace
+
+InputEvent FromRecord(const EventRecord& record) {
+  return {static_cast<std::int64_t>(record.sec) * kNsPerS +
+              static_cast<std::int64_t>(record.usec) * kNsPerUs,
+          record.type, record.code, record.value};
 }
 
-struct input_event ToRaw(const InputEvent& event) {
+EventRecord ToRecord(const InputEvent& event) {
   // Floor division, so that a time before the epoch still has microseconds in [0, 1e6).
   std::int64_t sec = event.time_ns / kNsPerS;
   std::int64_t rest_ns = event.time_ns % kNsPerS;
@@ -39,43 +30,46 @@ struct input_event ToRaw(const InputEvent& event) {
     sec -= 1;
     rest_ns += kNsPerS;
   }
-  struct input_event raw {};
-  raw.input_event_sec = static_cast<decltype(raw.input_event_sec)>(sec);
-  raw.input_event_usec = static_cast<decltype(raw.input_event_usec)>(rest_ns / kNsPerUs);
-  raw.type = event.type;
-  raw.code = event.code;
-  raw.value = event.value;
-  return raw;
+  EventRecord record{};
+  record.sec = static_cast<decltype(record.sec)>(sec);
+  record.usec = static_cast<decltype(record.usec)>(rest_ns / kNsPerUs);
+  record.type = event.type;
+  record.code = event.code;
+  record.value = event.value;
+  return record;
 }
 
-std::int64_t MonotonicNowNs() {
-  timespec now{};
-  ::clock_gettime(CLOCK_MONOTONIC, &now);
-  return static_cast<std::int64_t>(now.tv_sec) * kNsPerS + now.tv_nsec;
-}
-
-// Closes a descriptor on every path out of a function, unless released.
-class FdGuard {
- public:
-  explicit FdGuard(int fd) : fd_(fd) {}
-  ~FdGuard() {
-    if (fd_ >= 0) ::close(fd_);
+bool DecodeEventRecords(std::string_view bytes, std::vector<InputEvent>* events,
+                        std::string* error) {
+  const std::size_t whole = bytes.size() / kEventRecordBytes;
+  if (bytes.size() % kEventRecordBytes != 0) {
+    *error = "the last record, at byte " + std::to_string(whole * kEventRecordBytes) +
+             ", is cut short (" + std::to_string(bytes.size() % kEventRecordBytes) + " of " +
+             std::to_string(kEventRecordBytes) + " bytes)";
+    return false;
   }
-  FdGuard(const FdGuard&) = delete;
-  FdGuard& operator=(const FdGuard&) = delete;
-  int fd() const { return fd_; }
-  int Release() { return std::exchange(fd_, -1); }
+  events->reserve(events->size() + whole);
+  for (std::size_t i = 0; i < whole; ++i) {
+    EventRecord record{};
+    std::memcpy(&record, bytes.data() + i * kEventRecordBytes, kEventRecordBytes);
+    events->push_back(FromRecord(record));
+  }
+  return true;
+}
 
- private:
-  int fd_;
-};
-
-}  // namespace
+std::string EncodeEventRecords(const std::vector<InputEvent>& events) {
+  std::string bytes(events.size() * kEventRecordBytes, '\0');
+  for (std::size_t i = 0; i < events.size(); ++i) {
+    const EventRecord record = ToRecord(events[i]);
+    std::memcpy(bytes.data() + i * kEventRecordBytes, &record, kEventRecordBytes);
+  }
+  return bytes;
+}
 
 std::string CheckAxisCalibration(const AxisCalibration& a) {
-  if (a.code < 0 || a.code > ABS_MAX) {
+  if (a.code < 0 || a.code > kAbsMax) {
     return "axis.code: " + std::to_string(a.code) + " is not an absolute axis (0.." +
-           std::to_string(ABS_MAX) + ")";
+           std::to_string(kAbsMax) + ")";
   }
   if (a.min >= a.max) {
     return "axis: min (" + std::to_string(a.min) + ") must be below max (" + std::to_string(a.max) +
@@ -102,9 +96,9 @@ std::string CheckHumanInputParams(const HumanInputParams& p) {
   if (std::string axis = CheckAxisCalibration(p.axis); !axis.empty()) return axis;
   if (!PositiveFinite(p.wheel_range_rad)) return "wheel_range_rad must be finite and positive";
   if (!PositiveFinite(p.steering_ratio)) return "steering_ratio must be finite and positive";
-  if (p.engage_button < 0 || p.engage_button > KEY_MAX) {
+  if (p.engage_button < 0 || p.engage_button > kKeyMax) {
     return "engage_button: " + std::to_string(p.engage_button) + " is not a key code (0.." +
-           std::to_string(KEY_MAX) + ")";
+           std::to_string(kKeyMax) + ")";
   }
   if (!PositiveFinite(p.keyboard_rate_rad_per_s)) {
     return "keyboard_rate_rad_per_s must be finite and positive";
@@ -131,9 +125,9 @@ double NormalizeAxis(const AxisCalibration& a, std::int32_t value) {
 }
 
 void SteeringInput::Apply(const InputEvent& event) {
-  if (event.type == EV_ABS && event.code == params_.axis.code) {
+  if (event.type == kEvAbs && event.code == params_.axis.code) {
     normalized_ = NormalizeAxis(params_.axis, event.value);
-  } else if (event.type == EV_KEY && event.code == params_.engage_button && event.value == 1) {
+  } else if (event.type == kEvKey && event.code == params_.engage_button && event.value == 1) {
     engaged_ = !engaged_;
   }
 }
@@ -245,216 +239,6 @@ void KeyboardSteering::Tick(double dt_s) {
                            ? 0.0
                            : wheel_angle_rad_ - std::copysign(step, wheel_angle_rad_);
   }
-}
-
-std::vector<InputEvent> ReadEventFile(const std::string& path) {
-  FdGuard file(::open(path.c_str(), O_RDONLY | O_CLOEXEC));
-  if (file.fd() < 0) {
-    throw std::runtime_error("event file " + path + ": cannot open: " + ErrnoText(errno));
-  }
-  std::vector<char> bytes;
-  char chunk[1 << 16];
-  for (;;) {
-    const ssize_t n = ::read(file.fd(), chunk, sizeof(chunk));
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      throw std::runtime_error("event file " + path + ": read error at byte " +
-                               std::to_string(bytes.size()) + ": " + ErrnoText(errno));
-    }
-    if (n == 0) break;
-    bytes.insert(bytes.end(), chunk, chunk + n);
-  }
-  const std::size_t whole = bytes.size() / kRecordBytes;
-  if (bytes.size() % kRecordBytes != 0) {
-    throw std::runtime_error("event file " + path + ": the last record, at byte " +
-                             std::to_string(whole * kRecordBytes) + ", is cut short (" +
-                             std::to_string(bytes.size() % kRecordBytes) + " of " +
-                             std::to_string(kRecordBytes) + " bytes)");
-  }
-  std::vector<InputEvent> events;
-  events.reserve(whole);
-  for (std::size_t i = 0; i < whole; ++i) {
-    struct input_event raw {};
-    std::memcpy(&raw, bytes.data() + i * kRecordBytes, kRecordBytes);
-    events.push_back(FromRaw(raw));
-  }
-  return events;
-}
-
-void WriteEventFile(const std::string& path, const std::vector<InputEvent>& events) {
-  std::vector<char> bytes(events.size() * kRecordBytes);
-  for (std::size_t i = 0; i < events.size(); ++i) {
-    const struct input_event raw = ToRaw(events[i]);
-    std::memcpy(bytes.data() + i * kRecordBytes, &raw, kRecordBytes);
-  }
-  FdGuard file(::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644));
-  if (file.fd() < 0) {
-    throw std::runtime_error("event file " + path + ": cannot create: " + ErrnoText(errno));
-  }
-  std::size_t done = 0;
-  while (done < bytes.size()) {
-    const ssize_t n = ::write(file.fd(), bytes.data() + done, bytes.size() - done);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      throw std::runtime_error("event file " + path + ": write error at byte " +
-                               std::to_string(done) + ": " + ErrnoText(errno));
-    }
-    done += static_cast<std::size_t>(n);
-  }
-  if (::close(file.Release()) != 0) {
-    throw std::runtime_error("event file " + path + ": close failed: " + ErrnoText(errno));
-  }
-}
-
-EvdevDevice::~EvdevDevice() { Close(); }
-
-void EvdevDevice::Close() {
-  if (fd_ >= 0) ::close(fd_);
-  fd_ = -1;
-  dropping_ = false;
-  name_.clear();
-  path_.clear();
-}
-
-bool EvdevDevice::Open(const std::string& path, AxisCalibration* axis, std::string* error) {
-  Close();
-  const std::string what = "input device " + path;
-  if (axis->code < 0 || axis->code > ABS_MAX) {
-    *error = what + ": axis code " + std::to_string(axis->code) + " is not an absolute axis";
-    return false;
-  }
-  FdGuard file(::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC));
-  if (file.fd() < 0) {
-    *error = what + ": cannot open: " + ErrnoText(errno);
-    return false;
-  }
-  char name[256] = {};
-  if (::ioctl(file.fd(), EVIOCGNAME(sizeof(name) - 1), name) < 0) {
-    *error = what + ": not an evdev device (EVIOCGNAME: " + ErrnoText(errno) + ")";
-    return false;
-  }
-  // Does the device have the axis at all? (EVIOCGABS answers for any axis of a device with one.)
-  constexpr std::size_t kBitsPerWord = sizeof(unsigned long) * CHAR_BIT;
-  unsigned long abs_bits[(ABS_MAX + kBitsPerWord) / kBitsPerWord] = {};
-  if (::ioctl(file.fd(), EVIOCGBIT(EV_ABS, sizeof(abs_bits)), abs_bits) < 0) {
-    *error = what + ": EVIOCGBIT(EV_ABS): " + ErrnoText(errno);
-    return false;
-  }
-  const auto code = static_cast<std::size_t>(axis->code);
-  if (((abs_bits[code / kBitsPerWord] >> (code % kBitsPerWord)) & 1UL) == 0) {
-    *error = what + " (" + name + ") has no absolute axis " + std::to_string(axis->code);
-    return false;
-  }
-  // Monotonic timestamps: a recording is not bent by a wall-clock step.
-  int clock = CLOCK_MONOTONIC;
-  if (::ioctl(file.fd(), EVIOCSCLOCKID, &clock) < 0) {
-    *error = what + ": EVIOCSCLOCKID: " + ErrnoText(errno);
-    return false;
-  }
-  if (axis->range_from_device) {
-    input_absinfo info{};
-    if (::ioctl(file.fd(), EVIOCGABS(axis->code), &info) < 0) {
-      *error = what + ": EVIOCGABS(" + std::to_string(axis->code) + "): " + ErrnoText(errno);
-      return false;
-    }
-    axis->min = info.minimum;
-    axis->max = info.maximum;
-    axis->center = static_cast<int>(info.minimum + (std::int64_t{info.maximum} - info.minimum) / 2);
-    if (std::string bad = CheckAxisCalibration(*axis); !bad.empty()) {
-      *error = what + " (" + name + "): the device's range does not fit: " + bad;
-      return false;
-    }
-  }
-  fd_ = file.Release();
-  axis_code_ = axis->code;
-  path_ = path;
-  name_ = name;
-  return true;
-}
-
-bool EvdevDevice::ReadAxisState(InputEvent* event, std::string* error) const {
-  input_absinfo info{};
-  if (fd_ < 0 || ::ioctl(fd_, EVIOCGABS(axis_code_), &info) < 0) {
-    *error = "input device " + path_ + ": EVIOCGABS(" + std::to_string(axis_code_) +
-             "): " + (fd_ < 0 ? std::string("not open") : ErrnoText(errno));
-    return false;
-  }
-  *event = {MonotonicNowNs(), EV_ABS, static_cast<std::uint16_t>(axis_code_), info.value};
-  return true;
-}
-
-bool EvdevDevice::Read(std::vector<InputEvent>* out, std::string* error) {
-  out->clear();
-  if (fd_ < 0) {
-    *error = "input device: not open";
-    return false;
-  }
-  struct input_event raw[64];
-  for (;;) {
-    const ssize_t n = ::read(fd_, raw, sizeof(raw));
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      if (errno == EAGAIN || errno == EWOULDBLOCK) return true;  // all read
-      *error = "input device " + path_ + " (" + name_ + "): read: " + ErrnoText(errno);
-      return false;
-    }
-    if (n == 0 || static_cast<std::size_t>(n) % kRecordBytes != 0) {
-      *error = "input device " + path_ + ": read returned " + std::to_string(n) +
-               " bytes, not whole events";
-      return false;
-    }
-    for (std::size_t i = 0; i < static_cast<std::size_t>(n) / kRecordBytes; ++i) {
-      const InputEvent event = FromRaw(raw[i]);
-      if (event.type == EV_SYN && event.code == SYN_DROPPED) {
-        dropping_ = true;
-        continue;
-      }
-      if (dropping_) {
-        // The kernel lost events: skip to the end of the frame, then ask for the state.
-        if (event.type != EV_SYN || event.code != SYN_REPORT) continue;
-        dropping_ = false;
-        InputEvent state;
-        if (!ReadAxisState(&state, error)) return false;
-        state.time_ns = event.time_ns;
-        out->push_back(state);
-        continue;
-      }
-      out->push_back(event);
-    }
-  }
-}
-
-RawTerminal::~RawTerminal() { Restore(); }
-
-void RawTerminal::Restore() {
-  if (fd_ >= 0) ::tcsetattr(fd_, TCSANOW, &saved_);
-  fd_ = -1;
-}
-
-bool RawTerminal::Open(int fd, std::string* error) {
-  Restore();
-  const std::string what = "fd " + std::to_string(fd);
-  if (::isatty(fd) == 0) {
-    *error = what + " is not a terminal: " + ErrnoText(errno);
-    return false;
-  }
-  termios mode{};
-  if (::tcgetattr(fd, &mode) != 0) {
-    *error = what + ": tcgetattr: " + ErrnoText(errno);
-    return false;
-  }
-  const termios saved = mode;
-  // Bytes as they are typed, not echoed, and read() returns at once with what there is.
-  mode.c_lflag &= ~static_cast<tcflag_t>(ICANON | ECHO);
-  mode.c_cc[VMIN] = 0;
-  mode.c_cc[VTIME] = 0;
-  if (::tcsetattr(fd, TCSANOW, &mode) != 0) {
-    *error = what + ": tcsetattr: " + ErrnoText(errno);
-    return false;
-  }
-  fd_ = fd;
-  saved_ = saved;
-  return true;
 }
 
 }  // namespace roadrig::driver

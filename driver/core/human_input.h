@@ -1,20 +1,17 @@
 #pragma once
 // The input side of a human driver: a person at a game controller or steering wheel (Linux evdev)
-// or, as a fallback, at a terminal keyboard. Turns raw input events into a steering-wheel angle
-// and a road-wheel angle delta [rad], plus an "engaged" flag (the person has taken over).
+// or, as a fallback, at a terminal keyboard. Turns input events into a steering-wheel angle and a
+// road-wheel angle delta [rad], plus an "engaged" flag (the person has taken over).
 //
-// Two halves. The pure half (AxisCalibration to KeyboardSteering) does no I/O, takes no clock and
-// throws nothing: the same events give the same angles. Its per-step calls (Apply, AdvanceTo,
-// Key, Tick) allocate nothing; DecodeKeys returns a vector. The edge half (event files,
-// EvdevDevice, RawTerminal) wraps the Linux calls.
+// Pure: no I/O, no clock, no system header, and nothing throws: the same events give the same
+// angles. Its per-step calls (Apply, AdvanceTo, Key, Tick) allocate nothing; DecodeKeys and
+// DecodeEventRecords return vectors. The devices, event files and the raw terminal are
+// driver/node/human_devices.h's.
 //
 // Signs: delta_rad is meant for the plant, whose road-wheel angle is left positive. The keyboard
 // follows that convention (left arrow = positive). A device axis maps as its raw value does:
 // normalized is +1 at the axis maximum, and evdev wheels and sticks report ABS_X growing to the
 // right, so such a device needs `invert = true` for left-positive angles.
-
-#include <linux/input.h>
-#include <termios.h>
 
 #include <cstddef>
 #include <cstdint>
@@ -25,8 +22,17 @@
 
 namespace roadrig::driver {
 
-// ---------------------------------------------------------------------------------------------
-// Pure half
+/// The few Linux input ABI values this code needs, as the project's own constants (a core
+/// includes no system header). They equal linux/input.h's EV_SYN, EV_KEY, EV_ABS, SYN_REPORT,
+/// ABS_X, ABS_MAX, KEY_MAX and BTN_SOUTH: driver/node/human_devices.cc static_asserts that.
+inline constexpr std::uint16_t kEvSyn = 0x00;
+inline constexpr std::uint16_t kEvKey = 0x01;
+inline constexpr std::uint16_t kEvAbs = 0x03;
+inline constexpr std::uint16_t kSynReport = 0;
+inline constexpr int kAbsX = 0x00;
+inline constexpr int kAbsMax = 0x3f;
+inline constexpr int kKeyMax = 0x2ff;
+inline constexpr int kBtnSouth = 0x130;
 
 /// One input event, as linux/input.h struct input_event, with the time in integer nanoseconds
 /// (the kernel's timestamp: microsecond resolution).
@@ -38,16 +44,43 @@ struct InputEvent {
   friend bool operator==(const InputEvent&, const InputEvent&) = default;
 };
 
+/// One raw record as the kernel writes it (struct input_event in its native layout: the time as
+/// seconds and microseconds in longs, then type, code, value; 24 bytes on 64-bit Linux). A
+/// recording (`cat /dev/input/eventN > file`) is these records end to end.
+/// driver/node/human_devices.cc static_asserts that the layout is the kernel's.
+struct EventRecord {
+  long sec;   // NOLINT(google-runtime-int): the kernel ABI's type
+  long usec;  // NOLINT(google-runtime-int)
+  std::uint16_t type;
+  std::uint16_t code;
+  std::int32_t value;
+};
+/// The size of one EventRecord in a recording [bytes].
+inline constexpr std::size_t kEventRecordBytes = sizeof(EventRecord);
+
+/// The event of a record. Real-time safe.
+InputEvent FromRecord(const EventRecord& record);
+/// The record of an event: the time truncated to whole microseconds (floor, so that a time
+/// before the epoch still has microseconds in [0, 1e6)). Real-time safe.
+EventRecord ToRecord(const InputEvent& event);
+
+/// Decodes a recording given as bytes: appends its events to *events. False, with `error`
+/// giving the byte offset, when the last record is cut short (then nothing is appended).
+bool DecodeEventRecords(std::string_view bytes, std::vector<InputEvent>* events,
+                        std::string* error);
+/// The bytes of a recording of `events` (what DecodeEventRecords reads).
+std::string EncodeEventRecords(const std::vector<InputEvent>& events);
+
 /// How one absolute axis maps to [-1, 1], in the device's raw units.
 struct AxisCalibration {
-  int code = ABS_X;     ///< the evdev axis (ABS_*)
+  int code = kAbsX;     ///< the evdev axis (ABS_*)
   int min = -32768;     ///< raw value at full deflection to the negative side
   int max = 32767;      ///< raw value at full deflection to the positive side
   int center = 0;       ///< raw value at rest
   int deadzone = 0;     ///< raw distance from center that still reads 0
   bool invert = false;  ///< flip the sign of the normalized position
-  /// EvdevDevice::Open replaces min and max by the device's own range (EVIOCGABS) and sets center
-  /// to its midpoint; deadzone and invert are kept.
+  /// driver_node::EvdevDevice::Open replaces min and max by the device's own range (EVIOCGABS) and
+  /// sets center to its midpoint; deadzone and invert are kept.
   bool range_from_device = false;
 };
 
@@ -56,7 +89,7 @@ struct HumanInputParams {
   AxisCalibration axis;
   double wheel_range_rad = 0.0;   ///< steering-wheel angle at full deflection (450 deg = 7.854)
   double steering_ratio = 0.0;    ///< steering-wheel angle / road-wheel angle [-]
-  int engage_button = BTN_SOUTH;  ///< a press toggles engaged (evdev KEY_* / BTN_* code)
+  int engage_button = kBtnSouth;  ///< a press toggles engaged (evdev KEY_* / BTN_* code)
   double keyboard_rate_rad_per_s = 3.0;    ///< wheel angle speed while an arrow key is held
   double keyboard_return_rad_per_s = 2.0;  ///< speed back to centre when no key is held
   /// How long a key press counts as held [s]: terminals send auto-repeated presses, never a
@@ -171,79 +204,6 @@ class KeyboardSteering {
   double hold_left_s_ = 0.0;  // how much longer the current direction counts as held
   bool engaged_ = false;
   bool quit_ = false;
-};
-
-// ---------------------------------------------------------------------------------------------
-// Edge half: files and devices
-
-/// Reads a recording of raw struct input_event records, as `cat /dev/input/eventN > file` writes
-/// them (native layout: sizeof(struct input_event), 24 bytes on 64-bit Linux). Throws
-/// std::runtime_error naming the file, and the byte offset, when it cannot be read or its last
-/// record is cut short.
-std::vector<InputEvent> ReadEventFile(const std::string& path);
-
-/// Writes events in the layout ReadEventFile reads (times truncated to whole microseconds).
-/// Replaces the file. Throws std::runtime_error naming the file on failure.
-void WriteEventFile(const std::string& path, const std::vector<InputEvent>& events);
-
-/// A live evdev device (/dev/input/eventN), opened non-blocking. The caller poll()s fd() and
-/// calls Read when it is readable; nothing here blocks or spins.
-class EvdevDevice {
- public:
-  EvdevDevice() = default;
-  ~EvdevDevice();
-  EvdevDevice(const EvdevDevice&) = delete;
-  EvdevDevice& operator=(const EvdevDevice&) = delete;
-
-  /// Opens `path` (closing any device open before) and checks that it is an evdev device with
-  /// the absolute axis axis->code. Event times are switched to CLOCK_MONOTONIC. When
-  /// axis->range_from_device, fills axis->min, max and center from the device and checks the
-  /// result. False with the reason, naming the path, in *error on failure.
-  bool Open(const std::string& path, AxisCalibration* axis, std::string* error);
-
-  /// The open file descriptor, or -1.
-  int fd() const { return fd_; }
-  /// The device's name (EVIOCGNAME), e.g. "Logitech G29 Driving Force Racing Wheel".
-  const std::string& name() const { return name_; }
-
-  /// The axis's current position as a synthetic EV_ABS event (evdev only reports changes, so
-  /// call this once after Open). Time from CLOCK_MONOTONIC. False with the reason on failure.
-  bool ReadAxisState(InputEvent* event, std::string* error) const;
-
-  /// Replaces *out by every event available now, without blocking (none when there are none).
-  /// After a kernel buffer overrun (SYN_DROPPED) the events up to the next SYN_REPORT are
-  /// dropped and replaced by the axis's current state. False with the reason when the device
-  /// fails (e.g. unplugged: ENODEV).
-  bool Read(std::vector<InputEvent>* out, std::string* error);
-
- private:
-  void Close();
-
-  int fd_ = -1;
-  int axis_code_ = ABS_X;
-  bool dropping_ = false;  // inside a SYN_DROPPED gap
-  std::string path_;
-  std::string name_;
-};
-
-/// Puts a terminal into non-canonical, no-echo mode with non-blocking reads (VMIN = VTIME = 0)
-/// for KeyboardSteering; signals (Ctrl-C) still work. Restores the saved mode when destroyed.
-class RawTerminal {
- public:
-  RawTerminal() = default;
-  ~RawTerminal();
-  RawTerminal(const RawTerminal&) = delete;
-  RawTerminal& operator=(const RawTerminal&) = delete;
-
-  /// Switches `fd` (e.g. STDIN_FILENO). False with the reason when fd is not a terminal or its
-  /// mode cannot be changed. The fd stays the caller's: it is not closed.
-  bool Open(int fd, std::string* error);
-
- private:
-  void Restore();
-
-  int fd_ = -1;
-  termios saved_{};  // the mode at Open
 };
 
 }  // namespace roadrig::driver

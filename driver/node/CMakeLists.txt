@@ -1,3 +1,4 @@
-# driver/node: the driver process's DDS edge (adapters so far).
-add_library(roadrig_driver_node STATIC adapters.cc driver_node.cc human_sources.cc)
+# driver/node: the driver process's edge: DDS (adapters, the node) and the person's devices
+# (evdev, event files, the raw terminal: human_devices).
+add_library(roadrig_driver_node STATIC adapters.cc driver_node.cc human_sources.cc human_devices.cc)
 target_link_libraries(roadrig_driver_node PUBLIC roadrig_transport roadrig_driver_core)

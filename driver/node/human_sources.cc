@@ -8,13 +8,15 @@
 #include <stdexcept>
 #include <vector>
 
+#include "driver/node/human_devices.h"
+
 namespace roadrig::driver_node {
 
 namespace {
 
 // A press of the engage button: how a source that starts engaged begins.
 driver::InputEvent EngagePress(const driver::HumanInputParams& params) {
-  return {0, EV_KEY, static_cast<std::uint16_t>(params.engage_button), 1};
+  return {0, driver::kEvKey, static_cast<std::uint16_t>(params.engage_button), 1};
 }
 
 // A recording: every event whose time since the first one is <= the simulation time.
@@ -66,7 +68,7 @@ class DeviceInput final : public HumanInput {
  private:
   driver::HumanInputParams params_;
   bool engaged_;  // at the start
-  driver::EvdevDevice device_;
+  EvdevDevice device_;
   driver::SteeringInput input_;
   std::vector<driver::InputEvent> events_;
 };
@@ -106,7 +108,7 @@ class KeyboardInput final : public HumanInput {
 
  private:
   driver::KeyboardSteering keys_;
-  driver::RawTerminal terminal_;
+  RawTerminal terminal_;
   bool ticked_ = false;
   std::chrono::steady_clock::time_point last_;
 };
@@ -122,8 +124,7 @@ std::unique_ptr<HumanInput> OpenHumanInput(const std::string& spec,
   }
   if (spec.rfind("events:", 0) == 0) {
     try {
-      return std::make_unique<RecordedInput>(driver::ReadEventFile(spec.substr(7)), params,
-                                             engaged);
+      return std::make_unique<RecordedInput>(ReadEventFile(spec.substr(7)), params, engaged);
     } catch (const std::runtime_error& e) {
       *error = e.what();
       return nullptr;
