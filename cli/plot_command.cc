@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "cli/commands.h"
-#include "monitor/core/trace_writer.h"
+#include "monitor/core/csv_format.h"
 #include "report/gnuplot.h"
 #include "report/trace_plot.h"
 #include "scenario/scenario.h"

@@ -12,8 +12,8 @@
 
 #include "cli/commands.h"
 #include "cli/progress.h"
-#include "monitor/core/inputs_file.h"
-#include "monitor/core/trace_writer.h"
+#include "monitor/recording/inputs_file.h"
+#include "monitor/recording/trace_file.h"
 #include "scenario/scenario.h"
 #include "sim/run.h"
 

@@ -9,7 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "monitor/core/trace_writer.h"
+#include "monitor/core/csv_format.h"
 #include "report/gnuplot_text.h"
 #include "sim/run.h"
 

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "monitor/core/trace_writer.h"
+#include "monitor/core/csv_format.h"
 #include "report/gnuplot_text.h"
 
 namespace roadrig::report {

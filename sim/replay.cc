@@ -5,7 +5,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "monitor/core/trace_writer.h"
+#include "monitor/core/trace_format.h"
+#include "monitor/recording/inputs_file.h"
 #include "plant/config/config_error.h"
 #include "scenario/scenario.h"
 #include "sim/run.h"

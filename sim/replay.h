@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "monitor/core/inputs_file.h"
+#include "monitor/core/inputs_format.h"
 #include "plant/integrator/simulate.h"
 
 namespace roadrig::sim {

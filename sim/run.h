@@ -6,7 +6,7 @@
 #include <functional>
 #include <string>
 
-#include "monitor/core/trace_writer.h"
+#include "monitor/core/trace_format.h"
 #include "plant/core/metrics.h"
 #include "plant/integrator/simulate.h"
 #include "scenario/scenario.h"

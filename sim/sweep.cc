@@ -10,7 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "monitor/core/trace_writer.h"
+#include "monitor/core/csv_format.h"
 #include "plant/config/config_error.h"
 #include "plant/config/yaml_file.h"
 #include "scenario/scenario.h"

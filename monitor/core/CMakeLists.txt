@@ -1,5 +1,6 @@
-# monitor/core: recording (trace.csv of MODEL.md Appendix B, inputs.csv, the completeness of
-# step-numbered topics). Pure: the standard library.
-add_library(roadrig_monitor_core STATIC csv_writer.cc trace_writer.cc inputs_file.cc step_stream.cc
-  live_view.cc)
+# monitor/core: the text of the recordings (trace.csv of MODEL.md Appendix B, inputs.csv: rows
+# formatted in %.17g, lines parsed), the completeness of step-numbered topics and the live view's
+# line. Pure: the standard library; the files are monitor/recording's.
+add_library(roadrig_monitor_core STATIC csv_format.cc trace_format.cc inputs_format.cc
+  step_stream.cc live_view.cc)
 target_include_directories(roadrig_monitor_core PUBLIC ${ROADRIG_SOURCE_ROOT})

@@ -1,3 +1,3 @@
-# monitor/node: the monitor process's DDS edge (adapters so far).
+# monitor/node: the monitor process's DDS edge; it records through monitor/recording.
 add_library(roadrig_monitor_node STATIC adapters.cc monitor_node.cc)
-target_link_libraries(roadrig_monitor_node PUBLIC roadrig_transport roadrig_monitor_core)
+target_link_libraries(roadrig_monitor_node PUBLIC roadrig_transport roadrig_recording)

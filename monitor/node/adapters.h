@@ -2,8 +2,8 @@
 // The monitor process's adapters: the state topic into a trace row and an inputs row.
 
 #include "idl/roadrig.h"
-#include "monitor/core/inputs_file.h"
-#include "monitor/core/trace_writer.h"
+#include "monitor/core/inputs_format.h"
+#include "monitor/core/trace_format.h"
 
 namespace roadrig::monitor_node {
 

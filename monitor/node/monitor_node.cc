@@ -9,11 +9,11 @@
 #include <numbers>
 #include <vector>
 
-#include "monitor/core/inputs_file.h"
 #include "monitor/core/live_view.h"
 #include "monitor/core/step_stream.h"
-#include "monitor/core/trace_writer.h"
 #include "monitor/node/adapters.h"
+#include "monitor/recording/inputs_file.h"
+#include "monitor/recording/trace_file.h"
 #include "runtime/header.h"
 #include "runtime/histogram.h"
 #include "runtime/status.h"

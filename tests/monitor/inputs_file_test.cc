@@ -1,5 +1,5 @@
 // inputs.csv: written in %.17g and read back to the same bits; errors name the file and line.
-#include "monitor/core/inputs_file.h"
+#include "monitor/recording/inputs_file.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>

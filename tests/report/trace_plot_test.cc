@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "monitor/core/trace_writer.h"
+#include "monitor/core/trace_format.h"
 #include "report/gnuplot_text.h"
 
 namespace roadrig::report {

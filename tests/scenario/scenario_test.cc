@@ -14,7 +14,7 @@
 #include <map>
 #include <numbers>
 
-#include "monitor/core/trace_writer.h"
+#include "monitor/core/csv_format.h"
 #include "plant/config/config_error.h"
 #include "road/core/pit.h"
 #include "sim/run.h"

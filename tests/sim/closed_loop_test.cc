@@ -11,7 +11,7 @@
 #include <cstdio>
 #include <limits>
 
-#include "monitor/core/trace_writer.h"
+#include "monitor/core/csv_format.h"
 #include "scenario/scenario.h"
 #include "sim/run.h"
 #include "tests/plant/test_support.h"

@@ -1,0 +1,57 @@
+#include "monitor/core/csv_format.h"
+
+#include <charconv>
+#include <system_error>
+
+namespace roadrig::monitor {
+
+std::vector<std::string> SplitCsvLine(const std::string& line) {
+  std::vector<std::string> cells;
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t comma = line.find(',', start);
+    cells.push_back(line.substr(start, comma - start));
+    if (comma == std::string::npos) return cells;
+    start = comma + 1;
+  }
+}
+
+std::string CsvHeaderLine(std::span<const char* const> header) {
+  std::string line;
+  for (std::size_t i = 0; i < header.size(); ++i) {
+    line += header[i];
+    line += i + 1 < header.size() ? ',' : '\n';
+  }
+  return line;
+}
+
+void AppendDouble(double value, std::string* out) {
+  // std::to_chars with a precision is printf's %.17g, digit for digit (the C locale).
+  char text[32];
+  const std::to_chars_result r =
+      std::to_chars(text, text + sizeof text, value, std::chars_format::general, 17);
+  out->append(text, r.ptr);
+}
+
+void AppendCsvRow(std::span<const double> values, std::string* out) {
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    AppendDouble(values[i], out);
+    *out += i + 1 < values.size() ? ',' : '\n';
+  }
+}
+
+void AppendCsvRow(std::uint64_t step, std::span<const double> values, std::string* out) {
+  char text[24];
+  const std::to_chars_result r = std::to_chars(text, text + sizeof text, step);
+  out->append(text, r.ptr);
+  *out += values.empty() ? '\n' : ',';
+  AppendCsvRow(values, out);
+}
+
+std::string FormatDouble(double value) {
+  std::string text;
+  AppendDouble(value, &text);
+  return text;
+}
+
+}  // namespace roadrig::monitor
