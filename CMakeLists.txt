@@ -45,6 +45,9 @@ if(NOT ROADRIG_GIT_VERSION)
   set(ROADRIG_GIT_VERSION "unknown")
 endif()
 
+# Every core is checked pure by the build (roadrig_pure_core).
+include(cmake/RoadrigPurity.cmake)
+
 add_subdirectory(idl)
 add_subdirectory(runtime)
 add_subdirectory(plant)

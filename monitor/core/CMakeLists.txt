@@ -4,3 +4,4 @@
 add_library(roadrig_monitor_core STATIC csv_format.cc trace_format.cc inputs_format.cc
   step_stream.cc live_view.cc)
 target_include_directories(roadrig_monitor_core PUBLIC ${ROADRIG_SOURCE_ROOT})
+roadrig_pure_core(roadrig_monitor_core ${CMAKE_CURRENT_SOURCE_DIR})

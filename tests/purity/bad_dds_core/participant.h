@@ -1,0 +1,8 @@
+#pragma once
+// A fixture for purity.check_refuses_fast_dds: a "core" header that talks DDS.
+
+#include <string>
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+
+inline std::string ParticipantName() { return "core"; }
