@@ -69,6 +69,8 @@ distributed_test(realtime_plant_killed 215 rt_plant_killed ${SC}/paper/step.yaml
 distributed_test(realtime_bad_samples_refused 216 rt_bad_samples ${SC}/paper/step.yaml)
 distributed_test(different_clock_refused 217 clock_mismatch ${SC}/paper/step.yaml)
 distributed_test(keyboard_driver 218 keyboard ${SC}/paper/step.yaml)
+# Skipped (exit 77, with the reason) where no pseudo-terminal can be made.
+set_tests_properties(distributed.keyboard_driver PROPERTIES SKIP_RETURN_CODE 77)
 set(realtime_tests distributed.realtime_step distributed.realtime_closed_loop
     distributed.realtime_road_killed distributed.realtime_driver_killed
     distributed.realtime_policy_stop distributed.realtime_monitor_restarted

@@ -178,6 +178,14 @@ PY
     # A person at the keyboard (--input keyboard) on a pseudo-terminal (script(1)), the only
     # driver: 'a' held for a while turns left (delta > 0 in the recording), 'q' quits, and the
     # plant names the vanished driver.
+    # Without a pseudo-terminal (no /dev/pts, as in some containers) there is nothing to test:
+    # skip, saying why (exit 77 = the test's SKIP_RETURN_CODE).
+    command -v script > /dev/null || { echo "SKIP: script(1) is not installed"; exit 77; }
+    if ! probe=$(script -qec true /dev/null < /dev/null 2>&1); then
+      echo "SKIP: no pseudo-terminal can be made here ($(echo "$probe" | head -n 1))," \
+           "and the keyboard driver needs one"
+      exit 77
+    fi
     LONG=(--set duration_s=60)
     node plant "${LONG[@]}"; node road "${LONG[@]}"; node monitor "${LONG[@]}" --out "$WORK/dist"
     ( sleep 2; for i in $(seq 1 40); do printf 'a'; sleep 0.02; done; sleep 1; printf 'q'; sleep 5 ) |
