@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "cli/commands.h"
-#include "monitor/core/trace_writer.h"
+#include "monitor/core/csv_format.h"
 #include "plant/config/config_error.h"
 #include "plant/config/json_file.h"
 #include "report/gnuplot.h"

@@ -4,7 +4,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "monitor/core/trace_writer.h"
+#include "monitor/core/trace_format.h"
+#include "monitor/recording/inputs_file.h"
 #include "plant/config/config_error.h"
 #include "plant/config/json_file.h"
 #include "scenario/scenario.h"

@@ -1,6 +1,4 @@
-#include "monitor/core/trace_writer.h"
-
-#include <cstdio>
+#include "monitor/core/trace_format.h"
 
 namespace roadrig::monitor {
 
@@ -11,14 +9,8 @@ const std::array<const char*, kTraceColumns> kTraceHeader = {
     "Fz3",   "Fz4", "Fy1", "Fy2",  "Fy3",    "Fy4",   "alpha1", "alpha2", "alpha3", "alpha4",
     "Mz1",   "Mz2", "Mz3", "Mz4",  "s1",     "s2"};
 
-bool TraceWriter::Open(const std::string& path, bool flush_rows, std::string* error) {
-  return csv_.Open(path, {kTraceHeader.begin(), kTraceHeader.end()}, flush_rows, error);
-}
+std::string TraceHeaderLine() { return CsvHeaderLine(kTraceHeader); }
 
-std::string FormatDouble(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.17g", value);
-  return text;
-}
+void AppendTraceRow(const TraceValues& row, std::string* out) { AppendCsvRow(row, out); }
 
 }  // namespace roadrig::monitor

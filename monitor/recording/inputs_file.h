@@ -1,40 +1,31 @@
 #pragma once
-// inputs.csv: every exchange-step sample of every input of a run (u_i, ud_i of the road, delta
-// of the driver) with its step, in %.17g, so that a recording can be fed back into the plant and
-// replayed bit for bit (`roadrig replay`). Written by `roadrig run` and by the monitor through
-// the same code.
+// inputs.csv on disk: written by `roadrig run` and by the monitor through the same code, read
+// back by `roadrig replay`. The text of a row is monitor/core/inputs_format.h's.
 
-#include <array>
-#include <cstdint>
 #include <string>
 #include <vector>
 
-#include "monitor/core/csv_writer.h"
+#include "monitor/core/inputs_format.h"
+#include "monitor/recording/csv_file.h"
 
 namespace roadrig::monitor {
 
-/// The columns: step, t, u1..u4, ud1..ud4, delta (wheels FR, FL, RR, RL; m, m/s, rad).
-extern const std::vector<const char*> kInputsHeader;
-
-struct InputsRow {
-  std::uint64_t step = 0;
-  double t_s = 0.0;
-  std::array<double, 4> u_m{};
-  std::array<double, 4> ud_m_per_s{};
-  double delta_rad = 0.0;
-};
-
+/// Writes inputs.csv: the header, then one row per exchange step.
 class InputsWriter {
  public:
+  /// Creates `path` and writes the header. False with `error` set when it cannot.
   bool Open(const std::string& path, bool flush_rows, std::string* error) {
     return csv_.Open(path, kInputsHeader, flush_rows, error);
   }
+  /// Appends one row.
   bool Write(const InputsRow& row);
+  /// Flushes and closes; false with `error` when the data did not reach the file.
   bool Close(std::string* error) { return csv_.Close(error); }
   long long rows() const { return csv_.rows(); }
 
  private:
   CsvWriter csv_;
+  std::string line_;  // the row being written; keeps its capacity from row to row
 };
 
 /// Reads an inputs.csv. False with `error` naming the file, line and column of the first thing
