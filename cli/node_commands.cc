@@ -1,9 +1,6 @@
 // The distributed runtime's subcommands: `roadrig road|driver|plant|monitor SCENARIO` (one
 // process each) and `roadrig launch SCENARIO` (all four, their exit codes and logs collected).
 
-#include <fcntl.h>
-#include <sys/prctl.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -30,6 +27,7 @@
 #include "plant/node/adapters.h"
 #include "plant/node/plant_node.h"
 #include "road/node/road_node.h"
+#include "runtime/launch.h"
 #include "runtime/log.h"
 #include "scenario/scenario.h"
 #include "sim/closed_loop.h"
@@ -145,45 +143,6 @@ int Monitor(NodeArgs* a) {
 
 // ---- launch ----
 
-std::vector<pid_t> g_children;
-extern "C" void ForwardStop(int /*signal*/) {
-  for (const pid_t pid : g_children) ::kill(pid, SIGTERM);
-}
-
-// Starts argv with stdout and stderr into `log`; with `share_stdout`, this process's stdout is
-// also the child's fd 3 (the monitor's live view on the terminal of `roadrig launch`).
-pid_t Spawn(const std::vector<std::string>& argv, const std::string& log, bool share_stdout) {
-  const pid_t parent = ::getpid();
-  const pid_t pid = ::fork();
-  if (pid != 0) return pid;
-  // A launch that is itself SIGKILLed (a test's cleanup, a rig's watchdog) stops its processes
-  // as an interrupt would (SIGTERM: the recordings are closed valid), rather than leaving them
-  // to run on until their peer timeouts.
-  ::prctl(PR_SET_PDEATHSIG, SIGTERM);
-  if (::getppid() != parent) ::_exit(1);  // the launch died before the line above
-  if (share_stdout) ::dup2(STDOUT_FILENO, 3);
-  const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  if (fd >= 0) {
-    ::dup2(fd, STDOUT_FILENO);
-    ::dup2(fd, STDERR_FILENO);
-    ::close(fd);
-  }
-  std::vector<char*> args;
-  for (const std::string& s : argv) args.push_back(const_cast<char*>(s.c_str()));
-  args.push_back(nullptr);
-  ::execv(args[0], args.data());
-  // Not the log: this is the child between fork and exec, where the log's writer thread does
-  // not exist and its mutexes may have been held at the fork. Straight into the role's log file.
-  char text[512];
-  const int n = std::snprintf(text, sizeof text, "roadrig launch: cannot start %s: %s\n", args[0],
-                              std::strerror(errno));
-  if (n > 0) {
-    [[maybe_unused]] const ssize_t written = ::write(
-        STDERR_FILENO, text, std::min<std::size_t>(static_cast<std::size_t>(n), sizeof text - 1));
-  }
-  ::_exit(127);
-}
-
 int Launch(NodeArgs* a) {
   const RoleScenario l = Load(a);  // refuse a bad scenario before starting anything
   const std::string out = a->out.empty() ? "results/" + l.scenario.name : a->out;
@@ -202,45 +161,31 @@ int Launch(NodeArgs* a) {
         std::to_string(a->options.peer_timeout_s), std::string("--clock"), a->clock}) {
     common.push_back(s);
   }
-  struct sigaction action {};
-  action.sa_handler = &ForwardStop;
-  sigemptyset(&action.sa_mask);
-  sigaction(SIGINT, &action, nullptr);
-  sigaction(SIGTERM, &action, nullptr);
   const std::vector<std::string> roles = {"monitor", "plant", "road", "driver"};
-  std::vector<pid_t> pids;
   // The children log at the level of this process (the global option, before the subcommand).
   const std::string log_level = log::LevelName(log::GetLevel());
+  std::vector<runtime::ChildSpec> children;
   for (const std::string& role : roles) {
-    std::vector<std::string> argv = {exe, "--log-level", log_level, role};
-    argv.insert(argv.end(), common.begin(), common.end());
-    const bool monitor = role == "monitor";
-    if (monitor) {
-      argv.push_back("--out");
-      argv.push_back(out);
-      if (a->quiet) argv.push_back("--quiet");
-      argv.push_back("--view-fd");
-      argv.push_back("3");
+    runtime::ChildSpec child{role,
+                             {exe, "--log-level", log_level, role},
+                             out + "/logs/" + role + ".log",
+                             role == "monitor"};
+    child.argv.insert(child.argv.end(), common.begin(), common.end());
+    if (role == "monitor") {
+      child.argv.push_back("--out");
+      child.argv.push_back(out);
+      if (a->quiet) child.argv.push_back("--quiet");
+      child.argv.push_back("--view-fd");
+      child.argv.push_back("3");
     }
-    std::fflush(stdout);
-    pids.push_back(Spawn(argv, out + "/logs/" + role + ".log", monitor));
-    g_children.push_back(pids.back());
+    children.push_back(std::move(child));
   }
+  const std::vector<runtime::ChildExit> exits = runtime::Supervise(children);
   int failed = 0;
-  std::vector<int> codes(roles.size(), -1);
-  for (std::size_t done = 0; done < roles.size();) {
-    int status = 0;
-    const pid_t pid = ::waitpid(-1, &status, 0);
-    if (pid < 0) {
-      if (errno == EINTR) continue;
-      break;
-    }
-    for (std::size_t i = 0; i < pids.size(); ++i) {
-      if (pids[i] != pid) continue;
-      codes[i] = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-      if (codes[i] != 0) ++failed;
-      ++done;
-    }
+  std::vector<int> codes;
+  for (const runtime::ChildExit& e : exits) {
+    codes.push_back(e.code);
+    if (e.code != 0) ++failed;
   }
   for (std::size_t i = 0; i < roles.size(); ++i) {
     std::printf("%-8s exit %d  (log %s/logs/%s.log)\n", roles[i].c_str(), codes[i], out.c_str(),

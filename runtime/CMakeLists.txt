@@ -5,13 +5,13 @@ add_library(roadrig_msg STATIC header.cc)
 target_include_directories(roadrig_msg PUBLIC ${ROADRIG_SOURCE_ROOT})
 target_link_libraries(roadrig_msg PUBLIC roadrig_types)
 
-add_library(roadrig_transport STATIC clock.cc bus.cc dds_bus.cc memory_bus.cc transport.cc
-  node_common.cc status.cc)
-target_include_directories(roadrig_transport PUBLIC ${ROADRIG_SOURCE_ROOT})
-target_link_libraries(roadrig_transport PUBLIC roadrig_msg)
-
 # The log of every process (spdlog, asynchronous, on stderr). No Fast DDS: scenario/, sim/,
 # report/ and the cli link it as well as the nodes.
 add_library(roadrig_log STATIC log.cc)
 target_include_directories(roadrig_log PUBLIC ${ROADRIG_SOURCE_ROOT})
 target_link_libraries(roadrig_log PUBLIC spdlog::spdlog fmt::fmt)
+
+add_library(roadrig_transport STATIC clock.cc bus.cc dds_bus.cc memory_bus.cc transport.cc
+  node_common.cc status.cc launch.cc)
+target_include_directories(roadrig_transport PUBLIC ${ROADRIG_SOURCE_ROOT})
+target_link_libraries(roadrig_transport PUBLIC roadrig_msg roadrig_log)

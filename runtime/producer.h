@@ -8,6 +8,7 @@
 #include <functional>
 #include <string>
 
+#include "runtime/log.h"
 #include "runtime/node_common.h"
 #include "runtime/status.h"
 
@@ -63,9 +64,9 @@ class Pacer {
     return true;
   }
   /// The first step a producer publishes: 0, or with --rejoin kRejoinMargin steps after the
-  /// plant's progress (said on stderr as `who`). False with `error`.
-  bool FirstStep(const NodeOptions& options, std::uint64_t last_step, const char* who,
-                 std::uint64_t* first, std::string* error);
+  /// plant's progress (said in the log). False with `error`.
+  bool FirstStep(const NodeOptions& options, std::uint64_t last_step, std::uint64_t* first,
+                 std::string* error);
   /// Blocks until step j may be published; false with `error` on a stop or a silent plant.
   template <class W>
   bool Allow(std::uint64_t j, runtime::Writer<W>* watched, double timeout_s, std::string* error) {
@@ -208,7 +209,7 @@ bool AwaitEnd(Control* control, runtime::Writer<T>* watched, std::string* error)
   }
 }
 
-inline bool Pacer::FirstStep(const NodeOptions& options, std::uint64_t last_step, const char* who,
+inline bool Pacer::FirstStep(const NodeOptions& options, std::uint64_t last_step,
                              std::uint64_t* first, std::string* error) {
   *first = 0;
   if (!options.rejoin) return true;
@@ -217,8 +218,7 @@ inline bool Pacer::FirstStep(const NodeOptions& options, std::uint64_t last_step
   // The progress heard is a few steps old and the plant runs on meanwhile: a margin ahead of it
   // that is not yet due (the steps before were held by the plant).
   *first = std::min(progress + kRejoinMargin, last_step);
-  std::fprintf(stderr, "roadrig %s: rejoining at step %llu (the plant reported %llu)\n", who,
-               static_cast<unsigned long long>(*first), static_cast<unsigned long long>(progress));
+  log::Info("rejoining at step {} (the plant reported {})", *first, progress);
   return true;
 }
 

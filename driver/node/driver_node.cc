@@ -6,13 +6,14 @@
 
 #include "driver/node/adapters.h"
 #include "runtime/header.h"
+#include "runtime/log.h"
 #include "runtime/status.h"
 
 namespace roadrig::driver_node {
 
 namespace {
 int Fail(const std::string& what) {
-  std::fprintf(stderr, "roadrig driver: failed: %s\n", what.c_str());
+  log::Error("failed: {}", what);
   return 1;
 }
 }  // namespace
@@ -69,7 +70,7 @@ int RunDriver(runtime::Bus* bus, const node::NodeOptions& options, const DriverR
   };
   if (!answers) {
     std::uint64_t first = 0;
-    if (!pacer->FirstStep(options, grid.steps, "driver", &first, &error)) return failed(error);
+    if (!pacer->FirstStep(options, grid.steps, &first, &error)) return failed(error);
     for (std::uint64_t k = first; k <= grid.steps; ++k) {
       if (bus->stop_requested()) return failed("stopped");  // every step, not only waiting
       if (!pacer->Allow(k, writer.get(), options.peer_timeout_s, &error)) return failed(error);
@@ -97,16 +98,14 @@ int RunDriver(runtime::Bus* bus, const node::NodeOptions& options, const DriverR
           error = e.what();
           return false;
         }
-        std::fprintf(stderr, "roadrig driver: taking over at step %llu (strength %u)\n",
-                     static_cast<unsigned long long>(k), setup.strength);
+        log::Info("taking over at step {} (strength {})", k, setup.strength);
       } else if (!human->engaged() && writer) {
         // Every reader has our last commands first (a monitor may lag behind the plant), then
         // the writer goes: unmatched at once, the next strongest driver owns the topic.
         writer->Flush(std::chrono::milliseconds(250));
         writer.reset();
         if (sent) {
-          std::fprintf(stderr, "roadrig driver: handing back at step %llu\n",
-                       static_cast<unsigned long long>(k));
+          log::Info("handing back at step {}", k);
         }
         sent = false;
       }
@@ -153,8 +152,7 @@ int RunDriver(runtime::Bus* bus, const node::NodeOptions& options, const DriverR
       const std::uint64_t s = x.header().step();
       if (k == 0 && options.rejoin) {
         k = s;
-        std::fprintf(stderr, "roadrig driver: rejoining at step %llu\n",
-                     static_cast<unsigned long long>(s + 1));
+        log::Info("rejoining at step {}", s + 1);
       }
       if (s < k) continue;  // state 0: already answered
       if (s != k && !sent) {
@@ -162,8 +160,7 @@ int RunDriver(runtime::Bus* bus, const node::NodeOptions& options, const DriverR
         // were not ours to answer. Joined after the plant's start (its barrier waits for one
         // ready driver, not for every one), or a state writer that dropped some in real time.
         if (k <= 1) {
-          std::fprintf(stderr, "roadrig driver: watching from step %llu\n",
-                       static_cast<unsigned long long>(s));
+          log::Info("watching from step {}", s);
         }
         k = s;
       } else if (s != k) {

@@ -17,6 +17,7 @@
 #include "monitor/recording/trace_file.h"
 #include "runtime/header.h"
 #include "runtime/histogram.h"
+#include "runtime/log.h"
 #include "runtime/status.h"
 
 namespace roadrig::monitor_node {
@@ -28,7 +29,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 int Fail(const std::string& what) {
-  std::fprintf(stderr, "roadrig monitor: failed: %s\n", what.c_str());
+  log::Error("failed: {}", what);
   return 1;
 }
 

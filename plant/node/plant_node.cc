@@ -12,6 +12,7 @@
 #include "plant/node/adapters.h"
 #include "plant/node/step_buffer.h"
 #include "runtime/header.h"
+#include "runtime/log.h"
 #include "runtime/producer.h"
 #include "runtime/status.h"
 
@@ -73,10 +74,9 @@ class RateLimitedLog {
   }
   void Print(const std::string& line) {
     if (suppressed_ > 0) {
-      std::fprintf(stderr, "roadrig plant: (%llu more like the next not shown)\n",
-                   static_cast<unsigned long long>(suppressed_));
+      log::Warn("({} more like the next not shown)", suppressed_);
     }
-    std::fprintf(stderr, "roadrig plant: %s\n", line.c_str());
+    log::Warn("{}", line);
     ++printed_;
     suppressed_ = 0;
   }
@@ -238,9 +238,7 @@ class TopicSource final : public plant::ExchangeSource {
     last_event_ = e;
     // The wall clock in the log, so that a test (or an operator) can compare with a kill. Rare
     // (a peer lost or back, the policy's stop): printed and published at once.
-    std::fprintf(stderr, "roadrig plant: event at step %llu: %s (wall %lld ns)\n",
-                 static_cast<unsigned long long>(step), what.c_str(),
-                 static_cast<long long>(WallNs()));
+    log::Warn("event at step {}: {} (wall {} ns)", step, what, WallNs());
     status_->PublishNow();
   }
 
@@ -464,7 +462,7 @@ class TopicSource final : public plant::ExchangeSource {
 };
 
 int Fail(const std::string& what) {
-  std::fprintf(stderr, "roadrig plant: failed: %s\n", what.c_str());
+  log::Error("failed: {}", what);
   return 1;
 }
 
@@ -500,7 +498,7 @@ int RunPlant(runtime::Bus* bus, const node::NodeOptions& options, const PlantRun
     // After every entity (and the shared-memory segments) exists: a small RLIMIT_MEMLOCK then
     // fails here, as a warning, not in the participant's creation.
     for (const std::string& w : LockMemory(run.realtime)) {
-      std::fprintf(stderr, "roadrig plant: warning: %s\n", w.c_str());
+      log::Warn("{}", w);
     }
   }
 
@@ -591,7 +589,7 @@ int RunPlantNode(const node::NodeOptions& options, const PlantRun& run) {
     // preempted (measured: with only the loop thread at SCHED_FIFO 80, 1665 deadline misses in
     // 60 s under a hog).
     for (const std::string& w : ApplySchedulingSettings(run.realtime)) {
-      std::fprintf(stderr, "roadrig plant: warning: %s\n", w.c_str());
+      log::Warn("{}", w);
     }
   }
   std::unique_ptr<runtime::Bus> bus;

@@ -5,13 +5,14 @@
 
 #include "road/node/adapters.h"
 #include "runtime/header.h"
+#include "runtime/log.h"
 #include "runtime/status.h"
 
 namespace roadrig::road_node {
 
 namespace {
 int Fail(const std::string& what) {
-  std::fprintf(stderr, "roadrig road: failed: %s\n", what.c_str());
+  log::Error("failed: {}", what);
   return 1;
 }
 }  // namespace
@@ -41,7 +42,7 @@ int RunRoad(runtime::Bus* bus, const node::NodeOptions& options, const node::Exc
     return failed(error);
   }
   std::uint64_t first = 0;
-  if (!pacer->FirstStep(options, grid.steps, "road", &first, &error)) return failed(error);
+  if (!pacer->FirstStep(options, grid.steps, &first, &error)) return failed(error);
   for (std::uint64_t k = first; k <= grid.steps; ++k) {
     if (bus->stop_requested()) return failed("stopped");  // every step, not only while waiting
     if (!pacer->Allow(k, writer.get(), options.peer_timeout_s, &error)) return failed(error);
