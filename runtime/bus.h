@@ -86,6 +86,31 @@ struct TopicOf<msg::ProcessStatus> {
 /// The name of a topic under the prefix: "road", "driver", "state", ...
 const char* TopicName(TopicId topic);
 
+/// Calls `f(static_cast<T*>(nullptr))` with T the message type of `topic`: one switch over the
+/// topics for the bus implementations, which create typed endpoints from a TopicId.
+template <class F>
+decltype(auto) WithTopicType(TopicId topic, F&& f) {
+  switch (topic) {
+    case TopicId::kRoad:
+      return f(static_cast<msg::RoadSample*>(nullptr));
+    case TopicId::kDriver:
+      return f(static_cast<msg::DriverCommand*>(nullptr));
+    case TopicId::kState:
+      return f(static_cast<msg::VehicleState*>(nullptr));
+    case TopicId::kProgress:
+      return f(static_cast<msg::Progress*>(nullptr));
+    case TopicId::kControl:
+      return f(static_cast<msg::RunControl*>(nullptr));
+    case TopicId::kMetrics:
+      return f(static_cast<msg::RunMetrics*>(nullptr));
+    case TopicId::kPlantReport:
+      return f(static_cast<msg::PlantReport*>(nullptr));
+    case TopicId::kStatus:
+      break;
+  }
+  return f(static_cast<msg::ProcessStatus*>(nullptr));
+}
+
 /// What a reader learns of a sample besides its data.
 struct SampleInfo {
   /// Publish to receive (the writer's and this reader's host clocks: across machines only as

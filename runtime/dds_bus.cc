@@ -1,5 +1,7 @@
 #include "runtime/dds_bus.h"
 
+#include <type_traits>
+
 #include "runtime/node_common.h"
 
 namespace roadrig::runtime {
@@ -63,15 +65,6 @@ class DdsReader final : public UntypedReader {
   std::unique_ptr<transport::Reader<T>> reader_;
 };
 
-template <class T>
-std::unique_ptr<UntypedWriter> W(transport::Bus* bus, const WriterOptions& o) {
-  return std::make_unique<DdsWriter<T>>(bus, o.ownership_strength);
-}
-template <class T>
-std::unique_ptr<UntypedReader> R(transport::Bus* bus) {
-  return std::make_unique<DdsReader<T>>(bus);
-}
-
 }  // namespace
 
 DdsBus::DdsBus(const transport::BusOptions& options) {
@@ -85,49 +78,17 @@ DdsBus::~DdsBus() = default;
 bool DdsBus::stop_requested() const { return node::StopRequested(); }
 
 std::unique_ptr<UntypedWriter> DdsBus::CreateWriter(TopicId topic, const WriterOptions& o) {
-  transport::Bus* b = participant_.get();
-  switch (topic) {
-    case TopicId::kRoad:
-      return W<msg::RoadSample>(b, o);
-    case TopicId::kDriver:
-      return W<msg::DriverCommand>(b, o);
-    case TopicId::kState:
-      return W<msg::VehicleState>(b, o);
-    case TopicId::kProgress:
-      return W<msg::Progress>(b, o);
-    case TopicId::kControl:
-      return W<msg::RunControl>(b, o);
-    case TopicId::kMetrics:
-      return W<msg::RunMetrics>(b, o);
-    case TopicId::kPlantReport:
-      return W<msg::PlantReport>(b, o);
-    case TopicId::kStatus:
-      return W<msg::ProcessStatus>(b, o);
-  }
-  throw Error("no such topic");
+  return WithTopicType(topic, [&](auto* type) -> std::unique_ptr<UntypedWriter> {
+    using T = std::remove_pointer_t<decltype(type)>;
+    return std::make_unique<DdsWriter<T>>(participant_.get(), o.ownership_strength);
+  });
 }
 
 std::unique_ptr<UntypedReader> DdsBus::CreateReader(TopicId topic) {
-  transport::Bus* b = participant_.get();
-  switch (topic) {
-    case TopicId::kRoad:
-      return R<msg::RoadSample>(b);
-    case TopicId::kDriver:
-      return R<msg::DriverCommand>(b);
-    case TopicId::kState:
-      return R<msg::VehicleState>(b);
-    case TopicId::kProgress:
-      return R<msg::Progress>(b);
-    case TopicId::kControl:
-      return R<msg::RunControl>(b);
-    case TopicId::kMetrics:
-      return R<msg::RunMetrics>(b);
-    case TopicId::kPlantReport:
-      return R<msg::PlantReport>(b);
-    case TopicId::kStatus:
-      return R<msg::ProcessStatus>(b);
-  }
-  throw Error("no such topic");
+  return WithTopicType(topic, [&](auto* type) -> std::unique_ptr<UntypedReader> {
+    using T = std::remove_pointer_t<decltype(type)>;
+    return std::make_unique<DdsReader<T>>(participant_.get());
+  });
 }
 
 }  // namespace roadrig::runtime

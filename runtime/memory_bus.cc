@@ -6,6 +6,7 @@
 #include <mutex>
 #include <set>
 #include <thread>
+#include <type_traits>
 #include <vector>
 
 namespace roadrig::runtime {
@@ -26,25 +27,8 @@ TypeOps OpsOf() {
       [](void* to, const void* from) { *static_cast<T*>(to) = *static_cast<const T*>(from); }};
 }
 TypeOps OpsFor(TopicId topic) {
-  switch (topic) {
-    case TopicId::kRoad:
-      return OpsOf<msg::RoadSample>();
-    case TopicId::kDriver:
-      return OpsOf<msg::DriverCommand>();
-    case TopicId::kState:
-      return OpsOf<msg::VehicleState>();
-    case TopicId::kProgress:
-      return OpsOf<msg::Progress>();
-    case TopicId::kControl:
-      return OpsOf<msg::RunControl>();
-    case TopicId::kMetrics:
-      return OpsOf<msg::RunMetrics>();
-    case TopicId::kPlantReport:
-      return OpsOf<msg::PlantReport>();
-    case TopicId::kStatus:
-      return OpsOf<msg::ProcessStatus>();
-  }
-  throw Error("no such topic");
+  return WithTopicType(topic,
+                       [](auto* type) { return OpsOf<std::remove_pointer_t<decltype(type)>>(); });
 }
 
 // The QoS of a topic (deploy/qos, runtime/bus.h).

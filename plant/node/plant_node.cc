@@ -9,6 +9,7 @@
 #include <optional>
 #include <vector>
 
+#include "plant/integrator/stepper.h"
 #include "plant/node/adapters.h"
 #include "plant/node/step_buffer.h"
 #include "runtime/header.h"
@@ -87,17 +88,18 @@ class RateLimitedLog {
   std::chrono::steady_clock::time_point last_;
 };
 
-// The exchange source of the distributed plant: publishes the state it has reached, then takes
-// the road and driver samples of the step it is asked for: in lockstep it blocks until they
-// arrived (or were refused); in real time it sleeps to the step's absolute deadline and takes
-// what is there, the input policy covering the rest.
-class TopicSource final : public plant::ExchangeSource {
+// The communicating half of the plant's exchange step (the integration is the computing half,
+// plant::ExchangeStepper): publishes the state the plant has reached, then takes the road and
+// driver samples of the step it is asked for: in lockstep it blocks until they arrived (or were
+// refused); in real time it sleeps to the step's absolute deadline and takes what is there, the
+// input policy covering the rest.
+class TopicExchange {
  public:
-  TopicSource(runtime::Bus* bus, const plant::Model& model, const node::NodeOptions& options,
-              const PlantRun& run, std::int64_t exchange_step_ns,
-              runtime::Writer<msg::VehicleState>* state, runtime::Reader<msg::RoadSample>* road,
-              runtime::Reader<msg::DriverCommand>* driver, runtime::Writer<msg::Progress>* progress,
-              node::StatusReporter* status)
+  TopicExchange(runtime::Bus* bus, const plant::Model& model, const node::NodeOptions& options,
+                const PlantRun& run, std::int64_t exchange_step_ns,
+                runtime::Writer<msg::VehicleState>* state, runtime::Reader<msg::RoadSample>* road,
+                runtime::Reader<msg::DriverCommand>* driver,
+                runtime::Writer<msg::Progress>* progress, node::StatusReporter* status)
       : bus_(bus),
         model_(model),
         options_(options),
@@ -118,8 +120,17 @@ class TopicSource final : public plant::ExchangeSource {
     if (options.realtime) progress_every_ = 8;
   }
 
-  plant::InputSample Sample(long long k, double /*t_k*/,
-                            const plant::StateVector& latest) override {
+  /// The samples of step k (as the input policy resolved them), after publishing the state of
+  /// step k - 1, `latest` (nothing before step 1). False once the run cannot go on (error()).
+  bool Gather(std::uint64_t k, const plant::StateVector& latest, plant::InputSample* sample) {
+    *sample = Sample(k, latest);
+    return error_.empty();
+  }
+
+  const std::string& error() const { return error_; }
+
+ private:
+  plant::InputSample Sample(std::uint64_t k, const plant::StateVector& latest) {
     if (!error_.empty()) return last_;
     if (bus_->stop_requested()) {  // checked every step, not only while waiting
       error_ = "stopped";
@@ -162,15 +173,12 @@ class TopicSource final : public plant::ExchangeSource {
     return last_;
   }
 
-  bool ok() const override { return error_.empty(); }
-
+ public:
   /// The state of the last step, after the loop, and the progress to it.
   void PublishFinal(std::uint64_t step, const plant::StateVector& x) {
     PublishState(step, x);
     if (error_.empty() && step % progress_every_ != 0) PublishProgress(step);
   }
-
-  const std::string& error() const { return error_; }
 
   /// The account of the run so far.
   msg::PlantReport Report(std::uint64_t step) const {
@@ -494,6 +502,11 @@ int RunPlant(runtime::Bus* bus, const node::NodeOptions& options, const PlantRun
   } catch (const runtime::Error& e) {
     return Fail(e.what());
   }
+  // The integration, checked before anything is announced: a grid that does not fit fails here.
+  const std::unique_ptr<plant::ExchangeStepper> stepper = plant::ExchangeStepper::Create(
+      *run.model, {run.integration, run.exchange_step_s, run.duration_s}, &error);
+  if (!stepper) return Fail(error);
+  stepper->Reset(plant::StateVector::Zero());  // MODEL.md 4: x(0) = 0
   if (options.realtime) {
     // After every entity (and the shared-memory segments) exists: a small RLIMIT_MEMLOCK then
     // fails here, as a warning, not in the participant's creation.
@@ -534,12 +547,25 @@ int RunPlant(runtime::Bus* bus, const node::NodeOptions& options, const PlantRun
   status->Set(node::kStatusRunning);
 
   const auto loop_start = bus->clock().Now();
-  TopicSource source(bus, *run.model, options, run, step_ns, state.get(), road.get(), driver.get(),
-                     progress.get(), status.get());
-  const plant::SimulationResult result = plant::SimulateSampled(
-      *run.model, source, run.duration_s, run.exchange_step_s, run.integration);
-  if (!source.error().empty() || !result.ok) {
-    const int code = Fail(!source.error().empty() ? source.error() : result.error);
+  TopicExchange source(bus, *run.model, options, run, step_ns, state.get(), road.get(),
+                       driver.get(), progress.get(), status.get());
+  // The node loop owns the sequence: communicate (publish the state of step k, gather the
+  // samples of k + 1; those of k were gathered the step before), then compute (integrate
+  // [t_k, t_k+1] with both), never touching the network while integrating.
+  plant::InputSample at_k;
+  plant::InputSample at_k1;
+  bool stepped = source.Gather(0, stepper->state(), &at_k1);
+  for (long long k = 0; stepped && k < steps; ++k) {
+    at_k = at_k1;
+    stepped = source.Gather(static_cast<std::uint64_t>(k + 1), stepper->state(), &at_k1) &&
+              stepper->Advance(at_k, at_k1);
+  }
+  const std::string integration_error(stepped ? std::string_view() : stepper->error());
+  const plant::SimulationResult result = stepper->Finish();
+  if (!source.error().empty() || !stepped || !result.ok) {
+    const int code = Fail(!source.error().empty()      ? source.error()
+                          : !integration_error.empty() ? integration_error
+                                                       : std::string(stepper->error()));
     // The account so far before the abort, so that the monitor has it when it hears the abort.
     report->Write(source.Report(source.step()));
     report->Flush(250ms);
