@@ -12,6 +12,6 @@ target_include_directories(roadrig_log PUBLIC ${ROADRIG_SOURCE_ROOT})
 target_link_libraries(roadrig_log PUBLIC spdlog::spdlog fmt::fmt)
 
 add_library(roadrig_transport STATIC clock.cc bus.cc dds_bus.cc memory_bus.cc transport.cc
-  node_common.cc status.cc launch.cc)
+  node_common.cc status.cc launch.cc lifecycle.cc)
 target_include_directories(roadrig_transport PUBLIC ${ROADRIG_SOURCE_ROOT})
 target_link_libraries(roadrig_transport PUBLIC roadrig_msg roadrig_log)

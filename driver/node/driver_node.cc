@@ -3,213 +3,256 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include "driver/node/adapters.h"
 #include "runtime/header.h"
+#include "runtime/lifecycle.h"
 #include "runtime/log.h"
 #include "runtime/status.h"
 
 namespace roadrig::driver_node {
 
 namespace {
-int Fail(const std::string& what) {
-  log::Error("failed: {}", what);
-  return 1;
-}
-}  // namespace
 
-int RunDriver(runtime::Bus* bus, const node::NodeOptions& options, const DriverRun& run) {
-  const node::ExchangeGrid& grid = run.grid;
-  const DriverSetup& setup = run.setup;
-  const double steering_ratio = run.steering_ratio;
-  const std::array<double, 19>& initial_state = run.initial_state;
-  const OpenLoop* open_loop_law = std::get_if<OpenLoop>(&run.law);
-  const ClosedLoop* closed_loop_law = std::get_if<ClosedLoop>(&run.law);
-  HumanInput* human =
-      std::holds_alternative<HumanInput*>(run.law) ? std::get<HumanInput*>(run.law) : nullptr;
-  const bool answers = closed_loop_law != nullptr || human != nullptr || setup.answer_states;
-  std::string error;
-  std::unique_ptr<node::Control> control;
-  std::unique_ptr<runtime::Writer<msg::DriverCommand>> writer;
-  // Every reader exists before this process reports ready (the plant waits for them).
-  std::unique_ptr<runtime::Reader<msg::VehicleState>> states;
-  std::unique_ptr<node::Pacer> pacer;
-  std::unique_ptr<node::StatusReporter> status;
-  try {
-    control = node::Control::Create(
-        bus, msg::kRoleDriver, run.parameter_hash, grid.steps, grid.exchange_step_ns,
-        answers ? msg::kReadsState : msg::kReadsProgress, options.realtime);
-    writer = std::make_unique<runtime::Writer<msg::DriverCommand>>(bus, setup.strength);
-    if (answers) {
-      states = std::make_unique<runtime::Reader<msg::VehicleState>>(bus);
+// The driver role: an open-loop profile published inside the producers' window ahead of the
+// plant, or the answer to every state (a closed-loop law, a person, or a scripted profile that
+// may be taken over): command k + 1 for the state of step k, x_0 answered for steps 0 and 1.
+class DriverRole final : public runtime::Role {
+ public:
+  DriverRole(const node::NodeOptions& options, const DriverRun& run)
+      : options_(options),
+        run_(run),
+        open_loop_(std::get_if<OpenLoop>(&run.law)),
+        closed_loop_(std::get_if<ClosedLoop>(&run.law)),
+        human_(std::holds_alternative<HumanInput*>(run.law) ? std::get<HumanInput*>(run.law)
+                                                            : nullptr),
+        answers_(closed_loop_ != nullptr || human_ != nullptr || run.setup.answer_states) {}
+
+  void Configure(runtime::Bus* bus) override {
+    bus_ = bus;
+    const node::ExchangeGrid& grid = run_.grid;
+    control_ = node::Control::Create(
+        bus, msg::kRoleDriver, run_.parameter_hash, grid.steps, grid.exchange_step_ns,
+        answers_ ? msg::kReadsState : msg::kReadsProgress, options_.realtime);
+    writer_ = std::make_unique<runtime::Writer<msg::DriverCommand>>(bus, run_.setup.strength);
+    // Every reader exists before this process reports ready (the plant waits for them).
+    if (answers_) {
+      states_ = std::make_unique<runtime::Reader<msg::VehicleState>>(bus);
     } else {
-      pacer = node::Pacer::Create(bus, node::kProducerWindow, options.realtime);
+      pacer_ = node::Pacer::Create(bus, node::kProducerWindow, options_.realtime);
     }
-    status = node::StatusReporter::Create(bus, msg::kRoleDriver, grid.exchange_step_ns);
-  } catch (const runtime::Error& e) {
-    return Fail(e.what());
+    status_ = node::StatusReporter::Create(bus, msg::kRoleDriver, grid.exchange_step_ns);
+    plant_watch_.emplace(&bus->clock(),
+                         options_.realtime ? node::kRealtimeVanishGrace : node::kVanishGrace);
   }
-  const auto failed = [&status](const std::string& what) {
-    status->Set(node::kStatusFailed);
-    return Fail(what);
-  };
-  if (!node::StartProducing(options, control.get(), status.get(), writer.get(), msg::kReadsDriver,
-                            &error)) {
-    return failed(error);
-  }
-  msg::DriverCommand last;  // the newest command sent
-  bool sent = false;
-  auto publish = [&](std::uint64_t k, double delta) {
-    if (!writer) return true;  // a person who handed back
-    last = ToDriverCommand(
-        delta, steering_ratio,
-        msg::MakeHeader(options.run_id, k, grid.exchange_step_ns, msg::kRoleDriver));
-    last.ownership_strength(setup.strength);
-    sent = true;
-    return node::PublishBlocking(*bus, writer.get(), last, &error);
-  };
-  if (!answers) {
-    std::uint64_t first = 0;
-    if (!pacer->FirstStep(options, grid.steps, &first, &error)) return failed(error);
-    for (std::uint64_t k = first; k <= grid.steps; ++k) {
-      if (bus->stop_requested()) return failed("stopped");  // every step, not only waiting
-      if (!pacer->Allow(k, writer.get(), options.peer_timeout_s, &error)) return failed(error);
-      status->BeginStep();
-      const double delta = (*open_loop_law)(grid.Time(k));
-      status->Measure(k);
-      if (!publish(k, delta)) return failed(error);
-      status->Tick();
+
+  bool Activate(std::string* error) override {
+    if (!node::StartProducing(options_, control_.get(), status_.get(), writer_.get(),
+                              msg::kReadsDriver, error)) {
+      return false;
     }
-    pacer.reset();  // all published: stop reading the progress topic
-  } else {
-    // The command of step k for the state of step k - 1 (x_0 for steps 0 and 1).
-    const auto command = [&](std::uint64_t k, const std::array<double, 19>& x) {
-      if (closed_loop_law != nullptr) return (*closed_loop_law)(x);
-      if (human != nullptr) return human->delta_rad();
-      return (*open_loop_law)(grid.Time(k));
-    };
-    const auto poll = [&](std::uint64_t k) {
-      if (human == nullptr) return true;
-      if (!human->Poll(grid.Time(k), &error)) return false;
-      if (human->engaged() && !writer) {
-        try {
-          writer = std::make_unique<runtime::Writer<msg::DriverCommand>>(bus, setup.strength);
-        } catch (const runtime::Error& e) {
-          error = e.what();
-          return false;
-        }
-        log::Info("taking over at step {} (strength {})", k, setup.strength);
-      } else if (!human->engaged() && writer) {
-        // Every reader has our last commands first (a monitor may lag behind the plant), then
-        // the writer goes: unmatched at once, the next strongest driver owns the topic.
-        writer->Flush(std::chrono::milliseconds(250));
-        writer.reset();
-        if (sent) {
-          log::Info("handing back at step {}", k);
-        }
-        sent = false;
-      }
+    if (!answers_) return pacer_->FirstStep(options_, run_.grid.steps, &k_, error);
+    if (options_.rejoin) {
+      k_ = 0;  // taken up from the first state heard
       return true;
-    };
-    std::uint64_t k = 1;
-    if (!options.rejoin) {
-      // The initial state answered twice, then one exchange step of transport delay.
-      // Closed loop: delta_0 = delta_1 = g(x_0); an open-loop or human law at t_0 and t_1.
-      if (!poll(0)) return failed(error);
-      const double first = command(0, initial_state);
-      if (!publish(0, first)) return failed(error);
-      if (!poll(1)) return failed(error);
-      if (!publish(1, command(1, initial_state))) return failed(error);
-    } else {
-      k = 0;  // taken up from the first state heard
     }
-    node::VanishWatch plant_watch(
-        &bus->clock(), options.realtime ? node::kRealtimeVanishGrace : node::kVanishGrace);
-    const auto timeout = std::chrono::duration<double>(options.peer_timeout_s);
-    while (k < grid.steps) {
+    // The initial state answered twice, then one exchange step of transport delay.
+    // Closed loop: delta_0 = delta_1 = g(x_0); an open-loop or human law at t_0 and t_1.
+    k_ = 1;
+    return Poll(0, error) && Publish(0, Command(0, run_.initial_state), error) && Poll(1, error) &&
+           Publish(1, Command(1, run_.initial_state), error);
+  }
+
+  StepResult Step(std::string* error) override {
+    return answers_ ? Answer(error) : RunAhead(error);
+  }
+
+  bool Finish(std::string* error) override {
+    if (!writer_) {
+      // A person who handed back: nothing of ours to flush; wait for the end with the others.
+      status_->Set(node::kStatusDone, run_.grid.steps + 1);
+      status_->Flush();
+      return control_->WaitFor(
+          {msg::kRolePlant}, node::kEnd,
+          std::chrono::milliseconds(std::llround(options_.peer_timeout_s * 1000)), error);
+    }
+    return node::FinishProducing(run_.grid, control_.get(), status_.get(), writer_.get(), error);
+  }
+
+  void OnFailure(const std::string& /*error*/) override {
+    if (status_) status_->Set(node::kStatusFailed);
+  }
+
+  void Shutdown() override {
+    status_.reset();
+    pacer_.reset();
+    states_.reset();
+    writer_.reset();
+    control_.reset();
+  }
+
+ private:
+  // Open loop: step k_ of the profile, inside the window ahead of the plant.
+  StepResult RunAhead(std::string* error) {
+    if (k_ > run_.grid.steps) {
+      pacer_.reset();  // all published: stop reading the progress topic
+      return StepResult::kDone;
+    }
+    if (bus_->stop_requested()) return Failed("stopped", error);  // every step, not only waiting
+    if (!pacer_->Allow(k_, writer_.get(), options_.peer_timeout_s, error)) {
+      return StepResult::kFailed;
+    }
+    status_->BeginStep();
+    const double delta = (*open_loop_)(run_.grid.Time(k_));
+    status_->Measure(k_);
+    if (!Publish(k_, delta, error)) return StepResult::kFailed;
+    status_->Tick();
+    ++k_;
+    return StepResult::kContinue;
+  }
+
+  // Answering: the next state of the plant, answered with the command of the step after it.
+  StepResult Answer(std::string* error) {
+    if (k_ >= run_.grid.steps) {
+      states_.reset();
+      return StepResult::kDone;
+    }
+    const auto timeout = std::chrono::duration<double>(options_.peer_timeout_s);
+    for (;;) {
       msg::VehicleState x;
-      const auto start = bus->clock().Now();
+      const auto start = bus_->clock().Now();
       bool got = false;
       while (!got) {
-        if (bus->stop_requested()) return failed("stopped");
-        got = states->Take(&x, std::chrono::milliseconds(100));
+        if (bus_->stop_requested()) return Failed("stopped", error);
+        got = states_->Take(&x, std::chrono::milliseconds(100));
         // No state for 100 ms: the plant may be waiting for our last command, dropped by its
         // reader while another driver still owned the topic (a person handing back). Sent
         // again; a reader that has it counts the copy as a re-send, not a second sample.
-        if (!got && sent && writer && !node::PublishBlocking(*bus, writer.get(), last, &error)) {
-          return failed(error);
+        if (!got && sent_ && writer_ &&
+            !node::PublishBlocking(*bus_, writer_.get(), last_, error)) {
+          return StepResult::kFailed;
         }
         // The plant's state writer lost liveliness after it was alive.
-        if (plant_watch.Vanished(states->alive_writers()) && !got) {
-          return failed("the plant vanished (its state writer lost liveliness) at step " +
-                        std::to_string(k));
+        if (plant_watch_->Vanished(states_->alive_writers()) && !got) {
+          return Failed(
+              "the plant vanished (its state writer lost liveliness) at step " + std::to_string(k_),
+              error);
         }
-        if (!got && bus->clock().Now() - start > timeout) {
-          return failed("no state for step " + std::to_string(k) + " within " +
-                        std::to_string(options.peer_timeout_s) + " s");
+        if (!got && bus_->clock().Now() - start > timeout) {
+          return Failed("no state for step " + std::to_string(k_) + " within " +
+                            std::to_string(options_.peer_timeout_s) + " s",
+                        error);
         }
       }
       const std::uint64_t s = x.header().step();
-      if (k == 0 && options.rejoin) {
-        k = s;
+      if (k_ == 0 && options_.rejoin) {
+        k_ = s;
         log::Info("rejoining at step {}", s + 1);
       }
-      if (s < k) continue;  // state 0: already answered
-      if (s != k && !sent) {
+      if (s < k_) continue;  // state 0: already answered
+      if (s != k_ && !sent_) {
         // Nothing of ours on the topic yet (a person watching, not steering): the states before
         // were not ours to answer. Joined after the plant's start (its barrier waits for one
         // ready driver, not for every one), or a state writer that dropped some in real time.
-        if (k <= 1) {
-          log::Info("watching from step {}", s);
-        }
-        k = s;
-      } else if (s != k) {
+        if (k_ <= 1) log::Info("watching from step {}", s);
+        k_ = s;
+      } else if (s != k_) {
         // In real time the state writer keeps its last 1024 and never blocks: states may be
         // lost to a driver that fell far behind; it answers from the next one it has (the plant
         // held the steps between). A short backlog is answered state by state, so that the
         // topic stays complete for the recording; the late answers count as late arrivals.
-        if (!options.realtime) {
-          return failed("state of step " + std::to_string(s) + " while waiting for " +
-                        std::to_string(k));
+        if (!options_.realtime) {
+          return Failed(
+              "state of step " + std::to_string(s) + " while waiting for " + std::to_string(k_),
+              error);
         }
-        k = s;
+        k_ = s;
       }
-      if (!poll(k + 1)) return failed(error);
-      status->BeginStep();
-      const double delta = command(k + 1, x.state());
-      status->Measure(k + 1);
-      if (!publish(k + 1, delta)) return failed(error);
-      status->Tick();  // after the command: the status never delays it
-      ++k;
+      if (!Poll(k_ + 1, error)) return StepResult::kFailed;
+      status_->BeginStep();
+      const double delta = Command(k_ + 1, x.state());
+      status_->Measure(k_ + 1);
+      if (!Publish(k_ + 1, delta, error)) return StepResult::kFailed;
+      status_->Tick();  // after the command: the status never delays it
+      ++k_;
+      return StepResult::kContinue;
     }
-    states.reset();
   }
-  if (!writer) {
-    // A person who handed back: nothing of ours to flush; wait for the end with the others.
-    status->Set(node::kStatusDone, grid.steps + 1);
-    status->Flush();
-    if (!control->WaitFor({msg::kRolePlant}, node::kEnd,
-                          std::chrono::milliseconds(std::llround(options.peer_timeout_s * 1000)),
-                          &error)) {
-      return failed(error);
+
+  static StepResult Failed(const std::string& what, std::string* error) {
+    *error = what;
+    return StepResult::kFailed;
+  }
+
+  // The command of step k for the state of step k - 1 (x_0 for steps 0 and 1).
+  double Command(std::uint64_t k, const std::array<double, 19>& x) const {
+    if (closed_loop_ != nullptr) return (*closed_loop_)(x);
+    if (human_ != nullptr) return human_->delta_rad();
+    return (*open_loop_)(run_.grid.Time(k));
+  }
+
+  bool Publish(std::uint64_t k, double delta, std::string* error) {
+    if (!writer_) return true;  // a person who handed back
+    last_ = ToDriverCommand(
+        delta, run_.steering_ratio,
+        msg::MakeHeader(options_.run_id, k, run_.grid.exchange_step_ns, msg::kRoleDriver));
+    last_.ownership_strength(run_.setup.strength);
+    sent_ = true;
+    return node::PublishBlocking(*bus_, writer_.get(), last_, error);
+  }
+
+  // A person: the input at step k, and a take-over or hand-back with it.
+  bool Poll(std::uint64_t k, std::string* error) {
+    if (human_ == nullptr) return true;
+    if (!human_->Poll(run_.grid.Time(k), error)) return false;
+    if (human_->engaged() && !writer_) {
+      try {
+        writer_ = std::make_unique<runtime::Writer<msg::DriverCommand>>(bus_, run_.setup.strength);
+      } catch (const runtime::Error& e) {
+        *error = e.what();
+        return false;
+      }
+      log::Info("taking over at step {} (strength {})", k, run_.setup.strength);
+    } else if (!human_->engaged() && writer_) {
+      // Every reader has our last commands first (a monitor may lag behind the plant), then
+      // the writer goes: unmatched at once, the next strongest driver owns the topic.
+      writer_->Flush(std::chrono::milliseconds(250));
+      writer_.reset();
+      if (sent_) log::Info("handing back at step {}", k);
+      sent_ = false;
     }
-    return 0;
+    return true;
   }
-  if (!node::FinishProducing(grid, control.get(), status.get(), writer.get(), &error)) {
-    return failed(error);
-  }
-  return 0;
+
+  const node::NodeOptions& options_;
+  const DriverRun& run_;
+  const OpenLoop* open_loop_;
+  const ClosedLoop* closed_loop_;
+  HumanInput* human_;
+  const bool answers_;
+  runtime::Bus* bus_ = nullptr;
+  std::unique_ptr<node::Control> control_;
+  std::unique_ptr<runtime::Writer<msg::DriverCommand>> writer_;  // none while a person watches
+  std::unique_ptr<runtime::Reader<msg::VehicleState>> states_;
+  std::unique_ptr<node::Pacer> pacer_;
+  std::unique_ptr<node::StatusReporter> status_;
+  std::optional<node::VanishWatch> plant_watch_;
+  std::uint64_t k_ = 0;      // open loop: the next step to publish; answering: the state awaited
+  msg::DriverCommand last_;  // the newest command sent
+  bool sent_ = false;
+};
+
+}  // namespace
+
+int RunDriver(runtime::Bus* bus, const node::NodeOptions& options, const DriverRun& run) {
+  DriverRole role(options, run);
+  return runtime::RunRole(&role, bus);
 }
 
 int RunDriverNode(const node::NodeOptions& options, const DriverRun& run) {
-  node::InstallStopHandlers();
-  std::unique_ptr<runtime::Bus> bus;
-  try {
-    bus = node::JoinBus(options, "roadrig driver");
-  } catch (const runtime::Error& e) {
-    return Fail(e.what());
-  }
-  return RunDriver(bus.get(), options, run);
+  DriverRole role(options, run);
+  return runtime::RunRoleProcess(&role, options, "roadrig driver");
 }
 
 }  // namespace roadrig::driver_node

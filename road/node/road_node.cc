@@ -1,76 +1,101 @@
 #include "road/node/road_node.h"
 
-#include <algorithm>
-#include <cstdio>
-
 #include "road/node/adapters.h"
 #include "runtime/header.h"
-#include "runtime/log.h"
+#include "runtime/lifecycle.h"
 #include "runtime/status.h"
 
 namespace roadrig::road_node {
 
 namespace {
-int Fail(const std::string& what) {
-  log::Error("failed: {}", what);
-  return 1;
-}
+
+// The road role: publishes the sample of every exchange step 0..N inside the producers' window
+// ahead of the plant (runtime/producer.h), blocking on the readers' back-pressure.
+class RoadRole final : public runtime::Role {
+ public:
+  RoadRole(const node::NodeOptions& options, const node::ExchangeGrid& grid, std::string hash,
+           RoadProfile profile)
+      : options_(options), grid_(grid), hash_(std::move(hash)), profile_(std::move(profile)) {}
+
+  void Configure(runtime::Bus* bus) override {
+    bus_ = bus;
+    control_ =
+        node::Control::Create(bus, msg::kRoleRoad, hash_, grid_.steps, grid_.exchange_step_ns,
+                              msg::kReadsProgress, options_.realtime);
+    writer_ = std::make_unique<runtime::Writer<msg::RoadSample>>(bus);
+    pacer_ = node::Pacer::Create(bus, node::kProducerWindow, options_.realtime);
+    status_ = node::StatusReporter::Create(bus, msg::kRoleRoad, grid_.exchange_step_ns);
+  }
+
+  bool Activate(std::string* error) override {
+    return node::StartProducing(options_, control_.get(), status_.get(), writer_.get(),
+                                msg::kReadsRoad, error) &&
+           pacer_->FirstStep(options_, grid_.steps, &k_, error);
+  }
+
+  StepResult Step(std::string* error) override {
+    if (k_ > grid_.steps) {
+      pacer_.reset();  // all published: stop reading the progress topic
+      return StepResult::kDone;
+    }
+    if (bus_->stop_requested()) {  // every step, not only while waiting
+      *error = "stopped";
+      return StepResult::kFailed;
+    }
+    if (!pacer_->Allow(k_, writer_.get(), options_.peer_timeout_s, error)) {
+      return StepResult::kFailed;
+    }
+    status_->BeginStep();
+    const msg::RoadSample s =
+        ToRoadSample(profile_(grid_.Time(k_)),
+                     msg::MakeHeader(options_.run_id, k_, grid_.exchange_step_ns, msg::kRoleRoad));
+    status_->Measure(k_);
+    if (!node::PublishBlocking(*bus_, writer_.get(), s, error)) return StepResult::kFailed;
+    status_->Tick();
+    ++k_;
+    return StepResult::kContinue;
+  }
+
+  bool Finish(std::string* error) override {
+    return node::FinishProducing(grid_, control_.get(), status_.get(), writer_.get(), error);
+  }
+
+  void OnFailure(const std::string& /*error*/) override {
+    if (status_) status_->Set(node::kStatusFailed);
+  }
+
+  void Shutdown() override {
+    status_.reset();
+    pacer_.reset();
+    writer_.reset();
+    control_.reset();
+  }
+
+ private:
+  const node::NodeOptions& options_;
+  const node::ExchangeGrid grid_;
+  const std::string hash_;
+  const RoadProfile profile_;
+  runtime::Bus* bus_ = nullptr;
+  std::unique_ptr<node::Control> control_;
+  std::unique_ptr<runtime::Writer<msg::RoadSample>> writer_;
+  std::unique_ptr<node::Pacer> pacer_;
+  std::unique_ptr<node::StatusReporter> status_;
+  std::uint64_t k_ = 0;  // the next step to publish
+};
+
 }  // namespace
 
 int RunRoad(runtime::Bus* bus, const node::NodeOptions& options, const node::ExchangeGrid& grid,
             const std::string& parameter_hash, const RoadProfile& profile) {
-  std::string error;
-  std::unique_ptr<node::Control> control;
-  std::unique_ptr<runtime::Writer<msg::RoadSample>> writer;
-  std::unique_ptr<node::Pacer> pacer;
-  std::unique_ptr<node::StatusReporter> status;
-  try {
-    control = node::Control::Create(bus, msg::kRoleRoad, parameter_hash, grid.steps,
-                                    grid.exchange_step_ns, msg::kReadsProgress, options.realtime);
-    writer = std::make_unique<runtime::Writer<msg::RoadSample>>(bus);
-    pacer = node::Pacer::Create(bus, node::kProducerWindow, options.realtime);
-    status = node::StatusReporter::Create(bus, msg::kRoleRoad, grid.exchange_step_ns);
-  } catch (const runtime::Error& e) {
-    return Fail(e.what());
-  }
-  const auto failed = [&status](const std::string& what) {
-    status->Set(node::kStatusFailed);
-    return Fail(what);
-  };
-  if (!node::StartProducing(options, control.get(), status.get(), writer.get(), msg::kReadsRoad,
-                            &error)) {
-    return failed(error);
-  }
-  std::uint64_t first = 0;
-  if (!pacer->FirstStep(options, grid.steps, &first, &error)) return failed(error);
-  for (std::uint64_t k = first; k <= grid.steps; ++k) {
-    if (bus->stop_requested()) return failed("stopped");  // every step, not only while waiting
-    if (!pacer->Allow(k, writer.get(), options.peer_timeout_s, &error)) return failed(error);
-    status->BeginStep();
-    const msg::RoadSample s =
-        ToRoadSample(profile(grid.Time(k)),
-                     msg::MakeHeader(options.run_id, k, grid.exchange_step_ns, msg::kRoleRoad));
-    status->Measure(k);
-    if (!node::PublishBlocking(*bus, writer.get(), s, &error)) return failed(error);
-    status->Tick();
-  }
-  pacer.reset();  // all published: stop reading the progress topic
-  if (!node::FinishProducing(grid, control.get(), status.get(), writer.get(), &error)) {
-    return failed(error);
-  }
-  return 0;
+  RoadRole role(options, grid, parameter_hash, profile);
+  return runtime::RunRole(&role, bus);
 }
 
 int RunRoadNode(const node::NodeOptions& options, const node::ExchangeGrid& grid,
                 const std::string& parameter_hash, const RoadProfile& profile) {
-  node::InstallStopHandlers();
-  std::unique_ptr<runtime::Bus> bus;
-  try {
-    bus = node::JoinBus(options, "roadrig road");
-  } catch (const runtime::Error& e) {
-    return Fail(e.what());
-  }
-  return RunRoad(bus.get(), options, grid, parameter_hash, profile);
+  RoadRole role(options, grid, parameter_hash, profile);
+  return runtime::RunRoleProcess(&role, options, "roadrig road");
 }
 
 }  // namespace roadrig::road_node

@@ -1,0 +1,49 @@
+#pragma once
+// The lifecycle every role's process goes through (STYLE.md; ros2_control's managed nodes):
+//   Configure  every endpoint made (an exception names what failed), nothing announced yet
+//   Activate   ready, the start-up barrier of the role (the plant's start, the readers matched)
+//   Step       one exchange step, until the role says it is done
+//   Finish     the last words: flushes, the end of the run, the records
+//   Shutdown   every endpoint deleted, on every path, before the bus goes
+// RunRole drives a role through them in one place for all four roles: it logs a failure once,
+// as "failed: WHAT", lets the role say so to its peers (OnFailure: status failed, an abort),
+// and gives the exit code. RunRoleProcess adds what only a process has: the stop signals and
+// the Fast DDS bus.
+
+#include <memory>
+#include <string>
+
+#include "runtime/bus.h"
+#include "runtime/node_common.h"
+
+namespace roadrig::runtime {
+
+/// One role of a run, driven by RunRole.
+class Role {
+ public:
+  enum class StepResult { kContinue, kDone, kFailed };
+  virtual ~Role() = default;
+  /// Makes every endpoint on `bus`; throws runtime::Error.
+  virtual void Configure(Bus* bus) = 0;
+  /// Ready and the start-up barrier; false with `error`.
+  virtual bool Activate(std::string* error) = 0;
+  /// One exchange step; kFailed with `error`.
+  virtual StepResult Step(std::string* error) = 0;
+  /// After the last step; false with `error`.
+  virtual bool Finish(std::string* error) = 0;
+  /// After a phase failed (and was logged): tell the peers (status failed; the plant aborts).
+  virtual void OnFailure(const std::string& error) = 0;
+  /// Deletes every endpoint Configure made (the bus may go after this).
+  virtual void Shutdown() = 0;
+};
+
+/// Configure, Activate, Step until done, Finish, and Shutdown on every path. Exit codes: 0 done,
+/// 1 failed.
+int RunRole(Role* role, Bus* bus);
+
+/// A role as a process: the stop handlers of SIGINT/SIGTERM, the Fast DDS bus of `options`
+/// (joined as `participant_name`), then RunRole.
+int RunRoleProcess(Role* role, const node::NodeOptions& options,
+                   const std::string& participant_name);
+
+}  // namespace roadrig::runtime
