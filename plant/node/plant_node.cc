@@ -13,6 +13,7 @@
 #include "plant/node/adapters.h"
 #include "plant/node/step_buffer.h"
 #include "runtime/header.h"
+#include "runtime/lifecycle.h"
 #include "runtime/log.h"
 #include "runtime/producer.h"
 #include "runtime/status.h"
@@ -469,162 +470,213 @@ class TopicExchange {
   msg::RunEvent last_event_;
 };
 
-int Fail(const std::string& what) {
-  log::Error("failed: {}", what);
-  return 1;
-}
+// The plant role: the start-up barrier (every peer ready with the run's parameter hash, every
+// reader of its topics matched), then one exchange step at a time (communicate: publish the state
+// of step k and gather the samples of k + 1, those of k gathered the step before; compute:
+// integrate [t_k, t_k+1] with both, never touching the network), then the state of N, the
+// account, the metrics and the end.
+class PlantRole final : public runtime::Role {
+ public:
+  PlantRole(const node::NodeOptions& options, const PlantRun& run)
+      : options_(options),
+        run_(run),
+        steps_(plant::WholeSteps(run.duration_s, run.exchange_step_s)),
+        step_ns_(static_cast<std::int64_t>(std::llround(run.exchange_step_s * 1e9))) {}
+
+  void Configure(runtime::Bus* bus) override {
+    bus_ = bus;
+    control_ = node::Control::Create(bus, msg::kRolePlant, run_.parameter_hash,
+                                     static_cast<std::uint64_t>(steps_), step_ns_,
+                                     msg::kReadsRoad | msg::kReadsDriver, options_.realtime);
+    state_ = std::make_unique<runtime::Writer<msg::VehicleState>>(bus);
+    metrics_ = std::make_unique<runtime::Writer<msg::RunMetrics>>(bus);
+    road_ = std::make_unique<runtime::Reader<msg::RoadSample>>(bus);
+    driver_ = std::make_unique<runtime::Reader<msg::DriverCommand>>(bus);
+    progress_ = std::make_unique<runtime::Writer<msg::Progress>>(bus);
+    report_ = std::make_unique<runtime::Writer<msg::PlantReport>>(bus);
+    status_ = node::StatusReporter::Create(bus, msg::kRolePlant, step_ns_);
+    // The integration, checked before anything is announced: a grid that does not fit fails.
+    std::string error;
+    stepper_ = plant::ExchangeStepper::Create(
+        *run_.model, {run_.integration, run_.exchange_step_s, run_.duration_s}, &error);
+    if (!stepper_) throw runtime::Error(error);
+    stepper_->Reset(plant::StateVector::Zero());  // MODEL.md 4: x(0) = 0
+    if (options_.realtime) {
+      // After every entity (and the shared-memory segments) exists: a small RLIMIT_MEMLOCK then
+      // fails here, as a warning, not in the participant's creation.
+      for (const std::string& w : LockMemory(run_.realtime)) log::Warn("{}", w);
+    }
+  }
+
+  bool Activate(std::string* error) override {
+    // Every peer ready with our parameter hash, in any start order.
+    control_->Announce(node::kReady);
+    status_->Set(node::kStatusReady);
+    const auto barrier = std::chrono::milliseconds(std::llround(options_.barrier_timeout_s * 1000));
+    const bool ready =
+        run_.wait_for_monitor
+            ? control_->WaitFor({msg::kRoleRoad, msg::kRoleDriver, msg::kRoleMonitor}, node::kReady,
+                                barrier, error)
+            : control_->WaitFor({msg::kRoleRoad, msg::kRoleDriver}, node::kReady, barrier, error);
+    if (!ready) return Barrier(*error, error);
+    // Every process that reads the state topic must be matched before the first state goes out.
+    const int state_readers = control_->Readers(msg::kReadsState);
+    if (!state_->WaitForReaders(state_readers, barrier)) {
+      return Barrier(std::to_string(state_->matched()) + " of " + std::to_string(state_readers) +
+                         " readers of the state topic matched",
+                     error);
+    }
+    const int progress_readers = control_->Readers(msg::kReadsProgress);
+    if (!progress_->WaitForReaders(progress_readers, barrier)) {
+      return Barrier(std::to_string(progress_->matched()) + " of " +
+                         std::to_string(progress_readers) +
+                         " readers of the progress topic matched",
+                     error);
+    }
+    control_->Announce(node::kStart);
+    status_->Set(node::kStatusRunning);
+    loop_start_ = bus_->clock().Now();
+    exchange_.emplace(bus_, *run_.model, options_, run_, step_ns_, state_.get(), road_.get(),
+                      driver_.get(), progress_.get(), status_.get());
+    if (!exchange_->Gather(0, stepper_->state(), &at_k1_)) {
+      *error = exchange_->error();
+      return false;
+    }
+    return true;
+  }
+
+  StepResult Step(std::string* error) override {
+    if (k_ >= steps_) return StepResult::kDone;
+    at_k_ = at_k1_;
+    if (!exchange_->Gather(static_cast<std::uint64_t>(k_ + 1), stepper_->state(), &at_k1_)) {
+      *error = exchange_->error();
+      return StepResult::kFailed;
+    }
+    if (!stepper_->Advance(at_k_, at_k1_)) {
+      *error = stepper_->error();
+      return StepResult::kFailed;
+    }
+    ++k_;
+    return StepResult::kContinue;
+  }
+
+  bool Finish(std::string* error) override {
+    const plant::SimulationResult result = stepper_->Finish();
+    if (!result.ok) {
+      *error = result.error;
+      return false;
+    }
+    const auto n = static_cast<std::uint64_t>(steps_);
+    status_->EndStep(n);  // the last step's integration
+    exchange_->PublishFinal(n, result.final_state);
+    if (!exchange_->error().empty()) {
+      *error = exchange_->error();
+      return false;
+    }
+    report_->Write(exchange_->Report(n));
+    metrics_->Write(ToRunMetrics(result.metrics,
+                                 msg::MakeHeader(options_.run_id, n, step_ns_, msg::kRolePlant)));
+    state_->Flush(5s);
+    progress_->Flush(5s);
+    report_->Flush(5s);
+    metrics_->Flush(5s);
+    // Done (every state of 0..N published) before the end, so the monitor hears it first.
+    status_->Set(node::kStatusDone, n + 1);
+    status_->Flush();
+    control_->Announce(node::kEnd);
+    // Let the peers hear the end before the participant goes.
+    std::string ignored;
+    control_->Pump(200ms, &ignored);
+    PrintDone();
+    return true;
+  }
+
+  void OnFailure(const std::string& /*error*/) override {
+    if (!control_) return;  // failed in Configure: nothing announced
+    // The account so far before the abort, so that the monitor has it when it hears the abort.
+    if (exchange_) {
+      report_->Write(exchange_->Report(exchange_->step()));
+      report_->Flush(250ms);
+    }
+    status_->Set(node::kStatusFailed);
+    control_->Announce(node::kAbort);
+  }
+
+  void Shutdown() override {
+    exchange_.reset();
+    stepper_.reset();
+    status_.reset();
+    report_.reset();
+    progress_.reset();
+    driver_.reset();
+    road_.reset();
+    metrics_.reset();
+    state_.reset();
+    control_.reset();
+  }
+
+ private:
+  static bool Barrier(const std::string& what, std::string* error) {
+    *error = "start-up barrier: " + what;
+    return false;
+  }
+
+  void PrintDone() const {
+    const double loop_s = std::chrono::duration<double>(bus_->clock().Now() - loop_start_).count();
+    const TopicExchange& x = *exchange_;
+    if (options_.realtime) {
+      std::printf(
+          "roadrig plant: run %s done, %lld exchange steps in real time, %.3f s; deadline misses "
+          "%llu, lateness p50 %.0f us, p99 %.0f us, max %.0f us; publishing a state p50 %.0f us, "
+          "p99 %.0f us, max %.0f us\n",
+          options_.run_id.c_str(), steps_, loop_s, static_cast<unsigned long long>(x.misses()),
+          x.lateness().QuantileUs(0.5), x.lateness().QuantileUs(0.99), x.lateness().MaxUs(),
+          x.publish().QuantileUs(0.5), x.publish().QuantileUs(0.99), x.publish().MaxUs());
+    } else {
+      std::printf(
+          "roadrig plant: run %s done, %lld exchange steps, lockstep loop %.3f s (%.0f steps/s)\n",
+          options_.run_id.c_str(), steps_, loop_s, static_cast<double>(steps_) / loop_s);
+    }
+  }
+
+  const node::NodeOptions& options_;
+  const PlantRun& run_;
+  const long long steps_;
+  const std::int64_t step_ns_;
+  runtime::Bus* bus_ = nullptr;
+  std::unique_ptr<node::Control> control_;
+  std::unique_ptr<runtime::Writer<msg::VehicleState>> state_;
+  std::unique_ptr<runtime::Writer<msg::RunMetrics>> metrics_;
+  std::unique_ptr<runtime::Reader<msg::RoadSample>> road_;
+  std::unique_ptr<runtime::Reader<msg::DriverCommand>> driver_;
+  std::unique_ptr<runtime::Writer<msg::Progress>> progress_;
+  std::unique_ptr<runtime::Writer<msg::PlantReport>> report_;
+  std::unique_ptr<node::StatusReporter> status_;
+  std::unique_ptr<plant::ExchangeStepper> stepper_;
+  std::optional<TopicExchange> exchange_;
+  runtime::TimePoint loop_start_;
+  long long k_ = 0;  // the step the stepper has reached
+  plant::InputSample at_k_;
+  plant::InputSample at_k1_;
+};
 
 }  // namespace
 
 int RunPlant(runtime::Bus* bus, const node::NodeOptions& options, const PlantRun& run) {
-  const long long steps = plant::WholeSteps(run.duration_s, run.exchange_step_s);
-  const auto step_ns = static_cast<std::int64_t>(std::llround(run.exchange_step_s * 1e9));
-  std::string error;
-  std::unique_ptr<node::Control> control;
-  std::unique_ptr<runtime::Writer<msg::VehicleState>> state;
-  std::unique_ptr<runtime::Writer<msg::RunMetrics>> metrics;
-  std::unique_ptr<runtime::Reader<msg::RoadSample>> road;
-  std::unique_ptr<runtime::Reader<msg::DriverCommand>> driver;
-  std::unique_ptr<runtime::Writer<msg::Progress>> progress;
-  std::unique_ptr<runtime::Writer<msg::PlantReport>> report;
-  std::unique_ptr<node::StatusReporter> status;
-  try {
-    control = node::Control::Create(bus, msg::kRolePlant, run.parameter_hash,
-                                    static_cast<std::uint64_t>(steps), step_ns,
-                                    msg::kReadsRoad | msg::kReadsDriver, options.realtime);
-    state = std::make_unique<runtime::Writer<msg::VehicleState>>(bus);
-    metrics = std::make_unique<runtime::Writer<msg::RunMetrics>>(bus);
-    road = std::make_unique<runtime::Reader<msg::RoadSample>>(bus);
-    driver = std::make_unique<runtime::Reader<msg::DriverCommand>>(bus);
-    progress = std::make_unique<runtime::Writer<msg::Progress>>(bus);
-    report = std::make_unique<runtime::Writer<msg::PlantReport>>(bus);
-    status = node::StatusReporter::Create(bus, msg::kRolePlant, step_ns);
-  } catch (const runtime::Error& e) {
-    return Fail(e.what());
-  }
-  // The integration, checked before anything is announced: a grid that does not fit fails here.
-  const std::unique_ptr<plant::ExchangeStepper> stepper = plant::ExchangeStepper::Create(
-      *run.model, {run.integration, run.exchange_step_s, run.duration_s}, &error);
-  if (!stepper) return Fail(error);
-  stepper->Reset(plant::StateVector::Zero());  // MODEL.md 4: x(0) = 0
-  if (options.realtime) {
-    // After every entity (and the shared-memory segments) exists: a small RLIMIT_MEMLOCK then
-    // fails here, as a warning, not in the participant's creation.
-    for (const std::string& w : LockMemory(run.realtime)) {
-      log::Warn("{}", w);
-    }
-  }
-
-  // Start-up barrier: every peer ready with our parameter hash, in any start order.
-  control->Announce(node::kReady);
-  status->Set(node::kStatusReady);
-  const auto barrier = std::chrono::milliseconds(std::llround(options.barrier_timeout_s * 1000));
-  const bool ok =
-      run.wait_for_monitor
-          ? control->WaitFor({msg::kRoleRoad, msg::kRoleDriver, msg::kRoleMonitor}, node::kReady,
-                             barrier, &error)
-          : control->WaitFor({msg::kRoleRoad, msg::kRoleDriver}, node::kReady, barrier, &error);
-  // The error first (the moment it is known), then the abort, whose flush takes a moment.
-  const auto abort = [&control, &status](const std::string& what) {
-    const int code = Fail(what);
-    status->Set(node::kStatusFailed);
-    control->Announce(node::kAbort);
-    return code;
-  };
-  if (!ok) return abort("start-up barrier: " + error);
-  // Every process that reads the state topic must be matched before the first state goes out.
-  const int state_readers = control->Readers(msg::kReadsState);
-  if (!state->WaitForReaders(state_readers, barrier)) {
-    return abort("start-up barrier: " + std::to_string(state->matched()) + " of " +
-                 std::to_string(state_readers) + " readers of the state topic matched");
-  }
-  const int progress_readers = control->Readers(msg::kReadsProgress);
-  if (!progress->WaitForReaders(progress_readers, barrier)) {
-    return abort("start-up barrier: " + std::to_string(progress->matched()) + " of " +
-                 std::to_string(progress_readers) + " readers of the progress topic matched");
-  }
-  control->Announce(node::kStart);
-  status->Set(node::kStatusRunning);
-
-  const auto loop_start = bus->clock().Now();
-  TopicExchange source(bus, *run.model, options, run, step_ns, state.get(), road.get(),
-                       driver.get(), progress.get(), status.get());
-  // The node loop owns the sequence: communicate (publish the state of step k, gather the
-  // samples of k + 1; those of k were gathered the step before), then compute (integrate
-  // [t_k, t_k+1] with both), never touching the network while integrating.
-  plant::InputSample at_k;
-  plant::InputSample at_k1;
-  bool stepped = source.Gather(0, stepper->state(), &at_k1);
-  for (long long k = 0; stepped && k < steps; ++k) {
-    at_k = at_k1;
-    stepped = source.Gather(static_cast<std::uint64_t>(k + 1), stepper->state(), &at_k1) &&
-              stepper->Advance(at_k, at_k1);
-  }
-  const std::string integration_error(stepped ? std::string_view() : stepper->error());
-  const plant::SimulationResult result = stepper->Finish();
-  if (!source.error().empty() || !stepped || !result.ok) {
-    const int code = Fail(!source.error().empty()      ? source.error()
-                          : !integration_error.empty() ? integration_error
-                                                       : std::string(stepper->error()));
-    // The account so far before the abort, so that the monitor has it when it hears the abort.
-    report->Write(source.Report(source.step()));
-    report->Flush(250ms);
-    status->Set(node::kStatusFailed);
-    control->Announce(node::kAbort);
-    return code;
-  }
-  status->EndStep(static_cast<std::uint64_t>(steps));  // the last step's integration
-  source.PublishFinal(static_cast<std::uint64_t>(steps), result.final_state);
-  report->Write(source.Report(static_cast<std::uint64_t>(steps)));
-  metrics->Write(ToRunMetrics(
-      result.metrics, msg::MakeHeader(options.run_id, static_cast<std::uint64_t>(steps), step_ns,
-                                      msg::kRolePlant)));
-  state->Flush(5s);
-  progress->Flush(5s);
-  report->Flush(5s);
-  metrics->Flush(5s);
-  // Done (every state of 0..N published) before the end, so the monitor hears it first.
-  status->Set(node::kStatusDone, static_cast<std::uint64_t>(steps) + 1);
-  status->Flush();
-  control->Announce(node::kEnd);
-  // Let the peers hear the end before the participant goes.
-  control->Pump(200ms, &error);
-  const double loop_s = std::chrono::duration<double>(bus->clock().Now() - loop_start).count();
-  if (options.realtime) {
-    std::printf(
-        "roadrig plant: run %s done, %lld exchange steps in real time, %.3f s; deadline misses "
-        "%llu, lateness p50 %.0f us, p99 %.0f us, max %.0f us; publishing a state p50 %.0f us, "
-        "p99 %.0f us, max %.0f us\n",
-        options.run_id.c_str(), steps, loop_s, static_cast<unsigned long long>(source.misses()),
-        source.lateness().QuantileUs(0.5), source.lateness().QuantileUs(0.99),
-        source.lateness().MaxUs(), source.publish().QuantileUs(0.5),
-        source.publish().QuantileUs(0.99), source.publish().MaxUs());
-  } else {
-    std::printf(
-        "roadrig plant: run %s done, %lld exchange steps, lockstep loop %.3f s (%.0f steps/s)\n",
-        options.run_id.c_str(), steps, loop_s, static_cast<double>(steps) / loop_s);
-  }
-  return 0;
+  PlantRole role(options, run);
+  return runtime::RunRole(&role, bus);
 }
 
 int RunPlantNode(const node::NodeOptions& options, const PlantRun& run) {
-  node::InstallStopHandlers();
   if (options.realtime) {
     // Before the participant: its threads (receive, events, the liveliness keeper) inherit
     // SCHED_FIFO, so that the loop never waits on a lock held by a thread that a CPU hog has
     // preempted (measured: with only the loop thread at SCHED_FIFO 80, 1665 deadline misses in
     // 60 s under a hog).
-    for (const std::string& w : ApplySchedulingSettings(run.realtime)) {
-      log::Warn("{}", w);
-    }
+    for (const std::string& w : ApplySchedulingSettings(run.realtime)) log::Warn("{}", w);
   }
-  std::unique_ptr<runtime::Bus> bus;
-  try {
-    bus = node::JoinBus(options, "roadrig plant");
-  } catch (const runtime::Error& e) {
-    return Fail(e.what());
-  }
-  return RunPlant(bus.get(), options, run);
+  PlantRole role(options, run);
+  return runtime::RunRoleProcess(&role, options, "roadrig plant");
 }
 
 }  // namespace roadrig::plant_node
