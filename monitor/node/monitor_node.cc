@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <vector>
 
 #include "monitor/core/live_view.h"
@@ -17,6 +18,7 @@
 #include "monitor/recording/trace_file.h"
 #include "runtime/header.h"
 #include "runtime/histogram.h"
+#include "runtime/lifecycle.h"
 #include "runtime/log.h"
 #include "runtime/status.h"
 
@@ -27,11 +29,6 @@ namespace {
 // The live view and the late-peer hint are for a person watching: wall clock. The protocol's
 // waits are on the bus's clock.
 using Clock = std::chrono::steady_clock;
-
-int Fail(const std::string& what) {
-  log::Error("failed: {}", what);
-  return 1;
-}
 
 // ---- status of the peers ----
 
@@ -187,279 +184,346 @@ std::string LatePeers(const Topic& state, const Topic& road, const Topic& driver
   return late;
 }
 
-}  // namespace
+// The monitor role: ready, the plant's start, then every state as it comes (trace and inputs
+// rows written as the run goes, the road and driver topics taken between), then the inputs of
+// the last steps, the plant's metrics and account, summary.json, the end and status.json.
+class MonitorRole final : public runtime::Role {
+ public:
+  MonitorRole(const node::NodeOptions& options, const MonitorRun& run)
+      : options_(options),
+        run_(run),
+        last_step_(run.grid.steps),
+        files_(run.out_dir),
+        view_(run),
+        timeout_(options.peer_timeout_s),
+        barrier_(std::llround(options.barrier_timeout_s * 1000)) {}
 
-int RunMonitor(runtime::Bus* bus, const node::NodeOptions& options, const MonitorRun& run) {
-  std::string error;
-  std::unique_ptr<node::Control> control;
-  std::unique_ptr<runtime::Reader<msg::VehicleState>> states;
-  std::unique_ptr<runtime::Reader<msg::RoadSample>> roads;
-  std::unique_ptr<runtime::Reader<msg::DriverCommand>> drivers;
-  std::unique_ptr<runtime::Reader<msg::RunMetrics>> metrics;
-  std::unique_ptr<runtime::Reader<msg::PlantReport>> reports;
-  std::unique_ptr<runtime::Reader<msg::ProcessStatus>> statuses;
-  std::unique_ptr<node::StatusReporter> status;
-  try {
-    control = node::Control::Create(
-        bus, msg::kRoleMonitor, run.parameter_hash, run.grid.steps, run.grid.exchange_step_ns,
+  void Configure(runtime::Bus* bus) override {
+    bus_ = bus;
+    control_ = node::Control::Create(
+        bus, msg::kRoleMonitor, run_.parameter_hash, run_.grid.steps, run_.grid.exchange_step_ns,
         msg::kReadsState | msg::kReadsRoad | msg::kReadsDriver | msg::kReadsMetrics,
-        options.realtime);
-    states = std::make_unique<runtime::Reader<msg::VehicleState>>(bus);
-    roads = std::make_unique<runtime::Reader<msg::RoadSample>>(bus);
-    drivers = std::make_unique<runtime::Reader<msg::DriverCommand>>(bus);
-    metrics = std::make_unique<runtime::Reader<msg::RunMetrics>>(bus);
-    reports = std::make_unique<runtime::Reader<msg::PlantReport>>(bus);
-    statuses = std::make_unique<runtime::Reader<msg::ProcessStatus>>(bus);
-    status = node::StatusReporter::Create(bus, msg::kRoleMonitor, run.grid.exchange_step_ns);
-  } catch (const runtime::Error& e) {
-    return Fail(e.what());
+        options_.realtime);
+    states_ = std::make_unique<runtime::Reader<msg::VehicleState>>(bus);
+    roads_ = std::make_unique<runtime::Reader<msg::RoadSample>>(bus);
+    drivers_ = std::make_unique<runtime::Reader<msg::DriverCommand>>(bus);
+    metrics_ = std::make_unique<runtime::Reader<msg::RunMetrics>>(bus);
+    reports_ = std::make_unique<runtime::Reader<msg::PlantReport>>(bus);
+    statuses_ = std::make_unique<runtime::Reader<msg::ProcessStatus>>(bus);
+    status_ = node::StatusReporter::Create(bus, msg::kRoleMonitor, run_.grid.exchange_step_ns);
+    plant_watch_.emplace(&bus->clock(),
+                         options_.realtime ? node::kRealtimeVanishGrace : node::kVanishGrace);
   }
-  Statuses heard;
-  Files files(run.out_dir);
-  control->Announce(node::kReady);
-  status->Set(node::kStatusReady);
-  const auto barrier = std::chrono::milliseconds(std::llround(options.barrier_timeout_s * 1000));
-  if (!control->WaitFor({msg::kRolePlant}, node::kStart, barrier, &error)) return Fail(error);
-  status->Set(node::kStatusRunning);
 
-  const std::uint64_t last_step = run.grid.steps;
-  Topic state("state");
-  Topic road("road");
-  Topic driver("driver");
-  LiveView view(run);
-  monitor::TraceValues row{};
-  const auto failed = [&](const std::string& what) {
-    std::string close_error;
-    files.Close(&close_error);  // what was written stays a valid prefix
-    status->Set(node::kStatusFailed);
-    // failure.json: the error, and the plant's account when it sent one (it does before an
-    // abort: the policy's stop, a vanished peer).
-    msg::PlantReport report;
-    const bool have_report = reports->Take(&report, std::chrono::milliseconds(300));
-    WriteJsonFile(run.out_dir + "/failure.json",
-                  FailureJson(what, have_report ? &report : nullptr, files.trace_name()));
-    return Fail(what + (files.trace_name().empty()
-                            ? ""
-                            : "; the trace up to here is in " + files.trace_path()));
-  };
-  // Road and driver samples: taken as they come, between the states, many at a time.
-  std::vector<OwnerChange> owners;
-  std::uint64_t owner = 0;
-  bool catching_up = false;
-  double newest_delta = 0.0;
-  const auto on_road = [&](const msg::RoadSample& r, std::chrono::nanoseconds latency,
-                           std::uint64_t /*writer*/ = 0) {
-    if (msg::RunId(r.header()) != options.run_id) return;
-    if (r.header().step() > last_step) {
-      ++road.beyond;
-      return;
+  bool Activate(std::string* error) override {
+    control_->Announce(node::kReady);
+    status_->Set(node::kStatusReady);
+    if (!control_->WaitFor({msg::kRolePlant}, node::kStart, barrier_, error)) {
+      plain_failure_ = true;  // nothing recorded: no failure.json
+      return false;
     }
-    road.Note(r.header().step(), latency);
-  };
-  const auto on_driver = [&](const msg::DriverCommand& d, std::chrono::nanoseconds latency,
-                             std::uint64_t writer = 0) {
-    if (msg::RunId(d.header()) != options.run_id) return;
-    if (d.header().step() > last_step) {
-      ++driver.beyond;
-      return;
-    }
-    if (writer != 0 && writer != owner) {
-      catching_up = !owners.empty();
-      owner = writer;
-      if (owners.size() < 1024) owners.push_back({d.header().step(), d.ownership_strength()});
-    }
-    // The new owner's samples of steps already recorded from the one before (both answer every
-    // state; a new writer's first samples may arrive late, once it is matched): the switch, not
-    // duplicates. The first sample of a step stays, as in the plant.
-    if (catching_up) {
-      if (driver.Reached(d.header().step())) return;
-      catching_up = false;
-    }
-    // A driver that heard no state for a while sends its newest command again (a reader may
-    // have dropped it during an ownership switch): the same step and value is no new sample.
-    if (driver.Reached(d.header().step()) && d.header().step() == driver.newest &&
-        d.delta_rad() == newest_delta) {
-      return;
-    }
-    newest_delta = d.delta_rad();
-    driver.Note(d.header().step(), latency);
-  };
-  constexpr int kBatch = 256;
-  const auto take_inputs = [&]() {
-    const auto road_sample = [&](const msg::RoadSample& r, const runtime::SampleInfo& i) {
-      on_road(r, i.latency, i.writer);
-    };
-    const auto driver_sample = [&](const msg::DriverCommand& d, const runtime::SampleInfo& i) {
-      on_driver(d, i.latency, i.writer);
-    };
-    while (roads->TakeAll(road_sample, kBatch) == kBatch) {
-    }
-    while (drivers->TakeAll(driver_sample, kBatch) == kBatch) {
-    }
+    status_->Set(node::kStatusRunning);
+    last_progress_ = bus_->clock().Now();
     return true;
-  };
-  // Every step's state; trace rows at the output interval, in order.
-  bool write_failed = false;
-  const auto on_state = [&](const msg::VehicleState& s, std::chrono::nanoseconds latency,
-                            std::uint64_t /*writer*/ = 0) {
-    if (msg::RunId(s.header()) != options.run_id || write_failed) return;
-    status->BeginStep();
-    const std::uint64_t k = s.header().step();
-    const monitor::StepStream::Kind kind = state.Note(k, latency);
-    // Only a new newest step goes into the trace: a duplicate or a late one cannot be put back in
-    // order in a file written as the run goes (the record counts them).
-    if (kind == monitor::StepStream::Kind::kInOrder ||
-        kind == monitor::StepStream::Kind::kAfterGap) {
-      row = ToTraceValues(s, run.grid.Time(k));
-      if (static_cast<long long>(k) % run.exchange_steps_per_row == 0 &&
-          !files.WriteTraceRow(k, row, &error)) {
-        write_failed = true;
-        return;
-      }
-      // inputs.csv: what the plant integrated at this step, as its state says.
-      if (!files.WriteInputsRow(ToInputsRow(s, run.grid.Time(k)), &error)) {
-        write_failed = true;
-        return;
-      }
-      view.Update(k, row, LatePeers(state, road, driver), false);
-    }
-    status->EndStep(k + 1);
-  };
+  }
 
-  const auto timeout = std::chrono::duration<double>(options.peer_timeout_s);
-  auto last_progress = bus->clock().Now();
-  node::VanishWatch plant_watch(&bus->clock(),
-                                options.realtime ? node::kRealtimeVanishGrace : node::kVanishGrace);
-  while (!state.Reached(last_step)) {
-    if (bus->stop_requested()) return failed("stopped");  // SIGINT/SIGTERM, even while data flows
-    if (!take_inputs()) return failed(error);
-    if (states->TakeAll([&](const msg::VehicleState& s, const runtime::SampleInfo& i) {
-          on_state(s, i.latency, i.writer);
+  StepResult Step(std::string* error) override {
+    if (state_.Reached(last_step_)) return StepResult::kDone;
+    // SIGINT/SIGTERM, even while data flows.
+    if (bus_->stop_requested()) return Failed("stopped", error);
+    TakeInputs();
+    if (states_->TakeAll([this](const msg::VehicleState& s, const runtime::SampleInfo& i) {
+          OnState(s, i.latency);
         }) > 0) {
-      if (write_failed) return failed(error);
-      last_progress = bus->clock().Now();
-      continue;
+      if (write_failed_) return Failed(write_error_, error);
+      last_progress_ = bus_->clock().Now();
+      return StepResult::kContinue;
     }
     // Nothing there: block on the state topic's WaitSet a little at a time, looking at the rest
     // in between.
     msg::VehicleState s;
     runtime::SampleInfo info;
-    if (states->Take(&s, std::chrono::milliseconds(100), &info)) {
-      on_state(s, info.latency);
-      if (write_failed) return failed(error);
-      last_progress = bus->clock().Now();
-      continue;
+    if (states_->Take(&s, std::chrono::milliseconds(100), &info)) {
+      OnState(s, info.latency);
+      if (write_failed_) return Failed(write_error_, error);
+      last_progress_ = bus_->clock().Now();
+      return StepResult::kContinue;
     }
     std::string control_error;
-    if (!control->Pump(std::chrono::milliseconds(0), &control_error)) {
-      return failed(control_error);
+    if (!control_->Pump(std::chrono::milliseconds(0), &control_error)) {
+      return Failed(control_error, error);
     }
-    Hear(statuses.get(), options.run_id, &heard);
-    view.Update(state.newest, row, LatePeers(state, road, driver), false);
+    Hear(statuses_.get(), options_.run_id, &heard_);
+    view_.Update(state_.newest, row_, LatePeers(state_, road_, driver_), false);
     // The plant's state writer lost liveliness after it was alive: the plant died or hung.
-    if (plant_watch.Vanished(states->alive_writers())) {
-      return failed("the plant vanished (its state writer lost liveliness) after step " +
-                    std::to_string(state.newest));
+    if (plant_watch_->Vanished(states_->alive_writers())) {
+      return Failed("the plant vanished (its state writer lost liveliness) after step " +
+                        std::to_string(state_.newest),
+                    error);
     }
-    if (bus->clock().Now() - last_progress > timeout) {
-      return failed("no state for step " + std::to_string(state.seen ? state.newest + 1 : 0) +
-                    " within " + std::to_string(options.peer_timeout_s) + " s");
+    if (bus_->clock().Now() - last_progress_ > timeout_) {
+      return Failed("no state for step " + std::to_string(state_.seen ? state_.newest + 1 : 0) +
+                        " within " + std::to_string(options_.peer_timeout_s) + " s",
+                    error);
     }
-  }
-  // The inputs of the last steps may still be on their way to this reader: wait for them on
-  // the WaitSet of the one behind.
-  const auto inputs_deadline = bus->clock().Now() + timeout;
-  while (!(road.Reached(last_step) && driver.Reached(last_step)) &&
-         bus->clock().Now() < inputs_deadline && !bus->stop_requested()) {
-    if (!take_inputs()) return failed(error);
-    runtime::SampleInfo info;
-    if (!road.Reached(last_step)) {
-      msg::RoadSample r;
-      if (roads->Take(&r, std::chrono::milliseconds(100), &info)) on_road(r, info.latency);
-    } else if (!driver.Reached(last_step)) {
-      msg::DriverCommand d;
-      if (drivers->Take(&d, std::chrono::milliseconds(100), &info)) on_driver(d, info.latency);
-    }
-  }
-  if (!take_inputs()) return failed(error);
-  view.Update(state.newest, row, "", true);
-  for (Topic* t : {&state, &road, &driver}) t->stream.Finish(last_step);
-  if (!files.Close(&error)) return failed(error);
-
-  msg::RunMetrics m;
-  bool have_metrics = false;
-  const auto metrics_deadline = bus->clock().Now() + timeout;
-  while (!have_metrics && bus->clock().Now() < metrics_deadline) {
-    have_metrics = metrics->Take(&m, std::chrono::milliseconds(100));
-  }
-  if (!have_metrics) return failed("the plant's metrics did not arrive");
-  msg::PlantReport report;
-  bool have_report = false;
-  while (!have_report && bus->clock().Now() < metrics_deadline) {
-    have_report = reports->Take(&report, std::chrono::milliseconds(100));
-  }
-  if (!have_report) return failed("the plant's report did not arrive");
-  // The recording (trace.csv, inputs.csv) comes from the state topic: complete when every state
-  // arrived once and in order. The road and driver topics are recorded for what arrived (their
-  // gaps are the plant's holds, in its account), not for the files.
-  const bool complete = state.stream.complete();
-  const bool input_topics_complete =
-      road.stream.complete() && driver.stream.complete() && road.beyond == 0 && driver.beyond == 0;
-  // The recording: where this monitor joined, its files, and per topic what arrived.
-  std::uint64_t joined_at = 0;
-  if (!files.trace_name().empty() && files.trace_name() != "trace.csv") {
-    joined_at = std::stoull(files.trace_name().substr(std::string("trace.from").size()));
-  }
-  RecordingInfo recording{
-      complete, input_topics_complete, joined_at, files.trace_name(), files.inputs_name(), {},
-      owners};
-  for (const Topic* t : {&state, &road, &driver}) {
-    recording.topics.push_back({t->name, &t->stream, &t->latency, t->beyond});
-  }
-  if (!run.summary(m, files.trace_name().empty() ? "" : run.sha256_of_file(files.trace_path()),
-                   RecordingJson(recording), PlantAccountJson(report))) {
-    return failed("cannot write the summary");
-  }
-  if (!control->WaitFor({msg::kRolePlant}, node::kEnd, barrier, &error)) return failed(error);
-  // The plant said done before its end; the producers said it after their last sample. A short
-  // wait for whatever is still on its way, then the file (what was heard, named by role).
-  status->Set(complete ? node::kStatusDone : node::kStatusFailed, state.stream.samples());
-  const auto status_deadline = bus->clock().Now() + std::chrono::seconds(2);
-  Hear(statuses.get(), options.run_id, &heard);
-  while (bus->clock().Now() < status_deadline) {
-    bool all_ended = heard.size() >= 4;
-    for (const auto& [role, s] : heard) all_ended = all_ended && s.state() >= node::kStatusDone;
-    if (all_ended) break;
-    msg::ProcessStatus s;
-    if (statuses->Take(&s, std::chrono::milliseconds(100)) &&
-        msg::RunId(s.header()) == options.run_id) {
-      heard[s.header().source_id()] = s;
-    }
-  }
-  const std::string status_path = run.out_dir + "/status.json";
-  if (!WriteJsonFile(status_path, StatusesJson(heard))) return Fail("cannot write " + status_path);
-  if (!complete) {
-    const monitor::StepStream& st = state.stream;
-    return Fail("the recording is incomplete: state: " + std::to_string(st.missing()) +
-                " steps missing, " + std::to_string(st.duplicates()) + " duplicates, " +
-                std::to_string(st.out_of_order()) + " out of order" +
-                (st.notes().empty() ? "" : " (first: " + st.notes()[0] + ")") + "; see " +
-                run.out_dir + "/summary.json");
+    return StepResult::kContinue;
   }
 
-  std::printf("roadrig monitor: %s\n", files.trace_path().c_str());
-  return 0;
+  bool Finish(std::string* error) override {
+    // The inputs of the last steps may still be on their way to this reader: wait for them on
+    // the WaitSet of the one behind.
+    const auto inputs_deadline = bus_->clock().Now() + timeout_;
+    while (!(road_.Reached(last_step_) && driver_.Reached(last_step_)) &&
+           bus_->clock().Now() < inputs_deadline && !bus_->stop_requested()) {
+      TakeInputs();
+      runtime::SampleInfo info;
+      if (!road_.Reached(last_step_)) {
+        msg::RoadSample r;
+        if (roads_->Take(&r, std::chrono::milliseconds(100), &info)) OnRoad(r, info.latency);
+      } else if (!driver_.Reached(last_step_)) {
+        msg::DriverCommand d;
+        if (drivers_->Take(&d, std::chrono::milliseconds(100), &info)) OnDriver(d, info.latency);
+      }
+    }
+    TakeInputs();
+    view_.Update(state_.newest, row_, "", true);
+    for (Topic* t : {&state_, &road_, &driver_}) t->stream.Finish(last_step_);
+    std::string close_error;
+    if (!files_.Close(&close_error)) return FinishFailed(close_error, error);
+
+    msg::RunMetrics m;
+    bool have_metrics = false;
+    const auto metrics_deadline = bus_->clock().Now() + timeout_;
+    while (!have_metrics && bus_->clock().Now() < metrics_deadline) {
+      have_metrics = metrics_->Take(&m, std::chrono::milliseconds(100));
+    }
+    if (!have_metrics) return FinishFailed("the plant's metrics did not arrive", error);
+    msg::PlantReport report;
+    bool have_report = false;
+    while (!have_report && bus_->clock().Now() < metrics_deadline) {
+      have_report = reports_->Take(&report, std::chrono::milliseconds(100));
+    }
+    if (!have_report) return FinishFailed("the plant's report did not arrive", error);
+    // The recording (trace.csv, inputs.csv) comes from the state topic: complete when every
+    // state arrived once and in order. The road and driver topics are recorded for what arrived
+    // (their gaps are the plant's holds, in its account), not for the files.
+    const bool complete = state_.stream.complete();
+    const bool input_topics_complete = road_.stream.complete() && driver_.stream.complete() &&
+                                       road_.beyond == 0 && driver_.beyond == 0;
+    // The recording: where this monitor joined, its files, and per topic what arrived.
+    std::uint64_t joined_at = 0;
+    if (!files_.trace_name().empty() && files_.trace_name() != "trace.csv") {
+      joined_at = std::stoull(files_.trace_name().substr(std::string("trace.from").size()));
+    }
+    RecordingInfo recording{
+        complete, input_topics_complete, joined_at, files_.trace_name(), files_.inputs_name(), {},
+        owners_};
+    for (const Topic* t : {&state_, &road_, &driver_}) {
+      recording.topics.push_back({t->name, &t->stream, &t->latency, t->beyond});
+    }
+    if (!run_.summary(m,
+                      files_.trace_name().empty() ? "" : run_.sha256_of_file(files_.trace_path()),
+                      RecordingJson(recording), PlantAccountJson(report))) {
+      return FinishFailed("cannot write the summary", error);
+    }
+    if (!control_->WaitFor({msg::kRolePlant}, node::kEnd, barrier_, error)) {
+      return FinishFailed(*error, error);
+    }
+    // The plant said done before its end; the producers said it after their last sample. A
+    // short wait for whatever is still on its way, then the file (what was heard, by role).
+    status_->Set(complete ? node::kStatusDone : node::kStatusFailed, state_.stream.samples());
+    const auto status_deadline = bus_->clock().Now() + std::chrono::seconds(2);
+    Hear(statuses_.get(), options_.run_id, &heard_);
+    while (bus_->clock().Now() < status_deadline) {
+      bool all_ended = heard_.size() >= 4;
+      for (const auto& [role, s] : heard_) all_ended = all_ended && s.state() >= node::kStatusDone;
+      if (all_ended) break;
+      msg::ProcessStatus s;
+      if (statuses_->Take(&s, std::chrono::milliseconds(100)) &&
+          msg::RunId(s.header()) == options_.run_id) {
+        heard_[s.header().source_id()] = s;
+      }
+    }
+    plain_failure_ = true;  // from here on the files are complete: no failure.json
+    const std::string status_path = run_.out_dir + "/status.json";
+    if (!WriteJsonFile(status_path, StatusesJson(heard_))) {
+      *error = "cannot write " + status_path;
+      return false;
+    }
+    if (!complete) {
+      const monitor::StepStream& st = state_.stream;
+      *error = "the recording is incomplete: state: " + std::to_string(st.missing()) +
+               " steps missing, " + std::to_string(st.duplicates()) + " duplicates, " +
+               std::to_string(st.out_of_order()) + " out of order" +
+               (st.notes().empty() ? "" : " (first: " + st.notes()[0] + ")") + "; see " +
+               run_.out_dir + "/summary.json";
+      return false;
+    }
+    std::printf("roadrig monitor: %s\n", files_.trace_path().c_str());
+    return true;
+  }
+
+  void OnFailure(const std::string& error) override {
+    if (plain_failure_ || !status_) return;
+    std::string close_error;
+    files_.Close(&close_error);  // what was written stays a valid prefix
+    status_->Set(node::kStatusFailed);
+    // failure.json: the error, and the plant's account when it sent one (it does before an
+    // abort: the policy's stop, a vanished peer).
+    msg::PlantReport report;
+    const bool have_report = reports_->Take(&report, std::chrono::milliseconds(300));
+    WriteJsonFile(run_.out_dir + "/failure.json",
+                  FailureJson(failure_.empty() ? error : failure_, have_report ? &report : nullptr,
+                              files_.trace_name()));
+  }
+
+  void Shutdown() override {
+    status_.reset();
+    statuses_.reset();
+    reports_.reset();
+    metrics_.reset();
+    drivers_.reset();
+    roads_.reset();
+    states_.reset();
+    control_.reset();
+  }
+
+ private:
+  // A failure of the recording: failure.json says `what`; the log adds where the trace is.
+  StepResult Failed(const std::string& what, std::string* error) {
+    failure_ = what;
+    *error =
+        what +
+        (files_.trace_name().empty() ? "" : "; the trace up to here is in " + files_.trace_path());
+    return StepResult::kFailed;
+  }
+  bool FinishFailed(const std::string& what, std::string* error) {
+    Failed(what, error);
+    return false;
+  }
+
+  // Road and driver samples: taken as they come, between the states, many at a time.
+  void TakeInputs() {
+    constexpr int kBatch = 256;
+    const auto road_sample = [this](const msg::RoadSample& r, const runtime::SampleInfo& i) {
+      OnRoad(r, i.latency);
+    };
+    const auto driver_sample = [this](const msg::DriverCommand& d, const runtime::SampleInfo& i) {
+      OnDriver(d, i.latency, i.writer);
+    };
+    while (roads_->TakeAll(road_sample, kBatch) == kBatch) {
+    }
+    while (drivers_->TakeAll(driver_sample, kBatch) == kBatch) {
+    }
+  }
+
+  void OnRoad(const msg::RoadSample& r, std::chrono::nanoseconds latency) {
+    if (msg::RunId(r.header()) != options_.run_id) return;
+    if (r.header().step() > last_step_) {
+      ++road_.beyond;
+      return;
+    }
+    road_.Note(r.header().step(), latency);
+  }
+
+  void OnDriver(const msg::DriverCommand& d, std::chrono::nanoseconds latency,
+                std::uint64_t writer = 0) {
+    if (msg::RunId(d.header()) != options_.run_id) return;
+    if (d.header().step() > last_step_) {
+      ++driver_.beyond;
+      return;
+    }
+    if (writer != 0 && writer != owner_) {
+      catching_up_ = !owners_.empty();
+      owner_ = writer;
+      if (owners_.size() < 1024) owners_.push_back({d.header().step(), d.ownership_strength()});
+    }
+    // The new owner's samples of steps already recorded from the one before (both answer every
+    // state; a new writer's first samples may arrive late, once it is matched): the switch, not
+    // duplicates. The first sample of a step stays, as in the plant.
+    if (catching_up_) {
+      if (driver_.Reached(d.header().step())) return;
+      catching_up_ = false;
+    }
+    // A driver that heard no state for a while sends its newest command again (a reader may
+    // have dropped it during an ownership switch): the same step and value is no new sample.
+    if (driver_.Reached(d.header().step()) && d.header().step() == driver_.newest &&
+        d.delta_rad() == newest_delta_) {
+      return;
+    }
+    newest_delta_ = d.delta_rad();
+    driver_.Note(d.header().step(), latency);
+  }
+
+  // Every step's state; trace rows at the output interval, in order.
+  void OnState(const msg::VehicleState& s, std::chrono::nanoseconds latency) {
+    if (msg::RunId(s.header()) != options_.run_id || write_failed_) return;
+    status_->BeginStep();
+    const std::uint64_t k = s.header().step();
+    const monitor::StepStream::Kind kind = state_.Note(k, latency);
+    // Only a new newest step goes into the trace: a duplicate or a late one cannot be put back
+    // in order in a file written as the run goes (the record counts them).
+    if (kind == monitor::StepStream::Kind::kInOrder ||
+        kind == monitor::StepStream::Kind::kAfterGap) {
+      row_ = ToTraceValues(s, run_.grid.Time(k));
+      if (static_cast<long long>(k) % run_.exchange_steps_per_row == 0 &&
+          !files_.WriteTraceRow(k, row_, &write_error_)) {
+        write_failed_ = true;
+        return;
+      }
+      // inputs.csv: what the plant integrated at this step, as its state says.
+      if (!files_.WriteInputsRow(ToInputsRow(s, run_.grid.Time(k)), &write_error_)) {
+        write_failed_ = true;
+        return;
+      }
+      view_.Update(k, row_, LatePeers(state_, road_, driver_), false);
+    }
+    status_->EndStep(k + 1);
+  }
+
+  const node::NodeOptions& options_;
+  const MonitorRun& run_;
+  const std::uint64_t last_step_;
+  Files files_;
+  LiveView view_;
+  const std::chrono::duration<double> timeout_;
+  const std::chrono::milliseconds barrier_;
+  runtime::Bus* bus_ = nullptr;
+  std::unique_ptr<node::Control> control_;
+  std::unique_ptr<runtime::Reader<msg::VehicleState>> states_;
+  std::unique_ptr<runtime::Reader<msg::RoadSample>> roads_;
+  std::unique_ptr<runtime::Reader<msg::DriverCommand>> drivers_;
+  std::unique_ptr<runtime::Reader<msg::RunMetrics>> metrics_;
+  std::unique_ptr<runtime::Reader<msg::PlantReport>> reports_;
+  std::unique_ptr<runtime::Reader<msg::ProcessStatus>> statuses_;
+  std::unique_ptr<node::StatusReporter> status_;
+  std::optional<node::VanishWatch> plant_watch_;
+  Statuses heard_;
+  Topic state_{"state"};
+  Topic road_{"road"};
+  Topic driver_{"driver"};
+  monitor::TraceValues row_{};
+  std::vector<OwnerChange> owners_;
+  std::uint64_t owner_ = 0;
+  bool catching_up_ = false;
+  double newest_delta_ = 0.0;
+  bool write_failed_ = false;
+  std::string write_error_;
+  runtime::TimePoint last_progress_;
+  std::string failure_;         // what failure.json says
+  bool plain_failure_ = false;  // a failure that writes no failure.json
+};
+
+}  // namespace
+
+int RunMonitor(runtime::Bus* bus, const node::NodeOptions& options, const MonitorRun& run) {
+  MonitorRole role(options, run);
+  return runtime::RunRole(&role, bus);
 }
 
 int RunMonitorNode(const node::NodeOptions& options, const MonitorRun& run) {
-  node::InstallStopHandlers();
-  std::unique_ptr<runtime::Bus> bus;
-  try {
-    bus = node::JoinBus(options, "roadrig monitor");
-  } catch (const runtime::Error& e) {
-    return Fail(e.what());
-  }
-  return RunMonitor(bus.get(), options, run);
+  MonitorRole role(options, run);
+  return runtime::RunRoleProcess(&role, options, "roadrig monitor");
 }
 
 }  // namespace roadrig::monitor_node
