@@ -35,7 +35,13 @@ class DriverRole final : public runtime::Role {
     control_ = node::Control::Create(
         bus, msg::kRoleDriver, run_.parameter_hash, grid.steps, grid.exchange_step_ns,
         answers_ ? msg::kReadsState : msg::kReadsProgress, options_.realtime);
-    writer_ = std::make_unique<runtime::Writer<msg::DriverCommand>>(bus, run_.setup.strength);
+    // An answering driver that joins a run under way owns the topic only from its first
+    // answer: were its writer there before it heard a state, a stronger one would silence the
+    // driver that steers while it has nothing to say, and a lockstep plant would wait forever
+    // (the in-memory test of a late take-over found it).
+    if (!Joining()) {
+      writer_ = std::make_unique<runtime::Writer<msg::DriverCommand>>(bus, run_.setup.strength);
+    }
     // Every reader exists before this process reports ready (the plant waits for them).
     if (answers_) {
       states_ = std::make_unique<runtime::Reader<msg::VehicleState>>(bus);
@@ -48,15 +54,20 @@ class DriverRole final : public runtime::Role {
   }
 
   bool Activate(std::string* error) override {
+    if (Joining()) {
+      // Ready, the plant's start; the readers are awaited with the writer, at the first answer.
+      control_->Announce(node::kReady);
+      status_->Set(node::kStatusReady);
+      if (!control_->WaitFor({msg::kRolePlant}, node::kStart, Barrier(), error)) return false;
+      status_->Set(node::kStatusRunning);
+      k_ = 0;  // taken up from the first state heard
+      return true;
+    }
     if (!node::StartProducing(options_, control_.get(), status_.get(), writer_.get(),
                               msg::kReadsDriver, error)) {
       return false;
     }
     if (!answers_) return pacer_->FirstStep(options_, run_.grid.steps, &k_, error);
-    if (options_.rejoin) {
-      k_ = 0;  // taken up from the first state heard
-      return true;
-    }
     // The initial state answered twice, then one exchange step of transport delay.
     // Closed loop: delta_0 = delta_1 = g(x_0); an open-loop or human law at t_0 and t_1.
     k_ = 1;
@@ -180,6 +191,12 @@ class DriverRole final : public runtime::Role {
     }
   }
 
+  // An answering driver restarted or started while the run goes on (--rejoin).
+  bool Joining() const { return answers_ && options_.rejoin && human_ == nullptr; }
+  std::chrono::milliseconds Barrier() const {
+    return std::chrono::milliseconds(std::llround(options_.barrier_timeout_s * 1000));
+  }
+
   static StepResult Failed(const std::string& what, std::string* error) {
     *error = what;
     return StepResult::kFailed;
@@ -193,6 +210,23 @@ class DriverRole final : public runtime::Role {
   }
 
   bool Publish(std::uint64_t k, double delta, std::string* error) {
+    if (!writer_ && Joining() && !joined_) {
+      // The first answer of a driver that joined under way: its writer now, matched by every
+      // reader of the topic before the answer goes.
+      joined_ = true;
+      try {
+        writer_ = std::make_unique<runtime::Writer<msg::DriverCommand>>(bus_, run_.setup.strength);
+      } catch (const runtime::Error& e) {
+        *error = e.what();
+        return false;
+      }
+      const int readers = control_->Readers(msg::kReadsDriver);
+      if (!writer_->WaitForReaders(readers, Barrier())) {
+        *error = std::to_string(writer_->matched()) + " of " + std::to_string(readers) +
+                 " readers of this process's topic matched";
+        return false;
+      }
+    }
     if (!writer_) return true;  // a person who handed back
     last_ = ToDriverCommand(
         delta, run_.steering_ratio,
@@ -241,6 +275,7 @@ class DriverRole final : public runtime::Role {
   std::uint64_t k_ = 0;      // open loop: the next step to publish; answering: the state awaited
   msg::DriverCommand last_;  // the newest command sent
   bool sent_ = false;
+  bool joined_ = false;  // Joining(): the writer was made at the first answer
 };
 
 }  // namespace

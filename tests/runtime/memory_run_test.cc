@@ -73,7 +73,8 @@ struct MemoryRun {
 // watch the states and kill or stop a role).
 MemoryRun RunInMemory(const std::string& scenario, const std::string& name, bool realtime,
                       const Faults& faults = {},
-                      const std::function<void(SimWorld*, Bus*)>& during = {}) {
+                      const std::function<void(SimWorld*, Bus*)>& during = {},
+                      const driver_node::DriverSetup& driver_setup = {}) {
   MemoryRun result;
   result.dir = Dir(name + "_memory");
   node::NodeOptions options;
@@ -83,7 +84,7 @@ MemoryRun RunInMemory(const std::string& scenario, const std::string& name, bool
   const cli::PlantSetup plant = cli::PlantSetupOf(l);
   road_node::RoadProfile road = cli::RoadProfileOf(l);
   if (faults.road) road = [road, f = faults.road](double t) { return f(t, road(t)); };
-  const driver_node::DriverRun driver = cli::DriverRunOf(l, {});
+  const driver_node::DriverRun driver = cli::DriverRunOf(l, driver_setup);
   monitor_node::MonitorRun monitor = cli::MonitorRunOf(l, result.dir);
   monitor.quiet = true;
 
@@ -263,6 +264,108 @@ TEST(MemoryRun, AKilledRoadEndsTheRunAndTheRecordingIsAPrefix) {
   EXPECT_TRUE(fs::exists(m.dir + "/failure.json"));
   EXPECT_NE(Json(m.dir + "/failure.json")["error"].get<std::string>().find("plant"),
             std::string::npos);
+}
+
+// The first step of inputs.csv (step,t,u1..u4,ud1..ud4,delta) whose delta is `delta`; -1: none.
+long long FirstStepWithDelta(const std::string& inputs_csv, double delta) {
+  std::istringstream in(Slurp(inputs_csv));
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    if (std::stod(line.substr(line.rfind(',') + 1)) == delta) {
+      return std::stoll(line.substr(0, line.find(',')));
+    }
+  }
+  return -1;
+}
+
+// The delta of inputs.csv's last row.
+double LastDelta(const std::string& inputs_csv) {
+  const std::string text = Slurp(inputs_csv);
+  const std::size_t end = text.find_last_not_of('\n');
+  const std::string last = text.substr(text.rfind('\n', end) + 1, end - text.rfind('\n', end));
+  return std::stod(last.substr(last.rfind(',') + 1));
+}
+
+TEST(MemoryRun, AStrongerDriverThatJoinsLateTakesOverWithoutStallingTheRun) {
+  // The scripted driver (strength 10) answers the states, so that it can be taken over; a
+  // second driver of strength 20 joins once the plant has published the state of step 1000
+  // (--rejoin: it answers from the first state it hears) and holds 0.02 rad to the end. Found
+  // here first: a joiner that owned the topic before it had heard a state silenced the driver
+  // that steered, and the lockstep plant waited for a command that never came.
+  const std::string scenario = Source("scenarios/paper/step.yaml");
+  node::NodeOptions options;
+  options.run_id = "mem";
+  const cli::RoleScenario l = cli::LoadRoleScenario(scenario, {}, &options);
+  const auto second = [&](SimWorld* world, Bus* bus) {
+    AwaitState(bus, 1000);
+    driver_node::DriverRun run = cli::DriverRunOf(l, {20, true});
+    run.law = driver_node::ClosedLoop([](const std::array<double, 19>&) { return 0.02; });
+    node::NodeOptions late = options;
+    late.rejoin = true;
+    auto own = world->Join("driver2", "mem");
+    EXPECT_EQ(driver_node::RunDriver(own.get(), late, run), 0);
+  };
+  driver_node::DriverSetup scripted;
+  scripted.answer_states = true;
+  // When the joiner's first answer lands depends on the threads (no simulated time passes in
+  // lockstep): the same outcome is asserted over several runs.
+  for (int i = 0; i < 5; ++i) {
+    const MemoryRun m =
+        RunInMemory(scenario, "takeover" + std::to_string(i), false, {}, second, scripted);
+    for (const auto& [role, code] : m.codes) EXPECT_EQ(code, 0) << role << " run " << i;
+    const nlohmann::json owners = Json(m.dir + "/summary.json")["recording"]["driver_owners"];
+    ASSERT_EQ(owners.size(), 2u) << owners;
+    EXPECT_EQ(owners[0]["strength"], 10);
+    EXPECT_EQ(owners[1]["strength"], 20);
+    // The plant integrated the stronger driver's command from its take-over to the end, and
+    // never before the record says it owned the topic. (That the record names the step the
+    // monitor first heard the joiner, not the first the plant integrated, is issue 16's.)
+    const long long first = FirstStepWithDelta(m.dir + "/inputs.csv", 0.02);
+    EXPECT_GT(first, 1000);
+    EXPECT_GE(first, owners[1]["from_step"].get<long long>());
+    EXPECT_EQ(LastDelta(m.dir + "/inputs.csv"), 0.02);
+  }
+}
+
+TEST(MemoryRun, AnOptionalMonitorThatJoinsLateRecordsFromWhereItJoined) {
+  // With `monitor: optional` the run starts without a monitor; one that joins once the plant
+  // is at step 3000 records part files from there, as a restarted monitor does.
+  const std::string scenario = Source("scenarios/paper/step.yaml");
+  node::NodeOptions options;
+  options.run_id = "mem";
+  const cli::RoleScenario l = cli::LoadRoleScenario(scenario, {"monitor=optional"}, &options);
+  const cli::PlantSetup plant = cli::PlantSetupOf(l);
+  const driver_node::DriverRun driver = cli::DriverRunOf(l, {});
+  const std::string dir = Dir("late_monitor");
+  monitor_node::MonitorRun monitor = cli::MonitorRunOf(l, dir);
+  monitor.quiet = true;
+  SimWorld world;
+  auto plant_bus = world.Join("plant", "mem");
+  auto road_bus = world.Join("road", "mem");
+  auto driver_bus = world.Join("driver", "mem");
+  auto monitor_bus = world.Join("monitor", "mem");
+  world.Spawn("plant", [&] { return plant_node::RunPlant(plant_bus.get(), options, plant.run); });
+  world.Spawn("road", [&] {
+    return road_node::RunRoad(road_bus.get(), options, l.grid, l.hash, cli::RoadProfileOf(l));
+  });
+  world.Spawn("driver", [&] { return driver_node::RunDriver(driver_bus.get(), options, driver); });
+  world.Spawn("monitor", [&] {
+    AwaitState(monitor_bus.get(), 3000);
+    return monitor_node::RunMonitor(monitor_bus.get(), options, monitor);
+  });
+  const std::map<std::string, int> codes = world.JoinAll();
+  EXPECT_EQ(codes.at("plant"), 0);
+  EXPECT_EQ(codes.at("road"), 0);
+  EXPECT_EQ(codes.at("driver"), 0);
+  EXPECT_EQ(codes.at("monitor"), 1);  // a recording with a gap is incomplete
+  const nlohmann::json recording = Json(dir + "/summary.json")["recording"];
+  EXPECT_FALSE(recording["complete"].get<bool>());
+  const std::uint64_t joined = recording["joined_at_step"].get<std::uint64_t>();
+  EXPECT_GT(joined, 3000u);
+  EXPECT_EQ(recording["trace_file"], "trace.from" + std::to_string(joined) + ".csv");
+  EXPECT_TRUE(fs::exists(dir + "/" + recording["trace_file"].get<std::string>()));
+  EXPECT_FALSE(fs::exists(dir + "/trace.csv"));
 }
 
 }  // namespace
