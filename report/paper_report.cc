@@ -469,6 +469,14 @@ std::vector<Claim> PaperClaims() {
   };
 }
 
+std::vector<SeriesKey> DrawnSeries() {
+  std::vector<SeriesKey> out;
+  for (const FigureSpec& spec : FigureSpecs()) {
+    for (const auto& [sweep, metric] : spec.series) out.push_back({spec.scenario, sweep, metric});
+  }
+  return out;
+}
+
 PaperReport BuildPaperReport(const std::vector<sim::CaseResult>& results,
                              const std::map<std::string, DampingBaseline>& baselines) {
   std::map<std::pair<std::string, std::string>, std::vector<const sim::CaseResult*>> cases;

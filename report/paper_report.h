@@ -77,7 +77,8 @@ struct Figure {
   std::vector<Series> series;
 };
 
-/// A claim of MODEL.md 11.7: the paper's statement and the series it is judged on.
+/// A claim of MODEL.md 11.7: the paper's statement and the series it is judged on. The paper's
+/// claims are data: report/paper_claims.yaml, read by LoadPaperClaims (report/paper_claims.h).
 struct Claim {
   std::string id;         ///< c01 ...
   std::string statement;  ///< the paper's claim, as 11.7 words it
@@ -89,6 +90,9 @@ struct Claim {
 
 /// Every row of the table of MODEL.md 11.7, in its order.
 std::vector<Claim> PaperClaims();
+
+/// Every series the report's figures draw, in figure order: the series a claim can be judged on.
+std::vector<SeriesKey> DrawnSeries();
 
 /// One claim judged on one series.
 struct ClaimVerdict {
