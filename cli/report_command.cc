@@ -1,6 +1,6 @@
-// `roadrig report paper [--out DIR] [--jobs N]`: the sweeps of MODEL.md 12.2 run in process and
-// drawn as the paper's figures, with tables and the verdicts of MODEL.md 11.7
-// (report/paper_report.h).
+// `roadrig report paper [--out DIR] [--jobs N] [--claims FILE]`: the sweeps of MODEL.md 12.2 run
+// in process and drawn as the paper's figures, with tables and the verdicts of the claims of
+// MODEL.md 11.7 (report/paper_claims.yaml, report/paper_report.h).
 
 #include <chrono>
 #include <cstdio>
@@ -15,6 +15,7 @@
 
 #include "cli/commands.h"
 #include "report/gnuplot.h"
+#include "report/paper_claims.h"
 #include "report/paper_report.h"
 #include "runtime/log.h"
 #include "scenario/scenario.h"
@@ -30,6 +31,7 @@ namespace fs = std::filesystem;
 struct ReportArgs {
   std::string name;
   std::string out;
+  std::string claims;  ///< the claims file; empty: PaperClaimsFile()
   int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 };
 
@@ -37,6 +39,13 @@ struct ReportArgs {
 // else in the source tree the binary was built from (as DefaultVehicleFile).
 std::string PaperSweepFile() {
   const std::string relative = "scenarios/sweeps/paper.yaml";
+  if (fs::exists(relative)) return relative;
+  return std::string(ROADRIG_SOURCE_DIR) + "/" + relative;
+}
+
+// The claims file of the paper report, found as PaperSweepFile.
+std::string PaperClaimsFile() {
+  const std::string relative = report::kPaperClaimsFile;
   if (fs::exists(relative)) return relative;
   return std::string(ROADRIG_SOURCE_DIR) + "/" + relative;
 }
@@ -57,6 +66,9 @@ int Report(const ReportArgs& args) {
     return kExitUsage;
   }
   const auto start = std::chrono::steady_clock::now();
+  // The claims first: a broken claims file fails before the sweep runs (ConfigError: exit 2).
+  const std::vector<report::Claim> claims =
+      report::LoadPaperClaims(args.claims.empty() ? PaperClaimsFile() : args.claims);
   const std::string sweep_file = PaperSweepFile();
   const sim::SweepFile sweep = sim::LoadSweep(sweep_file);
   const std::vector<sim::SweepCase> cases = sim::EnumerateCases(sweep);
@@ -94,7 +106,7 @@ int Report(const ReportArgs& args) {
 
   report::PaperReport report;
   try {
-    report = report::BuildPaperReport(results, baselines);
+    report = report::BuildPaperReport(results, baselines, claims);
   } catch (const std::invalid_argument& e) {
     // The sweep file ran but lacks what the paper's figures need (an edited paper.yaml).
     log::Error("{}: {}", sweep_file, e.what());
@@ -157,6 +169,8 @@ void RegisterReportCommand(CLI::App& app, CommandRegistry* registry) {
       ->check(CLI::IsMember({"paper"}));
   sub->add_option("--out", args->out, "output folder (default results/report_paper)");
   sub->add_option("--jobs", args->jobs, "threads for the sweep")->capture_default_str();
+  sub->add_option("--claims", args->claims,
+                  "the paper's claims to judge (default report/paper_claims.yaml)");
   registry->Add(sub, [args] { return Report(*args); });
 }
 

@@ -187,20 +187,6 @@ std::vector<FigureSpec> FigureSpecs() {
   return f;
 }
 
-std::vector<SeriesKey> Cross(const std::vector<std::string>& scenarios,
-                             const std::vector<std::string>& sweeps, const std::string& metric) {
-  std::vector<SeriesKey> out;
-  for (const std::string& scenario : scenarios) {
-    for (const std::string& sweep : sweeps) out.push_back({scenario, sweep, metric});
-  }
-  return out;
-}
-
-std::vector<SeriesKey> Concat(std::vector<SeriesKey> a, const std::vector<SeriesKey>& b) {
-  a.insert(a.end(), b.begin(), b.end());
-  return a;
-}
-
 // ---- values ----
 
 double SettingValue(const sim::CaseResult& r, const std::string& key) {
@@ -418,57 +404,6 @@ TrendVerdict JudgeTrend(const std::vector<double>& x, const std::vector<double>&
   return v;
 }
 
-std::vector<Claim> PaperClaims() {
-  const std::vector<std::string> manoeuvres = {"step", "lc"};
-  const std::vector<SeriesKey> yaw_k = Concat(Cross({"step"}, StiffnessSweeps(), "yaw_end_deg"),
-                                              Cross({"lc"}, StiffnessSweeps(), "max_abs_yaw_deg"));
-  using T = Trend;
-  using F = TrendTest;
-  return {
-      {"c01", "higher k -> lower max roll (Fig 5)", "step, LC; k_both, kf_only, kr_only", T::kFalls,
-       F::kMonotonic, Cross(manoeuvres, StiffnessSweeps(), "max_roll_deg")},
-      {"c02", "higher k -> lower max pitch (Fig 7)", "step, LC; k_both, kf_only, kr_only",
-       T::kFalls, F::kMonotonic, Cross(manoeuvres, StiffnessSweeps(), "max_pitch_deg")},
-      {"c03", "higher k -> larger yaw, i.e. smaller turning radius (Fig 6, concl. 4)",
-       "step psi(T_end), LC max|psi|; k_both, kf_only, kr_only", T::kRises, F::kMonotonic, yaw_k},
-      {"c04", "higher k -> larger max lateral acceleration (Fig 11)", "step, LC; k_both", T::kRises,
-       F::kMonotonic, Cross(manoeuvres, {"k_both"}, "max_ay_m_per_s2")},
-      {"c05", "higher k -> smaller max vertical acceleration (Fig 11)", "step, LC; k_both",
-       T::kFalls, F::kMonotonic, Cross(manoeuvres, {"k_both"}, "max_az_m_per_s2")},
-      {"c06", "higher c -> lower max roll (Fig 8)", "step; c_both", T::kFalls, F::kEndpoints,
-       Cross({"step"}, {"c_both"}, "max_roll_deg")},
-      {"c07", "higher c -> lower max pitch (Fig 10)", "step, LC; c_both", T::kFalls, F::kMonotonic,
-       Cross(manoeuvres, {"c_both"}, "max_pitch_deg")},
-      {"c08", "higher c -> larger yaw (\"same pattern\", Fig 9)", "step psi(T_end); c_both",
-       T::kRises, F::kMonotonic, Cross({"step"}, {"c_both"}, "yaw_end_deg")},
-      {"c09", "higher k -> lower max lateral speed (Fig 12)", "step, LC (k_both)", T::kFalls,
-       F::kMonotonic, Cross(manoeuvres, {"k_both"}, "max_v_m_per_s")},
-      {"c10", "higher c -> lower max roll in the lane change (Fig 8)", "LC; c_both", T::kFalls,
-       F::kMonotonic, Cross({"lc"}, {"c_both"}, "max_roll_deg")},
-      {"c11", "higher ARB stiffness -> larger roll in the pit (Fig 14)", "pit; ktf", T::kRises,
-       F::kMonotonic, Cross({"pit"}, {"ktf"}, "max_roll_deg")},
-      {"c12", "higher ARB stiffness -> larger yaw in the pit (Fig 14)",
-       "pit; ktf, max|psi| and psi(T_end)", T::kRises, F::kMonotonic,
-       Concat(Cross({"pit"}, {"ktf"}, "max_abs_yaw_deg"), Cross({"pit"}, {"ktf"}, "yaw_end_deg"))},
-      {"c13", "higher ARB stiffness -> larger vehicle deviation (Fig 14)", "pit; ktf, max|Y|",
-       T::kRises, F::kEndpoints, Cross({"pit"}, {"ktf"}, "max_abs_y_m")},
-      {"c14", "higher ARB stiffness -> larger max lateral and vertical acceleration (Fig 15)",
-       "pit; ktf", T::kRises, F::kEndpoints,
-       Concat(Cross({"pit"}, {"ktf"}, "max_ay_m_per_s2"),
-              Cross({"pit"}, {"ktf"}, "max_az_m_per_s2"))},
-      {"c15", "higher stiffness -> larger roll in the bump (abstract, concl. 3)", "pit; kf_only",
-       T::kRises, F::kMonotonic, Cross({"pit"}, {"kf_only"}, "max_roll_deg")},
-      {"c16", "same claim (larger roll in the bump), for all springs or for damping",
-       "pit; k_both, kr_only, c_both", T::kRises, F::kMonotonic,
-       Cross({"pit"}, {"k_both", "kr_only", "c_both"}, "max_roll_deg")},
-      {"c17", "higher stiffness -> larger pitch in the bump (concl. 3)", "pit; k_both, kf_only",
-       T::kRises, F::kMonotonic, Cross({"pit"}, {"k_both", "kf_only"}, "max_pitch_deg")},
-      {"c18", "higher stiffness -> larger vertical acceleration in the bump",
-       "pit; k_both, kr_only", T::kRises, F::kMonotonic,
-       Cross({"pit"}, {"k_both", "kr_only"}, "max_az_m_per_s2")},
-  };
-}
-
 std::vector<SeriesKey> DrawnSeries() {
   std::vector<SeriesKey> out;
   for (const FigureSpec& spec : FigureSpecs()) {
@@ -478,14 +413,15 @@ std::vector<SeriesKey> DrawnSeries() {
 }
 
 PaperReport BuildPaperReport(const std::vector<sim::CaseResult>& results,
-                             const std::map<std::string, DampingBaseline>& baselines) {
+                             const std::map<std::string, DampingBaseline>& baselines,
+                             const std::vector<Claim>& claims) {
   std::map<std::pair<std::string, std::string>, std::vector<const sim::CaseResult*>> cases;
   for (const sim::CaseResult& r : results) {
     if (!r.ok) throw std::invalid_argument("case " + r.c.id + " failed: " + r.error);
     cases[{r.c.scenario, r.c.sweep}].push_back(&r);
   }
   PaperReport report;
-  report.claims = PaperClaims();
+  report.claims = claims;
   for (const FigureSpec& spec : FigureSpecs()) {
     Figure f;
     f.id = spec.id;

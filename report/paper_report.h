@@ -2,8 +2,9 @@
 // The paper report (`roadrig report paper`): the sweeps of MODEL.md 12.2 drawn as the paper's
 // figures (Figs 5-12 and 14-15, and the bump claims of its abstract and conclusion 3), each with
 // its table of values and a verdict on every claim of MODEL.md 11.7 that the figure carries,
-// computed from the sweep's own values. The claims (which metric, which sweep, which direction)
-// are the specification; whether they hold is only ever read off the data.
+// computed from the sweep's own values. The claims (which metric, which sweep, which direction:
+// report/paper_claims.yaml) are the specification; whether they hold is only ever read off the
+// data.
 //
 // Pure: data and text from CaseResults. Running the sweep and gnuplot and writing the files is
 // the CLI's business (cli/report_command.cc).
@@ -88,9 +89,6 @@ struct Claim {
   std::vector<SeriesKey> series;
 };
 
-/// Every row of the table of MODEL.md 11.7, in its order.
-std::vector<Claim> PaperClaims();
-
 /// Every series the report's figures draw, in figure order: the series a claim can be judged on.
 std::vector<SeriesKey> DrawnSeries();
 
@@ -116,12 +114,15 @@ struct PaperReport {
   std::vector<ClaimVerdict> verdicts;  ///< claim order, then series order
 };
 
-/// Builds the report from the results of the paper sweep (scenarios/sweeps/paper.yaml) and the
-/// damping baseline of each scenario (by name). Throws std::invalid_argument naming what is
-/// wrong: a failed case, a series the figures need and the results lack, a k_both case with
-/// kf != kr, a c_both case that does not scale cf and cr alike.
+/// Builds the report from the results of the paper sweep (scenarios/sweeps/paper.yaml), the
+/// damping baseline of each scenario (by name) and the claims to judge (LoadPaperClaims), each on
+/// every series it names, in its order. Throws std::invalid_argument naming what is wrong: a
+/// failed case, a series the figures need and the results lack, a k_both case with kf != kr, a
+/// c_both case that does not scale cf and cr alike; std::logic_error for a claim on a series no
+/// figure draws (LoadPaperClaims refuses those).
 PaperReport BuildPaperReport(const std::vector<sim::CaseResult>& results,
-                             const std::map<std::string, DampingBaseline>& baselines);
+                             const std::map<std::string, DampingBaseline>& baselines,
+                             const std::vector<Claim>& claims);
 
 /// The values of a figure as CSV: the x column, then one column per series (named
 /// SWEEP:METRIC), %.17g; NaN where a series has no value at that x.

@@ -4,7 +4,8 @@
 the values `roadrig sweep` gives for the same sweep file, to the bit; every claim row of 11.7 is
 judged on every series it names, and each verdict (holds or not, endpoints or not) is recomputed
 here from the table's numbers by the test form of 11.7 and compared with what the page says.
-Then usage errors (exit 2) and no gnuplot (exit 1)."""
+Then usage errors (exit 2), another claims file (--claims; a broken one is exit 2) and no
+gnuplot (exit 1)."""
 
 import argparse
 import csv
@@ -240,6 +241,23 @@ def main():
         code, _, stderr = run([args.bin] + bad)
         if code != 2:
             fail(f'{bad}: exit {code}, expected 2\n{stderr}')
+    # --claims: another claims file is judged instead of report/paper_claims.yaml; a broken one
+    # is refused (exit 2) naming the file and the key.
+    claims = os.path.join(args.work, 'claims.yaml')
+    one_claim = ('claims:\n  - {id: c11, statement: s, scope: s, trend: %s, test: monotonic,\n'
+                 '     series: [{scenario: pit, sweep: ktf, metric: max_roll_deg}]}\n')
+    with open(claims, 'w') as f:
+        f.write(one_claim % 'up')
+    code, _, stderr = run([args.bin, 'report', 'paper', '--claims', claims, '--out',
+                           os.path.join(args.work, 'bad_claims')])
+    if code != 2 or f"{claims}: claims[0].trend: 'up' is not one of: rises, falls" not in stderr:
+        fail(f'report with a bad claims file: exit {code}\n{stderr}')
+    with open(claims, 'w') as f:
+        f.write(one_claim % 'rises')
+    code, stdout, stderr = run([args.bin, 'report', 'paper', '--claims', claims, '--out',
+                                os.path.join(args.work, 'one_claim'), '--jobs', '2'])
+    if code != 0 or ' of 1 series hold' not in stdout or 'c11 pit  ktf' not in stdout:
+        fail(f'report with one claim: exit {code}\n{stdout}\n{stderr}')
     code, _, stderr = run([args.bin, 'report', 'paper', '--out', os.path.join(args.work, 'x')],
                           env={'PATH': '/nonexistent'})
     if code != 1 or "cannot run 'gnuplot " not in stderr:

@@ -13,10 +13,10 @@
 #include <cstdlib>
 #include <functional>
 #include <limits>
-#include <set>
 #include <sstream>
 #include <stdexcept>
 
+#include "report/paper_claims.h"
 #include "sim/run.h"
 #include "tests/plant/test_support.h"
 
@@ -105,18 +105,6 @@ TEST(JudgeTrend, TooFewOrNonFiniteValuesDoNotHold) {
   EXPECT_THAT(v.text, HasSubstr("not a finite number"));
 }
 
-TEST(PaperClaims, AreTheEighteenRowsOf11_7) {
-  const std::vector<Claim> claims = PaperClaims();
-  ASSERT_EQ(claims.size(), 18u);
-  std::set<std::string> ids;
-  for (const Claim& c : claims) {
-    ids.insert(c.id);
-    EXPECT_FALSE(c.series.empty()) << c.id;
-    EXPECT_FALSE(c.statement.empty()) << c.id;
-  }
-  EXPECT_EQ(ids.size(), claims.size());
-}
-
 // The real cases of the paper sweep (settings as paper.yaml writes them), not run: each gets the
 // metrics `value(case, metric name)` says.
 using ValueOf = std::function<double(const sim::SweepCase&, const std::string&)>;
@@ -150,6 +138,12 @@ int PositionInSweep(const sim::SweepCase& c) {
   return std::stoi(c.id.substr(c.id.rfind('-') + 1)) - 1;
 }
 
+// The claims the report ships (report/paper_claims.yaml), read once.
+const std::vector<Claim>& ShippedClaims() {
+  static const std::vector<Claim> claims = LoadPaperClaims(testing::SourcePath(kPaperClaimsFile));
+  return claims;
+}
+
 const std::map<std::string, DampingBaseline> kBaselines = {
     {"step", {2000, 1500}}, {"lc", {2000, 1500}}, {"pit", {2000, 1500}}};
 
@@ -159,7 +153,7 @@ TEST(PaperReport, EveryClaimSeriesIsDrawnOnceAndJudgedOnItsOwnValues) {
       BuildPaperReport(SyntheticResults([](const sim::SweepCase& c, const std::string&) {
                          return 1.0 + PositionInSweep(c);
                        }),
-                       kBaselines);
+                       kBaselines, ShippedClaims());
   EXPECT_EQ(report.figures.size(), 27u);
   std::size_t expected_verdicts = 0;
   for (const Claim& claim : report.claims) {
@@ -191,7 +185,7 @@ TEST(PaperReport, FactorsAreInTheUnitsOfTheirAxes) {
       BuildPaperReport(SyntheticResults([](const sim::SweepCase& c, const std::string&) {
                          return PositionInSweep(c);
                        }),
-                       kBaselines);
+                       kBaselines, ShippedClaims());
   auto xs = [&](const std::string& figure) {
     for (const Figure& f : report.figures) {
       if (f.id == figure) return f.series.front().x;
@@ -215,7 +209,7 @@ TEST(PaperReport, AVerdictSaysWhereTheSweepBreaksTheClaim) {
         }
         return 1.0 + i;
       }),
-      kBaselines);
+      kBaselines, ShippedClaims());
   const auto c13 = std::find_if(report.verdicts.begin(), report.verdicts.end(),
                                 [](const ClaimVerdict& v) { return v.claim.id == "c13"; });
   ASSERT_NE(c13, report.verdicts.end());
@@ -233,7 +227,7 @@ TEST(PaperReport, RefusesResultsItCannotDraw) {
   failed[7].ok = false;
   failed[7].error = "boom";
   try {
-    BuildPaperReport(failed, kBaselines);
+    BuildPaperReport(failed, kBaselines, ShippedClaims());
     ADD_FAILURE() << "a failed case was drawn";
   } catch (const std::invalid_argument& e) {
     EXPECT_THAT(e.what(), HasSubstr(failed[7].c.id + " failed: boom"));
@@ -242,7 +236,7 @@ TEST(PaperReport, RefusesResultsItCannotDraw) {
   std::vector<sim::CaseResult> no_k_both = SyntheticResults(one);
   std::erase_if(no_k_both, [](const sim::CaseResult& r) { return r.c.sweep == "k_both"; });
   try {
-    BuildPaperReport(no_k_both, kBaselines);
+    BuildPaperReport(no_k_both, kBaselines, ShippedClaims());
     ADD_FAILURE() << "the results lack k_both";
   } catch (const std::invalid_argument& e) {
     EXPECT_THAT(e.what(), HasSubstr("no sweep 'k_both' on scenario 'step'"));
@@ -255,7 +249,7 @@ TEST(PaperReport, RefusesResultsItCannotDraw) {
       if (s.rfind("vehicle.cr_n_s_per_m=", 0) == 0) s = "vehicle.cr_n_s_per_m=1234";
     }
   }
-  EXPECT_THROW(BuildPaperReport(odd_damping, kBaselines), std::invalid_argument);
+  EXPECT_THROW(BuildPaperReport(odd_damping, kBaselines, ShippedClaims()), std::invalid_argument);
 }
 
 TEST(PaperReport, CsvHoldsTheFullValues) {
@@ -264,7 +258,7 @@ TEST(PaperReport, CsvHoldsTheFullValues) {
       BuildPaperReport(SyntheticResults([&](const sim::SweepCase& c, const std::string&) {
                          return third * (1 + PositionInSweep(c));
                        }),
-                       kBaselines);
+                       kBaselines, ShippedClaims());
   const Figure& f = report.figures.front();
   ASSERT_EQ(f.id, "fig05_step");
   std::istringstream csv(FigureCsv(f));
@@ -290,7 +284,7 @@ TEST(PaperReport, HtmlHasEveryFigureTableAndVerdict) {
       BuildPaperReport(SyntheticResults([](const sim::SweepCase& c, const std::string&) {
                          return PositionInSweep(c);
                        }),
-                       kBaselines);
+                       kBaselines, ShippedClaims());
   const std::string html = ReportHtml(report, {"paper.yaml", "sampled", "test", 75});
   for (const Figure& f : report.figures) {
     EXPECT_THAT(html, HasSubstr("<img src=\"" + f.id + ".png\" width=\"1000\" height=\"600\""));
