@@ -42,10 +42,8 @@ PlantSetup PlantSetupOf(const RoleScenario& l) {
   run.integration.output_interval_s = s.output_interval_s;
   run.integration.keep_trace = false;
   run.parameter_hash = l.hash;
-  run.policy = {s.input_policy.hold, s.input_policy.max_held_steps};
-  run.limits = {s.input_policy.max_abs_delta_rad, s.input_policy.max_abs_road_m};
-  run.realtime = {s.realtime.start_delay_s, s.realtime.lock_memory, s.realtime.fifo_priority,
-                  s.realtime.cpus};
+  run.policy = s.input_policy;
+  run.realtime = s.realtime;
   return p;
 }
 

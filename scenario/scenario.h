@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "driver/core/path_follower.h"
+#include "plant/config/run_settings.h"
 #include "plant/core/model.h"
 #include "plant/integrator/simulate.h"
 #include "scenario/profile_inputs.h"
@@ -38,25 +39,6 @@ struct ClosedLoopSpec {
   std::optional<driver::Track> track;  ///< the gates, for the built-in ISO 3888-1 path
 };
 
-/// What the plant does with an input sample that is not there by its deadline (real-time mode)
-/// or is refused (not a number, out of the ranges below, a foreign run, a step from the past or
-/// the far future): a bad sample is never integrated.
-struct InputPolicySpec {
-  bool hold = true;                    ///< hold the last good sample (else stop the run at once)
-  std::uint64_t max_held_steps = 250;  ///< consecutive held steps of one topic that stop the run
-  double max_abs_delta_rad = 0.0;      ///< a driver command beyond is out of range
-  double max_abs_road_m = 0.0;         ///< a road height beyond is out of range
-};
-
-/// How the plant process runs in real-time mode (`--clock realtime`); each setting that is not
-/// permitted on the machine is a warning, not an error.
-struct RealtimeSpec {
-  double start_delay_s = 0.5;  ///< from the start announcement to the deadline of step 0
-  bool lock_memory = false;    ///< mlockall
-  int fifo_priority = 0;       ///< SCHED_FIFO priority 1-99; 0 keeps the normal scheduler
-  std::vector<int> cpus;       ///< CPU affinity of the plant; empty: any
-};
-
 /// A resolved, validated scenario.
 struct Scenario {
   std::string name;
@@ -77,8 +59,8 @@ struct Scenario {
   Steering steering;  ///< open-loop steering (NoSteer when closed loop)
   std::optional<ClosedLoopSpec> closed_loop;
   Road road;
-  InputPolicySpec input_policy;
-  RealtimeSpec realtime;
+  config::InputPolicy input_policy;   ///< scenario key input_policy
+  config::RealtimeSettings realtime;  ///< scenario key realtime
 
   long long steps() const;           ///< integration steps in the run
   long long exchange_steps() const;  ///< exchange steps N = T_end / h_x

@@ -90,7 +90,7 @@ Refusal Beyond(const char* name, int index, double value, double limit) {
 }
 }  // namespace
 
-Refusal CheckValues(const msg::RoadSample& road, const InputLimits& limits) {
+Refusal CheckValues(const msg::RoadSample& road, const config::InputPolicy& policy) {
   for (int i = 0; i < 4; ++i) {
     const double u = road.u_m()[static_cast<std::size_t>(i)];
     const double ud = road.ud_m_per_s()[static_cast<std::size_t>(i)];
@@ -99,16 +99,16 @@ Refusal CheckValues(const msg::RoadSample& road, const InputLimits& limits) {
   }
   for (int i = 0; i < 4; ++i) {
     const double u = road.u_m()[static_cast<std::size_t>(i)];
-    if (std::abs(u) > limits.max_abs_road_m) return Beyond("u_m", i, u, limits.max_abs_road_m);
+    if (std::abs(u) > policy.max_abs_road_m) return Beyond("u_m", i, u, policy.max_abs_road_m);
   }
   return {};
 }
 
-Refusal CheckValues(const msg::DriverCommand& driver, const InputLimits& limits) {
+Refusal CheckValues(const msg::DriverCommand& driver, const config::InputPolicy& policy) {
   const double d = driver.delta_rad();
   if (!std::isfinite(d)) return NotFinite("delta_rad", -1, d);
-  if (std::abs(d) > limits.max_abs_delta_rad) {
-    return Beyond("delta_rad", -1, d, limits.max_abs_delta_rad);
+  if (std::abs(d) > policy.max_abs_delta_rad) {
+    return Beyond("delta_rad", -1, d, policy.max_abs_delta_rad);
   }
   return {};
 }

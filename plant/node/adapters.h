@@ -4,6 +4,7 @@
 #include <string>
 
 #include "idl/roadrig.h"
+#include "plant/config/run_settings.h"
 #include "plant/core/metrics.h"
 #include "plant/integrator/input_source.h"
 #include "plant/integrator/integrator.h"
@@ -20,22 +21,17 @@ msg::RunMetrics ToRunMetrics(const plant::Metrics& metrics, const msg::CommonHea
 /// The metrics of the end-of-run topic (the inverse of ToRunMetrics), for the monitor's summary.
 plant::Metrics FromRunMetrics(const msg::RunMetrics& metrics);
 
-/// The declared ranges of the inputs (scenario key input_policy).
-struct InputLimits {
-  double max_abs_delta_rad = 0.0;
-  double max_abs_road_m = 0.0;
-};
-
 /// Why a sample is refused: `kind` a msg::kBad* value (-1 when it is fine) and what, as
 /// "u_m[2] = nan" or "delta_rad = 1.2 beyond the limit 0.785".
 struct Refusal {
   int kind = -1;
   std::string what;
 };
-/// The checks of a sample's values (not a number, infinite, outside the limits); the run id and
-/// the step are the plant's to check.
-Refusal CheckValues(const msg::RoadSample& road, const InputLimits& limits);
-Refusal CheckValues(const msg::DriverCommand& driver, const InputLimits& limits);
+/// The checks of a sample's values (not a number, infinite, outside the declared ranges
+/// `policy.max_abs_delta_rad` and `policy.max_abs_road_m`); the run id and the step are the
+/// plant's to check.
+Refusal CheckValues(const msg::RoadSample& road, const config::InputPolicy& policy);
+Refusal CheckValues(const msg::DriverCommand& driver, const config::InputPolicy& policy);
 
 /// The exchange sample of step k from the road and driver topics of step k (MODEL.md 10).
 plant::InputSample ToInputSample(const msg::RoadSample& road, const msg::DriverCommand& driver);

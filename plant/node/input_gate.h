@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "plant/config/run_settings.h"
 #include "plant/node/step_buffer.h"
 
 namespace roadrig::plant_node {
@@ -17,12 +18,6 @@ namespace roadrig::plant_node {
 inline constexpr int kBadKinds = 6;
 inline constexpr const char* kBadKindNames[kBadKinds] = {"nan",  "inf",    "range",
                                                          "past", "future", "run_id"};
-
-/// What the gate does with a step whose sample is missing or was refused.
-struct HoldPolicy {
-  bool hold = true;                    ///< hold the last good sample; false: stop at once
-  std::uint64_t max_held_steps = 250;  ///< consecutive held steps that stop the run
-};
 
 /// One topic's counts over a run.
 struct GateCounts {
@@ -43,7 +38,9 @@ struct GateCounts {
 template <class Sample>
 class InputGate {
  public:
-  InputGate(const char* topic, std::uint64_t window, HoldPolicy policy)
+  /// `policy`: what to do with a step whose sample is missing or was refused (its `hold` and
+  /// `max_held_steps`; the value ranges are CheckValues').
+  InputGate(const char* topic, std::uint64_t window, const config::InputPolicy& policy)
       : topic_(topic),
         policy_(policy),
         samples_(window),
@@ -139,7 +136,7 @@ class InputGate {
 
  private:
   std::string topic_;
-  HoldPolicy policy_;
+  config::InputPolicy policy_;
   StepBuffer<Sample> samples_;
   StepBuffer<char> refused_;
   std::vector<std::uint64_t> held_steps_;  // step + 1 of the held steps, by step % window

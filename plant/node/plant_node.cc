@@ -287,7 +287,7 @@ class TopicSource final : public plant::ExchangeSource {
       }
       return;
     }
-    const Refusal r = CheckValues(s, run_.limits);
+    const Refusal r = CheckValues(s, run_.policy);
     const int kind = gate->Offer(step, s, r.kind);
     if (kind == InputGate<Sample>::kLateArrival) {
       if (late_log_.Due()) {

@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "plant/config/run_settings.h"
 #include "plant/core/model.h"
 #include "plant/integrator/simulate.h"
 #include "plant/node/adapters.h"
@@ -23,9 +24,9 @@ struct PlantRun {
   plant::SimulationOptions integration;  ///< integrator, step, output interval
   std::string parameter_hash;
   bool wait_for_monitor = true;
-  HoldPolicy policy;          ///< for a step whose sample is missing (real time) or refused
-  InputLimits limits;         ///< the declared ranges of the inputs
-  RealtimeSettings realtime;  ///< used with NodeOptions::realtime
+  /// For a step whose sample is missing (real time) or refused, and the declared input ranges.
+  config::InputPolicy policy;
+  config::RealtimeSettings realtime;  ///< used with NodeOptions::realtime
 };
 
 /// Runs the plant process. Lockstep (the default): every step waits for its samples; real time

@@ -10,7 +10,7 @@
 
 namespace roadrig::plant_node {
 
-std::vector<std::string> LockMemory(const RealtimeSettings& s) {
+std::vector<std::string> LockMemory(const config::RealtimeSettings& s) {
   std::vector<std::string> warnings;
   if (s.lock_memory && ::mlockall(MCL_CURRENT | MCL_FUTURE) != 0) {
     warnings.push_back(std::string("realtime.lock_memory: mlockall failed (") +
@@ -19,7 +19,7 @@ std::vector<std::string> LockMemory(const RealtimeSettings& s) {
   return warnings;
 }
 
-std::vector<std::string> ApplySchedulingSettings(const RealtimeSettings& s) {
+std::vector<std::string> ApplySchedulingSettings(const config::RealtimeSettings& s) {
   std::vector<std::string> warnings;
   // Always: the kernel may otherwise wake a normal thread's timed sleep up to 50 us late (its
   // default timer slack), which would be most of the lateness measured here.

@@ -1,31 +1,24 @@
 #pragma once
 // Real-time mode of the plant process: absolute deadlines on the monotonic clock (no drift: step
-// k's deadline is start + k * exchange step, whatever the previous steps took) and the process
-// settings a real-time run may ask for.
+// k's deadline is start + k * exchange step, whatever the previous steps took) and the
+// application of the process settings a real-time run may ask for (config::RealtimeSettings).
 
 #include <chrono>
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "plant/config/run_settings.h"
 #include "runtime/clock.h"
 
 namespace roadrig::plant_node {
 
-/// The process settings of scenario key `realtime`.
-struct RealtimeSettings {
-  double start_delay_s = 0.5;  ///< from the start announcement to step 0's deadline
-  bool lock_memory = false;    ///< mlockall(MCL_CURRENT | MCL_FUTURE)
-  int fifo_priority = 0;       ///< SCHED_FIFO at this priority (1..99); 0 leaves the scheduler
-  std::vector<int> cpus;       ///< CPU affinity; empty leaves it
-};
-
 /// Applies the CPU affinity and SCHED_FIFO of `settings` to this thread and the threads it
 /// creates after (and a timer slack of 1 ns, always); returns a warning for each one that is not
 /// permitted (or not possible) here, which the run survives.
-std::vector<std::string> ApplySchedulingSettings(const RealtimeSettings& settings);
+std::vector<std::string> ApplySchedulingSettings(const config::RealtimeSettings& settings);
 /// Locks the process's memory when `settings` asks; a warning when it cannot.
-std::vector<std::string> LockMemory(const RealtimeSettings& settings);
+std::vector<std::string> LockMemory(const config::RealtimeSettings& settings);
 
 /// Step deadlines on a runtime::Clock (CLOCK_MONOTONIC in a process, simulated in a test).
 class DeadlineClock {

@@ -151,7 +151,7 @@ TEST(DeadlineClock, DeadlinesAreAbsoluteAndAPassedOneIsMissed) {
 }
 
 TEST(RealtimeSettings, WhatCannotBeAppliedIsAWarningNamingTheKey) {
-  RealtimeSettings s;
+  config::RealtimeSettings s;
   s.cpus = {1000};  // no such CPU here
   const std::vector<std::string> warnings = ApplySchedulingSettings(s);
   ASSERT_EQ(warnings.size(), 1u);

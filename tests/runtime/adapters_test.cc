@@ -82,7 +82,7 @@ TEST(Adapters, RoadAndDriverTopicsGiveTheExchangeSampleBitForBit) {
 }
 
 TEST(Adapters, RefusedSamplesAreNamedByKind) {
-  const plant_node::InputLimits limits{0.5, 0.2};
+  const config::InputPolicy limits{.max_abs_delta_rad = 0.5, .max_abs_road_m = 0.2};
   msg::RoadSample road;
   msg::DriverCommand driver;
   EXPECT_EQ(plant_node::CheckValues(road, limits).kind, -1);
