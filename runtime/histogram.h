@@ -2,14 +2,35 @@
 // A fixed-size histogram of durations (compute times, latencies): no allocation after
 // construction, so a process can count every step of a long run in flat memory. Bins are 1 us
 // wide up to 10 ms and 1 ms wide up to 10 s (longer goes to the last bin); quantiles are the
-// upper edge of their bin, so they never understate. The maximum is exact.
+// upper edge of their bin, so they never understate. The maximum is exact. And the coarser bins
+// of the plant's end-of-run report, written here once for the plant and the monitor.
 
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <cstddef>
 #include <cstdint>
+#include <string>
 
 namespace roadrig::node {
+
+/// Upper edges (us) of the bins of the plant's report (msg::PlantReport lateness_bins and
+/// compute_bins, idl/roadrig.idl) and of their histograms in summary.json: bin i counts the
+/// durations below edge i (and at or above edge i - 1); the last bin, kReportBinEdgesUs.size(),
+/// everything at or above the last edge. Each edge is a bin edge of DurationHistogram.
+inline constexpr std::array<std::int64_t, 15> kReportBinEdgesUs = {
+    1, 2, 5, 10, 20, 50, 100, 200, 500, 1000, 2000, 5000, 10000, 100000, 1000000};
+/// Number of report bins: one per edge and one beyond the last.
+inline constexpr std::size_t kReportBins = kReportBinEdgesUs.size() + 1;
+
+/// The key of report bin `i` (< kReportBins) in summary.json: "<" and its edge ("<1", "<2", ...
+/// "<1000000"), the last bin ">=" and the last edge (">=1000000"). Allocates: not real-time safe.
+inline std::string ReportBinLabel(std::size_t i) {
+  const bool last = i + 1 >= kReportBins;
+  std::string label(last ? ">=" : "<");
+  label += std::to_string(last ? kReportBinEdgesUs.back() : kReportBinEdgesUs[i]);
+  return label;
+}
 
 class DurationHistogram {
  public:

@@ -34,19 +34,13 @@ const char* EventName(std::uint32_t kind) {
 }
 
 nlohmann::ordered_json QuantilesJson(double p50_us, double p99_us, double max_us,
-                                     const std::array<std::uint64_t, 16>& bins) {
-  static constexpr const char* kEdges[16] = {"1",     "2",      "5",       "10",   "20",   "50",
-                                             "100",   "200",    "500",     "1000", "2000", "5000",
-                                             "10000", "100000", "1000000", "inf"};
+                                     const std::array<std::uint64_t, node::kReportBins>& bins) {
   nlohmann::ordered_json out;
   out["p50"] = RoundedMicroseconds(p50_us);
   out["p99"] = RoundedMicroseconds(p99_us);
   out["max"] = RoundedMicroseconds(max_us);
   nlohmann::ordered_json& histogram = out["histogram"] = nlohmann::ordered_json::object();
-  for (std::size_t i = 0; i < 16; ++i) {
-    // Bin i counts durations below its edge (and at or above the one before).
-    histogram[std::string(i == 15 ? ">=" : "<") + kEdges[i == 15 ? 14 : i]] = bins[i];
-  }
+  for (std::size_t i = 0; i < bins.size(); ++i) histogram[node::ReportBinLabel(i)] = bins[i];
   return out;
 }
 

@@ -51,10 +51,11 @@ double RoundedMicroseconds(double us);
 /// The name of a run event kind of the plant's report ("peer_vanished", ...; "unknown").
 const char* EventName(std::uint32_t kind);
 
-/// p50, p99 and max of a duration (microseconds) and its histogram of 16 bins: bin i counts
-/// durations below edge i ("<1", "<2", "<5", ... "<1000000") and the last those at or above 1 s.
+/// p50, p99 and max of a duration (microseconds) and its histogram in the report's bins
+/// (node::kReportBinEdgesUs), keyed by node::ReportBinLabel: "<1", "<2", "<5", ... "<1000000",
+/// ">=1000000".
 nlohmann::ordered_json QuantilesJson(double p50_us, double p99_us, double max_us,
-                                     const std::array<std::uint64_t, 16>& bins);
+                                     const std::array<std::uint64_t, node::kReportBins>& bins);
 
 /// The plant's account of one input topic: late, held, refused by kind, ...
 nlohmann::ordered_json InputJson(const msg::InputAccount& account);

@@ -22,20 +22,16 @@ namespace {
 
 using namespace std::chrono_literals;
 
-// Upper edges (us) of the report's histogram bins (roadrig.idl, PlantReport); the 16th bin is
-// everything above the last.
-constexpr std::array<std::int64_t, 15> kBinEdgesUs = {
-    1, 2, 5, 10, 20, 50, 100, 200, 500, 1000, 2000, 5000, 10000, 100000, 1000000};
-
-std::array<std::uint64_t, 16> Bins(const node::DurationHistogram& h) {
-  std::array<std::uint64_t, 16> bins{};
+// The report's histogram bins (node::kReportBinEdgesUs) of `h`.
+std::array<std::uint64_t, node::kReportBins> Bins(const node::DurationHistogram& h) {
+  std::array<std::uint64_t, node::kReportBins> bins{};
   std::uint64_t below = 0;
-  for (std::size_t i = 0; i < kBinEdgesUs.size(); ++i) {
-    const std::uint64_t n = h.CountBelowUs(kBinEdgesUs[i]);
+  for (std::size_t i = 0; i < node::kReportBinEdgesUs.size(); ++i) {
+    const std::uint64_t n = h.CountBelowUs(node::kReportBinEdgesUs[i]);
     bins[i] = n - below;
     below = n;
   }
-  bins[15] = h.count() - below;
+  bins.back() = h.count() - below;
   return bins;
 }
 

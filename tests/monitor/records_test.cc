@@ -89,6 +89,12 @@ TEST(Records, PlantAccountHasTheReportsValues) {
   EXPECT_EQ(keys, (std::vector<std::string>{"clock", "input_policy", "inputs", "steps",
                                             "deadline_misses", "lateness_us", "step_compute_us",
                                             "hold_starts", "events_total", "events"}));
+  // The histogram's keys (node::ReportBinLabel of the report's bin edges), in their order.
+  std::vector<std::string> bins;
+  for (const auto& [key, value] : ordered["lateness_us"]["histogram"].items()) bins.push_back(key);
+  EXPECT_EQ(bins, (std::vector<std::string>{"<1", "<2", "<5", "<10", "<20", "<50", "<100", "<200",
+                                            "<500", "<1000", "<2000", "<5000", "<10000", "<100000",
+                                            "<1000000", ">=1000000"}));
 }
 
 TEST(Records, RoundedMicrosecondsReadsAsPercent3f) {

@@ -37,5 +37,23 @@ TEST(DurationHistogram, LongDurationsInMillisecondBinsAndNegativeAsZero) {
   EXPECT_EQ(h.QuantileUs(0.6), 26'000.0);
 }
 
+TEST(ReportBins, EdgesAreHistogramEdgesAndLabelsFollowThem) {
+  // Every report edge must be a bin edge of DurationHistogram (whole us to 10 ms, whole ms to
+  // 10 s), else CountBelowUs would count part of a bin: a duration just below it is below, one at
+  // it is not.
+  std::int64_t previous = 0;
+  for (const std::int64_t edge : kReportBinEdgesUs) {
+    EXPECT_GT(edge, previous);
+    previous = edge;
+    DurationHistogram h;
+    h.Add(microseconds(edge) - nanoseconds(1));
+    h.Add(microseconds(edge));
+    EXPECT_EQ(h.CountBelowUs(edge), 1u) << edge;
+  }
+  EXPECT_EQ(ReportBinLabel(0), "<1");
+  EXPECT_EQ(ReportBinLabel(13), "<100000");
+  EXPECT_EQ(ReportBinLabel(kReportBins - 1), ">=1000000");
+}
+
 }  // namespace
 }  // namespace roadrig::node
