@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "runtime/node_common.h"
+#include "runtime/refused_kinds.h"
 #include "runtime/status.h"
 
 namespace roadrig::monitor_node {
@@ -45,7 +46,6 @@ nlohmann::ordered_json QuantilesJson(double p50_us, double p99_us, double max_us
 }
 
 nlohmann::ordered_json InputJson(const msg::InputAccount& a) {
-  static constexpr const char* kKinds[6] = {"nan", "inf", "range", "past", "future", "run_id"};
   nlohmann::ordered_json out;
   out["late"] = a.late();
   out["held"] = a.held();
@@ -56,7 +56,9 @@ nlohmann::ordered_json InputJson(const msg::InputAccount& a) {
   out["first_held_step"] = a.first_held() == 0 ? nlohmann::ordered_json(nullptr)
                                                : nlohmann::ordered_json(a.first_held() - 1);
   nlohmann::ordered_json& refused = out["refused"] = nlohmann::ordered_json::object();
-  for (std::size_t i = 0; i < 6; ++i) refused[kKinds[i]] = a.bad()[i];
+  for (std::size_t i = 0; i < node::kBadKinds; ++i) {
+    refused[node::BadKindName(static_cast<std::uint32_t>(i))] = a.bad()[i];
+  }
   return out;
 }
 

@@ -2,7 +2,8 @@
 // The plant's gate for one input topic (road or driver): samples by step number into a fixed
 // window (StepBuffer), refused samples counted by kind and never integrated, and the policy for a
 // step whose sample is not there when the plant needs it: hold the last good sample (its age
-// counted) up to a number of consecutive steps, or stop. Pure: no DDS, no clock; allocated once.
+// counted) up to a number of consecutive steps, or stop. Pure: no DDS entities, no clock; allocated
+// once.
 
 #include <array>
 #include <cstdint>
@@ -11,13 +12,12 @@
 
 #include "plant/config/run_settings.h"
 #include "plant/node/step_buffer.h"
+#include "runtime/refused_kinds.h"
 
 namespace roadrig::plant_node {
 
-/// Kinds of refused samples, in the order of msg::kBad* (nan, inf, range, past, future, run id).
-inline constexpr int kBadKinds = 6;
-inline constexpr const char* kBadKindNames[kBadKinds] = {"nan",  "inf",    "range",
-                                                         "past", "future", "run_id"};
+/// Kinds of refused samples (msg::kBad*), counted by index.
+using node::kBadKinds;
 
 /// One topic's counts over a run.
 struct GateCounts {
@@ -76,16 +76,16 @@ class InputGate {
           ++counts_.late_arrivals;  // already counted late when its step was held
           return kLateArrival;
         }
-        ++counts_.bad[3];
-        return 3;
+        ++counts_.bad[msg::kBadPast];
+        return static_cast<int>(msg::kBadPast);
       case Admission::kTooFar:
-        ++counts_.bad[4];
-        return 4;
+        ++counts_.bad[msg::kBadFuture];
+        return static_cast<int>(msg::kBadFuture);
     }
     return -1;
   }
   /// A sample of another run (its step means nothing here).
-  void OfferForeign() { ++counts_.bad[5]; }
+  void OfferForeign() { ++counts_.bad[msg::kBadRunId]; }
 
   /// True when `step` has its sample or it was refused (the plant need not wait for it).
   bool Decided(std::uint64_t step) const {

@@ -95,6 +95,12 @@ TEST(Records, PlantAccountHasTheReportsValues) {
   EXPECT_EQ(bins, (std::vector<std::string>{"<1", "<2", "<5", "<10", "<20", "<50", "<100", "<200",
                                             "<500", "<1000", "<2000", "<5000", "<10000", "<100000",
                                             "<1000000", ">=1000000"}));
+  // The refused kinds' keys (node::BadKindName), in the order of msg::kBad*.
+  std::vector<std::string> kinds;
+  for (const auto& [key, value] : ordered["inputs"]["road"]["refused"].items()) {
+    kinds.push_back(key);
+  }
+  EXPECT_EQ(kinds, (std::vector<std::string>{"nan", "inf", "range", "past", "future", "run_id"}));
 }
 
 TEST(Records, RoundedMicrosecondsReadsAsPercent3f) {

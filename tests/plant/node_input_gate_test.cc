@@ -16,7 +16,8 @@ struct Sample {
   friend bool operator==(const Sample&, const Sample&) = default;
 };
 
-constexpr int kNan = 0, kRange = 2, kPast = 3, kFuture = 4, kRunId = 5;
+constexpr int kNan = msg::kBadNan, kRange = msg::kBadRange, kPast = msg::kBadPast,
+              kFuture = msg::kBadFuture, kRunId = msg::kBadRunId;
 
 TEST(InputGate, ItsOwnSampleAtEveryStep) {
   InputGate<Sample> gate("road", 16, {});
