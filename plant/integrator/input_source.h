@@ -23,12 +23,8 @@ class InputSource {
 };
 
 /// One exchange-step sample of every input (MODEL.md 10): what the road and driver publish for
-/// step k at t_k = k h_x.
-struct InputSample {
-  double delta_rad = 0.0;
-  WheelArray u_m{};
-  WheelArray ud_m_per_s{};
-};
+/// step k at t_k = k h_x, the plant inputs at that instant (one type: plant::Inputs).
+using InputSample = Inputs;
 
 /// The plant side of the exchange contract (MODEL.md 10, class C): on [t_k, t_k+1] the road is the
 /// cubic Hermite interpolant of (u, ud) at both ends, ud its derivative, and the steering angle is

@@ -48,9 +48,9 @@ SimulationResult Simulate(const plant::Model& model, const plant::InputSource& i
 
 plant::InputSample ProfileSampler::Sample(long long /*k*/, double t_k,
                                           const plant::StateVector& /*state*/) {
-  plant::Inputs in;
+  plant::InputSample in;
   profiles_.Evaluate(t_k, &in);
-  return plant::InputSample{in.delta_rad, in.u_m, in.ud_m_per_s};
+  return in;
 }
 
 SimulationResult SimulateSampled(const plant::Model& model, ExchangeSource& source,
