@@ -2,27 +2,22 @@
 // The plant's gate for one input topic (road or driver): samples by step number into a fixed
 // window (StepBuffer), refused samples counted by kind and never integrated, and the policy for a
 // step whose sample is not there when the plant needs it: hold the last good sample (its age
-// counted) up to a number of consecutive steps, or stop. Pure: no DDS, no clock; allocated once.
+// counted) up to a number of consecutive steps, or stop. Pure: no DDS entities, no clock; allocated
+// once.
 
 #include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "plant/config/run_settings.h"
 #include "plant/node/step_buffer.h"
+#include "runtime/refused_kinds.h"
 
 namespace roadrig::plant_node {
 
-/// Kinds of refused samples, in the order of msg::kBad* (nan, inf, range, past, future, run id).
-inline constexpr int kBadKinds = 6;
-inline constexpr const char* kBadKindNames[kBadKinds] = {"nan",  "inf",    "range",
-                                                         "past", "future", "run_id"};
-
-/// What the gate does with a step whose sample is missing or was refused.
-struct HoldPolicy {
-  bool hold = true;                    ///< hold the last good sample; false: stop at once
-  std::uint64_t max_held_steps = 250;  ///< consecutive held steps that stop the run
-};
+/// Kinds of refused samples (msg::kBad*), counted by index.
+using node::kBadKinds;
 
 /// One topic's counts over a run.
 struct GateCounts {
@@ -43,7 +38,9 @@ struct GateCounts {
 template <class Sample>
 class InputGate {
  public:
-  InputGate(const char* topic, std::uint64_t window, HoldPolicy policy)
+  /// `policy`: what to do with a step whose sample is missing or was refused (its `hold` and
+  /// `max_held_steps`; the value ranges are CheckValues').
+  InputGate(const char* topic, std::uint64_t window, const config::InputPolicy& policy)
       : topic_(topic),
         policy_(policy),
         samples_(window),
@@ -79,16 +76,16 @@ class InputGate {
           ++counts_.late_arrivals;  // already counted late when its step was held
           return kLateArrival;
         }
-        ++counts_.bad[3];
-        return 3;
+        ++counts_.bad[msg::kBadPast];
+        return static_cast<int>(msg::kBadPast);
       case Admission::kTooFar:
-        ++counts_.bad[4];
-        return 4;
+        ++counts_.bad[msg::kBadFuture];
+        return static_cast<int>(msg::kBadFuture);
     }
     return -1;
   }
   /// A sample of another run (its step means nothing here).
-  void OfferForeign() { ++counts_.bad[5]; }
+  void OfferForeign() { ++counts_.bad[msg::kBadRunId]; }
 
   /// True when `step` has its sample or it was refused (the plant need not wait for it).
   bool Decided(std::uint64_t step) const {
@@ -139,7 +136,7 @@ class InputGate {
 
  private:
   std::string topic_;
-  HoldPolicy policy_;
+  config::InputPolicy policy_;
   StepBuffer<Sample> samples_;
   StepBuffer<char> refused_;
   std::vector<std::uint64_t> held_steps_;  // step + 1 of the held steps, by step % window

@@ -16,7 +16,8 @@ struct Sample {
   friend bool operator==(const Sample&, const Sample&) = default;
 };
 
-constexpr int kNan = 0, kRange = 2, kPast = 3, kFuture = 4, kRunId = 5;
+constexpr int kNan = msg::kBadNan, kRange = msg::kBadRange, kPast = msg::kBadPast,
+              kFuture = msg::kBadFuture, kRunId = msg::kBadRunId;
 
 TEST(InputGate, ItsOwnSampleAtEveryStep) {
   InputGate<Sample> gate("road", 16, {});
@@ -151,7 +152,7 @@ TEST(DeadlineClock, DeadlinesAreAbsoluteAndAPassedOneIsMissed) {
 }
 
 TEST(RealtimeSettings, WhatCannotBeAppliedIsAWarningNamingTheKey) {
-  RealtimeSettings s;
+  config::RealtimeSettings s;
   s.cpus = {1000};  // no such CPU here
   const std::vector<std::string> warnings = ApplySchedulingSettings(s);
   ASSERT_EQ(warnings.size(), 1u);
