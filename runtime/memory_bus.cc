@@ -96,6 +96,7 @@ class SimWorld::Impl {
   std::uint64_t epoch = 0;
   int actors = 0;
   int blocked = 0;
+  int holds = 0;  // Hold(): the clock stays
   std::multiset<TimePoint> deadlines;
   std::vector<std::unique_ptr<Proc>> procs;
   std::vector<std::unique_ptr<WriterState>> writers;
@@ -120,7 +121,7 @@ class SimWorld::Impl {
       if (now >= deadline) return false;
       ++blocked;
       deadlines.insert(deadline);
-      if (blocked >= actors) {
+      if (blocked >= actors && holds == 0) {
         // Every actor waits: the clock jumps to the earliest deadline.
         const TimePoint t = *deadlines.begin();
         if (t == TimePoint::max()) throw Error("simulated deadlock: every process waits forever");
@@ -417,6 +418,17 @@ std::map<std::string, int> SimWorld::JoinAll() {
   for (std::thread& t : threads) t.join();
   std::lock_guard<std::mutex> lock(impl_->mu);
   return impl_->codes;
+}
+
+void SimWorld::Hold() {
+  std::lock_guard<std::mutex> lock(impl_->mu);
+  ++impl_->holds;
+}
+
+void SimWorld::Release() {
+  std::lock_guard<std::mutex> lock(impl_->mu);
+  --impl_->holds;
+  impl_->Notify();  // every waiter registers again; the last to block moves the clock
 }
 
 void SimWorld::Kill(const std::string& process) {

@@ -48,6 +48,11 @@ class SimWorld {
   /// Runs `body` on a thread of its own, an actor of the clock; its return value is the
   /// process's exit code (137 when it was killed).
   void Spawn(const std::string& process, std::function<int()> body);
+  /// While held, the clock does not move: a test holds it while it spawns the actors of a run,
+  /// so that the first one cannot run the clock on alone (to its timeouts) before the others
+  /// exist. Hold and Release nest.
+  void Hold();
+  void Release();
   /// Waits for every spawned thread; exit codes by process.
   std::map<std::string, int> JoinAll();
   /// Kills `process` as SIGKILL would: every later bus call of it throws ProcessKilled; its

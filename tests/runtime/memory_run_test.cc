@@ -101,6 +101,7 @@ MemoryRun RunInMemory(const std::string& scenario, const std::string& name, bool
   auto driver_bus = world.Join("driver", "mem", realtime);
   auto monitor_bus = world.Join("monitor", "mem", realtime);
   auto watcher_bus = world.Join("watcher", "mem", realtime);
+  world.Hold();  // until every role is spawned: the first may not run the clock on alone
   world.Spawn("monitor",
               [&] { return monitor_node::RunMonitor(monitor_bus.get(), options, monitor); });
   world.Spawn("plant", [&] { return plant_node::RunPlant(plant_bus.get(), options, plant.run); });
@@ -118,6 +119,7 @@ MemoryRun RunInMemory(const std::string& scenario, const std::string& name, bool
       return 0;
     });
   }
+  world.Release();
   result.codes = world.JoinAll();
   result.sim_seconds = std::chrono::duration<double>(world.Now() - start).count();
   return result;
@@ -287,9 +289,9 @@ double LastDelta(const std::string& inputs_csv) {
   return std::stod(last.substr(last.rfind(',') + 1));
 }
 
-// Disabled: about 1 run in 10 under load still goes wrong (seen twice in 12 stressed runs: the
-// start-up barrier timed out waiting for the monitor, and once the monitor recorded a third owner
-// change, back to strength 10 at step 5999). Two drivers are issue 16's; this test is its start.
+// Disabled: about 1 run in 10 the monitor records a third owner change at the end of the run
+// (back to strength 10 at step 5998, when the joiner's writer goes while the scripted driver's
+// re-sent last command is on the topic). Two drivers' records are issue 16's; this is its start.
 TEST(MemoryRun, DISABLED_AStrongerDriverThatJoinsLateTakesOverWithoutStallingTheRun) {
   // The scripted driver (strength 10) answers the states, so that it can be taken over; a
   // second driver of strength 20 joins once the plant has published the state of step 1000
@@ -348,6 +350,7 @@ TEST(MemoryRun, AnOptionalMonitorThatJoinsLateRecordsFromWhereItJoined) {
   auto road_bus = world.Join("road", "mem");
   auto driver_bus = world.Join("driver", "mem");
   auto monitor_bus = world.Join("monitor", "mem");
+  world.Hold();  // until every role is spawned
   world.Spawn("plant", [&] { return plant_node::RunPlant(plant_bus.get(), options, plant.run); });
   world.Spawn("road", [&] {
     return road_node::RunRoad(road_bus.get(), options, l.grid, l.hash, cli::RoadProfileOf(l));
@@ -357,6 +360,7 @@ TEST(MemoryRun, AnOptionalMonitorThatJoinsLateRecordsFromWhereItJoined) {
     AwaitState(monitor_bus.get(), 3000);
     return monitor_node::RunMonitor(monitor_bus.get(), options, monitor);
   });
+  world.Release();
   const std::map<std::string, int> codes = world.JoinAll();
   EXPECT_EQ(codes.at("plant"), 0);
   EXPECT_EQ(codes.at("road"), 0);
