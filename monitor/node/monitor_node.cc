@@ -251,7 +251,9 @@ class MonitorRole final : public runtime::Role {
     }
     std::string control_error;
     if (!control_->Pump(std::chrono::milliseconds(0), &control_error)) {
-      return Failed(control_error, error);
+      // Asked to stop too (SIGINT/SIGTERM reach every process of a launch; the plant's abort
+      // may be heard first on a busy machine): the monitor's own stop is what it says.
+      return Failed(bus_->stop_requested() ? "stopped" : control_error, error);
     }
     Hear(statuses_.get(), options_.run_id, &heard_);
     view_.Update(state_.newest, row_, LatePeers(state_, road_, driver_), false);
