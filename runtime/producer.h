@@ -8,6 +8,7 @@
 #include <functional>
 #include <string>
 
+#include "runtime/barrier.h"
 #include "runtime/log.h"
 #include "runtime/node_common.h"
 #include "runtime/status.h"
@@ -127,35 +128,20 @@ inline constexpr std::uint64_t kRejoinMargin = 32;
 /// producer is never held back by the reporting alone).
 inline constexpr std::uint64_t kProgressEvery = 64;
 
-/// Blocks until `writer` is matched by every process that reads the topics of `mask`: the plant,
-/// and the monitor when the run requires one (its ready heard first; the control topic is
-/// transient local, but the plant's start may arrive before it). A monitor that is optional may
-/// join late and misses what came before (it records that as a gap).
-template <class T>
-bool AwaitReaders(Control* control, runtime::Writer<T>* writer, std::uint32_t mask,
-                  bool monitor_required, std::chrono::milliseconds timeout, std::string* error) {
-  if (monitor_required && !control->WaitFor({msg::kRoleMonitor}, kReady, timeout, error)) {
-    return false;
-  }
-  const int readers = control->Readers(mask);
-  if (writer->WaitForReaders(readers, timeout)) return true;
-  *error = std::to_string(writer->matched()) + " of " + std::to_string(readers) +
-           " readers of this process's topic matched";
-  return false;
-}
-
-/// The start of a producer (road or driver), after its entities exist: ready, the plant's start,
-/// every reader of its topic (`mask`) matched, running. False with `error`.
+/// The start of a producer (road or driver), after its entities exist (runtime/barrier.h): ready,
+/// the plant's start, a required monitor's ready (the control topic is transient local, but the
+/// plant's start may arrive before it), every reader of its topic (`mask`) matched, running. A
+/// monitor that is optional may join late and misses what came before (it records that as a
+/// gap). False with `error`.
 template <class T>
 bool StartProducing(const NodeOptions& options, Control* control, StatusReporter* status,
                     runtime::Writer<T>* writer, std::uint32_t mask, std::string* error) {
-  control->Announce(kReady);
-  status->Set(kStatusReady);
-  const auto barrier = std::chrono::milliseconds(std::llround(options.barrier_timeout_s * 1000));
-  if (!control->WaitFor({msg::kRolePlant}, kStart, barrier, error)) return false;
-  // Every reader heard so far (the plant, a monitor) matched before step 0, so that none misses
-  // the first samples.
-  if (!AwaitReaders(control, writer, mask, options.monitor_required, barrier, error)) return false;
+  if (!JoinStart(options, control, status, error, /*running=*/false)) return false;
+  if (options.monitor_required &&
+      !control->WaitFor({msg::kRoleMonitor}, kReady, BarrierTimeout(options), error)) {
+    return false;
+  }
+  if (!AwaitReaders(options, control, writer, mask, "this process's topic", error)) return false;
   status->Set(kStatusRunning);
   return true;
 }

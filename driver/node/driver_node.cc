@@ -56,10 +56,7 @@ class DriverRole final : public runtime::Role {
   bool Activate(std::string* error) override {
     if (Joining()) {
       // Ready, the plant's start; the readers are awaited with the writer, at the first answer.
-      control_->Announce(node::kReady);
-      status_->Set(node::kStatusReady);
-      if (!control_->WaitFor({msg::kRolePlant}, node::kStart, Barrier(), error)) return false;
-      status_->Set(node::kStatusRunning);
+      if (!node::JoinStart(options_, control_.get(), status_.get(), error)) return false;
       k_ = 0;  // taken up from the first state heard
       return true;
     }
@@ -193,9 +190,6 @@ class DriverRole final : public runtime::Role {
 
   // An answering driver restarted or started while the run goes on (--rejoin).
   bool Joining() const { return answers_ && options_.rejoin && human_ == nullptr; }
-  std::chrono::milliseconds Barrier() const {
-    return std::chrono::milliseconds(std::llround(options_.barrier_timeout_s * 1000));
-  }
 
   static StepResult Failed(const std::string& what, std::string* error) {
     *error = what;
@@ -220,10 +214,8 @@ class DriverRole final : public runtime::Role {
         *error = e.what();
         return false;
       }
-      const int readers = control_->Readers(msg::kReadsDriver);
-      if (!writer_->WaitForReaders(readers, Barrier())) {
-        *error = std::to_string(writer_->matched()) + " of " + std::to_string(readers) +
-                 " readers of this process's topic matched";
+      if (!node::AwaitReaders(options_, control_.get(), writer_.get(), msg::kReadsDriver,
+                              "this process's topic", error)) {
         return false;
       }
     }

@@ -18,6 +18,7 @@
 #include "monitor/recording/trace_file.h"
 #include "runtime/header.h"
 #include "runtime/histogram.h"
+#include "runtime/barrier.h"
 #include "runtime/lifecycle.h"
 #include "runtime/log.h"
 #include "runtime/status.h"
@@ -216,13 +217,10 @@ class MonitorRole final : public runtime::Role {
   }
 
   bool Activate(std::string* error) override {
-    control_->Announce(node::kReady);
-    status_->Set(node::kStatusReady);
-    if (!control_->WaitFor({msg::kRolePlant}, node::kStart, barrier_, error)) {
+    if (!node::JoinStart(options_, control_.get(), status_.get(), error)) {
       plain_failure_ = true;  // nothing recorded: no failure.json
       return false;
     }
-    status_->Set(node::kStatusRunning);
     last_progress_ = bus_->clock().Now();
     return true;
   }
@@ -319,7 +317,7 @@ class MonitorRole final : public runtime::Role {
     }
     RecordingInfo recording{
         complete, input_topics_complete, joined_at, files_.trace_name(), files_.inputs_name(), {},
-        owners_};
+        DriverOwnersOf(report), report.driver_owner_changes()};
     for (const Topic* t : {&state_, &road_, &driver_}) {
       recording.topics.push_back({t->name, &t->stream, &t->latency, t->beyond});
     }
@@ -436,9 +434,8 @@ class MonitorRole final : public runtime::Role {
       return;
     }
     if (writer != 0 && writer != owner_) {
-      catching_up_ = !owners_.empty();
+      catching_up_ = owner_ != 0;
       owner_ = writer;
-      if (owners_.size() < 1024) owners_.push_back({d.header().step(), d.ownership_strength()});
     }
     // The new owner's samples of steps already recorded from the one before (both answer every
     // state; a new writer's first samples may arrive late, once it is matched): the switch, not
@@ -505,7 +502,6 @@ class MonitorRole final : public runtime::Role {
   Topic road_{"road"};
   Topic driver_{"driver"};
   monitor::TraceValues row_{};
-  std::vector<OwnerChange> owners_;
   std::uint64_t owner_ = 0;
   bool catching_up_ = false;
   double newest_delta_ = 0.0;

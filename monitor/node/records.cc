@@ -1,5 +1,6 @@
 #include "monitor/node/records.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -109,6 +110,16 @@ nlohmann::ordered_json TopicJson(const TopicRecord& t) {
   return out;
 }
 
+std::vector<OwnerChange> DriverOwnersOf(const msg::PlantReport& report) {
+  std::vector<OwnerChange> owners;
+  const std::size_t n =
+      std::min<std::size_t>(report.driver_owner_changes(), report.driver_owners().size());
+  for (std::size_t i = 0; i < n; ++i) {
+    owners.push_back({report.driver_owners()[i].from_step(), report.driver_owners()[i].strength()});
+  }
+  return owners;
+}
+
 nlohmann::ordered_json OwnersJson(const std::vector<OwnerChange>& owners) {
   nlohmann::ordered_json out = nlohmann::ordered_json::array();
   for (const OwnerChange& o : owners) {
@@ -127,6 +138,9 @@ nlohmann::ordered_json RecordingJson(const RecordingInfo& r) {
   nlohmann::ordered_json& topics = out["topics"] = nlohmann::ordered_json::object();
   for (const TopicRecord& t : r.topics) topics[t.name] = TopicJson(t);
   out["driver_owners"] = OwnersJson(r.driver_owners);
+  if (r.driver_owner_changes > r.driver_owners.size()) {
+    out["driver_owner_changes"] = r.driver_owner_changes;  // the list holds the first of them
+  }
   return out;
 }
 

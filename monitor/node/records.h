@@ -18,8 +18,10 @@
 
 namespace roadrig::monitor_node {
 
-/// A switch of the driver topic's owner (exclusive ownership): from this step on, the writer of
-/// this strength steers (a person taking over from the scripted driver, and handing back).
+/// A switch of the driver topic's owner (exclusive ownership): from this step on, the plant
+/// integrated the commands of the writer of this strength (a person taking over from the
+/// scripted driver, and handing back). From the plant's report, so that it is what inputs.csv
+/// shows, not when the monitor first heard a writer.
 struct OwnerChange {
   std::uint64_t step;
   std::uint32_t strength;
@@ -41,8 +43,12 @@ struct RecordingInfo {
   std::string trace_file;           ///< as named in the run's folder; empty when none was written
   std::string inputs_file;          ///< likewise
   std::vector<TopicRecord> topics;  ///< in the order shown (state, road, driver)
-  std::vector<OwnerChange> driver_owners;
+  std::vector<OwnerChange> driver_owners;  ///< the first of them (the report holds 32)
+  std::uint64_t driver_owner_changes = 0;  ///< all of them
 };
+
+/// The stretches of the driver's owner in the plant's report.
+std::vector<OwnerChange> DriverOwnersOf(const msg::PlantReport& report);
 
 /// A wall-clock figure in microseconds as written: rounded to 3 decimals (the nanosecond), the
 /// double that "%.3f" reads back as.

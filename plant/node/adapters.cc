@@ -1,5 +1,6 @@
 #include "plant/node/adapters.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -65,28 +66,27 @@ plant::InputSample ToInputSample(const msg::RoadSample& road, const msg::DriverC
   return plant::InputSample{driver.delta_rad(), road.u_m(), road.ud_m_per_s()};
 }
 
-namespace {
-// "name[index] = value" (no index when it is negative).
-std::string Bad(const char* name, int index, double value) {
-  char text[64];
-  if (index < 0) {
-    std::snprintf(text, sizeof text, "%s = %g", name, value);
-  } else {
-    std::snprintf(text, sizeof text, "%s[%d] = %g", name, index, value);
+std::string RefusalText(const Refusal& r) {
+  if (r.kind < 0) return "";
+  char text[128];
+  const int n = r.index < 0 ? std::snprintf(text, sizeof text, "%s = %g", r.field, r.value)
+                            : std::snprintf(text, sizeof text, "%s[%d] = %g", r.field, r.index,
+                                            r.value);
+  std::string out(text, static_cast<std::size_t>(std::max(n, 0)));
+  if (r.kind == static_cast<int>(msg::kBadRange)) {
+    std::snprintf(text, sizeof text, " beyond the limit %g", r.limit);
+    return out + text;
   }
-  return text;
+  return out + " is not a finite number";
 }
-}  // namespace
 
 namespace {
 Refusal NotFinite(const char* name, int index, double value) {
   return {std::isnan(value) ? static_cast<int>(msg::kBadNan) : static_cast<int>(msg::kBadInf),
-          Bad(name, index, value) + " is not a finite number"};
+          name, index, value, 0.0};
 }
 Refusal Beyond(const char* name, int index, double value, double limit) {
-  char text[48];
-  std::snprintf(text, sizeof text, " beyond the limit %g", limit);
-  return {static_cast<int>(msg::kBadRange), Bad(name, index, value) + text};
+  return {static_cast<int>(msg::kBadRange), name, index, value, limit};
 }
 }  // namespace
 

@@ -21,12 +21,21 @@ msg::RunMetrics ToRunMetrics(const plant::Metrics& metrics, const msg::CommonHea
 /// The metrics of the end-of-run topic (the inverse of ToRunMetrics), for the monitor's summary.
 plant::Metrics FromRunMetrics(const msg::RunMetrics& metrics);
 
-/// Why a sample is refused: `kind` a msg::kBad* value (-1 when it is fine) and what, as
-/// "u_m[2] = nan" or "delta_rad = 1.2 beyond the limit 0.785".
+/// Why a sample is refused: `kind` a msg::kBad* value (-1 when it is fine), the field, its index
+/// (-1: none), the value and the limit it broke (kBadRange). Plain data: the real-time loop
+/// checks samples without making text; RefusalText makes it where the line is written.
 struct Refusal {
   int kind = -1;
-  std::string what;
+  const char* field = "";
+  int index = -1;
+  double value = 0.0;
+  double limit = 0.0;
 };
+
+/// What a refusal says, as "u_m[2] = nan is not a finite number" or "delta_rad = 1.2 beyond the
+/// limit 0.785" (empty when `r.kind` is -1).
+std::string RefusalText(const Refusal& r);
+
 /// The checks of a sample's values (not a number, infinite, outside the declared ranges
 /// `policy.max_abs_delta_rad` and `policy.max_abs_road_m`); the run id and the step are the
 /// plant's to check.

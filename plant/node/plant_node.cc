@@ -6,12 +6,15 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 #include <optional>
 #include <vector>
 
 #include "plant/integrator/stepper.h"
 #include "plant/node/adapters.h"
 #include "plant/node/step_buffer.h"
+#include "runtime/barrier.h"
+#include "runtime/deferred_log.h"
 #include "runtime/header.h"
 #include "runtime/lifecycle.h"
 #include "runtime/log.h"
@@ -55,34 +58,87 @@ std::int64_t WallNs() {
   return static_cast<std::int64_t>(ts.tv_sec) * 1000000000 + ts.tv_nsec;
 }
 
-// Prints at most 5 lines of one kind, then one a second with the number left out, so that a
-// peer sending garbage at 1 kHz cannot flood the log (or the plant's time).
-class RateLimitedLog {
+// A line of the plant's loop as plain data; the deferred log's thread makes its text, so that
+// the real-time loop neither formats nor allocates to log.
+struct LoopLine {
+  enum Kind : std::uint8_t {
+    kMissed,        // a deadline missed: `number` microseconds late
+    kHeld,          // `topic` began to be held
+    kForeignRun,    // a sample of run `run_id`
+    kLateArrival,   // a sample of a step already held
+    kRefused,       // `refusal`
+    kFromThePast,   // a step before `due`
+    kBeyondWindow,  // a step beyond the window
+    kPeer,          // a peer event: `topic` is its text, `number` the wall clock (ns)
+  };
+  Kind kind = kMissed;
+  const char* topic = "";  // static text
+  std::uint64_t step = 0;
+  std::uint64_t due = 0;
+  std::int64_t number = 0;
+  std::uint64_t suppressed = 0;  // lines like it left out before it
+  Refusal refusal;
+  std::array<char, 33> run_id{};
+};
+
+void WriteLoopLine(const LoopLine& l, std::uint64_t dropped, const std::string& run_id) {
+  if (dropped > 0) log::Warn("({} lines of the plant's loop lost: its log was full)", dropped);
+  if (l.suppressed > 0) log::Warn("({} more like the next not shown)", l.suppressed);
+  switch (l.kind) {
+    case LoopLine::kMissed:
+      log::Warn("deadline of step {} missed by {} us", l.step, l.number);
+      break;
+    case LoopLine::kHeld:
+      log::Warn("event at step {}: {} held (its sample was missing or refused)", l.step, l.topic);
+      break;
+    case LoopLine::kForeignRun:
+      log::Warn("{}: a sample of run '{}' refused (this is run '{}')", l.topic, l.run_id.data(),
+                run_id);
+      break;
+    case LoopLine::kLateArrival:
+      log::Warn("{}: step {} arrived after its deadline (the step was held)", l.topic, l.step);
+      break;
+    case LoopLine::kRefused:
+      log::Warn("{}: step {}: {}; refused, not integrated", l.topic, l.step,
+                RefusalText(l.refusal));
+      break;
+    case LoopLine::kFromThePast:
+      log::Warn("{}: step {}: from the past (step {} is due); refused, not integrated", l.topic,
+                l.step, l.due);
+      break;
+    case LoopLine::kBeyondWindow:
+      log::Warn("{}: step {}: beyond the window of 4096 steps; refused, not integrated", l.topic,
+                l.step);
+      break;
+    case LoopLine::kPeer:
+      log::Warn("event at step {}: {} (wall {} ns)", l.step, l.topic, l.number);
+      break;
+  }
+}
+
+using LoopLog = log::DeferredLog<LoopLine, std::function<void(const LoopLine&, std::uint64_t)>>;
+
+// At most 5 lines of one kind, then one a second with the number left out, so that a peer
+// sending garbage at 1 kHz cannot flood the log (or the plant's time).
+class RateLimit {
  public:
-  /// Whether the next line is to be printed (else it is counted as left out); call Print only
-  /// then, so that a line left out costs no formatting.
-  bool Due() {
-    const auto now = std::chrono::steady_clock::now();
+  /// Whether a line is due now; if so, `line->suppressed` is how many were left out before it.
+  bool Due(runtime::TimePoint now, LoopLine* line) {
     if (printed_ < 5 || now - last_ >= 1s) {
       last_ = now;
+      line->suppressed = suppressed_;
+      suppressed_ = 0;
+      ++printed_;
       return true;
     }
     ++suppressed_;
     return false;
   }
-  void Print(const std::string& line) {
-    if (suppressed_ > 0) {
-      log::Warn("({} more like the next not shown)", suppressed_);
-    }
-    log::Warn("{}", line);
-    ++printed_;
-    suppressed_ = 0;
-  }
 
  private:
   std::uint64_t printed_ = 0;
   std::uint64_t suppressed_ = 0;
-  std::chrono::steady_clock::time_point last_;
+  runtime::TimePoint last_;
 };
 
 // The communicating half of the plant's exchange step (the integration is the computing half,
@@ -155,9 +211,12 @@ class TopicExchange {
       lateness_.Add(late);
       if (missed) {
         ++misses_;
-        if (miss_log_.Due()) {
-          miss_log_.Print("deadline of step " + std::to_string(step) + " missed by " +
-                          std::to_string(late.count() / 1000) + " us");
+        LoopLine line;
+        if (miss_limit_.Due(bus_->clock().Now(), &line)) {
+          line.kind = LoopLine::kMissed;
+          line.step = step;
+          line.number = late.count() / 1000;
+          loop_log_.Post(line);
         }
       }
       Drain();
@@ -200,8 +259,13 @@ class TopicExchange {
     r.hold_starts(hold_starts_);
     r.events(static_cast<std::uint32_t>(event_count_));
     r.event(events_);
+    r.driver_owner_changes(static_cast<std::uint32_t>(owner_changes_));
+    r.driver_owners(owners_);
     return r;
   }
+
+  /// Waits until the loop's log lines so far are written.
+  void WaitForLog() { loop_log_.Drain(); }
 
   const node::DurationHistogram& lateness() const { return lateness_; }
   /// The step the source was last asked for.
@@ -221,7 +285,8 @@ class TopicExchange {
     s->last_event(last_event_);
   }
 
-  void Event(std::uint64_t step, std::uint32_t kind, std::uint32_t role, const std::string& what) {
+  // `what`: static text, but for the policy's stop (the run's error).
+  void Event(std::uint64_t step, std::uint32_t kind, std::uint32_t role, const char* what) {
     msg::RunEvent e;
     e.step(step);
     e.kind(kind);
@@ -233,8 +298,12 @@ class TopicExchange {
       // May come often (a closed-loop driver late now and then): counted, logged at a limited
       // rate, not stored, so that the events that matter keep their places.
       ++hold_starts_;
-      if (hold_log_.Due()) {
-        hold_log_.Print("event at step " + std::to_string(step) + ": " + what);
+      LoopLine line;
+      if (hold_limit_.Due(bus_->clock().Now(), &line)) {
+        line.kind = LoopLine::kHeld;
+        line.step = step;
+        line.topic = what;
+        loop_log_.Post(line);
       }
       return;
     }
@@ -242,8 +311,20 @@ class TopicExchange {
     ++event_count_;
     last_event_ = e;
     // The wall clock in the log, so that a test (or an operator) can compare with a kill. Rare
-    // (a peer lost or back, the policy's stop): printed and published at once.
-    log::Warn("event at step {}: {} (wall {} ns)", step, what, WallNs());
+    // (a peer lost or back, the policy's stop): logged and published at once. The policy's stop
+    // ends the loop: its line (the run's error) is written before the role reports the failure.
+    if (kind == msg::kEventPolicyStop) {
+      loop_log_.Drain();
+      log::Warn("event at step {}: {} (wall {} ns)", step, what, WallNs());
+      status_->PublishNow();
+      return;
+    }
+    LoopLine line;
+    line.kind = LoopLine::kPeer;
+    line.step = step;
+    line.topic = what;
+    line.number = WallNs();
+    loop_log_.Post(line);
     status_->PublishNow();
   }
 
@@ -280,35 +361,39 @@ class TopicExchange {
   // Checks a sample and offers it to its gate: refused ones are counted by kind, logged at a
   // limited rate and never integrated (the policy covers their step).
   template <class Sample>
-  void Admit(const Sample& s, InputGate<Sample>* gate,
-             std::array<RateLimitedLog, kBadKinds>* logs) {
+  void Admit(const Sample& s, InputGate<Sample>* gate, std::array<RateLimit, kBadKinds>* limits,
+             const char* topic) {
     const std::uint64_t step = s.header().step();
+    LoopLine line;
+    line.topic = topic;
+    line.step = step;
     if (msg::RunId(s.header()) != options_.run_id) {
       gate->OfferForeign();
-      if ((*logs)[msg::kBadRunId].Due()) {
-        (*logs)[msg::kBadRunId].Print(gate->topic() + ": a sample of run '" +
-                                      msg::RunId(s.header()) + "' refused (this is run '" +
-                                      options_.run_id + "')");
+      if ((*limits)[msg::kBadRunId].Due(bus_->clock().Now(), &line)) {
+        line.kind = LoopLine::kForeignRun;
+        const auto& id = s.header().run_id();
+        std::copy(id.begin(), id.end(), line.run_id.begin());  // NUL-terminated by the 33rd
+        loop_log_.Post(line);
       }
       return;
     }
     const Refusal r = CheckValues(s, run_.policy);
     const int kind = gate->Offer(step, s, r.kind);
     if (kind == InputGate<Sample>::kLateArrival) {
-      if (late_log_.Due()) {
-        late_log_.Print(gate->topic() + ": step " + std::to_string(step) +
-                        " arrived after its deadline (the step was held)");
+      if (late_limit_.Due(bus_->clock().Now(), &line)) {
+        line.kind = LoopLine::kLateArrival;
+        loop_log_.Post(line);
       }
       return;
     }
     if (kind < 0) return;
-    if (!(*logs)[static_cast<std::size_t>(kind)].Due()) return;
-    const std::string what = r.kind >= 0 ? r.what
-                             : kind == msg::kBadPast
-                                 ? "from the past (step " + std::to_string(step_) + " is due)"
-                                 : "beyond the window of 4096 steps";
-    (*logs)[static_cast<std::size_t>(kind)].Print(gate->topic() + ": step " + std::to_string(step) +
-                                                  ": " + what + "; refused, not integrated");
+    if (!(*limits)[static_cast<std::size_t>(kind)].Due(bus_->clock().Now(), &line)) return;
+    line.kind = r.kind >= 0                   ? LoopLine::kRefused
+                : kind == msg::kBadPast ? LoopLine::kFromThePast
+                                        : LoopLine::kBeyondWindow;
+    line.refusal = r;
+    line.due = step_;
+    loop_log_.Post(line);
   }
 
   // Every sample there, without blocking (real time).
@@ -317,9 +402,9 @@ class TopicExchange {
   void Drain() {
     constexpr int kDrainMax = 1024;
     msg::RoadSample r;
-    for (int i = 0; i < kDrainMax && road_->TryTake(&r); ++i) Admit(r, &roads_, &road_log_);
+    for (int i = 0; i < kDrainMax && road_->TryTake(&r); ++i) Admit(r, &roads_, &road_limits_, "road");
     msg::DriverCommand d;
-    for (int i = 0; i < kDrainMax && driver_->TryTake(&d); ++i) Admit(d, &drivers_, &driver_log_);
+    for (int i = 0; i < kDrainMax && driver_->TryTake(&d); ++i) Admit(d, &drivers_, &driver_limits_, "driver");
   }
 
   // The samples of `step` by the policy; false with error_ when it stops the run.
@@ -336,19 +421,30 @@ class TopicExchange {
       status_->CountLate();
     }
     if (!ok) {
-      Event(step, msg::kEventPolicyStop, 0, error_);
+      Event(step, msg::kEventPolicyStop, 0, error_.c_str());
       return false;
     }
     if (roads_.hold_run() == 1) {
-      Event(step, msg::kEventHoldBegan, msg::kRoleRoad,
-            "road held (its sample was missing or refused)");
+      Event(step, msg::kEventHoldBegan, msg::kRoleRoad, "road");
     }
     if (drivers_.hold_run() == 1) {
-      Event(step, msg::kEventHoldBegan, msg::kRoleDriver,
-            "driver held (its sample was missing or refused)");
+      Event(step, msg::kEventHoldBegan, msg::kRoleDriver, "driver");
     }
+    NoteDriverOwner(step, d.ownership_strength());
     last_ = ToInputSample(r, d);
     return true;
+  }
+
+  // The owner of the driver topic as integrated: a new stretch where the strength of the
+  // command the plant uses changes (a held command keeps its writer's).
+  void NoteDriverOwner(std::uint64_t step, std::uint32_t strength) {
+    if (owner_changes_ > 0 && strength == owner_strength_) return;
+    if (owner_changes_ < owners_.size()) {
+      owners_[owner_changes_].from_step(step);
+      owners_[owner_changes_].strength(strength);
+    }
+    ++owner_changes_;
+    owner_strength_ = strength;
   }
 
   // Blocks until road and driver samples of `step` are held or refused, a peer vanished, or the
@@ -380,13 +476,13 @@ class TopicExchange {
       if (!have_road) {
         msg::RoadSample s;
         if (road_->Take(&s, 100ms)) {
-          Admit(s, &roads_, &road_log_);
+          Admit(s, &roads_, &road_limits_, "road");
           last_progress = bus_->clock().Now();
         }
       } else {
         msg::DriverCommand s;
         if (driver_->Take(&s, 100ms)) {
-          Admit(s, &drivers_, &driver_log_);
+          Admit(s, &drivers_, &driver_limits_, "driver");
           last_progress = bus_->clock().Now();
         }
       }
@@ -410,21 +506,21 @@ class TopicExchange {
   // Real time: a vanished peer is an event (its steps are held by the policy meanwhile), and so
   // is its return.
   void WatchPeers(std::uint64_t step) {
-    Watch(step, road_->alive_writers(), &road_watch_, &road_gone_, msg::kRoleRoad, "road");
+    Watch(step, road_->alive_writers(), &road_watch_, &road_gone_, msg::kRoleRoad,
+          "the road vanished (its writer lost liveliness or left)", "the road is back");
     Watch(step, driver_->alive_writers(), &driver_watch_, &driver_gone_, msg::kRoleDriver,
-          "driver");
+          "the driver vanished (its writer lost liveliness or left)", "the driver is back");
   }
   void Watch(std::uint64_t step, int alive, node::VanishWatch* watch, bool* gone,
-             std::uint32_t role, const char* name) {
+             std::uint32_t role, const char* vanished, const char* back) {
     if (watch->Vanished(alive)) {
       if (!*gone) {
         *gone = true;
-        Event(step, msg::kEventPeerVanished, role,
-              std::string("the ") + name + " vanished (its writer lost liveliness or left)");
+        Event(step, msg::kEventPeerVanished, role, vanished);
       }
     } else if (*gone && alive > 0) {
       *gone = false;
-      Event(step, msg::kEventPeerRejoined, role, std::string("the ") + name + " is back");
+      Event(step, msg::kEventPeerRejoined, role, back);
     }
   }
 
@@ -445,8 +541,8 @@ class TopicExchange {
   // few samples at a time; measured, a burst of 64 road samples every 64 ms (the lockstep
   // setting) made the closed-loop driver's answer late at every burst.
   std::uint64_t progress_every_ = node::kProgressEvery;
-  std::array<RateLimitedLog, kBadKinds> road_log_;  // per kind of refusal
-  std::array<RateLimitedLog, kBadKinds> driver_log_;
+  std::array<RateLimit, kBadKinds> road_limits_;  // per kind of refusal
+  std::array<RateLimit, kBadKinds> driver_limits_;
   plant::InputSample last_;
   std::string error_;
   node::VanishWatch road_watch_;
@@ -457,13 +553,20 @@ class TopicExchange {
   node::DurationHistogram lateness_;
   node::DurationHistogram publish_;  // publishing the state of a step (and its progress)
   std::uint64_t misses_ = 0;
-  RateLimitedLog miss_log_;
-  RateLimitedLog late_log_;
-  RateLimitedLog hold_log_;
+  RateLimit miss_limit_;
+  RateLimit late_limit_;
+  RateLimit hold_limit_;
   std::array<msg::RunEvent, 32> events_{};
   std::uint64_t event_count_ = 0;
   std::uint64_t hold_starts_ = 0;
   msg::RunEvent last_event_;
+  std::array<msg::DriverOwner, 32> owners_{};
+  std::uint64_t owner_changes_ = 0;
+  std::uint32_t owner_strength_ = 0;
+  // Last: destroyed first, writing what is left while everything it names exists.
+  LoopLog loop_log_{[this](const LoopLine& l, std::uint64_t dropped) {
+    WriteLoopLine(l, dropped, options_.run_id);
+  }};
 };
 
 // The plant role: the start-up barrier (every peer ready with the run's parameter hash, every
@@ -505,32 +608,22 @@ class PlantRole final : public runtime::Role {
   }
 
   bool Activate(std::string* error) override {
-    // Every peer ready with our parameter hash, in any start order.
-    control_->Announce(node::kReady);
-    status_->Set(node::kStatusReady);
-    const auto barrier = std::chrono::milliseconds(std::llround(options_.barrier_timeout_s * 1000));
+    // Every peer ready with our parameter hash, in any start order (runtime/barrier.h).
     const bool ready =
         run_.wait_for_monitor
-            ? control_->WaitFor({msg::kRoleRoad, msg::kRoleDriver, msg::kRoleMonitor}, node::kReady,
-                                barrier, error)
-            : control_->WaitFor({msg::kRoleRoad, msg::kRoleDriver}, node::kReady, barrier, error);
-    if (!ready) return Barrier(*error, error);
-    // Every process that reads the state topic must be matched before the first state goes out.
-    const int state_readers = control_->Readers(msg::kReadsState);
-    if (!state_->WaitForReaders(state_readers, barrier)) {
-      return Barrier(std::to_string(state_->matched()) + " of " + std::to_string(state_readers) +
-                         " readers of the state topic matched",
-                     error);
+            ? node::LeadReady(options_, control_.get(), status_.get(),
+                              {msg::kRoleRoad, msg::kRoleDriver, msg::kRoleMonitor}, error)
+            : node::LeadReady(options_, control_.get(), status_.get(),
+                              {msg::kRoleRoad, msg::kRoleDriver}, error);
+    // Every process that reads the state (or progress) topic matched before the first state.
+    if (!ready ||
+        !node::AwaitReaders(options_, control_.get(), state_.get(), msg::kReadsState,
+                            "the state topic", error) ||
+        !node::AwaitReaders(options_, control_.get(), progress_.get(), msg::kReadsProgress,
+                            "the progress topic", error)) {
+      return Barrier(*error, error);
     }
-    const int progress_readers = control_->Readers(msg::kReadsProgress);
-    if (!progress_->WaitForReaders(progress_readers, barrier)) {
-      return Barrier(std::to_string(progress_->matched()) + " of " +
-                         std::to_string(progress_readers) +
-                         " readers of the progress topic matched",
-                     error);
-    }
-    control_->Announce(node::kStart);
-    status_->Set(node::kStatusRunning);
+    node::LeadStart(control_.get(), status_.get());
     loop_start_ = bus_->clock().Now();
     exchange_.emplace(bus_, *run_.model, options_, run_, step_ns_, state_.get(), road_.get(),
                       driver_.get(), progress_.get(), status_.get());
@@ -545,6 +638,7 @@ class PlantRole final : public runtime::Role {
     if (k_ >= steps_) return StepResult::kDone;
     at_k_ = at_k1_;
     if (!exchange_->Gather(static_cast<std::uint64_t>(k_ + 1), stepper_->state(), &at_k1_)) {
+      exchange_->WaitForLog();  // the loop's lines before the failure's
       *error = exchange_->error();
       return StepResult::kFailed;
     }
@@ -557,6 +651,7 @@ class PlantRole final : public runtime::Role {
   }
 
   bool Finish(std::string* error) override {
+    exchange_->WaitForLog();  // the loop's lines before the end's
     const plant::SimulationResult result = stepper_->Finish();
     if (!result.ok) {
       *error = result.error;
@@ -591,6 +686,7 @@ class PlantRole final : public runtime::Role {
     if (!control_) return;  // failed in Configure: nothing announced
     // The account so far before the abort, so that the monitor has it when it hears the abort.
     if (exchange_) {
+      exchange_->WaitForLog();  // the loop's lines before the failure's
       report_->Write(exchange_->Report(exchange_->step()));
       report_->Flush(250ms);
     }

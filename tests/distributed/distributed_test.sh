@@ -655,9 +655,9 @@ work = sys.argv[1]
 rec = json.load(open(f"{work}/dist/summary.json"))["recording"]
 owners = [(o["from_step"], o["strength"]) for o in rec["driver_owners"]]
 # The scripted driver from step 0, the person from about 1000, the scripted driver again from
-# about 2000. Right at a switch the readers may take a sample of each writer in turn while the
-# new one's first samples arrive (seen: 1000 person, 1014 scripted, 1001 person): a switch is a
-# stretch of at most 100 steps, and nothing changes owner outside the two stretches.
+# about 2000. Right at a switch the plant may integrate a sample of each writer in turn while
+# the new one's first samples arrive: a switch is a stretch of at most 100 steps, and nothing
+# changes owner outside the two stretches.
 assert owners[0] == (0, 10) and owners[-1][1] == 10 and 2000 <= owners[-1][0] < 2100, owners
 assert any(s == 20 and 1000 <= k < 1100 for k, s in owners), owners
 assert all(1000 <= k < 1100 or 2000 <= k < 2100 for k, _ in owners[1:]), owners
@@ -666,6 +666,14 @@ dist = {int(r["step"]): r for r in csv.DictReader(open(f"{work}/dist/inputs.csv"
 inproc = {int(r["step"]): r for r in csv.DictReader(open(f"{work}/inproc/inputs.csv"))}
 ratio = float(json.load(open(f"{work}/dist/summary.json"))["scenario"]["vehicle"]["steering_ratio"])
 person = 0.5 * 450.0 * math.pi / 180.0 / ratio   # half the axis to the left, 450 deg wheel range
+# The record is what the plant integrated: the person's stretches are exactly the steps whose
+# command is the person's (the scripted driver's step steer never takes that value).
+shown = []
+for k in sorted(dist):
+    s = 20 if float(dist[k]["delta"]) == person and float(inproc[k]["delta"]) != person else 10
+    if not shown or shown[-1][1] != s:
+        shown.append((k, s))
+assert owners == shown, (owners, shown)
 for k in range(1200, 2000):
     assert float(dist[k]["delta"]) == person, (k, dist[k]["delta"], person)
 # What the plant integrated (its trace, a row every 10 steps) agrees with the recording.

@@ -184,6 +184,29 @@ TEST(Records, RecordingOfTheTopics) {
             json::array({"2 samples of steps after the run's last"}));
   EXPECT_EQ(back["driver_owners"], json::array({{{"from_step", 0}, {"strength", 10}},
                                                 {{"from_step", 50}, {"strength", 20}}}));
+  EXPECT_FALSE(back.contains("driver_owner_changes"));  // only when the list is cut short
+}
+
+TEST(Records, TheDriversOwnersAreThePlantsAndSayWhenCutShort) {
+  msg::PlantReport report;
+  std::array<msg::DriverOwner, 32> owners{};
+  for (std::size_t i = 0; i < owners.size(); ++i) {
+    owners[i].from_step(i * 100);
+    owners[i].strength(i % 2 == 0 ? 10 : 20);
+  }
+  report.driver_owners(owners);
+  report.driver_owner_changes(2);
+  ASSERT_EQ(DriverOwnersOf(report).size(), 2u);
+  EXPECT_EQ(DriverOwnersOf(report)[1].step, 100u);
+  EXPECT_EQ(DriverOwnersOf(report)[1].strength, 20u);
+  report.driver_owner_changes(40);  // more than the report holds
+  RecordingInfo r;
+  r.driver_owners = DriverOwnersOf(report);
+  r.driver_owner_changes = report.driver_owner_changes();
+  ASSERT_EQ(r.driver_owners.size(), 32u);
+  const json back = json::parse(JsonText(RecordingJson(r)));
+  EXPECT_EQ(back["driver_owners"].size(), 32u);
+  EXPECT_EQ(back["driver_owner_changes"], 40);
 }
 
 TEST(Records, WriteJsonFile) {

@@ -90,17 +90,17 @@ TEST(Adapters, RefusedSamplesAreNamedByKind) {
   road.u_m()[2] = std::numeric_limits<double>::quiet_NaN();
   plant_node::Refusal r = plant_node::CheckValues(road, limits);
   EXPECT_EQ(r.kind, static_cast<int>(msg::kBadNan));
-  EXPECT_EQ(r.what, "u_m[2] = nan is not a finite number");
+  EXPECT_EQ(plant_node::RefusalText(r), "u_m[2] = nan is not a finite number");
   road.u_m()[2] = 0.0;
   road.ud_m_per_s()[3] = -std::numeric_limits<double>::infinity();
   r = plant_node::CheckValues(road, limits);
   EXPECT_EQ(r.kind, static_cast<int>(msg::kBadInf));
-  EXPECT_EQ(r.what, "ud_m_per_s[3] = -inf is not a finite number");
+  EXPECT_EQ(plant_node::RefusalText(r), "ud_m_per_s[3] = -inf is not a finite number");
   road.ud_m_per_s()[3] = 0.0;
   road.u_m()[1] = -0.25;  // beyond 0.2 m
   r = plant_node::CheckValues(road, limits);
   EXPECT_EQ(r.kind, static_cast<int>(msg::kBadRange));
-  EXPECT_EQ(r.what, "u_m[1] = -0.25 beyond the limit 0.2");
+  EXPECT_EQ(plant_node::RefusalText(r), "u_m[1] = -0.25 beyond the limit 0.2");
   road.u_m()[1] = 0.2;  // the limit itself is in range
   EXPECT_EQ(plant_node::CheckValues(road, limits).kind, -1);
   driver.delta_rad(std::numeric_limits<double>::infinity());
@@ -108,7 +108,7 @@ TEST(Adapters, RefusedSamplesAreNamedByKind) {
   driver.delta_rad(-0.6);
   r = plant_node::CheckValues(driver, limits);
   EXPECT_EQ(r.kind, static_cast<int>(msg::kBadRange));
-  EXPECT_EQ(r.what, "delta_rad = -0.6 beyond the limit 0.5");
+  EXPECT_EQ(plant_node::RefusalText(r), "delta_rad = -0.6 beyond the limit 0.5");
 }
 
 TEST(Adapters, MetricsTopicRoundTripsEveryMetricBitForBit) {

@@ -6,9 +6,15 @@
 
 #include <cstdlib>
 #include <memory>
+#include <mutex>
 #include <regex>
 #include <sstream>
 #include <string>
+#include <thread>
+#include <utility>
+#include <vector>
+
+#include "runtime/deferred_log.h"
 
 namespace roadrig::log {
 namespace {
@@ -155,6 +161,65 @@ TEST(LogAtExit, QueuedLinesAreWrittenWhenTheProcessExits) {
         std::exit(0);
       },
       ::testing::ExitedWithCode(0), "roadrig plant line 1999\n$");
+}
+
+}  // namespace
+}  // namespace roadrig::log
+
+namespace roadrig::log {
+namespace {
+
+// The deferred log of a real-time loop: plain records posted on one thread, written in order on
+// the log's own thread.
+struct Posted {
+  int n;
+};
+
+TEST(DeferredLog, WritesEveryRecordInOrderOnItsOwnThread) {
+  std::vector<int> written;
+  std::thread::id writer_thread;
+  {
+    auto write = [&](const Posted& p, std::uint64_t dropped) {
+      EXPECT_EQ(dropped, 0u);
+      writer_thread = std::this_thread::get_id();
+      written.push_back(p.n);
+    };
+    DeferredLog<Posted, decltype(write), 64> deferred(write);
+    for (int i = 0; i < 50; ++i) deferred.Post({i});
+    deferred.Drain();
+    ASSERT_EQ(written.size(), 50u);
+    for (int i = 0; i < 50; ++i) EXPECT_EQ(written[static_cast<std::size_t>(i)], i);
+    EXPECT_NE(writer_thread, std::this_thread::get_id());
+    deferred.Post({50});
+  }  // the destructor writes what is left
+  EXPECT_EQ(written.size(), 51u);
+}
+
+TEST(DeferredLog, AFullRingDropsAndSaysHowMany) {
+  // The writer is held until 8 records fill the ring; the 9th and 10th are dropped, and the
+  // count comes with the next record written.
+  std::mutex gate;
+  std::unique_lock<std::mutex> held(gate);
+  std::vector<std::pair<int, std::uint64_t>> written;
+  auto write = [&](const Posted& p, std::uint64_t dropped) {
+    std::lock_guard<std::mutex> wait(gate);
+    written.emplace_back(p.n, dropped);
+  };
+  DeferredLog<Posted, decltype(write), 8> deferred(write);
+  deferred.Post({0});
+  // Until the writer holds record 0 (and waits at the gate), the ring may still hold it.
+  for (int i = 1; i < 9; ++i) deferred.Post({i});
+  deferred.Post({9});
+  held.unlock();
+  deferred.Drain();
+  deferred.Post({10});
+  deferred.Drain();
+  ASSERT_GE(deferred.dropped(), 1u);
+  std::uint64_t reported = 0;
+  for (const auto& [n, dropped] : written) reported += dropped;
+  EXPECT_EQ(reported, deferred.dropped());
+  EXPECT_EQ(written.size() + deferred.dropped(), 11u);
+  EXPECT_EQ(written.back().first, 10);
 }
 
 }  // namespace

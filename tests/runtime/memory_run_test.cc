@@ -292,7 +292,7 @@ double LastDelta(const std::string& inputs_csv) {
 // Disabled: about 1 run in 10 the monitor records a third owner change at the end of the run
 // (back to strength 10 at step 5998, when the joiner's writer goes while the scripted driver's
 // re-sent last command is on the topic). Two drivers' records are issue 16's; this is its start.
-TEST(MemoryRun, DISABLED_AStrongerDriverThatJoinsLateTakesOverWithoutStallingTheRun) {
+TEST(MemoryRun, AStrongerDriverThatJoinsLateTakesOverWithoutStallingTheRun) {
   // The scripted driver (strength 10) answers the states, so that it can be taken over; a
   // second driver of strength 20 joins once the plant has published the state of step 1000
   // (--rejoin: it answers from the first state it hears) and holds 0.02 rad to the end. Found
@@ -323,12 +323,11 @@ TEST(MemoryRun, DISABLED_AStrongerDriverThatJoinsLateTakesOverWithoutStallingThe
     ASSERT_EQ(owners.size(), 2u) << owners;
     EXPECT_EQ(owners[0]["strength"], 10);
     EXPECT_EQ(owners[1]["strength"], 20);
-    // The plant integrated the stronger driver's command from its take-over to the end, and
-    // never before the record says it owned the topic. (That the record names the step the
-    // monitor first heard the joiner, not the first the plant integrated, is issue 16's.)
+    // The plant integrated the stronger driver's command from its take-over to the end, and the
+    // record (the plant's) names the step of the first such command.
     const long long first = FirstStepWithDelta(m.dir + "/inputs.csv", 0.02);
     EXPECT_GT(first, 1000);
-    EXPECT_GE(first, owners[1]["from_step"].get<long long>());
+    EXPECT_EQ(first, owners[1]["from_step"].get<long long>());
     EXPECT_EQ(LastDelta(m.dir + "/inputs.csv"), 0.02);
   }
 }

@@ -1,0 +1,69 @@
+#pragma once
+// The start-up barrier of a run, both sides, in one place (docs: the distributed protocol).
+//
+//   every process           announces ready (with the run's parameter hash, N, h_x, what it
+//                            reads) and keeps announcing it while it waits
+//   the plant (it leads)     waits until road and driver (and a required monitor) are ready,
+//                            then until every reader of its state and progress topics is
+//                            matched, then announces start
+//   the others (they join)   wait for the plant's start, then (a producer) until every reader
+//                            of its own topic is matched, then run
+//
+// Every wait is bounded by the barrier timeout (--barrier-timeout, 30 s by default); a timeout,
+// a stop, an abort or another run's hash is the error text, which names what was missing.
+
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <initializer_list>
+#include <string>
+
+#include "runtime/node_common.h"
+#include "runtime/status.h"
+
+namespace roadrig::node {
+
+/// The barrier's bound on every wait of the start.
+inline std::chrono::milliseconds BarrierTimeout(const NodeOptions& options) {
+  return std::chrono::milliseconds(std::llround(options.barrier_timeout_s * 1000));
+}
+
+/// The leader's first half: ready, then every role of `roles` ready with our hash. False with
+/// `error`.
+inline bool LeadReady(const NodeOptions& options, Control* control, StatusReporter* status,
+                      std::initializer_list<std::uint32_t> roles, std::string* error) {
+  control->Announce(kReady);
+  status->Set(kStatusReady);
+  return control->WaitFor(roles, kReady, BarrierTimeout(options), error);
+}
+
+/// Every process that said (in its ready) that it reads `mask` matched as a reader of `writer`,
+/// so that none misses the first samples. False with `error` naming `topic` and the count.
+template <class T>
+bool AwaitReaders(const NodeOptions& options, Control* control, runtime::Writer<T>* writer,
+                  std::uint32_t mask, const char* topic, std::string* error) {
+  const int readers = control->Readers(mask);
+  if (writer->WaitForReaders(readers, BarrierTimeout(options))) return true;
+  *error = std::to_string(writer->matched()) + " of " + std::to_string(readers) + " readers of " +
+           topic + " matched";
+  return false;
+}
+
+/// The leader's second half, once its readers are matched: start, running.
+inline void LeadStart(Control* control, StatusReporter* status) {
+  control->Announce(kStart);
+  status->Set(kStatusRunning);
+}
+
+/// A joiner: ready, then the plant's start. `running` false leaves the status at ready (a
+/// producer first awaits its readers). False with `error`.
+inline bool JoinStart(const NodeOptions& options, Control* control, StatusReporter* status,
+                      std::string* error, bool running = true) {
+  control->Announce(kReady);
+  status->Set(kStatusReady);
+  if (!control->WaitFor({msg::kRolePlant}, kStart, BarrierTimeout(options), error)) return false;
+  if (running) status->Set(kStatusRunning);
+  return true;
+}
+
+}  // namespace roadrig::node
