@@ -15,7 +15,7 @@ option(ROADRIG_BUILD_BENCH "Build the Google Benchmark programs" ON)
 
 # Bits matter: every target is built with the same floating-point flags, so that the same inputs
 # give the same bits in every process and on every machine. No FMA contraction, no fast-math, no
-# -march=native (DEVELOPERS.md).
+# -march=native (docs/architecture.md).
 add_compile_options(-ffp-contract=off -fno-fast-math)
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast
                     -Wcast-align -Woverloaded-virtual -Wnull-dereference -Wdouble-promotion)
@@ -29,7 +29,6 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
-find_package(nlohmann_json 3 REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(SUNDIALS 6.4 REQUIRED)
@@ -47,6 +46,8 @@ if(NOT ROADRIG_GIT_VERSION)
   set(ROADRIG_GIT_VERSION "unknown")
 endif()
 
+include(GNUInstallDirs)
+
 # Every core is checked pure by the build (roadrig_pure_core).
 include(cmake/RoadrigPurity.cmake)
 
@@ -60,6 +61,8 @@ add_subdirectory(scenario)
 add_subdirectory(sim)
 add_subdirectory(report)
 add_subdirectory(cli)
+# install(), the exported package (find_package(roadrig)) and the build tree's data folder.
+include(cmake/RoadrigPackage.cmake)
 
 if(ROADRIG_BUILD_TESTS)
   enable_testing()

@@ -1,4 +1,4 @@
-# Google Benchmark programs. Run: build/bin/plant_bench (see README, "Performance").
+# Google Benchmark programs. Run: build/bin/plant_bench (see docs/performance.md).
 add_executable(plant_bench plant_bench.cc)
 target_include_directories(plant_bench PRIVATE ${ROADRIG_SOURCE_ROOT})
 target_compile_definitions(plant_bench PRIVATE ROADRIG_SOURCE_DIR="${ROADRIG_SOURCE_ROOT}")

@@ -1,4 +1,4 @@
-// Speed of the plant: one RHS call, one RK4 step, and the 6 s step-steer run of MODEL.md 12.1
+// Speed of the plant: one RHS call, one RK4 step, and the 6 s step-steer run of docs/model.md 12.1
 // with RK4 at 0.5 ms and with CVODE, as real-time factors (simulated seconds per wall second).
 // All figures of one run come from the same process, so their ratios are comparable even on a
 // noisy shared machine: compare RK4 against CVODE and a step against its four RHS calls.

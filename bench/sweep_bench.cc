@@ -1,5 +1,5 @@
-// The whole paper sweep of MODEL.md 12.2 (5 sweeps x 5 values x 3 scenarios = 75 runs) with one
-// and with two threads: wall time, runs per second, and (from the two in the same run) the
+// The whole paper sweep of docs/model.md 12.2 (5 sweeps x 5 values x 3 scenarios = 75 runs) with
+// one and with two threads: wall time, runs per second, and (from the two in the same run) the
 // parallel efficiency t(1 job) / (2 t(2 jobs)).
 
 #include <benchmark/benchmark.h>

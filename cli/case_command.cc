@@ -1,4 +1,4 @@
-// `roadrig case NAME`: runs one of the paper's cases (MODEL.md 12.1) in process and prints the
+// `roadrig case NAME`: runs one of the paper's cases (docs/model.md 12.1) in process and prints the
 // section-9 metrics.
 
 #include <chrono>
@@ -8,6 +8,7 @@
 #include <string>
 
 #include "cli/commands.h"
+#include "cli/data_files.h"
 #include "cli/progress.h"
 #include "plant/config/vehicle_params.h"
 #include "plant/core/model.h"
@@ -72,7 +73,8 @@ int RunCase(const CaseArgs& args) {
 void RegisterCaseCommand(CLI::App& app, CommandRegistry* registry) {
   auto args = std::make_shared<CaseArgs>();
   CLI::App* sub = app.add_subcommand(
-      "case", "Run one of the paper's cases of MODEL.md 12.1 in process and print its metrics");
+      "case",
+      "Run one of the paper's cases of docs/model.md 12.1 in process and print its metrics");
   sub->add_option("name", args->name, "case id")
       ->check(CLI::IsMember(scenario::PaperCaseNames()))
       ->capture_default_str();

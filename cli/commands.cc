@@ -18,10 +18,4 @@ int CommandRegistry::Run() const {
   return kExitUsage;
 }
 
-std::string DefaultVehicleFile() {
-  const std::string relative = "scenarios/vehicles/paper_table1.yaml";
-  if (std::filesystem::exists(relative)) return relative;
-  return std::string(ROADRIG_SOURCE_DIR) + "/" + relative;
-}
-
 }  // namespace roadrig::cli

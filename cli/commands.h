@@ -27,10 +27,6 @@ class CommandRegistry {
   std::vector<Entry> entries_;
 };
 
-/// The default vehicle parameter file (scenarios/vehicles/paper_table1.yaml): relative to the
-/// working directory when it exists there, else in the source tree the binary was built from.
-std::string DefaultVehicleFile();
-
 /// `roadrig run SCENARIO`: one scenario in process (trace.csv, summary.json, metrics).
 void RegisterRunCommand(CLI::App& app, CommandRegistry* registry);
 
@@ -43,7 +39,8 @@ void RegisterSweepCommand(CLI::App& app, CommandRegistry* registry);
 /// `roadrig plant|road|driver|monitor SCENARIO` and `roadrig launch SCENARIO`.
 void RegisterNodeCommands(CLI::App& app, CommandRegistry* registry);
 
-/// `roadrig case NAME`: one of the paper's runs of MODEL.md 12.1, in process, with its metrics.
+/// `roadrig case NAME`: one of the paper's runs of docs/model.md 12.1, in process, with its
+/// metrics.
 void RegisterCaseCommand(CLI::App& app, CommandRegistry* registry);
 
 /// `roadrig plot DIR`: the figures of a run's trace.csv against time (PNG and SVG, gnuplot).

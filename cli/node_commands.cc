@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "cli/commands.h"
+#include "cli/data_files.h"
 #include "cli/roles.h"
 #include "driver/core/path_follower.h"
 #include "driver/node/driver_node.h"
@@ -83,16 +84,10 @@ void AddNodeOptions(CLI::App* sub, NodeArgs* a) {
       ->capture_default_str();
 }
 
-std::string DefaultQos() {
-  const std::string relative = "deploy/qos/local.xml";
-  if (fs::exists(relative)) return relative;
-  return std::string(ROADRIG_SOURCE_DIR) + "/" + relative;
-}
-
 // The scenario as every process loads it, checked for a distributed run.
 RoleScenario Load(NodeArgs* a) {
   log::SetRunId(a->options.run_id);
-  if (a->options.qos_file.empty()) a->options.qos_file = DefaultQos();
+  if (a->options.qos_file.empty()) a->options.qos_file = DefaultQosFile();
   a->options.realtime = a->clock == "realtime";
   return LoadRoleScenario(a->scenario, a->overrides, &a->options);
 }

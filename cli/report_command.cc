@@ -1,6 +1,6 @@
-// `roadrig report paper [--out DIR] [--jobs N] [--claims FILE]`: the sweeps of MODEL.md 12.2 run
-// in process and drawn as the paper's figures, with tables and the verdicts of the claims of
-// MODEL.md 11.7 (report/paper_claims.yaml, report/paper_report.h).
+// `roadrig report paper [--out DIR] [--jobs N] [--claims FILE]`: the sweeps of docs/model.md 12.2
+// run in process and drawn as the paper's figures, with tables and the verdicts of the claims of
+// docs/model.md 11.7 (report/paper_claims.yaml, report/paper_report.h).
 
 #include <chrono>
 #include <cstdio>
@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "cli/commands.h"
+#include "cli/data_files.h"
 #include "report/gnuplot.h"
 #include "report/paper_claims.h"
 #include "report/paper_report.h"
@@ -34,21 +35,6 @@ struct ReportArgs {
   std::string claims;  ///< the claims file; empty: PaperClaimsFile()
   int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 };
-
-// The sweep file of the paper report: relative to the working directory when it exists there,
-// else in the source tree the binary was built from (as DefaultVehicleFile).
-std::string PaperSweepFile() {
-  const std::string relative = "scenarios/sweeps/paper.yaml";
-  if (fs::exists(relative)) return relative;
-  return std::string(ROADRIG_SOURCE_DIR) + "/" + relative;
-}
-
-// The claims file of the paper report, found as PaperSweepFile.
-std::string PaperClaimsFile() {
-  const std::string relative = report::kPaperClaimsFile;
-  if (fs::exists(relative)) return relative;
-  return std::string(ROADRIG_SOURCE_DIR) + "/" + relative;
-}
 
 bool WriteText(const std::string& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);
@@ -164,7 +150,7 @@ void RegisterReportCommand(CLI::App& app, CommandRegistry* registry) {
   auto args = std::make_shared<ReportArgs>();
   CLI::App* sub = app.add_subcommand(
       "report", "Run the paper's sweeps and write its figures with verdicts (report.html)");
-  sub->add_option("name", args->name, "the report: paper (MODEL.md 12.2 and 11.7)")
+  sub->add_option("name", args->name, "the report: paper (docs/model.md 12.2 and 11.7)")
       ->required()
       ->check(CLI::IsMember({"paper"}));
   sub->add_option("--out", args->out, "output folder (default results/report_paper)");

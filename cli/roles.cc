@@ -57,7 +57,7 @@ driver_node::DriverRun DriverRunOf(const RoleScenario& l, const driver_node::Dri
   run.grid = l.grid;
   run.parameter_hash = l.hash;
   run.steering_ratio = s.vehicle.steering_ratio;
-  run.initial_state = {};  // MODEL.md 4: x(0) = 0
+  run.initial_state = {};  // docs/model.md 4: x(0) = 0
   run.setup = setup;
   if (!s.closed_loop) {
     run.law = driver_node::OpenLoop(

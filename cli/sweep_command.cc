@@ -140,7 +140,8 @@ int MergeSweep(const SweepArgs& args) {
 
 void RegisterSweepCommand(CLI::App& app, CommandRegistry* registry) {
   auto args = std::make_shared<SweepArgs>();
-  CLI::App* sub = app.add_subcommand("sweep", "Run a parameter sweep (MODEL.md 12.2) in process");
+  CLI::App* sub =
+      app.add_subcommand("sweep", "Run a parameter sweep (docs/model.md 12.2) in process");
   sub->add_option("sweepfile", args->file, "sweep file (YAML)");
   sub->add_option("--jobs", args->jobs, "threads")->capture_default_str();
   sub->add_option("--shard", args->shard, "run every N-th case from the I-th: I/N")

@@ -1,4 +1,4 @@
-# Checks that a core folder is pure (STYLE.md "Cores are pure"): every .h/.cc in it includes only
+# Checks that a core folder is pure (docs/architecture.md "Cores are pure"): every .h/.cc in it includes only
 # the C++ standard library, Eigen, its own folder and the other cores it is allowed. Refuses, with
 # file, line and header, anything of Fast DDS / Fast CDR, the generated IDL types, the runtime,
 # any role's node, device / terminal / OS or file I/O headers, yaml-cpp and spdlog.
@@ -97,7 +97,7 @@ if(problems)
   list(LENGTH problems n)
   string(REPLACE ";" "\n  " text "${problems}")
   message(FATAL_ERROR
-    "${CORE} is not pure: ${n} forbidden include(s) (STYLE.md: cores do no I/O and talk no DDS)\n"
+    "${CORE} is not pure: ${n} forbidden include(s) (docs/architecture.md: cores do no I/O and talk no DDS)\n"
     "  ${text}\n")
 endif()
 if(DEFINED STAMP AND NOT STAMP STREQUAL "")

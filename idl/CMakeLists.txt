@@ -12,12 +12,19 @@ set(GEN_HEADERS ${GEN_DIR}/roadrig.h ${GEN_DIR}/roadrigPubSubTypes.h)
 add_custom_command(
   OUTPUT ${GEN_SOURCES} ${GEN_HEADERS}
   COMMAND ${CMAKE_COMMAND} -E make_directory ${GEN_DIR}
-  # No -typeobject: with it Cyclone DDS refuses the discovery data of keyed types (DDS_NOTES.md).
+  # No -typeobject: with it Cyclone DDS refuses the discovery data of keyed types (docs/fast-dds.md).
   COMMAND ${FASTDDSGEN} -d ${GEN_DIR} -replace ${IDL_FILE}
   DEPENDS ${IDL_FILE}
   COMMENT "fastddsgen roadrig.idl"
   VERBATIM)
 add_library(roadrig_types STATIC ${GEN_SOURCES})
 target_compile_options(roadrig_types PRIVATE -w)
-target_include_directories(roadrig_types SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_include_directories(roadrig_types SYSTEM PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/roadrig>)
 target_link_libraries(roadrig_types PUBLIC fastrtps fastcdr)
+# Installed and exported as roadrig::types (cmake/RoadrigPackage.cmake): the generated headers
+# as <idl/roadrig.h>, <idl/roadrigPubSubTypes.h>, the IDL beside them.
+set_target_properties(roadrig_types PROPERTIES EXPORT_NAME types)
+add_library(roadrig::types ALIAS roadrig_types)
+install(FILES ${GEN_HEADERS} ${IDL_FILE} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/roadrig/idl)

@@ -130,7 +130,7 @@ std::vector<Claim> LoadPaperClaims(const std::string& path) {
     m.set_claim(c.id);
     c.statement = m.Text("statement");
     c.scope = m.Text("scope");
-    // The words of MODEL.md 11.7 and of the report's data-trend and data-test attributes.
+    // The words of docs/model.md 11.7 and of the report's data-trend and data-test attributes.
     c.trend = m.Word("trend", {"rises", "falls"}) == "rises" ? Trend::kRises : Trend::kFalls;
     c.test = m.Word("test", {"monotonic", "endpoints"}) == "monotonic" ? TrendTest::kMonotonic
                                                                        : TrendTest::kEndpoints;

@@ -1,6 +1,7 @@
 #pragma once
-// The paper's claims as data: report/paper_claims.yaml (the rows of MODEL.md 11.7) read into the
-// Claims that BuildPaperReport judges (report/paper_report.h). Reads a file: not real-time safe.
+// The paper's claims as data: report/paper_claims.yaml (the rows of docs/model.md 11.7) read into
+// the Claims that BuildPaperReport judges (report/paper_report.h). Reads a file: not real-time
+// safe.
 
 #include <string>
 #include <vector>

@@ -1,4 +1,4 @@
-# The paper's claims that `roadrig report paper` judges: the 18 rows of the table of MODEL.md 11.7,
+# The paper's claims that `roadrig report paper` judges: the 18 rows of the table of docs/model.md 11.7,
 # in its order. They are the specification; whether each holds is only ever read off the sweep's
 # values (report/paper_report.h). Loaded by report::LoadPaperClaims (report/paper_claims.h), which
 # refuses unknown and missing keys; `roadrig report paper --claims FILE` reads another file.
@@ -15,7 +15,7 @@
 #              the disagreement.
 #   series     the series the claim is judged on, each one verdict, in the order listed:
 #              scenario (step, lc, pit: scenarios/sweeps/paper.yaml), sweep (k_both, kf_only,
-#              kr_only, c_both, ktf: MODEL.md 12.2) and metric (a section-9 metric, its unit in
+#              kr_only, c_both, ktf: docs/model.md 12.2) and metric (a section-9 metric, its unit in
 #              its name). Each must be a series one of the report's figures draws.
 # Yaw is psi(T_end) (yaw_end_deg) for the step steer and max |psi| (max_abs_yaw_deg) for the lane
 # change, as 11.7 says.

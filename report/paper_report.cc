@@ -129,7 +129,7 @@ std::vector<std::pair<std::string, std::string>> OnSweeps(const std::vector<std:
 // The paper's figures: Figs 5-12 for the step steer and the lane change, Figs 14-15 for the pit
 // against the anti-roll bar, and the pit against the springs and dampers for the bump claims of
 // the abstract and conclusion 3. Yaw is psi(T_end) for the step and max |psi| for the lane
-// change (MODEL.md 11.7).
+// change (docs/model.md 11.7).
 std::vector<FigureSpec> FigureSpecs() {
   std::vector<FigureSpec> f;
   const std::pair<const char*, const char*> manoeuvres[] = {{"step", "step steer"},
@@ -534,7 +534,8 @@ std::vector<std::string> ReportImages(const PaperReport& report, const std::stri
 std::string ReportHtml(const PaperReport& report, const ReportContext& context) {
   std::ostringstream h;
   h << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
-    << "<title>roadrig: the paper's figures from the sweeps of MODEL.md 12.2</title>\n<style>\n"
+    << "<title>roadrig: the paper's figures from the sweeps of docs/model.md "
+       "12.2</title>\n<style>\n"
     << "body { font-family: sans-serif; max-width: 1060px; margin: 2em auto; color: #222; }\n"
     << "table { border-collapse: collapse; margin: 0.6em 0; }\n"
     << "th, td { border: 1px solid #bbb; padding: 2px 8px; text-align: right; }\n"
@@ -542,13 +543,13 @@ std::string ReportHtml(const PaperReport& report, const ReportContext& context) 
     << ".holds { color: #0a6b0a; } .fails { color: #a30000; }\n"
     << "img { border: 1px solid #ddd; max-width: 100%; height: auto; }\n"
     << "section { margin-top: 2.5em; }\n</style>\n</head>\n<body>\n";
-  h << "<h1>The paper's figures from the sweeps of MODEL.md 12.2</h1>\n";
+  h << "<h1>The paper's figures from the sweeps of docs/model.md 12.2</h1>\n";
   h << "<p>Sweep file <code>" << Escape(context.sweep_file) << "</code>: " << context.cases
     << " cases, inputs <code>" << Escape(context.inputs) << "</code>, code version <code>"
     << Escape(context.code_version) << "</code>. Every value is a section-9 metric over every "
     << "integration step of one case; the figures and verdicts below are computed from these "
     << "values alone.</p>\n";
-  h << "<p>How a claim is judged (MODEL.md 11.7): it <b>holds</b> when every successive "
+  h << "<p>How a claim is judged (docs/model.md 11.7): it <b>holds</b> when every successive "
     << "difference, in ascending order of the swept factor, has the claimed sign and is larger "
     << "than 1e-6 of the larger magnitude of its two values; otherwise it <b>does not hold</b>, "
     << "and the verdict names every step that rises, falls or ties against the claim. For the "
@@ -565,7 +566,7 @@ std::string ReportHtml(const PaperReport& report, const ReportContext& context) 
       endpoints_agree += v.verdict.endpoints_agree ? 1 : 0;
     }
   }
-  h << "<h2>Claims of MODEL.md 11.7</h2>\n<p class=\"tally\">" << holding << " of "
+  h << "<h2>Claims of docs/model.md 11.7</h2>\n<p class=\"tally\">" << holding << " of "
     << report.verdicts.size() << " series hold the paper's claimed trend at every step; of the "
     << endpoint_claims << " series judged by their endpoints, " << endpoints_agree
     << " agree there.</p>\n";

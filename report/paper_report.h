@@ -1,7 +1,7 @@
 #pragma once
-// The paper report (`roadrig report paper`): the sweeps of MODEL.md 12.2 drawn as the paper's
+// The paper report (`roadrig report paper`): the sweeps of docs/model.md 12.2 drawn as the paper's
 // figures (Figs 5-12 and 14-15, and the bump claims of its abstract and conclusion 3), each with
-// its table of values and a verdict on every claim of MODEL.md 11.7 that the figure carries,
+// its table of values and a verdict on every claim of docs/model.md 11.7 that the figure carries,
 // computed from the sweep's own values. The claims (which metric, which sweep, which direction:
 // report/paper_claims.yaml) are the specification; whether they hold is only ever read off the
 // data.
@@ -20,13 +20,13 @@ namespace roadrig::report {
 /// The direction a claim says a metric takes as the swept factor grows.
 enum class Trend { kRises, kFalls };
 
-/// How MODEL.md 11.7 tests a claim: every successive difference, or only the last value against
-/// the first ("endpoints"). The monotonic verdict is given for every claim; the endpoint verdict
-/// is reported besides for the claims 11.7 tests by their endpoints.
+/// How docs/model.md 11.7 tests a claim: every successive difference, or only the last value
+/// against the first ("endpoints"). The monotonic verdict is given for every claim; the endpoint
+/// verdict is reported besides for the claims 11.7 tests by their endpoints.
 enum class TrendTest { kMonotonic, kEndpoints };
 
-/// MODEL.md 11.7's margin: a difference counts only when it exceeds this fraction of the larger
-/// magnitude of the two values, so that values tied at rounding level are not a trend.
+/// docs/model.md 11.7's margin: a difference counts only when it exceeds this fraction of the
+/// larger magnitude of the two values, so that values tied at rounding level are not a trend.
 inline constexpr double kTrendRelativeMargin = 1e-6;
 
 /// The words a verdict is written with: "max roll rises from 0.87101 to 0.88103 deg between
@@ -46,8 +46,8 @@ struct TrendVerdict {
   std::string endpoints_text;    ///< "endpoints agree: ..." or "endpoints do not agree: ..."
 };
 
-/// Judges the claim that y rises (or falls) with x, in the test form of MODEL.md 11.7. The points
-/// are taken in ascending x. Fewer than two points do not hold.
+/// Judges the claim that y rises (or falls) with x, in the test form of docs/model.md 11.7. The
+/// points are taken in ascending x. Fewer than two points do not hold.
 TrendVerdict JudgeTrend(const std::vector<double>& x, const std::vector<double>& y, Trend trend,
                         const TrendWords& words);
 
@@ -78,7 +78,7 @@ struct Figure {
   std::vector<Series> series;
 };
 
-/// A claim of MODEL.md 11.7: the paper's statement and the series it is judged on. The paper's
+/// A claim of docs/model.md 11.7: the paper's statement and the series it is judged on. The paper's
 /// claims are data: report/paper_claims.yaml, read by LoadPaperClaims (report/paper_claims.h).
 struct Claim {
   std::string id;         ///< c01 ...

@@ -36,11 +36,11 @@ std::string Trim(const std::string& s) {
 }
 
 // The figures by column name. Angles are radians in the trace (Appendix B): shown in degrees, as
-// MODEL.md 9 reports them; road elevations in mm because they are centimetres at most.
+// docs/model.md 9 reports them; road elevations in mm because they are centimetres at most.
 std::vector<FigureSpec> Specs() {
   const std::string deg = "*180/pi";
   const std::string t = "{t}";
-  // The sideslip at O is not a trace column: MODEL.md 9 defines it as atan2(v, V).
+  // The sideslip at O is not a trace column: docs/model.md 9 defines it as atan2(v, V).
   const std::string beta = "atan2({v}, V)" + deg;
   return {
       {"roll",

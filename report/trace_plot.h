@@ -1,5 +1,5 @@
 #pragma once
-// The figures of `roadrig plot`: MODEL.md 9 signals of a trace.csv (Appendix B) against
+// The figures of `roadrig plot`: docs/model.md 9 signals of a trace.csv (Appendix B) against
 // simulation time, chosen by column name, and the gnuplot script that draws them. Pure: it reads
 // and writes strings only (no files, no processes).
 

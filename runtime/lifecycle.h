@@ -1,5 +1,6 @@
 #pragma once
-// The lifecycle every role's process goes through (STYLE.md; ros2_control's managed nodes):
+// The lifecycle every role's process goes through (docs/architecture.md; ros2_control's managed
+// nodes):
 //   Configure  every endpoint made (an exception names what failed), nothing announced yet
 //   Activate   ready, the start-up barrier of the role (the plant's start, the readers matched)
 //   Step       one exchange step, until the role says it is done

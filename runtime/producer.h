@@ -30,9 +30,9 @@ struct ExchangeGrid {
 /// Keeps an open-loop producer inside a bounded window ahead of the plant: step j is published
 /// only once the plant has reported progress to step j - window. The plant takes its inputs
 /// by step and leaves the rest in the DDS history, so this window, not the history size, is what
-/// bounds how far a producer runs ahead (MODEL.md 10: "open-loop producers may run ahead inside a
-/// bounded window"). Reads the progress topic (every kProgressEvery steps), not the state topic:
-/// measured, a state sample per step to each producer cost more than the plant's work, and
+/// bounds how far a producer runs ahead (docs/model.md 10: "open-loop producers may run ahead
+/// inside a bounded window"). Reads the progress topic (every kProgressEvery steps), not the state
+/// topic: measured, a state sample per step to each producer cost more than the plant's work, and
 /// leaving the bound to the DDS history (a full reader) was slower still. Blocks on a WaitSet.
 class Pacer {
  public:

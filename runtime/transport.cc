@@ -85,7 +85,7 @@ std::unique_ptr<Bus> Bus::Create(const BusOptions& options, std::string* error) 
   }
   auto* factory = dds::DomainParticipantFactory::get_instance();
   // The profiles first: the default file is loaded lazily, and reading QoS before that gives the
-  // built-in defaults silently (DDS_NOTES.md).
+  // built-in defaults silently (docs/fast-dds.md).
   if (factory->load_XML_profiles_file(options.qos_file) != ReturnCode_t::RETCODE_OK) {
     *error = "cannot load the QoS profiles of " + options.qos_file;
     return nullptr;

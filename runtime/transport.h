@@ -2,8 +2,8 @@
 // The DDS edge shared by every node: one participant per process from the project's QoS file,
 // the run id as a DDS partition (runs on one domain neither see nor slow each other), topic
 // names behind one prefix, and typed writers and readers that block on WaitSets, never spin.
-// Lifecycle of STYLE.md: Create (configure: every entity made here, failing loudly), use, and
-// the destructor deletes what was made.
+// Lifecycle of docs/architecture.md: Create (configure: every entity made here, failing loudly),
+// use, and the destructor deletes what was made.
 
 #include <chrono>
 #include <condition_variable>

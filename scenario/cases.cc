@@ -9,7 +9,7 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kKph = 1.0 / 3.6;
 }  // namespace
 
-// The numbers below are MODEL.md 12.1, quoted as data of the built-in cases.
+// The numbers below are docs/model.md 12.1, quoted as data of the built-in cases.
 std::optional<CaseDefinition> PaperCase(const std::string& name, double wheelbase_m) {
   const driver::SineSteer lane_change{2.0 * kDeg, 0.5, 2.0};
   if (name == "step") {

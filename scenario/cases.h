@@ -1,5 +1,5 @@
 #pragma once
-// The paper's runs of MODEL.md 12.1 as built-in cases, until scenario files replace them.
+// The paper's runs of docs/model.md 12.1 as built-in cases, until scenario files replace them.
 
 #include <optional>
 #include <string>
@@ -9,7 +9,7 @@
 
 namespace roadrig::scenario {
 
-/// One run: speed, duration and analytic inputs (MODEL.md 12.1).
+/// One run: speed, duration and analytic inputs (docs/model.md 12.1).
 struct CaseDefinition {
   std::string name;
   double speed_mps = 0.0;
@@ -18,7 +18,7 @@ struct CaseDefinition {
   Road road;
 };
 
-/// The cases of MODEL.md 12.1 by id: step, lc, dlc, pit, none. `wheelbase_m` (lf + lr of the
+/// The cases of docs/model.md 12.1 by id: step, lc, dlc, pit, none. `wheelbase_m` (lf + lr of the
 /// vehicle) places the rear wheels of the pit. nullopt for an unknown name.
 std::optional<CaseDefinition> PaperCase(const std::string& name, double wheelbase_m);
 

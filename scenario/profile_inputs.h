@@ -1,5 +1,5 @@
 #pragma once
-// Analytic plant inputs from the road and driver profile libraries (MODEL.md 8): the adapter
+// Analytic plant inputs from the road and driver profile libraries (docs/model.md 8): the adapter
 // that lets an integrator evaluate the profiles at its own stage times (agreement class A).
 
 #include <memory>
@@ -18,7 +18,7 @@ struct NoSteer {};
 using Steering = std::variant<NoSteer, driver::StepSteer, driver::SineSteer,
                               driver::DoubleSineSteer, driver::TraceSteer>;
 
-/// Smooth road: u = ud = 0 (MODEL.md 8.1).
+/// Smooth road: u = ud = 0 (docs/model.md 8.1).
 struct SmoothRoad {};
 /// Roads; the random and measured ones hold precomputed tables and are shared, not copied.
 using Road = std::variant<SmoothRoad, road::PitRoad, std::shared_ptr<const road::RandomRoad>,

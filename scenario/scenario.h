@@ -21,7 +21,7 @@
 
 namespace roadrig::scenario {
 
-/// How the plant sees its inputs (MODEL.md 10).
+/// How the plant sees its inputs (docs/model.md 10).
 enum class InputMode {
   kSampled,   ///< the exchange contract: samples per exchange step (class C); the default
   kAnalytic,  ///< profiles evaluated at the integrator's stage times (class A with RK4)

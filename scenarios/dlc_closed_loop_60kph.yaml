@@ -1,5 +1,5 @@
-# The ISO 3888-1 double lane change (MODEL.md 8.4) driven by the closed-loop path follower at
-# 60 km/h, the driver seeing the state one exchange step late (MODEL.md 10).
+# The ISO 3888-1 double lane change (docs/model.md 8.4) driven by the closed-loop path follower at
+# 60 km/h, the driver seeing the state one exchange step late (docs/model.md 10).
 name: dlc_closed_loop_60kph
 description: ISO 3888-1 double lane change, closed-loop path follower, 60 km/h
 vehicle: vehicles/paper_table1.yaml
@@ -14,7 +14,7 @@ seed: 1
 steering:
   type: path_follower
   path: iso3888
-  vehicle_width_m: 1.70     # b of MODEL.md 8.4 (assumption)
+  vehicle_width_m: 1.70     # b of docs/model.md 8.4 (assumption)
   preview_s: 0.15          # curvature feed-forward taken V*0.15 s ahead
   bandwidth_rad_per_s: 2.2 # lateral-error loop: natural frequency
   damping: 2.5             # and damping ratio (overdamped: no weave)

@@ -1,6 +1,6 @@
 #pragma once
 // The closed-loop driver in process: road samples from the profiles, the steering angle from the
-// path follower acting on the plant state one exchange step late (MODEL.md 10).
+// path follower acting on the plant state one exchange step late (docs/model.md 10).
 
 #include "driver/core/path_follower.h"
 #include "plant/core/model.h"

@@ -42,10 +42,10 @@ class ObservedSource final : public plant::ExchangeSource {
   const InputObserver& observer_;
 };
 
-/// The values of one trace row (MODEL.md Appendix B) from an observed sample.
+/// The values of one trace row (docs/model.md Appendix B) from an observed sample.
 monitor::TraceValues TraceRowValues(const plant::StepSample& sample);
 
-/// The section-9 metrics as (name with unit, value) pairs, in MODEL.md's order.
+/// The section-9 metrics as (name with unit, value) pairs, in docs/model.md's order.
 std::vector<std::pair<std::string, double>> MetricRows(const plant::Metrics& metrics);
 
 /// summary.json of a run: the metrics with units in their names, the scenario as resolved, its

@@ -1,6 +1,6 @@
 #pragma once
-// Parameter sweeps (MODEL.md 12.2): a sweep file names scenarios and factors; every case is one
-// scenario with a set of overrides. Cases run on threads and are written in case order, so the
+// Parameter sweeps (docs/model.md 12.2): a sweep file names scenarios and factors; every case is
+// one scenario with a set of overrides. Cases run on threads and are written in case order, so the
 // results are the same bytes for any number of jobs; shards split the cases across machines.
 
 #include <map>

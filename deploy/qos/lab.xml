@@ -38,7 +38,7 @@
       <qos>
         <!-- Data sharing off: Fast DDS enables it by default for unkeyed types on one host, and
              its listener thread was seen spinning at 100 % CPU after its peer left. Shared
-             memory transport stays on (faster here for small samples, DDS_NOTES.md). -->
+             memory transport stays on (faster here for small samples, docs/fast-dds.md). -->
         <data_sharing><kind>OFF</kind></data_sharing>
         <reliability>
           <kind>RELIABLE</kind>
@@ -71,7 +71,7 @@
       <qos>
         <!-- Data sharing off: Fast DDS enables it by default for unkeyed types on one host, and
              its listener thread was seen spinning at 100 % CPU after its peer left. Shared
-             memory transport stays on (faster here for small samples, DDS_NOTES.md). -->
+             memory transport stays on (faster here for small samples, docs/fast-dds.md). -->
         <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <!-- must be MANUAL_BY_TOPIC here too, see the writer -->
@@ -99,7 +99,7 @@
         <ownership><kind>EXCLUSIVE</kind></ownership>
         <!-- Data sharing off: Fast DDS enables it by default for unkeyed types on one host, and
              its listener thread was seen spinning at 100 % CPU after its peer left. Shared
-             memory transport stays on (faster here for small samples, DDS_NOTES.md). -->
+             memory transport stays on (faster here for small samples, docs/fast-dds.md). -->
         <data_sharing><kind>OFF</kind></data_sharing>
         <reliability>
           <kind>RELIABLE</kind>
@@ -135,7 +135,7 @@
         <ownership><kind>EXCLUSIVE</kind></ownership>
         <!-- Data sharing off: Fast DDS enables it by default for unkeyed types on one host, and
              its listener thread was seen spinning at 100 % CPU after its peer left. Shared
-             memory transport stays on (faster here for small samples, DDS_NOTES.md). -->
+             memory transport stays on (faster here for small samples, docs/fast-dds.md). -->
         <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <!-- must be MANUAL_BY_TOPIC here too, see the writer -->
@@ -194,7 +194,7 @@
       <qos>
         <!-- Data sharing off: Fast DDS enables it by default for unkeyed types on one host, and
              its listener thread was seen spinning at 100 % CPU after its peer left. Shared
-             memory transport stays on (faster here for small samples, DDS_NOTES.md). -->
+             memory transport stays on (faster here for small samples, docs/fast-dds.md). -->
         <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
@@ -213,7 +213,7 @@
       <qos>
         <!-- Data sharing off: Fast DDS enables it by default for unkeyed types on one host, and
              its listener thread was seen spinning at 100 % CPU after its peer left. Shared
-             memory transport stays on (faster here for small samples, DDS_NOTES.md). -->
+             memory transport stays on (faster here for small samples, docs/fast-dds.md). -->
         <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>

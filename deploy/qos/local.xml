@@ -68,7 +68,7 @@
       <qos>
         <!-- Data sharing off: Fast DDS enables it by default for unkeyed types on one host, and
              its listener thread was seen spinning at 100 % CPU after its peer left. Shared
-             memory transport stays on (faster here for small samples, DDS_NOTES.md). -->
+             memory transport stays on (faster here for small samples, docs/fast-dds.md). -->
         <data_sharing><kind>OFF</kind></data_sharing>
         <reliability>
           <kind>RELIABLE</kind>
@@ -101,7 +101,7 @@
       <qos>
         <!-- Data sharing off: Fast DDS enables it by default for unkeyed types on one host, and
              its listener thread was seen spinning at 100 % CPU after its peer left. Shared
-             memory transport stays on (faster here for small samples, DDS_NOTES.md). -->
+             memory transport stays on (faster here for small samples, docs/fast-dds.md). -->
         <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <!-- must be MANUAL_BY_TOPIC here too, see the writer -->
@@ -129,7 +129,7 @@
         <ownership><kind>EXCLUSIVE</kind></ownership>
         <!-- Data sharing off: Fast DDS enables it by default for unkeyed types on one host, and
              its listener thread was seen spinning at 100 % CPU after its peer left. Shared
-             memory transport stays on (faster here for small samples, DDS_NOTES.md). -->
+             memory transport stays on (faster here for small samples, docs/fast-dds.md). -->
         <data_sharing><kind>OFF</kind></data_sharing>
         <reliability>
           <kind>RELIABLE</kind>
@@ -165,7 +165,7 @@
         <ownership><kind>EXCLUSIVE</kind></ownership>
         <!-- Data sharing off: Fast DDS enables it by default for unkeyed types on one host, and
              its listener thread was seen spinning at 100 % CPU after its peer left. Shared
-             memory transport stays on (faster here for small samples, DDS_NOTES.md). -->
+             memory transport stays on (faster here for small samples, docs/fast-dds.md). -->
         <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <!-- must be MANUAL_BY_TOPIC here too, see the writer -->
@@ -224,7 +224,7 @@
       <qos>
         <!-- Data sharing off: Fast DDS enables it by default for unkeyed types on one host, and
              its listener thread was seen spinning at 100 % CPU after its peer left. Shared
-             memory transport stays on (faster here for small samples, DDS_NOTES.md). -->
+             memory transport stays on (faster here for small samples, docs/fast-dds.md). -->
         <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
@@ -243,7 +243,7 @@
       <qos>
         <!-- Data sharing off: Fast DDS enables it by default for unkeyed types on one host, and
              its listener thread was seen spinning at 100 % CPU after its peer left. Shared
-             memory transport stays on (faster here for small samples, DDS_NOTES.md). -->
+             memory transport stays on (faster here for small samples, docs/fast-dds.md). -->
         <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>

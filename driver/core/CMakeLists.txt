@@ -1,4 +1,4 @@
-# driver/core: steering profiles (MODEL.md 8.4) and a human driver's input (calibration,
+# driver/core: steering profiles (docs/model.md 8.4) and a human driver's input (calibration,
 # decoding of event records and keyboard bytes, replay by simulation time). Pure: the standard
 # library only; the Linux evdev, uinput and termios calls are driver/node's (human_devices).
 add_library(roadrig_driver_core STATIC steering.cc path_follower.cc table.cc human_input.cc)

@@ -14,7 +14,7 @@ std::string CheckPath(const Path& path) { return CheckTable(path.x_m, path.y_m, 
 double PathY(const Path& path, double x) { return Interpolate(path.x_m, path.y_m, x); }
 
 Track Iso3888Track(double b) {
-  // MODEL.md 8.4 (ISO 3888-1): section lengths and lane widths.
+  // docs/model.md 8.4 (ISO 3888-1): section lengths and lane widths.
   const double offset = 3.5;
   const double s1 = 15, s2 = 30, s3 = 25, s4 = 25, s5 = 15, s6 = 15;
   Track track;

@@ -1,6 +1,6 @@
 #pragma once
 // Closed-loop driver: a pure-pursuit path follower with understeer feed-forward, and the ISO
-// 3888-1 double-lane-change track of MODEL.md 8.4 as its built-in path. Pure functions.
+// 3888-1 double-lane-change track of docs/model.md 8.4 as its built-in path. Pure functions.
 
 #include <string>
 #include <vector>
@@ -33,7 +33,7 @@ struct Track {
   double length_m = 0.0;
 };
 
-/// The ISO 3888-1 double lane change of MODEL.md 8.4 for a vehicle of width b: sections of
+/// The ISO 3888-1 double lane change of docs/model.md 8.4 for a vehicle of width b: sections of
 /// 15 / 30 / 25 / 25 / 15 / 15 m, lane widths 1.1 b + 0.25 (section 1), 1.2 b + 0.25 (section 3),
 /// 1.3 b + 0.25 (sections 5 and 6), the lane of section 3 offset by 3.5 m to the left
 /// (centre to centre). The target path runs through the lane centres and is joined by
@@ -68,7 +68,7 @@ struct PathFollowerParams {
   double bandwidth_rad_per_s = 0.0;   ///< natural frequency of the lateral-error loop
   double damping = 0.0;               ///< damping ratio of the lateral-error loop
   double wheelbase_m = 0.0;           ///< L of the bicycle model
-  double understeer_rad_per_g = 0.0;  ///< K_us of the bicycle model (MODEL.md 3.2)
+  double understeer_rad_per_g = 0.0;  ///< K_us of the bicycle model (docs/model.md 3.2)
   double g_m_per_s2 = 9.81;
   double max_delta_rad = 0.0;  ///< road-wheel angle limit (> 0)
 };

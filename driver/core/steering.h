@@ -1,5 +1,5 @@
 #pragma once
-// Open-loop steering profiles of MODEL.md 8.4: road-wheel angle delta(t) [rad], left positive.
+// Open-loop steering profiles of docs/model.md 8.4: road-wheel angle delta(t) [rad], left positive.
 // Pure functions of time.
 
 #include <string>

@@ -1,7 +1,7 @@
 #pragma once
 // The driver process (`roadrig driver`): open loop, a steering profile published for every
 // exchange step; closed loop, delta_k+1 = g(x_k) from the state topic, and delta_0 = delta_1 =
-// g(x_0) at the start (MODEL.md 10); or a person at a wheel or keyboard (HumanInput).
+// g(x_0) at the start (docs/model.md 10); or a person at a wheel or keyboard (HumanInput).
 //
 // The driver topic has exclusive ownership: of several driver processes, the strongest alive
 // one steers. A driver that may be taken over from answers the plant's states (command k + 1 on
@@ -19,7 +19,7 @@ namespace roadrig::driver_node {
 
 /// An open-loop profile: the road-wheel angle at t.
 using OpenLoop = std::function<double(double t_s)>;
-/// A closed-loop law: the road-wheel angle for a plant state (19 entries, MODEL.md 4 order).
+/// A closed-loop law: the road-wheel angle for a plant state (19 entries, docs/model.md 4 order).
 using ClosedLoop = std::function<double(const std::array<double, 19>& state)>;
 
 /// A person steering: polled once per exchange step, never blocking.

@@ -1,4 +1,4 @@
-# monitor/core: the text of the recordings (trace.csv of MODEL.md Appendix B, inputs.csv: rows
+# monitor/core: the text of the recordings (trace.csv of docs/model.md Appendix B, inputs.csv: rows
 # formatted in %.17g, lines parsed), the completeness of step-numbered topics and the live view's
 # line. Pure: the standard library; the files are monitor/recording's.
 add_library(roadrig_monitor_core STATIC csv_format.cc trace_format.cc inputs_format.cc

@@ -1,5 +1,5 @@
 #pragma once
-// The text of the trace file of MODEL.md Appendix B: one header line, one row per output
+// The text of the trace file of docs/model.md Appendix B: one header line, one row per output
 // interval, numbers with 17 significant digits so that a trace round-trips exactly. Pure; the
 // one writer of trace.csv, for the in-process run and the monitor alike, is
 // monitor/recording/trace_file.h.

@@ -7,7 +7,7 @@
 
 namespace roadrig::monitor_node {
 
-/// The trace row (MODEL.md Appendix B) of a state sample; `t_s` is the simulation time of its
+/// The trace row (docs/model.md Appendix B) of a state sample; `t_s` is the simulation time of its
 /// step as the plant computes it. Bit for bit the row `roadrig run` writes for the same sample.
 monitor::TraceValues ToTraceValues(const msg::VehicleState& state, double t_s);
 

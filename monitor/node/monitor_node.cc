@@ -16,9 +16,9 @@
 #include "monitor/node/records.h"
 #include "monitor/recording/inputs_file.h"
 #include "monitor/recording/trace_file.h"
+#include "runtime/barrier.h"
 #include "runtime/header.h"
 #include "runtime/histogram.h"
-#include "runtime/barrier.h"
 #include "runtime/lifecycle.h"
 #include "runtime/log.h"
 #include "runtime/status.h"
@@ -315,9 +315,14 @@ class MonitorRole final : public runtime::Role {
     if (!files_.trace_name().empty() && files_.trace_name() != "trace.csv") {
       joined_at = std::stoull(files_.trace_name().substr(std::string("trace.from").size()));
     }
-    RecordingInfo recording{
-        complete, input_topics_complete, joined_at, files_.trace_name(), files_.inputs_name(), {},
-        DriverOwnersOf(report), report.driver_owner_changes()};
+    RecordingInfo recording{complete,
+                            input_topics_complete,
+                            joined_at,
+                            files_.trace_name(),
+                            files_.inputs_name(),
+                            {},
+                            DriverOwnersOf(report),
+                            report.driver_owner_changes()};
     for (const Topic* t : {&state_, &road_, &driver_}) {
       recording.topics.push_back({t->name, &t->stream, &t->latency, t->beyond});
     }

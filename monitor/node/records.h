@@ -1,5 +1,5 @@
 #pragma once
-// The monitor's JSON records (README "The monitor"): the process statuses (status.json), the
+// The monitor's JSON records (docs/monitor.md): the process statuses (status.json), the
 // failure of a run (failure.json), the recording section and the plant's account (the
 // "recording" and "plant" of summary.json). Pure functions of what the monitor heard; objects
 // keep their keys in the order written. Wall-clock figures (latencies, compute times,

@@ -1,4 +1,4 @@
-# monitor/recording: the recordings on disk (trace.csv of MODEL.md Appendix B, inputs.csv): the
+# monitor/recording: the recordings on disk (trace.csv of docs/model.md Appendix B, inputs.csv): the
 # files opened, written, flushed and read around the text of monitor/core. Used by sim/ (roadrig
 # run, roadrig replay) and by the monitor process.
 add_library(roadrig_recording STATIC csv_file.cc inputs_file.cc)

@@ -1,5 +1,5 @@
 #pragma once
-// trace.csv on disk (MODEL.md Appendix B): the one writer of the trace, for the in-process run
+// trace.csv on disk (docs/model.md Appendix B): the one writer of the trace, for the in-process run
 // and the monitor alike. The text of a row is monitor/core/trace_format.h's.
 
 #include <string>

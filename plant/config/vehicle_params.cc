@@ -25,7 +25,7 @@ struct Field {
 };
 
 constexpr double kDegToRad = std::numbers::pi / 180.0;
-// MODEL.md 3.1: 1 lbf = 4.4482216152605 N exactly as written there.
+// docs/model.md 3.1: 1 lbf = 4.4482216152605 N exactly as written there.
 constexpr double kLbfToN = 4.4482216152605;
 
 #define ROADRIG_FIELD(key, member, to_si, rule)                            \
@@ -182,7 +182,7 @@ void ValidateVehicleParams(const VehicleParams& p, const std::string& source) {
   // Value rules of each key (again, for parameter sets built in code).
   VehicleParams copy = p;
   for (const Field& f : kFields) CheckRule(f.rule, f.ref(copy), source, f.key);
-  // Geometry the model needs (MODEL.md 5.2, 5.3, 5.4).
+  // Geometry the model needs (docs/model.md 5.2, 5.3, 5.4).
   if (p.ts_m > p.tw_m) {
     throw ConfigError(source, "ts_m", "the spring must sit on the lower arm: ts_m <= tw_m");
   }

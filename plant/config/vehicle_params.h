@@ -1,5 +1,5 @@
 #pragma once
-// Loading and validation of vehicle parameter files (MODEL.md 3.1, Table P), kept outside
+// Loading and validation of vehicle parameter files (docs/model.md 3.1, Table P), kept outside
 // plant/core so that the core depends on Eigen only.
 
 #include <yaml-cpp/yaml.h>
@@ -21,7 +21,7 @@ VehicleParams LoadVehicleParams(const std::string& path);
 /// Same, from an already parsed node; `source` names it in errors.
 VehicleParams ParseVehicleParams(const YAML::Node& node, const std::string& source);
 
-/// Physical validation (MODEL.md 3.1): positive masses and inertias, a positive definite mass
+/// Physical validation (docs/model.md 3.1): positive masses and inertias, a positive definite mass
 /// matrix, non-negative stiffness and damping, positive lengths and tracks, mu > 0, and the
 /// geometric conditions the model needs. Throws config::ConfigError naming `source` and the key.
 void ValidateVehicleParams(const VehicleParams& params, const std::string& source);

@@ -1,5 +1,5 @@
 #pragma once
-// Scalar metrics of MODEL.md 9, accumulated over every observed integration step.
+// Scalar metrics of docs/model.md 9, accumulated over every observed integration step.
 
 #include <cstdint>
 

@@ -9,9 +9,9 @@
 
 namespace roadrig::plant {
 
-// Lateral sign sigma_i of MODEL.md 2.2 is written out in the expressions below: wheels 1 and 3
+// Lateral sign sigma_i of docs/model.md 2.2 is written out in the expressions below: wheels 1 and 3
 // (index 0 and 2) are on the right (-1), wheels 2 and 4 on the left (+1). Sums are grouped as
-// (right + left) pairs so that a mirrored manoeuvre gives mirrored bits (MODEL.md 11.6).
+// (right + left) pairs so that a mirrored manoeuvre gives mirrored bits (docs/model.md 11.6).
 
 struct ModelAccess {
   static const double (&BlockInverse(const Model& m))[4][4] { return m.block_inverse_; }
@@ -20,7 +20,7 @@ struct ModelAccess {
 
 namespace {
 
-/// Tyre contribution to the generalized forces (MODEL.md 6.3 iv), from loads, lateral forces
+/// Tyre contribution to the generalized forces (docs/model.md 6.3 iv), from loads, lateral forces
 /// and moments. Shared by the RHS and by the static reference Q_tyre^0.
 void AddTyreForces(const VehicleParams& p, const DerivedQuantities& d, const WheelArray& fz,
                    const WheelArray& fy, const WheelArray& mz, double cos_delta, double sin_delta,
@@ -47,11 +47,11 @@ void AddTyreForces(const VehicleParams& p, const DerivedQuantities& d, const Whe
   f[8] += p.hr_m * (fyh3 + fyh4) + half_tr * (fz[3] - fz[2]);
 }
 
-/// Tangent of the slip angle alpha = delta_i - atan2(vy, vx) (MODEL.md 7.2), computed
+/// Tangent of the slip angle alpha = delta_i - atan2(vy, vx) (docs/model.md 7.2), computed
 /// algebraically: tan(delta - atan(q)) = (tan(delta) - q)/(1 + tan(delta) q) with q = vy/vx,
 /// written with one division as (tan(delta) vx - vy)/(vx + tan(delta) vy). The identity holds for
 /// any vx (tan has period pi, and scaling both terms by vx changes nothing), and it avoids
-/// tan(atan2()) in the RHS (PERFORMANCE_NOTES.md). Only vx = vy = 0 (a wheel at rest) is left to
+/// tan(atan2()) in the RHS (docs/performance.md). Only vx = vy = 0 (a wheel at rest) is left to
 /// the library, where atan2(0, 0) = 0.
 inline double TanSlip(double tan_delta, double vy, double vx, double delta) {
   const double den = vx + tan_delta * vy;
@@ -284,7 +284,7 @@ std::optional<Model> Model::Create(const VehicleParams& p, double speed_mps, Mod
   m.params_ = p;
   m.speed_mps_ = speed_mps;
 
-  // MODEL.md 3.2.
+  // docs/model.md 3.2.
   DerivedQuantities& d = m.derived_;
   d.wheelbase_m = p.lf_m + p.lr_m;
   d.h_rc_m = (p.hf_m * p.lr_m + p.hr_m * p.lf_m) / d.wheelbase_m;
@@ -322,7 +322,7 @@ std::optional<Model> Model::Create(const VehicleParams& p, double speed_mps, Mod
   c.inv_m3 = 1.0 / p.m3_kg;
   c.inv_iax = 1.0 / p.iax_kg_m2;
 
-  // MODEL.md 6.2: the constant symmetric mass matrix, in the order of w.
+  // docs/model.md 6.2: the constant symmetric mass matrix, in the order of w.
   MassMatrix& mm = m.mass_;
   const double ms_hs = p.ms_kg * d.h_s_m;
   mm(0, 0) = d.mt_kg;
@@ -351,7 +351,7 @@ std::optional<Model> Model::Create(const VehicleParams& p, double speed_mps, Mod
     for (int col = 0; col < 4; ++col) m.block_inverse_[row][col] = inv(block[row], block[col]);
   }
 
-  // MODEL.md 6.3 (v): Q_tyre at x = 0, delta = 0, u = ud = 0 (zero slip, static camber).
+  // docs/model.md 6.3 (v): Q_tyre at x = 0, delta = 0, u = ud = 0 (zero slip, static camber).
   WheelArray fz, fy, mz;
   const double cam = p.camber0_rad;
   const WheelArray eps = {-cam, cam, -cam, cam};

@@ -1,8 +1,8 @@
 #pragma once
-// The 9-DOF ride-and-handling plant of MODEL.md 4 to 7: a constant model built once per parameter
-// set and speed, and pure functions that evaluate its right-hand side. In the style of MuJoCo's
-// mjModel/mjData and Drake's DoCalcTimeDerivatives: the model holds only constants; time, state
-// and inputs are passed in; nothing is allocated, logged or thrown after Model::Create.
+// The 9-DOF ride-and-handling plant of docs/model.md 4 to 7: a constant model built once per
+// parameter set and speed, and pure functions that evaluate its right-hand side. In the style of
+// MuJoCo's mjModel/mjData and Drake's DoCalcTimeDerivatives: the model holds only constants; time,
+// state and inputs are passed in; nothing is allocated, logged or thrown after Model::Create.
 
 #include <Eigen/Core>
 #include <optional>
@@ -13,26 +13,27 @@
 
 namespace roadrig::plant {
 
-/// Quantities derived from Table P (MODEL.md 3.2). Computed by Model::Create, never typed in.
+/// Quantities derived from Table P (docs/model.md 3.2). Computed by Model::Create, never typed in.
 struct DerivedQuantities {
-  double wheelbase_m = 0.0;           ///< L = lf + lr
-  double h_rc_m = 0.0;                ///< roll-axis height at the CG station
-  double h_s_m = 0.0;                 ///< sprung-CG height above the roll axis
-  double motion_ratio = 0.0;          ///< MR = ts/tw
-  double k_wf_n_per_m = 0.0;          ///< wheel-referred front spring rate kf MR^2
-  double c_wf_n_s_per_m = 0.0;        ///< wheel-referred front damper rate cf MR^2
-  double rho_b = 0.0;                 ///< ARB drop-link motion ratio
-  double k_b_n_per_m = 0.0;           ///< ARB wheel-pair warp rate ktf (rho_b/lpp)^2
-  double kappa_f = 0.0;               ///< front jacking coefficient 2 hf/tf
-  double mt_kg = 0.0;                 ///< total mass
-  double e_u_kg_m = 0.0;              ///< first moment of the unsprung masses about O
-  double izp_kg_m2 = 0.0;             ///< yaw inertia of the unsprung masses about O (D11)
-  double ixs_kg_m2 = 0.0;             ///< sprung roll inertia about the roll axis
-  double fz0_front_n = 0.0;           ///< static load on each front tyre
-  double fz0_rear_n = 0.0;            ///< static load on each rear tyre
-  double cr_eff_n_s_per_m = 0.0;      ///< effective vertical rear damping cr cos(omega)^2 (D9)
-  double mu = 0.0;                    ///< tyre friction sn*mu0
-  double understeer_rad_per_g = 0.0;  ///< K_us = Wf/Cf - Wr/Cr at the static loads (MODEL.md 3.2)
+  double wheelbase_m = 0.0;       ///< L = lf + lr
+  double h_rc_m = 0.0;            ///< roll-axis height at the CG station
+  double h_s_m = 0.0;             ///< sprung-CG height above the roll axis
+  double motion_ratio = 0.0;      ///< MR = ts/tw
+  double k_wf_n_per_m = 0.0;      ///< wheel-referred front spring rate kf MR^2
+  double c_wf_n_s_per_m = 0.0;    ///< wheel-referred front damper rate cf MR^2
+  double rho_b = 0.0;             ///< ARB drop-link motion ratio
+  double k_b_n_per_m = 0.0;       ///< ARB wheel-pair warp rate ktf (rho_b/lpp)^2
+  double kappa_f = 0.0;           ///< front jacking coefficient 2 hf/tf
+  double mt_kg = 0.0;             ///< total mass
+  double e_u_kg_m = 0.0;          ///< first moment of the unsprung masses about O
+  double izp_kg_m2 = 0.0;         ///< yaw inertia of the unsprung masses about O (D11)
+  double ixs_kg_m2 = 0.0;         ///< sprung roll inertia about the roll axis
+  double fz0_front_n = 0.0;       ///< static load on each front tyre
+  double fz0_rear_n = 0.0;        ///< static load on each rear tyre
+  double cr_eff_n_s_per_m = 0.0;  ///< effective vertical rear damping cr cos(omega)^2 (D9)
+  double mu = 0.0;                ///< tyre friction sn*mu0
+  double understeer_rad_per_g =
+      0.0;  ///< K_us = Wf/Cf - Wr/Cr at the static loads (docs/model.md 3.2)
 };
 
 /// Why a parameter set cannot make a model. `key` names the parameter (the VehicleParams member,
@@ -45,7 +46,7 @@ struct ModelError {
 using MassMatrix = Eigen::Matrix<double, kNumCoordinates, kNumCoordinates>;
 
 /// Constant data of one plant: parameters, forward speed, derived quantities, the mass matrix
-/// (factored once) and the static tyre reference Q_tyre^0 (MODEL.md 6.3 v).
+/// (factored once) and the static tyre reference Q_tyre^0 (docs/model.md 6.3 v).
 class Model {
  public:
   /// Builds the model for `params` at constant forward speed `speed_mps` (>= 0). Returns nullopt
@@ -57,9 +58,9 @@ class Model {
   const VehicleParams& params() const { return params_; }
   const DerivedQuantities& derived() const { return derived_; }
   double speed_mps() const { return speed_mps_; }
-  /// The constant symmetric mass matrix of MODEL.md 6.2, rows and columns in the order of w.
+  /// The constant symmetric mass matrix of docs/model.md 6.2, rows and columns in the order of w.
   const MassMatrix& mass_matrix() const { return mass_; }
-  /// Q_tyre evaluated at x = 0, delta = 0, u = ud = 0 (MODEL.md 6.3 v).
+  /// Q_tyre evaluated at x = 0, delta = 0, u = ud = 0 (docs/model.md 6.3 v).
   const GeneralizedVector& q_tyre0() const { return q_tyre0_; }
 
   /// Static load Fz0_i of wheel i (0..3).
@@ -76,7 +77,7 @@ class Model {
   double speed_mps_ = 0.0;
   MassMatrix mass_ = MassMatrix::Zero();
   GeneralizedVector q_tyre0_ = GeneralizedVector::Zero();
-  // Products of constants that every evaluation needs, formed once (MODEL.md 5.3, 6.3).
+  // Products of constants that every evaluation needs, formed once (docs/model.md 5.3, 6.3).
   struct Coefficients {
     double mt_v = 0.0;          // Mt V
     double roll_gravity = 0.0;  // ms g h_s
@@ -88,20 +89,20 @@ class Model {
   };
   Coefficients coef_;
   // Inverse of the coupled block of M (v, phi, theta, r), row-major, and reciprocals of the
-  // decoupled diagonal entries (z, z1, z2, z3, gam). Together they are M^-1 (MODEL.md 6.4).
+  // decoupled diagonal entries (z, z1, z2, z3, gam). Together they are M^-1 (docs/model.md 6.4).
   double block_inverse_[4][4] = {};
 };
 
-/// Generalized forces f(x, t) of MODEL.md 6.3: Q_susp + Q_grav + Q_gyro + Q_tyre - Q_tyre^0, in
-/// the order of w. Real-time safe.
+/// Generalized forces f(x, t) of docs/model.md 6.3: Q_susp + Q_grav + Q_gyro + Q_tyre - Q_tyre^0,
+/// in the order of w. Real-time safe.
 void CalcGeneralizedForces(const Model& model, const StateVector& x, const Inputs& inputs,
                            GeneralizedVector* f);
 
-/// Time derivative of the 19-entry state (MODEL.md 4 and 6.4). Real-time safe.
+/// Time derivative of the 19-entry state (docs/model.md 4 and 6.4). Real-time safe.
 void CalcTimeDerivatives(const Model& model, const StateVector& x, const Inputs& inputs,
                          StateVector* xdot);
 
-/// The signals of MODEL.md 9 at (x, inputs), from one RHS evaluation. Real-time safe.
+/// The signals of docs/model.md 9 at (x, inputs), from one RHS evaluation. Real-time safe.
 void CalcOutputs(const Model& model, const StateVector& x, const Inputs& inputs, Outputs* out);
 
 /// Both of the above from one RHS evaluation (what an integrator uses at an observed step).

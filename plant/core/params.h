@@ -1,11 +1,11 @@
 #pragma once
-// Vehicle parameters of MODEL.md 3.1 (Table P), in SI units. Plain data: no defaults live in code,
-// every value comes from a parameter file (scenarios/vehicles/paper_table1.yaml) through
+// Vehicle parameters of docs/model.md 3.1 (Table P), in SI units. Plain data: no defaults live in
+// code, every value comes from a parameter file (scenarios/vehicles/paper_table1.yaml) through
 // plant/config, so that no physics constant is typed into a .cc file.
 
 namespace roadrig::plant {
 
-/// Calspan tyre coefficients and friction (MODEL.md 7, D13 to D17). SI units.
+/// Calspan tyre coefficients and friction (docs/model.md 7, D13 to D17). SI units.
 struct TyreParams {
   double a0_n_per_rad = 0.0;  ///< Calspan A0 [N/rad]
   double a1_per_rad = 0.0;    ///< Calspan A1 [1/rad]
@@ -16,7 +16,8 @@ struct TyreParams {
   double tp0_m = 0.0;         ///< pneumatic trail at zero slip [m]
 };
 
-/// Table P of MODEL.md 3.1. Symbols as in MODEL.md; units in the member names; angles in rad.
+/// Table P of docs/model.md 3.1. Symbols as in docs/model.md; units in the member names; angles in
+/// rad.
 struct VehicleParams {
   // Masses and inertias.
   double ms_kg = 0.0;      ///< sprung mass

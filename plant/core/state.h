@@ -1,5 +1,5 @@
 #pragma once
-// State, inputs and outputs of the 9-DOF plant (MODEL.md 4 and 9).
+// State, inputs and outputs of the 9-DOF plant (docs/model.md 4 and 9).
 
 #include <Eigen/Core>
 #include <array>
@@ -7,9 +7,9 @@
 
 namespace roadrig::plant {
 
-/// Indices of the state vector, in the normative order of MODEL.md 4, with the auxiliary
-/// longitudinal position X as the 19th entry (MODEL.md 4 and 10: integrated beside the 18 states,
-/// never fed back). Positions in m, angles in rad, rates in m/s and rad/s.
+/// Indices of the state vector, in the normative order of docs/model.md 4, with the auxiliary
+/// longitudinal position X as the 19th entry (docs/model.md 4 and 10: integrated beside the 18
+/// states, never fed back). Positions in m, angles in rad, rates in m/s and rad/s.
 enum StateIndex : int {
   kY = 0,  ///< global lateral position of O (the vehicle deviation)
   kZ,      ///< sprung-CG heave from static equilibrium, up positive
@@ -33,7 +33,7 @@ enum StateIndex : int {
   kNumStates
 };
 
-/// Number of dynamic states of MODEL.md 4 (without the auxiliary X).
+/// Number of dynamic states of docs/model.md 4 (without the auxiliary X).
 inline constexpr int kNumDynamicStates = 18;
 /// Number of generalized coordinates (and of generalized speeds).
 inline constexpr int kNumCoordinates = 9;
@@ -43,7 +43,7 @@ inline constexpr int kSpeedOffset = kV;
 using StateVector = Eigen::Matrix<double, kNumStates, 1>;
 using GeneralizedVector = Eigen::Matrix<double, kNumCoordinates, 1>;
 
-/// The plant state x of MODEL.md 4 plus X, with named accessors. Plain value type.
+/// The plant state x of docs/model.md 4 plus X, with named accessors. Plain value type.
 struct State {
   StateVector x = StateVector::Zero();
 
@@ -68,20 +68,20 @@ struct State {
   double X() const { return x[kX]; }
 };
 
-/// Number of tyres; index i = 0..3 is wheel i+1 of MODEL.md 2.2 (FR, FL, RR, RL).
+/// Number of tyres; index i = 0..3 is wheel i+1 of docs/model.md 2.2 (FR, FL, RR, RL).
 inline constexpr int kNumWheels = 4;
 using WheelArray = std::array<double, kNumWheels>;
 
-/// Inputs of the plant at one instant (MODEL.md 8): road-wheel steer angle and the road elevation
-/// and its time derivative under each wheel.
+/// Inputs of the plant at one instant (docs/model.md 8): road-wheel steer angle and the road
+/// elevation and its time derivative under each wheel.
 struct Inputs {
   double delta_rad = 0.0;   ///< road-wheel angle, both front wheels, left positive
   WheelArray u_m{};         ///< road elevation under wheel i, up positive
   WheelArray ud_m_per_s{};  ///< d(u_i)/dt, analytic (never a finite difference)
 };
 
-/// The signals of MODEL.md 9 at one instant, computed from the state and from the accelerations
-/// of the same right-hand-side evaluation.
+/// The signals of docs/model.md 9 at one instant, computed from the state and from the
+/// accelerations of the same right-hand-side evaluation.
 struct Outputs {
   double vd = 0.0;           ///< d(v)/dt [m/s^2]
   double ay = 0.0;           ///< a_y = vd + V r, lateral acceleration of O in H [m/s^2]
@@ -97,7 +97,7 @@ struct Outputs {
   WheelArray xi_m{};         ///< tyre deflections, compression positive
   WheelArray fz_n{};         ///< normal loads
   WheelArray fy_n{};         ///< wheel-frame lateral forces, camber thrust included
-  WheelArray alpha_rad{};    ///< slip angles (sign of MODEL.md 2.1)
+  WheelArray alpha_rad{};    ///< slip angles (sign of docs/model.md 2.1)
   WheelArray abar{};         ///< normalized slips
   WheelArray mz_n_m{};       ///< aligning moments
   WheelArray eps_rad{};      ///< wheel inclinations

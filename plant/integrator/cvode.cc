@@ -168,7 +168,7 @@ struct CvodeIntegrator::Impl {
         if (flag == CV_TSTOP_RETURN || tret >= stop) {
           t_reached = stop;
           if (stop_is_breakpoint) {
-            // Restart at the breakpoint: the inputs are not smooth there (MODEL.md 10).
+            // Restart at the breakpoint: the inputs are not smooth there (docs/model.md 10).
             if (!Check(CVodeReInit(mem, stop, y), "CVodeReInit")) return false;
           }
           if (stop < t_target && !ArmStop(t_target)) return false;

@@ -1,5 +1,6 @@
 #pragma once
-// SUNDIALS CVODE behind the Integrator interface (MODEL.md 10, agreement class B), in RAII form.
+// SUNDIALS CVODE behind the Integrator interface (docs/model.md 10, agreement class B), in RAII
+// form.
 
 #include <memory>
 #include <string>
@@ -8,7 +9,7 @@
 
 namespace roadrig::plant {
 
-/// CVODE settings. The defaults meet agreement class B of MODEL.md 10 (rtol <= 1e-10,
+/// CVODE settings. The defaults meet agreement class B of docs/model.md 10 (rtol <= 1e-10,
 /// atol <= 1e-12 in SI, stop times at the input breakpoints).
 struct CvodeOptions {
   enum class Method { kAdams, kBdf };
@@ -17,7 +18,7 @@ struct CvodeOptions {
   Method method = Method::kAdams;
   double rtol = 1e-10;
   double atol = 1e-12;
-  /// Output grid [s]: the metrics of MODEL.md 9 are taken on it.
+  /// Output grid [s]: the metrics of docs/model.md 9 are taken on it.
   double grid_step_s = 0.5e-3;
   /// Upper bound on internal steps between two grid points.
   long max_steps = 100000;  // NOLINT(google-runtime-int): CVODE's type

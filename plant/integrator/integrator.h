@@ -1,5 +1,5 @@
 #pragma once
-// One interface for the plant integrators: fixed-step RK4 (MODEL.md 10, class A) and SUNDIALS
+// One interface for the plant integrators: fixed-step RK4 (docs/model.md 10, class A) and SUNDIALS
 // CVODE (class B). Both advance on an integer grid t_n = n h, so that time is always computed
 // from an integer step count, and both report every grid point to an observer (the section-9
 // metrics are taken there: every RK4 step, or the CVODE sample grid).
@@ -19,7 +19,7 @@ struct StepSample {
   double t_s;              ///< n h
   const StateVector& x;    ///< state at t_n
   const Inputs& inputs;    ///< inputs used at t_n
-  const Outputs& outputs;  ///< MODEL.md 9 signals from the RHS evaluation at (t_n, x)
+  const Outputs& outputs;  ///< docs/model.md 9 signals from the RHS evaluation at (t_n, x)
 };
 
 /// Receives the samples of an integration, in grid order.

@@ -1,5 +1,5 @@
 #pragma once
-// Classical fixed-step fourth-order Runge-Kutta, exactly as MODEL.md 10 (agreement class A).
+// Classical fixed-step fourth-order Runge-Kutta, exactly as docs/model.md 10 (agreement class A).
 
 #include <string>
 

@@ -26,7 +26,7 @@ struct SimulationOptions {
   std::function<void(const plant::StepSample&)> on_row;
 };
 
-/// One trace row (MODEL.md Appendix B): state, inputs and outputs at t.
+/// One trace row (docs/model.md Appendix B): state, inputs and outputs at t.
 struct TraceRow {
   double t_s = 0.0;
   plant::StateVector x;
@@ -47,13 +47,13 @@ SimulationResult Simulate(const plant::Model& model, const plant::InputSource& i
                           double duration_s, const SimulationOptions& options,
                           const plant::StateVector& x0 = plant::StateVector::Zero());
 
-/// Producer of the exchange-step samples of MODEL.md 10 in an in-process run: what the road and
-/// driver processes publish in a distributed one.
+/// Producer of the exchange-step samples of docs/model.md 10 in an in-process run: what the road
+/// and driver processes publish in a distributed one.
 class ExchangeSource {
  public:
   virtual ~ExchangeSource() = default;
   /// Sample k at t_k. `latest_state` is the newest plant state a driver can have seen: x_0 for
-  /// k = 0 and 1, x_{k-1} after (one exchange step of transport delay; MODEL.md 10).
+  /// k = 0 and 1, x_{k-1} after (one exchange step of transport delay; docs/model.md 10).
   virtual plant::InputSample Sample(long long k, double t_k,
                                     const plant::StateVector& latest_state) = 0;
   /// False once the source could not deliver a sample (a peer vanished, a bad sample): the run
@@ -71,9 +71,9 @@ class ProfileSampler final : public ExchangeSource {
   const plant::InputSource& profiles_;
 };
 
-/// Integrates under the exchange contract of MODEL.md 10 (class C): `source` gives one sample per
-/// exchange step at t_k = k h_x (h_x a whole multiple of options.step_s), and the plant sees only
-/// those samples through plant::ExchangeInputs, as a distributed run does.
+/// Integrates under the exchange contract of docs/model.md 10 (class C): `source` gives one sample
+/// per exchange step at t_k = k h_x (h_x a whole multiple of options.step_s), and the plant sees
+/// only those samples through plant::ExchangeInputs, as a distributed run does.
 SimulationResult SimulateSampled(const plant::Model& model, ExchangeSource& source,
                                  double duration_s, double exchange_step_s,
                                  const SimulationOptions& options,

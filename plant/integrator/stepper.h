@@ -1,5 +1,5 @@
 #pragma once
-// The plant under the exchange contract of MODEL.md 10 (class C), one exchange step at a time,
+// The plant under the exchange contract of docs/model.md 10 (class C), one exchange step at a time,
 // with the caller owning the sequence: the caller exchanges the samples (communicate), then asks
 // for the integration over one exchange step (compute). SimulateSampled is a loop over it, and so
 // is the distributed plant's node loop.

@@ -69,9 +69,9 @@ plant::InputSample ToInputSample(const msg::RoadSample& road, const msg::DriverC
 std::string RefusalText(const Refusal& r) {
   if (r.kind < 0) return "";
   char text[128];
-  const int n = r.index < 0 ? std::snprintf(text, sizeof text, "%s = %g", r.field, r.value)
-                            : std::snprintf(text, sizeof text, "%s[%d] = %g", r.field, r.index,
-                                            r.value);
+  const int n = r.index < 0
+                    ? std::snprintf(text, sizeof text, "%s = %g", r.field, r.value)
+                    : std::snprintf(text, sizeof text, "%s[%d] = %g", r.field, r.index, r.value);
   std::string out(text, static_cast<std::size_t>(std::max(n, 0)));
   if (r.kind == static_cast<int>(msg::kBadRange)) {
     std::snprintf(text, sizeof text, " beyond the limit %g", r.limit);
@@ -82,8 +82,8 @@ std::string RefusalText(const Refusal& r) {
 
 namespace {
 Refusal NotFinite(const char* name, int index, double value) {
-  return {std::isnan(value) ? static_cast<int>(msg::kBadNan) : static_cast<int>(msg::kBadInf),
-          name, index, value, 0.0};
+  return {std::isnan(value) ? static_cast<int>(msg::kBadNan) : static_cast<int>(msg::kBadInf), name,
+          index, value, 0.0};
 }
 Refusal Beyond(const char* name, int index, double value, double limit) {
   return {static_cast<int>(msg::kBadRange), name, index, value, limit};

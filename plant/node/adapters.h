@@ -12,7 +12,7 @@
 namespace roadrig::plant_node {
 
 /// The state topic of an observed sample: the state, the inputs it used and the outputs of
-/// MODEL.md Appendix B, copied bit for bit.
+/// docs/model.md Appendix B, copied bit for bit.
 msg::VehicleState ToVehicleState(const plant::StepSample& sample, const msg::CommonHeader& header);
 
 /// The end-of-run metrics topic.
@@ -42,7 +42,7 @@ std::string RefusalText(const Refusal& r);
 Refusal CheckValues(const msg::RoadSample& road, const config::InputPolicy& policy);
 Refusal CheckValues(const msg::DriverCommand& driver, const config::InputPolicy& policy);
 
-/// The exchange sample of step k from the road and driver topics of step k (MODEL.md 10).
+/// The exchange sample of step k from the road and driver topics of step k (docs/model.md 10).
 plant::InputSample ToInputSample(const msg::RoadSample& road, const msg::DriverCommand& driver);
 
 }  // namespace roadrig::plant_node

@@ -388,7 +388,7 @@ class TopicExchange {
     }
     if (kind < 0) return;
     if (!(*limits)[static_cast<std::size_t>(kind)].Due(bus_->clock().Now(), &line)) return;
-    line.kind = r.kind >= 0                   ? LoopLine::kRefused
+    line.kind = r.kind >= 0             ? LoopLine::kRefused
                 : kind == msg::kBadPast ? LoopLine::kFromThePast
                                         : LoopLine::kBeyondWindow;
     line.refusal = r;
@@ -402,9 +402,11 @@ class TopicExchange {
   void Drain() {
     constexpr int kDrainMax = 1024;
     msg::RoadSample r;
-    for (int i = 0; i < kDrainMax && road_->TryTake(&r); ++i) Admit(r, &roads_, &road_limits_, "road");
+    for (int i = 0; i < kDrainMax && road_->TryTake(&r); ++i)
+      Admit(r, &roads_, &road_limits_, "road");
     msg::DriverCommand d;
-    for (int i = 0; i < kDrainMax && driver_->TryTake(&d); ++i) Admit(d, &drivers_, &driver_limits_, "driver");
+    for (int i = 0; i < kDrainMax && driver_->TryTake(&d); ++i)
+      Admit(d, &drivers_, &driver_limits_, "driver");
   }
 
   // The samples of `step` by the policy; false with error_ when it stops the run.
@@ -463,8 +465,8 @@ class TopicExchange {
         error_ = "stopped";
         return false;
       }
-      // A vanished peer ends the run, named: its writer's liveliness (200 ms lease, DDS_NOTES.md)
-      // is lost, or its participant is gone.
+      // A vanished peer ends the run, named: its writer's liveliness (200 ms lease,
+      // docs/fast-dds.md) is lost, or its participant is gone.
       if (PeerVanished(step)) return false;
       if (bus_->clock().Now() - last_progress > timeout) {
         error_ = std::string("no ") + (have_road ? "driver" : "road") + " sample for step " +
@@ -599,7 +601,7 @@ class PlantRole final : public runtime::Role {
     stepper_ = plant::ExchangeStepper::Create(
         *run_.model, {run_.integration, run_.exchange_step_s, run_.duration_s}, &error);
     if (!stepper_) throw runtime::Error(error);
-    stepper_->Reset(plant::StateVector::Zero());  // MODEL.md 4: x(0) = 0
+    stepper_->Reset(plant::StateVector::Zero());  // docs/model.md 4: x(0) = 0
     if (options_.realtime) {
       // After every entity (and the shared-memory segments) exists: a small RLIMIT_MEMLOCK then
       // fails here, as a warning, not in the participant's creation.

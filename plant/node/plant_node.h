@@ -1,7 +1,7 @@
 #pragma once
 // The plant process (`roadrig plant`): owns the clock, advances step k only with the road and
-// driver samples the exchange contract needs for it (MODEL.md 10), publishes the state of every
-// exchange step and, at the end, the section-9 metrics.
+// driver samples the exchange contract needs for it (docs/model.md 10), publishes the state of
+// every exchange step and, at the end, the section-9 metrics.
 
 #include <string>
 

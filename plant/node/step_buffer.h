@@ -1,5 +1,5 @@
 #pragma once
-// Samples by exchange step, for the lockstep plant (MODEL.md 10): the plant consumes inputs by
+// Samples by exchange step, for the lockstep plant (docs/model.md 10): the plant consumes inputs by
 // step number, never by "latest", so whatever order and timing the network delivers, step k
 // integrates with the samples of k and k+1. A fixed window of steps, allocated once: real-time
 // safe after construction.

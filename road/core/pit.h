@@ -1,18 +1,18 @@
 #pragma once
-// Pit (depression) road input of MODEL.md 8.2 (D21): a pure function of time.
+// Pit (depression) road input of docs/model.md 8.2 (D21): a pure function of time.
 
 #include <array>
 
 namespace roadrig::road {
 
 /// Road elevation u_i [m] and its time derivative ud_i [m/s] under the four wheels, in the order
-/// of MODEL.md 2.2 (FR, FL, RR, RL).
+/// of docs/model.md 2.2 (FR, FL, RR, RL).
 struct WheelRoad {
   std::array<double, 4> u_m{};
   std::array<double, 4> ud_m_per_s{};
 };
 
-/// Pit geometry in distance (MODEL.md 8.2): depth H, ramp length L_r, flat bottom L_f.
+/// Pit geometry in distance (docs/model.md 8.2): depth H, ramp length L_r, flat bottom L_f.
 struct PitGeometry {
   double depth_m = 0.0;
   double ramp_m = 0.0;
@@ -27,14 +27,14 @@ double PitSlope(const PitGeometry& pit, double s_m);
 /// Which wheels drive through the pit.
 enum class PitSide { kRight, kLeft, kBoth };
 
-/// A pit under one side (or both) of a vehicle at constant speed (MODEL.md 8.2).
+/// A pit under one side (or both) of a vehicle at constant speed (docs/model.md 8.2).
 struct PitRoad {
   PitGeometry geometry;
   PitSide side = PitSide::kRight;
   double entry_time_s = 0.0;  ///< t_p: the front wheels reach the pit start
   double speed_mps = 0.0;     ///< V
   double wheelbase_m = 0.0;   ///< L = lf + lr: the rear wheels follow the front track by L
-  /// The time-literal variant of [P-Eq 29] (MODEL.md 8.2): the geometry is read in seconds
+  /// The time-literal variant of [P-Eq 29] (docs/model.md 8.2): the geometry is read in seconds
   /// (ramp_m as a ramp duration, flat_m as a flat duration), u = U(t - t_p) at every speed, the
   /// rear wheels delayed by L/V. Not used for any reference value.
   bool time_literal = false;

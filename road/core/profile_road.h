@@ -1,7 +1,7 @@
 #pragma once
 // A measured road profile (distance, left and right elevation), interpolated by C1 cubic Hermite
-// so that ud is exactly the time derivative of u (MODEL.md 8: ud is never a finite difference of
-// the samples taken by the plant).
+// so that ud is exactly the time derivative of u (docs/model.md 8: ud is never a finite difference
+// of the samples taken by the plant).
 
 #include <string>
 #include <vector>

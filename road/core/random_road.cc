@@ -7,7 +7,7 @@ namespace roadrig::road {
 
 std::optional<double> Iso8608Gd0(char road_class) {
   if (road_class < 'A' || road_class > 'H') return std::nullopt;
-  // 16e-6 m^3 for class A, a factor of 4 per class (MODEL.md 8.3).
+  // 16e-6 m^3 for class A, a factor of 4 per class (docs/model.md 8.3).
   return 16e-6 * std::pow(4.0, road_class - 'A');
 }
 

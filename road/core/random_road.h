@@ -1,6 +1,6 @@
 #pragma once
-// ISO 8608 random road by harmonic superposition (MODEL.md 8.3, D22), with the SplitMix64
-// generator of MODEL.md Appendix C so that every implementation draws the same phases.
+// ISO 8608 random road by harmonic superposition (docs/model.md 8.3, D22), with the SplitMix64
+// generator of docs/model.md Appendix C so that every implementation draws the same phases.
 
 #include <cstdint>
 #include <optional>
@@ -10,7 +10,7 @@
 
 namespace roadrig::road {
 
-/// SplitMix64 (Steele, Lea and Flood 2014), exactly as MODEL.md Appendix C.
+/// SplitMix64 (Steele, Lea and Flood 2014), exactly as docs/model.md Appendix C.
 class SplitMix64 {
  public:
   explicit SplitMix64(std::uint64_t seed) : s_(seed) {}
@@ -27,11 +27,11 @@ class SplitMix64 {
   std::uint64_t s_;
 };
 
-/// Gd(n0) of an ISO 8608 class, the geometric mean of the class limits [m^3] (MODEL.md 8.3):
+/// Gd(n0) of an ISO 8608 class, the geometric mean of the class limits [m^3] (docs/model.md 8.3):
 /// 'A' 16e-6 ... 'H' 262144e-6. nullopt for a letter that is not a class.
 std::optional<double> Iso8608Gd0(char road_class);
 
-/// Definition of a random road (MODEL.md 8.3). The normative discretization is 100 log-spaced
+/// Definition of a random road (docs/model.md 8.3). The normative discretization is 100 log-spaced
 /// bands on [0.01, 10] cycles/m.
 struct RandomRoadSpec {
   char road_class = 'C';

@@ -1,4 +1,4 @@
-# MODEL.md 12.1, scenario 'dlc': open-loop double lane change: the sine, a 1 s hold, the mirrored sine, at 90 km/h (extension)
+# docs/model.md 12.1, scenario 'dlc': open-loop double lane change: the sine, a 1 s hold, the mirrored sine, at 90 km/h (extension)
 name: dlc
 description: "open-loop double lane change: the sine, a 1 s hold, the mirrored sine, at 90 km/h (extension)"
 vehicle: ../vehicles/paper_table1.yaml

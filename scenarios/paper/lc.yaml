@@ -1,4 +1,4 @@
-# MODEL.md 12.1, scenario 'lc': one-period sine lane change 2 deg, 2 s, at 90 km/h (Sec 5, Figs 4-12)
+# docs/model.md 12.1, scenario 'lc': one-period sine lane change 2 deg, 2 s, at 90 km/h (Sec 5, Figs 4-12)
 name: lc
 description: "one-period sine lane change 2 deg, 2 s, at 90 km/h (Sec 5, Figs 4-12)"
 vehicle: ../vehicles/paper_table1.yaml

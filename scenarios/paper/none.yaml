@@ -1,6 +1,6 @@
-# MODEL.md 12.1, scenario 'none': straight running on a smooth road: static equilibrium (Sec 4.1, MODEL.md 11.1)
+# docs/model.md 12.1, scenario 'none': straight running on a smooth road: static equilibrium (Sec 4.1, docs/model.md 11.1)
 name: none
-description: "straight running on a smooth road: static equilibrium (Sec 4.1, MODEL.md 11.1)"
+description: "straight running on a smooth road: static equilibrium (Sec 4.1, docs/model.md 11.1)"
 vehicle: ../vehicles/paper_table1.yaml
 speed_mps: 30
 duration_s: 10

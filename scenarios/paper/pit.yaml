@@ -1,4 +1,4 @@
-# MODEL.md 12.1, scenario 'pit': pit 0.05 m deep under the right wheels at 54 km/h (Figs 13-15)
+# docs/model.md 12.1, scenario 'pit': pit 0.05 m deep under the right wheels at 54 km/h (Figs 13-15)
 name: pit
 description: "pit 0.05 m deep under the right wheels at 54 km/h (Figs 13-15)"
 vehicle: ../vehicles/paper_table1.yaml
@@ -15,7 +15,7 @@ steering:
 road:
   type: pit
   side: right
-  entry_s: 0.50037     # off every time grid (MODEL.md 8.2)
+  entry_s: 0.50037     # off every time grid (docs/model.md 8.2)
   depth_m: 0.05
   ramp_m: 1.5
   flat_m: 4.5

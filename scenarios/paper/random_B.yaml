@@ -1,4 +1,4 @@
-# MODEL.md 12.1, scenario 'random_B': ISO 8608 class B random road, seed 1, 100 bands, at 90 km/h (Sec 3.2)
+# docs/model.md 12.1, scenario 'random_B': ISO 8608 class B random road, seed 1, 100 bands, at 90 km/h (Sec 3.2)
 name: random_B
 description: "ISO 8608 class B random road, seed 1, 100 bands, at 90 km/h (Sec 3.2)"
 vehicle: ../vehicles/paper_table1.yaml

@@ -1,4 +1,4 @@
-# MODEL.md 12.1, scenario 'random_C': ISO 8608 class C random road, seed 1, 100 bands, at 90 km/h (Sec 3.2)
+# docs/model.md 12.1, scenario 'random_C': ISO 8608 class C random road, seed 1, 100 bands, at 90 km/h (Sec 3.2)
 name: random_C
 description: "ISO 8608 class C random road, seed 1, 100 bands, at 90 km/h (Sec 3.2)"
 vehicle: ../vehicles/paper_table1.yaml

@@ -1,4 +1,4 @@
-# MODEL.md 12.1, scenario 'step': step steer 1 deg at 108 km/h on a smooth road (Sec 5, Figs 4-12)
+# docs/model.md 12.1, scenario 'step': step steer 1 deg at 108 km/h on a smooth road (Sec 5, Figs 4-12)
 name: step
 description: "step steer 1 deg at 108 km/h on a smooth road (Sec 5, Figs 4-12)"
 vehicle: ../vehicles/paper_table1.yaml

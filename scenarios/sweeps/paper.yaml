@@ -1,8 +1,8 @@
-# The one-factor sweeps of MODEL.md 12.2: each varies one factor, everything else at the
+# The one-factor sweeps of docs/model.md 12.2: each varies one factor, everything else at the
 # baseline of Table P (whose values sit in the middle of each range). The step steer, the lane
 # change and the pit run for every value: 5 sweeps x 5 values x 3 scenarios = 75 cases.
 name: paper
-description: "MODEL.md 12.2: k_both, kf_only, kr_only, c_both, ktf"
+description: "docs/model.md 12.2: k_both, kf_only, kr_only, c_both, ktf"
 scenarios: [../paper/step.yaml, ../paper/lc.yaml, ../paper/pit.yaml]
 sweeps:
   - name: k_both

@@ -21,7 +21,7 @@ DEG = 180.0 / math.pi
 
 # What each figure must show: its x column, and per curve its key title, axis and value of a
 # trace row (r: the row by column name, V: the forward speed). This is the specification of
-# `roadrig plot` (MODEL.md 9), written out independently of report/trace_plot.cc.
+# `roadrig plot` (docs/model.md 9), written out independently of report/trace_plot.cc.
 FIGURES = {
     'roll': ('t', [('roll phi', 'y', lambda r, V: r['phi'] * DEG)]),
     'pitch': ('t', [('pitch theta', 'y', lambda r, V: r['theta'] * DEG)]),

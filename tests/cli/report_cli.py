@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""`roadrig report paper` as a user runs it: report.html holds every figure of MODEL.md 12.2 /
+"""`roadrig report paper` as a user runs it: report.html holds every figure of docs/model.md 12.2 /
 11.7 (img tags of existing 1000x600 PNGs with their data drawn) and every table; the tables are
 the values `roadrig sweep` gives for the same sweep file, to the bit; every claim row of 11.7 is
 judged on every series it names, and each verdict (holds or not, endpoints or not) is recomputed
@@ -20,7 +20,7 @@ sys.dont_write_bytecode = True  # no __pycache__ in the source tree
 from figure_check import FIRST_CURVE_RGB, count_pixels, read_png
 
 K = ['k_both', 'kf_only', 'kr_only']
-# MODEL.md 11.7, transcribed: (direction, test form, series (scenario, sweep, metric)). Yaw is
+# docs/model.md 11.7, transcribed: (direction, test form, series (scenario, sweep, metric)). Yaw is
 # psi(T_end) for the step and max |psi| for the lane change.
 CLAIMS = {
     'c01': ('falls', 'monotonic', [(s, k, 'max_roll_deg') for s in ('step', 'lc') for k in K]),

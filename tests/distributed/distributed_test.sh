@@ -42,7 +42,7 @@ udp_only() {  # QOS without shared memory, for a lockstep test that SIGKILLs a p
               # the others: one killed while it held the lock of its shared-memory port leaves it
               # locked, and each send to it then blocks for Fast DDS's 1 s lock timeout (seen in
               # 1 of 40 kills: the plant stalled and its peers took it for dead). Real time runs
-              # without shared memory anyway (roadrig_realtime_participant); README, "Faults".
+              # without shared memory anyway (roadrig_realtime_participant); docs/realtime.md, "Faults in real time".
   QOS="$WORK/qos_udp.xml"
   sed '/<participant profile_name="roadrig_participant">/,/<\/participant>/{/roadrig_shm/d}' \
     "$SRC/deploy/qos/local.xml" > "$QOS"
@@ -248,7 +248,7 @@ PY
     head -n "$rows" "$WORK/inproc/trace.csv" | cmp - "$WORK/dist/trace.csv" \
       || fail "the partial trace is not a prefix of the full one"
     awk -F, 'NF != 46 { exit 1 }' "$WORK/dist/trace.csv" || fail "a row of the partial trace is broken"
-    # The killed process leaves its shared-memory segments behind (DDS_NOTES.md): remove the ones
+    # The killed process leaves its shared-memory segments behind (docs/fast-dds.md): remove the ones
     # this test made that no live process maps.
     for f in $(comm -13 <(echo "$shm_before") <(ls /dev/shm 2>/dev/null | sort)); do
       grep -qs "/dev/shm/$f" /proc/[0-9]*/maps || rm -f "/dev/shm/$f"

@@ -1,4 +1,4 @@
-// driver/core path follower alone: the ISO 3888-1 track of MODEL.md 8.4, the gate check, the
+// driver/core path follower alone: the ISO 3888-1 track of docs/model.md 8.4, the gate check, the
 // path's curvature and the sign of the command.
 
 #include "driver/core/path_follower.h"

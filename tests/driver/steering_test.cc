@@ -1,4 +1,4 @@
-// MODEL.md 8.4: steering profiles.
+// docs/model.md 8.4: steering profiles.
 
 #include "driver/core/steering.h"
 

@@ -1,5 +1,6 @@
-// A plant step allocates nothing (STYLE.md: "one test asserts a step makes no heap allocation").
-// The global operator new of this binary counts the allocations made while a step runs.
+// A plant step allocates nothing (docs/architecture.md: "one test asserts a step makes no heap
+// allocation"). The global operator new of this binary counts the allocations made while a step
+// runs.
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// MODEL.md 11.5 (e): energy conservation of the undamped, frictionless model at rest;
+// docs/model.md 11.5 (e): energy conservation of the undamped, frictionless model at rest;
 // 11.6 (f): mirror symmetry of left and right manoeuvres.
 
 #include <gtest/gtest.h>
@@ -16,7 +16,7 @@ namespace {
 
 using testing::kRadPerDeg;
 
-// Total energy of MODEL.md 11.5: kinetic 1/2 w^T M w plus the potential of 6.1 with the tyre
+// Total energy of docs/model.md 11.5: kinetic 1/2 w^T M w plus the potential of 6.1 with the tyre
 // springs written as 1/2 kt xi^2. Computed from the energies, not from K, so that the test also
 // checks that the forces of the RHS derive from this potential.
 double Energy(const Model& m, const StateVector& x) {
@@ -45,7 +45,7 @@ class MinLoadObserver final : public StepObserver {
 TEST(EnergyConservation, Model11_5) {
   VehicleParams p = testing::PaperParams();
   p.cf_n_s_per_m = p.cr_n_s_per_m = p.ct_n_s_per_m = 0.0;
-  p.tyre.mu0 = 0.0;  // no lateral force or moment: the guard of MODEL.md 7.4
+  p.tyre.mu0 = 0.0;  // no lateral force or moment: the guard of docs/model.md 7.4
   p.tyre.cgam_per_rad = 0.0;
   const Model m = testing::MakeModel(p, 0.0);
   StateVector x0 = StateVector::Zero();
@@ -71,7 +71,7 @@ TEST(EnergyConservation, Model11_5) {
     ASSERT_TRUE(rk4.AdvanceTo(n, &loads));
     worst = std::max(worst, std::abs(Energy(m, rk4.state()) / e0 - 1.0));
   }
-  // The reference gives 3.0e-9; 1e-7 is MODEL.md's tolerance.
+  // The reference gives 3.0e-9; 1e-7 is docs/model.md's tolerance.
   EXPECT_LT(worst, 1e-7);
   EXPECT_GT(worst, 0.0);  // RK4 is not symplectic: exact conservation would be suspicious
   EXPECT_GT(loads.min_fz, 0.0) << "no tyre may lift off";
@@ -102,7 +102,7 @@ void ExpectMirrored(const plant::SimulationResult& a, const plant::SimulationRes
   for (std::size_t i = 0; i < a.trace.size(); ++i) {
     worst = std::max(worst, (Mirror(a.trace[i].x) - b.trace[i].x).cwiseAbs().maxCoeff());
   }
-  // 1e-12 absolute (MODEL.md 11.6; the reference reaches 4.4e-16).
+  // 1e-12 absolute (docs/model.md 11.6; the reference reaches 4.4e-16).
   EXPECT_LT(worst, 1e-12);
 }
 
@@ -128,7 +128,7 @@ TEST(MirrorSymmetry, RightAndLeftPits) {
 
 TEST(MirrorSymmetry, BaselineIyzBreaksThePitchSymmetry) {
   const VehicleParams p = testing::PaperParams();
-  // theta(4 s) = -0.26385 deg for +2 deg and -0.26443 deg for -2 deg (MODEL.md 11.6).
+  // theta(4 s) = -0.26385 deg for +2 deg and -0.26443 deg for -2 deg (docs/model.md 11.6).
   const double plus = StepRun(p, 2.0).final_state[kTheta] * testing::kDegPerRad;
   const double minus = StepRun(p, -2.0).final_state[kTheta] * testing::kDegPerRad;
   EXPECT_NEAR(plus, -0.26385, 5e-6);

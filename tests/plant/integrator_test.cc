@@ -1,4 +1,4 @@
-// MODEL.md 10: RK4 convergence order, CVODE against RK4 within agreement class B, the exchange
+// docs/model.md 10: RK4 convergence order, CVODE against RK4 within agreement class B, the exchange
 // contract (class C) and the integrators' promises (no evaluation past the target, failures
 // reported).
 
@@ -113,7 +113,7 @@ TEST_P(CvodeClassB, AgreesWithRk4) {
   const plant::SimulationResult cv = plant::Simulate(c.model, c.inputs, c.duration_s, options);
   ASSERT_TRUE(cv.ok) << cv.error;
   const Deviation d = Compare(cv, rk4);
-  // Class B of MODEL.md 10. RK4 stands in for the reference (it agrees with it to 1e-9).
+  // Class B of docs/model.md 10. RK4 stands in for the reference (it agrees with it to 1e-9).
   if (name == "pit") {
     EXPECT_LT(d.positions, 1e-4);
     EXPECT_LT(d.body_rates, 1e-4);
@@ -191,7 +191,7 @@ TEST(ExchangeInputs, HermiteIsExactForCubicsAndUdIsItsDerivative) {
 }
 
 TEST(ExchangeContract, SampledRunsMeetClassC) {
-  // MODEL.md 10: samples at 1 kHz, Hermite road and linear steering, against analytic inputs.
+  // docs/model.md 10: samples at 1 kHz, Hermite road and linear steering, against analytic inputs.
   for (const std::string name : {"step", "lc", "pit"}) {
     SCOPED_TRACE(name);
     const Case c = MakeCase(name);

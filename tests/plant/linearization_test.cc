@@ -1,4 +1,4 @@
-// MODEL.md 11.2 (b): the seven ride frequencies of the undamped ride sub-model, and the 18x18
+// docs/model.md 11.2 (b): the seven ride frequencies of the undamped ride sub-model, and the 18x18
 // eigenvalues of the full linearization at 30 m/s, both from the real RHS.
 
 #include <gtest/gtest.h>
@@ -16,7 +16,7 @@
 namespace roadrig::plant {
 namespace {
 
-// Ride frequencies [Hz] of MODEL.md 11.2, ascending.
+// Ride frequencies [Hz] of docs/model.md 11.2, ascending.
 const double kRideHz[7] = {1.050963, 1.417167, 1.450284, 8.872250, 10.955778, 11.411232, 11.820104};
 
 TEST(RideFrequencies, MatchModel11_2) {
@@ -52,11 +52,11 @@ TEST(RideFrequencies, MatchModel11_2) {
     hz.push_back(std::sqrt(solver.eigenvalues()[i]) / (2.0 * std::numbers::pi));
   std::sort(hz.begin(), hz.end());
   for (int i = 0; i < 7; ++i) {
-    // 1e-5 relative: the tolerance MODEL.md gives for a central finite-difference Jacobian.
+    // 1e-5 relative: the tolerance docs/model.md gives for a central finite-difference Jacobian.
     EXPECT_NEAR(hz[i] / kRideHz[i], 1.0, 1e-5) << "mode " << i + 1 << ": " << hz[i] << " Hz";
   }
-  // Textbook estimates of MODEL.md 11.2 for the wheel modes, within 1 % (an independent check of
-  // the wheel-referred rates).
+  // Textbook estimates of docs/model.md 11.2 for the wheel modes, within 1 % (an independent check
+  // of the wheel-referred rates).
   const DerivedQuantities& d = m.derived();
   const double two_pi = 2.0 * std::numbers::pi;
   EXPECT_NEAR(std::sqrt((p.kt_n_per_m + d.k_wf_n_per_m) / p.m1_kg) / two_pi / hz[4], 1.0, 0.01);
@@ -91,7 +91,7 @@ TEST(FullLinearization, EigenvaluesAt30mpsMatchModel11_2) {
     for (const auto& target : {w, std::conj(w)}) {
       double best = 1e9;
       for (const auto& l : got) best = std::min(best, std::abs(l - target));
-      // 1e-4 relative: the regression tolerance of MODEL.md 11.2.
+      // 1e-4 relative: the regression tolerance of docs/model.md 11.2.
       EXPECT_LT(best / std::abs(target), 1e-4) << target;
     }
   }

@@ -1,5 +1,5 @@
-// MODEL.md 3.2, 6.2, 6.3 and Appendix A: derived quantities, the mass matrix, K and C, the static
-// tyre reference; 11.1: static equilibrium and rigid-body invariance.
+// docs/model.md 3.2, 6.2, 6.3 and Appendix A: derived quantities, the mass matrix, K and C, the
+// static tyre reference; 11.1: static equilibrium and rigid-body invariance.
 
 #include "plant/core/model.h"
 
@@ -40,7 +40,7 @@ TEST(DerivedQuantities, MatchModel3_2) {
   ExpectPrinted(d.ixs_kg_m2, "544.965");
   ExpectPrinted(d.fz0_front_n, "2625.926786");
   ExpectPrinted(d.fz0_rear_n, "2283.978214");
-  // Tyre stiffness at the static loads and the understeer gradient (MODEL.md 3.2).
+  // Tyre stiffness at the static loads and the understeer gradient (docs/model.md 3.2).
   const TyreParams& t = m.params().tyre;
   ExpectPrinted(CorneringStiffness(t, d.fz0_front_n), "28080.849");
   ExpectPrinted(CorneringStiffness(t, d.fz0_rear_n), "26070.301");
@@ -50,7 +50,7 @@ TEST(DerivedQuantities, MatchModel3_2) {
 TEST(MassMatrix, MatchesModel6_2AndAppendixA) {
   const Model m = testing::MakeModel(testing::PaperParams(), 30.0);
   const MassMatrix& mm = m.mass_matrix();
-  // The baseline entries are exact decimals (MODEL.md 6.2): compare to 1e-9.
+  // The baseline entries are exact decimals (docs/model.md 6.2): compare to 1e-9.
   MassMatrix want = MassMatrix::Zero();
   want(0, 0) = 1001.0;
   want(0, 2) = want(2, 0) = -195.5;
@@ -125,7 +125,7 @@ TEST(SuspensionMatrices, MatchAppendixA) {
   }
 }
 
-// MODEL.md 11.1 (a): x(0) = 0 on a flat road at delta = 0 stays exactly 0.
+// docs/model.md 11.1 (a): x(0) = 0 on a flat road at delta = 0 stays exactly 0.
 TEST(StaticEquilibrium, StaysAtRestFor10s) {
   const VehicleParams p = testing::PaperParams();
   for (const double speed : {10.0, 30.0}) {
@@ -155,8 +155,8 @@ TEST(StaticEquilibrium, LoadsAndCamberThrustsAtRest) {
   EXPECT_EQ(y.az, 0.0);
 }
 
-// Rigid-body invariance (MODEL.md 11.1): a rigid motion of the whole vehicle loads no spring and
-// no damper; only the roll gravity term remains.
+// Rigid-body invariance (docs/model.md 11.1): a rigid motion of the whole vehicle loads no spring
+// and no damper; only the roll gravity term remains.
 TEST(RigidBodyInvariance, HeaveRollAndPitchLoadNoSuspension) {
   VehicleParams p = testing::PaperParams();
   p.kt_n_per_m = 0.0;  // isolate the suspension (tyre forces are external, 6.3 iv)

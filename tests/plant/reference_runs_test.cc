@@ -1,4 +1,4 @@
-// MODEL.md 12.3: the paper's baseline runs against the reference implementation, RK4 at 0.5 ms
+// docs/model.md 12.3: the paper's baseline runs against the reference implementation, RK4 at 0.5 ms
 // with analytic inputs (agreement class A): sample states of step, lc and pit, and the
 // section-9 metrics of step, lc, dlc and pit.
 
@@ -42,7 +42,7 @@ TEST(ReferenceRuns, SampleStatesOfModel12_3) {
       double scale = 0.0;
       for (const plant::TraceRow& r : run.trace) scale = std::max(scale, std::abs(Signal(r, col)));
       const testing::Printed want = ParsePrinted(row.values[col]);
-      // Class A: 1e-9 of the signal's scale (MODEL.md 10), plus the rounding of the print.
+      // Class A: 1e-9 of the signal's scale (docs/model.md 10), plus the rounding of the print.
       EXPECT_NEAR(Signal(got, col), want.value, 1e-9 * scale + want.rounding)
           << row.scenario << " t = " << row.t << " column " << col;
     }

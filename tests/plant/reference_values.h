@@ -1,5 +1,5 @@
 #pragma once
-// Reference values of MODEL.md 12.3, shared by the plant and sim tests: sample states of the
+// Reference values of docs/model.md 12.3, shared by the plant and sim tests: sample states of the
 // step, lc and pit runs and the section-9 metrics of step, lc, dlc and pit.
 
 #include <vector>
@@ -91,10 +91,10 @@ inline const SampleRow kSamples[] = {
 
 struct MetricsRow {
   const char* scenario;
-  const char* values[11];  // MODEL.md 12.3 order
+  const char* values[11];  // docs/model.md 12.3 order
 };
 
-// MODEL.md 12.3, metrics at every 0.5 ms step.
+// docs/model.md 12.3, metrics at every 0.5 ms step.
 inline const MetricsRow kMetrics[] = {
     {"step",
      {"1.06043", "0.07764", "36.0713", "36.0713", "7.1984", "3.68046", "0.00606", "0.99651",

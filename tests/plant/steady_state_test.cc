@@ -1,4 +1,4 @@
-// MODEL.md 11.3 (c): steady-state yaw-rate gain against the linear bicycle model, with the
+// docs/model.md 11.3 (c): steady-state yaw-rate gain against the linear bicycle model, with the
 // Richardson case; 11.4 (d): roll angle and load transfer per lateral acceleration.
 
 #include <gtest/gtest.h>
@@ -15,7 +15,7 @@ namespace {
 
 using testing::kRadPerDeg;
 
-// Camber thrust and trail off: the tyre is exactly a Calspan curve (MODEL.md 11.3).
+// Camber thrust and trail off: the tyre is exactly a Calspan curve (docs/model.md 11.3).
 VehicleParams PureCalspan() {
   VehicleParams p = testing::PaperParams();
   p.tyre.cgam_per_rad = 0.0;
@@ -55,7 +55,7 @@ TEST(BicycleModel, SteadyYawGainMatchesModel11_3) {
     double speed, delta_deg, t_end;
     const char* bicycle;
     const char* model;
-    double tolerance;  // on |model/bicycle - 1|, from MODEL.md 11.3
+    double tolerance;  // on |model/bicycle - 1|, from docs/model.md 11.3
   };
   const Case cases[] = {{10, 0.2, 12, "3.496271", "3.495891", 5e-4},
                         {20, 0.05, 10, "6.577302", "6.574811", 1e-3},
@@ -80,14 +80,14 @@ TEST(BicycleModel, RichardsonExtrapolationRemovesTheFirstOrderTerm) {
   const double g2 = RunStep(p, 20.0, 0.1, 10.0).gain;
   const double extrapolated = 2.0 * g1 - g2;
   const double bicycle = BicycleGain(testing::MakeModel(p, 20.0), 20.0);
-  EXPECT_LT(std::abs(extrapolated / bicycle - 1.0), 1e-4);  // MODEL.md 11.3
+  EXPECT_LT(std::abs(extrapolated / bicycle - 1.0), 1e-4);  // docs/model.md 11.3
   EXPECT_NEAR(extrapolated, 6.577508, 5e-7 + 1e-9 * 6.6);
   // The model approaches the bicycle value linearly: halving delta about halves the deficit
   // (2.08 here; the rest is the second-order term that Richardson leaves, 3.1e-5).
   EXPECT_NEAR((bicycle - g2) / (bicycle - g1), 2.0, 0.15);
 }
 
-// Closed form of MODEL.md 11.4, computed from the parameters.
+// Closed form of docs/model.md 11.4, computed from the parameters.
 struct RollClosedForm {
   double phi_per_ay;  // rad per m/s^2
   double gam_per_ay;
@@ -138,7 +138,7 @@ TEST(RollPerG, SimulatedSteadyStateMatchesTheClosedForm) {
     const RollClosedForm want = ClosedForm(m);
     const plant::TraceRow end = RunStep(p, c.speed, c.delta_deg, c.t_end).end;
     const double ay = end.outputs.ay;
-    // 1e-4 relative on phi/a_y, 1e-3 on the load transfers (MODEL.md 11.4).
+    // 1e-4 relative on phi/a_y, 1e-3 on the load transfers (docs/model.md 11.4).
     EXPECT_NEAR(end.x[kPhi] / ay / want.phi_per_ay, 1.0, 1e-4);
     EXPECT_NEAR((end.outputs.fz_n[0] - end.outputs.fz_n[1]) / (2 * ay) / want.front_transfer, 1.0,
                 1e-3);

@@ -28,8 +28,8 @@ inline plant::Model MakeModel(const plant::VehicleParams& p, double speed_mps) {
   return *model;
 }
 
-/// A value as MODEL.md prints it: the number and half a unit of its last printed digit, which is
-/// the least tolerance a comparison with the printed value can have.
+/// A value as docs/model.md prints it: the number and half a unit of its last printed digit, which
+/// is the least tolerance a comparison with the printed value can have.
 struct Printed {
   double value;
   double rounding;

@@ -1,4 +1,4 @@
-// MODEL.md 11.8: the Calspan tyre table and the properties of its curves.
+// docs/model.md 11.8: the Calspan tyre table and the properties of its curves.
 
 #include "plant/core/tyre.h"
 
@@ -24,7 +24,7 @@ struct TyreCase {
   const char* mz;
 };
 
-// MODEL.md 11.8, baseline coefficients (mu = 0.85, cgam = 1.0, tp0 = 0.03).
+// docs/model.md 11.8, baseline coefficients (mu = 0.85, cgam = 1.0, tp0 = 0.03).
 const TyreCase kTable[] = {
     {"3000", 2, 0, "29897.306980", "0.409426261", "908.033499", "-20.167926"},
     {"3000", -2, 0, "29897.306980", "-0.409426261", "-908.033499", "20.167926"},
@@ -65,7 +65,7 @@ TEST(CalspanTyre, AirborneWheelCarriesNothing) {
 
 TEST(CalspanTyre, NoFrictionMeansNoLateralForce) {
   TyreParams tyre = testing::PaperParams().tyre;
-  tyre.mu0 = 0.0;  // the guard of MODEL.md 7.4 (used by the energy test 11.5)
+  tyre.mu0 = 0.0;  // the guard of docs/model.md 7.4 (used by the energy test 11.5)
   const TyreForces f = CalspanTyre(tyre, 3000.0, std::tan(5.0 * kRadPerDeg), 0.02);
   EXPECT_EQ(f.fy_n, 0.0);
   EXPECT_EQ(f.mz_n_m, 0.0);
@@ -108,7 +108,7 @@ TEST(CorneringStiffness, PeakAndZeroAsModel11_8) {
 TEST(CalspanTyre, FullSlidingSlipAngleAtStaticLoads) {
   const VehicleParams p = testing::PaperParams();
   const Model model = testing::MakeModel(p, 30.0);
-  // tan(alpha_sl) = 3 mu Fz / C: 13.41 deg front, 12.59 deg rear (MODEL.md 11.8).
+  // tan(alpha_sl) = 3 mu Fz / C: 13.41 deg front, 12.59 deg rear (docs/model.md 11.8).
   for (const auto& [fz, want] : {std::pair{model.derived().fz0_front_n, 13.41},
                                  std::pair{model.derived().fz0_rear_n, 12.59}}) {
     const double c = CorneringStiffness(p.tyre, fz);

@@ -26,7 +26,7 @@ TEST(VehicleParams, PaperFileLoadsWithItsUnitsConverted) {
   EXPECT_EQ(p.kt_n_per_m, 175500.0);
   EXPECT_DOUBLE_EQ(p.omega_rad, 2.0 * std::numbers::pi / 180.0);
   EXPECT_DOUBLE_EQ(p.camber0_rad, -std::numbers::pi / 180.0);
-  // A0 and A2 converted with 1 lbf = 4.4482216152605 N exactly (MODEL.md 3.1).
+  // A0 and A2 converted with 1 lbf = 4.4482216152605 N exactly (docs/model.md 3.1).
   EXPECT_EQ(p.tyre.a0_n_per_rad, 914.02 * 4.4482216152605);
   EXPECT_EQ(p.tyre.a2_n, 2028.24 * 4.4482216152605);
   EXPECT_NEAR(p.tyre.a0_n_per_rad, 4065.763521, 5e-7);

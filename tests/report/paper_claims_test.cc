@@ -1,6 +1,6 @@
 // The paper's claims as data (report/paper_claims.h): the shipped report/paper_claims.yaml is the
-// 18 rows of MODEL.md 11.7, and broken claims files are refused with errors that name the file,
-// the entry and the key.
+// 18 rows of docs/model.md 11.7, and broken claims files are refused with errors that name the
+// file, the entry and the key.
 
 #include "report/paper_claims.h"
 
@@ -23,7 +23,7 @@ using ::testing::HasSubstr;
 
 TEST(LoadPaperClaims, ShippedFileIsTheEighteenRowsOf11_7) {
   const std::vector<Claim> claims = LoadPaperClaims(testing::SourcePath(kPaperClaimsFile));
-  // MODEL.md 11.7, row by row: the direction, the test form and how many series it names.
+  // docs/model.md 11.7, row by row: the direction, the test form and how many series it names.
   struct Row {
     const char* id;
     Trend trend;
@@ -50,7 +50,7 @@ TEST(LoadPaperClaims, ShippedFileIsTheEighteenRowsOf11_7) {
     EXPECT_FALSE(c.scope.empty()) << c.id;
     series += c.series.size();
   }
-  EXPECT_EQ(series, 43u);  // the series the report judges (README: "33 of 43 series hold")
+  EXPECT_EQ(series, 43u);  // the series the report judges (docs/monitor.md: "33 of 43 series hold")
   // Yaw is psi(T_end) for the step and max |psi| for the lane change (11.7), in that order.
   EXPECT_EQ(claims[2].series.front(), (SeriesKey{"step", "k_both", "yaw_end_deg"}));
   EXPECT_EQ(claims[2].series.back(), (SeriesKey{"lc", "kr_only", "max_abs_yaw_deg"}));

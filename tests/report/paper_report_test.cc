@@ -1,7 +1,7 @@
-// The paper report (report/paper_report.h): the trend test of MODEL.md 11.7 on synthetic series,
-// and the figures, verdicts and HTML built from the real cases of scenarios/sweeps/paper.yaml with
-// metrics made up here, so that every verdict is known in advance. The report as the CLI writes
-// it, on the real sweep, is checked by tests/cli/report_cli.py.
+// The paper report (report/paper_report.h): the trend test of docs/model.md 11.7 on synthetic
+// series, and the figures, verdicts and HTML built from the real cases of
+// scenarios/sweeps/paper.yaml with metrics made up here, so that every verdict is known in advance.
+// The report as the CLI writes it, on the real sweep, is checked by tests/cli/report_cli.py.
 
 #include "report/paper_report.h"
 
@@ -73,7 +73,7 @@ TEST(JudgeTrend, StepsWithin1e6RelativeAreTiesThatBreakTheTrend) {
 }
 
 TEST(JudgeTrend, NonMonotonicSeriesNamesEveryStepAgainstTheClaim) {
-  // The lane-change roll against damping of MODEL.md 11.7, rounded: it rises where the paper
+  // The lane-change roll against damping of docs/model.md 11.7, rounded: it rises where the paper
   // says it falls, except from 1.5x to 2x.
   const TrendVerdict v =
       JudgeTrend({0.5, 0.75, 1.0, 1.5, 2.0}, {0.8566, 0.8579, 0.8710, 0.8810, 0.8782},

@@ -1,4 +1,4 @@
-// MODEL.md 8.2 and 11.8: the pit profile, its slopes, and the pit under the wheels.
+// docs/model.md 8.2 and 11.8: the pit profile, its slopes, and the pit under the wheels.
 
 #include "road/core/pit.h"
 
@@ -61,7 +61,7 @@ TEST(PitRoad, SidesAndBreakpoints) {
   const PitRoad both{kPit, PitSide::kBoth, 0.5, 15.0, 2.8};
   const WheelRoad rb = EvaluatePitRoad(both, 0.5 + 3.0 / 15.0);
   EXPECT_EQ(rb.u_m[0], rb.u_m[1]);
-  // Eight slope changes: 4 front, 4 rear (MODEL.md 8.2).
+  // Eight slope changes: 4 front, 4 rear (docs/model.md 8.2).
   int count = 0;
   for (double t = 0.0; t < 10.0; t = NextPitBreakpoint(both, t)) ++count;
   EXPECT_EQ(count - 1, 8);

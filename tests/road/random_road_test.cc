@@ -1,4 +1,4 @@
-// MODEL.md 11.8: SplitMix64 vectors, the ISO 8608 class C road (bands, phases, heights,
+// docs/model.md 11.8: SplitMix64 vectors, the ISO 8608 class C road (bands, phases, heights,
 // variance); and the measured-profile interpolation.
 
 #include "road/core/random_road.h"
@@ -45,7 +45,7 @@ TEST(RandomRoad, ClassCSeed1AsModel11_8) {
   const double s[4] = {0, 10, 25, 100};
   const double h[4] = {0.021036256, 0.034159932, 0.011144553, -0.001435958};
   for (int i = 0; i < 4; ++i) EXPECT_NEAR(road.Height(false, s[i]), h[i], 5e-10) << s[i];
-  // sum A^2/2 equals the PSD integral Gd(n0) n0^2 (1/n_min - 1/n_max) exactly (MODEL.md 8.3).
+  // sum A^2/2 equals the PSD integral Gd(n0) n0^2 (1/n_min - 1/n_max) exactly (docs/model.md 8.3).
   EXPECT_NEAR(road.Variance(), 256e-6 * 0.01 * (100.0 - 0.1), 1e-15);
   EXPECT_NEAR(road.Variance(), 2.55744e-4, 5e-10);
 }
@@ -60,7 +60,7 @@ TEST(RandomRoad, SampleVarianceOver10kmWithinOnePercent) {
     sum2 += h * h;
   }
   const double variance = sum2 / n - (sum / n) * (sum / n);
-  EXPECT_NEAR(variance / 2.546e-4, 1.0, 0.01);  // MODEL.md 11.8: 2.546e-4
+  EXPECT_NEAR(variance / 2.546e-4, 1.0, 0.01);  // docs/model.md 11.8: 2.546e-4
   EXPECT_NEAR(variance / road.Variance(), 1.0, 0.01);
 }
 

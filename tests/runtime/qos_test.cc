@@ -30,7 +30,8 @@ using eprosima::fastdds::dds::DomainParticipantQos;
 using eprosima::fastrtps::types::ReturnCode_t;
 
 void CheckProfileFile(const std::string& name) {
-  ::setenv("SKIP_DEFAULT_XML", "1", 1);  // no stray DEFAULT_FASTRTPS_PROFILES.xml (DDS_NOTES.md)
+  ::setenv("SKIP_DEFAULT_XML", "1",
+           1);  // no stray DEFAULT_FASTRTPS_PROFILES.xml (docs/fast-dds.md)
   auto* factory = DomainParticipantFactory::get_instance();
   ASSERT_EQ(factory->load_XML_profiles_file(testing::SourcePath("deploy/qos/" + name)),
             ReturnCode_t::RETCODE_OK);
@@ -78,7 +79,7 @@ void CheckProfileFile(const std::string& name) {
   // AUTOMATIC kept a killed peer alive for the participant lease (deploy/qos/local.xml).
   EXPECT_EQ(w.liveliness().kind, eprosima::fastdds::dds::MANUAL_BY_TOPIC_LIVELINESS_QOS);
   EXPECT_EQ(w.reliable_writer_qos().times.heartbeatPeriod.nanosec, 10000000u);
-  // max_samples >= max_instances * max_samples_per_instance (DDS_NOTES.md).
+  // max_samples >= max_instances * max_samples_per_instance (docs/fast-dds.md).
   EXPECT_GE(w.resource_limits().max_samples,
             w.resource_limits().max_instances * w.resource_limits().max_samples_per_instance);
   // The last words of a process (the plant's end) are repaired within its short flush.

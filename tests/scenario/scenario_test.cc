@@ -1,4 +1,4 @@
-// Scenario files: the paper's scenarios of MODEL.md 12.1 against 12.3 (class A with analytic
+// Scenario files: the paper's scenarios of docs/model.md 12.1 against 12.3 (class A with analytic
 // inputs, class C with the exchange contract), overrides, and bad files refused with their key.
 
 #include "scenario/scenario.h"
@@ -55,7 +55,7 @@ void CheckSampleStates(InputMode mode) {
       for (const plant::TraceRow& r : run.trace)
         scale = std::max(scale, std::abs(plant::Signal(r, col)));
       const testing::Printed want = testing::ParsePrinted(row.values[col]);
-      // Class A (MODEL.md 10): 1e-9 of scale. Class C: 1e-4 of scale on positions, angles and
+      // Class A (docs/model.md 10): 1e-9 of scale. Class C: 1e-4 of scale on positions, angles and
       // body rates (columns 0-6), 1e-3 on what depends directly on the inputs (a_y, Fz, Fy).
       const double cls = mode == InputMode::kAnalytic ? 1e-9 : (col < 7 ? 1e-4 : 1e-3);
       EXPECT_NEAR(plant::Signal(run.trace[index], col), want.value, cls * scale + want.rounding)
@@ -73,7 +73,7 @@ TEST(PaperScenarios, SampleStatesClassCWithTheExchangeContract) {
 
 TEST(PaperScenarios, MetricsToTheirPrintedDigits) {
   // Analytic inputs (class A): to the printed digits. The exchange contract (class C) moves the
-  // metrics of lc and pit by 2e-6 to 8e-5 relative (MODEL.md 10), more than the last printed
+  // metrics of lc and pit by 2e-6 to 8e-5 relative (docs/model.md 10), more than the last printed
   // digit of some: there its tolerance, 5e-4 relative, applies on top of the rounding.
   for (const plant::MetricsRow& row : plant::kMetrics) {
     for (const bool analytic : {true, false}) {
@@ -90,7 +90,7 @@ TEST(PaperScenarios, MetricsToTheirPrintedDigits) {
 }
 
 TEST(PaperScenarios, RandomRoadsAsModel12_3) {
-  // Informative values of MODEL.md 12.3: class B max roll 0.769 deg, max a_z 1.495 m/s^2,
+  // Informative values of docs/model.md 12.3: class B max roll 0.769 deg, max a_z 1.495 m/s^2,
   // min Fz 1047 N; class C lifts a wheel, max roll 1.537 deg, max a_z 2.990 m/s^2.
   const plant::Metrics b = RunFile(Paper("random_B"), {"inputs=analytic"}).metrics;
   EXPECT_NEAR(b.max_roll_deg, 0.769, 0.0005);

@@ -1,7 +1,7 @@
-// The closed-loop driver on the ISO 3888-1 double lane change (MODEL.md 8.4): the whole vehicle
-// (width b, axle to axle) stays inside the lanes at 60 km/h with the Table P vehicle, seeing the
-// state one exchange step late (MODEL.md 10); and the highest entry speed, in 5 km/h steps, at
-// which it still does with the same tuning.
+// The closed-loop driver on the ISO 3888-1 double lane change (docs/model.md 8.4): the whole
+// vehicle (width b, axle to axle) stays inside the lanes at 60 km/h with the Table P vehicle,
+// seeing the state one exchange step late (docs/model.md 10); and the highest entry speed, in 5
+// km/h steps, at which it still does with the same tuning.
 
 #include "sim/closed_loop.h"
 
@@ -68,7 +68,7 @@ TEST(ClosedLoopDriver, HighestEntrySpeedIn5kphSteps) {
   RecordProperty("highest_entry_speed_kph", std::to_string(static_cast<int>(highest)));
   std::printf("highest entry speed inside the lanes: %.0f km/h\n", highest);
   EXPECT_GE(highest, 60.0);
-  // MODEL.md 8.4: at 80 km/h the return lane asks for more grip than mu = 0.85 gives.
+  // docs/model.md 8.4: at 80 km/h the return lane asks for more grip than mu = 0.85 gives.
   EXPECT_LT(highest, 80.0);
 }
 

@@ -1,5 +1,5 @@
-// Sweeps (MODEL.md 12.2): the tables of 12.4 to their printed digits, the trends of 11.7 in the
-// form their test column gives, identical bytes for any --jobs, and shards that merge into the
+// Sweeps (docs/model.md 12.2): the tables of 12.4 to their printed digits, the trends of 11.7 in
+// the form their test column gives, identical bytes for any --jobs, and shards that merge into the
 // whole.
 
 #include "sim/sweep.h"
@@ -89,7 +89,7 @@ TEST_F(PaperSweep, ReproducesTheTablesOf12_4ToTheirPrintedDigits) {
 
 enum class Trend { kIncreasing, kDecreasing, kEndpointsUp, kEndpointsDown };
 
-// MODEL.md 11.7: every successive difference has the stated sign and exceeds 1e-6 relative, or
+// docs/model.md 11.7: every successive difference has the stated sign and exceeds 1e-6 relative, or
 // (endpoints) the last value against the first.
 void ExpectTrend(const Table& t, const std::string& sweep, const std::string& scenario,
                  double (*metric)(const plant::Metrics&), Trend trend, const std::string& what) {

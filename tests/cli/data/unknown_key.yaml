@@ -1,9 +1,9 @@
-# Vehicle parameters of MODEL.md 3.1 (Table P): the paper's Table 1 with the corrections of
-# MODEL.md 13 (D7, D8, D13, D16). Units are in the key names; angles in degrees.
+# Vehicle parameters of docs/model.md 3.1 (Table P): the paper's Table 1 with the corrections of
+# docs/model.md 13 (D7, D8, D13, D16). Units are in the key names; angles in degrees.
 # Status codes of Table P: P = paper as printed, P* = paper with a units or typo correction,
 # L = literature value, A = assumption.
 name: paper_table1
-description: Table 1 of the seed paper, as specified in MODEL.md 3.1
+description: Table 1 of the seed paper, as specified in docs/model.md 3.1
 
 ms_kg: 850            # P   sprung mass
 m1_kg: 40             # P   front-right wheel
@@ -13,8 +13,8 @@ ix_kg_m2: 500         # P   sprung roll inertia about its CG
 iy_kg_m2: 2460        # P   sprung pitch inertia
 iz_kg_m2: 3200        # P   sprung yaw inertia
 ixy_kg_m2: 0          # P
-ixz_kg_m2: 150        # P   sign convention of MODEL.md 2.1 (D10)
-iyz_kg_m2: 100        # P   makes the vehicle left/right asymmetric (MODEL.md 11.6)
+ixz_kg_m2: 150        # P   sign convention of docs/model.md 2.1 (D10)
+iyz_kg_m2: 100        # P   makes the vehicle left/right asymmetric (docs/model.md 11.6)
 iax_kg_m2: 70         # P   rear-axle roll inertia (D11)
 hcg_m: 0.500          # P   sprung-CG height above ground
 hf_m: 0.270           # P   front roll-centre height

@@ -1,0 +1,48 @@
+# The installed layout and the exported CMake package.
+#
+#   PREFIX/bin/roadrig                          the one binary
+#   PREFIX/share/roadrig/qos/*.xml              the QoS files (deploy/qos)
+#   PREFIX/share/roadrig/scenarios/...          scenarios, vehicles, sweeps
+#   PREFIX/share/roadrig/paper_claims.yaml      the paper report's claims
+#   PREFIX/include/roadrig/idl/...              the topic types (generated headers, the IDL)
+#   PREFIX/include/roadrig/plant/core/...       the plant core's headers
+#   PREFIX/lib/libroadrig_*.a                   roadrig::types, roadrig::plant_core
+#   PREFIX/lib/cmake/roadrig/                   roadrigConfig.cmake: find_package(roadrig)
+#   PREFIX/share/doc/roadrig/                   README.md and docs/
+#
+# The binary finds its data at BIN/../share/roadrig (cli/data_files.h); the build tree gets the
+# same layout here, as links into the source tree, so that build/bin/roadrig finds it the same
+# way.
+include(CMakePackageConfigHelpers)
+
+set(ROADRIG_BUILD_DATA ${CMAKE_BINARY_DIR}/share/roadrig)
+file(MAKE_DIRECTORY ${ROADRIG_BUILD_DATA})
+foreach(link qos:deploy/qos scenarios:scenarios paper_claims.yaml:report/paper_claims.yaml)
+  string(REPLACE ":" ";" pair ${link})
+  list(GET pair 0 name)
+  list(GET pair 1 target)
+  file(CREATE_LINK ${CMAKE_SOURCE_DIR}/${target} ${ROADRIG_BUILD_DATA}/${name} SYMBOLIC)
+endforeach()
+
+install(TARGETS roadrig RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/deploy/qos/ DESTINATION ${CMAKE_INSTALL_DATADIR}/roadrig/qos
+        FILES_MATCHING PATTERN "*.xml")
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/scenarios/ DESTINATION ${CMAKE_INSTALL_DATADIR}/roadrig/scenarios)
+install(FILES ${CMAKE_SOURCE_DIR}/report/paper_claims.yaml
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/roadrig)
+install(FILES ${CMAKE_SOURCE_DIR}/README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+if(EXISTS ${CMAKE_SOURCE_DIR}/docs)
+  install(DIRECTORY ${CMAKE_SOURCE_DIR}/docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
+endif()
+
+install(TARGETS roadrig_types roadrig_plant_core EXPORT roadrigTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(EXPORT roadrigTargets NAMESPACE roadrig:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/roadrig)
+configure_package_config_file(${CMAKE_SOURCE_DIR}/cmake/roadrigConfig.cmake.in
+  ${CMAKE_BINARY_DIR}/roadrigConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/roadrig
+  PATH_VARS CMAKE_INSTALL_INCLUDEDIR CMAKE_INSTALL_DATADIR)
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/roadrigConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/roadrigConfig.cmake ${CMAKE_BINARY_DIR}/roadrigConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/roadrig)
