@@ -8,6 +8,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 namespace roadrig::monitor_node {
@@ -111,7 +112,8 @@ TEST(Records, RoundedMicrosecondsReadsAsPercent3f) {
     EXPECT_EQ(json::parse(json(RoundedMicroseconds(us)).dump()).get<double>(),
               std::strtod(text, nullptr));
   }
-  EXPECT_TRUE(json::parse(json(RoundedMicroseconds(INFINITY)).dump()).is_null());
+  EXPECT_TRUE(json::parse(json(RoundedMicroseconds(std::numeric_limits<double>::infinity())).dump())
+                  .is_null());
 }
 
 TEST(Records, StatusesByRoleName) {

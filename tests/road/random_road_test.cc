@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "road/core/profile_road.h"
 
@@ -115,7 +116,9 @@ TEST(ProfileRoad, BadSamplesAreNamed) {
   EXPECT_NE(CheckProfile({{0.0}, {0.0}, {0.0}}), "");
   EXPECT_NE(CheckProfile({{0.0, 1.0, 1.0}, {0, 0, 0}, {0, 0, 0}}).find("sample 3"),
             std::string::npos);
-  EXPECT_NE(CheckProfile({{0.0, 1.0}, {0, NAN}, {0, 0}}).find("not finite"), std::string::npos);
+  EXPECT_NE(CheckProfile({{0.0, 1.0}, {0, std::numeric_limits<double>::quiet_NaN()}, {0, 0}})
+                .find("not finite"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -2,12 +2,12 @@
 // plant core refusing parameters that cannot make a model, and the IDL and QoS files it exports.
 #include <fastcdr/Cdr.h>
 #include <fastrtps/rtps/common/SerializedPayload.h>
-
-#include <cstdio>
-#include <filesystem>
 #include <idl/roadrig.h>
 #include <idl/roadrigPubSubTypes.h>
 #include <plant/core/model.h>
+
+#include <cstdio>
+#include <filesystem>
 
 int main() {
   roadrig::msg::DriverCommand sent;
