@@ -1,5 +1,10 @@
 #include "runtime/lifecycle.h"
 
+#include <unistd.h>
+
+#include <cstdlib>
+#include <thread>
+
 #include "runtime/log.h"
 
 namespace roadrig::runtime {
@@ -10,14 +15,34 @@ int Failed(Role* role, const std::string& what, bool tell_peers) {
   if (tell_peers) role->OnFailure(what);
   return 1;
 }
+
+// From the end of a run on, the process has kTeardownBound to go (endpoints, participant, the
+// log's flush, exit): past it, it says so on stderr and exits 1. Detached: a normal exit ends it.
+// It writes with write(2), not through the log, which may already be gone at exit.
+void ArmTeardownWatchdog() {
+  std::thread([] {
+    std::this_thread::sleep_for(kTeardownBound);
+    static constexpr char kText[] =
+        "roadrig: error: the process did not shut down within 10 s of the end of its run "
+        "(Fast DDS teardown); exiting\n";
+    static_assert(kTeardownBound == std::chrono::seconds(10), "the text names the bound");
+    [[maybe_unused]] const ssize_t n = ::write(2, kText, sizeof kText - 1);
+    std::_Exit(1);
+  }).detach();
+}
+
 }  // namespace
 
-int RunRole(Role* role, Bus* bus) {
+int RunRole(Role* role, Bus* bus, const std::function<void()>& on_teardown) {
   // Shutdown on every way out, a simulated kill's unwinding included.
   struct Shutdown {
     Role* role;
-    ~Shutdown() { role->Shutdown(); }
-  } shutdown{role};
+    const std::function<void()>& on_teardown;
+    ~Shutdown() {
+      if (on_teardown) on_teardown();
+      role->Shutdown();
+    }
+  } shutdown{role, on_teardown};
   try {
     role->Configure(bus);
   } catch (const Error& e) {
@@ -44,7 +69,7 @@ int RunRoleProcess(Role* role, const node::NodeOptions& options,
     log::Error("failed: {}", e.what());
     return 1;
   }
-  return RunRole(role, bus.get());
+  return RunRole(role, bus.get(), ArmTeardownWatchdog);
 }
 
 }  // namespace roadrig::runtime

@@ -11,6 +11,8 @@
 // and gives the exit code. RunRoleProcess adds what only a process has: the stop signals and
 // the Fast DDS bus.
 
+#include <chrono>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -39,11 +41,14 @@ class Role {
 };
 
 /// Configure, Activate, Step until done, Finish, and Shutdown on every path. Exit codes: 0 done,
-/// 1 failed.
-int RunRole(Role* role, Bus* bus);
+/// 1 failed. `on_teardown`, when given, is called once the run is over, before Shutdown.
+int RunRole(Role* role, Bus* bus, const std::function<void()>& on_teardown = {});
 
 /// A role as a process: the stop handlers of SIGINT/SIGTERM, the Fast DDS bus of `options`
-/// (joined as `participant_name`), then RunRole.
+/// (joined as `participant_name`), then RunRole. Once the run is over, the teardown (endpoints,
+/// participant, exit) has kTeardownBound: a process whose teardown hangs says so and exits 1
+/// then, so that no launch, test or operator waits on a process whose run has ended.
+inline constexpr std::chrono::seconds kTeardownBound{10};
 int RunRoleProcess(Role* role, const node::NodeOptions& options,
                    const std::string& participant_name);
 
