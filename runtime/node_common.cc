@@ -142,6 +142,7 @@ bool Control::Pump(std::chrono::milliseconds timeout, std::string* error) {
     // Per process, not per role: a second driver (a person who may take over) reads the states
     // too, and the plant must wait for its reader as well as the scripted driver's.
     reads_of_[sender] = m.reads();
+    role_of_[sender] = from;
     std::uint32_t& last = last_[from];
     last = std::max(last, m.command());
   }
@@ -151,6 +152,14 @@ bool Control::Pump(std::chrono::milliseconds timeout, std::string* error) {
 int Control::Readers(std::uint32_t mask) const {
   int n = 0;
   for (const auto& [sender, reads] : reads_of_) n += (reads & mask) != 0 ? 1 : 0;
+  return n;
+}
+
+int Control::Readers(std::uint32_t mask, std::uint32_t role) const {
+  int n = 0;
+  for (const auto& [sender, reads] : reads_of_) {
+    n += (reads & mask) != 0 && role_of_.at(sender) == role ? 1 : 0;
+  }
   return n;
 }
 

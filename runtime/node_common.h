@@ -114,6 +114,8 @@ class Control {
   /// How many processes heard so far read any of the topics in `mask` (each process counted
   /// once, however many share its role; one killed before the start still counts).
   int Readers(std::uint32_t mask) const;
+  /// Those of them of role `role`.
+  int Readers(std::uint32_t mask, std::uint32_t role) const;
 
  private:
   Control() = default;
@@ -127,6 +129,7 @@ class Control {
   std::unique_ptr<runtime::Reader<msg::RunControl>> reader_;
   std::map<std::uint32_t, std::uint32_t> last_;
   std::map<std::uint64_t, std::uint32_t> reads_of_;  // by the sender's control writer
+  std::map<std::uint64_t, std::uint32_t> role_of_;   // likewise
   std::uint32_t reads_ = 0;
   std::uint32_t clock_ = 1;  // RunControl::clock of this process
   std::string mismatch_;     // a plant of another scenario, heard by a peer

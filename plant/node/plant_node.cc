@@ -264,6 +264,25 @@ class TopicExchange {
     return r;
   }
 
+  /// A required monitor: the run fails once fewer than `readers` readers of the state topic
+  /// (those matched at the start) are left, checked with the progress (a reader's match ends
+  /// when its participant's lease does: its process or host is gone).
+  void RequireStateReaders(int readers) { required_state_readers_ = readers; }
+
+  /// False with error() when fewer than `required` (default: those of RequireStateReaders)
+  /// readers of the state topic are matched.
+  bool StateReadersThere(std::uint64_t step, int required = -1) {
+    if (required < 0) required = required_state_readers_;
+    if (required == 0) return true;
+    const int matched = state_->matched();
+    if (matched >= required) return true;
+    error_ = "a reader of the state topic vanished by step " + std::to_string(step) + " (" +
+             std::to_string(matched) + " of " + std::to_string(required) +
+             " left): the monitor's process or host is gone, and the run's recording is "
+             "incomplete";
+    return false;
+  }
+
   /// Waits until the loop's log lines so far are written.
   void WaitForLog() { loop_log_.Drain(); }
 
@@ -348,7 +367,10 @@ class TopicExchange {
         return;
       }
     }
-    if (step % progress_every_ == 0) PublishProgress(step);
+    if (step % progress_every_ == 0) {
+      if (!StateReadersThere(step)) return;
+      PublishProgress(step);
+    }
   }
 
   // Keep last 1: never blocks on a reader.
@@ -565,6 +587,7 @@ class TopicExchange {
   std::array<msg::DriverOwner, 32> owners_{};
   std::uint64_t owner_changes_ = 0;
   std::uint32_t owner_strength_ = 0;
+  int required_state_readers_ = 0;
   // Last: destroyed first, writing what is left while everything it names exists.
   LoopLog loop_log_{[this](const LoopLine& l, std::uint64_t dropped) {
     WriteLoopLine(l, dropped, options_.run_id);
@@ -629,6 +652,7 @@ class PlantRole final : public runtime::Role {
     loop_start_ = bus_->clock().Now();
     exchange_.emplace(bus_, *run_.model, options_, run_, step_ns_, state_.get(), road_.get(),
                       driver_.get(), progress_.get(), status_.get());
+    if (run_.wait_for_monitor) exchange_->RequireStateReaders(control_->Readers(msg::kReadsState));
     if (!exchange_->Gather(0, stepper_->state(), &at_k1_)) {
       *error = exchange_->error();
       return false;
@@ -669,7 +693,18 @@ class PlantRole final : public runtime::Role {
     report_->Write(exchange_->Report(n));
     metrics_->Write(ToRunMetrics(result.metrics,
                                  msg::MakeHeader(options_.run_id, n, step_ns_, msg::kRolePlant)));
-    state_->Flush(5s);
+    // Every state acknowledged by every reader the run requires (its monitor), or the run failed.
+    // (An answering driver may have gone once it answered the last state: the monitors count.)
+    const bool states_acknowledged = state_->Flush(5s);
+    if (run_.wait_for_monitor &&
+        !exchange_->StateReadersThere(n, control_->Readers(msg::kReadsState, msg::kRoleMonitor))) {
+      *error = exchange_->error();
+      return false;
+    }
+    if (!states_acknowledged && run_.wait_for_monitor) {
+      *error = "the last states were not acknowledged by every reader within 5 s (the monitor?)";
+      return false;
+    }
     progress_->Flush(5s);
     report_->Flush(5s);
     metrics_->Flush(5s);

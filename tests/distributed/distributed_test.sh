@@ -292,7 +292,14 @@ PY
     done
     kill -9 "${pids[0]}"
     wait "${pids[0]}" 2>/dev/null || true
-    for p in "${pids[@]:1}"; do kill -9 "$p" 2>/dev/null || true; done
+    # The run's required monitor is gone: the run fails, named, and no process exits 0 (the
+    # plant notices when the monitor's reader is unmatched, at its participant's lease).
+    if wait "${pids[1]}"; then fail "the plant exited 0 without its monitor"; fi
+    grep -q "a reader of the state topic vanished by step [0-9]*\|cannot publish the state" "$WORK/plant.log" \
+      || fail "the plant did not name the lost monitor: $(tail -n 3 "$WORK/plant.log")"
+    for i in 2 3; do
+      if wait "${pids[$i]}"; then fail "a producer exited 0 without the run's monitor"; fi
+    done
     pids=()
     for f in trace.csv inputs.csv; do
       rows=$(wc -l < "$WORK/dist/$f")

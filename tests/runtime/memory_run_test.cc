@@ -268,6 +268,27 @@ TEST(MemoryRun, AKilledRoadEndsTheRunAndTheRecordingIsAPrefix) {
             std::string::npos);
 }
 
+TEST(MemoryRun, AKilledRequiredMonitorFailsEveryRole) {
+  // The run's monitor is required (the default): once it is gone, no process says done. Seen on
+  // real hosts before: plant, road and driver ran to the end and exited 0 with a third of the
+  // recording.
+  const std::string scenario = Source("scenarios/paper/step.yaml");
+  const MemoryRun m =
+      RunInMemory(scenario, "monitor_killed", false, {}, [&](SimWorld* world, Bus* bus) {
+        AwaitState(bus, 2000);
+        world->Kill("monitor");
+      });
+  EXPECT_EQ(m.codes.at("monitor"), 137);
+  EXPECT_EQ(m.codes.at("plant"), 1);
+  EXPECT_EQ(m.codes.at("road"), 1);
+  EXPECT_EQ(m.codes.at("driver"), 1);
+  const std::string trace = Slurp(m.dir + "/trace.csv");
+  const std::string full = Slurp(RunInProcess(scenario, "monitor_killed") + "/trace.csv");
+  ASSERT_FALSE(trace.empty());
+  EXPECT_LT(trace.size(), full.size());
+  EXPECT_EQ(full.compare(0, trace.size(), trace), 0) << "not a prefix of the full trace";
+}
+
 // The first step of inputs.csv (step,t,u1..u4,ud1..ud4,delta) whose delta is `delta`; -1: none.
 long long FirstStepWithDelta(const std::string& inputs_csv, double delta) {
   std::istringstream in(Slurp(inputs_csv));
