@@ -70,6 +70,11 @@ void AddNodeOptions(CLI::App* sub, NodeArgs* a) {
       ->capture_default_str();
   sub->add_option("--prefix", a->options.topic_prefix, "topic name prefix")->capture_default_str();
   sub->add_option("--qos", a->options.qos_file, "QoS profile file (default deploy/qos/local.xml)");
+  sub->add_option("--peers", a->options.peers,
+                  "unicast discovery across machines: the IPv4 addresses of the rig's hosts, "
+                  "ADDR[,ADDR...] (every participant id at each; in place of the QoS file's "
+                  "transports and peers)")
+      ->delimiter(',');
   sub->add_option("--barrier-timeout-s", a->options.barrier_timeout_s,
                   "how long to wait for the peers at start")
       ->capture_default_str();
@@ -155,6 +160,12 @@ int Launch(NodeArgs* a) {
         std::to_string(a->options.barrier_timeout_s), std::string("--peer-timeout-s"),
         std::to_string(a->options.peer_timeout_s), std::string("--clock"), a->clock}) {
     common.push_back(s);
+  }
+  if (!a->options.peers.empty()) {
+    std::string peers;
+    for (const std::string& p : a->options.peers) peers += (peers.empty() ? "" : ",") + p;
+    common.push_back("--peers");
+    common.push_back(peers);
   }
   const std::vector<std::string> roles = {"monitor", "plant", "road", "driver"};
   // The children log at the level of this process (the global option, before the subcommand).

@@ -5,6 +5,7 @@
 
 #include "runtime/dds_bus.h"
 #include "runtime/header.h"
+#include "runtime/log.h"
 
 namespace roadrig::node {
 
@@ -15,8 +16,12 @@ extern "C" void OnStopSignal(int /*signal*/) { g_stop.store(true); }
 
 std::unique_ptr<runtime::Bus> JoinBus(const NodeOptions& options,
                                       const std::string& participant_name) {
-  transport::BusOptions bus{options.domain_id, options.run_id, options.topic_prefix,
-                            options.qos_file, participant_name};
+  transport::BusOptions bus;
+  bus.domain_id = options.domain_id;
+  bus.run_id = options.run_id;
+  bus.topic_prefix = options.topic_prefix;
+  bus.qos_file = options.qos_file;
+  bus.participant_name = participant_name;
   if (options.realtime) {
     bus.liveliness_lease = kRealtimeLease;
     bus.never_block = true;
@@ -26,7 +31,11 @@ std::unique_ptr<runtime::Bus> JoinBus(const NodeOptions& options,
     // driver was killed, and its peers took it for dead). A real-time run must survive a kill.
     bus.participant_profile = "roadrig_realtime_participant";
   }
-  return std::make_unique<runtime::DdsBus>(bus);
+  bus.peers = options.peers;
+  auto joined = std::make_unique<runtime::DdsBus>(bus);
+  log::Info("{} on domain {}, run {}: {}", participant_name, options.domain_id, options.run_id,
+            transport::DescribeTransports(bus));
+  return joined;
 }
 
 void InstallStopHandlers() {

@@ -9,6 +9,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "runtime/bus.h"
 #include "runtime/transport.h"
@@ -32,6 +33,8 @@ struct NodeOptions {
   /// `--rejoin`: a producer restarted while its run goes on takes up at the plant's progress
   /// (plus the producers' window) instead of step 0; the steps it missed were held by the plant.
   bool rejoin = false;
+  /// `--peers`: unicast discovery to these IPv4 addresses (transport::BusOptions::peers).
+  std::vector<std::string> peers;
 };
 
 /// Run-control commands (RunControl::command).

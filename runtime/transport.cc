@@ -1,6 +1,9 @@
 #include "runtime/transport.h"
 
 #include <arpa/inet.h>
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
+#include <fastrtps/utils/IPLocator.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
 #include <unistd.h>
@@ -54,7 +57,7 @@ bool ShmPortLeftBehind(int port) {
 }
 
 int ParticipantIdFor(int domain_id) {
-  constexpr int kIds = 60;  // domain 232 leaves room for 62 below port 65535
+  constexpr int kIds = kParticipantIds;  // domain 232 leaves room for 62 below port 65535
   const int start = static_cast<int>(::getpid() % kIds);
   const int base = 7400 + 250 * domain_id;
   // First an id whose shared-memory ports a killed process did not leave behind; else any
@@ -100,6 +103,33 @@ std::unique_ptr<Bus> Bus::Create(const BusOptions& options, std::string* error) 
     return nullptr;
   }
   pqos.name(options.participant_name.empty() ? "roadrig" : options.participant_name);
+  if (!options.peers.empty()) {
+    // Unicast discovery to every participant id at every peer: a locator without a port is
+    // announced only to ids below the transport's maxInitialPeersRange (4 by default), and the
+    // ids here go up to 59 (docs/fast-dds.md).
+    auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
+    udp->maxInitialPeersRange = kParticipantIds;
+    pqos.transport().user_transports.clear();
+    pqos.transport().user_transports.push_back(udp);
+    if (options.participant_profile != "roadrig_realtime_participant") {
+      pqos.transport().user_transports.push_back(
+          std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>());
+    }
+    pqos.transport().use_builtin_transports = false;
+    auto& peers = pqos.wire_protocol().builtin.initialPeersList;
+    peers.clear();
+    for (const std::string& address : options.peers) {
+      in_addr parsed{};
+      if (::inet_pton(AF_INET, address.c_str(), &parsed) != 1) {
+        *error = "--peers: '" + address + "' is not an IPv4 address";
+        return nullptr;
+      }
+      eprosima::fastrtps::rtps::Locator_t locator;
+      locator.kind = LOCATOR_KIND_UDPv4;
+      eprosima::fastrtps::rtps::IPLocator::setIPv4(locator, address);
+      peers.push_back(locator);
+    }
+  }
   {
     std::lock_guard<std::mutex> lock(g_ids_mutex);
     pqos.wire_protocol().participant_id = ParticipantIdFor(options.domain_id);
@@ -131,6 +161,17 @@ std::unique_ptr<Bus> Bus::Create(const BusOptions& options, std::string* error) 
     return nullptr;
   }
   return bus;
+}
+
+std::string DescribeTransports(const BusOptions& options) {
+  if (options.peers.empty()) return "transports and peers of " + options.qos_file;
+  std::string text = "transports UDPv4 on every interface";
+  if (options.participant_profile != "roadrig_realtime_participant") text += " and shared memory";
+  text += "; peers";
+  for (std::size_t i = 0; i < options.peers.size(); ++i) {
+    text += (i == 0 ? " " : ", ") + options.peers[i];
+  }
+  return text + " (participant ids 0-" + std::to_string(kParticipantIds - 1) + ")";
 }
 
 Bus::~Bus() {

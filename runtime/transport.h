@@ -66,7 +66,20 @@ struct BusOptions {
   bool never_block = false;
   /// The participant profile of the QoS file; a file without it uses "roadrig_participant".
   std::string participant_profile = "roadrig_participant";
+  /// Unicast discovery (--peers): the IPv4 addresses of the rig's hosts. Non-empty: the transports
+  /// become UDPv4 on every interface (plus shared memory, but in real time) announcing to every
+  /// participant id the project uses (kParticipantIds) at each address, in place of the
+  /// profile's transports and initial peers.
+  std::vector<std::string> peers{};
 };
+
+/// Participant ids the processes take (from their pid, runtime/transport.cc): 0 to 59 per domain.
+inline constexpr int kParticipantIds = 60;
+
+/// What the bus of `options` uses, for the first line of a process's log: "transports UDPv4 on
+/// every interface and shared memory; peers 10.0.0.2, 10.0.0.3 (participant ids 0-59)", or the
+/// QoS file's when no peers are given.
+std::string DescribeTransports(const BusOptions& options);
 
 /// The partition of a run.
 std::string RunPartition(const std::string& run_id);

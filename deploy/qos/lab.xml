@@ -1,13 +1,18 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- roadrig QoS, lab profile: processes on several machines. UDPv4 unicast to a peer list (no
-     multicast needed); edit the initialPeersList to the addresses of the rig machines. Plain RTPS
-     over UDP, readable by other DDS implementations. Loaded explicitly by file. -->
+     multicast needed). The rig's addresses are best given with `--peers ADDR[,ADDR...]` on every
+     role and on launch (it replaces this file's transports and peers); or edit the
+     initialPeersList below. Plain RTPS over UDP, readable by other DDS implementations. Loaded
+     explicitly by file. -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
     <transport_descriptors>
       <transport_descriptor>
         <transport_id>roadrig_udp</transport_id>
         <type>UDPv4</type>
+        <!-- A peer address without a port is announced to participant ids below this only; the
+             processes take ids 0-59 (the default, 4, discovered nothing: docs/fast-dds.md). -->
+        <maxInitialPeersRange>60</maxInitialPeersRange>
       </transport_descriptor>
     </transport_descriptors>
 

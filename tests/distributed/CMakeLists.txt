@@ -53,6 +53,8 @@ distributed_test(monitor_late_join 200 late_monitor ${SC}/paper/step.yaml)
 distributed_test(replay_distributed_recording 201 replay ${SC}/paper/step.yaml)
 distributed_test(monitor_restarted 202 monitor_restart ${SC}/paper/step.yaml)
 distributed_test(launch_interrupted 203 interrupt ${SC}/paper/step.yaml)
+# Issue 13: unicast discovery (the lab profile, --peers).
+distributed_test(lab_peers 219 peers ${SC}/paper/pit.yaml)
 distributed_test(nan_road_refused 204 nan_road ${SC}/paper/step.yaml)
 # Issue 6: real time, faults and bad samples, two drivers.
 distributed_test(realtime_step 205 rt_same ${SC}/paper/step.yaml)

@@ -694,6 +694,29 @@ for k in list(range(0, 1000)) + list(range(2200, max(dist) + 1)):
 print("owners", owners, "; the person's delta", person)
 PY
     ;;
+  peers)
+    # Unicast discovery as across machines, here to loopback: the lab profile (no multicast) and
+    # then --peers 127.0.0.1 on launch (passed on to every role). Both equal `roadrig run` byte
+    # for byte, whatever participant ids the pids give; before, the lab profile reached ids 0-3
+    # only, and a run of four discovered nothing.
+    LAB=(--qos "$SRC/deploy/qos/lab.xml" --domain "$DOMAIN" --quiet --barrier-timeout-s 60)
+    "$BIN" run "$SCENARIO" --out "$WORK/inproc" --quiet > /dev/null
+    "$BIN" launch "$SCENARIO" "${LAB[@]}" --run-id "${RUN}a" --out "$WORK/lab" > "$WORK/lab.log" 2>&1 \
+      || fail "launch with the lab profile: $(cat "$WORK/lab.log")"
+    "$BIN" launch "$SCENARIO" "${LAB[@]}" --run-id "${RUN}b" --peers 127.0.0.1 --out "$WORK/peers" \
+      > "$WORK/peers.log" 2>&1 || fail "launch --peers: $(cat "$WORK/peers.log")"
+    for d in lab peers; do
+      for f in trace.csv inputs.csv; do
+        cmp "$WORK/$d/$f" "$WORK/inproc/$f" || fail "$d: $f differs from roadrig run"
+      done
+    done
+    for role in plant road driver monitor; do
+      head -n 1 "$WORK/peers/logs/$role.log" | grep -q "peers 127.0.0.1 (participant ids 0-59)" \
+        || fail "the $role's first line does not name its peers: $(head -n 1 "$WORK/peers/logs/$role.log")"
+    done
+    "$BIN" plant "$SCENARIO" --domain "$DOMAIN" --run-id x --peers 10.0.0.300 > "$WORK/bad.log" 2>&1 \
+      && fail "a mistyped peer was accepted"
+    grep -q "'10.0.0.300' is not an IPv4 address" "$WORK/bad.log" || fail "the bad peer is not named: $(cat "$WORK/bad.log")" ;;
   *) fail "unknown mode $MODE" ;;
 esac
 echo "PASS $MODE $(basename "$SCENARIO")"
