@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- roadrig QoS, lab profile: processes on several machines. UDPv4 unicast to a peer list (no
-     multicast needed). The rig's addresses are best given with `--peers ADDR[,ADDR...]` on every
-     role and on launch (it replaces this file's transports and peers); or edit the
+     multicast needed). The rig's addresses are best given with the peers option of every role and
+     of launch (peers ADDR,ADDR: it replaces this file's transports and peers); or edit the
      initialPeersList below. Plain RTPS over UDP, readable by other DDS implementations. Loaded
      explicitly by file. -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
