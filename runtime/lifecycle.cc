@@ -17,46 +17,48 @@ int Failed(Role* role, const std::string& what, bool tell_peers) {
 }
 
 // From the end of a run on, the process has kTeardownBound to go (endpoints, participant, the
-// log's flush, exit): past it, it says so on stderr and exits 1. Detached: a normal exit ends it.
+// log's flush, exit): past it, it says so on stderr and exits with the run's exit code (the
+// run's files are complete or not whatever the teardown does). Detached: a normal exit ends it.
 // It writes with write(2), not through the log, which may already be gone at exit.
-void ArmTeardownWatchdog() {
-  std::thread([] {
+void ArmTeardownWatchdog(int code) {
+  std::thread([code] {
     std::this_thread::sleep_for(kTeardownBound);
     static constexpr char kText[] =
-        "roadrig: error: the process did not shut down within 10 s of the end of its run "
-        "(Fast DDS teardown); exiting\n";
-    static_assert(kTeardownBound == std::chrono::seconds(10), "the text names the bound");
+        "roadrig: warning: the process did not shut down within 3 s of the end of its run "
+        "(Fast DDS teardown); exiting with the run's exit code\n";
+    static_assert(kTeardownBound == std::chrono::seconds(3), "the text names the bound");
     [[maybe_unused]] const ssize_t n = ::write(2, kText, sizeof kText - 1);
-    std::_Exit(1);
+    std::_Exit(code);
   }).detach();
 }
 
 }  // namespace
 
-int RunRole(Role* role, Bus* bus, const std::function<void()>& on_teardown) {
-  // Shutdown on every way out, a simulated kill's unwinding included.
+int RunRole(Role* role, Bus* bus, const std::function<void(int)>& on_teardown) {
+  // Shutdown on every way out, a simulated kill's unwinding included; `code` is the run's.
   struct Shutdown {
     Role* role;
-    const std::function<void()>& on_teardown;
+    const std::function<void(int)>& on_teardown;
+    int code = 1;
     ~Shutdown() {
-      if (on_teardown) on_teardown();
+      if (on_teardown) on_teardown(code);
       role->Shutdown();
     }
   } shutdown{role, on_teardown};
   try {
     role->Configure(bus);
   } catch (const Error& e) {
-    return Failed(role, e.what(), false);
+    return shutdown.code = Failed(role, e.what(), false);
   }
   std::string error;
-  if (!role->Activate(&error)) return Failed(role, error, true);
+  if (!role->Activate(&error)) return shutdown.code = Failed(role, error, true);
   for (;;) {
     const Role::StepResult r = role->Step(&error);
-    if (r == Role::StepResult::kFailed) return Failed(role, error, true);
+    if (r == Role::StepResult::kFailed) return shutdown.code = Failed(role, error, true);
     if (r == Role::StepResult::kDone) break;
   }
-  if (!role->Finish(&error)) return Failed(role, error, true);
-  return 0;
+  if (!role->Finish(&error)) return shutdown.code = Failed(role, error, true);
+  return shutdown.code = 0;
 }
 
 int RunRoleProcess(Role* role, const node::NodeOptions& options,

@@ -41,14 +41,16 @@ class Role {
 };
 
 /// Configure, Activate, Step until done, Finish, and Shutdown on every path. Exit codes: 0 done,
-/// 1 failed. `on_teardown`, when given, is called once the run is over, before Shutdown.
-int RunRole(Role* role, Bus* bus, const std::function<void()>& on_teardown = {});
+/// 1 failed. `on_teardown`, when given, is called with that code once the run is over, before
+/// Shutdown.
+int RunRole(Role* role, Bus* bus, const std::function<void(int)>& on_teardown = {});
 
 /// A role as a process: the stop handlers of SIGINT/SIGTERM, the Fast DDS bus of `options`
 /// (joined as `participant_name`), then RunRole. Once the run is over, the teardown (endpoints,
-/// participant, exit) has kTeardownBound: a process whose teardown hangs says so and exits 1
-/// then, so that no launch, test or operator waits on a process whose run has ended.
-inline constexpr std::chrono::seconds kTeardownBound{10};
+/// participant, exit) has kTeardownBound: a process whose teardown hangs says so and exits then
+/// with the run's exit code, so that no launch, test or operator waits on a process whose run
+/// has ended. (Seen: a driver's teardown after Ctrl-C to launch, about once in 80 under load.)
+inline constexpr std::chrono::seconds kTeardownBound{3};
 int RunRoleProcess(Role* role, const node::NodeOptions& options,
                    const std::string& participant_name);
 
