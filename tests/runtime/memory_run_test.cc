@@ -5,6 +5,7 @@
 // simulated clock only moves when every role waits, so every time asserted here is exact.
 
 #include <gtest/gtest.h>
+#include <spdlog/sinks/ostream_sink.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -16,6 +17,7 @@
 #include <string>
 
 #include "cli/roles.h"
+#include "runtime/log.h"
 #include "runtime/memory_bus.h"
 
 namespace roadrig::runtime {
@@ -246,47 +248,59 @@ TEST(MemoryRun, ALateRoadInRealTimeIsHeldAndTheCountIsTheSameEveryTime) {
             Slurp(a.dir + "/inputs.csv"));
 }
 
+// A run of `scenario` in which `role` is killed once the plant published the state of step 2000.
+MemoryRun KilledAfterStep2000(const std::string& scenario, const std::string& name,
+                              const std::string& role) {
+  return RunInMemory(scenario, name, false, {}, [&](SimWorld* world, Bus* bus) {
+    AwaitState(bus, 2000);
+    world->Kill(role);
+  });
+}
+
+// The trace of `m` is a proper prefix of the in-process one.
+void ExpectTracePrefix(const MemoryRun& m, const std::string& scenario, const std::string& name) {
+  const std::string trace = Slurp(m.dir + "/trace.csv");
+  const std::string full = Slurp(RunInProcess(scenario, name) + "/trace.csv");
+  ASSERT_FALSE(trace.empty());
+  EXPECT_LT(trace.size(), full.size());
+  EXPECT_EQ(full.compare(0, trace.size(), trace), 0) << "not a prefix of the full trace";
+}
+
 TEST(MemoryRun, AKilledRoadEndsTheRunAndTheRecordingIsAPrefix) {
   const std::string scenario = Source("scenarios/paper/random_C.yaml");
-  TimePoint killed_at;
-  const MemoryRun m =
-      RunInMemory(scenario, "road_killed", false, {}, [&](SimWorld* world, Bus* bus) {
-        AwaitState(bus, 2000);
-        killed_at = world->Now();
-        world->Kill("road");
-      });
+  const MemoryRun m = KilledAfterStep2000(scenario, "road_killed", "road");
   EXPECT_EQ(m.codes.at("road"), 137);
   EXPECT_EQ(m.codes.at("plant"), 1);
   EXPECT_EQ(m.codes.at("driver"), 1);
   EXPECT_EQ(m.codes.at("monitor"), 1);
-  const std::string trace = Slurp(m.dir + "/trace.csv");
-  const std::string full = Slurp(RunInProcess(scenario, "road_killed") + "/trace.csv");
-  ASSERT_FALSE(trace.empty());
-  EXPECT_EQ(full.compare(0, trace.size(), trace), 0) << "not a prefix of the full trace";
+  ExpectTracePrefix(m, scenario, "road_killed");
   EXPECT_TRUE(fs::exists(m.dir + "/failure.json"));
   EXPECT_NE(Json(m.dir + "/failure.json")["error"].get<std::string>().find("plant"),
             std::string::npos);
 }
 
 TEST(MemoryRun, AKilledRequiredMonitorFailsEveryRole) {
-  // The run's monitor is required (the default): once it is gone, no process says done. Seen on
-  // real hosts before: plant, road and driver ran to the end and exited 0 with a third of the
-  // recording.
+  // The run's monitor is required (the default): once it is gone, no process says done, and the
+  // plant names the lost reader. Seen on real hosts before: plant, road and driver ran to the
+  // end and exited 0 with a third of the recording.
   const std::string scenario = Source("scenarios/paper/step.yaml");
-  const MemoryRun m =
-      RunInMemory(scenario, "monitor_killed", false, {}, [&](SimWorld* world, Bus* bus) {
-        AwaitState(bus, 2000);
-        world->Kill("monitor");
-      });
+  std::ostringstream lines;
+  log::Init("test", log::Level::kInfo, std::make_shared<spdlog::sinks::ostream_sink_mt>(lines));
+  const MemoryRun m = KilledAfterStep2000(scenario, "monitor_killed", "monitor");
+  log::Flush();
+  log::Init("roadrig", log::Level::kInfo);
   EXPECT_EQ(m.codes.at("monitor"), 137);
   EXPECT_EQ(m.codes.at("plant"), 1);
   EXPECT_EQ(m.codes.at("road"), 1);
   EXPECT_EQ(m.codes.at("driver"), 1);
-  const std::string trace = Slurp(m.dir + "/trace.csv");
-  const std::string full = Slurp(RunInProcess(scenario, "monitor_killed") + "/trace.csv");
-  ASSERT_FALSE(trace.empty());
-  EXPECT_LT(trace.size(), full.size());
-  EXPECT_EQ(full.compare(0, trace.size(), trace), 0) << "not a prefix of the full trace";
+  // The plant's own check, not a write that blocked (the simulated monitor's reader is
+  // unmatched at its lease, and its history would have taken the rest of the run), and during
+  // the run, with the progress, not only at its end (step 6000).
+  const std::string said = "failed: a reader of the state topic vanished by step ";
+  const std::size_t at = lines.str().find(said);
+  ASSERT_NE(at, std::string::npos) << lines.str();
+  EXPECT_LT(std::stoll(lines.str().substr(at + said.size())), 6000);
+  ExpectTracePrefix(m, scenario, "monitor_killed");
 }
 
 // The first step of inputs.csv (step,t,u1..u4,ud1..ud4,delta) whose delta is `delta`; -1: none.
