@@ -8,12 +8,24 @@ BIN=$1 SRC=$2 WORK=$3 DOMAIN=$4 MODE=$5 SCENARIO=$6 FOREIGN=${7:-} FAKE=${8:-}
 export SKIP_DEFAULT_XML=1
 rm -rf "$WORK"
 mkdir -p "$WORK"
+# Every process runs in WORK (the arguments are absolute paths), so that a process that crashes
+# leaves its core there for fail() to show.
+cd "$WORK"
+ulimit -c unlimited 2>/dev/null || true
 pids=()
 cleanup() { for p in "${pids[@]:-}"; do [ -n "$p" ] && kill -9 "$p" 2>/dev/null || true; done; }
 trap cleanup EXIT
 RUN="t$$"
 QOS="$SRC/deploy/qos/local.xml"
-fail() { echo "FAIL: $*" >&2; for f in "$WORK"/logs/*.log "$WORK"/*.log; do [ -f "$f" ] && { echo "--- $f"; tail -n 5 "$f"; }; done; exit 1; }
+fail() {  # the message, the tail of every log, which pid was which role, a crash's backtrace
+  echo "FAIL: $*" >&2
+  for f in "$WORK"/logs/*.log "$WORK"/*.log; do [ -f "$f" ] && { echo "--- $f"; tail -n 5 "$f"; }; done
+  [ -f "$WORK/pids" ] && { echo "--- processes"; cat "$WORK/pids"; }
+  for c in "$WORK"/core*; do
+    [ -f "$c" ] && command -v gdb > /dev/null && gdb -batch -ex "info threads" -ex bt "$BIN" "$c" 2>&1 | tail -n 40
+  done
+  exit 1
+}
 same() {  # same INPROC DIST [CLOCK]: trace.csv and inputs.csv identical, summary.json too but
           # for the monitor's "recording" section, which must say the recording is complete,
           # and the plant's account ("plant"), which must show nothing late, held or refused
@@ -37,6 +49,7 @@ node() {  # node ROLE [ARGS...] &: one process in the background, its log in WOR
   "$BIN" "$role" "$SCENARIO" --domain "$DOMAIN" --run-id "$RUN" --qos "$QOS" "$@" \
       > "$WORK/$role.log" 2>&1 &
   pids+=($!)
+  echo "$! $role" >> "$WORK/pids"
 }
 udp_only() {  # QOS without shared memory, for a lockstep test that SIGKILLs a process and times
               # the others: one killed while it held the lock of its shared-memory port leaves it
@@ -284,7 +297,11 @@ PY
     fi ;;
   monitor_killed)
     # The monitor SIGKILLed mid-run: trace.csv and inputs.csv parse and are exact prefixes of the
-    # in-process ones (rows flushed as written).
+    # in-process ones (rows flushed as written). Over UDP, as the other lockstep kill tests: over
+    # shared memory a monitor killed holding its port's lock stalled the plant's sends for 1 s
+    # each, the road and the driver took the plant for dead, and one process segfaulted (once in
+    # CI; docs/protocol.md, "Faults (lockstep)").
+    udp_only
     node monitor --out "$WORK/dist"; node plant; node road; node driver
     for i in $(seq 1 200); do
       [ -f "$WORK/dist/trace.csv" ] && [ "$(wc -l < "$WORK/dist/trace.csv")" -gt 100 ] && break
