@@ -17,6 +17,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "idl/roadrig.h"
 #include "runtime/clock.h"
@@ -157,6 +158,24 @@ struct WriterOptions {
   std::uint32_t ownership_strength = 0;
 };
 
+/// Another participant this process discovered on its domain, whatever its run (for the
+/// diagnosis of a start that found nobody: node::DescribeHeard).
+struct Participant {
+  /// "roadrig plant run t1" for a process of the project (ParticipantName), or
+  /// another program's participant name.
+  std::string name;
+  /// Its first unicast IPv4 address, or "" when it announced none (shared memory only).
+  std::string address;
+  /// It has left since (its process ended, or its lease expired).
+  bool left = false;
+};
+
+/// The participant name of a process of the project: "roadrig plant run t1" for `base`
+/// "roadrig plant" on run t1, so that a process of another run tells what it heard.
+inline std::string ParticipantName(const std::string& base, const std::string& run_id) {
+  return base + " run " + run_id;
+}
+
 /// One process's view of the bus of its run: endpoints in the run's partition, the process's
 /// clock and its stop request.
 class Bus {
@@ -171,6 +190,9 @@ class Bus {
   virtual const std::string& run_id() const = 0;
   /// Whether this process was asked to stop (SIGINT/SIGTERM, or a test's stop).
   virtual bool stop_requested() const = 0;
+  /// The participants of other processes discovered so far, of every run, those that left
+  /// since included (a peer that gave up first is still worth naming).
+  virtual std::vector<Participant> Participants() const = 0;
 };
 
 /// A typed writer of T on its topic.

@@ -20,6 +20,7 @@ class DdsBus final : public Bus {
   Clock& clock() override { return clock_; }
   const std::string& run_id() const override { return participant_->options().run_id; }
   bool stop_requested() const override;
+  std::vector<Participant> Participants() const override { return participant_->Participants(); }
   transport::Bus& participant() { return *participant_; }
 
  private:

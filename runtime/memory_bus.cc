@@ -366,6 +366,19 @@ class MemBus final : public Bus {
     std::lock_guard<std::mutex> lock(world_->mu);
     return proc_->stop;
   }
+  // Every other process of the world, of any run; a killed one left after its participant's
+  // lease.
+  std::vector<Participant> Participants() const override {
+    std::lock_guard<std::mutex> lock(world_->mu);
+    std::vector<Participant> out;
+    for (const auto& p : world_->procs) {
+      if (p.get() == proc_) continue;
+      const bool left =
+          p->killed && world_->now - p->killed_at >= world_->settings.participant_lease;
+      out.push_back({ParticipantName("roadrig " + p->name, p->run_id), "", left});
+    }
+    return out;
+  }
 
  private:
   SimWorld::Impl* world_;

@@ -177,6 +177,64 @@ std::uint32_t Control::Last(std::uint32_t role) const {
   return it == last_.end() ? 0 : it->second;
 }
 
+std::string DescribeHeard(const std::vector<runtime::Participant>& seen, const std::string& run_id,
+                          const std::vector<std::string>& missing) {
+  struct Heard {
+    std::string role, run, address;
+    bool left;
+  };
+  std::vector<Heard> heard;
+  int others = 0;
+  for (const runtime::Participant& p : seen) {
+    // "roadrig ROLE run RUN" (runtime::ParticipantName)
+    const std::string prefix = "roadrig ";
+    const std::size_t run_at = p.name.find(" run ");
+    if (p.name.rfind(prefix, 0) != 0 || run_at == std::string::npos || run_at < prefix.size()) {
+      ++others;
+      continue;
+    }
+    heard.push_back({p.name.substr(prefix.size(), run_at - prefix.size()),
+                     p.name.substr(run_at + 5), p.address, p.left});
+  }
+  const auto at = [](const Heard& h) {
+    return (h.address.empty() ? "" : " at " + h.address) + (h.left ? " (left since)" : "");
+  };
+  const std::string other_programs = others == 0
+                                         ? ""
+                                         : " (and " + std::to_string(others) + " participant" +
+                                               (others == 1 ? "" : "s") + " of other programs)";
+  if (heard.empty()) {
+    return " No other roadrig process was discovered on this domain" + other_programs +
+           ": check that every process has the same --domain, that --peers (or the QoS file's "
+           "peer list) names the other hosts' addresses, and that no firewall drops UDP between "
+           "them (docs/protocol.md, \"Start-up barrier\").";
+  }
+  std::string text = " Discovered:";
+  for (std::size_t i = 0; i < heard.size(); ++i) {
+    text += (i == 0 ? " " : ", ") + heard[i].role + " of run " + heard[i].run + at(heard[i]);
+  }
+  text += other_programs + ".";
+  for (const std::string& role : missing) {
+    const Heard* same = nullptr;
+    const Heard* other = nullptr;
+    for (const Heard& h : heard) {
+      if (h.role != role) continue;
+      (h.run == run_id ? same : other) = &h;
+    }
+    if (same != nullptr) {
+      text += " The " + role + " of run " + run_id + " was discovered" + at(*same) +
+              " but none of its start-up messages arrived: its QoS file or version does not "
+              "match this one's, or it is still starting.";
+    } else if (other != nullptr) {
+      text += " A " + role + " of run " + other->run + " was discovered" + at(*other) +
+              ": started with another --run-id (this one is " + run_id + ")?";
+    } else {
+      text += " No " + role + " was discovered: not started, or its host is not among the peers.";
+    }
+  }
+  return text;
+}
+
 bool Control::WaitFor(std::initializer_list<std::uint32_t> roles, Command command,
                       std::chrono::milliseconds timeout, std::string* error) {
   const auto deadline = bus_->clock().Now() + timeout;
@@ -187,11 +245,26 @@ bool Control::WaitFor(std::initializer_list<std::uint32_t> roles, Command comman
     const auto left = deadline - bus_->clock().Now();
     if (left <= std::chrono::nanoseconds::zero() || bus_->stop_requested()) {
       std::string missing;
+      std::string waiting;  // heard, but not at `command` yet: it waits for others in turn
+      std::vector<std::string> unheard;
       for (const std::uint32_t r : roles) {
-        if (Last(r) < command) missing += std::string(missing.empty() ? "" : ", ") + RoleName(r);
+        if (Last(r) >= command) continue;
+        missing += std::string(missing.empty() ? "" : ", ") + RoleName(r);
+        if (Last(r) == 0) {
+          unheard.push_back(RoleName(r));
+        } else {
+          waiting += std::string(" The ") + RoleName(r) +
+                     " is ready but did not start the run: it waits for another process (its "
+                     "log names which).";
+        }
       }
-      *error = bus_->stop_requested() ? "stopped while waiting for " + missing
-                                      : "timed out waiting for " + missing;
+      *error =
+          bus_->stop_requested()
+              ? "stopped while waiting for " + missing
+              : "timed out waiting for " + missing + "." +
+                    (unheard.empty()
+                         ? waiting
+                         : DescribeHeard(bus_->Participants(), bus_->run_id(), unheard) + waiting);
       return false;
     }
     if (!Pump(std::min(std::chrono::duration_cast<std::chrono::milliseconds>(left),

@@ -93,6 +93,13 @@ class VanishWatch {
 /// The role names of the processes, for messages: "plant", "road", "driver", "monitor".
 const char* RoleName(std::uint32_t role);
 
+/// What a process waiting at the start-up barrier heard, for its timeout's message: the
+/// roadrig processes discovered on its domain (role, run, address), and for each role of
+/// `missing` its likely cause (another --run-id, topics that do not match, not discovered at
+/// all); with nothing discovered, what to check. `seen`: Bus::Participants().
+std::string DescribeHeard(const std::vector<runtime::Participant>& seen, const std::string& run_id,
+                          const std::vector<std::string>& missing);
+
 /// One process's view of the control topic.
 class Control {
  public:

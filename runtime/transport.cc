@@ -8,11 +8,15 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <array>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/publisher/qos/PublisherQos.hpp>
 #include <fastdds/dds/subscriber/qos/SubscriberQos.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 #include <filesystem>
+#include <map>
 #include <mutex>
 #include <set>
 
@@ -23,7 +27,62 @@ using eprosima::fastrtps::types::ReturnCode_t;
 
 std::string RunPartition(const std::string& run_id) { return "roadrig." + run_id; }
 
+// The participants of the domain as discovery reports them (Fast DDS's threads), by GUID
+// prefix: added when discovered, marked as left when removed or dropped (its lease ended).
+class DiscoveryListener : public dds::DomainParticipantListener {
+ public:
+  void on_participant_discovery(
+      dds::DomainParticipant* /*participant*/,
+      eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
+    using Status = eprosima::fastrtps::rtps::ParticipantDiscoveryInfo;
+    const auto& data = info.info;
+    const Key key = KeyOf(data.m_guid.guidPrefix);
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (info.status == Status::REMOVED_PARTICIPANT || info.status == Status::DROPPED_PARTICIPANT) {
+      const auto it = seen_.find(key);
+      if (it != seen_.end()) it->second.left = true;
+      return;
+    }
+    runtime::Participant p;
+    p.name = data.m_participantName.to_string();
+    for (const auto* list : {&data.metatraffic_locators.unicast, &data.default_locators.unicast}) {
+      for (const auto& locator : *list) {
+        if (p.address.empty() && locator.kind == LOCATOR_KIND_UDPv4) {
+          p.address = eprosima::fastrtps::rtps::IPLocator::toIPv4string(locator);
+        }
+      }
+    }
+    seen_[key] = std::move(p);
+  }
+  // Without `own` (the local participant, should discovery report it).
+  std::vector<runtime::Participant> Seen(const eprosima::fastrtps::rtps::GuidPrefix_t& own) const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::vector<runtime::Participant> out;
+    for (const auto& [key, p] : seen_) {
+      if (key != KeyOf(own)) out.push_back(p);
+    }
+    return out;
+  }
+
+ private:
+  using Key = std::array<unsigned char, 12>;
+  static Key KeyOf(const eprosima::fastrtps::rtps::GuidPrefix_t& prefix) {
+    Key key{};
+    std::copy(std::begin(prefix.value), std::end(prefix.value), key.begin());
+    return key;
+  }
+  mutable std::mutex mutex_;
+  std::map<Key, runtime::Participant> seen_;
+};
+
 namespace {
+
+// The UDP receive buffer asked for with --peers (and in deploy/qos/lab.xml); the kernel caps it
+// at net.core.rmem_max (212992 on a default Debian: then 425984, twice that, is what a socket
+// gets). With the default (212992) the monitor's socket overflowed across hosts (thousands of
+// drops a second, each resent): the pit at 0.47-0.50 x the steps/s of one host, with this
+// 0.78-0.81 x (bench/lab_bench.sh, docs/performance.md).
+constexpr std::uint32_t kReceiveBufferBytes = 4 << 20;
 
 // True when UDP port `port` on any address can be bound now (nobody listens there).
 bool UdpPortFree(int port) {
@@ -102,13 +161,16 @@ std::unique_ptr<Bus> Bus::Create(const BusOptions& options, std::string* error) 
     *error = options.qos_file + ": no participant profile 'roadrig_participant'";
     return nullptr;
   }
-  pqos.name(options.participant_name.empty() ? "roadrig" : options.participant_name);
+  pqos.name(runtime::ParticipantName(
+      options.participant_name.empty() ? "roadrig" : options.participant_name, options.run_id));
+  bus->listener_ = std::make_unique<DiscoveryListener>();
   if (!options.peers.empty()) {
     // Unicast discovery to every participant id at every peer: a locator without a port is
     // announced only to ids below the transport's maxInitialPeersRange (4 by default), and the
     // ids here go up to 59 (docs/fast-dds.md).
     auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
     udp->maxInitialPeersRange = kParticipantIds;
+    udp->receiveBufferSize = kReceiveBufferBytes;
     pqos.transport().user_transports.clear();
     pqos.transport().user_transports.push_back(udp);
     if (options.participant_profile != "roadrig_realtime_participant") {
@@ -133,13 +195,15 @@ std::unique_ptr<Bus> Bus::Create(const BusOptions& options, std::string* error) 
   {
     std::lock_guard<std::mutex> lock(g_ids_mutex);
     pqos.wire_protocol().participant_id = ParticipantIdFor(options.domain_id);
-    bus->participant_ = factory->create_participant(options.domain_id, pqos);
+    bus->participant_ = factory->create_participant(options.domain_id, pqos, bus->listener_.get(),
+                                                    dds::StatusMask::none());
     if ((bus->participant_ == nullptr || !bus->participant_->is_enabled()) &&
         pqos.wire_protocol().participant_id >= 0) {
       // Taken meanwhile by another process: let Fast DDS choose.
       if (bus->participant_ != nullptr) factory->delete_participant(bus->participant_);
       pqos.wire_protocol().participant_id = -1;
-      bus->participant_ = factory->create_participant(options.domain_id, pqos);
+      bus->participant_ = factory->create_participant(options.domain_id, pqos, bus->listener_.get(),
+                                                      dds::StatusMask::none());
     }
     if (bus->participant_ != nullptr) {
       bus->participant_id_ = pqos.wire_protocol().participant_id;
@@ -186,6 +250,12 @@ Bus::~Bus() {
   dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
   std::lock_guard<std::mutex> lock(g_ids_mutex);
   g_ids.erase(participant_id_);
+}
+
+Bus::Bus(BusOptions options) : options_(std::move(options)) {}
+
+std::vector<runtime::Participant> Bus::Participants() const {
+  return listener_->Seen(participant_->guid().guidPrefix);
 }
 
 void Bus::KeepAlive(dds::DataWriter* writer, std::chrono::nanoseconds lease) {

@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "idl/roadrigPubSubTypes.h"
+#include "runtime/bus.h"
 
 namespace roadrig::transport {
 
@@ -84,6 +85,8 @@ std::string DescribeTransports(const BusOptions& options);
 /// The partition of a run.
 std::string RunPartition(const std::string& run_id);
 
+class DiscoveryListener;
+
 /// One process's participant, publisher and subscriber in the partition of its run.
 class Bus {
  public:
@@ -108,14 +111,17 @@ class Bus {
   /// variable between rounds.
   void KeepAlive(eprosima::fastdds::dds::DataWriter* writer, std::chrono::nanoseconds lease);
   void Forget(eprosima::fastdds::dds::DataWriter* writer);
+  /// The other participants discovered on the domain and not gone (any run, any program).
+  std::vector<runtime::Participant> Participants() const;
 
  private:
-  explicit Bus(BusOptions options) : options_(std::move(options)) {}
+  explicit Bus(BusOptions options);
   void KeepLoop();
   eprosima::fastdds::dds::Topic* FindOrCreateTopic(const std::string& name,
                                                    eprosima::fastdds::dds::TopicDataType* type,
                                                    std::string* error);
   BusOptions options_;
+  std::unique_ptr<DiscoveryListener> listener_;  // outlives the participant
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   int participant_id_ = -1;  // chosen by ParticipantIdFor (transport.cc), -1: by Fast DDS
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;

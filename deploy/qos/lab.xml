@@ -13,6 +13,9 @@
         <!-- A peer address without a port is announced to participant ids below this only; the
              processes take ids 0-59 (the default, 4, discovered nothing: docs/fast-dds.md). -->
         <maxInitialPeersRange>60</maxInitialPeersRange>
+        <!-- The kernel caps it at net.core.rmem_max (the socket gets twice that); the default
+             buffer overflowed at the monitor across hosts (docs/performance.md). -->
+        <receiveBufferSize>4194304</receiveBufferSize>
       </transport_descriptor>
     </transport_descriptors>
 

@@ -62,7 +62,8 @@ struct Faults {
   double stall_road_at_s = -1.0;          // the road stalls before its sample of this time ...
   std::chrono::nanoseconds stall_for{0};  // ... for this long (simulated)
   bool no_driver = false;
-  std::string road_hash;  // a road of another scenario
+  std::string driver_run_id;  // a driver started with another --run-id
+  std::string road_hash;      // a road of another scenario
 };
 
 struct MemoryRun {
@@ -100,9 +101,12 @@ MemoryRun RunInMemory(const std::string& scenario, const std::string& name, bool
   const TimePoint start = world.Now();
   auto plant_bus = world.Join("plant", "mem", realtime);
   auto road_bus = world.Join("road", "mem", realtime);
-  auto driver_bus = world.Join("driver", "mem", realtime);
+  node::NodeOptions driver_options = options;
+  if (!faults.driver_run_id.empty()) driver_options.run_id = faults.driver_run_id;
+  auto driver_bus =
+      faults.no_driver ? nullptr : world.Join("driver", driver_options.run_id, realtime);
   auto monitor_bus = world.Join("monitor", "mem", realtime);
-  auto watcher_bus = world.Join("watcher", "mem", realtime);
+  auto watcher_bus = during ? world.Join("watcher", "mem", realtime) : nullptr;
   world.Hold();  // until every role is spawned: the first may not run the clock on alone
   world.Spawn("monitor",
               [&] { return monitor_node::RunMonitor(monitor_bus.get(), options, monitor); });
@@ -113,7 +117,7 @@ MemoryRun RunInMemory(const std::string& scenario, const std::string& name, bool
   });
   if (!faults.no_driver) {
     world.Spawn("driver",
-                [&] { return driver_node::RunDriver(driver_bus.get(), options, driver); });
+                [&] { return driver_node::RunDriver(driver_bus.get(), driver_options, driver); });
   }
   if (during) {
     world.Spawn("watcher", [&] {
@@ -180,16 +184,81 @@ TEST(MemoryRun, RealTimeRunsOnItsDeadlinesAndEqualsTheInProcessRun) {
   EXPECT_LT(m.sim_seconds, 7.0);
 }
 
+// The run's log lines while `body` runs.
+std::string LogOf(const std::function<void()>& body) {
+  std::ostringstream lines;
+  log::Init("test", log::Level::kInfo, std::make_shared<spdlog::sinks::ostream_sink_mt>(lines));
+  body();
+  log::Flush();
+  log::Init("roadrig", log::Level::kInfo);
+  return lines.str();
+}
+
 TEST(MemoryRun, AMissingDriverEndsTheBarrierAtItsTimeoutNamingIt) {
   Faults f;
   f.no_driver = true;
-  const MemoryRun m = RunInMemory(Source("scenarios/paper/step.yaml"), "no_driver", false, f);
+  MemoryRun m;
+  const std::string log =
+      LogOf([&] { m = RunInMemory(Source("scenarios/paper/step.yaml"), "no_driver", false, f); });
   EXPECT_EQ(m.codes.at("plant"), 1);
   EXPECT_EQ(m.codes.at("road"), 1);
   EXPECT_EQ(m.codes.at("monitor"), 1);
   // The barrier's 30 s, to the simulated millisecond, whatever the machine does meanwhile.
   EXPECT_GE(m.sim_seconds, 30.0);
   EXPECT_LT(m.sim_seconds, 31.0);
+  // What the plant heard, and what it did not.
+  EXPECT_NE(log.find("failed: start-up barrier: timed out waiting for driver. Discovered: road of "
+                     "run mem, monitor of run mem. "),
+            std::string::npos)
+      << log;
+  EXPECT_NE(log.find("road of run mem"), std::string::npos) << log;
+  EXPECT_NE(log.find("No driver was discovered: not started, or its host is not among the peers."),
+            std::string::npos)
+      << log;
+  // The road heard the plant's ready, not its start.
+  EXPECT_NE(log.find("timed out waiting for plant. The plant is ready but did not start the run: "
+                     "it waits for another process (its log names which)."),
+            std::string::npos)
+      << log;
+}
+
+TEST(MemoryRun, ADriverOfAnotherRunIdIsNamedAtTheBarrierTimeout) {
+  Faults f;
+  f.driver_run_id = "men";  // mistyped
+  MemoryRun m;
+  const std::string log = LogOf(
+      [&] { m = RunInMemory(Source("scenarios/paper/step.yaml"), "driver_run_id", false, f); });
+  for (const auto& [role, code] : m.codes) EXPECT_EQ(code, 1) << role;
+  EXPECT_NE(log.find("timed out waiting for driver. Discovered: "), std::string::npos) << log;
+  EXPECT_NE(log.find("A driver of run men was discovered: started with another --run-id (this "
+                     "one is mem)?"),
+            std::string::npos)
+      << log;
+  // The driver, for its part, heard no plant of its run.
+  EXPECT_NE(log.find("timed out waiting for plant. Discovered: "), std::string::npos) << log;
+  EXPECT_NE(log.find("A plant of run mem was discovered: started with another --run-id (this "
+                     "one is men)?"),
+            std::string::npos)
+      << log;
+}
+
+TEST(MemoryRun, AProcessAloneIsToldWhatToCheck) {
+  SimWorld world;
+  auto bus = world.Join("driver", "mem");
+  node::NodeOptions options;
+  options.run_id = "mem";
+  options.barrier_timeout_s = 2.0;
+  const std::string scenario = Source("scenarios/paper/step.yaml");
+  const cli::RoleScenario l = cli::LoadRoleScenario(scenario, {}, &options);
+  const driver_node::DriverRun driver = cli::DriverRunOf(l, {});
+  const std::string log = LogOf([&] {
+    world.Spawn("driver", [&] { return driver_node::RunDriver(bus.get(), options, driver); });
+    world.JoinAll();
+  });
+  EXPECT_NE(log.find("timed out waiting for plant. No other roadrig process was discovered on "
+                     "this domain: check that every process has the same --domain, that --peers"),
+            std::string::npos)
+      << log;
 }
 
 TEST(MemoryRun, ARoadOfAnotherScenarioIsRefusedAtTheBarrier) {
