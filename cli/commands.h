@@ -46,6 +46,9 @@ void RegisterCaseCommand(CLI::App& app, CommandRegistry* registry);
 /// `roadrig plot DIR`: the figures of a run's trace.csv against time (PNG and SVG, gnuplot).
 void RegisterPlotCommand(CLI::App& app, CommandRegistry* registry);
 
+/// `roadrig doctor`: a lab's preflight (processes, hosts, round trips, what is missing).
+void RegisterDoctorCommand(CLI::App& app, CommandRegistry* registry);
+
 /// `roadrig report paper`: the paper's sweeps as figures, tables and verdicts (report.html).
 void RegisterReportCommand(CLI::App& app, CommandRegistry* registry);
 

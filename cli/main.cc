@@ -35,6 +35,7 @@ int main(int argc, char** argv) {
   roadrig::cli::RegisterCaseCommand(app, &registry);
   roadrig::cli::RegisterPlotCommand(app, &registry);
   roadrig::cli::RegisterReportCommand(app, &registry);
+  roadrig::cli::RegisterDoctorCommand(app, &registry);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -166,6 +166,8 @@ struct Participant {
   std::string name;
   /// Its first unicast IPv4 address, or "" when it announced none (shared memory only).
   std::string address;
+  /// Every unicast IPv4 address it announced (a host with several interfaces).
+  std::vector<std::string> addresses;
   /// It has left since (its process ended, or its lease expired).
   bool left = false;
 };

@@ -16,6 +16,8 @@ int Failed(Role* role, const std::string& what, bool tell_peers) {
   return 1;
 }
 
+}  // namespace
+
 // From the end of a run on, the process has kTeardownBound to go (endpoints, participant, the
 // log's flush, exit): past it, it says so on stderr and exits with the run's exit code (the
 // run's files are complete or not whatever the teardown does). Detached: a normal exit ends it.
@@ -31,8 +33,6 @@ void ArmTeardownWatchdog(int code) {
     std::_Exit(code);
   }).detach();
 }
-
-}  // namespace
 
 int RunRole(Role* role, Bus* bus, const std::function<void(int)>& on_teardown) {
   // Shutdown on every way out, a simulated kill's unwinding included; `code` is the run's.

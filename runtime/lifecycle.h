@@ -54,4 +54,8 @@ inline constexpr std::chrono::seconds kTeardownBound{3};
 int RunRoleProcess(Role* role, const node::NodeOptions& options,
                    const std::string& participant_name);
 
+/// From the end of a process's work on: if it has not exited kTeardownBound later (a Fast DDS
+/// teardown that hangs), it says so on stderr and exits with `code`.
+void ArmTeardownWatchdog(int code);
+
 }  // namespace roadrig::runtime

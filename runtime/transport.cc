@@ -47,8 +47,11 @@ class DiscoveryListener : public dds::DomainParticipantListener {
     p.name = data.m_participantName.to_string();
     for (const auto* list : {&data.metatraffic_locators.unicast, &data.default_locators.unicast}) {
       for (const auto& locator : *list) {
-        if (p.address.empty() && locator.kind == LOCATOR_KIND_UDPv4) {
-          p.address = eprosima::fastrtps::rtps::IPLocator::toIPv4string(locator);
+        if (locator.kind != LOCATOR_KIND_UDPv4) continue;
+        const std::string a = eprosima::fastrtps::rtps::IPLocator::toIPv4string(locator);
+        if (p.address.empty()) p.address = a;
+        if (std::find(p.addresses.begin(), p.addresses.end(), a) == p.addresses.end()) {
+          p.addresses.push_back(a);
         }
       }
     }

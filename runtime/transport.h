@@ -50,6 +50,7 @@ ROADRIG_TOPIC(RunControl, "control", "roadrig_control_writer", "roadrig_control_
 ROADRIG_TOPIC(RunMetrics, "metrics", "roadrig_control_writer", "roadrig_control_reader")
 ROADRIG_TOPIC(PlantReport, "plant_report", "roadrig_control_writer", "roadrig_control_reader")
 ROADRIG_TOPIC(ProcessStatus, "status", "roadrig_control_writer", "roadrig_control_reader")
+ROADRIG_TOPIC(DoctorProbe, "doctor", "roadrig_control_writer", "roadrig_control_reader")
 #undef ROADRIG_TOPIC
 
 /// How a process joins the bus.

@@ -20,5 +20,6 @@ lab_test(monitor_host_down 224 monitor_host_down ${SC}/paper/step.yaml)
 lab_test(road_killed 226 kill_road ${SC}/paper/step.yaml)
 lab_test(mistyped_peer 227 mistyped_peer ${SC}/paper/step.yaml)
 lab_test(realtime 228 realtime ${SC}/paper/step.yaml)
+lab_test(doctor 225 doctor ${SC}/paper/step.yaml)
 # The kill's timing and real time run alone.
 set_tests_properties(lab.road_killed lab.realtime PROPERTIES RUN_SERIAL TRUE)

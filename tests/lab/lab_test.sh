@@ -193,6 +193,36 @@ NFT
     grep -q "timed out waiting for plant. Discovered: .*No plant was discovered" "$WORK/monitor.log" \
       || fail "the monitor's timeout does not name the missing plant: $(tail -n 1 "$WORK/monitor.log")"
     tail -n 1 "$WORK/plant.log" ;;
+  doctor)
+    # A plant waiting at its barrier on P; doctors on R and M at the same time. R's peer list has
+    # a mistyped third address: its doctor names it and exits 1; M's doctor, its list right,
+    # exits 0. Both list the plant at P and the round trip to the other doctor.
+    on p plant --barrier-timeout-s 20
+    doc() {  # doc HOST PEERS
+      nsenter --mount="$WORK/mnt_$1" ip netns exec "$NS$1" \
+        "$BIN" doctor --domain "$DOMAIN" --peers "$2" --seconds 3 > "$WORK/doctor_$1.txt" 2>&1
+    }
+    sleep 1
+    doc r "${ADDR[p]},${ADDR[m]},$NET.99" & dr=$!
+    doc m "${ADDR[p]},${ADDR[r]}" & dm=$!
+    started=$(date +%s%N)
+    if wait "$dr"; then fail "the doctor with a mistyped peer exited 0: $(cat "$WORK/doctor_r.txt")"; fi
+    wait "$dm" || fail "the doctor with the right peers failed: $(cat "$WORK/doctor_m.txt")"
+    took=$(( ($(date +%s%N) - started) / 1000000 ))
+    [ "$took" -lt 8000 ] || fail "the doctors took $took ms (3 s of listening)"
+    for h in r m; do
+      grep -q "${ADDR[p]}: plant run $RUN" "$WORK/doctor_$h.txt" \
+        || fail "doctor on $h did not list the plant: $(cat "$WORK/doctor_$h.txt")"
+      grep -q "plant   run $RUN .* ready" "$WORK/doctor_$h.txt" \
+        || fail "doctor on $h did not read the plant's control: $(cat "$WORK/doctor_$h.txt")"
+      grep -q "round trip p50 [0-9.]* ms, p99 [0-9.]* ms" "$WORK/doctor_$h.txt" \
+        || fail "doctor on $h measured no round trip: $(cat "$WORK/doctor_$h.txt")"
+    done
+    grep -q "problem: no answer from $NET.99" "$WORK/doctor_r.txt" || fail "the mistyped peer was not named"
+    grep -q "nothing missing" "$WORK/doctor_m.txt" || fail "doctor on m: $(cat "$WORK/doctor_m.txt")"
+    cat "$WORK/doctor_r.txt"
+    kill "${pids[0]}"; wait "${pids[0]}" || true
+    pids=() ;;
   realtime)
     # Real time across the hosts: the run completes on its deadlines, the trace whole.
     run_all --clock realtime

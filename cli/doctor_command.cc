@@ -1,0 +1,296 @@
+// `roadrig doctor`: a preflight of a lab (docs/lab.md, "roadrig doctor"). It joins the domain as
+// the roles would (the same --peers or --qos), listens for a bounded time to every run's control
+// announcements and to the other doctors, and reports the roadrig processes and hosts it found,
+// the round trip and clock offset to each host where another doctor runs, and what is missing
+// with its likely cause. Exit 0 when nothing is missing, 1 otherwise; it never waits longer than
+// --seconds plus the teardown bound.
+
+#include <time.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <map>
+#include <memory>
+#include <random>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "cli/commands.h"
+#include "cli/data_files.h"
+#include "runtime/header.h"
+#include "runtime/lifecycle.h"
+#include "runtime/log.h"
+#include "runtime/node_common.h"
+#include "runtime/transport.h"
+
+namespace roadrig::cli {
+namespace {
+
+struct DoctorArgs {
+  int domain = 0;
+  std::vector<std::string> peers;
+  std::string qos;
+  double seconds = 3.0;
+};
+
+// CLOCK_REALTIME in ns: the clock whose offset between hosts the monitor's latency figures
+// depend on.
+std::int64_t WallNs() {
+  timespec ts{};
+  ::clock_gettime(CLOCK_REALTIME, &ts);
+  return static_cast<std::int64_t>(ts.tv_sec) * 1000000000 + ts.tv_nsec;
+}
+
+std::string Text(const char* chars, std::size_t size) {
+  return std::string(chars, strnlen(chars, size));
+}
+
+// The value at quantile q of sorted `v`.
+double Quantile(const std::vector<double>& v, double q) {
+  const auto i = static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size())));
+  return v[std::min(v.size() - 1, i == 0 ? 0 : i - 1)];
+}
+
+// A process heard on a control topic, by its control writer.
+struct Process {
+  std::uint32_t role = 0;
+  std::string run_id;
+  std::string hash;
+  std::uint32_t clock = 1;
+  std::uint32_t command = 0;
+};
+
+// Another doctor, by its id.
+struct Doctor {
+  std::string host;
+  std::vector<double> rtt_ms;
+  std::vector<double> offset_ms;
+};
+
+const char* CommandName(std::uint32_t c) {
+  switch (c) {
+    case 1:
+      return "ready";
+    case 2:
+      return "running";
+    case 3:
+      return "ended";
+    case 4:
+      return "aborted";
+    default:
+      return "?";
+  }
+}
+
+int RunDoctor(const DoctorArgs& a) {
+  transport::BusOptions o;
+  o.domain_id = a.domain;
+  o.run_id = "*";  // the partition "roadrig.*": every run's topics
+  o.qos_file = a.qos.empty() ? DefaultQosFile() : a.qos;
+  o.participant_name = "roadrig doctor";
+  o.peers = a.peers;
+  std::string error;
+  auto bus = transport::Bus::Create(o, &error);
+  std::unique_ptr<transport::Reader<msg::RunControl>> controls;
+  std::unique_ptr<transport::Reader<msg::DoctorProbe>> probes_in;
+  std::unique_ptr<transport::Writer<msg::DoctorProbe>> probes_out;
+  if (bus) controls = transport::Reader<msg::RunControl>::Create(bus.get(), &error);
+  if (controls) probes_in = transport::Reader<msg::DoctorProbe>::Create(bus.get(), &error);
+  if (probes_in) probes_out = transport::Writer<msg::DoctorProbe>::Create(bus.get(), &error);
+  if (!probes_out) {
+    log::Error("failed: {}", error);
+    return kExitFailed;
+  }
+  std::printf("roadrig doctor on domain %d: %s; listening %.1f s\n", a.domain,
+              transport::DescribeTransports(o).c_str(), a.seconds);
+  std::fflush(stdout);
+
+  std::random_device random;
+  const std::uint64_t me = (static_cast<std::uint64_t>(random()) << 32) | random() | 1;
+  char host[64] = {};
+  ::gethostname(host, sizeof host - 1);
+  std::map<std::uint64_t, Process> processes;  // by control writer
+  std::map<std::uint64_t, Doctor> doctors;     // by doctor id
+  using Clock = std::chrono::steady_clock;
+  const auto end = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                      std::chrono::duration<double>(a.seconds));
+  auto next_probe = Clock::now();
+  std::uint32_t seq = 0;
+  while (Clock::now() < end) {
+    if (Clock::now() >= next_probe) {
+      msg::DoctorProbe p;
+      p.header(msg::MakeHeader("doctor", 0, 0, 0));
+      p.sender(me);
+      p.seq(++seq);
+      p.t1_ns(WallNs());
+      std::copy(host, host + sizeof host, p.host().begin());
+      probes_out->Write(p);
+      next_probe += std::chrono::milliseconds(100);
+    }
+    const auto wait = std::max(Clock::duration::zero(), std::min(next_probe, end) - Clock::now());
+    msg::DoctorProbe p;
+    if (probes_in->Take(&p, std::chrono::duration_cast<std::chrono::milliseconds>(wait) +
+                                std::chrono::milliseconds(1))) {
+      const std::int64_t received = WallNs();
+      if (p.sender() != me) {
+        doctors[p.sender()].host = Text(p.host().data(), p.host().size());
+        if (p.echo_of() == 0) {  // another doctor's probe: answered
+          msg::DoctorProbe answer = p;
+          answer.sender(me);
+          answer.echo_of(p.sender());
+          answer.t2_ns(received);
+          std::copy(host, host + sizeof host, answer.host().begin());
+          answer.t3_ns(WallNs());
+          probes_out->Write(answer);
+        } else if (p.echo_of() == me) {  // the answer to one of ours
+          const double t1 = static_cast<double>(p.t1_ns());
+          const double t2 = static_cast<double>(p.t2_ns());
+          const double t3 = static_cast<double>(p.t3_ns());
+          const double t4 = static_cast<double>(received);
+          Doctor& d = doctors[p.sender()];
+          d.rtt_ms.push_back(((t4 - t1) - (t3 - t2)) / 1e6);
+          d.offset_ms.push_back(((t2 - t1) + (t3 - t4)) / 2e6);
+        }
+      }
+    }
+    msg::RunControl c;
+    std::chrono::nanoseconds latency{0};
+    std::uint64_t writer = 0;
+    while (controls->TryTakeFrom(&c, &latency, &writer)) {
+      Process& process = processes[writer];
+      process.role = c.header().source_id();
+      process.run_id = msg::RunId(c.header());
+      process.hash = Text(c.parameter_hash_sha256().data(), c.parameter_hash_sha256().size());
+      process.clock = c.clock() == 2 ? 2 : 1;
+      process.command = c.command();
+    }
+  }
+  const std::vector<runtime::Participant> seen = bus->Participants();
+
+  // Hosts: every participant by its first address.
+  std::map<std::string, std::vector<std::string>> hosts;
+  int others = 0;
+  for (const runtime::Participant& p : seen) {
+    const bool ours = p.name.rfind("roadrig ", 0) == 0;
+    if (!ours) ++others;
+    hosts[p.address.empty() ? "(this machine, shared memory)" : p.address].push_back(
+        ours ? p.name.substr(8) + (p.left ? " (left)" : "") : "another program's participant");
+  }
+  std::printf("hosts (%zu participants discovered):\n", seen.size());
+  if (hosts.empty()) std::printf("  none\n");
+  for (const auto& [address, names] : hosts) {
+    std::string line;
+    for (const std::string& n : names) line += (line.empty() ? "" : ", ") + n;
+    std::printf("  %s: %s\n", address.c_str(), line.c_str());
+  }
+  std::printf("processes (their control messages):\n");
+  if (processes.empty()) std::printf("  none\n");
+  for (const auto& [writer, p] : processes) {
+    std::printf("  %-7s run %-12s clock %-8s hash %.12s  %s\n", node::RoleName(p.role),
+                p.run_id.c_str(), p.clock == 2 ? "realtime" : "lockstep", p.hash.c_str(),
+                CommandName(p.command));
+  }
+  std::printf("doctors (round trip and clock offset to their hosts):\n");
+  if (doctors.empty()) std::printf("  none (run roadrig doctor on the other hosts meanwhile)\n");
+  for (auto& [id, d] : doctors) {
+    if (d.rtt_ms.empty()) {
+      std::printf("  %s: heard, no answer to our probes\n", d.host.c_str());
+      continue;
+    }
+    std::sort(d.rtt_ms.begin(), d.rtt_ms.end());
+    std::sort(d.offset_ms.begin(), d.offset_ms.end());
+    std::printf("  %s: round trip p50 %.3f ms, p99 %.3f ms (%zu probes); its clock %+.3f ms\n",
+                d.host.c_str(), Quantile(d.rtt_ms, 0.5), Quantile(d.rtt_ms, 0.99),
+                d.rtt_ms.size(), Quantile(d.offset_ms, 0.5));
+  }
+
+  // What is missing, with its likely cause.
+  std::vector<std::string> problems;
+  for (const std::string& peer : a.peers) {
+    // Loopback: this machine's processes, which may announce shared memory only.
+    const bool loopback = peer.rfind("127.", 0) == 0;
+    bool answered = false;
+    for (const runtime::Participant& p : seen) {
+      answered = answered ||
+                 std::find(p.addresses.begin(), p.addresses.end(), peer) != p.addresses.end() ||
+                 (loopback && p.addresses.empty());
+    }
+    if (!answered) {
+      problems.push_back("no answer from " + peer +
+                         ": no roadrig process or doctor runs there on domain " +
+                         std::to_string(a.domain) +
+                         ", its firewall drops UDP, or the address is mistyped");
+    }
+  }
+  std::map<std::string, std::vector<const Process*>> by_run;
+  for (const auto& [writer, p] : processes) by_run[p.run_id].push_back(&p);
+  for (const auto& [run, list] : by_run) {
+    int plants = 0;
+    std::set<std::string> hashes;
+    std::set<std::uint32_t> clocks;
+    for (const Process* p : list) {
+      plants += p->role == msg::kRolePlant ? 1 : 0;
+      hashes.insert(p->hash);
+      clocks.insert(p->clock);
+    }
+    if (plants > 1) {
+      problems.push_back(std::to_string(plants) + " plants on run " + run +
+                         ": two runs on one run id (give each its own --run-id)");
+    }
+    if (hashes.size() > 1) {
+      problems.push_back("run " + run + ": processes of different scenarios (" +
+                         std::to_string(hashes.size()) + " parameter hashes)");
+    }
+    if (clocks.size() > 1) problems.push_back("run " + run + ": lockstep and realtime processes");
+  }
+  for (const runtime::Participant& p : seen) {
+    // "roadrig ROLE run RUN" whose run sent no control message here: its topics do not match.
+    const std::size_t at = p.name.find(" run ");
+    if (p.left || p.name.rfind("roadrig ", 0) != 0 || at == std::string::npos) continue;
+    const std::string role = p.name.substr(8, at - 8);
+    const std::string run = p.name.substr(at + 5);
+    if (role == "doctor" || role == "launch" || by_run.count(run) != 0) continue;
+    problems.push_back("the " + role + " of run " + run + " at " + p.address +
+                       " was discovered but none of its control messages arrived: another QoS "
+                       "file or version, or it is still starting");
+  }
+  if (others > 0) {
+    std::printf("(%d participants of other programs on this domain)\n", others);
+  }
+  for (const std::string& p : problems) std::printf("problem: %s\n", p.c_str());
+  std::printf("roadrig doctor: %s\n",
+              problems.empty() ? "nothing missing" : "something is missing (above)");
+  std::fflush(stdout);
+  const int code = problems.empty() ? kExitDone : kExitFailed;
+  runtime::ArmTeardownWatchdog(code);
+  return code;
+}
+
+}  // namespace
+
+void RegisterDoctorCommand(CLI::App& app, CommandRegistry* registry) {
+  auto a = std::make_shared<DoctorArgs>();
+  CLI::App* sub = app.add_subcommand(
+      "doctor",
+      "Preflight of a lab: the roadrig processes, hosts and other doctors on a domain, the "
+      "round trip and clock offset between hosts, and what is missing (exit 0 or 1)");
+  sub->add_option("--domain", a->domain, "DDS domain id (0-232)")
+      ->check(CLI::Range(0, 232))
+      ->capture_default_str();
+  sub->add_option("--peers", a->peers,
+                  "the IPv4 addresses of the rig's hosts, ADDR[,ADDR...], as the roles get them; "
+                  "each must answer")
+      ->delimiter(',');
+  sub->add_option("--qos", a->qos, "QoS profile file (default deploy/qos/local.xml)");
+  sub->add_option("--seconds", a->seconds, "how long to listen")
+      ->check(CLI::Range(0.5, 60.0))
+      ->capture_default_str();
+  registry->Add(sub, [a] { return RunDoctor(*a); });
+}
+
+}  // namespace roadrig::cli
