@@ -34,6 +34,7 @@ namespace {
 struct DoctorArgs {
   int domain = 0;
   std::vector<std::string> peers;
+  std::vector<std::string> discovery_servers;
   std::string qos;
   double seconds = 3.0;
 };
@@ -94,6 +95,7 @@ int RunDoctor(const DoctorArgs& a) {
   o.qos_file = a.qos.empty() ? DefaultQosFile() : a.qos;
   o.participant_name = "roadrig doctor";
   o.peers = a.peers;
+  o.discovery_servers = a.discovery_servers;
   std::string error;
   auto bus = transport::Bus::Create(o, &error);
   std::unique_ptr<transport::Reader<msg::RunControl>> controls;
@@ -205,8 +207,8 @@ int RunDoctor(const DoctorArgs& a) {
     std::sort(d.rtt_ms.begin(), d.rtt_ms.end());
     std::sort(d.offset_ms.begin(), d.offset_ms.end());
     std::printf("  %s: round trip p50 %.3f ms, p99 %.3f ms (%zu probes); its clock %+.3f ms\n",
-                d.host.c_str(), Quantile(d.rtt_ms, 0.5), Quantile(d.rtt_ms, 0.99),
-                d.rtt_ms.size(), Quantile(d.offset_ms, 0.5));
+                d.host.c_str(), Quantile(d.rtt_ms, 0.5), Quantile(d.rtt_ms, 0.99), d.rtt_ms.size(),
+                Quantile(d.offset_ms, 0.5));
   }
 
   // What is missing, with its likely cause.
@@ -221,10 +223,9 @@ int RunDoctor(const DoctorArgs& a) {
                  (loopback && p.addresses.empty());
     }
     if (!answered) {
-      problems.push_back("no answer from " + peer +
-                         ": no roadrig process or doctor runs there on domain " +
-                         std::to_string(a.domain) +
-                         ", its firewall drops UDP, or the address is mistyped");
+      problems.push_back(
+          "no answer from " + peer + ": no roadrig process or doctor runs there on domain " +
+          std::to_string(a.domain) + ", its firewall drops UDP, or the address is mistyped");
     }
   }
   std::map<std::string, std::vector<const Process*>> by_run;
@@ -285,6 +286,9 @@ void RegisterDoctorCommand(CLI::App& app, CommandRegistry* registry) {
   sub->add_option("--peers", a->peers,
                   "the IPv4 addresses of the rig's hosts, ADDR[,ADDR...], as the roles get them; "
                   "each must answer")
+      ->delimiter(',');
+  sub->add_option("--discovery-server", a->discovery_servers,
+                  "Fast DDS discovery servers, IPV4:PORT[,IPV4:PORT...], as the roles get them")
       ->delimiter(',');
   sub->add_option("--qos", a->qos, "QoS profile file (default deploy/qos/local.xml)");
   sub->add_option("--seconds", a->seconds, "how long to listen")

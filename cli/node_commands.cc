@@ -75,6 +75,10 @@ void AddNodeOptions(CLI::App* sub, NodeArgs* a) {
                   "ADDR[,ADDR...] (every participant id at each; in place of the QoS file's "
                   "transports and peers)")
       ->delimiter(',');
+  sub->add_option("--discovery-server", a->options.discovery_servers,
+                  "Fast DDS discovery servers for larger labs, IPV4:PORT[,IPV4:PORT...] (the "
+                  "i-th is server id i, as `fastdds discovery -i i`); excludes --peers")
+      ->delimiter(',');
   sub->add_option("--barrier-timeout-s", a->options.barrier_timeout_s,
                   "how long to wait for the peers at start")
       ->capture_default_str();
@@ -166,6 +170,14 @@ int Launch(NodeArgs* a) {
     for (const std::string& p : a->options.peers) peers += (peers.empty() ? "" : ",") + p;
     common.push_back("--peers");
     common.push_back(peers);
+  }
+  if (!a->options.discovery_servers.empty()) {
+    std::string servers;
+    for (const std::string& d : a->options.discovery_servers) {
+      servers += (servers.empty() ? "" : ",") + d;
+    }
+    common.push_back("--discovery-server");
+    common.push_back(servers);
   }
   const std::vector<std::string> roles = {"monitor", "plant", "road", "driver"};
   // The children log at the level of this process (the global option, before the subcommand).

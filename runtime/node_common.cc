@@ -32,6 +32,7 @@ std::unique_ptr<runtime::Bus> JoinBus(const NodeOptions& options,
     bus.participant_profile = "roadrig_realtime_participant";
   }
   bus.peers = options.peers;
+  bus.discovery_servers = options.discovery_servers;
   auto joined = std::make_unique<runtime::DdsBus>(bus);
   log::Info("{} on domain {}, run {}: {}", participant_name, options.domain_id, options.run_id,
             transport::DescribeTransports(bus));

@@ -35,6 +35,8 @@ struct NodeOptions {
   bool rejoin = false;
   /// `--peers`: unicast discovery to these IPv4 addresses (transport::BusOptions::peers).
   std::vector<std::string> peers;
+  /// `--discovery-server`: Fast DDS discovery servers (transport::BusOptions).
+  std::vector<std::string> discovery_servers;
 };
 
 /// Run-control commands (RunControl::command).

@@ -1,6 +1,7 @@
 #include "runtime/transport.h"
 
 #include <arpa/inet.h>
+#include <fastdds/rtps/attributes/ServerAttributes.h>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
@@ -167,7 +168,11 @@ std::unique_ptr<Bus> Bus::Create(const BusOptions& options, std::string* error) 
   pqos.name(runtime::ParticipantName(
       options.participant_name.empty() ? "roadrig" : options.participant_name, options.run_id));
   bus->listener_ = std::make_unique<DiscoveryListener>();
-  if (!options.peers.empty()) {
+  if (!options.peers.empty() && !options.discovery_servers.empty()) {
+    *error = "--peers and --discovery-server exclude each other";
+    return nullptr;
+  }
+  if (!options.peers.empty() || !options.discovery_servers.empty()) {
     // Unicast discovery to every participant id at every peer: a locator without a port is
     // announced only to ids below the transport's maxInitialPeersRange (4 by default), and the
     // ids here go up to 59 (docs/fast-dds.md).
@@ -193,6 +198,38 @@ std::unique_ptr<Bus> Bus::Create(const BusOptions& options, std::string* error) 
       locator.kind = LOCATOR_KIND_UDPv4;
       eprosima::fastrtps::rtps::IPLocator::setIPv4(locator, address);
       peers.push_back(locator);
+    }
+    // Fast DDS's discovery server (e.g. `fastdds discovery -i N -l ADDR -p PORT`): the i-th
+    // address is server id i, whose GUID prefix is the default one of that id. A super client
+    // learns of every participant, so that a barrier timeout and roadrig doctor can still say
+    // what was heard.
+    auto& discovery = pqos.wire_protocol().builtin.discovery_config;
+    for (std::size_t i = 0; i < options.discovery_servers.size(); ++i) {
+      const std::string& server = options.discovery_servers[i];
+      const std::size_t colon = server.rfind(':');
+      in_addr parsed{};
+      int port = 0;
+      try {
+        port = colon == std::string::npos ? 0 : std::stoi(server.substr(colon + 1));
+      } catch (const std::exception&) {
+        port = 0;
+      }
+      if (colon == std::string::npos ||
+          ::inet_pton(AF_INET, server.substr(0, colon).c_str(), &parsed) != 1 || port <= 0 ||
+          port > 65535) {
+        *error = "--discovery-server: '" + server + "' is not IPV4:PORT";
+        return nullptr;
+      }
+      eprosima::fastdds::rtps::RemoteServerAttributes remote;
+      eprosima::fastdds::rtps::get_server_client_default_guidPrefix(static_cast<int>(i),
+                                                                    remote.guidPrefix);
+      eprosima::fastrtps::rtps::Locator_t locator;
+      locator.kind = LOCATOR_KIND_UDPv4;
+      eprosima::fastrtps::rtps::IPLocator::setIPv4(locator, server.substr(0, colon));
+      locator.port = static_cast<std::uint32_t>(port);
+      remote.metatrafficUnicastLocatorList.push_back(locator);
+      discovery.m_DiscoveryServers.push_back(remote);
+      discovery.discoveryProtocol = eprosima::fastrtps::rtps::DiscoveryProtocol_t::SUPER_CLIENT;
     }
   }
   {
@@ -231,9 +268,19 @@ std::unique_ptr<Bus> Bus::Create(const BusOptions& options, std::string* error) 
 }
 
 std::string DescribeTransports(const BusOptions& options) {
-  if (options.peers.empty()) return "transports and peers of " + options.qos_file;
+  if (options.peers.empty() && options.discovery_servers.empty()) {
+    return "transports and peers of " + options.qos_file;
+  }
   std::string text = "transports UDPv4 on every interface";
   if (options.participant_profile != "roadrig_realtime_participant") text += " and shared memory";
+  if (!options.discovery_servers.empty()) {
+    text += "; discovery server";
+    for (std::size_t i = 0; i < options.discovery_servers.size(); ++i) {
+      text +=
+          (i == 0 ? " " : ", ") + options.discovery_servers[i] + " (id " + std::to_string(i) + ")";
+    }
+    return text;
+  }
   text += "; peers";
   for (std::size_t i = 0; i < options.peers.size(); ++i) {
     text += (i == 0 ? " " : ", ") + options.peers[i];

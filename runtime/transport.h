@@ -73,6 +73,9 @@ struct BusOptions {
   /// participant id the project uses (kParticipantIds) at each address, in place of the
   /// profile's transports and initial peers.
   std::vector<std::string> peers{};
+  /// --discovery-server: Fast DDS discovery servers, "IPV4:PORT", the i-th of server id i (the
+  /// same transports as with peers; excludes peers).
+  std::vector<std::string> discovery_servers{};
 };
 
 /// Participant ids the processes take (from their pid, runtime/transport.cc): 0 to 59 per domain.

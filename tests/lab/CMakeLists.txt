@@ -21,5 +21,6 @@ lab_test(road_killed 226 kill_road ${SC}/paper/step.yaml)
 lab_test(mistyped_peer 227 mistyped_peer ${SC}/paper/step.yaml)
 lab_test(realtime 228 realtime ${SC}/paper/step.yaml)
 lab_test(doctor 225 doctor ${SC}/paper/step.yaml)
+lab_test(discovery_server 230 discovery_server ${SC}/paper/pit.yaml)
 # The kill's timing and real time run alone.
 set_tests_properties(lab.road_killed lab.realtime PROPERTIES RUN_SERIAL TRUE)

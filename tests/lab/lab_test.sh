@@ -61,8 +61,10 @@ on() {
   shift 2
   for h in p r m; do [ "$h" = "$host" ] || peers+="${peers:+,}${ADDR[$h]}"; done
   [ -n "${PEERS_OF[$host]:-}" ] && peers=${PEERS_OF[$host]}
+  local found=(--peers "$peers")
+  [ -n "${DISCOVERY:-}" ] && found=(--discovery-server "$DISCOVERY")
   nsenter --mount="$WORK/mnt_$host" ip netns exec "$NS$host" \
-    "$BIN" "$role" "$SCENARIO" --domain "$DOMAIN" --run-id "$RUN" --peers "$peers" "$@" \
+    "$BIN" "$role" "$SCENARIO" --domain "$DOMAIN" --run-id "$RUN" "${found[@]}" "$@" \
     > "$WORK/$role.log" 2>&1 &
   pids+=($!)
   echo "$! $role on ${ADDR[$host]}" >> "$WORK/pids"
@@ -193,6 +195,27 @@ NFT
     grep -q "timed out waiting for plant. Discovered: .*No plant was discovered" "$WORK/monitor.log" \
       || fail "the monitor's timeout does not name the missing plant: $(tail -n 1 "$WORK/monitor.log")"
     tail -n 1 "$WORK/plant.log" ;;
+  discovery_server)
+    # Fast DDS's discovery server (fastdds discovery, from fastdds-tools) on host P; every
+    # process finds the others through it (--discovery-server), none has --peers. Byte for byte
+    # roadrig run.
+    command -v fastdds > /dev/null || skip "no fastdds (fastdds-tools) for the discovery server"
+    nsenter --mount="$WORK/mnt_p" ip netns exec "${NS}p" \
+      fastdds discovery -i 0 -l "${ADDR[p]}" -p 11811 > "$WORK/server.log" 2>&1 &
+    pids+=($!)
+    echo "$! discovery server on ${ADDR[p]}" >> "$WORK/pids"
+    DISCOVERY="${ADDR[p]}:11811"
+    run_all() {  # as above, the server's pid first
+      on m monitor --out "$WORK/dist" "$@"; on p plant "$@"; on r road "$@"; on r driver "$@"
+    }
+    run_all
+    for i in 1 2 3 4; do wait "${pids[$i]}" || fail "$(sed -n "$((i + 1))p" "$WORK/pids") failed"; done
+    grep -q "discovery server ${ADDR[p]}:11811 (id 0)" "$WORK/plant.log" \
+      || fail "the plant's first line does not name the server: $(head -n 1 "$WORK/plant.log")"
+    kill "${pids[0]}" 2> /dev/null || true
+    wait "${pids[0]}" 2> /dev/null || true
+    pids=()
+    same ;;
   doctor)
     # A plant waiting at its barrier on P; doctors on R and M at the same time. R's peer list has
     # a mistyped third address: its doctor names it and exits 1; M's doctor, its list right,
