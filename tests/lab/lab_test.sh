@@ -3,10 +3,13 @@
 # the plant on host P, road and driver on host R, the monitor on host M, each with its own
 # /dev/shm, joined by a bridge in a fourth namespace. Every process finds the others with
 # --peers (unicast discovery); no traffic leaves the namespaces.
-# usage: lab_test.sh BIN SOURCE_DIR WORK DOMAIN MODE SCENARIO
+# usage: lab_test.sh BIN SOURCE_DIR WORK ID MODE SCENARIO
+# ID: the test's own number, for its namespaces (rrID*) and subnet (10.231.ID-200.0/24); the
+# DDS domain is ID mod 233 (the namespaces keep tests apart whatever their domains).
 # Exits 77 (skipped, with the reason) without root or iproute2, or for the loss mode without nft.
 set -euo pipefail
-BIN=$1 SRC=$2 WORK=$3 DOMAIN=$4 MODE=$5 SCENARIO=$6
+BIN=$1 SRC=$2 WORK=$3 ID=$4 MODE=$5 SCENARIO=$6
+DOMAIN=$((ID % 233))
 export SKIP_DEFAULT_XML=1
 skip() { echo "SKIPPED: $*"; exit 77; }
 [ "$(id -u)" -eq 0 ] || skip "network namespaces need root"
@@ -18,8 +21,8 @@ mkdir -p "$WORK"
 cd "$WORK"
 ulimit -c unlimited 2> /dev/null || true
 RUN="l$$"
-NS="rr$DOMAIN"                # namespaces rr<domain>{p,r,m,b}: one set per test
-NET="10.231.$((DOMAIN - 200))"  # the hosts' subnet, inside the namespaces only
+NS="rr$ID"                # namespaces rrID{p,r,m,b}: one set per test
+NET="10.231.$((ID - 200))"  # the hosts' subnet, inside the namespaces only
 declare -A ADDR=([p]="$NET.1" [r]="$NET.2" [m]="$NET.3")
 pids=()
 cleanup() {
@@ -140,6 +143,17 @@ NFT
     dropped=$(ip netns exec "${NS}r" nft list ruleset | sed -n 's/.*packets \([0-9]*\).*drop.*/\1/p')
     echo "host R dropped ${dropped:-?} UDP packets"
     same ;;
+  plant_host_down)
+    # The plant's host cut off mid-run: road, driver and monitor name the plant, the cut-off
+    # plant fails too (its readers are gone), and the files are prefixes.
+    run_all --set duration_s=120
+    wait_rows "$WORK/dist/trace.csv" 300 || fail "the run did not get going"
+    ip -n "${NS}p" link set eth0 down
+    all_fail
+    for r in road driver monitor; do
+      grep -q "the plant vanished" "$WORK/$r.log" || fail "the $r did not name the plant: $(tail -n 1 "$WORK/$r.log")"
+    done
+    prefix ;;
   monitor_host_down|road_host_down)
     # A host's link goes down mid-run: the run fails, the lost process is named, no process
     # exits 0, and the recording stays whole-row prefixes.
@@ -163,22 +177,40 @@ NFT
         || fail "the plant did not name the lost producer: $(tail -n 2 "$WORK/plant.log")"
     fi
     prefix ;;
-  kill_road)
-    # SIGKILL of the road on its host: the plant names it within 1 s, every process exits
+  kill_road|kill_driver|kill_plant|kill_monitor)
+    # SIGKILL of one role on its host: the process that watches it names it (the plant a
+    # producer or the monitor, the others the plant) within the bound, every other process exits
     # non-zero, the files are prefixes.
+    role=${MODE#kill_}
+    case $role in monitor) v=0 ;; plant) v=1 ;; road) v=2 ;; driver) v=3 ;; esac
+    case $role in
+      road|driver) watcher=plant; said="the $role process vanished" ;;
+      monitor) watcher=plant; said="a reader of the state topic vanished by step\|cannot publish the state" ;;
+      plant) watcher=road; said="the plant vanished" ;;
+    esac
     run_all --set duration_s=120
     wait_rows "$WORK/dist/trace.csv" 300 || fail "the run did not get going"
-    kill -9 "${pids[2]}"
+    kill -9 "${pids[$v]}"
     killed=$(date +%s%N)
-    for i in $(seq 1 200); do grep -q "failed" "$WORK/plant.log" && break; sleep 0.02; done
+    for i in $(seq 1 250); do grep -q "failed" "$WORK/$watcher.log" && break; sleep 0.02; done
     ms=$(( ($(date +%s%N) - killed) / 1000000 ))
-    grep -q "the road process vanished" "$WORK/plant.log" || fail "the plant did not name the road"
-    echo "the plant named the dead road $ms ms after the kill"
-    [ "$ms" -lt 2000 ] || fail "the plant took $ms ms (its bound: 200 ms lease + 300 ms grace)"
-    for i in 0 1 3; do
+    grep -q "$said" "$WORK/$watcher.log" \
+      || fail "the $watcher did not name the $role: $(tail -n 1 "$WORK/$watcher.log")"
+    echo "the $watcher named the dead $role $ms ms after the kill"
+    # The bound: a producer's or the plant's liveliness (200 ms lease, 300 ms grace); the
+    # monitor's reader, at its participant's lease (2 s). Generous for a busy machine.
+    bound=$([ "$role" = monitor ] && echo 5000 || echo 2000)
+    [ "$ms" -lt "$bound" ] || fail "the $watcher took $ms ms (bound $bound ms)"
+    for i in 0 1 2 3; do
+      [ "$i" -eq "$v" ] && continue
       if wait "${pids[$i]}"; then fail "$(sed -n "$((i + 1))p" "$WORK/pids") exited 0"; fi
     done
     pids=()
+    if [ "$role" = plant ]; then
+      for r in driver monitor; do
+        grep -q "the plant vanished" "$WORK/$r.log" || fail "the $r did not name the plant"
+      done
+    fi
     prefix ;;
   mistyped_peer)
     # The monitor's host mistyped on both sides (plant's and monitor's peer lists): the monitor
