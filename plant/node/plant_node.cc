@@ -369,8 +369,22 @@ class TopicExchange {
     }
     if (step % progress_every_ == 0) {
       if (!StateReadersThere(step)) return;
+      NoteStateReaders(step);
       PublishProgress(step);
     }
+  }
+
+  // An optional monitor (no required readers): one that leaves is an event, and the run goes
+  // on; one that joins later counts from then on.
+  void NoteStateReaders(std::uint64_t step) {
+    if (required_state_readers_ > 0) return;
+    const int matched = state_->matched();
+    if (matched < state_readers_seen_) {
+      Event(step, msg::kEventPeerVanished, msg::kRoleMonitor,
+            "a reader of the state topic left (a monitor's process or host is gone); the run "
+            "goes on without it");
+    }
+    state_readers_seen_ = matched;
   }
 
   // Keep last 1: never blocks on a reader.
@@ -588,6 +602,7 @@ class TopicExchange {
   std::uint64_t owner_changes_ = 0;
   std::uint32_t owner_strength_ = 0;
   int required_state_readers_ = 0;
+  int state_readers_seen_ = 0;  // NoteStateReaders
   // Last: destroyed first, writing what is left while everything it names exists.
   LoopLog loop_log_{[this](const LoopLine& l, std::uint64_t dropped) {
     WriteLoopLine(l, dropped, options_.run_id);

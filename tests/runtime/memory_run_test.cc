@@ -62,8 +62,9 @@ struct Faults {
   double stall_road_at_s = -1.0;          // the road stalls before its sample of this time ...
   std::chrono::nanoseconds stall_for{0};  // ... for this long (simulated)
   bool no_driver = false;
-  std::string driver_run_id;  // a driver started with another --run-id
-  std::string road_hash;      // a road of another scenario
+  std::string driver_run_id;           // a driver started with another --run-id
+  std::vector<std::string> overrides;  // --set KEY=VALUE of every role
+  std::string road_hash;               // a road of another scenario
 };
 
 struct MemoryRun {
@@ -83,7 +84,7 @@ MemoryRun RunInMemory(const std::string& scenario, const std::string& name, bool
   node::NodeOptions options;
   options.run_id = "mem";
   options.realtime = realtime;
-  const cli::RoleScenario l = cli::LoadRoleScenario(scenario, {}, &options);
+  const cli::RoleScenario l = cli::LoadRoleScenario(scenario, faults.overrides, &options);
   const cli::PlantSetup plant = cli::PlantSetupOf(l);
   road_node::RoadProfile road = cli::RoadProfileOf(l);
   if (faults.road) road = [road, f = faults.road](double t) { return f(t, road(t)); };
@@ -434,6 +435,39 @@ TEST(MemoryRun, AStrongerDriverThatJoinsLateTakesOverWithoutStallingTheRun) {
     EXPECT_EQ(first, owners[1]["from_step"].get<long long>());
     EXPECT_EQ(LastDelta(m.dir + "/inputs.csv"), 0.02);
   }
+}
+
+TEST(MemoryRun, AKilledOptionalMonitorIsAnEventAndTheRunGoesOn) {
+  // `monitor: optional`: the monitor killed at step 2000; plant, road and driver finish, and
+  // the plant's report (what a monitor that joins later records) has the event.
+  const std::string scenario = Source("scenarios/paper/step.yaml");
+  Faults f;
+  f.overrides = {"monitor=optional"};
+  msg::PlantReport report;
+  const MemoryRun m =
+      RunInMemory(scenario, "optional_monitor_killed", false, f, [&](SimWorld* world, Bus* bus) {
+        // A reader of the states that stays to the end (one that left would be an event too).
+        Reader<msg::VehicleState> states(bus);
+        msg::VehicleState s;
+        while (!states.Take(&s, 1s) || s.header().step() < 2000) {
+        }
+        world->Kill("monitor");
+        // Reading on (a reader that stops reading holds the plant back), until the report.
+        Reader<msg::PlantReport> reports(bus);
+        while (!reports.Take(&report, 10ms)) {
+          while (states.TryTake(&s)) {
+          }
+        }
+      });
+  EXPECT_EQ(m.codes.at("monitor"), 137);
+  EXPECT_EQ(m.codes.at("plant"), 0);
+  EXPECT_EQ(m.codes.at("road"), 0);
+  EXPECT_EQ(m.codes.at("driver"), 0);
+  ASSERT_EQ(report.events(), 1u);
+  EXPECT_EQ(report.event()[0].kind(), msg::kEventPeerVanished);
+  EXPECT_EQ(report.event()[0].role(), msg::kRoleMonitor);
+  // At the monitor's participant lease (2 s simulated after the kill), with the progress.
+  EXPECT_GT(report.event()[0].step(), 2000u);
 }
 
 TEST(MemoryRun, AnOptionalMonitorThatJoinsLateRecordsFromWhereItJoined) {
