@@ -63,11 +63,18 @@ inline constexpr std::chrono::milliseconds kVanishGrace{300};
 inline constexpr std::chrono::milliseconds kRealtimeLease{100};
 inline constexpr std::chrono::milliseconds kRealtimeVanishGrace{50};
 
-/// Watches one peer's liveliness: vanished once it was alive and then not for the grace.
+/// Watches one peer's liveliness: vanished once it was alive and then neither alive nor heard
+/// from (a sample of it arrived: Heard) for the grace. A sample proves life whatever the
+/// liveliness says: a busy reader's liveliness updates can lag its data.
 class VanishWatch {
  public:
   VanishWatch(const runtime::Clock* clock, std::chrono::milliseconds grace)
       : clock_(clock), grace_(grace) {}
+  /// A sample of the peer arrived: a lapse counts from now on.
+  void Heard() {
+    seen_ = true;
+    if (lost_) lost_at_ = clock_->Now();
+  }
   /// `alive_writers`: the peer's writers alive now (Reader::alive_writers).
   bool Vanished(int alive_writers) {
     const auto now = clock_->Now();

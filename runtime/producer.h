@@ -105,6 +105,7 @@ class Pacer {
   void Note(const msg::Progress& s) {
     latest_ = seen_ ? std::max(latest_, s.header().step()) : s.header().step();
     seen_ = true;
+    plant_watch_.Heard();  // the plant's progress proves it alive
   }
   void Drain() {
     msg::Progress s;

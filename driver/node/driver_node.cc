@@ -134,6 +134,7 @@ class DriverRole final : public runtime::Role {
       while (!got) {
         if (bus_->stop_requested()) return Failed("stopped", error);
         got = states_->Take(&x, std::chrono::milliseconds(100));
+        if (got) plant_watch_->Heard();  // a state proves the plant alive
         // No state for 100 ms: the plant may be waiting for our last command, dropped by its
         // reader while another driver still owned the topic (a person handing back). Sent
         // again; a reader that has it counts the copy as a re-send, not a second sample.

@@ -233,6 +233,7 @@ class MonitorRole final : public runtime::Role {
     if (states_->TakeAll([this](const msg::VehicleState& s, const runtime::SampleInfo& i) {
           OnState(s, i.latency);
         }) > 0) {
+      plant_watch_->Heard();  // a state proves the plant alive
       if (write_failed_) return Failed(write_error_, error);
       last_progress_ = bus_->clock().Now();
       return StepResult::kContinue;
@@ -242,6 +243,7 @@ class MonitorRole final : public runtime::Role {
     msg::VehicleState s;
     runtime::SampleInfo info;
     if (states_->Take(&s, std::chrono::milliseconds(100), &info)) {
+      plant_watch_->Heard();
       OnState(s, info.latency);
       if (write_failed_) return Failed(write_error_, error);
       last_progress_ = bus_->clock().Now();

@@ -398,7 +398,7 @@ class TopicExchange {
   // limited rate and never integrated (the policy covers their step).
   template <class Sample>
   void Admit(const Sample& s, InputGate<Sample>* gate, std::array<RateLimit, kBadKinds>* limits,
-             const char* topic) {
+             node::VanishWatch* watch, const char* topic) {
     const std::uint64_t step = s.header().step();
     LoopLine line;
     line.topic = topic;
@@ -413,6 +413,10 @@ class TopicExchange {
       }
       return;
     }
+    // Lockstep: a sample of the run proves its producer alive (a lapse of its liveliness ends
+    // the run only when no sample came for the grace). Real time keeps the fast detection: the
+    // samples queued ahead of a dead producer would otherwise hide it for their length.
+    if (!options_.realtime) watch->Heard();
     const Refusal r = CheckValues(s, run_.policy);
     const int kind = gate->Offer(step, s, r.kind);
     if (kind == InputGate<Sample>::kLateArrival) {
@@ -439,10 +443,10 @@ class TopicExchange {
     constexpr int kDrainMax = 1024;
     msg::RoadSample r;
     for (int i = 0; i < kDrainMax && road_->TryTake(&r); ++i)
-      Admit(r, &roads_, &road_limits_, "road");
+      Admit(r, &roads_, &road_limits_, &road_watch_, "road");
     msg::DriverCommand d;
     for (int i = 0; i < kDrainMax && driver_->TryTake(&d); ++i)
-      Admit(d, &drivers_, &driver_limits_, "driver");
+      Admit(d, &drivers_, &driver_limits_, &driver_watch_, "driver");
   }
 
   // The samples of `step` by the policy; false with error_ when it stops the run.
@@ -514,13 +518,13 @@ class TopicExchange {
       if (!have_road) {
         msg::RoadSample s;
         if (road_->Take(&s, 100ms)) {
-          Admit(s, &roads_, &road_limits_, "road");
+          Admit(s, &roads_, &road_limits_, &road_watch_, "road");
           last_progress = bus_->clock().Now();
         }
       } else {
         msg::DriverCommand s;
         if (driver_->Take(&s, 100ms)) {
-          Admit(s, &drivers_, &driver_limits_, "driver");
+          Admit(s, &drivers_, &driver_limits_, &driver_watch_, "driver");
           last_progress = bus_->clock().Now();
         }
       }
