@@ -95,14 +95,7 @@ wait_line() {  # wait_line FILE REGEX SECONDS: until a line of FILE matches (no 
   done
   return 1
 }
-wait_rows() {  # wait_rows FILE N: until the trace FILE has more than N lines (30 s at most)
-  local i
-  for i in $(seq 1 600); do
-    [ -f "$1" ] && [ "$(wc -l < "$1")" -gt "$2" ] && return 0
-    sleep 0.05
-  done
-  return 1
-}
+. "$SRC/tests/wait_rows.sh"  # wait_rows FILE N: until the trace FILE has more than N lines
 plant_account() {  # plant_account PYTHON: asserts on p, the "plant" section of the summary
   python3 - "$WORK/dist/summary.json" "$1" <<'PY' || fail "the plant's account: $(grep '"plant"' "$WORK/dist/summary.json")"
 import json, sys

@@ -79,14 +79,7 @@ run_all() {  # the four processes; ARGS for each
   on r road "$@"
   on r driver "$@"
 }
-wait_rows() {  # wait_rows FILE N: until FILE has more than N lines (60 s at most, 50 ms naps)
-  local i
-  for i in $(seq 1 1200); do
-    [ -f "$1" ] && [ "$(wc -l < "$1")" -gt "$2" ] && return 0
-    sleep 0.05
-  done
-  return 1
-}
+. "$SRC/tests/wait_rows.sh"  # wait_rows FILE N [SECONDS]
 same() {  # trace.csv and inputs.csv identical to roadrig run's
   for f in trace.csv inputs.csv; do
     cmp "$WORK/inproc/$f" "$WORK/dist/$f" || fail "$f differs from roadrig run's"
@@ -147,7 +140,7 @@ NFT
     # The plant's host cut off mid-run: road, driver and monitor name the plant, the cut-off
     # plant fails too (its readers are gone), and the files are prefixes.
     run_all --set duration_s=120
-    wait_rows "$WORK/dist/trace.csv" 300 || fail "the run did not get going"
+    wait_rows "$WORK/dist/trace.csv" 300 60 || fail "the run did not get going"
     ip -n "${NS}p" link set eth0 down
     all_fail
     for r in road driver monitor; do
@@ -160,7 +153,7 @@ NFT
     host=${MODE%%_host_down}
     [ "$host" = monitor ] && h=m || h=r
     run_all --set duration_s=120
-    wait_rows "$WORK/dist/trace.csv" 300 || fail "the run did not get going"
+    wait_rows "$WORK/dist/trace.csv" 300 60 || fail "the run did not get going"
     ip -n "$NS$h" link set eth0 down
     if [ "$host" = monitor ]; then
       # Plant, road and driver see the monitor go; the monitor (cut off) sees the plant go.
@@ -189,7 +182,7 @@ NFT
       plant) watcher=road; said="the plant vanished" ;;
     esac
     run_all --set duration_s=120
-    wait_rows "$WORK/dist/trace.csv" 300 || fail "the run did not get going"
+    wait_rows "$WORK/dist/trace.csv" 300 60 || fail "the run did not get going"
     kill -9 "${pids[$v]}"
     killed=$(date +%s%N)
     for i in $(seq 1 250); do grep -q "failed" "$WORK/$watcher.log" && break; sleep 0.02; done
