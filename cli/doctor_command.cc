@@ -178,10 +178,11 @@ int RunDoctor(const DoctorArgs& a) {
   std::map<std::string, std::vector<std::string>> hosts;
   int others = 0;
   for (const runtime::Participant& p : seen) {
-    const bool ours = p.name.rfind("roadrig ", 0) == 0;
+    std::string role, run;
+    const bool ours = runtime::ParseParticipantName(p.name, &role, &run);
     if (!ours) ++others;
     hosts[p.address.empty() ? "(this machine, shared memory)" : p.address].push_back(
-        ours ? p.name.substr(8) + (p.left ? " (left)" : "") : "another program's participant");
+        ours ? role + " run " + run + (p.left ? " (left)" : "") : "another program's participant");
   }
   std::printf("hosts (%zu participants discovered):\n", seen.size());
   if (hosts.empty()) std::printf("  none\n");
@@ -251,10 +252,8 @@ int RunDoctor(const DoctorArgs& a) {
   }
   for (const runtime::Participant& p : seen) {
     // "roadrig ROLE run RUN" whose run sent no control message here: its topics do not match.
-    const std::size_t at = p.name.find(" run ");
-    if (p.left || p.name.rfind("roadrig ", 0) != 0 || at == std::string::npos) continue;
-    const std::string role = p.name.substr(8, at - 8);
-    const std::string run = p.name.substr(at + 5);
+    std::string role, run;
+    if (p.left || !runtime::ParseParticipantName(p.name, &role, &run)) continue;
     if (role == "doctor" || role == "launch" || by_run.count(run) != 0) continue;
     problems.push_back("the " + role + " of run " + run + " at " + p.address +
                        " was discovered but none of its control messages arrived: another QoS "

@@ -178,6 +178,18 @@ inline std::string ParticipantName(const std::string& base, const std::string& r
   return base + " run " + run_id;
 }
 
+/// The role and run id in a participant name of the project ("roadrig ROLE run RUN"); false
+/// for another program's participant.
+inline bool ParseParticipantName(const std::string& name, std::string* role, std::string* run) {
+  static constexpr char kPrefix[] = "roadrig ";
+  constexpr std::size_t kPrefixSize = sizeof kPrefix - 1;
+  const std::size_t at = name.find(" run ");
+  if (name.rfind(kPrefix, 0) != 0 || at == std::string::npos || at < kPrefixSize) return false;
+  *role = name.substr(kPrefixSize, at - kPrefixSize);
+  *run = name.substr(at + 5);
+  return true;
+}
+
 /// One process's view of the bus of its run: endpoints in the run's partition, the process's
 /// clock and its stop request.
 class Bus {

@@ -187,15 +187,12 @@ std::string DescribeHeard(const std::vector<runtime::Participant>& seen, const s
   std::vector<Heard> heard;
   int others = 0;
   for (const runtime::Participant& p : seen) {
-    // "roadrig ROLE run RUN" (runtime::ParticipantName)
-    const std::string prefix = "roadrig ";
-    const std::size_t run_at = p.name.find(" run ");
-    if (p.name.rfind(prefix, 0) != 0 || run_at == std::string::npos || run_at < prefix.size()) {
+    Heard h{"", "", p.address, p.left};
+    if (runtime::ParseParticipantName(p.name, &h.role, &h.run)) {
+      heard.push_back(h);
+    } else {
       ++others;
-      continue;
     }
-    heard.push_back({p.name.substr(prefix.size(), run_at - prefix.size()),
-                     p.name.substr(run_at + 5), p.address, p.left});
   }
   const auto at = [](const Heard& h) {
     return (h.address.empty() ? "" : " at " + h.address) + (h.left ? " (left since)" : "");
