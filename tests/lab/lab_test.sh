@@ -230,10 +230,7 @@ NFT
     pids+=($!)
     echo "$! discovery server on ${ADDR[p]}" >> "$WORK/pids"
     DISCOVERY="${ADDR[p]}:11811"
-    run_all() {  # as above, the server's pid first
-      on m monitor --out "$WORK/dist" "$@"; on p plant "$@"; on r road "$@"; on r driver "$@"
-    }
-    run_all
+    run_all  # the four after the server: pids 1-4
     for i in 1 2 3 4; do wait "${pids[$i]}" || fail "$(sed -n "$((i + 1))p" "$WORK/pids") failed"; done
     grep -q "discovery server ${ADDR[p]}:11811 (id 0)" "$WORK/plant.log" \
       || fail "the plant's first line does not name the server: $(head -n 1 "$WORK/plant.log")"
