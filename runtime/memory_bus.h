@@ -27,7 +27,7 @@ namespace roadrig::runtime {
 struct SimSettings {
   /// A killed process's endpoints leave their peers after this (the participant lease of
   /// deploy/qos).
-  std::chrono::nanoseconds participant_lease = std::chrono::seconds(2);
+  std::chrono::nanoseconds participant_lease = std::chrono::milliseconds(600);
   /// Liveliness leases of the writers of the lockstep topics: lockstep and --clock realtime.
   std::chrono::nanoseconds lockstep_lease = std::chrono::milliseconds(200);
   std::chrono::nanoseconds realtime_lease = std::chrono::milliseconds(100);

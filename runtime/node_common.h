@@ -52,10 +52,17 @@ void InstallStopHandlers();
 /// True once SIGINT or SIGTERM arrived (a process's bus reports it: runtime::Bus::stop_requested).
 bool StopRequested();
 
-/// How long a peer that was alive must stay not alive before it counts as vanished: its writers'
-/// liveliness lease (200 ms, deploy/qos) can lapse once in a process starved of CPU (seen with
-/// eight sanitizer-built processes on two cores), while a dead one stays gone.
-inline constexpr std::chrono::milliseconds kVanishGrace{300};
+/// Lockstep: how long a peer's writers, still matched, must stay not alive with no sample of it
+/// before it counts as vanished. In lockstep a lapse alone is only a suspicion: a process starved
+/// of CPU can miss its writers' 200 ms lease while it is alive (false alarms under load threw
+/// recordings away). The confirmation is the participant's lease (kParticipantLease): a peer whose
+/// writers left (its lease ended, or it quit) has vanished at once. A peer of another DDS
+/// implementation whose participant lease is long is found by its lapse after this.
+inline constexpr std::chrono::milliseconds kLockstepLapse{2000};
+
+/// The participant lease of every roadrig process (deploy/qos; runtime::SimWorld): a process or
+/// host that is gone leaves its peers after this, announced every kParticipantLease / 4.
+inline constexpr std::chrono::milliseconds kParticipantLease{600};
 
 /// Real-time mode: the lease offered by every process's manual-by-topic writers, and the grace
 /// after it. A dead peer is noticed within 100 + 50 ms (plus the reader's own check), inside the
@@ -63,21 +70,38 @@ inline constexpr std::chrono::milliseconds kVanishGrace{300};
 inline constexpr std::chrono::milliseconds kRealtimeLease{100};
 inline constexpr std::chrono::milliseconds kRealtimeVanishGrace{50};
 
-/// Watches one peer's liveliness: vanished once it was alive and then neither alive nor heard
-/// from (a sample of it arrived: Heard) for the grace. A sample proves life whatever the
-/// liveliness says: a busy reader's liveliness updates can lag its data.
+/// Watches one peer: whether it vanished, after it was there.
+/// - Real time: its writers not alive (lapsed or left) and no sample of it for the grace (50 ms):
+///   fast, as a deadline asks.
+/// - Lockstep: its writers left (matched before, none now: its participant's lease ended or it
+///   quit), at once; or not alive and not heard from for kLockstepLapse. A sample proves life
+///   whatever the liveliness says: a busy reader's liveliness updates can lag its data.
 class VanishWatch {
  public:
-  VanishWatch(const runtime::Clock* clock, std::chrono::milliseconds grace)
-      : clock_(clock), grace_(grace) {}
+  /// `lapse_grace`: how long a lapse with no sample takes to count; `left_is_final`: writers
+  /// that left count at once (lockstep).
+  VanishWatch(const runtime::Clock* clock, std::chrono::milliseconds lapse_grace,
+              bool left_is_final)
+      : clock_(clock), grace_(lapse_grace), left_is_final_(left_is_final) {}
+  /// The rule of `realtime` or lockstep, with the project's figures.
+  static VanishWatch For(const runtime::Clock* clock, bool realtime) {
+    return realtime ? VanishWatch(clock, kRealtimeVanishGrace, false)
+                    : VanishWatch(clock, kLockstepLapse, true);
+  }
   /// A sample of the peer arrived: a lapse counts from now on.
   void Heard() {
     seen_ = true;
     if (lost_) lost_at_ = clock_->Now();
   }
-  /// `alive_writers`: the peer's writers alive now (Reader::alive_writers).
-  bool Vanished(int alive_writers) {
+  /// `alive_writers`, `matched_writers`: the peer's writers alive and matched now
+  /// (Reader::alive_writers, Reader::matched).
+  bool Vanished(int alive_writers, int matched_writers) {
     const auto now = clock_->Now();
+    if (matched_writers > 0) matched_seen_ = true;
+    if (left_is_final_ && matched_seen_ && matched_writers == 0) {
+      why_ = "its writer left: its participant's lease ended or it quit";
+      return true;
+    }
     if (alive_writers > 0) {
       seen_ = true;
       lost_ = false;
@@ -88,14 +112,22 @@ class VanishWatch {
       lost_ = true;
       lost_at_ = now;
     }
-    return now - lost_at_ >= grace_;
+    if (now - lost_at_ < grace_) return false;
+    why_ = matched_writers == 0 ? "its writer left"
+                                : "its writer lost liveliness, and no sample of it came";
+    return true;
   }
+  /// Why Vanished said so, for the message.
+  const char* why() const { return why_; }
 
  private:
   const runtime::Clock* clock_;
   std::chrono::milliseconds grace_;
+  bool left_is_final_;
   bool seen_ = false;
+  bool matched_seen_ = false;
   bool lost_ = false;
+  const char* why_ = "";
   std::chrono::steady_clock::time_point lost_at_;
 };
 

@@ -78,13 +78,13 @@ class Pacer {
         *error = "stopped";
         return false;
       }
-      // The plant's progress writer lost liveliness (200 ms lease) after it was alive, or its
-      // reader left with its participant.
-      const bool vanished = plant_watch_.Vanished(progress_->alive_writers());
+      // The plant's reader left with its participant, or its progress writer vanished
+      // (node::VanishWatch).
+      const bool vanished = plant_watch_.Vanished(progress_->alive_writers(), progress_->matched());
       if (watched->matched() == 0 || vanished) {
         *error = watched->matched() == 0
-                     ? "the plant vanished (its reader is gone)"
-                     : "the plant vanished (its progress writer lost liveliness)";
+                     ? std::string("the plant vanished (its reader is gone)")
+                     : std::string("the plant vanished (progress: ") + plant_watch_.why() + ")";
         return false;
       }
       if (bus_->clock().Now() - start > std::chrono::duration<double>(timeout_s)) {
@@ -101,7 +101,7 @@ class Pacer {
 
  private:
   Pacer(runtime::Bus* bus, bool realtime)
-      : bus_(bus), plant_watch_(&bus->clock(), realtime ? kRealtimeVanishGrace : kVanishGrace) {}
+      : bus_(bus), plant_watch_(VanishWatch::For(&bus->clock(), realtime)) {}
   void Note(const msg::Progress& s) {
     latest_ = seen_ ? std::max(latest_, s.header().step()) : s.header().step();
     seen_ = true;

@@ -32,9 +32,11 @@
         <useBuiltinTransports>false</useBuiltinTransports>
         <builtin>
           <discovery_config>
-            <!-- A vanished participant is dropped after 2 s instead of the default 20 s. -->
-            <leaseDuration><sec>2</sec></leaseDuration>
-            <leaseAnnouncement><nanosec>500000000</nanosec></leaseAnnouncement>
+            <!-- A vanished participant (its process or host gone) is dropped after 0.6 s instead
+                 of the default 20 s: in lockstep that is what confirms a lost peer
+                 (runtime/node_common.h, kParticipantLease), named within 1 s. -->
+            <leaseDuration><nanosec>600000000</nanosec></leaseDuration>
+            <leaseAnnouncement><nanosec>150000000</nanosec></leaseAnnouncement>
           </discovery_config>
         </builtin>
       </rtps>
@@ -53,9 +55,11 @@
         <useBuiltinTransports>false</useBuiltinTransports>
         <builtin>
           <discovery_config>
-            <!-- A vanished participant is dropped after 2 s instead of the default 20 s. -->
-            <leaseDuration><sec>2</sec></leaseDuration>
-            <leaseAnnouncement><nanosec>500000000</nanosec></leaseAnnouncement>
+            <!-- A vanished participant (its process or host gone) is dropped after 0.6 s instead
+                 of the default 20 s: in lockstep that is what confirms a lost peer
+                 (runtime/node_common.h, kParticipantLease), named within 1 s. -->
+            <leaseDuration><nanosec>600000000</nanosec></leaseDuration>
+            <leaseAnnouncement><nanosec>150000000</nanosec></leaseAnnouncement>
           </discovery_config>
         </builtin>
       </rtps>

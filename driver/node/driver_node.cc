@@ -49,8 +49,7 @@ class DriverRole final : public runtime::Role {
       pacer_ = node::Pacer::Create(bus, node::kProducerWindow, options_.realtime);
     }
     status_ = node::StatusReporter::Create(bus, msg::kRoleDriver, grid.exchange_step_ns);
-    plant_watch_.emplace(&bus->clock(),
-                         options_.realtime ? node::kRealtimeVanishGrace : node::kVanishGrace);
+    plant_watch_.emplace(node::VanishWatch::For(&bus->clock(), options_.realtime));
   }
 
   bool Activate(std::string* error) override {
@@ -142,11 +141,11 @@ class DriverRole final : public runtime::Role {
             !node::PublishBlocking(*bus_, writer_.get(), last_, error)) {
           return StepResult::kFailed;
         }
-        // The plant's state writer lost liveliness after it was alive.
-        if (plant_watch_->Vanished(states_->alive_writers()) && !got) {
-          return Failed(
-              "the plant vanished (its state writer lost liveliness) at step " + std::to_string(k_),
-              error);
+        // The plant's state writer vanished (node::VanishWatch).
+        if (plant_watch_->Vanished(states_->alive_writers(), states_->matched()) && !got) {
+          return Failed(std::string("the plant vanished (state: ") + plant_watch_->why() +
+                            ") at step " + std::to_string(k_),
+                        error);
         }
         if (!got && bus_->clock().Now() - start > timeout) {
           return Failed("no state for step " + std::to_string(k_) + " within " +

@@ -212,8 +212,7 @@ class MonitorRole final : public runtime::Role {
     reports_ = std::make_unique<runtime::Reader<msg::PlantReport>>(bus);
     statuses_ = std::make_unique<runtime::Reader<msg::ProcessStatus>>(bus);
     status_ = node::StatusReporter::Create(bus, msg::kRoleMonitor, run_.grid.exchange_step_ns);
-    plant_watch_.emplace(&bus->clock(),
-                         options_.realtime ? node::kRealtimeVanishGrace : node::kVanishGrace);
+    plant_watch_.emplace(node::VanishWatch::For(&bus->clock(), options_.realtime));
   }
 
   bool Activate(std::string* error) override {
@@ -257,10 +256,10 @@ class MonitorRole final : public runtime::Role {
     }
     Hear(statuses_.get(), options_.run_id, &heard_);
     view_.Update(state_.newest, row_, LatePeers(state_, road_, driver_), false);
-    // The plant's state writer lost liveliness after it was alive: the plant died or hung.
-    if (plant_watch_->Vanished(states_->alive_writers())) {
-      return Failed("the plant vanished (its state writer lost liveliness) after step " +
-                        std::to_string(state_.newest),
+    // The plant's state writer vanished (node::VanishWatch): the plant died, hung or was cut off.
+    if (plant_watch_->Vanished(states_->alive_writers(), states_->matched())) {
+      return Failed(std::string("the plant vanished (state: ") + plant_watch_->why() +
+                        ") after step " + std::to_string(state_.newest),
                     error);
     }
     if (bus_->clock().Now() - last_progress_ > timeout_) {

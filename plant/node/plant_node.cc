@@ -165,10 +165,8 @@ class TopicExchange {
         status_(status),
         roads_("road", 4096, run.policy),
         drivers_("driver", 4096, run.policy),
-        road_watch_(&bus->clock(),
-                    options.realtime ? node::kRealtimeVanishGrace : node::kVanishGrace),
-        driver_watch_(&bus->clock(),
-                      options.realtime ? node::kRealtimeVanishGrace : node::kVanishGrace) {
+        road_watch_(node::VanishWatch::For(&bus->clock(), options.realtime)),
+        driver_watch_(node::VanishWatch::For(&bus->clock(), options.realtime)) {
     status_->SetExtra([this](msg::ProcessStatus* s) { FillStatus(s); });
     if (options.realtime) progress_every_ = 8;
   }
@@ -531,31 +529,29 @@ class TopicExchange {
     }
   }
 
-  // Lockstep: a road or driver whose writer lost liveliness after it was alive, for longer than
-  // the grace of node::VanishWatch, ends the run.
+  // Lockstep: a road or driver that vanished (node::VanishWatch) ends the run.
   bool PeerVanished(std::uint64_t step) {
     if (options_.realtime) return false;  // the input policy's, see WatchPeers
-    const bool road_gone = road_watch_.Vanished(road_->alive_writers());
-    const bool driver_gone = driver_watch_.Vanished(driver_->alive_writers());
-    const char* gone = road_gone ? "road" : driver_gone ? "driver" : nullptr;
-    if (gone == nullptr) return false;
-    error_ = std::string("the ") + gone +
-             " process vanished (its writer lost liveliness or left) at step " +
-             std::to_string(step);
+    const bool road_gone = road_watch_.Vanished(road_->alive_writers(), road_->matched());
+    const bool driver_gone = driver_watch_.Vanished(driver_->alive_writers(), driver_->matched());
+    if (!road_gone && !driver_gone) return false;
+    error_ = std::string("the ") + (road_gone ? "road" : "driver") + " process vanished (" +
+             (road_gone ? road_watch_ : driver_watch_).why() + ") at step " + std::to_string(step);
     return true;
   }
 
   // Real time: a vanished peer is an event (its steps are held by the policy meanwhile), and so
   // is its return.
   void WatchPeers(std::uint64_t step) {
-    Watch(step, road_->alive_writers(), &road_watch_, &road_gone_, msg::kRoleRoad,
+    Watch(step, road_->alive_writers(), road_->matched(), &road_watch_, &road_gone_, msg::kRoleRoad,
           "the road vanished (its writer lost liveliness or left)", "the road is back");
-    Watch(step, driver_->alive_writers(), &driver_watch_, &driver_gone_, msg::kRoleDriver,
-          "the driver vanished (its writer lost liveliness or left)", "the driver is back");
+    Watch(step, driver_->alive_writers(), driver_->matched(), &driver_watch_, &driver_gone_,
+          msg::kRoleDriver, "the driver vanished (its writer lost liveliness or left)",
+          "the driver is back");
   }
-  void Watch(std::uint64_t step, int alive, node::VanishWatch* watch, bool* gone,
+  void Watch(std::uint64_t step, int alive, int matched, node::VanishWatch* watch, bool* gone,
              std::uint32_t role, const char* vanished, const char* back) {
-    if (watch->Vanished(alive)) {
+    if (watch->Vanished(alive, matched)) {
       if (!*gone) {
         *gone = true;
         Event(step, msg::kEventPeerVanished, role, vanished);

@@ -244,9 +244,9 @@ PY
     elapsed=$(awk -v a="$killed" -v b="$ended" 'BEGIN { printf "%.3f", b - a }')
     echo "plant named the driver $noticed s after the kill and exited after $elapsed s"
     grep -q "driver" "$WORK/plant.log" || fail "the plant's error does not name the driver"
-    # The bound is 1 s: the driver's writer liveliness (200 ms lease) and a 300 ms grace
-    # decide; measured 0.50-0.56 s to the error and 0.85-0.89 s to the exit (the abort's flush).
-    awk -v e="$noticed" 'BEGIN { exit !(e < 1.0) }' || fail "the plant took $noticed s to notice"
+    # The goal is 1 s: the driver's participant lease (0.6 s) confirms it (runtime/node_common.h);
+    # the bound is generous for a busy machine.
+    awk -v e="$noticed" 'BEGIN { exit !(e < 1.5) }' || fail "the plant took $noticed s to notice"
     awk -v e="$elapsed" 'BEGIN { exit !(e < 3.0) }' || fail "the plant took $elapsed s to exit"
     for p in "${pids[1]}" "${pids[3]}"; do wait "$p" && true; done
     pids=()

@@ -14,9 +14,7 @@ lab_test(closed_loop 221 same ${SC}/dlc_closed_loop_60kph.yaml)
 lab_test(pit_10pct_loss 222 loss ${SC}/paper/pit.yaml)
 lab_test(closed_loop_10pct_loss 223 loss ${SC}/dlc_closed_loop_60kph.yaml)
 lab_test(monitor_host_down 224 monitor_host_down ${SC}/paper/step.yaml)
-# Not yet: with the road's host cut off, the plant's writers lose liveliness at the monitor too
-# (the monitor names the plant, and the plant never names the road); open in issue 13, run it
-# with tests/lab/lab_test.sh BIN SOURCE WORK 225 road_host_down scenarios/paper/step.yaml.
+lab_test(road_host_down 235 road_host_down ${SC}/paper/step.yaml)
 lab_test(road_killed 226 kill_road ${SC}/paper/step.yaml)
 lab_test(driver_killed 231 kill_driver ${SC}/paper/step.yaml)
 lab_test(plant_killed 232 kill_plant ${SC}/paper/step.yaml)

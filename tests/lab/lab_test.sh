@@ -60,7 +60,7 @@ done
 # on HOST ROLE [ARGS...] &: one process on a host (its network and mount namespaces), its peers
 # the two other hosts. The pid is the process's (nsenter and ip exec it).
 on() {
-  local host=$1 role=$2 peers=""
+  local host=$1 role=$2 peers="" h
   shift 2
   for h in p r m; do [ "$h" = "$host" ] || peers+="${peers:+,}${ADDR[$h]}"; done
   [ -n "${PEERS_OF[$host]:-}" ] && peers=${PEERS_OF[$host]}
@@ -151,10 +151,10 @@ NFT
     # A host's link goes down mid-run: the run fails, the lost process is named, no process
     # exits 0, and the recording stays whole-row prefixes.
     host=${MODE%%_host_down}
-    [ "$host" = monitor ] && h=m || h=r
+    [ "$host" = monitor ] && cut=m || cut=r
     run_all --set duration_s=120
     wait_rows "$WORK/dist/trace.csv" 300 60 || fail "the run did not get going"
-    ip -n "$NS$h" link set eth0 down
+    ip -n "$NS$cut" link set eth0 down
     if [ "$host" = monitor ]; then
       # Plant, road and driver see the monitor go; the monitor (cut off) sees the plant go.
       for i in 1 2 3; do
@@ -190,9 +190,9 @@ NFT
     grep -q "$said" "$WORK/$watcher.log" \
       || fail "the $watcher did not name the $role: $(tail -n 1 "$WORK/$watcher.log")"
     echo "the $watcher named the dead $role $ms ms after the kill"
-    # The bound: a producer's or the plant's liveliness (200 ms lease, 300 ms grace); the
-    # monitor's reader, at its participant's lease (2 s). Generous for a busy machine.
-    bound=$([ "$role" = monitor ] && echo 5000 || echo 2000)
+    # The bound: the dead process's participant lease (0.6 s) confirms it, for every role
+    # (runtime/node_common.h); 2 s is generous for a busy machine.
+    bound=2000
     [ "$ms" -lt "$bound" ] || fail "the $watcher took $ms ms (bound $bound ms)"
     for i in 0 1 2 3; do
       [ "$i" -eq "$v" ] && continue

@@ -62,9 +62,10 @@ struct Faults {
   double stall_road_at_s = -1.0;          // the road stalls before its sample of this time ...
   std::chrono::nanoseconds stall_for{0};  // ... for this long (simulated)
   bool no_driver = false;
-  std::string driver_run_id;           // a driver started with another --run-id
-  std::vector<std::string> overrides;  // --set KEY=VALUE of every role
-  std::string road_hash;               // a road of another scenario
+  std::string driver_run_id;            // a driver started with another --run-id
+  std::vector<std::string> overrides;   // --set KEY=VALUE of every role
+  std::string road_hash;                // a road of another scenario
+  double joiner_barrier_timeout_s = 0;  // > 0: road's, driver's and monitor's barrier timeout
 };
 
 struct MemoryRun {
@@ -85,6 +86,9 @@ MemoryRun RunInMemory(const std::string& scenario, const std::string& name, bool
   options.run_id = "mem";
   options.realtime = realtime;
   const cli::RoleScenario l = cli::LoadRoleScenario(scenario, faults.overrides, &options);
+  node::NodeOptions joiner = options;
+  if (faults.joiner_barrier_timeout_s > 0)
+    joiner.barrier_timeout_s = faults.joiner_barrier_timeout_s;
   const cli::PlantSetup plant = cli::PlantSetupOf(l);
   road_node::RoadProfile road = cli::RoadProfileOf(l);
   if (faults.road) road = [road, f = faults.road](double t) { return f(t, road(t)); };
@@ -102,7 +106,7 @@ MemoryRun RunInMemory(const std::string& scenario, const std::string& name, bool
   const TimePoint start = world.Now();
   auto plant_bus = world.Join("plant", "mem", realtime);
   auto road_bus = world.Join("road", "mem", realtime);
-  node::NodeOptions driver_options = options;
+  node::NodeOptions driver_options = joiner;
   if (!faults.driver_run_id.empty()) driver_options.run_id = faults.driver_run_id;
   auto driver_bus =
       faults.no_driver ? nullptr : world.Join("driver", driver_options.run_id, realtime);
@@ -110,10 +114,10 @@ MemoryRun RunInMemory(const std::string& scenario, const std::string& name, bool
   auto watcher_bus = during ? world.Join("watcher", "mem", realtime) : nullptr;
   world.Hold();  // until every role is spawned: the first may not run the clock on alone
   world.Spawn("monitor",
-              [&] { return monitor_node::RunMonitor(monitor_bus.get(), options, monitor); });
+              [&] { return monitor_node::RunMonitor(monitor_bus.get(), joiner, monitor); });
   world.Spawn("plant", [&] { return plant_node::RunPlant(plant_bus.get(), options, plant.run); });
   world.Spawn("road", [&] {
-    return road_node::RunRoad(road_bus.get(), options, l.grid,
+    return road_node::RunRoad(road_bus.get(), joiner, l.grid,
                               faults.road_hash.empty() ? l.hash : faults.road_hash, road);
   });
   if (!faults.no_driver) {
@@ -198,6 +202,10 @@ std::string LogOf(const std::function<void()>& body) {
 TEST(MemoryRun, AMissingDriverEndsTheBarrierAtItsTimeoutNamingIt) {
   Faults f;
   f.no_driver = true;
+  // The joiners give up a second before the plant: with equal timeouts, which of them is first
+  // (the plant's abort, or the road's own timeout with its diagnosis) was a race (1 run in 30
+  // beside 4 busy loops).
+  f.joiner_barrier_timeout_s = 29.0;
   MemoryRun m;
   const std::string log =
       LogOf([&] { m = RunInMemory(Source("scenarios/paper/step.yaml"), "no_driver", false, f); });

@@ -17,6 +17,7 @@
 #include <memory>
 #include <string>
 
+#include "runtime/node_common.h"
 #include "tests/plant/test_support.h"
 
 namespace roadrig {
@@ -29,6 +30,26 @@ using eprosima::fastdds::dds::DomainParticipantFactory;
 using eprosima::fastdds::dds::DomainParticipantQos;
 using eprosima::fastrtps::types::ReturnCode_t;
 
+// A participant's lease as the file says it, in ns; and its announcement period.
+std::int64_t LeaseNs(const DomainParticipantQos& q) {
+  const auto& d = q.wire_protocol().builtin.discovery_config;
+  return std::int64_t{d.leaseDuration.seconds} * 1000000000 + d.leaseDuration.nanosec;
+}
+std::int64_t AnnouncementNs(const DomainParticipantQos& q) {
+  const auto& d = q.wire_protocol().builtin.discovery_config;
+  return std::int64_t{d.leaseDuration_announcementperiod.seconds} * 1000000000 +
+         d.leaseDuration_announcementperiod.nanosec;
+}
+
+// The lease that lockstep's vanish rule relies on (node::kParticipantLease), announced four
+// times within it.
+void ExpectProjectLease(const DomainParticipantQos& q) {
+  const std::int64_t lease =
+      std::chrono::duration_cast<std::chrono::nanoseconds>(node::kParticipantLease).count();
+  EXPECT_EQ(LeaseNs(q), lease);
+  EXPECT_EQ(AnnouncementNs(q), lease / 4);
+}
+
 void CheckProfileFile(const std::string& name) {
   ::setenv("SKIP_DEFAULT_XML", "1",
            1);  // no stray DEFAULT_FASTRTPS_PROFILES.xml (docs/fast-dds.md)
@@ -39,7 +60,7 @@ void CheckProfileFile(const std::string& name) {
   ASSERT_EQ(factory->get_participant_qos_from_profile("roadrig_participant", pqos),
             ReturnCode_t::RETCODE_OK);
   EXPECT_FALSE(pqos.transport().use_builtin_transports);
-  EXPECT_EQ(pqos.wire_protocol().builtin.discovery_config.leaseDuration.seconds, 2);
+  ExpectProjectLease(pqos);
   // Real time: no shared memory (a SIGKILLed peer can leave its port locked); a file without the
   // profile (lab.xml, UDP only anyway) falls back to roadrig_participant.
   DomainParticipantQos rt;
@@ -53,7 +74,7 @@ void CheckProfileFile(const std::string& name) {
                 nullptr);
     }
     EXPECT_FALSE(rt.transport().use_builtin_transports);
-    EXPECT_EQ(rt.wire_protocol().builtin.discovery_config.leaseDuration.seconds, 2);
+    ExpectProjectLease(rt);
   } else {
     EXPECT_EQ(name, "lab.xml");
   }
