@@ -181,8 +181,11 @@ int RunDoctor(const DoctorArgs& a) {
     std::string role, run;
     const bool ours = runtime::ParseParticipantName(p.name, &role, &run);
     if (!ours) ++others;
+    const std::string version =
+        p.version.rfind(runtime::kVersionPrefix, 0) == 0 ? " (" + p.version + ")" : "";
     hosts[p.address.empty() ? "(this machine, shared memory)" : p.address].push_back(
-        ours ? role + " run " + run + (p.left ? " (left)" : "") : "another program's participant");
+        ours ? role + " run " + run + version + (p.left ? " (left)" : "")
+             : "another program's participant");
   }
   std::printf("hosts (%zu participants discovered):\n", seen.size());
   if (hosts.empty()) std::printf("  none\n");
@@ -249,6 +252,22 @@ int RunDoctor(const DoctorArgs& a) {
                          std::to_string(hashes.size()) + " parameter hashes)");
     }
     if (clocks.size() > 1) problems.push_back("run " + run + ": lockstep and realtime processes");
+  }
+  // Versions: every process of the project announces its own; one that differs from this
+  // doctor's may not match its peers' topics or numbers.
+  const std::string own = std::string(runtime::kVersionPrefix) + ROADRIG_VERSION;
+  std::map<std::string, std::set<std::string>> versions;  // version -> "role of run R"
+  for (const runtime::Participant& p : seen) {
+    std::string role, run;
+    if (p.left || !runtime::ParseParticipantName(p.name, &role, &run)) continue;
+    versions[p.version.empty() ? "(none announced)" : p.version].insert(role + " of run " + run);
+  }
+  for (const auto& [version, who] : versions) {
+    if (version == own) continue;
+    std::string list;
+    for (const std::string& w : who) list += (list.empty() ? "" : ", ") + w;
+    problems.push_back(version + " (this doctor: " + own + "): " + list +
+                       "; every machine of a rig needs the same build (docs/lab.md)");
   }
   for (const runtime::Participant& p : seen) {
     // "roadrig ROLE run RUN" whose run sent no control message here: its topics do not match.

@@ -170,7 +170,13 @@ struct Participant {
   std::vector<std::string> addresses;
   /// It has left since (its process ended, or its lease expired).
   bool left = false;
+  /// What its participant's user data says: "roadrig 0.1.0+abc1234" for a process of the
+  /// project (kVersionPrefix), "" for most other programs.
+  std::string version;
 };
+
+/// The start of the user data every process of the project announces, followed by its version.
+inline constexpr const char* kVersionPrefix = "roadrig ";
 
 /// The participant name of a process of the project: "roadrig plant run t1" for `base`
 /// "roadrig plant" on run t1, so that a process of another run tells what it heard.

@@ -46,6 +46,8 @@ class DiscoveryListener : public dds::DomainParticipantListener {
     }
     runtime::Participant p;
     p.name = data.m_participantName.to_string();
+    const auto& user = data.m_userData.data_vec();
+    p.version.assign(user.begin(), std::find(user.begin(), user.end(), 0));
     for (const auto* list : {&data.metatraffic_locators.unicast, &data.default_locators.unicast}) {
       for (const auto& locator : *list) {
         if (locator.kind != LOCATOR_KIND_UDPv4) continue;
@@ -167,6 +169,9 @@ std::unique_ptr<Bus> Bus::Create(const BusOptions& options, std::string* error) 
   }
   pqos.name(runtime::ParticipantName(
       options.participant_name.empty() ? "roadrig" : options.participant_name, options.run_id));
+  const std::string version = std::string(runtime::kVersionPrefix) + ROADRIG_VERSION;
+  pqos.user_data().data_vec(
+      std::vector<eprosima::fastrtps::rtps::octet>(version.begin(), version.end()));
   bus->listener_ = std::make_unique<DiscoveryListener>();
   if (!options.peers.empty() && !options.discovery_servers.empty()) {
     *error = "--peers and --discovery-server exclude each other";

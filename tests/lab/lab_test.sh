@@ -256,8 +256,9 @@ NFT
     took=$(( ($(date +%s%N) - started) / 1000000 ))
     [ "$took" -lt 8000 ] || fail "the doctors took $took ms (3 s of listening)"
     for h in r m; do
-      grep -q "${ADDR[p]}: plant run $RUN" "$WORK/doctor_$h.txt" \
-        || fail "doctor on $h did not list the plant: $(cat "$WORK/doctor_$h.txt")"
+      # with the version it announced, this build's
+      grep -qF "${ADDR[p]}: plant run $RUN (roadrig $("$BIN" --version))" "$WORK/doctor_$h.txt" \
+        || fail "doctor on $h did not list the plant and its version: $(cat "$WORK/doctor_$h.txt")"
       grep -q "plant   run $RUN .* ready" "$WORK/doctor_$h.txt" \
         || fail "doctor on $h did not read the plant's control: $(cat "$WORK/doctor_$h.txt")"
       grep -q "round trip p50 [0-9.]* ms, p99 [0-9.]* ms" "$WORK/doctor_$h.txt" \
