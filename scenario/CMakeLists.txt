@@ -6,4 +6,4 @@ target_include_directories(roadrig_scenario PUBLIC ${ROADRIG_SOURCE_ROOT})
 target_link_libraries(roadrig_scenario
   PUBLIC roadrig_plant_integrator roadrig_plant_config roadrig_road_core roadrig_driver_core
          nlohmann_json::nlohmann_json
-  PRIVATE OpenSSL::Crypto)
+  PRIVATE roadrig_monitor_core OpenSSL::Crypto)

@@ -15,7 +15,9 @@
 #include <sstream>
 #include <vector>
 
+#include "monitor/core/csv_format.h"
 #include "plant/config/config_error.h"
+#include "plant/config/text_file.h"
 #include "plant/config/vehicle_params.h"
 #include "plant/config/yaml_file.h"
 #include "road/core/profile_road.h"
@@ -204,6 +206,11 @@ class MapReader {
 std::vector<std::vector<double>> ReadCsv(const std::string& file,
                                          const std::vector<std::string>& names, const Context& ctx,
                                          const std::string& key) {
+  try {
+    config::CheckReadableFile(file, config::kCsvFileLimit, "a CSV file");
+  } catch (const ConfigError& e) {
+    ctx.Fail(key, e.what());
+  }
   std::ifstream in(file);
   if (!in) ctx.Fail(key, "cannot open " + file);
   std::string line;
@@ -218,19 +225,21 @@ std::vector<std::vector<double>> ReadCsv(const std::string& file,
   while (std::getline(in, line)) {
     ++number;
     if (line.empty() || line == "\r") continue;
-    std::stringstream row(line);
-    std::string cell;
+    if (line.back() == '\r') line.pop_back();
+    const std::vector<std::string> cells = monitor::SplitCsvLine(line);
+    if (cells.size() != names.size()) {
+      ctx.Fail(key, file + ": line " + std::to_string(number) + " has " +
+                        std::to_string(cells.size()) + " columns, not " +
+                        std::to_string(names.size()));
+    }
     for (std::size_t c = 0; c < names.size(); ++c) {
-      if (!std::getline(row, cell, ',')) {
-        ctx.Fail(key, file + ": line " + std::to_string(number) + " has fewer than " +
-                          std::to_string(names.size()) + " columns");
+      double v = 0.0;
+      std::string why;
+      if (!monitor::ParseCsvNumber(cells[c], &v, &why)) {
+        ctx.Fail(key, file + ": line " + std::to_string(number) + ", column " + names[c] + ": '" +
+                          cells[c] + "' is " + why);
       }
-      try {
-        columns[c].push_back(std::stod(cell));
-      } catch (const std::exception&) {
-        ctx.Fail(key,
-                 file + ": line " + std::to_string(number) + ": '" + cell + "' is not a number");
-      }
+      columns[c].push_back(v);
     }
   }
   return columns;
@@ -269,6 +278,7 @@ void ApplyOverride(YAML::Node root, const std::string& text, Context* ctx) {
   } catch (const YAML::Exception& e) {
     throw ConfigError("--set " + text, key, std::string("bad value: ") + e.what());
   }
+  config::RefuseDuplicateKeys(parsed, "--set " + text, key);
   cur[parts.back()] = parsed;
   ctx->overridden[key] = text;
 }

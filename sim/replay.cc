@@ -8,6 +8,7 @@
 #include "monitor/recording/inputs_file.h"
 #include "plant/config/config_error.h"
 #include "plant/config/json_file.h"
+#include "plant/config/text_file.h"
 #include "scenario/scenario.h"
 #include "sim/run.h"
 
@@ -49,6 +50,8 @@ ReplayResult Replay(const std::string& dir) {
     throw ConfigError(summary_path, "scenario.inputs",
                       "analytic: the plant saw no exchange samples, so there is nothing to replay");
   }
+  config::CheckReadableFile(inputs_path, config::kRecordingFileLimit, "a recording");
+  config::CheckReadableFile(trace_path, config::kRecordingFileLimit, "a recording");
   std::vector<monitor::InputsRow> inputs;
   std::string error;
   if (!monitor::ReadInputs(inputs_path, &inputs, &error)) {
@@ -62,6 +65,13 @@ ReplayResult Replay(const std::string& dir) {
                         std::to_string(inputs[i].step) + " where step " + std::to_string(i) +
                             " belongs (a sample missing, repeated or out of order)");
     }
+    // Time comes from the step (as every writer computes it): a t that is not is not the run's.
+    const double t = static_cast<double>(i) * s.exchange_step_s;
+    if (inputs[i].t_s != t || std::signbit(inputs[i].t_s) != std::signbit(t)) {
+      throw ConfigError(inputs_path + ":" + std::to_string(i + 2), "t",
+                        "recorded " + monitor::FormatDouble(inputs[i].t_s) + ", but step " +
+                            std::to_string(i) + " is at t = " + monitor::FormatDouble(t));
+    }
   }
   if (static_cast<long long>(inputs.size()) != steps + 1) {
     throw ConfigError(inputs_path, "step",
@@ -72,6 +82,11 @@ ReplayResult Replay(const std::string& dir) {
   std::ifstream recorded(trace_path);
   std::string line;
   if (!recorded || !std::getline(recorded, line)) throw ConfigError(trace_path, "", "cannot read");
+  std::string header = monitor::TraceHeaderLine();
+  header.pop_back();  // getline drops the '\n'
+  if (line != header) {
+    throw ConfigError(trace_path + ":1", "", "the header is not trace.csv's: '" + line + "'");
+  }
 
   ReplayResult result;
   result.steps = steps;
@@ -117,6 +132,20 @@ ReplayResult Replay(const std::string& dir) {
   if (result.difference.empty() && std::getline(recorded, line) && !line.empty()) {
     result.difference = "the recorded trace has rows after the last step of the run (" +
                         std::to_string(row) + " rows replayed)";
+  }
+  // What is certified is the files as they are: trace.csv's SHA-256 must be the one summary.json
+  // recorded (a file changed after the run in a way the comparison cannot see is not the run's).
+  if (result.difference.empty()) {
+    const nlohmann::json sha_value = summary.value("trace_csv_sha256", nlohmann::json());
+    const std::string recorded_sha = sha_value.is_string() ? sha_value.get<std::string>() : "";
+    const std::string trace_sha = scenario::Sha256OfFile(trace_path);
+    if (recorded_sha != trace_sha) {
+      result.difference = "trace.csv as a whole: its SHA-256 is " + trace_sha +
+                          ", summary.json's " +
+                          (recorded_sha.empty() ? std::string("trace_csv_sha256 is missing")
+                                                : "trace_csv_sha256 is " + recorded_sha) +
+                          " (one of them was changed after the run)";
+    }
   }
   // The metrics, over every integration step, as summary.json wrote them.
   if (result.difference.empty()) {

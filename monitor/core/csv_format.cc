@@ -1,6 +1,10 @@
 #include "monitor/core/csv_format.h"
 
+#include <cctype>
+#include <cerrno>
 #include <charconv>
+#include <cmath>
+#include <cstdlib>
 #include <system_error>
 
 namespace roadrig::monitor {
@@ -14,6 +18,30 @@ std::vector<std::string> SplitCsvLine(const std::string& line) {
     if (comma == std::string::npos) return cells;
     start = comma + 1;
   }
+}
+
+bool ParseCsvNumber(const std::string& cell, double* value, std::string* why) {
+  // strtod alone skips leading blanks and stops at the first character it cannot use; the whole
+  // cell must be the number (a NUL inside it is not the end of the cell).
+  if (cell.empty() || std::isspace(static_cast<unsigned char>(cell[0])) != 0 ||
+      cell.find('\0') != std::string::npos) {
+    *why = "not a number";
+    return false;
+  }
+  errno = 0;
+  char* end = nullptr;
+  const double v = std::strtod(cell.c_str(), &end);
+  if (end != cell.c_str() + cell.size()) {
+    *why = "not a number";
+    return false;
+  }
+  if (!std::isfinite(v)) {
+    *why = errno == ERANGE ? "out of range" : "not a finite number";
+    return false;
+  }
+  // ERANGE with a finite result is an underflow: a subnormal or zero, which is the value.
+  *value = v;
+  return true;
 }
 
 std::string CsvHeaderLine(std::span<const char* const> header) {

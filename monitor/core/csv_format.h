@@ -14,6 +14,11 @@ namespace roadrig::monitor {
 /// The cells of one line of such a file, split at commas (numbers only: no quoting).
 std::vector<std::string> SplitCsvLine(const std::string& line);
 
+/// A cell that is one finite number and nothing else ("2", "-0.5", "1e-320", "0x1p-3"; not "",
+/// " 2", "2 garbage", "0.5abc", "2.5.3e9", "nan", "inf", "1e999"): the one rule of every CSV the
+/// project reads. False with `why` ("not a number", "out of range").
+bool ParseCsvNumber(const std::string& cell, double* value, std::string* why);
+
 /// The header line: the names joined by commas, then '\n'.
 std::string CsvHeaderLine(std::span<const char* const> header);
 

@@ -26,10 +26,9 @@ bool ParseInputsRow(const std::string& line, InputsRow* row, std::string* error)
   }
   double v[10];
   for (std::size_t c = 1; c < cells.size(); ++c) {
-    char* end = nullptr;
-    v[c - 1] = std::strtod(cells[c].c_str(), &end);
-    if (cells[c].empty() || *end != '\0') {
-      *error = std::string("column ") + kInputsHeader[c] + ": '" + cells[c] + "' is not a number";
+    std::string why;
+    if (!ParseCsvNumber(cells[c], &v[c - 1], &why)) {
+      *error = std::string("column ") + kInputsHeader[c] + ": '" + cells[c] + "' is " + why;
       return false;
     }
   }

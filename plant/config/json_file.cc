@@ -1,18 +1,14 @@
 #include "plant/config/json_file.h"
 
-#include <filesystem>
-#include <fstream>
-
 #include "plant/config/config_error.h"
+#include "plant/config/text_file.h"
 
 namespace roadrig::config {
 
 nlohmann::json LoadJsonFile(const std::string& path) {
-  if (!std::filesystem::exists(path)) throw ConfigError(path, "", "no such file");
-  std::ifstream file(path, std::ios::binary);
-  if (!file) throw ConfigError(path, "", "cannot open the file");
+  const std::string text = ReadTextFile(path, kJsonFileLimit, "a JSON file");
   try {
-    return nlohmann::json::parse(file);
+    return nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
     throw ConfigError(path, "", std::string("JSON syntax error: ") + e.what());
   }

@@ -1,22 +1,47 @@
 #include "plant/config/yaml_file.h"
 
-#include <fstream>
-#include <sstream>
+#include <map>
 
 #include "plant/config/config_error.h"
+#include "plant/config/text_file.h"
 
 namespace roadrig::config {
 
+void RefuseDuplicateKeys(const YAML::Node& node, const std::string& file,
+                         const std::string& prefix) {
+  if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      RefuseDuplicateKeys(node[i], file, prefix + "[" + std::to_string(i) + "]");
+    }
+    return;
+  }
+  if (!node.IsMap()) return;
+  std::map<std::string, int> lines;  // key -> its first line (1-based)
+  for (auto it = node.begin(); it != node.end(); ++it) {
+    const std::string key = it->first.IsScalar() ? it->first.Scalar() : "(a non-scalar key)";
+    const int line = it->first.Mark().line + 1;
+    const std::string dotted = prefix.empty() ? key : prefix + "." + key;
+    const auto [first, fresh] = lines.emplace(key, line);
+    if (!fresh) {
+      // yaml-cpp would keep the first value silently: a second one is a mistake either way.
+      throw ConfigError(file, dotted,
+                        "given twice (lines " + std::to_string(first->second) + " and " +
+                            std::to_string(line) + ")");
+    }
+    RefuseDuplicateKeys(it->second, file, dotted);
+  }
+}
+
 YAML::Node LoadYamlFile(const std::string& path) {
-  std::ifstream file(path);
-  if (!file) throw ConfigError(path, "", "cannot open the file");
-  std::stringstream text;
-  text << file.rdbuf();
+  const std::string text = ReadTextFile(path, kYamlFileLimit, "a scenario or vehicle file");
+  YAML::Node node;
   try {
-    return YAML::Load(text.str());
+    node = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw ConfigError(path, "", std::string("YAML syntax error: ") + e.what());
   }
+  RefuseDuplicateKeys(node, path, "");
+  return node;
 }
 
 }  // namespace roadrig::config

@@ -447,7 +447,25 @@ PY
       fail "replay accepted a tampered trace.csv"
     fi
     grep -q "differs at step 4000 .*column X: recorded 7," "$WORK/replay_tampered.log" \
-      || fail "replay named the wrong cell: $(cat "$WORK/replay_tampered.log")" ;;
+      || fail "replay named the wrong cell: $(cat "$WORK/replay_tampered.log")"
+    # What replay certifies is the files as they are: a swapped header, an altered t (which the
+    # plant never reads) and a forged SHA-256 are each refused, named.
+    cp "$WORK/dist/trace.csv" "$WORK/tampered/trace.csv"
+    sed -i '1s/phi,theta/theta,phi/' "$WORK/tampered/trace.csv"
+    "$BIN" replay "$WORK/tampered" > "$WORK/replay_tampered.log" 2>&1 && fail "replay accepted a swapped header"
+    grep -q "trace.csv:1: the header is not trace.csv's" "$WORK/replay_tampered.log" \
+      || fail "replay did not name the header: $(cat "$WORK/replay_tampered.log")"
+    cp "$WORK/dist/trace.csv" "$WORK/tampered/trace.csv"
+    awk -F, -v OFS=, 'NR == 11 { $2 = $2 + 0.5 } { print }' "$WORK/dist/inputs.csv" > "$WORK/tampered/inputs.csv"
+    "$BIN" replay "$WORK/tampered" > "$WORK/replay_tampered.log" 2>&1 && fail "replay accepted an altered t"
+    grep -q "inputs.csv:11: t: recorded .*, but step 9 is at t = " "$WORK/replay_tampered.log" \
+      || fail "replay did not name the t: $(cat "$WORK/replay_tampered.log")"
+    cp "$WORK/dist/inputs.csv" "$WORK/tampered/inputs.csv"
+    sed -i 's/"trace_csv_sha256": "[0-9a-f]\{8\}/"trace_csv_sha256": "00000000/' "$WORK/tampered/summary.json"
+    "$BIN" replay "$WORK/tampered" > "$WORK/replay_tampered.log" 2>&1 && fail "replay accepted a forged SHA-256"
+    grep -q "differs at trace.csv as a whole: its SHA-256 is" "$WORK/replay_tampered.log" \
+      || fail "replay did not name the SHA-256: $(cat "$WORK/replay_tampered.log")"
+    "$BIN" replay "$WORK/dist" > /dev/null 2>&1 || fail "the honest recording no longer replays" ;;
   foreign_road)
     # The road replaced by a publisher of another profile (a pit) that joins the same run: the
     # plant's trace follows the topic, row for row the in-process run with that road.

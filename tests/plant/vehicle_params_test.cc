@@ -150,7 +150,7 @@ TEST(VehicleParams, MissingFileAndBadYaml) {
     ADD_FAILURE();
   } catch (const ConfigError& e) {
     EXPECT_EQ(e.file(), "/nonexistent/vehicle.yaml");
-    EXPECT_NE(e.reason().find("cannot open"), std::string::npos);
+    EXPECT_NE(e.reason().find("no such file"), std::string::npos);
   }
   const std::string path = (std::filesystem::temp_directory_path() /
                             ("roadrig_bad_yaml_" + std::to_string(::getpid()) + ".yaml"))

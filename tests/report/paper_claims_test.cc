@@ -180,7 +180,7 @@ TEST(LoadPaperClaims, RefusesRepeatsAndFilesThatAreNotClaims) {
   EXPECT_THAT(ErrorOf(WriteClaims("syntax", {{"trend: falls", "trend: [falls"}})).what(),
               HasSubstr("YAML syntax error"));
   const std::string missing = ::testing::TempDir() + "no_such_claims.yaml";
-  EXPECT_STREQ(ErrorOf(missing).what(), (missing + ": cannot open the file").c_str());
+  EXPECT_STREQ(ErrorOf(missing).what(), (missing + ": no such file").c_str());
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include "scenario/scenario.h"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -271,6 +272,112 @@ TEST(BadScenario, MissingFiles) {
         n["steering"] = YAML::Load("{type: trace, file: nothere.csv, angle_unit: deg}");
       },
       "steering.file", "no such file");
+}
+
+// A scenario written as text (yaml-cpp cannot emit a repeated key), in the test folder; with
+// `csv` beside it as steer.csv when not empty. The file's path.
+std::string WriteScenarioText(const std::string& name, const std::string& text,
+                              const std::string& csv = "") {
+  const std::string dir = testing::SourcePath("build-test-scenarios");
+  std::filesystem::create_directories(dir);
+  const std::string file = dir + "/" + name + "_" + std::to_string(::getpid()) + ".yaml";
+  std::ofstream(file) << text;
+  if (!csv.empty()) std::ofstream(dir + "/steer_" + std::to_string(::getpid()) + ".csv") << csv;
+  return file;
+}
+
+// The step scenario's text, its vehicle by absolute path, with `extra` appended.
+std::string StepText(const std::string& extra) {
+  return "name: t\nvehicle: " + testing::SourcePath("scenarios/vehicles/paper_table1.yaml") +
+         "\nspeed_mps: 30\nduration_s: 1\nintegrator: rk4\nintegration_step_ms: 0.5\n"
+         "exchange_step_ms: 1\noutput_interval_ms: 10\ninputs: sampled\nroad:\n  type: smooth\n" +
+         extra;
+}
+
+ConfigError RefusedText(const std::string& file) {
+  try {
+    LoadScenario(file);
+  } catch (const ConfigError& e) {
+    return e;
+  }
+  ADD_FAILURE() << file << " was accepted";
+  return ConfigError("", "", "");
+}
+
+TEST(BadScenario, ADuplicatedKeyIsRefusedWithBothLines) {
+  // yaml-cpp keeps the first of two equal keys; "speed_mps: 10" then "speed_mps: 30" ran at 10.
+  const std::string file =
+      WriteScenarioText("dup", StepText("steering:\n  type: none\nspeed_mps: 10\n"));
+  const ConfigError e = RefusedText(file);
+  EXPECT_EQ(e.file(), file);
+  EXPECT_EQ(e.key(), "speed_mps");
+  EXPECT_EQ(e.reason(), "given twice (lines 3 and 14)");
+  // At depth too.
+  const std::string nested =
+      WriteScenarioText("dup_nested", StepText("steering:\n  type: none\n  type: step\n"));
+  EXPECT_EQ(RefusedText(nested).key(), "steering.type");
+  std::filesystem::remove(file);
+  std::filesystem::remove(nested);
+}
+
+TEST(BadScenario, AnOverrideWithADuplicatedKeyIsRefused) {
+  try {
+    LoadScenario(Paper("step"), {"road={type: smooth, type: pit}"});
+    ADD_FAILURE();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(e.reason().find("given twice"), std::string::npos) << e.what();
+  }
+}
+
+TEST(BadScenario, CsvCellsMustBeWholeNumbers) {
+  // Read as their leading number before: "2 garbage here", "0.5abc", "2.5.3e9", an extra field,
+  // a NUL byte. Named with line, column and text.
+  const std::string pid = std::to_string(::getpid());
+  const std::string steer =
+      "steering:\n  type: trace\n  file: steer_" + pid + ".csv\n  angle_unit: deg\n";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"2 garbage here", "'2 garbage here' is not a number"},
+      {"0.5abc", "'0.5abc' is not a number"},
+      {"2.5.3e9", "'2.5.3e9' is not a number"},
+      {std::string("2\0", 2), "is not a number"},
+      {"nan", "'nan' is not a finite number"},
+      {"1e999", "'1e999' is out of range"},
+      {"2,7", "has 3 columns, not 2"},
+  };
+  for (const auto& [cell, said] : cases) {
+    const std::string file =
+        WriteScenarioText("cell", StepText(steer), "t_s,delta_deg\n0,0\n0.5," + cell + "\n1,0\n");
+    const ConfigError e = RefusedText(file);
+    EXPECT_EQ(e.key(), "steering.file") << cell;
+    EXPECT_NE(e.reason().find("line 3"), std::string::npos) << e.what();
+    EXPECT_NE(e.reason().find(said), std::string::npos) << e.what();
+    std::filesystem::remove(file);
+  }
+  // A subnormal is a number ("1e-320 is not a number" before).
+  const std::string file =
+      WriteScenarioText("subnormal", StepText(steer), "t_s,delta_deg\n0,0\n0.5,1e-320\n1,0\n");
+  EXPECT_NO_THROW(LoadScenario(file));
+  std::filesystem::remove(file);
+}
+
+TEST(BadScenario, DevicesFifosAndHugeFilesAreNotRead) {
+  // /dev/zero as a scenario or a trace grew memory until killed.
+  EXPECT_NE(RefusedText("/dev/zero").reason().find("not a regular file"), std::string::npos);
+  const std::string steer_zero =
+      WriteScenarioText("zero", StepText("steering:\n  type: trace\n  file: /dev/zero\n"
+                                         "  angle_unit: deg\n"));
+  const ConfigError z = RefusedText(steer_zero);
+  EXPECT_EQ(z.key(), "steering.file");
+  EXPECT_NE(z.reason().find("not a regular file"), std::string::npos) << z.what();
+  const std::string fifo =
+      testing::SourcePath("build-test-scenarios") + "/fifo_" + std::to_string(::getpid()) + ".yaml";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_NE(RefusedText(fifo).reason().find("not a regular file"), std::string::npos);
+  // Over the limit of a scenario (4 MiB): refused before it is parsed.
+  const std::string big = WriteScenarioText(
+      "big", StepText("steering:\n  type: none\n# " + std::string(5 << 20, 'x') + "\n"));
+  EXPECT_NE(RefusedText(big).reason().find("more than the limit of 4194304"), std::string::npos);
+  for (const std::string& f : {steer_zero, fifo, big}) std::filesystem::remove(f);
 }
 
 TEST(BadScenario, MissingVehicleFile) {
