@@ -13,6 +13,7 @@
 #include <fstream>
 #include <memory>
 #include <numbers>
+#include <random>
 #include <string>
 #include <thread>
 #include <vector>
@@ -48,6 +49,7 @@ struct NodeArgs {
   bool quiet = false;  // monitor and launch: no live view
   int view_fd = 2;     // monitor: where the live view goes
   std::string clock = "lockstep";
+  bool run_id_given = false;        // launch: else it picks one that is free
   driver_node::DriverSetup driver;  // driver
   // driver --input: a person at a wheel or keyboard
   std::string input;
@@ -66,8 +68,13 @@ void AddNodeOptions(CLI::App* sub, NodeArgs* a) {
   sub->add_option("--domain", a->options.domain_id, "DDS domain id (0-232)")
       ->check(CLI::Range(0, 232))
       ->capture_default_str();
-  sub->add_option("--run-id", a->options.run_id, "run id: the DDS partition of the run")
+  sub->add_option("--run-id", a->options.run_id,
+                  "run id: the DDS partition of the run, held by one plant at a time (launch: "
+                  "one that is free when none is given)")
+      ->each([a](const std::string&) { a->run_id_given = true; })
       ->capture_default_str();
+  // Given by roadrig launch to its processes: they belong to its plant only.
+  sub->add_option("--session", a->options.session, "")->group("");
   sub->add_option("--prefix", a->options.topic_prefix, "topic name prefix")->capture_default_str();
   sub->add_option("--qos", a->options.qos_file, "QoS profile file (default deploy/qos/local.xml)");
   sub->add_option("--peers", a->options.peers,
@@ -148,6 +155,16 @@ int Monitor(NodeArgs* a) {
 // ---- launch ----
 
 int Launch(NodeArgs* a) {
+  std::random_device random;
+  if (!a->run_id_given) {
+    // A run id of its own: two launches without one do not meet (a run id is one run's).
+    char id[16];
+    std::snprintf(id, sizeof id, "r%08x", static_cast<unsigned>(random()));
+    a->options.run_id = id;
+    std::printf("roadrig launch: run id %s (none given)\n", id);
+  }
+  // This launch's processes belong to its plant only (node::Control::Apply).
+  a->options.session = ((static_cast<std::uint64_t>(random()) << 32) | random()) | 1;
   const RoleScenario l = Load(a);  // refuse a bad scenario before starting anything
   const std::string out = a->out.empty() ? "results/" + l.scenario.name : a->out;
   fs::create_directories(out + "/logs");
@@ -162,7 +179,8 @@ int Launch(NodeArgs* a) {
         a->options.run_id, std::string("--prefix"), a->options.topic_prefix, std::string("--qos"),
         a->options.qos_file, std::string("--barrier-timeout-s"),
         std::to_string(a->options.barrier_timeout_s), std::string("--peer-timeout-s"),
-        std::to_string(a->options.peer_timeout_s), std::string("--clock"), a->clock}) {
+        std::to_string(a->options.peer_timeout_s), std::string("--clock"), a->clock,
+        std::string("--session"), std::to_string(a->options.session)}) {
     common.push_back(s);
   }
   if (!a->options.peers.empty()) {
@@ -209,6 +227,8 @@ int Launch(NodeArgs* a) {
     std::printf("%-8s exit %d  (log %s/logs/%s.log)\n", roles[i].c_str(), codes[i], out.c_str(),
                 roles[i].c_str());
   }
+  // The plant refused the run id (another run holds it): bad usage, as the plant says.
+  if (codes[1] == kExitUsage) return kExitUsage;
   if (failed != 0) return kExitFailed;
   std::printf("results: %s/trace.csv %s/summary.json (process status: %s/status.json)\n",
               out.c_str(), out.c_str(), out.c_str());

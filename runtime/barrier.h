@@ -34,7 +34,11 @@ inline bool LeadReady(const NodeOptions& options, Control* control, StatusReport
                       std::initializer_list<std::uint32_t> roles, std::string* error) {
   control->Announce(kReady);
   status->Set(kStatusReady);
-  return control->WaitFor(roles, kReady, BarrierTimeout(options), error);
+  if (!control->WaitFor(roles, kReady, BarrierTimeout(options), error)) return false;
+  // One run per run id: a plant that holds it is heard before this one starts.
+  if (!control->HearOtherPlants(std::chrono::seconds(2), error)) return false;
+  control->Admit();  // who is part of the run: its start names them
+  return true;
 }
 
 /// Every process that said (in its ready) that it reads `mask` matched as a reader of `writer`,

@@ -13,7 +13,7 @@ namespace {
 int Failed(Role* role, const std::string& what, bool tell_peers) {
   log::Error("failed: {}", what);
   if (tell_peers) role->OnFailure(what);
-  return 1;
+  return role->Refused() ? 2 : 1;
 }
 
 }  // namespace

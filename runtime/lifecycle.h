@@ -38,11 +38,13 @@ class Role {
   virtual void OnFailure(const std::string& error) = 0;
   /// Deletes every endpoint Configure made (the bus may go after this).
   virtual void Shutdown() = 0;
+  /// The failure was a refusal of this process's run id (node::Control::refused): exit 2.
+  virtual bool Refused() const { return false; }
 };
 
 /// Configure, Activate, Step until done, Finish, and Shutdown on every path. Exit codes: 0 done,
-/// 1 failed. `on_teardown`, when given, is called with that code once the run is over, before
-/// Shutdown.
+/// 1 failed, 2 refused (Role::Refused: another run holds the run id). `on_teardown`, when given, is
+/// called with that code once the run is over, before Shutdown.
 int RunRole(Role* role, Bus* bus, const std::function<void(int)>& on_teardown = {});
 
 /// A role as a process: the stop handlers of SIGINT/SIGTERM, the Fast DDS bus of `options`

@@ -1,7 +1,12 @@
 #include "runtime/node_common.h"
 
+#include <time.h>
+#include <unistd.h>
+
+#include <algorithm>
 #include <csignal>
 #include <cstring>
+#include <random>
 
 #include "runtime/dds_bus.h"
 #include "runtime/header.h"
@@ -80,7 +85,79 @@ std::unique_ptr<Control> Control::Create(runtime::Bus* bus, std::uint32_t role,
   c->bus_ = bus;
   c->writer_ = std::make_unique<runtime::Writer<msg::RunControl>>(bus);
   c->reader_ = std::make_unique<runtime::Reader<msg::RunControl>>(bus);
+  std::random_device random;
+  c->instance_ = ((static_cast<std::uint64_t>(random()) << 32) | random()) | 1;
+  char host[64] = {};
+  ::gethostname(host, sizeof host - 1);
+  c->host_ = host;
+  c->pid_ = static_cast<std::uint32_t>(::getpid());
+  timespec ts{};
+  ::clock_gettime(CLOCK_REALTIME, &ts);
+  c->since_ns_ = static_cast<std::int64_t>(ts.tv_sec) * 1000000000 + ts.tv_nsec;
   return c;
+}
+
+namespace {
+
+// "14:03:07 UTC" of a CLOCK_REALTIME time in ns.
+std::string ClockTime(std::int64_t ns) {
+  const time_t s = static_cast<time_t>(ns / 1000000000);
+  tm t{};
+  gmtime_r(&s, &t);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%d %H:%M:%S UTC", &t);
+  return text;
+}
+
+bool Contains(const std::vector<std::uint64_t>& v, std::uint64_t x) {
+  return std::find(v.begin(), v.end(), x) != v.end();
+}
+
+}  // namespace
+
+std::string Control::InUse(const Sender& plant) const {
+  return "run id " + run_id_ + " is in use by the plant on " + plant.host + " (pid " +
+         std::to_string(plant.pid) + ") since " + ClockTime(plant.since_ns) +
+         ": give this run its own --run-id";
+}
+
+bool Control::Refuse(const std::string& why, std::string* error) {
+  refused_ = true;
+  *error = why;
+  return false;
+}
+
+bool Control::HearOtherPlants(std::chrono::milliseconds timeout, std::string* error) {
+  const auto deadline = bus_->clock().Now() + timeout;
+  for (;;) {
+    int others = 0;  // other plants of this run id that discovery found
+    for (const runtime::Participant& p : bus_->Participants()) {
+      std::string role, run;
+      others += !p.left && runtime::ParseParticipantName(p.name, &role, &run) && role == "plant" &&
+                        run == run_id_
+                    ? 1
+                    : 0;
+    }
+    int heard = 0;
+    for (const auto& [instance, s] : plants_) heard += s.pid != 0 ? 1 : 0;
+    if (heard >= others || bus_->clock().Now() >= deadline) return true;
+    if (!Pump(std::chrono::milliseconds(50), error)) return false;
+  }
+}
+
+std::size_t Control::Admit() {
+  admitted_.clear();
+  bool road = false;
+  for (const std::uint64_t instance : ready_order_) {
+    const Sender& s = joiners_.at(instance);
+    if (session_ != 0 && s.session != 0 && s.session != session_) continue;  // another launch
+    if (s.role == msg::kRoleRoad) {
+      if (road) continue;  // one road: a second is told on the start that it is not part of it
+      road = true;
+    }
+    if (admitted_.size() < 16) admitted_.push_back(instance);
+  }
+  return admitted_.size();
 }
 
 bool Control::Announce(Command command) {
@@ -94,6 +171,16 @@ bool Control::Announce(Command command) {
   m.exchange_step_ns(step_ns_);
   m.reads(reads_);
   m.clock(clock_);
+  m.instance(instance_);
+  m.session(session_);
+  std::array<std::uint64_t, 16> admitted{};
+  std::copy(admitted_.begin(), admitted_.end(), admitted.begin());
+  m.admitted(admitted);
+  std::array<char, 64> host{};
+  std::memcpy(host.data(), host_.data(), std::min<std::size_t>(host_.size(), 63));
+  m.host(host);
+  m.pid(pid_);
+  m.since_ns(since_ns_);
   last_[role_] = command;
   const bool written = writer_->Write(m);
   // The last words of a process must reach the peers before its participant goes. An abort
@@ -104,15 +191,115 @@ bool Control::Announce(Command command) {
   return written;
 }
 
+bool Control::FromPlant(const msg::RunControl& m, std::uint64_t from, std::string* error) {
+  Sender& s = plants_[from];
+  s.role = msg::kRolePlant;
+  s.command = std::max(s.command, m.command());
+  s.session = m.session();
+  s.host.assign(m.host().data(), strnlen(m.host().data(), m.host().size()));
+  s.pid = m.pid();
+  s.since_ns = m.since_ns();
+  s.admitted.clear();
+  for (const std::uint64_t a : m.admitted()) {
+    if (a != 0) s.admitted.push_back(a);
+  }
+  if (role_ == msg::kRolePlant) {
+    // Another plant on this run id. The run id is the one's that started, else the one's that
+    // began first; the other refuses itself, and never touches the run that keeps it.
+    if (m.command() >= kEnd || last_[role_] >= kStart) return true;
+    const bool theirs = s.command >= kStart || s.since_ns < since_ns_ ||
+                        (s.since_ns == since_ns_ && from < instance_);
+    return theirs ? Refuse(InUse(s), error) : true;
+  }
+  if (bound_ == 0) {
+    if (session_ != 0 && s.session != session_) {
+      // Another launch's plant. Once it started, it holds the run id: this launch's plant gives
+      // way to it (perhaps before this process heard it at all).
+      return m.command() == kStart ? Refuse(InUse(s), error) : true;
+    }
+    if (m.command() == kAbort) return true;
+    if (m.command() >= kStart && !Contains(s.admitted, instance_) && !late_ok_) {
+      return Refuse(InUse(s) + " (it started the run without this process" +
+                        (role_ == msg::kRoleMonitor ? "" : "; --rejoin joins a run under way") +
+                        ")",
+                    error);
+    }
+    bound_ = from;  // this process's plant from now on
+  }
+  if (from != bound_) return true;  // another plant on this run id: not ours
+  reads_of_[from] = m.reads();
+  role_of_[from] = msg::kRolePlant;
+  if (m.command() == kStart && last_[msg::kRolePlant] < kStart &&
+      !Contains(s.admitted, instance_) && !late_ok_) {
+    return Refuse(InUse(s) + " (its plant admitted another " + RoleName(role_) +
+                      " and started without this one)",
+                  error);
+  }
+  const std::string hash(m.parameter_hash_sha256().data(),
+                         strnlen(m.parameter_hash_sha256().data(), 65));
+  const auto clock_name = [](std::uint32_t c) { return c == 2 ? "realtime" : "lockstep"; };
+  const std::uint32_t their_clock = m.clock() == 2 ? 2 : 1;  // 0 (a field left out): lockstep
+  if (hash != hash_ || their_clock != clock_) {
+    // The plant judges (it sees every peer's ready) and aborts, which then names both here.
+    mismatch_ =
+        hash != hash_
+            ? "the plant runs another scenario: its parameter hash " + hash + ", ours " + hash_
+            : std::string("the plant runs with --clock ") + clock_name(their_clock) +
+                  ", this process with --clock " + clock_name(clock_);
+  }
+  if (m.command() == kAbort) {
+    // A plant that gave way to another one on this run id: say which holds it (its messages
+    // may still be on their way: a moment to hear them).
+    const auto deadline = bus_->clock().Now() + std::chrono::milliseconds(300);
+    msg::RunControl other;
+    runtime::SampleInfo info;
+    while (bus_->clock().Now() < deadline &&
+           reader_->Take(&other, std::chrono::milliseconds(50), &info)) {
+      if (other.header().source_id() != msg::kRolePlant || other.instance() == from) continue;
+      Sender& o = plants_[other.instance()];
+      o.command = std::max(o.command, other.command());
+      o.host.assign(other.host().data(), strnlen(other.host().data(), other.host().size()));
+      o.pid = other.pid();
+      o.since_ns = other.since_ns();
+    }
+    for (const auto& [instance, o] : plants_) {
+      if (instance != from && o.command < kEnd && o.pid != 0) {
+        return Refuse(InUse(o) + " (this run's plant gave way to it)", error);
+      }
+    }
+    *error = mismatch_.empty() ? std::string("the plant aborted the run") : mismatch_;
+    return false;
+  }
+  std::uint32_t& last = last_[msg::kRolePlant];
+  last = std::max(last, m.command());
+  return true;
+}
+
 bool Control::Pump(std::chrono::milliseconds timeout, std::string* error) {
   msg::RunControl m;
-  std::uint64_t sender = 0;  // the control writer of the process that sent m
   bool first = true;
   runtime::SampleInfo info;
   while (reader_->Take(&m, first ? timeout : std::chrono::milliseconds::zero(), &info)) {
     first = false;
-    sender = info.writer;
+    const std::uint64_t sender = m.instance();
+    if (sender == instance_) continue;  // our own
     const std::uint32_t from = m.header().source_id();
+    if (from == msg::kRolePlant) {
+      if (!FromPlant(m, sender, error)) return false;
+      continue;
+    }
+    // A joiner's message. One of another launch is not part of this run.
+    if (session_ != 0 && m.session() != 0 && m.session() != session_) continue;
+    const bool started = role_ == msg::kRolePlant && last_[role_] >= kStart;
+    if (started && !Contains(admitted_, sender)) continue;  // not of this run (or joining late)
+    if (role_ != msg::kRolePlant) {
+      // The readers a producer awaits: of this run (its plant's admitted, once it started).
+      const auto plant = plants_.find(bound_);
+      if (plant != plants_.end() && plant->second.command >= kStart &&
+          !Contains(plant->second.admitted, sender)) {
+        continue;
+      }
+    }
     const std::string hash(m.parameter_hash_sha256().data(),
                            strnlen(m.parameter_hash_sha256().data(), 65));
     // A peer of another clock: its liveliness lease differs, and DDS would match nothing
@@ -120,22 +307,13 @@ bool Control::Pump(std::chrono::milliseconds timeout, std::string* error) {
     const auto clock_name = [](std::uint32_t c) { return c == 2 ? "realtime" : "lockstep"; };
     const std::uint32_t their_clock = m.clock() == 2 ? 2 : 1;  // 0 (a field left out): lockstep
     if (hash != hash_ || their_clock != clock_) {
+      if (role_ != msg::kRolePlant) continue;  // the plant judges
       const std::string mismatch =
           hash != hash_
               ? std::string("the ") + RoleName(from) +
                     " runs another scenario: its parameter hash " + hash + ", ours " + hash_
               : std::string("the ") + RoleName(from) + " runs with --clock " +
                     clock_name(their_clock) + ", this process with --clock " + clock_name(clock_);
-      if (role_ != msg::kRolePlant) {
-        // A peer leaves the judgement to the plant (it sees every peer's ready, kept for late
-        // joiners) and waits for its abort, which then names both hashes here too.
-        if (from == msg::kRolePlant) mismatch_ = mismatch;
-        if (from == msg::kRolePlant && m.command() == kAbort) {
-          *error = mismatch;
-          return false;
-        }
-        continue;
-      }
       // The plant refuses the run. First every process heard so far must match its control
       // writer, or the abort could leave with the plant, unread.
       last_[from] = std::max(last_[from], m.command());
@@ -145,10 +323,16 @@ bool Control::Pump(std::chrono::milliseconds timeout, std::string* error) {
       return false;
     }
     if (m.command() == kAbort) {
-      *error =
-          mismatch_.empty() ? std::string("the ") + RoleName(from) + " aborted the run" : mismatch_;
+      *error = std::string("the ") + RoleName(from) + " aborted the run";
       return false;
     }
+    if (role_ == msg::kRolePlant && joiners_.count(sender) == 0 && m.command() == kReady) {
+      ready_order_.push_back(sender);
+    }
+    Sender& j = joiners_[sender];
+    j.role = from;
+    j.command = std::max(j.command, m.command());
+    j.session = m.session();
     // Per process, not per role: a second driver (a person who may take over) reads the states
     // too, and the plant must wait for its reader as well as the scripted driver's.
     reads_of_[sender] = m.reads();
@@ -159,16 +343,26 @@ bool Control::Pump(std::chrono::milliseconds timeout, std::string* error) {
   return true;
 }
 
+bool Control::OfThisRun(std::uint64_t sender) const {
+  if (role_ == msg::kRolePlant) return admitted_.empty() || Contains(admitted_, sender);
+  if (sender == bound_) return true;
+  const auto plant = plants_.find(bound_);
+  return plant == plants_.end() || plant->second.command < kStart ||
+         Contains(plant->second.admitted, sender);
+}
+
 int Control::Readers(std::uint32_t mask) const {
   int n = 0;
-  for (const auto& [sender, reads] : reads_of_) n += (reads & mask) != 0 ? 1 : 0;
+  for (const auto& [sender, reads] : reads_of_) {
+    n += (reads & mask) != 0 && OfThisRun(sender) ? 1 : 0;
+  }
   return n;
 }
 
 int Control::Readers(std::uint32_t mask, std::uint32_t role) const {
   int n = 0;
   for (const auto& [sender, reads] : reads_of_) {
-    n += (reads & mask) != 0 && role_of_.at(sender) == role ? 1 : 0;
+    n += (reads & mask) != 0 && role_of_.at(sender) == role && OfThisRun(sender) ? 1 : 0;
   }
   return n;
 }

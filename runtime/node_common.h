@@ -37,6 +37,8 @@ struct NodeOptions {
   std::vector<std::string> peers;
   /// `--discovery-server`: Fast DDS discovery servers (transport::BusOptions).
   std::vector<std::string> discovery_servers;
+  /// `--session`, given by `roadrig launch` to its processes (0: none): node::Control::Apply.
+  std::uint64_t session = 0;
 };
 
 /// Run-control commands (RunControl::command).
@@ -151,8 +153,29 @@ class Control {
                                          std::uint64_t exchange_steps,
                                          std::int64_t exchange_step_ns, std::uint32_t reads,
                                          bool realtime);
-  /// Publishes `command` for this process.
+  /// Publishes `command` for this process (the plant's start and end carry the instances it
+  /// admitted: Admit).
   bool Announce(Command command);
+  /// The run-id rules of `options`: its launch's session (NodeOptions::session: a joiner of a
+  /// launch belongs to its launch's plant only, and that plant admits no joiner of another
+  /// launch), and whether this process may join a run that started without it (a producer with
+  /// --rejoin, a driver: a person may take over at any time, by ownership; a monitor of a run
+  /// whose monitor is optional).
+  void Apply(const NodeOptions& options) {
+    session_ = options.session;
+    late_ok_ = options.rejoin || role_ == msg::kRoleDriver ||
+               (role_ == msg::kRoleMonitor && !options.monitor_required);
+  }
+  /// The plant, before its start: admits the processes heard ready (one road, the first; every
+  /// driver and monitor; none of another launch) and returns how many.
+  std::size_t Admit();
+  /// The plant, before it admits: until a control message of every other plant of this run id
+  /// that discovery found has arrived (at most `timeout`), so that a plant that holds the run id
+  /// is heard, and this one refuses itself (false with error, refused()).
+  bool HearOtherPlants(std::chrono::milliseconds timeout, std::string* error);
+  /// The last error was a refusal of this process's run id (another run holds it, or the run
+  /// started without this process): exit 2, bad usage, not a failure of the run.
+  bool refused() const { return refused_; }
   /// Reads control messages for up to `timeout`; false (with error) when a peer announced a run
   /// with another parameter hash, or aborted.
   bool Pump(std::chrono::milliseconds timeout, std::string* error);
@@ -184,6 +207,35 @@ class Control {
   std::uint32_t reads_ = 0;
   std::uint32_t clock_ = 1;  // RunControl::clock of this process
   std::string mismatch_;     // a plant of another scenario, heard by a peer
+  // One run per run id (docs/protocol.md): who this process is, and the plants it heard.
+  struct Sender {
+    std::uint32_t role = 0;
+    std::uint32_t command = 0;
+    std::uint64_t session = 0;
+    std::string host;
+    std::uint32_t pid = 0;
+    std::int64_t since_ns = 0;
+    std::vector<std::uint64_t> admitted;
+  };
+  bool Refuse(const std::string& why, std::string* error);
+  // A sender counted among this run's processes (its plant's admitted, once known).
+  bool OfThisRun(std::uint64_t sender) const;
+  std::string InUse(const Sender& plant) const;
+  // A plant message of instance `from`: false with `error` when it ends this process's part.
+  bool FromPlant(const msg::RunControl& m, std::uint64_t from, std::string* error);
+  std::uint64_t instance_ = 0;
+  std::uint64_t session_ = 0;
+  std::string host_;
+  std::uint32_t pid_ = 0;
+  std::int64_t since_ns_ = 0;
+  bool late_ok_ = false;
+  bool refused_ = false;
+  std::uint64_t bound_ = 0;                           // a joiner: the plant instance of its run
+  std::map<std::uint64_t, Sender> plants_;            // every other plant instance heard
+  std::map<std::uint64_t, Sender> joiners_;           // the plant: every process heard ready
+  std::vector<std::uint64_t> ready_order_;            // the plant: in the order heard
+  std::vector<std::uint64_t> admitted_;               // the plant's, from Admit
+  std::map<std::uint64_t, std::uint64_t> writer_of_;  // instance -> its control writer
 };
 
 }  // namespace roadrig::node

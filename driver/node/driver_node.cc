@@ -35,6 +35,7 @@ class DriverRole final : public runtime::Role {
     control_ = node::Control::Create(
         bus, msg::kRoleDriver, run_.parameter_hash, grid.steps, grid.exchange_step_ns,
         answers_ ? msg::kReadsState : msg::kReadsProgress, options_.realtime);
+    control_->Apply(options_);
     // An answering driver that joins a run under way owns the topic only from its first
     // answer: were its writer there before it heard a state, a stronger one would silence the
     // driver that steers while it has nothing to say, and a lockstep plant would wait forever
@@ -87,6 +88,7 @@ class DriverRole final : public runtime::Role {
     return node::FinishProducing(run_.grid, control_.get(), status_.get(), writer_.get(), error);
   }
 
+  bool Refused() const override { return control_ != nullptr && control_->refused(); }
   void OnFailure(const std::string& /*error*/) override {
     if (status_) status_->Set(node::kStatusFailed);
   }

@@ -205,6 +205,7 @@ class MonitorRole final : public runtime::Role {
         bus, msg::kRoleMonitor, run_.parameter_hash, run_.grid.steps, run_.grid.exchange_step_ns,
         msg::kReadsState | msg::kReadsRoad | msg::kReadsDriver | msg::kReadsMetrics,
         options_.realtime);
+    control_->Apply(options_);
     states_ = std::make_unique<runtime::Reader<msg::VehicleState>>(bus);
     roads_ = std::make_unique<runtime::Reader<msg::RoadSample>>(bus);
     drivers_ = std::make_unique<runtime::Reader<msg::DriverCommand>>(bus);
@@ -369,6 +370,7 @@ class MonitorRole final : public runtime::Role {
     return true;
   }
 
+  bool Refused() const override { return control_ != nullptr && control_->refused(); }
   void OnFailure(const std::string& error) override {
     if (plain_failure_ || !status_) return;
     std::string close_error;

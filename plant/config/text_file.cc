@@ -13,8 +13,7 @@ namespace {
                            const char* what) {
   throw ConfigError(path, "",
                     (size > limit ? std::to_string(size) : "more than " + std::to_string(limit)) +
-                        " bytes, more than the limit of " + std::to_string(limit) + " for " +
-                        what);
+                        " bytes, more than the limit of " + std::to_string(limit) + " for " + what);
 }
 
 }  // namespace

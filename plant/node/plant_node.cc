@@ -627,6 +627,7 @@ class PlantRole final : public runtime::Role {
     control_ = node::Control::Create(bus, msg::kRolePlant, run_.parameter_hash,
                                      static_cast<std::uint64_t>(steps_), step_ns_,
                                      msg::kReadsRoad | msg::kReadsDriver, options_.realtime);
+    control_->Apply(options_);
     state_ = std::make_unique<runtime::Writer<msg::VehicleState>>(bus);
     metrics_ = std::make_unique<runtime::Writer<msg::RunMetrics>>(bus);
     road_ = std::make_unique<runtime::Reader<msg::RoadSample>>(bus);
@@ -734,6 +735,7 @@ class PlantRole final : public runtime::Role {
     return true;
   }
 
+  bool Refused() const override { return control_ != nullptr && control_->refused(); }
   void OnFailure(const std::string& /*error*/) override {
     if (!control_) return;  // failed in Configure: nothing announced
     // The account so far before the abort, so that the monitor has it when it hears the abort.

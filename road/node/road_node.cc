@@ -22,6 +22,7 @@ class RoadRole final : public runtime::Role {
     control_ =
         node::Control::Create(bus, msg::kRoleRoad, hash_, grid_.steps, grid_.exchange_step_ns,
                               msg::kReadsProgress, options_.realtime);
+    control_->Apply(options_);
     writer_ = std::make_unique<runtime::Writer<msg::RoadSample>>(bus);
     pacer_ = node::Pacer::Create(bus, node::kProducerWindow, options_.realtime);
     status_ = node::StatusReporter::Create(bus, msg::kRoleRoad, grid_.exchange_step_ns);
@@ -60,6 +61,7 @@ class RoadRole final : public runtime::Role {
     return node::FinishProducing(grid_, control_.get(), status_.get(), writer_.get(), error);
   }
 
+  bool Refused() const override { return control_ != nullptr && control_->refused(); }
   void OnFailure(const std::string& /*error*/) override {
     if (status_) status_->Set(node::kStatusFailed);
   }

@@ -167,6 +167,38 @@ PY
     pids=()
     same "$WORK/inproc" "$WORK/dist"
     same "$WORK/inproc_other" "$WORK/dist_other" ;;
+  run_id_taken)
+    # One run per run id. A run on RUN; 0.5 s later the same launch again, then a lone plant,
+    # then a launch of another scenario, all on RUN: each is refused (exit 2) naming the plant
+    # that holds it, and the first run goes on untouched, byte for byte roadrig run's.
+    LONG=(--set duration_s=20)
+    "$BIN" run "$SCENARIO" "${LONG[@]}" --out "$WORK/inproc20" --quiet > /dev/null
+    "$BIN" launch "$SCENARIO" "${LONG[@]}" --out "$WORK/dist" --domain "$DOMAIN" --run-id "$RUN" \
+      --quiet > "$WORK/victim.log" 2>&1 &
+    victim=$!; pids+=($victim)
+    sleep 0.5
+    said="run id $RUN is in use by the plant on $(hostname) (pid [0-9]*) since "
+    code=0
+    "$BIN" launch "$SCENARIO" "${LONG[@]}" --out "$WORK/second" --domain "$DOMAIN" --run-id "$RUN" \
+      --quiet > "$WORK/second.log" 2>&1 || code=$?
+    [ "$code" -eq 2 ] || fail "a second launch on the run id exited $code, not 2"
+    for role in plant road driver monitor; do
+      grep -q "$said" "$WORK/second/logs/$role.log" \
+        || fail "the second launch's $role did not say the run id is in use: $(tail -n 1 "$WORK/second/logs/$role.log")"
+    done
+    code=0
+    "$BIN" plant "$SCENARIO" "${LONG[@]}" --domain "$DOMAIN" --run-id "$RUN" --qos "$QOS" \
+      > "$WORK/lone.log" 2>&1 || code=$?
+    [ "$code" -eq 2 ] || fail "a lone second plant exited $code, not 2: $(tail -n 1 "$WORK/lone.log")"
+    grep -q "$said" "$WORK/lone.log" || fail "the lone plant did not say why: $(tail -n 1 "$WORK/lone.log")"
+    code=0
+    "$BIN" launch "$SRC/scenarios/paper/pit.yaml" --out "$WORK/pit" --domain "$DOMAIN" --run-id "$RUN" \
+      --quiet > "$WORK/pit.log" 2>&1 || code=$?
+    [ "$code" -eq 2 ] || fail "a launch of another scenario on the run id exited $code, not 2"
+    [ -f "$WORK/pit/trace.csv" ] && fail "the refused monitor recorded"
+    wait "$victim" || fail "the first run failed: $(tail -n 3 "$WORK/victim.log")"
+    pids=()
+    same "$WORK/inproc20" "$WORK/dist" ;;
   hash)
     # A road started with another scenario (another parameter hash) is refused at the barrier.
     node plant --barrier-timeout-s 20

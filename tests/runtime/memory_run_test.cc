@@ -168,6 +168,33 @@ TEST(MemoryRun, StepSteerInLockstepEqualsTheInProcessRunAndTakesNoSimulatedTime)
   EXPECT_LT(m.sim_seconds, 0.1);
 }
 
+TEST(MemoryRun, ASecondPlantOnTheRunIdIsRefusedAndTheRunGoesOnUntouched) {
+  // A run id is one run's: a second plant started while the run goes on (here once the first
+  // published the state of step 1000) refuses itself, exit 2, naming the plant that holds it.
+  // Seen before: it passed its barrier and broke the first run ("no driver sample ...").
+  const std::string scenario = Source("scenarios/paper/step.yaml");
+  node::NodeOptions options;
+  options.run_id = "mem";
+  const cli::RoleScenario l = cli::LoadRoleScenario(scenario, {}, &options);
+  const cli::PlantSetup second = cli::PlantSetupOf(l);
+  int code = -1;
+  std::ostringstream lines;
+  log::Init("test", log::Level::kInfo, std::make_shared<spdlog::sinks::ostream_sink_mt>(lines));
+  const MemoryRun m =
+      RunInMemory(scenario, "second_plant", false, {}, [&](SimWorld* world, Bus* bus) {
+        AwaitState(bus, 1000);
+        auto own = world->Join("plant2", "mem");
+        code = plant_node::RunPlant(own.get(), options, second.run);
+      });
+  log::Flush();
+  log::Init("roadrig", log::Level::kInfo);
+  for (const auto& [role, c] : m.codes) EXPECT_EQ(c, 0) << role;
+  EXPECT_EQ(code, 2);
+  EXPECT_NE(lines.str().find("run id mem is in use by the plant on "), std::string::npos)
+      << lines.str();
+  ExpectSameRecording(RunInProcess(scenario, "second_plant"), m.dir);
+}
+
 TEST(MemoryRun, ClosedLoopLaneChangeEqualsTheInProcessRun) {
   const std::string scenario = Source("scenarios/dlc_closed_loop_60kph.yaml");
   const MemoryRun m = RunInMemory(scenario, "closed_loop", false);
