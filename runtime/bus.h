@@ -119,6 +119,8 @@ struct SampleInfo {
   std::chrono::nanoseconds latency{0};
   /// A hash of the sample's writer: equal for the samples of one writer.
   std::uint64_t writer = 0;
+  /// A hash of the writer's participant (its process): equal for every writer of one process.
+  std::uint64_t participant = 0;
 };
 
 /// A writer of one topic, its samples passed untyped (Writer<T> types them).

@@ -42,18 +42,20 @@ class DdsReader final : public UntypedReader {
     T* s = static_cast<T*>(sample);
     std::chrono::nanoseconds latency{0};
     std::uint64_t writer = 0;
+    std::uint64_t participant = 0;
     const bool got = timeout.count() <= 0
-                         ? reader_->TryTakeFrom(s, &latency, &writer)
+                         ? reader_->TryTakeFrom(s, &latency, &writer, &participant)
                          : reader_->TakeWithinFrom(
                                s, std::chrono::duration_cast<std::chrono::milliseconds>(timeout),
-                               &latency, &writer);
-    if (got && info != nullptr) *info = SampleInfo{latency, writer};
+                               &latency, &writer, &participant);
+    if (got && info != nullptr) *info = SampleInfo{latency, writer, participant};
     return got;
   }
   int TakeAll(Each each, void* context, int max) override {
     return reader_->TakeAll(
-        [each, context](const T& s, std::chrono::nanoseconds latency, std::uint64_t writer) {
-          each(&s, SampleInfo{latency, writer}, context);
+        [each, context](const T& s, std::chrono::nanoseconds latency, std::uint64_t writer,
+                        std::uint64_t participant) {
+          each(&s, SampleInfo{latency, writer, participant}, context);
         },
         max);
   }

@@ -64,6 +64,9 @@ struct Proc {
   TimePoint killed_at;
 };
 
+// A process's participant id, as SampleInfo::participant gives it.
+std::uint64_t ProcId(const Proc* proc) { return reinterpret_cast<std::uintptr_t>(proc); }
+
 struct EndpointState {
   Proc* proc = nullptr;
   TopicId topic = TopicId::kControl;
@@ -80,6 +83,7 @@ struct ReaderState : EndpointState {
   struct Entry {
     Sample sample;
     std::uint64_t writer;
+    std::uint64_t participant;  // the writer's process
   };
   std::deque<Entry> queue;
   bool woken = false;
@@ -211,7 +215,7 @@ class MemWriter final : public UntypedWriter {
     for (const auto& r : world_->readers) {
       if (!world_->Matched(*state_, *r)) continue;
       if (qos.exclusive && world_->Owner(*r) != state_) continue;  // not the owner: dropped
-      r->queue.push_back({s, state_->id});
+      r->queue.push_back({s, state_->id, ProcId(state_->proc)});
       while (r->queue.size() > qos.reader_depth) r->queue.pop_front();  // keep last
     }
     world_->Notify();
@@ -264,7 +268,9 @@ class MemReader final : public UntypedReader {
     const ReaderState::Entry e = state_->queue.front();
     state_->queue.pop_front();
     ops_.assign(sample, e.sample.get());
-    if (info != nullptr) *info = SampleInfo{std::chrono::nanoseconds::zero(), e.writer};
+    if (info != nullptr) {
+      *info = SampleInfo{std::chrono::nanoseconds::zero(), e.writer, e.participant};
+    }
     world_->Notify();  // room for a blocked writer
     return true;
   }
@@ -280,7 +286,9 @@ class MemReader final : public UntypedReader {
       if (!taken.empty()) world_->Notify();
     }
     // Outside the lock: `each` may use the bus.
-    for (const auto& e : taken) each(e.sample.get(), SampleInfo{{}, e.writer}, context);
+    for (const auto& e : taken) {
+      each(e.sample.get(), SampleInfo{{}, e.writer, e.participant}, context);
+    }
     return static_cast<int>(taken.size());
   }
   void Wake() override {
@@ -353,7 +361,9 @@ class MemBus final : public Bus {
     r->id = world_->next_id++;
     // Transient local: each matched writer's last sample.
     for (const auto& w : world_->writers) {
-      if (w->last && world_->Matched(*w, *r)) r->queue.push_back({w->last, w->id});
+      if (w->last && world_->Matched(*w, *r)) {
+        r->queue.push_back({w->last, w->id, ProcId(w->proc)});
+      }
     }
     ReaderState* state = r.get();
     world_->readers.push_back(std::move(r));

@@ -127,6 +127,22 @@ bool Control::Refuse(const std::string& why, std::string* error) {
   return false;
 }
 
+bool Control::Admitted(std::uint64_t participant, std::uint32_t role) {
+  const auto known = [&] {
+    for (const auto& [instance, j] : joiners_) {
+      if (j.participant == participant && j.role == role &&
+          (Contains(admitted_, instance) || Contains(late_, instance))) {
+        return true;
+      }
+    }
+    return false;
+  };
+  if (known()) return true;
+  std::string ignored;
+  Pump(std::chrono::milliseconds(0), &ignored);
+  return known();
+}
+
 bool Control::HearOtherPlants(std::chrono::milliseconds timeout, std::string* error) {
   const auto deadline = bus_->clock().Now() + timeout;
   for (;;) {
@@ -148,14 +164,20 @@ bool Control::HearOtherPlants(std::chrono::milliseconds timeout, std::string* er
 std::size_t Control::Admit() {
   admitted_.clear();
   bool road = false;
-  for (const std::uint64_t instance : ready_order_) {
-    const Sender& s = joiners_.at(instance);
-    if (session_ != 0 && s.session != 0 && s.session != session_) continue;  // another launch
-    if (s.role == msg::kRoleRoad) {
-      if (road) continue;  // one road: a second is told on the start that it is not part of it
-      road = true;
+  // This launch's own processes first (so that a road started by hand on its run id is not
+  // taken for its road), then those started by hand; none of another launch.
+  for (const bool own : {true, false}) {
+    for (const std::uint64_t instance : ready_order_) {
+      const Sender& s = joiners_.at(instance);
+      const bool of_session = session_ != 0 && s.session == session_;
+      if (own != (of_session || session_ == 0)) continue;
+      if (s.session != 0 && s.session != session_) continue;  // another launch's
+      if (s.role == msg::kRoleRoad) {
+        if (road) continue;  // one road: a second is told on the start that it is not part of it
+        road = true;
+      }
+      if (admitted_.size() < 16) admitted_.push_back(instance);
     }
-    if (admitted_.size() < 16) admitted_.push_back(instance);
   }
   return admitted_.size();
 }
@@ -291,7 +313,19 @@ bool Control::Pump(std::chrono::milliseconds timeout, std::string* error) {
     // A joiner's message. One of another launch is not part of this run.
     if (session_ != 0 && m.session() != 0 && m.session() != session_) continue;
     const bool started = role_ == msg::kRolePlant && last_[role_] >= kStart;
-    if (started && !Contains(admitted_, sender)) continue;  // not of this run (or joining late)
+    const std::string their_hash(m.parameter_hash_sha256().data(),
+                                 strnlen(m.parameter_hash_sha256().data(), 65));
+    if (started && !Contains(admitted_, sender) && !Contains(late_, sender)) {
+      // A process that joins the run under way, of its scenario and clock: a driver (by
+      // ownership), a monitor, a road in real time (one restarted). Any other is not of this
+      // run and is ignored (it refuses itself on our start).
+      const bool joins = their_hash == hash_ && (m.clock() == 2 ? 2u : 1u) == clock_ &&
+                         m.command() == kReady &&
+                         (from == msg::kRoleDriver || from == msg::kRoleMonitor ||
+                          (from == msg::kRoleRoad && clock_ == 2));
+      if (!joins) continue;
+      late_.push_back(sender);
+    }
     if (role_ != msg::kRolePlant) {
       // The readers a producer awaits: of this run (its plant's admitted, once it started).
       const auto plant = plants_.find(bound_);
@@ -333,6 +367,7 @@ bool Control::Pump(std::chrono::milliseconds timeout, std::string* error) {
     j.role = from;
     j.command = std::max(j.command, m.command());
     j.session = m.session();
+    j.participant = info.participant;
     // Per process, not per role: a second driver (a person who may take over) reads the states
     // too, and the plant must wait for its reader as well as the scripted driver's.
     reads_of_[sender] = m.reads();

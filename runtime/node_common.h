@@ -169,6 +169,12 @@ class Control {
   /// The plant, before its start: admits the processes heard ready (one road, the first; every
   /// driver and monitor; none of another launch) and returns how many.
   std::size_t Admit();
+  /// The plant, during the run: whether samples of `role` from `participant`
+  /// (runtime::SampleInfo::participant) come from a process it took into the run (the road
+  /// admitted at the barrier, or in real time one that joined later; a driver or monitor heard
+  /// ready). Reads the control messages that arrived first, so that a process that joined a
+  /// moment ago is known.
+  bool Admitted(std::uint64_t participant, std::uint32_t role);
   /// The plant, before it admits: until a control message of every other plant of this run id
   /// that discovery found has arrived (at most `timeout`), so that a plant that holds the run id
   /// is heard, and this one refuses itself (false with error, refused()).
@@ -216,6 +222,7 @@ class Control {
     std::uint32_t pid = 0;
     std::int64_t since_ns = 0;
     std::vector<std::uint64_t> admitted;
+    std::uint64_t participant = 0;  // runtime::SampleInfo::participant of its messages
   };
   bool Refuse(const std::string& why, std::string* error);
   // A sender counted among this run's processes (its plant's admitted, once known).
@@ -235,6 +242,7 @@ class Control {
   std::map<std::uint64_t, Sender> joiners_;           // the plant: every process heard ready
   std::vector<std::uint64_t> ready_order_;            // the plant: in the order heard
   std::vector<std::uint64_t> admitted_;               // the plant's, from Admit
+  std::vector<std::uint64_t> late_;                   // the plant's: joined the run under way
   std::map<std::uint64_t, std::uint64_t> writer_of_;  // instance -> its control writer
 };
 

@@ -13,8 +13,8 @@
 
 namespace roadrig::node {
 
-/// Number of kinds of refused samples: msg::kBadNan .. msg::kBadRunId.
-inline constexpr std::size_t kBadKinds = msg::kBadRunId + 1;
+/// Number of kinds of refused samples: msg::kBadNan .. msg::kBadForeign.
+inline constexpr std::size_t kBadKinds = msg::kBadForeign + 1;
 static_assert(
     std::tuple_size_v<std::remove_cvref_t<decltype(std::declval<msg::InputAccount&>().bad())>> ==
         kBadKinds,
@@ -36,6 +36,8 @@ constexpr const char* BadKindName(std::uint32_t kind) {
       return "future";
     case msg::kBadRunId:
       return "run_id";
+    case msg::kBadForeign:
+      return "foreign";
     default:
       return "unknown";
   }

@@ -181,20 +181,24 @@ class Reader {
   /// The same, with a hash of the sample's writer (as TakeAll's): which process sent it.
   bool TakeFrom(T* sample, std::chrono::milliseconds timeout, std::uint64_t* writer);
   /// Takes every sample there (at most `max`) in one call, on loan, and hands each with its
-  /// latency and its writer to `each(const T&, std::chrono::nanoseconds, std::uint64_t writer)`
-  /// (`writer` a hash of the writer's instance handle: equal for samples of one writer); never
+  /// latency, its writer and its writer's participant to `each(const T&,
+  /// std::chrono::nanoseconds, std::uint64_t writer, std::uint64_t participant)` (hashes of the
+  /// writer's instance handle and of its GUID prefix: equal for the samples of one writer, and of
+  /// one process); never
   /// blocks. The number taken.
   /// Much cheaper than one take per sample when many are queued (a recorder that catches up).
   template <class Each>
   int TakeAll(Each each, int max = 256);
   /// Latency and writer of the next sample, without blocking (runtime/dds_bus.cc).
-  bool TryTakeFrom(T* sample, std::chrono::nanoseconds* latency, std::uint64_t* writer) {
-    return TakeNext(sample, latency, writer);
+  bool TryTakeFrom(T* sample, std::chrono::nanoseconds* latency, std::uint64_t* writer,
+                   std::uint64_t* participant = nullptr) {
+    return TakeNext(sample, latency, writer, participant);
   }
   /// The same, blocking up to `timeout`.
   bool TakeWithinFrom(T* sample, std::chrono::milliseconds timeout,
-                      std::chrono::nanoseconds* latency, std::uint64_t* writer) {
-    return TakeWithin(sample, timeout, latency, writer);
+                      std::chrono::nanoseconds* latency, std::uint64_t* writer,
+                      std::uint64_t* participant = nullptr) {
+    return TakeWithin(sample, timeout, latency, writer, participant);
   }
   /// Wakes a thread blocked in Take (from a signal-watching thread, say).
   void Wake();
@@ -204,9 +208,10 @@ class Reader {
 
  private:
   Reader() = default;
-  bool TakeNext(T* sample, std::chrono::nanoseconds* latency, std::uint64_t* writer);
+  bool TakeNext(T* sample, std::chrono::nanoseconds* latency, std::uint64_t* writer,
+                std::uint64_t* participant = nullptr);
   bool TakeWithin(T* sample, std::chrono::milliseconds timeout, std::chrono::nanoseconds* latency,
-                  std::uint64_t* writer);
+                  std::uint64_t* writer, std::uint64_t* participant = nullptr);
   Bus* bus_ = nullptr;
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
   eprosima::fastdds::dds::WaitSet waitset_;

@@ -159,10 +159,18 @@ inline std::uint64_t WriterHash(const eprosima::fastdds::dds::SampleInfo& info) 
   for (int b = 0; b < 16; ++b) writer = writer * 131 + handle[b];
   return writer;
 }
+/// A hash of a sample's writer's participant (the GUID prefix, the first 12 bytes of the handle).
+inline std::uint64_t ParticipantHash(const eprosima::fastdds::dds::SampleInfo& info) {
+  std::uint64_t participant = 0;
+  const eprosima::fastrtps::rtps::octet* handle = info.publication_handle.value;
+  for (int b = 0; b < 12; ++b) participant = participant * 131 + handle[b];
+  return participant;
+}
 }  // namespace detail
 
 template <class T>
-bool Reader<T>::TakeNext(T* sample, std::chrono::nanoseconds* latency, std::uint64_t* writer) {
+bool Reader<T>::TakeNext(T* sample, std::chrono::nanoseconds* latency, std::uint64_t* writer,
+                         std::uint64_t* participant) {
   eprosima::fastdds::dds::SampleInfo info;
   while (reader_->take_next_sample(sample, &info) ==
          eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
@@ -172,6 +180,7 @@ bool Reader<T>::TakeNext(T* sample, std::chrono::nanoseconds* latency, std::uint
                                           info.source_timestamp.to_ns());
     }
     if (writer != nullptr) *writer = detail::WriterHash(info);
+    if (participant != nullptr) *participant = detail::ParticipantHash(info);
     return true;
   }
   return false;
@@ -201,7 +210,7 @@ int Reader<T>::TakeAll(Each each, int max) {
     each(data[i],
          std::chrono::nanoseconds(infos[i].reception_timestamp.to_ns() -
                                   infos[i].source_timestamp.to_ns()),
-         detail::WriterHash(infos[i]));
+         detail::WriterHash(infos[i]), detail::ParticipantHash(infos[i]));
     ++taken;
   }
   reader_->return_loan(data, infos);
@@ -226,8 +235,9 @@ bool Reader<T>::TakeFrom(T* sample, std::chrono::milliseconds timeout, std::uint
 
 template <class T>
 bool Reader<T>::TakeWithin(T* sample, std::chrono::milliseconds timeout,
-                           std::chrono::nanoseconds* latency, std::uint64_t* writer) {
-  const auto take = [&] { return TakeNext(sample, latency, writer); };
+                           std::chrono::nanoseconds* latency, std::uint64_t* writer,
+                           std::uint64_t* participant) {
+  const auto take = [&] { return TakeNext(sample, latency, writer, participant); };
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   for (;;) {
     if (take()) return true;

@@ -86,6 +86,8 @@ class InputGate {
   }
   /// A sample of another run (its step means nothing here).
   void OfferForeign() { ++counts_.bad[msg::kBadRunId]; }
+  /// A sample from a writer the plant did not admit (never integrated, whatever it says).
+  void OfferUnadmitted() { ++counts_.bad[msg::kBadForeign]; }
 
   /// True when `step` has its sample or it was refused (the plant need not wait for it).
   bool Decided(std::uint64_t step) const {

@@ -70,6 +70,7 @@ struct LoopLine {
     kFromThePast,   // a step before `due`
     kBeyondWindow,  // a step beyond the window
     kPeer,          // a peer event: `topic` is its text, `number` the wall clock (ns)
+    kUnadmitted,    // a sample from a writer of participant `number` the plant did not admit
   };
   Kind kind = kMissed;
   const char* topic = "";  // static text
@@ -97,6 +98,13 @@ void WriteLoopLine(const LoopLine& l, std::uint64_t dropped, const std::string& 
       break;
     case LoopLine::kLateArrival:
       log::Warn("{}: step {} arrived after its deadline (the step was held)", l.topic, l.step);
+      break;
+    case LoopLine::kUnadmitted:
+      log::Warn(
+          "{}: step {} from a writer this run did not admit (participant {:016x}: not the {} "
+          "that joined at the start, another run's or a stray publisher); refused, counted as "
+          "foreign, never integrated",
+          l.topic, l.step, static_cast<std::uint64_t>(l.number), l.topic);
       break;
     case LoopLine::kRefused:
       log::Warn("{}: step {}: {}; refused, not integrated", l.topic, l.step,
@@ -267,6 +275,12 @@ class TopicExchange {
   /// when its participant's lease does: its process or host is gone).
   void RequireStateReaders(int readers) { required_state_readers_ = readers; }
 
+  /// Whether a sample of `role` from `participant` comes from a process of the run
+  /// (node::Control::Admitted); without it, every writer's samples are taken.
+  void AdmitOnly(std::function<bool(std::uint64_t participant, std::uint32_t role)> admitted) {
+    admitted_ = std::move(admitted);
+  }
+
   /// False with error() when fewer than `required` (default: those of RequireStateReaders)
   /// readers of the state topic are matched.
   bool StateReadersThere(std::uint64_t step, int required = -1) {
@@ -395,12 +409,24 @@ class TopicExchange {
   // Checks a sample and offers it to its gate: refused ones are counted by kind, logged at a
   // limited rate and never integrated (the policy covers their step).
   template <class Sample>
-  void Admit(const Sample& s, InputGate<Sample>* gate, std::array<RateLimit, kBadKinds>* limits,
+  void Admit(const Sample& s, const runtime::SampleInfo& info, std::uint32_t role,
+             InputGate<Sample>* gate, std::array<RateLimit, kBadKinds>* limits,
              node::VanishWatch* watch, const char* topic) {
     const std::uint64_t step = s.header().step();
     LoopLine line;
     line.topic = topic;
     line.step = step;
+    // Inputs only from the processes the plant took into the run (node::Control::Admitted):
+    // a publisher that claims the run's id and hash is not one of them.
+    if (admitted_ && !admitted_(info.participant, role)) {
+      gate->OfferUnadmitted();
+      if ((*limits)[msg::kBadForeign].Due(bus_->clock().Now(), &line)) {
+        line.kind = LoopLine::kUnadmitted;
+        line.number = static_cast<std::int64_t>(info.participant);
+        loop_log_.Post(line);
+      }
+      return;
+    }
     if (msg::RunId(s.header()) != options_.run_id) {
       gate->OfferForeign();
       if ((*limits)[msg::kBadRunId].Due(bus_->clock().Now(), &line)) {
@@ -440,11 +466,12 @@ class TopicExchange {
   void Drain() {
     constexpr int kDrainMax = 1024;
     msg::RoadSample r;
-    for (int i = 0; i < kDrainMax && road_->TryTake(&r); ++i)
-      Admit(r, &roads_, &road_limits_, &road_watch_, "road");
+    runtime::SampleInfo info;
+    for (int i = 0; i < kDrainMax && road_->TryTake(&r, &info); ++i)
+      Admit(r, info, msg::kRoleRoad, &roads_, &road_limits_, &road_watch_, "road");
     msg::DriverCommand d;
-    for (int i = 0; i < kDrainMax && driver_->TryTake(&d); ++i)
-      Admit(d, &drivers_, &driver_limits_, &driver_watch_, "driver");
+    for (int i = 0; i < kDrainMax && driver_->TryTake(&d, &info); ++i)
+      Admit(d, info, msg::kRoleDriver, &drivers_, &driver_limits_, &driver_watch_, "driver");
   }
 
   // The samples of `step` by the policy; false with error_ when it stops the run.
@@ -515,14 +542,16 @@ class TopicExchange {
       // writer arrive in order, so what is taken is never beyond the step.
       if (!have_road) {
         msg::RoadSample s;
-        if (road_->Take(&s, 100ms)) {
-          Admit(s, &roads_, &road_limits_, &road_watch_, "road");
+        runtime::SampleInfo info;
+        if (road_->Take(&s, 100ms, &info)) {
+          Admit(s, info, msg::kRoleRoad, &roads_, &road_limits_, &road_watch_, "road");
           last_progress = bus_->clock().Now();
         }
       } else {
         msg::DriverCommand s;
-        if (driver_->Take(&s, 100ms)) {
-          Admit(s, &drivers_, &driver_limits_, &driver_watch_, "driver");
+        runtime::SampleInfo info;
+        if (driver_->Take(&s, 100ms, &info)) {
+          Admit(s, info, msg::kRoleDriver, &drivers_, &driver_limits_, &driver_watch_, "driver");
           last_progress = bus_->clock().Now();
         }
       }
@@ -562,6 +591,7 @@ class TopicExchange {
     }
   }
 
+  std::function<bool(std::uint64_t, std::uint32_t)> admitted_;
   runtime::Bus* bus_;
   const plant::Model& model_;
   const node::NodeOptions& options_;
@@ -669,6 +699,9 @@ class PlantRole final : public runtime::Role {
     exchange_.emplace(bus_, *run_.model, options_, run_, step_ns_, state_.get(), road_.get(),
                       driver_.get(), progress_.get(), status_.get());
     if (run_.wait_for_monitor) exchange_->RequireStateReaders(control_->Readers(msg::kReadsState));
+    exchange_->AdmitOnly([this](std::uint64_t participant, std::uint32_t role) {
+      return control_->Admitted(participant, role);
+    });
     if (!exchange_->Gather(0, stepper_->state(), &at_k1_)) {
       *error = exchange_->error();
       return false;

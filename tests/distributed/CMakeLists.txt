@@ -42,6 +42,7 @@ endforeach()
 distributed_test(two_runs_one_domain 191 two_runs ${SC}/paper/step.yaml)
 distributed_test(different_hash_refused 192 hash ${SC}/paper/step.yaml)
 distributed_test(run_id_taken 160 run_id_taken ${SC}/paper/step.yaml)
+distributed_test(impostor_road 161 impostor_road ${SC}/paper/step.yaml)
 distributed_test(driver_killed 193 kill_driver ${SC}/paper/random_C.yaml)
 distributed_test(foreign_road_followed 194 foreign_road ${SC}/paper/step.yaml)
 # The monitor: completeness against injected faults, SIGKILL mid-run, a late join, replay.

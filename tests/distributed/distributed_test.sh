@@ -199,6 +199,25 @@ PY
     wait "$victim" || fail "the first run failed: $(tail -n 3 "$WORK/victim.log")"
     pids=()
     same "$WORK/inproc20" "$WORK/dist" ;;
+  impostor_road)
+    # A road of another profile that claims the run's id and hash, started 0.5 s before the
+    # launch: the launch's plant admits its own road, the impostor refuses itself (exit 2) on the
+    # start that did not admit it, and the run is byte for byte roadrig run's. Seen before: it
+    # steered steps 501-843 of the run, which exited 0.
+    PIT='road={type: pit, side: right, entry_s: 0.50037, depth_m: 0.05, ramp_m: 1.5, flat_m: 4.5}'
+    LONG=(--set duration_s=20)
+    "$BIN" run "$SCENARIO" "${LONG[@]}" --out "$WORK/inproc20" --quiet > /dev/null
+    "$FOREIGN" "$SCENARIO" "$PIT" "$DOMAIN" "$RUN" "$QOS" "${LONG[@]}" > "$WORK/impostor.log" 2>&1 &
+    impostor=$!; pids+=($impostor)
+    sleep 0.5
+    "$BIN" launch "$SCENARIO" "${LONG[@]}" --out "$WORK/dist" --domain "$DOMAIN" --run-id "$RUN" \
+      --qos "$QOS" --quiet > "$WORK/launch.log" 2>&1 || fail "the launch failed: $(tail -n 5 "$WORK/launch.log")"
+    code=0; wait "$impostor" || code=$?
+    pids=()
+    [ "$code" -eq 2 ] || fail "the impostor exited $code, not 2: $(tail -n 1 "$WORK/impostor.log")"
+    grep -q "its plant admitted another road and started without this one" "$WORK/impostor.log" \
+      || fail "the impostor was not told why: $(tail -n 1 "$WORK/impostor.log")"
+    same "$WORK/inproc20" "$WORK/dist" ;;
   hash)
     # A road started with another scenario (another parameter hash) is refused at the barrier.
     node plant --barrier-timeout-s 20
@@ -387,7 +406,8 @@ PY
 import json, sys
 p = json.load(open(sys.argv[1]))["plant"]
 road = p["inputs"]["road"]
-assert road["refused"] == {"nan": 1, "inf": 0, "range": 0, "past": 0, "future": 0, "run_id": 0}, road
+assert road["refused"] == {"nan": 1, "inf": 0, "range": 0, "past": 0, "future": 0, "run_id": 0,
+                          "foreign": 0}, road
 assert road["held"] == 1 and road["max_hold_steps"] == 1 and road["late"] == 0, road
 assert p["hold_starts"] == 1 and p["events"] == [], p
 PY
@@ -668,6 +688,8 @@ PY
     # A road that sends one bad sample of every kind (foreign_road.cc "mix"): none integrated,
     # each counted by kind and named in the plant's log, the run completes with the policy's
     # holds for the three steps whose sample was refused. Lockstep, or the plant in real time.
+    # The second writer's samples (the past, the far future, another run) come from a process
+    # the plant did not admit: refused as foreign, whatever they say.
     CLK=(); [ "$MODE" = rt_bad_samples ] && CLK=(--clock realtime)
     node plant "${CLK[@]}"; node driver "${CLK[@]}"; node monitor "${CLK[@]}" --out "$WORK/dist"
     "$FOREIGN" "$SCENARIO" 'road={type: smooth}' "$DOMAIN" "$RUN" "$QOS" mix "${CLK[@]}" > "$WORK/road.log" 2>&1 &
@@ -680,13 +702,13 @@ PY
     for what in "road: step 2500: u_m\[0\] = nan is not a finite number" \
                 "road: step 3000: u_m\[1\] = 5 beyond the limit 1" \
                 "road: step 3500: ud_m_per_s\[2\] = inf is not a finite number" \
-                "road: step 0: from the past" "road: step 1000000: beyond the window" \
-                "road: a sample of run 'another-run' refused"; do
+                "road: step [0-9]* from a writer this run did not admit (participant [0-9a-f]*: not the road"; do
       grep -q "$what" "$WORK/plant.log" || fail "the plant's log does not say '$what'"
     done
     plant_account '
 road = p["inputs"]["road"]
-assert road["refused"] == {"nan": 1, "inf": 1, "range": 1, "past": 1, "future": 1, "run_id": 1}, road
+assert road["refused"] == {"nan": 1, "inf": 1, "range": 1, "past": 0, "future": 0, "run_id": 0,
+                          "foreign": 3}, road
 assert road["held"] == 3 and road["max_hold_steps"] == 1 and road["late"] == 0, road
 assert p["hold_starts"] == 3 and p["events"] == [], p
 assert r["complete"] and not r["input_topics_complete"], r

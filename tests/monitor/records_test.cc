@@ -62,9 +62,13 @@ TEST(Records, PlantAccountHasTheReportsValues) {
   EXPECT_EQ(road["late_arrivals"], 1);
   EXPECT_EQ(road["duplicates"], 4);
   EXPECT_EQ(road["first_held_step"], 100);
-  EXPECT_EQ(
-      road["refused"],
-      json({{"nan", 7}, {"inf", 0}, {"range", 0}, {"past", 0}, {"future", 0}, {"run_id", 0}}));
+  EXPECT_EQ(road["refused"], json({{"nan", 7},
+                                   {"inf", 0},
+                                   {"range", 0},
+                                   {"past", 0},
+                                   {"future", 0},
+                                   {"run_id", 0},
+                                   {"foreign", 0}}));
   EXPECT_TRUE(p["inputs"]["driver"]["first_held_step"].is_null());  // none held
   EXPECT_EQ(p["steps"], 6001);
   EXPECT_EQ(p["deadline_misses"], 5);
@@ -101,7 +105,8 @@ TEST(Records, PlantAccountHasTheReportsValues) {
   for (const auto& [key, value] : ordered["inputs"]["road"]["refused"].items()) {
     kinds.push_back(key);
   }
-  EXPECT_EQ(kinds, (std::vector<std::string>{"nan", "inf", "range", "past", "future", "run_id"}));
+  EXPECT_EQ(kinds, (std::vector<std::string>{"nan", "inf", "range", "past", "future", "run_id",
+                                             "foreign"}));
 }
 
 TEST(Records, RoundedMicrosecondsReadsAsPercent3f) {
