@@ -11,9 +11,12 @@
 #include <vector>
 
 #include "cli/commands.h"
+#include "monitor/core/csv_format.h"
 #include "plant/config/config_error.h"
 #include "plant/config/json_file.h"
+#include "plant/config/text_file.h"
 #include "runtime/log.h"
+#include "sim/run.h"
 #include "sim/sweep.h"
 
 namespace roadrig::cli {
@@ -39,11 +42,74 @@ bool WriteFile(const std::string& path, const std::string& text) {
 }
 
 std::string ReadFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw config::ConfigError(path, "", "cannot read");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  return config::ReadTextFile(path, config::kCsvFileLimit, "a results table");
+}
+
+// The cells of a results.csv row: split at commas, but not inside the quoted settings.
+std::vector<std::string> RowCells(const std::string& line) {
+  std::vector<std::string> cells(1);
+  bool quoted = false;
+  for (const char c : line) {
+    if (c == '"') {
+      quoted = !quoted;
+    } else if (c == ',' && !quoted) {
+      cells.emplace_back();
+    } else {
+      cells.back() += c;
+    }
+  }
+  return cells;
+}
+
+// Every row of a shard's results.csv is a case that ran, with its summary beside it, whose
+// metrics are the row's: a shard without its runs, a summary of another case, or a row whose
+// results are not numbers is refused, naming the file (docs/cli.md, "roadrig sweep").
+void CheckShard(const std::string& dir, const std::string& table) {
+  const std::string table_path = dir + "/results.csv";
+  const std::vector<std::pair<std::string, double>> names = sim::MetricRows(plant::Metrics{});
+  std::istringstream in(table);
+  std::string line;
+  std::getline(in, line);  // the header (MergeResults compares them)
+  for (int number = 2; std::getline(in, line); ++number) {
+    if (line.empty()) continue;
+    const std::vector<std::string> cells = RowCells(line);
+    const std::string where = table_path + ":" + std::to_string(number);
+    if (cells.size() != 6 + names.size()) {
+      throw config::ConfigError(
+          where, "",
+          std::to_string(cells.size()) + " columns, not " + std::to_string(6 + names.size()));
+    }
+    const std::string& id = cells[1];
+    if (cells[5] != "1") {
+      throw config::ConfigError(where, "ok",
+                                "case " + cells[0] + " (" + id +
+                                    ") failed in its shard: run the shard again before merging");
+    }
+    const std::string summary_path = dir + "/runs/" + id + "/summary.json";
+    const nlohmann::json summary = config::LoadJsonFile(summary_path);
+    const nlohmann::json metrics = summary.is_object() && summary.contains("metrics")
+                                       ? summary["metrics"]
+                                       : nlohmann::json::object();
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      const std::string& cell = cells[6 + i];
+      double v = 0.0;
+      std::string why;
+      if (!monitor::ParseCsvNumber(cell, &v, &why)) {
+        throw config::ConfigError(where, names[i].first, "'" + cell + "' is " + why);
+      }
+      const nlohmann::json* recorded = metrics.is_object() && metrics.contains(names[i].first)
+                                           ? &metrics[names[i].first]
+                                           : nullptr;
+      const std::string got = recorded != nullptr && recorded->is_number()
+                                  ? monitor::FormatDouble(recorded->get<double>())
+                                  : std::string("(missing)");
+      if (got != monitor::FormatDouble(v)) {
+        throw config::ConfigError(summary_path, "metrics." + names[i].first,
+                                  got + ", but the row of case " + cells[0] + " in " + table_path +
+                                      " says " + cell + " (not this case's summary)");
+      }
+    }
+  }
 }
 
 int RunSweep(const SweepArgs& args) {
@@ -114,6 +180,7 @@ int MergeSweep(const SweepArgs& args) {
     }
     total = t;
     tables.push_back(ReadFile(dir + "/results.csv"));
+    CheckShard(dir, tables.back());
   }
   std::string merged;
   try {
