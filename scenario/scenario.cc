@@ -27,6 +27,13 @@ namespace roadrig::scenario {
 
 namespace {
 
+// The size of a run refused unless confirmed (docs/cli.md, "Files and their limits"): about
+// 8 minutes of RK4 at 0.5 ms here, and a trace of 4 GB (a row of 46 numbers in %.17g is about
+// 900 bytes).
+constexpr double kMaxIntegrationSteps = 1e9;
+constexpr double kTraceRowBytes = 900.0;
+constexpr double kMaxTraceBytes = 4e9;
+
 using config::ConfigError;
 namespace fs = std::filesystem;
 
@@ -647,6 +654,25 @@ Scenario ResolveScenario(YAML::Node root, const std::string& source, const std::
   Ratio(s.duration_s, s.output_interval_s, ctx, "duration_s",
         "the duration must be a whole number of output intervals (" +
             Format(s.output_interval_s * 1e3) + " ms)");
+  // A run of absurd size is refused before anything is built for it (a profile per exchange
+  // step, a trace of gigabytes): `allow_large_run: true` confirms one (the key is not written
+  // unless given, so that the parameter hash of every ordinary scenario stays as it was).
+  if (!(top.Has("allow_large_run") && top.Bool("allow_large_run", false))) {
+    const double integration_steps = s.duration_s / s.integration_step_s;
+    const double rows = s.duration_s / s.output_interval_s;
+    if (integration_steps > kMaxIntegrationSteps) {
+      ctx.Fail(s.integration_step_s < 1e-5 ? "integration_step_ms" : "duration_s",
+               Format(integration_steps) + " integration steps, more than the limit of " +
+                   Format(kMaxIntegrationSteps) +
+                   " (hours of computing); allow_large_run: true to run it anyway");
+    }
+    if (rows * kTraceRowBytes > kMaxTraceBytes) {
+      ctx.Fail("duration_s", "a trace of about " + Format(rows * kTraceRowBytes / 1e9) + " GB (" +
+                                 Format(rows) + " rows), more than the limit of " +
+                                 Format(kMaxTraceBytes / 1e9) +
+                                 " GB; a longer output_interval_ms, or allow_large_run: true");
+    }
+  }
   const std::string inputs = top.Choice("inputs", {"sampled", "analytic"}, std::string("sampled"));
   s.inputs = inputs == "sampled" ? InputMode::kSampled : InputMode::kAnalytic;
   s.seed = top.Unsigned("seed", 1);

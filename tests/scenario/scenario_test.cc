@@ -380,6 +380,31 @@ TEST(BadScenario, DevicesFifosAndHugeFilesAreNotRead) {
   for (const std::string& f : {steer_zero, fifo, big}) std::filesystem::remove(f);
 }
 
+TEST(BadScenario, RunsOfAbsurdSizeAreRefusedUnlessConfirmed) {
+  // duration_s = 1e7 spent 40 s resolving without a word; 1e5 s wrote a trace until the disk was
+  // full; integration_step_ms = 1e-6 would have run for days.
+  const auto refused = [](const std::vector<std::string>& sets, const std::string& key,
+                          const std::string& said) {
+    try {
+      LoadScenario(Paper("step"), sets);
+      ADD_FAILURE() << "accepted";
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(e.key(), key) << e.what();
+      EXPECT_NE(e.reason().find(said), std::string::npos) << e.what();
+    }
+  };
+  refused({"duration_s=1e7"}, "duration_s", "more than the limit of 1000000000");
+  refused({"integration_step_ms=1e-6", "exchange_step_ms=1e-6"}, "integration_step_ms",
+          "integration steps, more than the limit");
+  refused({"duration_s=1e5"}, "duration_s", "a trace of about 9 GB (10000000 rows)");
+  // Confirmed, it is accepted; and the key is written only when given (every ordinary
+  // scenario's parameter hash stays as it was).
+  const Scenario big = LoadScenario(
+      Paper("step"), {"duration_s=1e5", "output_interval_ms=1000", "allow_large_run=true"});
+  EXPECT_EQ(big.duration_s, 1e5);
+  EXPECT_FALSE(LoadScenario(Paper("step")).resolved["allow_large_run"]);
+}
+
 TEST(BadScenario, MissingVehicleFile) {
   const std::string dir = testing::SourcePath("build-test-scenarios");
   std::filesystem::create_directories(dir);
