@@ -626,6 +626,9 @@ Scenario ResolveScenario(YAML::Node root, const std::string& source, const std::
                             std::string::npos) {
     ctx.Fail("name", "use letters, digits, '_', '.' and '-' only (it names result folders)");
   }
+  if (s.name == "." || s.name == "..") {
+    ctx.Fail("name", "'" + s.name + "' is not a folder name of its own (it names result folders)");
+  }
   top.StringOr("description", "");
   try {
     s.vehicle = plant::ParseVehicleParams(top.Child("vehicle"), source + ": vehicle");
@@ -633,6 +636,11 @@ Scenario ResolveScenario(YAML::Node root, const std::string& source, const std::
     ctx.Fail("vehicle." + e.key(), e.reason());
   }
   s.speed_mps = top.Positive("speed_mps");
+  // The model is a passenger car's ride and handling (speed 1e6 m/s ran).
+  if (s.speed_mps > 100.0) {
+    ctx.Fail("speed_mps", Format(s.speed_mps) + " m/s (" + Format(s.speed_mps * 3.6) +
+                              " km/h) is beyond the 100 m/s of a road vehicle here");
+  }
   s.duration_s = top.Positive("duration_s");
   const std::string integrator =
       top.Choice("integrator", {"rk4", "cvode-adams", "cvode-bdf"}, std::string("rk4"));

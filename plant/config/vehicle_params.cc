@@ -193,6 +193,14 @@ void ValidateVehicleParams(const VehicleParams& p, const std::string& source) {
   if (p.omega_rad >= std::numbers::pi / 2.0) {
     throw ConfigError(source, "omega_deg", "the rear damper inclination must be below 90 deg");
   }
+  // Physically absurd values pass a sign check (mu0 = 1e9 ran): a tyre on a road grips with a
+  // peak friction of about 0.1 to 1.5.
+  if (p.tyre.mu0 > 3.0) {
+    throw ConfigError(source, "mu0", "a peak friction beyond 3 is not a tyre on a road");
+  }
+  if (p.tyre.sn > 2.0) {
+    throw ConfigError(source, "sn", "a surface factor beyond 2 is not a road");
+  }
   if (std::abs(p.camber0_rad) > 10.0 * kDegToRad) {
     throw ConfigError(source, "camber0_deg", "static camber beyond +-10 deg is not physical here");
   }

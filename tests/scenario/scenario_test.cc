@@ -405,6 +405,24 @@ TEST(BadScenario, RunsOfAbsurdSizeAreRefusedUnlessConfirmed) {
   EXPECT_FALSE(LoadScenario(Paper("step")).resolved["allow_large_run"]);
 }
 
+TEST(BadScenario, PhysicallyAbsurdValuesAndFolderNamesAreRefused) {
+  const auto refused = [](const std::vector<std::string>& sets, const std::string& key,
+                          const std::string& said) {
+    try {
+      LoadScenario(Paper("step"), sets);
+      ADD_FAILURE() << "accepted " << sets[0];
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(e.key(), key) << e.what();
+      EXPECT_NE(e.reason().find(said), std::string::npos) << e.what();
+    }
+  };
+  refused({"speed_mps=1e6"}, "speed_mps", "beyond the 100 m/s");
+  refused({"vehicle.mu0=1e9"}, "vehicle.mu0", "not a tyre on a road");
+  refused({"vehicle.sn=50"}, "vehicle.sn", "not a road");
+  refused({"name=.."}, "name", "not a folder name of its own");  // wrote into results/..
+  EXPECT_NO_THROW(LoadScenario(Paper("step"), {"speed_mps=100", "vehicle.mu0=1.2"}));
+}
+
 TEST(BadScenario, MissingVehicleFile) {
   const std::string dir = testing::SourcePath("build-test-scenarios");
   std::filesystem::create_directories(dir);
