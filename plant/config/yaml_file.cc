@@ -18,8 +18,15 @@ void RefuseDuplicateKeys(const YAML::Node& node, const std::string& file,
   if (!node.IsMap()) return;
   std::map<std::string, int> lines;  // key -> its first line (1-based)
   for (auto it = node.begin(); it != node.end(); ++it) {
-    const std::string key = it->first.IsScalar() ? it->first.Scalar() : "(a non-scalar key)";
     const int line = it->first.Mark().line + 1;
+    if (!it->first.IsScalar()) {
+      // "? a: b" makes a mapping the key: every reader of the project takes keys as text.
+      throw ConfigError(file, prefix,
+                        "line " + std::to_string(line) +
+                            ": a key that is not plain text (a '?' "
+                            "complex key)");
+    }
+    const std::string key = it->first.Scalar();
     const std::string dotted = prefix.empty() ? key : prefix + "." + key;
     const auto [first, fresh] = lines.emplace(key, line);
     if (!fresh) {

@@ -1,1 +1,2 @@
 roadrig_test(scenario_test scenario_test.cc)
+roadrig_test(scenario_fuzz_test scenario_fuzz_test.cc)
