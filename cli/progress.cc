@@ -13,7 +13,21 @@ Progress::Progress(double total_s, bool enabled)
       last_(start_) {}
 
 void Progress::Update(double t_s) {
-  if (!enabled_) return;
+  if (!enabled_) {
+    // Quiet, or no terminal: still a plain line every 30 s for a run that will take more than a
+    // minute (estimated from its pace after 5 s), so that a long run is never silent.
+    if ((++calls_ & 1023) != 0) return;  // the clock read only now and then
+    const auto now = std::chrono::steady_clock::now();
+    const double wall = std::chrono::duration<double>(now - start_).count();
+    if (wall < 5.0 || now < next_line_ || !(t_s > 0.0)) return;
+    const double left = wall * (total_s_ - t_s) / t_s;
+    if (wall + left < 60.0) return;
+    next_line_ = now + std::chrono::seconds(30);
+    std::fprintf(stderr, "roadrig run: t = %.2f / %.2f s (%.1f%%), about %.0f s left\n", t_s,
+                 total_s_, total_s_ > 0.0 ? 100.0 * t_s / total_s_ : 100.0, left);
+    std::fflush(stderr);
+    return;
+  }
   const auto now = std::chrono::steady_clock::now();
   if (now - start_ < std::chrono::seconds(1) || now - last_ < std::chrono::milliseconds(100)) {
     return;

@@ -1,5 +1,6 @@
 #pragma once
-// A progress bar on a terminal, for runs that take longer than a second; nothing otherwise.
+// A progress bar on a terminal, for runs that take longer than a second; quiet or without a
+// terminal, a plain line every 30 s for a run that will take more than a minute.
 
 #include <chrono>
 
@@ -22,6 +23,8 @@ class Progress {
   bool shown_ = false;
   std::chrono::steady_clock::time_point start_;
   std::chrono::steady_clock::time_point last_;
+  std::chrono::steady_clock::time_point next_line_;  // quiet: the next plain line, at the earliest
+  unsigned calls_ = 0;
 };
 
 /// The section-9 metrics as a two-column table on standard output.

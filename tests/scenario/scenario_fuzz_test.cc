@@ -62,12 +62,29 @@ std::string Join(const std::vector<std::string>& lines) {
 
 // One mutation of `text`.
 std::string Mutate(const std::string& text, std::mt19937_64* random) {
-  static const std::vector<std::string> kNumbers = {
-      "-1", "0", "-0", "1e308", "1e999", "nan", ".nan", "inf", "-.inf", "1e-320", "0x10", ".5e",
-      "99999999999999999999", "", "1e7", "1e-9", "true", "[1, 2]", "{a: 1}", "~"};
+  static const std::vector<std::string> kNumbers = {"-1",
+                                                    "0",
+                                                    "-0",
+                                                    "1e308",
+                                                    "1e999",
+                                                    "nan",
+                                                    ".nan",
+                                                    "inf",
+                                                    "-.inf",
+                                                    "1e-320",
+                                                    "0x10",
+                                                    ".5e",
+                                                    "99999999999999999999",
+                                                    "",
+                                                    "1e7",
+                                                    "1e-9",
+                                                    "true",
+                                                    "[1, 2]",
+                                                    "{a: 1}",
+                                                    "~"};
   static const std::vector<std::string> kTokens = {
-      "{", "}", "[", "]", "- ", ": ", "\t", "&a ", "*a", "!!binary ", "\"", "'", "%YAML 1.2",
-      "---", "...", "<<: *a", "? ", "|", ">", "#", "\\x00", "\xff\xfe"};
+      "{", "}",         "[",   "]",   "- ",     ": ", "\t", "&a ", "*a", "!!binary ", "\"",
+      "'", "%YAML 1.2", "---", "...", "<<: *a", "? ", "|",  ">",   "#",  "\\x00",     "\xff\xfe"};
   const auto pick = [&](std::size_t n) {
     return static_cast<std::size_t>((*random)() % std::max<std::size_t>(n, 1));
   };
@@ -105,8 +122,8 @@ std::string Mutate(const std::string& text, std::mt19937_64* random) {
 TEST(ScenarioFuzz, MutatedPaperScenariosAreReadOrRefusedNamed) {
   const char* env = std::getenv("ROADRIG_FUZZ_CASES");
   const int per_scenario = env != nullptr ? std::atoi(env) : 1000;
-  const std::string dir = testing::SourcePath("build-test-scenarios/fuzz_" +
-                                              std::to_string(::getpid()));
+  const std::string dir =
+      testing::SourcePath("build-test-scenarios/fuzz_" + std::to_string(::getpid()));
   const std::string failures = fs::current_path().string() + "/fuzz_failures";
   fs::create_directories(dir);
   std::mt19937_64 random(20261220);
@@ -142,7 +159,8 @@ TEST(ScenarioFuzz, MutatedPaperScenariosAreReadOrRefusedNamed) {
 
 TEST(ScenarioFuzz, TheKeptRegressionCasesAreReadOrRefusedNamed) {
   int files = 0;
-  for (const auto& e : fs::directory_iterator(testing::SourcePath("tests/scenario/fuzz_regressions"))) {
+  for (const auto& e :
+       fs::directory_iterator(testing::SourcePath("tests/scenario/fuzz_regressions"))) {
     if (e.path().extension() != ".yaml") continue;
     ++files;
     EXPECT_EQ(Outcome(e.path().string()), "") << e.path();
