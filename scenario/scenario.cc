@@ -612,10 +612,16 @@ Scenario ResolveScenario(YAML::Node root, const std::string& source, const std::
   // The vehicle by file: inline it, so that --set reaches its parameters.
   YAML::Node vehicle = s.resolved["vehicle"];
   if (!vehicle) ctx.Fail("vehicle", "missing key");
+  // Where a vehicle key is written, for its errors (the clone above has no line numbers): the
+  // vehicle file and its node, or the scenario's own vehicle mapping.
+  std::string vehicle_file;
+  YAML::Node vehicle_source = root["vehicle"];
   if (vehicle.IsScalar()) {
     const fs::path p = fs::path(base_dir) / vehicle.Scalar();
     if (!fs::exists(p)) ctx.Fail("vehicle", "no such file: " + p.string());
-    s.resolved["vehicle"] = config::LoadYamlFile(p.string());
+    vehicle_file = p.string();
+    vehicle_source = config::LoadYamlFile(vehicle_file);
+    s.resolved["vehicle"] = YAML::Clone(vehicle_source);
   }
   for (const std::string& text : overrides) ApplyOverride(s.resolved, text, &ctx);
 
@@ -633,7 +639,22 @@ Scenario ResolveScenario(YAML::Node root, const std::string& source, const std::
   try {
     s.vehicle = plant::ParseVehicleParams(top.Child("vehicle"), source + ": vehicle");
   } catch (const ConfigError& e) {
-    ctx.Fail("vehicle." + e.key(), e.reason());
+    // The line as the file that has the key says it (none for a value given by --set).
+    std::string reason = e.reason();
+    const std::size_t at = reason.rfind(" (line ");
+    if (at != std::string::npos && reason.back() == ')') reason.erase(at);
+    const std::string dotted = e.key().empty() ? "vehicle" : "vehicle." + e.key();
+    const bool overridden = ctx.overridden.count(dotted) != 0;
+    const YAML::Node written = !overridden && vehicle_source.IsMap() && !e.key().empty()
+                                   ? vehicle_source[e.key()]
+                                   : YAML::Node();
+    if (written && written.Mark().line >= 0) {
+      reason += " (line " + std::to_string(written.Mark().line + 1) + ")";
+    }
+    if (!vehicle_file.empty() && !overridden) {
+      throw ConfigError(vehicle_file + " (the vehicle of " + source + ")", e.key(), reason);
+    }
+    ctx.Fail(dotted, reason);
   }
   s.speed_mps = top.Positive("speed_mps");
   // The model is a passenger car's ride and handling (speed 1e6 m/s ran).

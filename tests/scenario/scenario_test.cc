@@ -14,6 +14,7 @@
 #include <functional>
 #include <map>
 #include <numbers>
+#include <sstream>
 
 #include "monitor/core/csv_format.h"
 #include "plant/config/config_error.h"
@@ -276,6 +277,13 @@ TEST(BadScenario, MissingFiles) {
 
 // A scenario written as text (yaml-cpp cannot emit a repeated key), in the test folder; with
 // `csv` beside it as steer.csv when not empty. The file's path.
+std::string Slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
 std::string WriteScenarioText(const std::string& name, const std::string& text,
                               const std::string& csv = "") {
   const std::string dir = testing::SourcePath("build-test-scenarios");
@@ -421,6 +429,62 @@ TEST(BadScenario, PhysicallyAbsurdValuesAndFolderNamesAreRefused) {
   refused({"vehicle.sn=50"}, "vehicle.sn", "not a road");
   refused({"name=.."}, "name", "not a folder name of its own");  // wrote into results/..
   EXPECT_NO_THROW(LoadScenario(Paper("step"), {"speed_mps=100", "vehicle.mu0=1.2"}));
+}
+
+TEST(BadScenario, AVehicleKeyIsNamedWhereItIsWritten) {
+  // Seen before: an inline vehicle key's error said "(line 1)" for line 32, and one in a vehicle
+  // file gave that file's line with the scenario's name.
+  const std::string vehicle_text =
+      Slurp(testing::SourcePath("scenarios/vehicles/paper_table1.yaml"));
+  std::string bad_vehicle;
+  int kf_line = 0, line = 0;
+  std::istringstream in(vehicle_text);
+  for (std::string l; std::getline(in, l);) {
+    ++line;
+    if (l.rfind("kf_n_per_m:", 0) == 0) {
+      l = "kf_n_per_m: abc";
+      kf_line = line;
+    }
+    bad_vehicle += l + "\n";
+  }
+  ASSERT_GT(kf_line, 0);
+  const std::string dir = testing::SourcePath("build-test-scenarios");
+  const std::string vehicle = dir + "/vehicle_" + std::to_string(::getpid()) + ".yaml";
+  std::ofstream(vehicle) << bad_vehicle;
+  std::string scenario_text = StepText("steering:\n  type: none\n");
+  scenario_text.replace(scenario_text.find("vehicle: "),
+                        std::string("vehicle: ").size() +
+                            testing::SourcePath("scenarios/vehicles/paper_table1.yaml").size(),
+                        "vehicle: " + vehicle);
+  const std::string by_file = WriteScenarioText("by_file", scenario_text);
+  const ConfigError f = RefusedText(by_file);
+  EXPECT_EQ(f.file(), vehicle + " (the vehicle of " + by_file + ")");
+  EXPECT_EQ(f.key(), "kf_n_per_m");
+  EXPECT_EQ(f.reason(), "'abc' is not a number (line " + std::to_string(kf_line) + ")");
+  // Inline: the scenario's own line.
+  std::string inline_text =
+      "name: t\nspeed_mps: 30\nduration_s: 1\nroad:\n  type: smooth\n"
+      "steering:\n  type: none\nvehicle:\n";
+  int inline_kf = 8;
+  std::istringstream v(bad_vehicle);
+  for (std::string l; std::getline(v, l);) {
+    if (l.empty() || l[0] == '#') continue;
+    inline_text += "  " + l + "\n";
+    ++inline_kf;
+    if (l.rfind("kf_n_per_m:", 0) == 0) break;
+  }
+  std::istringstream rest(bad_vehicle);
+  bool after = false;
+  for (std::string l; std::getline(rest, l);) {
+    if (after && !l.empty() && l[0] != '#') inline_text += "  " + l + "\n";
+    if (l.rfind("kf_n_per_m:", 0) == 0) after = true;
+  }
+  const std::string inline_file = WriteScenarioText("inline", inline_text);
+  const ConfigError i = RefusedText(inline_file);
+  EXPECT_EQ(i.file(), inline_file);
+  EXPECT_EQ(i.key(), "vehicle.kf_n_per_m");
+  EXPECT_EQ(i.reason(), "'abc' is not a number (line " + std::to_string(inline_kf) + ")");
+  for (const std::string& file : {vehicle, by_file, inline_file}) std::filesystem::remove(file);
 }
 
 TEST(BadScenario, MissingVehicleFile) {
