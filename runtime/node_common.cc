@@ -271,12 +271,33 @@ bool Control::FromPlant(const msg::RunControl& m, std::uint64_t from, std::strin
   }
   if (m.command() == kAbort) {
     // A plant that gave way to another one on this run id: say which holds it (its messages
-    // may still be on their way: a moment to hear them).
-    const auto deadline = bus_->clock().Now() + std::chrono::milliseconds(300);
+    // may still be on their way, on a busy machine too: up to 2 s to hear them, while another
+    // plant of this run id is discovered).
+    const auto holder = [&]() -> const Sender* {
+      for (const auto& [instance, o] : plants_) {
+        if (instance != from && o.command < kEnd && o.pid != 0) return &o;
+      }
+      return nullptr;
+    };
+    const auto others_discovered = [&] {
+      int n = 0;
+      for (const runtime::Participant& p : bus_->Participants()) {
+        std::string r, run;
+        n += !p.left && runtime::ParseParticipantName(p.name, &r, &run) && r == "plant" &&
+                     run == run_id_
+                 ? 1
+                 : 0;
+      }
+      return n;
+    };
+    const auto deadline = bus_->clock().Now() + std::chrono::seconds(2);
     msg::RunControl other;
     runtime::SampleInfo info;
-    while (bus_->clock().Now() < deadline &&
-           reader_->Take(&other, std::chrono::milliseconds(50), &info)) {
+    // Only an abort before the start can be a plant that gave way.
+    const bool before_start = last_[msg::kRolePlant] < kStart;
+    while (before_start && holder() == nullptr && bus_->clock().Now() < deadline &&
+           others_discovered() >= 1) {
+      if (!reader_->Take(&other, std::chrono::milliseconds(50), &info)) continue;
       if (other.header().source_id() != msg::kRolePlant || other.instance() == from) continue;
       Sender& o = plants_[other.instance()];
       o.command = std::max(o.command, other.command());
@@ -284,11 +305,8 @@ bool Control::FromPlant(const msg::RunControl& m, std::uint64_t from, std::strin
       o.pid = other.pid();
       o.since_ns = other.since_ns();
     }
-    for (const auto& [instance, o] : plants_) {
-      if (instance != from && o.command < kEnd && o.pid != 0) {
-        return Refuse(InUse(o) + " (this run's plant gave way to it)", error);
-      }
-    }
+    if (const Sender* o = holder())
+      return Refuse(InUse(*o) + " (this run's plant gave way to it)", error);
     *error = mismatch_.empty() ? std::string("the plant aborted the run") : mismatch_;
     return false;
   }
@@ -372,6 +390,9 @@ bool Control::Pump(std::chrono::milliseconds timeout, std::string* error) {
     // too, and the plant must wait for its reader as well as the scripted driver's.
     reads_of_[sender] = m.reads();
     role_of_[sender] = from;
+    // A launch's plant waits for its own launch's processes: one started by hand on its run id
+    // (a driver of a person, say) takes part, but does not stand in for them at the barrier.
+    if (role_ == msg::kRolePlant && session_ != 0 && m.session() != session_) continue;
     std::uint32_t& last = last_[from];
     last = std::max(last, m.command());
   }
