@@ -110,11 +110,21 @@ long long ReadTraceHeader(const std::string& path, std::vector<std::string>* hea
   long long rows = 0;
   for (long long number = 2; std::getline(in, line); ++number) {
     if (line.empty()) continue;
-    const auto fields = static_cast<std::size_t>(std::count(line.begin(), line.end(), ',')) + 1;
-    if (fields != header->size()) {
-      *error = path + ": line " + std::to_string(number) + " has " + std::to_string(fields) +
+    const std::vector<std::string> cells = monitor::SplitCsvLine(line);
+    if (cells.size() != header->size()) {
+      *error = path + ": line " + std::to_string(number) + " has " + std::to_string(cells.size()) +
                " fields, the header " + std::to_string(header->size());
       return -1;
+    }
+    // Every cell a number (the one rule of the project's CSV files): gnuplot would draw a hole.
+    for (std::size_t c = 0; c < cells.size(); ++c) {
+      double v = 0.0;
+      std::string why;
+      if (!monitor::ParseCsvNumber(cells[c], &v, &why)) {
+        *error = path + ": line " + std::to_string(number) + ", column " + (*header)[c] + ": '" +
+                 cells[c] + "' is " + why;
+        return -1;
+      }
     }
     ++rows;
   }

@@ -143,17 +143,22 @@ bool Control::Admitted(std::uint64_t participant, std::uint32_t role) {
   return known();
 }
 
+int Control::PlantsDiscovered() const {
+  int n = 0;
+  for (const runtime::Participant& p : bus_->Participants()) {
+    std::string role, run;
+    n += !p.left && runtime::ParseParticipantName(p.name, &role, &run) && role == "plant" &&
+                 run == run_id_
+             ? 1
+             : 0;
+  }
+  return n;
+}
+
 bool Control::HearOtherPlants(std::chrono::milliseconds timeout, std::string* error) {
   const auto deadline = bus_->clock().Now() + timeout;
   for (;;) {
-    int others = 0;  // other plants of this run id that discovery found
-    for (const runtime::Participant& p : bus_->Participants()) {
-      std::string role, run;
-      others += !p.left && runtime::ParseParticipantName(p.name, &role, &run) && role == "plant" &&
-                        run == run_id_
-                    ? 1
-                    : 0;
-    }
+    const int others = PlantsDiscovered();  // other plants of this run id
     int heard = 0;
     for (const auto& [instance, s] : plants_) heard += s.pid != 0 ? 1 : 0;
     if (heard >= others || bus_->clock().Now() >= deadline) return true;
@@ -279,24 +284,13 @@ bool Control::FromPlant(const msg::RunControl& m, std::uint64_t from, std::strin
       }
       return nullptr;
     };
-    const auto others_discovered = [&] {
-      int n = 0;
-      for (const runtime::Participant& p : bus_->Participants()) {
-        std::string r, run;
-        n += !p.left && runtime::ParseParticipantName(p.name, &r, &run) && r == "plant" &&
-                     run == run_id_
-                 ? 1
-                 : 0;
-      }
-      return n;
-    };
     const auto deadline = bus_->clock().Now() + std::chrono::seconds(2);
     msg::RunControl other;
     runtime::SampleInfo info;
     // Only an abort before the start can be a plant that gave way.
     const bool before_start = last_[msg::kRolePlant] < kStart;
     while (before_start && holder() == nullptr && bus_->clock().Now() < deadline &&
-           others_discovered() >= 1) {
+           PlantsDiscovered() >= 1) {
       if (!reader_->Take(&other, std::chrono::milliseconds(50), &info)) continue;
       if (other.header().source_id() != msg::kRolePlant || other.instance() == from) continue;
       Sender& o = plants_[other.instance()];

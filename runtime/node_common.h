@@ -225,6 +225,8 @@ class Control {
     std::uint64_t participant = 0;  // runtime::SampleInfo::participant of its messages
   };
   bool Refuse(const std::string& why, std::string* error);
+  // The live plant participants of this run id that discovery found (this process's excluded).
+  int PlantsDiscovered() const;
   // A sender counted among this run's processes (its plant's admitted, once known).
   bool OfThisRun(std::uint64_t sender) const;
   std::string InUse(const Sender& plant) const;

@@ -53,6 +53,7 @@ nlohmann::ordered_json InputJson(const msg::InputAccount& a) {
   out["max_hold_steps"] = a.max_hold();
   out["late_arrivals"] = a.late_arrivals();
   out["duplicates"] = a.duplicates();
+  out["conflicts"] = a.conflicts();
   // first_held is the step plus one, 0 for none
   out["first_held_step"] = a.first_held() == 0 ? nlohmann::ordered_json(nullptr)
                                                : nlohmann::ordered_json(a.first_held() - 1);

@@ -27,6 +27,7 @@ struct GateCounts {
   std::uint64_t duplicates = 0;
   std::uint64_t late_arrivals = 0;  ///< samples that came after their step was held (not bad)
   std::uint64_t first_held = 0;     ///< step + 1 of the first held step; 0: none
+  std::uint64_t conflicts = 0;      ///< steps with two different samples (none integrated)
   std::array<std::uint64_t, kBadKinds> bad{};
   std::uint64_t BadTotal() const {
     std::uint64_t n = 0;
@@ -40,11 +41,16 @@ class InputGate {
  public:
   /// `policy`: what to do with a step whose sample is missing or was refused (its `hold` and
   /// `max_held_steps`; the value ranges are CheckValues').
-  InputGate(const char* topic, std::uint64_t window, const config::InputPolicy& policy)
+  /// `conflicts`: two different samples of one step are a conflict (the road: one writer, no
+  /// ownership), not a duplicate; under ownership (the driver) the owner's is taken.
+  InputGate(const char* topic, std::uint64_t window, const config::InputPolicy& policy,
+            bool conflicts = false)
       : topic_(topic),
         policy_(policy),
         samples_(window),
         refused_(window),
+        conflicted_(window),
+        conflicts_matter_(conflicts),
         held_steps_(window, 0) {}
 
   /// A sample whose values were checked (`refused_kind` a kBad* index, -1 when fine), for
@@ -52,6 +58,9 @@ class InputGate {
   /// policy applies to it at once. Returns what became of it: -1 stored or a duplicate, else the
   /// kind it was refused as, or kLateArrival for the sample of a step that was held.
   static constexpr int kLateArrival = -2;
+  /// A second, different sample of a step not yet integrated: neither is (the step is refused,
+  /// the policy covers it), counted as a conflict.
+  static constexpr int kConflict = -3;
   int Offer(std::uint64_t step, const Sample& sample, int refused_kind) {
     if (refused_kind >= 0) {
       ++counts_.bad[static_cast<std::size_t>(refused_kind)];
@@ -60,10 +69,18 @@ class InputGate {
       }
       return refused_kind;
     }
+    if (conflicts_matter_ && conflicted_.Get(step) != nullptr) return kConflict;
     switch (samples_.Put(step, sample)) {
       case Admission::kStored:
         return -1;
       case Admission::kDuplicate:
+        if (conflicts_matter_ && !(*samples_.Get(step) == sample)) {
+          ++counts_.conflicts;
+          samples_.Drop(step);
+          conflicted_.Put(step, 1);
+          refused_.Put(step, 1);
+          return kConflict;
+        }
         ++counts_.duplicates;
         return -1;
       case Admission::kStale:
@@ -128,6 +145,7 @@ class InputGate {
     *out = last_;
     samples_.ReleaseBefore(step + 1);
     refused_.ReleaseBefore(step + 1);
+    conflicted_.ReleaseBefore(step + 1);
     return true;
   }
 
@@ -141,6 +159,8 @@ class InputGate {
   config::InputPolicy policy_;
   StepBuffer<Sample> samples_;
   StepBuffer<char> refused_;
+  StepBuffer<char> conflicted_;  // steps whose samples conflicted: later copies are not taken
+  bool conflicts_matter_ = false;
   std::vector<std::uint64_t> held_steps_;  // step + 1 of the held steps, by step % window
   // The samples of the last steps consumed: a copy sent again (a driver that heard no state for
   // a while re-sends its newest command) is a duplicate, not a sample from the past.

@@ -49,6 +49,7 @@ msg::InputAccount ToAccount(const GateCounts& c) {
   a.duplicates(c.duplicates);
   a.first_held(c.first_held);
   a.bad(c.bad);
+  a.conflicts(c.conflicts);
   return a;
 }
 
@@ -71,6 +72,7 @@ struct LoopLine {
     kBeyondWindow,  // a step beyond the window
     kPeer,          // a peer event: `topic` is its text, `number` the wall clock (ns)
     kUnadmitted,    // a sample from a writer of participant `number` the plant did not admit
+    kConflict,      // a second, different sample of a step
   };
   Kind kind = kMissed;
   const char* topic = "";  // static text
@@ -98,6 +100,12 @@ void WriteLoopLine(const LoopLine& l, std::uint64_t dropped, const std::string& 
       break;
     case LoopLine::kLateArrival:
       log::Warn("{}: step {} arrived after its deadline (the step was held)", l.topic, l.step);
+      break;
+    case LoopLine::kConflict:
+      log::Warn(
+          "{}: step {}: two different samples (two writers, or one that changed its mind); "
+          "neither integrated, the input policy covers the step, counted as a conflict",
+          l.topic, l.step);
       break;
     case LoopLine::kUnadmitted:
       log::Warn(
@@ -171,7 +179,7 @@ class TopicExchange {
         driver_(driver),
         progress_(progress),
         status_(status),
-        roads_("road", 4096, run.policy),
+        roads_("road", 4096, run.policy, true),
         drivers_("driver", 4096, run.policy),
         road_watch_(node::VanishWatch::For(&bus->clock(), options.realtime)),
         driver_watch_(node::VanishWatch::For(&bus->clock(), options.realtime)) {
@@ -443,6 +451,13 @@ class TopicExchange {
     if (!options_.realtime) watch->Heard();
     const Refusal r = CheckValues(s, run_.policy);
     const int kind = gate->Offer(step, s, r.kind);
+    if (kind == InputGate<Sample>::kConflict) {
+      if (conflict_limit_.Due(bus_->clock().Now(), &line)) {
+        line.kind = LoopLine::kConflict;
+        loop_log_.Post(line);
+      }
+      return;
+    }
     if (kind == InputGate<Sample>::kLateArrival) {
       if (late_limit_.Due(bus_->clock().Now(), &line)) {
         line.kind = LoopLine::kLateArrival;
@@ -623,6 +638,7 @@ class TopicExchange {
   std::uint64_t misses_ = 0;
   RateLimit miss_limit_;
   RateLimit late_limit_;
+  RateLimit conflict_limit_;
   RateLimit hold_limit_;
   std::array<msg::RunEvent, 32> events_{};
   std::uint64_t event_count_ = 0;

@@ -40,6 +40,10 @@ class StepBuffer {
     return held_[i] ? &slots_[i] : nullptr;
   }
 
+  /// Forgets the sample of `step` (in the window): a later Put stores anew.
+  void Drop(std::uint64_t step) {
+    if (step >= first_ && step - first_ < slots_.size()) held_[Slot(step)] = false;
+  }
   /// Drops every step before `step` (consumed); later Puts of them are stale.
   void ReleaseBefore(std::uint64_t step) {
     while (first_ < step) {

@@ -34,6 +34,33 @@ TEST(InputGate, ItsOwnSampleAtEveryStep) {
   EXPECT_EQ(gate.counts().BadTotal(), 0u);
 }
 
+TEST(InputGate, TwoDifferentSamplesOfAStepAreAConflictNotADuplicate) {
+  // The road (no ownership): a second, different sample of a step that is not integrated yet
+  // means two writers (or one that changed its mind); neither is integrated, the policy holds
+  // the last good sample, and the conflict is counted. An equal copy stays a duplicate.
+  InputGate<Sample> gate("road", 16, {true, 2}, true);
+  std::string error;
+  Sample s;
+  EXPECT_EQ(gate.Offer(0, {1.0}, -1), -1);
+  EXPECT_EQ(gate.Offer(0, {1.0}, -1), -1);  // a re-send
+  EXPECT_EQ(gate.counts().duplicates, 1u);
+  ASSERT_TRUE(gate.Resolve(0, false, &s, &error));
+  EXPECT_EQ(gate.Offer(1, {2.0}, -1), -1);
+  EXPECT_EQ(gate.Offer(1, {7.0}, -1), InputGate<Sample>::kConflict);
+  EXPECT_EQ(gate.Offer(1, {2.0}, -1), InputGate<Sample>::kConflict);  // later copies neither
+  EXPECT_TRUE(gate.Decided(1));
+  ASSERT_TRUE(gate.Resolve(1, false, &s, &error)) << error;
+  EXPECT_EQ(s.value, 1.0);  // held
+  EXPECT_EQ(gate.counts().conflicts, 1u);
+  EXPECT_EQ(gate.counts().held, 1u);
+  EXPECT_EQ(gate.counts().duplicates, 1u);
+  // Under ownership (the driver) the owner's is taken: no conflicts there.
+  InputGate<Sample> owned("driver", 16, {true, 2});
+  EXPECT_EQ(owned.Offer(0, {2.0}, -1), -1);
+  EXPECT_EQ(owned.Offer(0, {7.0}, -1), -1);
+  EXPECT_EQ(owned.counts().conflicts, 0u);
+}
+
 TEST(InputGate, AMissingStepHoldsTheLastGoodSampleAndCountsItLate) {
   InputGate<Sample> gate("road", 16, {true, 2});
   std::string error;
