@@ -116,9 +116,9 @@ bool Contains(const std::vector<std::uint64_t>& v, std::uint64_t x) {
 }  // namespace
 
 std::string Control::InUse(const Sender& plant) const {
-  return "run id " + run_id_ + " is in use by the plant on " + plant.host + " (pid " +
-         std::to_string(plant.pid) + ") since " + ClockTime(plant.since_ns) +
-         ": give this run its own --run-id";
+  return "run id " + run_id_ + " is in use on domain " + std::to_string(domain_) +
+         " by the plant on " + plant.host + " (pid " + std::to_string(plant.pid) + ") since " +
+         ClockTime(plant.since_ns) + ": give this run its own --run-id";
 }
 
 bool Control::Refuse(const std::string& why, std::string* error) {

@@ -163,6 +163,7 @@ class Control {
   /// whose monitor is optional).
   void Apply(const NodeOptions& options) {
     session_ = options.session;
+    domain_ = options.domain_id;
     late_ok_ = options.rejoin || role_ == msg::kRoleDriver ||
                (role_ == msg::kRoleMonitor && !options.monitor_required);
   }
@@ -234,6 +235,7 @@ class Control {
   bool FromPlant(const msg::RunControl& m, std::uint64_t from, std::string* error);
   std::uint64_t instance_ = 0;
   std::uint64_t session_ = 0;
+  int domain_ = 0;
   std::string host_;
   std::uint32_t pid_ = 0;
   std::int64_t since_ns_ = 0;

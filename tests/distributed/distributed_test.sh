@@ -177,7 +177,7 @@ PY
       --quiet > "$WORK/victim.log" 2>&1 &
     victim=$!; pids+=($victim)
     sleep 0.5
-    said="run id $RUN is in use by the plant on $(hostname) (pid [0-9]*) since "
+    said="run id $RUN is in use on domain $DOMAIN by the plant on $(hostname) (pid [0-9]*) since "
     code=0
     "$BIN" launch "$SCENARIO" "${LONG[@]}" --out "$WORK/second" --domain "$DOMAIN" --run-id "$RUN" \
       --quiet > "$WORK/second.log" 2>&1 || code=$?
@@ -215,7 +215,8 @@ PY
     code=0; wait "$impostor" || code=$?
     pids=()
     [ "$code" -eq 2 ] || fail "the impostor exited $code, not 2: $(tail -n 1 "$WORK/impostor.log")"
-    grep -q "its plant admitted another road and started without this one" "$WORK/impostor.log" \
+    # (as it heard the plant: ready, then a start without it; or only the start)
+    grep -q "started \(the run \)\?without this \(one\|process\)" "$WORK/impostor.log" \
       || fail "the impostor was not told why: $(tail -n 1 "$WORK/impostor.log")"
     same "$WORK/inproc20" "$WORK/dist" ;;
   hash)

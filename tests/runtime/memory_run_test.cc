@@ -190,7 +190,8 @@ TEST(MemoryRun, ASecondPlantOnTheRunIdIsRefusedAndTheRunGoesOnUntouched) {
   log::Init("roadrig", log::Level::kInfo);
   for (const auto& [role, c] : m.codes) EXPECT_EQ(c, 0) << role;
   EXPECT_EQ(code, 2);
-  EXPECT_NE(lines.str().find("run id mem is in use by the plant on "), std::string::npos)
+  EXPECT_NE(lines.str().find("run id mem is in use on domain 0 by the plant on "),
+            std::string::npos)
       << lines.str();
   ExpectSameRecording(RunInProcess(scenario, "second_plant"), m.dir);
 }
