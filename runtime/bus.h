@@ -14,6 +14,8 @@
 
 #include <chrono>
 #include <cstdint>
+#include <deque>
+#include <functional>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -235,33 +237,122 @@ class Writer {
 };
 
 /// A typed reader of T on its topic.
+///
+/// One run per run id (docs/protocol.md): another run's processes may share the topic for a
+/// while. Accept() names the writers' participants whose samples this process takes; the others
+/// are dropped (and counted) before they are seen. Hold() keeps this reader from holding up the
+/// writers while its process waits (at its barrier): it takes what is there into the reader's own
+/// queue, which Take and TakeAll hand out first.
 template <class T>
 class Reader {
  public:
-  explicit Reader(Bus* bus) : impl_(bus->CreateReader(TopicOf<T>::kId)) {}
+  /// Whether samples of a writer of `participant` (SampleInfo::participant) are taken; "not
+  /// known yet" must say true (Hold keeps them, Take asks again).
+  using Accept = std::function<bool(std::uint64_t participant)>;
+  /// Hold keeps at most this many samples; past it the writers are held up again (back-pressure:
+  /// none is lost).
+  static constexpr std::size_t kHoldLimit = 65536;
+
+  explicit Reader(Bus* bus) : impl_(bus->CreateReader(TopicOf<T>::kId)), clock_(&bus->clock()) {}
+  void AcceptOnly(Accept accept) { accept_ = std::move(accept); }
   /// Never blocks.
   bool TryTake(T* sample, SampleInfo* info = nullptr) {
-    return impl_->Take(sample, std::chrono::nanoseconds::zero(), info);
+    return Take(sample, std::chrono::nanoseconds::zero(), info);
   }
   /// Blocks up to `timeout` for a sample (or a Wake); true with one.
   bool Take(T* sample, std::chrono::nanoseconds timeout, SampleInfo* info = nullptr) {
-    return impl_->Take(sample, timeout, info);
+    SampleInfo local;
+    SampleInfo* i = info != nullptr ? info : &local;
+    if (TakeHeld(sample, i)) return true;
+    if (!accept_) return impl_->Take(sample, timeout, i);
+    const TimePoint deadline = clock_->Now() + timeout;
+    for (;;) {
+      if (!impl_->Take(sample, timeout, i)) return false;
+      if (accept_(i->participant)) return true;
+      ++dropped_;
+      const TimePoint now = clock_->Now();
+      timeout = now < deadline
+                    ? std::chrono::duration_cast<std::chrono::nanoseconds>(deadline - now)
+                    : std::chrono::nanoseconds::zero();
+    }
   }
   /// Every sample there (at most `max`) to `each(const T&, const SampleInfo&)`; never blocks.
+  /// The number handed over.
   template <class Each>
   int TakeAll(Each each, int max = 256) {
-    return impl_->TakeAll(
-        [](const void* s, const SampleInfo& info, void* context) {
-          (*static_cast<Each*>(context))(*static_cast<const T*>(s), info);
+    int n = 0;
+    while (n < max && !held_.empty()) {
+      Held h = std::move(held_.front());
+      held_.pop_front();
+      if (!accept_ || accept_(h.info.participant)) {
+        each(h.sample, h.info);
+        ++n;
+      } else {
+        ++dropped_;
+      }
+    }
+    if (n >= max) return n;
+    struct Context {
+      Each* each;
+      Reader* self;
+      int handed;
+    } context{&each, this, 0};
+    impl_->TakeAll(
+        [](const void* s, const SampleInfo& info, void* c) {
+          auto* x = static_cast<Context*>(c);
+          if (x->self->accept_ && !x->self->accept_(info.participant)) {
+            ++x->self->dropped_;
+            return;
+          }
+          (*x->each)(*static_cast<const T*>(s), info);
+          ++x->handed;
         },
-        &each, max);
+        &context, max - n);
+    return n + context.handed;
   }
+  /// Takes every sample there into this reader's queue (those Accept refuses dropped), so that
+  /// no writer waits for this reader; never blocks.
+  void Hold() {
+    while (held_.size() < kHoldLimit) {
+      Held h;
+      if (!impl_->Take(&h.sample, std::chrono::nanoseconds::zero(), &h.info)) return;
+      if (accept_ && !accept_(h.info.participant)) {
+        ++dropped_;
+        continue;
+      }
+      held_.push_back(std::move(h));
+    }
+  }
+  /// Samples dropped as Accept refused their writers.
+  std::uint64_t dropped() const { return dropped_; }
   void Wake() { impl_->Wake(); }
   int matched() const { return impl_->matched(); }
   int alive_writers() const { return impl_->alive_writers(); }
 
  private:
+  struct Held {
+    T sample;
+    SampleInfo info;
+  };
+  bool TakeHeld(T* sample, SampleInfo* info) {
+    while (!held_.empty()) {
+      Held h = std::move(held_.front());
+      held_.pop_front();
+      if (accept_ && !accept_(h.info.participant)) {
+        ++dropped_;
+        continue;
+      }
+      *sample = std::move(h.sample);
+      *info = h.info;
+      return true;
+    }
+    return false;
+  }
   std::unique_ptr<UntypedReader> impl_;
+  Clock* clock_;
+  Accept accept_;
+  std::deque<Held> held_;
+  std::uint64_t dropped_ = 0;
 };
 
 }  // namespace roadrig::runtime

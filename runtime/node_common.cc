@@ -162,7 +162,8 @@ bool Control::HearOtherPlants(std::chrono::milliseconds timeout, std::string* er
     int heard = 0;
     for (const auto& [instance, s] : plants_) heard += s.pid != 0 ? 1 : 0;
     if (heard >= others || bus_->clock().Now() >= deadline) return true;
-    if (!Pump(std::chrono::milliseconds(50), error)) return false;
+    for (const auto& hold : holds_) hold();  // (before the start: the readers exist)
+    if (!Pump(std::chrono::milliseconds(20), error)) return false;
   }
 }
 
@@ -188,6 +189,13 @@ std::size_t Control::Admit() {
 }
 
 bool Control::Announce(Command command) {
+  if (command == kStart && role_ == msg::kRolePlant) {
+    // From now on the run id is this plant's since its start: of two plants that both started
+    // (neither heard the other in time), the later one gives way (FromPlant).
+    timespec ts{};
+    ::clock_gettime(CLOCK_REALTIME, &ts);
+    since_ns_ = static_cast<std::int64_t>(ts.tv_sec) * 1000000000 + ts.tv_nsec;
+  }
   msg::RunControl m;
   m.header(msg::MakeHeader(run_id_, 0, step_ns_, role_));
   m.command(command);
@@ -218,7 +226,8 @@ bool Control::Announce(Command command) {
   return written;
 }
 
-bool Control::FromPlant(const msg::RunControl& m, std::uint64_t from, std::string* error) {
+bool Control::FromPlant(const msg::RunControl& m, std::uint64_t from, std::uint64_t participant,
+                        std::string* error) {
   Sender& s = plants_[from];
   s.role = msg::kRolePlant;
   s.command = std::max(s.command, m.command());
@@ -226,18 +235,29 @@ bool Control::FromPlant(const msg::RunControl& m, std::uint64_t from, std::strin
   s.host.assign(m.host().data(), strnlen(m.host().data(), m.host().size()));
   s.pid = m.pid();
   s.since_ns = m.since_ns();
+  s.participant = participant;
   s.admitted.clear();
   for (const std::uint64_t a : m.admitted()) {
     if (a != 0) s.admitted.push_back(a);
   }
   if (role_ == msg::kRolePlant) {
-    // Another plant on this run id. The run id is the one's that started, else the one's that
-    // began first; the other refuses itself, and never touches the run that keeps it.
-    if (m.command() >= kEnd || last_[role_] >= kStart) return true;
-    const bool theirs = s.command >= kStart || s.since_ns < since_ns_ ||
-                        (s.since_ns == since_ns_ && from < instance_);
+    // Another plant on this run id. The run id is the one's that started first, else the one's
+    // that began first; the other refuses itself (before its start, or as soon as it hears the
+    // other after a start that raced: discovery on a busy machine has no bound), and never
+    // touches the run that keeps it.
+    others_.insert(participant);
+    if (m.command() >= kEnd) return true;
+    const bool we_started = last_[role_] >= kStart;
+    const bool they_started = m.command() >= kStart;
+    if (we_started && !they_started) return true;  // it gives way on our start
+    const bool earlier = s.since_ns < since_ns_ || (s.since_ns == since_ns_ && from < instance_);
+    const bool theirs = they_started && !we_started ? true : earlier;
     return theirs ? Refuse(InUse(s), error) : true;
   }
+  if (bound_ == 0 && session_ != 0 && s.session != session_) {
+    others_.insert(participant);  // another launch's plant
+  }
+  if (bound_ != 0 && from != bound_) others_.insert(participant);
   if (bound_ == 0) {
     if (session_ != 0 && s.session != session_) {
       // Another launch's plant. Once it started, it holds the run id: this launch's plant gives
@@ -252,6 +272,10 @@ bool Control::FromPlant(const msg::RunControl& m, std::uint64_t from, std::strin
                     error);
     }
     bound_ = from;  // this process's plant from now on
+    plant_participant_ = participant;
+    for (const auto& [instance, o] : plants_) {
+      if (instance != from && o.participant != 0) others_.insert(o.participant);
+    }
   }
   if (from != bound_) return true;  // another plant on this run id: not ours
   reads_of_[from] = m.reads();
@@ -278,22 +302,25 @@ bool Control::FromPlant(const msg::RunControl& m, std::uint64_t from, std::strin
     // A plant that gave way to another one on this run id: say which holds it (its messages
     // may still be on their way, on a busy machine too: up to 2 s to hear them, while another
     // plant of this run id is discovered).
+    // After the start: one that started before ours (ours gave way to it, FromPlant).
+    const bool before_start = last_[msg::kRolePlant] < kStart;
     const auto holder = [&]() -> const Sender* {
       for (const auto& [instance, o] : plants_) {
-        if (instance != from && o.command < kEnd && o.pid != 0) return &o;
+        if (instance == from || o.command >= kEnd || o.pid == 0) continue;
+        if (before_start || (o.command >= kStart && o.since_ns <= s.since_ns)) return &o;
       }
       return nullptr;
     };
     const auto deadline = bus_->clock().Now() + std::chrono::seconds(2);
     msg::RunControl other;
     runtime::SampleInfo info;
-    // Only an abort before the start can be a plant that gave way.
-    const bool before_start = last_[msg::kRolePlant] < kStart;
-    while (before_start && holder() == nullptr && bus_->clock().Now() < deadline &&
-           PlantsDiscovered() >= 1) {
+    while (holder() == nullptr && bus_->clock().Now() < deadline &&
+           PlantsDiscovered() >= (before_start ? 1 : 2)) {
       if (!reader_->Take(&other, std::chrono::milliseconds(50), &info)) continue;
       if (other.header().source_id() != msg::kRolePlant || other.instance() == from) continue;
       Sender& o = plants_[other.instance()];
+      o.participant = info.participant;
+      others_.insert(o.participant);
       o.command = std::max(o.command, other.command());
       o.host.assign(other.host().data(), strnlen(other.host().data(), other.host().size()));
       o.pid = other.pid();
@@ -319,11 +346,14 @@ bool Control::Pump(std::chrono::milliseconds timeout, std::string* error) {
     if (sender == instance_) continue;  // our own
     const std::uint32_t from = m.header().source_id();
     if (from == msg::kRolePlant) {
-      if (!FromPlant(m, sender, error)) return false;
+      if (!FromPlant(m, sender, info.participant, error)) return false;
       continue;
     }
     // A joiner's message. One of another launch is not part of this run.
-    if (session_ != 0 && m.session() != 0 && m.session() != session_) continue;
+    if (session_ != 0 && m.session() != 0 && m.session() != session_) {
+      others_.insert(info.participant);
+      continue;
+    }
     const bool started = role_ == msg::kRolePlant && last_[role_] >= kStart;
     const std::string their_hash(m.parameter_hash_sha256().data(),
                                  strnlen(m.parameter_hash_sha256().data(), 65));
@@ -343,6 +373,8 @@ bool Control::Pump(std::chrono::milliseconds timeout, std::string* error) {
       const auto plant = plants_.find(bound_);
       if (plant != plants_.end() && plant->second.command >= kStart &&
           !Contains(plant->second.admitted, sender)) {
+        // Not of this run (a driver may join late: ownership decides among drivers).
+        if (from != msg::kRoleDriver) others_.insert(info.participant);
         continue;
       }
     }
@@ -415,6 +447,15 @@ int Control::Readers(std::uint32_t mask, std::uint32_t role) const {
     n += (reads & mask) != 0 && role_of_.at(sender) == role && OfThisRun(sender) ? 1 : 0;
   }
   return n;
+}
+
+bool Control::started() const {
+  return Last(role_ == msg::kRolePlant ? role_ : msg::kRolePlant) >= kStart;
+}
+
+bool Control::FromOurPlant(std::uint64_t participant) const {
+  return plant_participant_ != 0 ? participant == plant_participant_
+                                 : others_.count(participant) == 0;
 }
 
 std::uint32_t Control::Last(std::uint32_t role) const {
@@ -509,9 +550,14 @@ bool Control::WaitFor(std::initializer_list<std::uint32_t> roles, Command comman
                          : DescribeHeard(bus_->Participants(), bus_->run_id(), unheard) + waiting);
       return false;
     }
-    if (!Pump(std::min(std::chrono::duration_cast<std::chrono::milliseconds>(left),
-                       std::chrono::milliseconds(250)),
-              error)) {
+    // With readers to hold: often enough that a writer of another run is never held up by
+    // them (1024 samples of a KEEP_ALL reader are 0.2 s of a run at 5000 steps/s).
+    const bool hold = !holds_.empty() && !started();
+    const auto most = hold ? std::chrono::milliseconds(20) : std::chrono::milliseconds(250);
+    if (hold) {
+      for (const auto& h : holds_) h();
+    }
+    if (!Pump(std::min(std::chrono::duration_cast<std::chrono::milliseconds>(left), most), error)) {
       return false;
     }
   }

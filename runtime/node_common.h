@@ -6,8 +6,10 @@
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -188,6 +190,19 @@ class Control {
   bool Pump(std::chrono::milliseconds timeout, std::string* error);
   /// The last command heard from `role` (0 when none).
   std::uint32_t Last(std::uint32_t role) const;
+  /// This process announced its start (the plant) or heard its plant's (a joiner).
+  bool started() const;
+  /// A joiner: whether a sample of a writer of `participant` (runtime::SampleInfo::participant)
+  /// may be its plant's (the participant of the plant it is bound to; before it is bound, any
+  /// not known to be another run's). For Reader::AcceptOnly of the plant's topics.
+  bool FromOurPlant(std::uint64_t participant) const;
+  /// Whether `participant` is known to be a process of another run on this run id (another
+  /// plant, a process of another launch, one this run's plant did not admit).
+  bool OfAnotherRun(std::uint64_t participant) const { return others_.count(participant) != 0; }
+  /// `hold` runs between the control messages while this process waits at the barrier, until
+  /// its start (Reader::Hold of its readers: another run's writers on this run id must not wait
+  /// for them). The readers must live until the start.
+  void WhileWaiting(std::function<void()> hold) { holds_.push_back(std::move(hold)); }
   /// Waits until every role in `roles` announced `command` (or a later one). On a timeout the
   /// error names the processes that are missing.
   bool WaitFor(std::initializer_list<std::uint32_t> roles, Command command,
@@ -232,7 +247,8 @@ class Control {
   bool OfThisRun(std::uint64_t sender) const;
   std::string InUse(const Sender& plant) const;
   // A plant message of instance `from`: false with `error` when it ends this process's part.
-  bool FromPlant(const msg::RunControl& m, std::uint64_t from, std::string* error);
+  bool FromPlant(const msg::RunControl& m, std::uint64_t from, std::uint64_t participant,
+                 std::string* error);
   std::uint64_t instance_ = 0;
   std::uint64_t session_ = 0;
   int domain_ = 0;
@@ -248,6 +264,9 @@ class Control {
   std::vector<std::uint64_t> admitted_;               // the plant's, from Admit
   std::vector<std::uint64_t> late_;                   // the plant's: joined the run under way
   std::map<std::uint64_t, std::uint64_t> writer_of_;  // instance -> its control writer
+  std::uint64_t plant_participant_ = 0;               // a joiner: its plant's participant
+  std::set<std::uint64_t> others_;                    // participants of another run
+  std::vector<std::function<void()>> holds_;          // WhileWaiting
 };
 
 }  // namespace roadrig::node

@@ -36,11 +36,19 @@ struct ExchangeGrid {
 /// leaving the bound to the DDS history (a full reader) was slower still. Blocks on a WaitSet.
 class Pacer {
  public:
-  /// Throws runtime::Error. `realtime`: the peers' vanish grace of --clock realtime.
-  static std::unique_ptr<Pacer> Create(runtime::Bus* bus, std::uint64_t window, bool realtime) {
+  /// Throws runtime::Error. `realtime`: the peers' vanish grace of --clock realtime. `control`
+  /// (when given) tells this process's plant from another run's: only its progress counts, and
+  /// the reader is held while the process waits at its barrier.
+  static std::unique_ptr<Pacer> Create(runtime::Bus* bus, std::uint64_t window, bool realtime,
+                                       Control* control = nullptr) {
     std::unique_ptr<Pacer> p(new Pacer(bus, realtime));
     p->window_ = window;
     p->progress_ = std::make_unique<runtime::Reader<msg::Progress>>(bus);
+    if (control != nullptr) {
+      p->progress_->AcceptOnly(
+          [control](std::uint64_t participant) { return control->FromOurPlant(participant); });
+      control->WhileWaiting([reader = p->progress_.get()] { reader->Hold(); });
+    }
     return p;
   }
   /// Blocks until the plant's progress is heard (its last value is kept for late joiners) and

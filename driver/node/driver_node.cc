@@ -46,8 +46,11 @@ class DriverRole final : public runtime::Role {
     // Every reader exists before this process reports ready (the plant waits for them).
     if (answers_) {
       states_ = std::make_unique<runtime::Reader<msg::VehicleState>>(bus);
+      // Only its plant's states (docs/protocol.md, "One run per run id"), held at the barrier.
+      states_->AcceptOnly([c = control_.get()](std::uint64_t p) { return c->FromOurPlant(p); });
+      control_->WhileWaiting([r = states_.get()] { r->Hold(); });
     } else {
-      pacer_ = node::Pacer::Create(bus, node::kProducerWindow, options_.realtime);
+      pacer_ = node::Pacer::Create(bus, node::kProducerWindow, options_.realtime, control_.get());
     }
     status_ = node::StatusReporter::Create(bus, msg::kRoleDriver, grid.exchange_step_ns);
     plant_watch_.emplace(node::VanishWatch::For(&bus->clock(), options_.realtime));

@@ -212,6 +212,24 @@ class MonitorRole final : public runtime::Role {
     metrics_ = std::make_unique<runtime::Reader<msg::RunMetrics>>(bus);
     reports_ = std::make_unique<runtime::Reader<msg::PlantReport>>(bus);
     statuses_ = std::make_unique<runtime::Reader<msg::ProcessStatus>>(bus);
+    // One run per run id (docs/protocol.md): the states, metrics and report of its plant only,
+    // the inputs of none known to be another run's; every reader held while at the barrier, so
+    // that another run on this run id is never held up by this one.
+    node::Control* c = control_.get();
+    const auto ours = [c](std::uint64_t p) { return c->FromOurPlant(p); };
+    const auto not_theirs = [c](std::uint64_t p) { return !c->OfAnotherRun(p); };
+    states_->AcceptOnly(ours);
+    metrics_->AcceptOnly(ours);
+    reports_->AcceptOnly(ours);
+    roads_->AcceptOnly(not_theirs);
+    drivers_->AcceptOnly(not_theirs);
+    control_->WhileWaiting([this] {
+      states_->Hold();
+      roads_->Hold();
+      drivers_->Hold();
+      metrics_->Hold();
+      reports_->Hold();
+    });
     status_ = node::StatusReporter::Create(bus, msg::kRoleMonitor, run_.grid.exchange_step_ns);
     plant_watch_.emplace(node::VanishWatch::For(&bus->clock(), options_.realtime));
   }

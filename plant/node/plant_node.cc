@@ -678,6 +678,18 @@ class PlantRole final : public runtime::Role {
     metrics_ = std::make_unique<runtime::Writer<msg::RunMetrics>>(bus);
     road_ = std::make_unique<runtime::Reader<msg::RoadSample>>(bus);
     driver_ = std::make_unique<runtime::Reader<msg::DriverCommand>>(bus);
+    // Before its start no input of this run exists (its producers wait for the start): what
+    // comes is another run's on this run id, dropped at the barrier so that its writers are not
+    // held up by this plant (docs/protocol.md, "One run per run id").
+    const auto started = [c = control_.get()](std::uint64_t /*participant*/) {
+      return c->started();
+    };
+    road_->AcceptOnly(started);
+    driver_->AcceptOnly(started);
+    control_->WhileWaiting([this] {
+      road_->Hold();
+      driver_->Hold();
+    });
     progress_ = std::make_unique<runtime::Writer<msg::Progress>>(bus);
     report_ = std::make_unique<runtime::Writer<msg::PlantReport>>(bus);
     status_ = node::StatusReporter::Create(bus, msg::kRolePlant, step_ns_);
@@ -727,6 +739,7 @@ class PlantRole final : public runtime::Role {
 
   StepResult Step(std::string* error) override {
     if (k_ >= steps_) return StepResult::kDone;
+    if ((k_ & (kHearEvery - 1)) == 0 && !HearOthers(error)) return StepResult::kFailed;
     at_k_ = at_k1_;
     if (!exchange_->Gather(static_cast<std::uint64_t>(k_ + 1), stepper_->state(), &at_k1_)) {
       exchange_->WaitForLog();  // the loop's lines before the failure's
@@ -785,6 +798,19 @@ class PlantRole final : public runtime::Role {
   }
 
   bool Refused() const override { return control_ != nullptr && control_->refused(); }
+
+  // The control messages of the others during the run: a plant that started on this run id
+  // before this one (neither heard the other at the barrier) takes it, and this one gives way
+  // (Control::FromPlant). Other errors of a peer's message end nothing here (the exchange
+  // watches the peers).
+  static constexpr std::int64_t kHearEvery = 256;
+  bool HearOthers(std::string* error) {
+    std::string heard;
+    if (control_->Pump(std::chrono::milliseconds(0), &heard) || !control_->refused()) return true;
+    *error = heard;
+    return false;
+  }
+
   void OnFailure(const std::string& /*error*/) override {
     if (!control_) return;  // failed in Configure: nothing announced
     // The account so far before the abort, so that the monitor has it when it hears the abort.

@@ -24,7 +24,7 @@ class RoadRole final : public runtime::Role {
                               msg::kReadsProgress, options_.realtime);
     control_->Apply(options_);
     writer_ = std::make_unique<runtime::Writer<msg::RoadSample>>(bus);
-    pacer_ = node::Pacer::Create(bus, node::kProducerWindow, options_.realtime);
+    pacer_ = node::Pacer::Create(bus, node::kProducerWindow, options_.realtime, control_.get());
     status_ = node::StatusReporter::Create(bus, msg::kRoleRoad, grid_.exchange_step_ns);
   }
 

@@ -41,11 +41,9 @@ foreach(case step:paper/step pit:paper/pit random_C:paper/random_C closed_loop:d
 endforeach()
 distributed_test(two_runs_one_domain 191 two_runs ${SC}/paper/step.yaml)
 distributed_test(different_hash_refused 192 hash ${SC}/paper/step.yaml)
-# Not yet in CI: beside the rest of the suite (2 cores busy), the second plant once passed its
-# barrier before it had discovered the plant that holds the run id, and the two runs broke each
-# other (the second monitor, a reader of the state topic that did not read, held the first plant
-# back). Open in issue 14; it passes on a quiet machine:
-# tests/distributed/distributed_test.sh BIN SOURCE WORK 160 run_id_taken scenarios/paper/step.yaml FOREIGN FAKE
+# One run per run id: a second launch, a lone plant and a launch of another scenario on the run
+# id of a run under way are refused, the run untouched.
+distributed_test(run_id_taken 160 run_id_taken ${SC}/paper/step.yaml)
 distributed_test(impostor_road 161 impostor_road ${SC}/paper/step.yaml)
 distributed_test(driver_killed 193 kill_driver ${SC}/paper/random_C.yaml)
 distributed_test(foreign_road_followed 194 foreign_road ${SC}/paper/step.yaml)

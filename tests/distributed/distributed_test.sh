@@ -168,7 +168,7 @@ PY
     same "$WORK/inproc" "$WORK/dist"
     same "$WORK/inproc_other" "$WORK/dist_other" ;;
   run_id_taken)
-    # One run per run id. A run on RUN; 0.5 s later the same launch again, then a lone plant,
+    # One run per run id. A run on RUN; once it runs the same launch again, then a lone plant,
     # then a launch of another scenario, all on RUN: each is refused (exit 2) naming the plant
     # that holds it, and the first run goes on untouched, byte for byte roadrig run's.
     LONG=(--set duration_s=20)
@@ -176,7 +176,9 @@ PY
     "$BIN" launch "$SCENARIO" "${LONG[@]}" --out "$WORK/dist" --domain "$DOMAIN" --run-id "$RUN" \
       --quiet > "$WORK/victim.log" 2>&1 &
     victim=$!; pids+=($victim)
-    sleep 0.5
+    # Once it runs (its monitor records): before, on a busy machine, the "first" run may in
+    # fact start second, and rightly be the one refused.
+    wait_rows "$WORK/dist/trace.csv" 2 60 || fail "the first run did not start: $(tail -n 3 "$WORK/victim.log")"
     said="run id $RUN is in use on domain $DOMAIN by the plant on $(hostname) (pid [0-9]*) since "
     code=0
     "$BIN" launch "$SCENARIO" "${LONG[@]}" --out "$WORK/second" --domain "$DOMAIN" --run-id "$RUN" \

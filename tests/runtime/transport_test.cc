@@ -173,6 +173,80 @@ TEST(Control, CountsTheReadersOfATopicPerProcessNotPerRole) {
   EXPECT_EQ(plant->Last(msg::kRoleDriver), node::kReady);
 }
 
+TEST(Control, OfTwoPlantsThatBothStartedTheLaterGivesWay) {
+  // One run per run id when discovery was late (a busy machine): two plants started, neither
+  // having heard the other. As soon as they hear each other, the one that started later refuses
+  // itself, naming the other; the first goes on.
+  std::string error;
+  runtime::DdsBus p1(Options("two"));
+  runtime::DdsBus p2(Options("two"));
+  auto first = node::Control::Create(&p1, msg::kRolePlant, "h", 10, 1000000, 0, false);
+  auto second = node::Control::Create(&p2, msg::kRolePlant, "h", 10, 1000000, 0, false);
+  first->Announce(node::kReady);
+  first->Announce(node::kStart);
+  std::this_thread::sleep_for(5ms);  // a later start, to the clock's resolution
+  second->Announce(node::kReady);
+  second->Announce(node::kStart);
+  const auto deadline = std::chrono::steady_clock::now() + 10s;
+  while (!second->refused() && std::chrono::steady_clock::now() < deadline) {
+    second->Pump(100ms, &error);
+  }
+  ASSERT_TRUE(second->refused());
+  EXPECT_NE(error.find(" is in use on domain "), std::string::npos) << error;
+  for (int i = 0; i < 5; ++i) {
+    std::string first_error;
+    EXPECT_TRUE(first->Pump(100ms, &first_error)) << first_error;
+  }
+  EXPECT_FALSE(first->refused());
+}
+
+TEST(Control, AJoinerTakesThePlantsTopicsOnlyFromItsOwnPlant) {
+  // Two plants on one run id (another launch's, before it is refused): the monitor of one
+  // launch takes the states of its plant only, and drops the other's, counted.
+  std::string error;
+  runtime::DdsBus theirs(Options("own"));
+  runtime::DdsBus ours(Options("own"));
+  runtime::DdsBus joiner(Options("own"));
+  node::NodeOptions ours_options;
+  ours_options.session = 7;
+  node::NodeOptions theirs_options;
+  theirs_options.session = 8;
+  auto their_plant = node::Control::Create(&theirs, msg::kRolePlant, "h", 10, 1000000, 0, false);
+  auto our_plant = node::Control::Create(&ours, msg::kRolePlant, "h", 10, 1000000, 0, false);
+  auto monitor =
+      node::Control::Create(&joiner, msg::kRoleMonitor, "h", 10, 1000000, msg::kReadsState, false);
+  their_plant->Apply(theirs_options);
+  our_plant->Apply(ours_options);
+  monitor->Apply(ours_options);
+  runtime::Writer<msg::VehicleState> their_states(&theirs);
+  runtime::Writer<msg::VehicleState> our_states(&ours);
+  runtime::Reader<msg::VehicleState> states(&joiner);
+  states.AcceptOnly([&](std::uint64_t p) { return monitor->FromOurPlant(p); });
+  their_plant->Announce(node::kReady);
+  our_plant->Announce(node::kReady);
+  ASSERT_TRUE(their_states.WaitForReaders(1, 10s) && our_states.WaitForReaders(1, 10s));
+  // Both plants heard: the joiner is bound to its launch's.
+  const auto deadline = std::chrono::steady_clock::now() + 10s;
+  while (monitor->FromOurPlant(0) && std::chrono::steady_clock::now() < deadline) {
+    ASSERT_TRUE(monitor->Pump(100ms, &error)) << error;
+  }
+  for (std::uint64_t k = 0; k < 5; ++k) {
+    msg::VehicleState s;
+    s.header(msg::MakeHeader(theirs.run_id(), 100 + k, 1000000, msg::kRolePlant));
+    ASSERT_TRUE(their_states.Write(s));
+    s.header(msg::MakeHeader(ours.run_id(), k, 1000000, msg::kRolePlant));
+    ASSERT_TRUE(our_states.Write(s));
+  }
+  std::vector<std::uint64_t> steps;
+  msg::VehicleState got;
+  while (steps.size() < 5 && states.Take(&got, 5s)) steps.push_back(got.header().step());
+  EXPECT_EQ(steps, (std::vector<std::uint64_t>{0, 1, 2, 3, 4}));
+  ASSERT_TRUE(their_states.Flush(5s));
+  states.Hold();  // what is left there: the other plant's, dropped
+  EXPECT_EQ(states.dropped(), 5u);
+  EXPECT_FALSE(states.TryTake(&got));
+}
+
 TEST(Transport, BadOptionsAreRefused) {
   std::string error;
   BusOptions o = Options("bad");
