@@ -17,8 +17,11 @@ option(ROADRIG_BUILD_BENCH "Build the Google Benchmark programs" ON)
 # give the same bits in every process and on every machine. No FMA contraction, no fast-math, no
 # -march=native (docs/architecture.md).
 add_compile_options(-ffp-contract=off -fno-fast-math)
-add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast
-                    -Wcast-align -Woverloaded-virtual -Wnull-dereference -Wdouble-promotion)
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wcast-align -Wnull-dereference
+                    -Wdouble-promotion)
+# (C++ only: the Cyclone DDS test reader of tests/security is C)
+add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-Wnon-virtual-dtor> $<$<COMPILE_LANGUAGE:CXX>:-Wold-style-cast>
+                    $<$<COMPILE_LANGUAGE:CXX>:-Woverloaded-virtual>)
 if(ROADRIG_WERROR)
   add_compile_options(-Werror)
 endif()

@@ -49,6 +49,9 @@ void RegisterPlotCommand(CLI::App& app, CommandRegistry* registry);
 /// `roadrig doctor`: a lab's preflight (processes, hosts, round trips, what is missing).
 void RegisterDoctorCommand(CLI::App& app, CommandRegistry* registry);
 
+/// `roadrig security init|add-driver|renew DIR`: a lab's DDS Security folder (docs/security.md).
+void RegisterSecurityCommand(CLI::App& app, CommandRegistry* registry);
+
 /// `roadrig report paper`: the paper's sweeps as figures, tables and verdicts (report.html).
 void RegisterReportCommand(CLI::App& app, CommandRegistry* registry);
 

@@ -22,10 +22,12 @@
 
 #include "cli/commands.h"
 #include "cli/data_files.h"
+#include "plant/config/config_error.h"
 #include "runtime/header.h"
 #include "runtime/lifecycle.h"
 #include "runtime/log.h"
 #include "runtime/node_common.h"
+#include "runtime/security.h"
 #include "runtime/transport.h"
 
 namespace roadrig::cli {
@@ -37,6 +39,7 @@ struct DoctorArgs {
   std::vector<std::string> discovery_servers;
   std::string qos;
   double seconds = 3.0;
+  std::string security;  // --security DIR: as its identity "doctor"
 };
 
 // CLOCK_REALTIME in ns: the clock whose offset between hosts the monitor's latency figures
@@ -97,6 +100,10 @@ int RunDoctor(const DoctorArgs& a) {
   o.peers = a.peers;
   o.discovery_servers = a.discovery_servers;
   std::string error;
+  if (!a.security.empty()) {
+    const std::string why = security::Check(a.security, "doctor", "doctor", &o.security);
+    if (!why.empty()) throw config::ConfigError("--security", "", why);
+  }
   auto bus = transport::Bus::Create(o, &error);
   std::unique_ptr<transport::Reader<msg::RunControl>> controls;
   std::unique_ptr<transport::Reader<msg::DoctorProbe>> probes_in;
@@ -179,6 +186,7 @@ int RunDoctor(const DoctorArgs& a) {
   int others = 0;
   for (const runtime::Participant& p : seen) {
     std::string role, run;
+    if (p.refused) continue;  // under problems
     const bool ours = runtime::ParseParticipantName(p.name, &role, &run);
     if (!ours) ++others;
     const std::string version =
@@ -253,6 +261,15 @@ int RunDoctor(const DoctorArgs& a) {
     }
     if (clocks.size() > 1) problems.push_back("run " + run + ": lockstep and realtime processes");
   }
+  // DDS Security: participants Fast DDS refused (docs/security.md).
+  for (const runtime::Participant& p : seen) {
+    if (p.refused) {
+      problems.push_back(p.name +
+                         " was refused: it failed authentication (no certificate of this lab's "
+                         "authority, an expired or tampered one, or permissions that do not "
+                         "match)");
+    }
+  }
   // Versions: every process of the project announces its own; one that differs from this
   // doctor's may not match its peers' topics or numbers.
   const std::string own = std::string(runtime::kVersionPrefix) + ROADRIG_VERSION;
@@ -274,9 +291,12 @@ int RunDoctor(const DoctorArgs& a) {
     std::string role, run;
     if (p.left || !runtime::ParseParticipantName(p.name, &role, &run)) continue;
     if (role == "doctor" || role == "launch" || by_run.count(run) != 0) continue;
-    problems.push_back("the " + role + " of run " + run + " at " + p.address +
-                       " was discovered but none of its control messages arrived: another QoS "
-                       "file or version, or it is still starting");
+    problems.push_back(
+        "the " + role + " of run " + run + (p.address.empty() ? "" : " at " + p.address) +
+        " was discovered but none of its control messages arrived: another QoS file or "
+        "version, it is still starting, or it runs with DDS Security" +
+        (a.security.empty() ? " (give this doctor --security DIR)"
+                            : " of another lab (this doctor's authority is not its)"));
   }
   if (others > 0) {
     std::printf("(%d participants of other programs on this domain)\n", others);
@@ -309,6 +329,9 @@ void RegisterDoctorCommand(CLI::App& app, CommandRegistry* registry) {
                   "Fast DDS discovery servers, IPV4:PORT[,IPV4:PORT...], as the roles get them")
       ->delimiter(',');
   sub->add_option("--qos", a->qos, "QoS profile file (default deploy/qos/local.xml)");
+  sub->add_option("--security", a->security,
+                  "DDS Security: the lab's folder (its identity 'doctor'); a secured lab is "
+                  "invisible without it");
   sub->add_option("--seconds", a->seconds, "how long to listen")
       ->check(CLI::Range(0.5, 60.0))
       ->capture_default_str();

@@ -36,6 +36,7 @@ int main(int argc, char** argv) {
   roadrig::cli::RegisterPlotCommand(app, &registry);
   roadrig::cli::RegisterReportCommand(app, &registry);
   roadrig::cli::RegisterDoctorCommand(app, &registry);
+  roadrig::cli::RegisterSecurityCommand(app, &registry);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -31,6 +31,7 @@
 #include "road/node/road_node.h"
 #include "runtime/launch.h"
 #include "runtime/log.h"
+#include "runtime/security.h"
 #include "scenario/scenario.h"
 #include "sim/closed_loop.h"
 #include "sim/run.h"
@@ -49,6 +50,8 @@ struct NodeArgs {
   bool quiet = false;  // monitor and launch: no live view
   int view_fd = 2;     // monitor: where the live view goes
   std::string clock = "lockstep";
+  std::string security;             // --security DIR
+  std::string identity;             // --identity NAME (default: the role's)
   bool run_id_given = false;        // launch: else it picks one that is free
   driver_node::DriverSetup driver;  // driver
   // driver --input: a person at a wheel or keyboard
@@ -92,6 +95,13 @@ void AddNodeOptions(CLI::App* sub, NodeArgs* a) {
   sub->add_option("--peer-timeout-s", a->options.peer_timeout_s,
                   "how long a step may wait for a peer's sample")
       ->capture_default_str();
+  sub->add_option("--security", a->security,
+                  "DDS Security: the lab's security folder (roadrig security init DIR); only "
+                  "processes with its credentials join, each writing its own topics only "
+                  "(docs/security.md)");
+  sub->add_option("--identity", a->identity,
+                  "--security: the identity of this process in DIR (default its role: plant, "
+                  "road, driver, monitor; a driver added with roadrig security add-driver NAME)");
   sub->add_option("--clock", a->clock,
                   "lockstep: every step waits for its samples (deterministic, as fast as the "
                   "peers go); realtime: the plant runs each step at its wall-clock deadline and "
@@ -100,27 +110,41 @@ void AddNodeOptions(CLI::App* sub, NodeArgs* a) {
       ->capture_default_str();
 }
 
-// The scenario as every process loads it, checked for a distributed run.
-RoleScenario Load(NodeArgs* a) {
+// The scenario as every process loads it, checked for a distributed run; `role` (plant, road,
+// driver, monitor; "" for launch, whose processes check their own) for --security.
+RoleScenario Load(NodeArgs* a, const std::string& role) {
   log::SetRunId(a->options.run_id);
   if (a->options.qos_file.empty()) a->options.qos_file = DefaultQosFile();
   a->options.realtime = a->clock == "realtime";
+  if (a->security.empty() && !a->identity.empty()) {
+    throw config::ConfigError("--identity", "", "needs --security DIR");
+  }
+  if (!a->security.empty()) {
+    // A folder that cannot work is refused before anything runs (file and reason).
+    for (const std::string& r : role.empty()
+                                    ? std::vector<std::string>{"plant", "road", "driver", "monitor"}
+                                    : std::vector<std::string>{role}) {
+      const std::string identity = a->identity.empty() || role.empty() ? r : a->identity;
+      const std::string why = security::Check(a->security, identity, r, &a->options.security);
+      if (!why.empty()) throw config::ConfigError("--security", "", why);
+    }
+  }
   return LoadRoleScenario(a->scenario, a->overrides, &a->options);
 }
 
 int Plant(NodeArgs* a) {
-  const RoleScenario l = Load(a);
+  const RoleScenario l = Load(a, "plant");
   const PlantSetup p = PlantSetupOf(l);
   return plant_node::RunPlantNode(a->options, p.run);
 }
 
 int Road(NodeArgs* a) {
-  const RoleScenario l = Load(a);
+  const RoleScenario l = Load(a, "road");
   return road_node::RunRoadNode(a->options, l.grid, l.hash, RoadProfileOf(l));
 }
 
 int Driver(NodeArgs* a) {
-  const RoleScenario l = Load(a);
+  const RoleScenario l = Load(a, "driver");
   const scenario::Scenario& s = l.scenario;
   if (!a->input.empty()) {
     // A person: answers the states with the wheel's angle, stronger than the scripted driver.
@@ -144,7 +168,7 @@ int Driver(NodeArgs* a) {
 }
 
 int Monitor(NodeArgs* a) {
-  const RoleScenario l = Load(a);
+  const RoleScenario l = Load(a, "monitor");
   monitor_node::MonitorRun run =
       MonitorRunOf(l, a->out.empty() ? "results/" + l.scenario.name : a->out);
   run.quiet = a->quiet;
@@ -155,6 +179,10 @@ int Monitor(NodeArgs* a) {
 // ---- launch ----
 
 int Launch(NodeArgs* a) {
+  if (!a->identity.empty()) {
+    throw config::ConfigError("--identity", "",
+                              "is for one process: launch's are plant, road, driver and monitor");
+  }
   std::random_device random;
   if (!a->run_id_given) {
     // A run id of its own: two launches without one do not meet (a run id is one run's).
@@ -165,7 +193,7 @@ int Launch(NodeArgs* a) {
   }
   // This launch's processes belong to its plant only (node::Control::Apply).
   a->options.session = ((static_cast<std::uint64_t>(random()) << 32) | random()) | 1;
-  const RoleScenario l = Load(a);  // refuse a bad scenario before starting anything
+  const RoleScenario l = Load(a, "");  // refuse a bad scenario before starting anything
   const std::string out = a->out.empty() ? "results/" + l.scenario.name : a->out;
   fs::create_directories(out + "/logs");
   const std::string exe = fs::read_symlink("/proc/self/exe").string();
@@ -182,6 +210,10 @@ int Launch(NodeArgs* a) {
         std::to_string(a->options.peer_timeout_s), std::string("--clock"), a->clock,
         std::string("--session"), std::to_string(a->options.session)}) {
     common.push_back(s);
+  }
+  if (!a->security.empty()) {
+    common.push_back("--security");
+    common.push_back(a->options.security.dir);
   }
   if (!a->options.peers.empty()) {
     std::string peers;

@@ -37,6 +37,8 @@ inline bool LeadReady(const NodeOptions& options, Control* control, StatusReport
   if (!control->WaitFor(roles, kReady, BarrierTimeout(options), error)) return false;
   // One run per run id: a plant that holds it is heard before this one starts.
   if (!control->HearOtherPlants(std::chrono::seconds(2), error)) return false;
+  // Its readers matched the producers' writers on its own side (Control::NeedsWriter).
+  if (!control->AwaitWriters(BarrierTimeout(options), error)) return false;
   control->Admit();  // who is part of the run: its start names them
   return true;
 }
@@ -63,6 +65,9 @@ inline void LeadStart(Control* control, StatusReporter* status) {
 /// producer first awaits its readers). False with `error`.
 inline bool JoinStart(const NodeOptions& options, Control* control, StatusReporter* status,
                       std::string* error, bool running = true) {
+  // Ready once its readers matched their writers on its own side (Control::NeedsWriter), so
+  // that the plant's start finds them taking the first samples.
+  if (!control->AwaitWriters(BarrierTimeout(options), error)) return false;
   control->Announce(kReady);
   status->Set(kStatusReady);
   if (!control->WaitFor({msg::kRolePlant}, kStart, BarrierTimeout(options), error)) return false;

@@ -38,9 +38,13 @@ std::unique_ptr<runtime::Bus> JoinBus(const NodeOptions& options,
   }
   bus.peers = options.peers;
   bus.discovery_servers = options.discovery_servers;
+  bus.security = options.security;
   auto joined = std::make_unique<runtime::DdsBus>(bus);
-  log::Info("{} on domain {}, run {}: {}", participant_name, options.domain_id, options.run_id,
-            transport::DescribeTransports(bus));
+  log::Info("{} on domain {}, run {}: {}{}", participant_name, options.domain_id, options.run_id,
+            transport::DescribeTransports(bus),
+            options.security.dir.empty()
+                ? std::string()
+                : "; DDS Security as '" + options.security.name + "' of " + options.security.dir);
   return joined;
 }
 
@@ -447,6 +451,34 @@ int Control::Readers(std::uint32_t mask, std::uint32_t role) const {
     n += (reads & mask) != 0 && role_of_.at(sender) == role && OfThisRun(sender) ? 1 : 0;
   }
   return n;
+}
+
+bool Control::AwaitWriters(std::chrono::milliseconds timeout, std::string* error) {
+  const auto deadline = bus_->clock().Now() + timeout;
+  for (;;) {
+    std::string missing;
+    for (const Need& n : needs_) {
+      if (n.matched() < n.at_least) missing += (missing.empty() ? "" : ", ") + n.topic;
+    }
+    // A plant of another scenario or clock (whose endpoints may never match ours): ready at
+    // once, so that the plant judges and names both (Pump).
+    if (missing.empty() || !mismatch_.empty()) return true;
+    if (bus_->clock().Now() >= deadline && role_ != msg::kRolePlant && Last(msg::kRolePlant) == 0) {
+      // No plant heard at all: that is what to say, with what was heard.
+      *error = "timed out waiting for plant." +
+               DescribeHeard(bus_->Participants(), bus_->run_id(), {"plant"});
+      return false;
+    }
+    if (bus_->clock().Now() >= deadline || bus_->stop_requested()) {
+      *error = bus_->stop_requested() ? "stopped while waiting for " + missing
+                                      : "timed out waiting for " + missing +
+                                            " to match this process's endpoint on its own side." +
+                                            DescribeHeard(bus_->Participants(), bus_->run_id(), {});
+      return false;
+    }
+    for (const auto& hold : holds_) hold();
+    if (!Pump(std::chrono::milliseconds(20), error)) return false;
+  }
 }
 
 bool Control::started() const {

@@ -41,6 +41,8 @@ struct NodeOptions {
   std::vector<std::string> discovery_servers;
   /// `--session`, given by `roadrig launch` to its processes (0: none): node::Control::Apply.
   std::uint64_t session = 0;
+  /// `--security DIR [--identity NAME]`, checked (security::Check): DDS Security; empty: none.
+  security::Identity security{};
 };
 
 /// Run-control commands (RunControl::command).
@@ -203,6 +205,18 @@ class Control {
   /// its start (Reader::Hold of its readers: another run's writers on this run id must not wait
   /// for them). The readers must live until the start.
   void WhileWaiting(std::function<void()> hold) { holds_.push_back(std::move(hold)); }
+  /// A reader of this process that must have matched a writer, on its own side, before the
+  /// process announces ready (a joiner) or starts the run (the plant): a volatile reader drops
+  /// what a writer sent before the reader had matched it, and with DDS Security the reader's
+  /// side can match well after the writer's (its keys come in a handshake of their own).
+  /// `matched`: the reader's matched writers (or a producer's writer's matched readers: its
+  /// plant's reader); `what` for the timeout's message ("a writer of the state topic").
+  void NeedsWriter(std::function<int()> matched, std::string what, int at_least = 1) {
+    needs_.push_back({std::move(matched), std::move(what), at_least});
+  }
+  /// Until every NeedsWriter reader matched a writer (at most `timeout`); false with `error`
+  /// naming the topics still without one.
+  bool AwaitWriters(std::chrono::milliseconds timeout, std::string* error);
   /// Waits until every role in `roles` announced `command` (or a later one). On a timeout the
   /// error names the processes that are missing.
   bool WaitFor(std::initializer_list<std::uint32_t> roles, Command command,
@@ -267,6 +281,12 @@ class Control {
   std::uint64_t plant_participant_ = 0;               // a joiner: its plant's participant
   std::set<std::uint64_t> others_;                    // participants of another run
   std::vector<std::function<void()>> holds_;          // WhileWaiting
+  struct Need {
+    std::function<int()> matched;
+    std::string topic;
+    int at_least = 1;
+  };
+  std::vector<Need> needs_;  // NeedsWriter
 };
 
 }  // namespace roadrig::node

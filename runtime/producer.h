@@ -145,6 +145,15 @@ inline constexpr std::uint64_t kProgressEvery = 64;
 template <class T>
 bool StartProducing(const NodeOptions& options, Control* control, StatusReporter* status,
                     runtime::Writer<T>* writer, std::uint32_t mask, std::string* error) {
+  // Ready once its writer has matched its readers (the plant's, and a required monitor's) on its
+  // own side: with DDS Security that side can come late, and in real time the plant's clock
+  // starts soon after the start.
+  const int readers = options.monitor_required ? 2 : 1;
+  control->NeedsWriter([writer] { return writer->matched(); },
+                       readers == 2
+                           ? "the plant's and the monitor's readers of this process's topic"
+                           : "the plant's reader of this process's topic",
+                       readers);
   if (!JoinStart(options, control, status, error, /*running=*/false)) return false;
   if (options.monitor_required &&
       !control->WaitFor({msg::kRoleMonitor}, kReady, BarrierTimeout(options), error)) {

@@ -20,6 +20,9 @@
 #include <map>
 #include <mutex>
 #include <set>
+#include <sstream>
+
+#include "runtime/log.h"
 
 namespace roadrig::transport {
 
@@ -58,6 +61,27 @@ class DiscoveryListener : public dds::DomainParticipantListener {
         }
       }
     }
+    seen_[key] = std::move(p);
+  }
+  // DDS Security: a participant that failed authentication (another authority, an expired or
+  // tampered certificate, or none where the governance wants one, when Fast DDS tells).
+  void onParticipantAuthentication(
+      dds::DomainParticipant* /*participant*/,
+      eprosima::fastrtps::rtps::ParticipantAuthenticationInfo&& info) override {
+    using Info = eprosima::fastrtps::rtps::ParticipantAuthenticationInfo;
+    if (info.status != Info::UNAUTHORIZED_PARTICIPANT) return;
+    std::ostringstream guid;
+    guid << info.guid.guidPrefix;
+    log::Warn(
+        "a participant was refused: it failed authentication (GUID prefix {}; another "
+        "authority's, an expired or a tampered certificate, or permissions that do not match)",
+        guid.str());
+    std::lock_guard<std::mutex> lock(mutex_);
+    runtime::Participant p;
+    p.name = "participant " + guid.str();
+    p.refused = true;
+    p.left = true;
+    Key key = KeyOf(info.guid.guidPrefix);
     seen_[key] = std::move(p);
   }
   // Without `own` (the local participant, should discovery report it).
@@ -237,6 +261,12 @@ std::unique_ptr<Bus> Bus::Create(const BusOptions& options, std::string* error) 
       discovery.discoveryProtocol = eprosima::fastrtps::rtps::DiscoveryProtocol_t::SUPER_CLIENT;
     }
   }
+  if (!options.security.dir.empty()) {
+    // DDS Security's builtin plugins (runtime/security.h, docs/security.md).
+    for (const auto& [name, value] : security::ParticipantProperties(options.security)) {
+      pqos.properties().properties().emplace_back(name, value);
+    }
+  }
   {
     std::lock_guard<std::mutex> lock(g_ids_mutex);
     pqos.wire_protocol().participant_id = ParticipantIdFor(options.domain_id);
@@ -257,6 +287,10 @@ std::unique_ptr<Bus> Bus::Create(const BusOptions& options, std::string* error) 
   }
   if (bus->participant_ == nullptr) {
     *error = "cannot create a participant on domain " + std::to_string(options.domain_id);
+    if (!options.security.dir.empty()) {
+      *error += " with the security of " + options.security.dir + "/" + options.security.name +
+                " (Fast DDS refused it: its message above says why)";
+    }
     return nullptr;
   }
   dds::PublisherQos pub_qos = dds::PUBLISHER_QOS_DEFAULT;

@@ -25,6 +25,7 @@
 
 #include "idl/roadrigPubSubTypes.h"
 #include "runtime/bus.h"
+#include "runtime/security.h"
 
 namespace roadrig::transport {
 
@@ -76,6 +77,9 @@ struct BusOptions {
   /// --discovery-server: Fast DDS discovery servers, "IPV4:PORT", the i-th of server id i (the
   /// same transports as with peers; excludes peers).
   std::vector<std::string> discovery_servers{};
+  /// --security: the identity this participant authenticates as (security::Check resolved it);
+  /// an empty dir: no DDS Security.
+  security::Identity security{};
 };
 
 /// Participant ids the processes take (from their pid, runtime/transport.cc): 0 to 59 per domain.

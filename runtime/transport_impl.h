@@ -53,6 +53,12 @@ std::unique_ptr<Writer<T>> Writer<T>::Create(Bus* bus, std::string* error,
   if (w->writer_ == nullptr) {
     *error = std::string("cannot create the writer of ") + topic->get_name() + " (profile " +
              TopicTraits<T>::kWriterProfile + ")";
+    if (!bus->options().security.dir.empty()) {
+      *error = "the permissions of identity '" + bus->options().security.name + "' (" +
+               bus->options().security.dir + "/" + bus->options().security.name +
+               "/permissions.xml) do not allow writing " + topic->get_name() + " in partition " +
+               RunPartition(bus->options().run_id) + ": " + *error;
+    }
     return nullptr;
   }
   if (manual) {
@@ -133,6 +139,12 @@ std::unique_ptr<Reader<T>> Reader<T>::Create(Bus* bus, std::string* error) {
   if (r->reader_ == nullptr) {
     *error = std::string("cannot create the reader of ") + topic->get_name() + " (profile " +
              TopicTraits<T>::kReaderProfile + ")";
+    if (!bus->options().security.dir.empty()) {
+      *error = "the permissions of identity '" + bus->options().security.name + "' (" +
+               bus->options().security.dir + "/" + bus->options().security.name +
+               "/permissions.xml) do not allow reading " + topic->get_name() + " in partition " +
+               RunPartition(bus->options().run_id) + ": " + *error;
+    }
     return nullptr;
   }
   r->reader_->get_statuscondition().set_enabled_statuses(

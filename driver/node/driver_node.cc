@@ -49,6 +49,8 @@ class DriverRole final : public runtime::Role {
       // Only its plant's states (docs/protocol.md, "One run per run id"), held at the barrier.
       states_->AcceptOnly([c = control_.get()](std::uint64_t p) { return c->FromOurPlant(p); });
       control_->WhileWaiting([r = states_.get()] { r->Hold(); });
+      control_->NeedsWriter([r = states_.get()] { return r->matched(); },
+                            "a writer of the state topic");
     } else {
       pacer_ = node::Pacer::Create(bus, node::kProducerWindow, options_.realtime, control_.get());
     }

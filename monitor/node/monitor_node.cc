@@ -223,6 +223,7 @@ class MonitorRole final : public runtime::Role {
     reports_->AcceptOnly(ours);
     roads_->AcceptOnly(not_theirs);
     drivers_->AcceptOnly(not_theirs);
+    control_->NeedsWriter([this] { return states_->matched(); }, "a writer of the state topic");
     control_->WhileWaiting([this] {
       states_->Hold();
       roads_->Hold();

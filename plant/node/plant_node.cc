@@ -690,6 +690,8 @@ class PlantRole final : public runtime::Role {
       road_->Hold();
       driver_->Hold();
     });
+    control_->NeedsWriter([this] { return road_->matched(); }, "a writer of the road topic");
+    control_->NeedsWriter([this] { return driver_->matched(); }, "a writer of the driver topic");
     progress_ = std::make_unique<runtime::Writer<msg::Progress>>(bus);
     report_ = std::make_unique<runtime::Writer<msg::PlantReport>>(bus);
     status_ = node::StatusReporter::Create(bus, msg::kRolePlant, step_ns_);

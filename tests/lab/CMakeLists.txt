@@ -24,6 +24,7 @@ lab_test(mistyped_peer 227 mistyped_peer ${SC}/paper/step.yaml)
 lab_test(realtime 228 realtime ${SC}/paper/step.yaml)
 lab_test(doctor 225 doctor ${SC}/paper/step.yaml)
 lab_test(discovery_server 230 discovery_server ${SC}/paper/pit.yaml)
+lab_test(secured 236 secured ${SC}/dlc_closed_loop_60kph.yaml)
 # The kill's timing and real time run alone.
 set_tests_properties(lab.road_killed lab.driver_killed lab.plant_killed lab.monitor_killed
                      lab.realtime PROPERTIES RUN_SERIAL TRUE)

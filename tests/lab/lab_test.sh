@@ -119,6 +119,14 @@ case "$MODE" in
     pids=()
     first_line
     same ;;
+  secured)
+    # DDS Security across the three hosts (docs/security.md): byte for byte the in-process run.
+    "$BIN" security init "$WORK/security" > /dev/null || fail "security init failed"
+    run_all --security "$WORK/security"
+    for i in 0 1 2 3; do wait "${pids[$i]}" || fail "$(sed -n "$((i + 1))p" "$WORK/pids") failed"; done
+    pids=()
+    grep -q "DDS Security as 'plant'" "$WORK/plant.log" || fail "the plant ran without security"
+    same ;;
   loss)
     # 10 % of the UDP packets that reach host R dropped (nftables in R's namespace): reliable
     # topics resend, and the run is still byte for byte the in-process one.

@@ -1,0 +1,63 @@
+#pragma once
+// DDS Security for a lab (docs/security.md): the files of a lab's security folder, the topics
+// each role may write and read, the check of a folder before anything runs, and the participant
+// properties that turn Fast DDS's builtin plugins on (PKI-DH authentication, access control with
+// signed governance and permissions, AES-GCM).
+//
+// A security folder DIR:
+//   ca.pem, ca.key            the lab's authority (identities and permissions); ca.key 0600
+//   governance.xml, .p7s      the domain rules, and the same signed by the authority
+//   IDENTITY/cert.pem         one identity per process role (plant, road, driver, monitor) or
+//   IDENTITY/key.pem          named driver (roadrig security add-driver); key.pem 0600
+//   IDENTITY/role             its role: plant, road, driver or monitor
+//   IDENTITY/permissions.xml, .p7s   what it may write and read, signed by the authority
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace roadrig::security {
+
+/// The roles of the project's processes.
+inline constexpr const char* kRoles[] = {"plant", "road", "driver", "monitor"};
+
+/// The topics (their names after the prefix) a role writes and reads.
+struct Grant {
+  std::vector<std::string> publish;
+  std::vector<std::string> subscribe;
+};
+/// Of `role` (one of kRoles); empty for another name.
+Grant GrantOf(const std::string& role);
+
+/// The subject of an identity's certificate in RFC 2253 form: "CN=roadrig plant,O=roadrig lab".
+std::string SubjectOf(const std::string& identity);
+
+/// The governance document of every lab: only authenticated participants join (on every domain),
+/// discovery and liveliness encrypted, every topic's data encrypted (AES-GCM) and its messages
+/// signed, reading and writing of every topic under access control.
+std::string GovernanceXml();
+/// The permissions document of `identity` of `role` for topics under `prefix`: its grant valid
+/// from `not_before` to `not_after` (ISO 8601, UTC), on every domain, in the partitions of
+/// runs (roadrig.*); everything else denied.
+std::string PermissionsXml(const std::string& identity, const std::string& role,
+                           const std::string& prefix, const std::string& not_before,
+                           const std::string& not_after);
+
+/// One identity of a folder, resolved.
+struct Identity {
+  std::string dir;   ///< the folder, absolute
+  std::string name;  ///< plant, road, driver, monitor, or a driver's name
+  std::string role;  ///< from IDENTITY/role
+};
+
+/// Checks `dir` for `identity` to run as `role` before anything runs: every file there and
+/// readable, the keys 0600, the certificate signed by the folder's authority, valid now and
+/// matching its key, governance and permissions signed by the authority, and the permissions
+/// granting this certificate's subject. Empty when fine, else the file and the reason.
+std::string Check(const std::string& dir, const std::string& identity, const std::string& role,
+                  Identity* resolved);
+
+/// The Fast DDS participant properties of `identity` (name, value).
+std::vector<std::pair<std::string, std::string>> ParticipantProperties(const Identity& identity);
+
+}  // namespace roadrig::security
