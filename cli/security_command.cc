@@ -35,8 +35,8 @@ namespace fs = std::filesystem;
 
 struct SecurityArgs {
   std::string dir;
-  std::vector<std::string> drivers;  // init --drivers
-  std::string name;                  // add-driver
+  std::vector<std::string> drivers;     // init --drivers
+  std::string name;                     // add-driver
   std::vector<std::string> identities;  // renew
   int days = 365;
   int ca_days = 3650;
@@ -113,10 +113,10 @@ std::string Iso(std::time_t t) {
 
 bool Sign(const fs::path& root, const fs::path& document, const fs::path& signed_document,
           std::string* error) {
-  return OpenSsl({"smime", "-sign", "-text", "-in", document.string(), "-out",
-                  signed_document.string(), "-signer", (root / "ca.pem").string(), "-inkey",
-                  (root / "ca.key").string()},
-                 "sign " + document.string(), error);
+  return OpenSsl(
+      {"smime", "-sign", "-text", "-in", document.string(), "-out", signed_document.string(),
+       "-signer", (root / "ca.pem").string(), "-inkey", (root / "ca.key").string()},
+      "sign " + document.string(), error);
 }
 
 // A new key, certificate and signed permissions for `name` of `role` in `root`.
@@ -138,11 +138,11 @@ bool Issue(const fs::path& root, const std::string& name, const std::string& rol
                "make the key of " + name, error) ||
       !OpenSsl({"req", "-new", "-key", key.string(), "-subj", subject, "-out", request.string()},
                "make the certificate request of " + name, error) ||
-      !OpenSsl({"x509", "-req", "-in", request.string(), "-CA", (root / "ca.pem").string(),
-                "-CAkey", (root / "ca.key").string(), "-CAserial", (root / "ca.srl").string(),
-                "-CAcreateserial", "-days", std::to_string(days), "-sha256", "-out",
-                (own / "cert.pem").string()},
-               "issue the certificate of " + name, error)) {
+      !OpenSsl(
+          {"x509", "-req", "-in", request.string(), "-CA", (root / "ca.pem").string(), "-CAkey",
+           (root / "ca.key").string(), "-CAserial", (root / "ca.srl").string(), "-CAcreateserial",
+           "-days", std::to_string(days), "-sha256", "-out", (own / "cert.pem").string()},
+          "issue the certificate of " + name, error)) {
     return false;
   }
   fs::remove(request, ec);
@@ -210,9 +210,11 @@ int Init(const SecurityArgs& a) {
        WriteText(root / "prefix", a.prefix + "\n", &error) &&
        WriteText(root / "governance.xml", security::GovernanceXml(), &error) &&
        Sign(root, root / "governance.xml", root / "governance.p7s", &error);
-  std::vector<std::pair<std::string, std::string>> identities = {
-      {"plant", "plant"}, {"road", "road"},     {"driver", "driver"},
-      {"monitor", "monitor"}, {"doctor", "doctor"}};
+  std::vector<std::pair<std::string, std::string>> identities = {{"plant", "plant"},
+                                                                 {"road", "road"},
+                                                                 {"driver", "driver"},
+                                                                 {"monitor", "monitor"},
+                                                                 {"doctor", "doctor"}};
   for (const std::string& d : a.drivers) identities.emplace_back(d, "driver");
   for (const auto& [name, role] : identities) {
     ok = ok && Issue(root, name, role, a.days, a.prefix, &error);
@@ -262,9 +264,10 @@ int AddDriver(const SecurityArgs& a) {
     log::Error("roadrig security add-driver: {}", error);
     return kExitFailed;
   }
-  std::printf("roadrig security add-driver: %s/%s, a driver valid for %d days (run it with "
-              "roadrig driver --security %s --identity %s)\n",
-              root.c_str(), a.name.c_str(), a.days, root.c_str(), a.name.c_str());
+  std::printf(
+      "roadrig security add-driver: %s/%s, a driver valid for %d days (run it with "
+      "roadrig driver --security %s --identity %s)\n",
+      root.c_str(), a.name.c_str(), a.days, root.c_str(), a.name.c_str());
   return kExitDone;
 }
 
@@ -312,8 +315,9 @@ void RegisterSecurityCommand(CLI::App& app, CommandRegistry* registry) {
       "security", "A lab's DDS Security: its authority, identities and permissions");
   sub->require_subcommand(1);
   CLI::App* init = sub->add_subcommand(
-      "init", "Make a lab's security folder: authority, governance, and the identities of the "
-              "plant, road, driver, monitor and doctor, each with its permissions");
+      "init",
+      "Make a lab's security folder: authority, governance, and the identities of the "
+      "plant, road, driver, monitor and doctor, each with its permissions");
   init->add_option("dir", a->dir, "the folder to make (new or empty)")->required();
   init->add_option("--drivers", a->drivers, "more drivers by name (NAME[,NAME...])")
       ->delimiter(',');
@@ -329,8 +333,9 @@ void RegisterSecurityCommand(CLI::App& app, CommandRegistry* registry) {
   add->add_option("--days", a->days, "how long it is valid")->capture_default_str();
   registry->Add(add, [a] { return AddDriver(*a); });
   CLI::App* renew = sub->add_subcommand(
-      "renew", "Issue new keys, certificates and permissions (rotation) for identities of a "
-               "lab's folder, by the same authority");
+      "renew",
+      "Issue new keys, certificates and permissions (rotation) for identities of a "
+      "lab's folder, by the same authority");
   renew->add_option("dir", a->dir, "the lab's security folder")->required();
   renew->add_option("identities", a->identities, "the identities to renew (default: every one)");
   renew->add_option("--days", a->days, "how long they are valid")->capture_default_str();

@@ -100,9 +100,9 @@ Grant GrantOf(const std::string& role) {
     return {{"driver", "control", "status"}, {"state", "progress", "control", "status"}};
   }
   if (role == "monitor") {
-    return {{"control", "status"},
-            {"road", "driver", "state", "progress", "control", "metrics", "plant_report",
-             "status"}};
+    return {
+        {"control", "status"},
+        {"road", "driver", "state", "progress", "control", "metrics", "plant_report", "status"}};
   }
   if (role == "doctor") return {{"doctor"}, {"doctor", "control", "status"}};
   return {};

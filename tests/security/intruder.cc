@@ -45,7 +45,8 @@ transport::BusOptions Options(char** argv, int argc, int dir_at) {
 
 int main(int argc, char** argv) {
   if (argc < 6) {
-    std::fprintf(stderr, "usage: intruder read-state|write-driver|write-state DOMAIN RUN_ID QOS ...\n");
+    std::fprintf(stderr,
+                 "usage: intruder read-state|write-driver|write-state DOMAIN RUN_ID QOS ...\n");
     return 2;
   }
   const std::string mode = argv[1];
