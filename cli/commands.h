@@ -52,6 +52,10 @@ void RegisterDoctorCommand(CLI::App& app, CommandRegistry* registry);
 /// `roadrig security init|add-driver|renew DIR`: a lab's DDS Security folder (docs/security.md).
 void RegisterSecurityCommand(CLI::App& app, CommandRegistry* registry);
 
+/// `roadrig describe SCENARIO`: parameter hash, grid, topics and QoS for a process of another
+/// author (docs/protocol.md).
+void RegisterDescribeCommand(CLI::App& app, CommandRegistry* registry);
+
 /// `roadrig report paper`: the paper's sweeps as figures, tables and verdicts (report.html).
 void RegisterReportCommand(CLI::App& app, CommandRegistry* registry);
 

@@ -37,6 +37,7 @@ int main(int argc, char** argv) {
   roadrig::cli::RegisterReportCommand(app, &registry);
   roadrig::cli::RegisterDoctorCommand(app, &registry);
   roadrig::cli::RegisterSecurityCommand(app, &registry);
+  roadrig::cli::RegisterDescribeCommand(app, &registry);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -45,6 +45,10 @@ struct NodeOptions {
   security::Identity security{};
 };
 
+/// The version of the run-control protocol (docs/protocol.md): 2 since RunControl told who sent
+/// it (instance, session, admitted, host, pid, since_ns).
+inline constexpr int kProtocolVersion = 2;
+
 /// Run-control commands (RunControl::command).
 enum Command : std::uint32_t { kReady = 1, kStart = 2, kEnd = 3, kAbort = 4 };
 

@@ -33,6 +33,10 @@ add_test(NAME cli.run_missing_scenario_exits_2
          COMMAND ${CMAKE_COMMAND} -DBIN=${ROADRIG_BIN} -DEXPECT_CODE=2 "-DEXPECT_ERR=no such file"
                  -DARGS=run|/nonexistent/scenario.yaml
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+add_test(NAME cli.describe_says_the_recorded_hash
+         COMMAND ${CMAKE_COMMAND} -DBIN=${ROADRIG_BIN} -DWORK=${CMAKE_CURRENT_BINARY_DIR}
+                 -DSCENARIO=${ROADRIG_SOURCE_ROOT}/scenarios/paper/step.yaml
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/describe_cli.cmake)
 add_test(NAME cli.sweep_jobs_and_shards
          COMMAND ${CMAKE_COMMAND} -DBIN=${ROADRIG_BIN} -DWORK=${CMAKE_CURRENT_BINARY_DIR}
                  -DSWEEP=${ROADRIG_SOURCE_ROOT}/scenarios/sweeps/paper.yaml

@@ -11,12 +11,18 @@ add_executable(fake_run fake_run.cc)
 target_include_directories(fake_run PRIVATE ${ROADRIG_SOURCE_ROOT})
 target_link_libraries(fake_run PRIVATE roadrig_transport roadrig_sim roadrig_log)
 
+# The example driver on Cyclone DDS (examples/), when Cyclone DDS is there.
+set(CYCLONE_DRIVER "")
+if(TARGET cyclone_driver)
+  set(CYCLONE_DRIVER $<TARGET_FILE:cyclone_driver>)
+endif()
 function(distributed_test name domain mode scenario)
   add_test(NAME distributed.${name}
            COMMAND ${DIST} $<TARGET_FILE:roadrig> ${ROADRIG_SOURCE_ROOT}
                    ${CMAKE_CURRENT_BINARY_DIR}/${name} ${domain} ${mode} ${scenario}
-                   $<TARGET_FILE:foreign_road> $<TARGET_FILE:fake_run>)
-  set_tests_properties(distributed.${name} PROPERTIES TIMEOUT 300)
+                   $<TARGET_FILE:foreign_road> $<TARGET_FILE:fake_run>
+                   "${CYCLONE_DRIVER}")
+  set_tests_properties(distributed.${name} PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
 endfunction()
 # The four scenarios of the issue, each launched plainly, over one transport only (shared memory,
 # UDP), with the processes started in reverse order and under a CPU hog: all byte for byte equal
@@ -45,6 +51,9 @@ distributed_test(different_hash_refused 192 hash ${SC}/paper/step.yaml)
 # id of a run under way are refused, the run untouched.
 distributed_test(run_id_taken 160 run_id_taken ${SC}/paper/step.yaml)
 distributed_test(impostor_road 161 impostor_road ${SC}/paper/step.yaml)
+# The example driver on Eclipse Cyclone DDS (examples/cyclone_driver) steers a closed-loop run
+# to its end: the plant integrated exactly the commands it says it sent.
+distributed_test(cyclone_driver_steers 159 cyclone_driver ${SC}/dlc_closed_loop_60kph.yaml)
 distributed_test(driver_killed 193 kill_driver ${SC}/paper/random_C.yaml)
 distributed_test(foreign_road_followed 194 foreign_road ${SC}/paper/step.yaml)
 # The monitor: completeness against injected faults, SIGKILL mid-run, a late join, replay.

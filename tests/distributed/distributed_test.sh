@@ -4,7 +4,7 @@
 # Every process this script starts is stopped by it (trap), each call has its own domain id and
 # run ids, so that tests can run in parallel.
 set -euo pipefail
-BIN=$1 SRC=$2 WORK=$3 DOMAIN=$4 MODE=$5 SCENARIO=$6 FOREIGN=${7:-} FAKE=${8:-}
+BIN=$1 SRC=$2 WORK=$3 DOMAIN=$4 MODE=$5 SCENARIO=$6 FOREIGN=${7:-} FAKE=${8:-} CYCLONE_DRIVER=${9:-}
 export SKIP_DEFAULT_XML=1
 rm -rf "$WORK"
 mkdir -p "$WORK"
@@ -201,6 +201,36 @@ PY
     wait "$victim" || fail "the first run failed: $(tail -n 3 "$WORK/victim.log")"
     pids=()
     same "$WORK/inproc20" "$WORK/dist" ;;
+  cyclone_driver)
+    # The example driver on Eclipse Cyclone DDS (examples/cyclone_driver/cyclone_driver.c), given
+    # what `roadrig describe --json` says, takes the driver's role of a closed-loop run: the run
+    # ends, and the plant's inputs.csv holds exactly the commands it says it sent.
+    [ -n "$CYCLONE_DRIVER" ] || { echo "skipped: no Cyclone DDS (deploy/setup --test installs cyclonedds-dev)"; exit 77; }
+    "$BIN" describe "$SCENARIO" --json > "$WORK/describe.json"
+    read -r hash steps step_ns < <(python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); print(d["parameter_hash_sha256"], d["exchange_steps"], d["exchange_step_ns"])' "$WORK/describe.json")
+    export CYCLONEDDS_URI="<CycloneDDS><Domain><General><Interfaces><NetworkInterface name=\"lo\" multicast=\"true\"/></Interfaces></General><Discovery><ParticipantIndex>auto</ParticipantIndex><MaxAutoParticipantIndex>120</MaxAutoParticipantIndex><Peers><Peer address=\"127.0.0.1\"/></Peers><SPDPInterval>0.2s</SPDPInterval></Discovery></Domain></CycloneDDS>"
+    node plant; node road; node monitor --out "$WORK/dist" --quiet
+    "$CYCLONE_DRIVER" "$DOMAIN" "$RUN" "$hash" "$steps" "$step_ns" "$WORK/sent.txt" > "$WORK/cyclone_driver.log" 2>&1 &
+    pids+=($!); echo "$! cyclone_driver" >> "$WORK/pids"
+    for p in "${pids[@]}"; do wait "$p" || fail "a process failed (pid $p)"; done
+    pids=()
+    python3 - "$WORK/sent.txt" "$WORK/dist/inputs.csv" "$steps" <<'PY' || fail "inputs.csv is not what the driver sent"
+import csv, sys
+sent = {}
+for line in open(sys.argv[1]):
+    k, d = line.split()
+    assert int(k) not in sent, ("sent twice", k)
+    sent[int(k)] = float(d)
+rows = list(csv.DictReader(open(sys.argv[2])))
+n = int(sys.argv[3])
+assert len(rows) == n + 1, (len(rows), n)
+assert sorted(sent) == list(range(n + 1)), "the driver did not send every step once"
+for r in rows:
+    assert float(r["delta"]) == sent[int(r["step"])], (r["step"], r["delta"], sent[int(r["step"])])
+assert max(abs(v) for v in sent.values()) > 0.01, "the driver never steered"
+print(f"{n + 1} commands of the Cyclone DDS driver, each integrated as sent")
+PY
+    ;;
   impostor_road)
     # A road of another profile that claims the run's id and hash, started 0.5 s before the
     # launch: the launch's plant admits its own road, the impostor refuses itself (exit 2) on the

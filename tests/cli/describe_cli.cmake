@@ -1,0 +1,41 @@
+# roadrig describe: its parameter hash is the one `roadrig run` records in summary.json, for the
+# scenario as given and with an override; N, h_x, the start delay and the topics are said.
+foreach(variant plain set)
+  set(extra "")
+  if(variant STREQUAL "set")
+    set(extra --set duration_s=2.5)
+  endif()
+  execute_process(COMMAND ${BIN} describe ${SCENARIO} ${extra} --json RESULT_VARIABLE code
+                  OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT code EQUAL 0)
+    message(FATAL_ERROR "describe exited ${code}: ${err}")
+  endif()
+  execute_process(COMMAND ${BIN} run ${SCENARIO} ${extra} --quiet --out ${WORK}/describe_${variant}
+                  RESULT_VARIABLE code OUTPUT_QUIET)
+  if(NOT code EQUAL 0)
+    message(FATAL_ERROR "run exited ${code}")
+  endif()
+  file(READ ${WORK}/describe_${variant}/summary.json summary)
+  string(JSON recorded GET "${summary}" parameter_hash_sha256)
+  string(JSON described GET "${out}" parameter_hash_sha256)
+  if(NOT recorded STREQUAL described)
+    message(FATAL_ERROR "${variant}: describe says ${described}, the run recorded ${recorded}")
+  endif()
+  string(JSON steps GET "${out}" exchange_steps)
+  string(JSON step_ns GET "${out}" exchange_step_ns)
+  string(JSON delay GET "${out}" realtime_start_delay_s)
+  string(JSON topics LENGTH "${out}" topics)
+  string(JSON first GET "${out}" topics 0 name)
+  string(JSON type GET "${out}" topics 0 type)
+  string(JSON version GET "${out}" protocol_version)
+  set(expected_steps 6000)
+  if(variant STREQUAL "set")
+    set(expected_steps 2500)
+  endif()
+  if(NOT steps EQUAL expected_steps OR NOT step_ns EQUAL 1000000 OR NOT delay EQUAL 0.5
+     OR NOT topics EQUAL 8 OR NOT first STREQUAL "roadrig/road"
+     OR NOT type STREQUAL "roadrig::msg::RoadSample" OR NOT version EQUAL 2)
+    message(FATAL_ERROR "${variant}: N ${steps}, h_x ${step_ns} ns, delay ${delay}, ${topics} topics, "
+                        "first ${first} (${type}), protocol ${version}")
+  endif()
+endforeach()
