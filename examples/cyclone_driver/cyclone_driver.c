@@ -120,6 +120,8 @@ int main(int argc, char** argv) {
   dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 1);
   const dds_entity_t control_out = dds_create_writer(publisher, t_control, q, NULL);
   dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 32);
+  /* Not its own messages: Cyclone hands a participant's samples to its own readers too. */
+  dds_qset_ignorelocal(q, DDS_IGNORELOCAL_PARTICIPANT);
   const dds_entity_t control_in = dds_create_reader(subscriber, t_control, q, NULL);
   dds_delete_qos(q);
   if (states < 0 || commands < 0 || control_out < 0 || control_in < 0) {
@@ -155,6 +157,7 @@ int main(int argc, char** argv) {
   void* samples[32] = {0};
   dds_sample_info_t infos[32];
   dds_time_t last_write = dds_time();
+  dds_time_t last_ready = dds_time();
   while (!ended) {
     dds_waitset_wait(waitset, NULL, 0, DDS_MSECS(50));
     /* The control topic: the plant's start and end. */
@@ -188,7 +191,17 @@ int main(int argc, char** argv) {
         fprintf(stderr, "cyclone_driver: no start of the plant within 30 s\n");
         return 1;
       }
-      dds_write(control_out, &ready); /* the plant may have missed it: announce again */
+      /* The plant may have missed it: announce again, every 250 ms (not faster: the control
+       * topic's readers keep the last 32 messages of all writers together). */
+      if (dds_time() - last_ready > DDS_MSECS(250)) {
+        dds_write(control_out, &ready);
+        last_ready = dds_time();
+      }
+      /* No state is answered before the start: any there (another run's) is dropped, or the
+       * waitset would wake at once, again and again. */
+      samples[0] = NULL;
+      const dds_return_t n = dds_take(states, samples, infos, 32, 32);
+      if (n > 0) dds_return_loan(states, samples, n);
       continue;
     }
     /* The states: the state of step k is answered with the command of step k + 1. */
