@@ -27,4 +27,4 @@ lab_test(discovery_server 230 discovery_server ${SC}/paper/pit.yaml)
 lab_test(secured 236 secured ${SC}/dlc_closed_loop_60kph.yaml)
 # The kill's timing and real time run alone.
 set_tests_properties(lab.road_killed lab.driver_killed lab.plant_killed lab.monitor_killed
-                     lab.realtime PROPERTIES RUN_SERIAL TRUE)
+                     lab.realtime lab.secured PROPERTIES RUN_SERIAL TRUE)

@@ -28,7 +28,10 @@ function(security_test name domain mode scenario)
            COMMAND ${SEC} $<TARGET_FILE:roadrig> ${ROADRIG_SOURCE_ROOT}
                    ${CMAKE_CURRENT_BINARY_DIR}/${name} ${domain} ${mode} ${scenario}
                    $<TARGET_FILE:intruder> "${CYCLONE_READER}")
-  set_tests_properties(security.${name} PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
+  # Alone: beside the rest of the suite, Fast DDS 2.9's authentication handshake between two
+  # secured participants that start together was seen not to complete within the barrier (2 of
+  # 9 tests in one CI run; 0 of 36 with only these tests running, docs/security.md).
+  set_tests_properties(security.${name} PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
 endfunction()
 security_test(init_checks 150 init_checks ${SC}/paper/step.yaml)
 security_test(secured_equals_run 151 same ${SC}/paper/step.yaml)
