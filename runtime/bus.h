@@ -270,8 +270,7 @@ class Reader {
     const TimePoint deadline = clock_->Now() + timeout;
     for (;;) {
       if (!impl_->Take(sample, timeout, i)) return false;
-      if (accept_(i->participant)) return true;
-      ++dropped_;
+      if (Accepted(*i)) return true;
       const TimePoint now = clock_->Now();
       timeout = now < deadline
                     ? std::chrono::duration_cast<std::chrono::nanoseconds>(deadline - now)
@@ -286,11 +285,9 @@ class Reader {
     while (n < max && !held_.empty()) {
       Held h = std::move(held_.front());
       held_.pop_front();
-      if (!accept_ || accept_(h.info.participant)) {
+      if (Accepted(h.info)) {
         each(h.sample, h.info);
         ++n;
-      } else {
-        ++dropped_;
       }
     }
     if (n >= max) return n;
@@ -302,10 +299,7 @@ class Reader {
     impl_->TakeAll(
         [](const void* s, const SampleInfo& info, void* c) {
           auto* x = static_cast<Context*>(c);
-          if (x->self->accept_ && !x->self->accept_(info.participant)) {
-            ++x->self->dropped_;
-            return;
-          }
+          if (!x->self->Accepted(info)) return;
           (*x->each)(*static_cast<const T*>(s), info);
           ++x->handed;
         },
@@ -318,11 +312,7 @@ class Reader {
     while (held_.size() < kHoldLimit) {
       Held h;
       if (!impl_->Take(&h.sample, std::chrono::nanoseconds::zero(), &h.info)) return;
-      if (accept_ && !accept_(h.info.participant)) {
-        ++dropped_;
-        continue;
-      }
-      held_.push_back(std::move(h));
+      if (Accepted(h.info)) held_.push_back(std::move(h));
     }
   }
   /// Samples dropped as Accept refused their writers.
@@ -336,14 +326,17 @@ class Reader {
     T sample;
     SampleInfo info;
   };
+  // Whether AcceptOnly takes a sample of `info`'s writer; a refused one is counted.
+  bool Accepted(const SampleInfo& info) {
+    if (!accept_ || accept_(info.participant)) return true;
+    ++dropped_;
+    return false;
+  }
   bool TakeHeld(T* sample, SampleInfo* info) {
     while (!held_.empty()) {
       Held h = std::move(held_.front());
       held_.pop_front();
-      if (accept_ && !accept_(h.info.participant)) {
-        ++dropped_;
-        continue;
-      }
+      if (!Accepted(h.info)) continue;
       *sample = std::move(h.sample);
       *info = h.info;
       return true;

@@ -481,9 +481,8 @@ bool Control::AwaitWriters(std::chrono::milliseconds timeout, std::string* error
   }
 }
 
-bool Control::started() const {
-  return Last(role_ == msg::kRolePlant ? role_ : msg::kRolePlant) >= kStart;
-}
+// The plant's own start (Announce) or, for a joiner, its plant's: both are last_[plant].
+bool Control::started() const { return Last(msg::kRolePlant) >= kStart; }
 
 bool Control::FromOurPlant(std::uint64_t participant) const {
   return plant_participant_ != 0 ? participant == plant_participant_

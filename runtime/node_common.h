@@ -275,16 +275,15 @@ class Control {
   std::int64_t since_ns_ = 0;
   bool late_ok_ = false;
   bool refused_ = false;
-  std::uint64_t bound_ = 0;                           // a joiner: the plant instance of its run
-  std::map<std::uint64_t, Sender> plants_;            // every other plant instance heard
-  std::map<std::uint64_t, Sender> joiners_;           // the plant: every process heard ready
-  std::vector<std::uint64_t> ready_order_;            // the plant: in the order heard
-  std::vector<std::uint64_t> admitted_;               // the plant's, from Admit
-  std::vector<std::uint64_t> late_;                   // the plant's: joined the run under way
-  std::map<std::uint64_t, std::uint64_t> writer_of_;  // instance -> its control writer
-  std::uint64_t plant_participant_ = 0;               // a joiner: its plant's participant
-  std::set<std::uint64_t> others_;                    // participants of another run
-  std::vector<std::function<void()>> holds_;          // WhileWaiting
+  std::uint64_t bound_ = 0;                   // a joiner: the plant instance of its run
+  std::map<std::uint64_t, Sender> plants_;    // every other plant instance heard
+  std::map<std::uint64_t, Sender> joiners_;   // the plant: every process heard ready
+  std::vector<std::uint64_t> ready_order_;    // the plant: in the order heard
+  std::vector<std::uint64_t> admitted_;       // the plant's, from Admit
+  std::vector<std::uint64_t> late_;           // the plant's: joined the run under way
+  std::uint64_t plant_participant_ = 0;       // a joiner: its plant's participant
+  std::set<std::uint64_t> others_;            // participants of another run
+  std::vector<std::function<void()>> holds_;  // WhileWaiting
   struct Need {
     std::function<int()> matched;
     std::string topic;
