@@ -174,6 +174,8 @@ struct Participant {
   std::vector<std::string> addresses;
   /// It has left since (its process ended, or its lease expired).
   bool left = false;
+  /// It left because its lease expired (it did not say it was leaving).
+  bool lease_ended = false;
   /// DDS Security refused it: it failed authentication (`name` then says its GUID prefix).
   bool refused = false;
   /// What its participant's user data says: "roadrig 0.1.0+abc1234" for a process of the

@@ -385,7 +385,8 @@ class MemBus final : public Bus {
       if (p.get() == proc_) continue;
       const bool left =
           p->killed && world_->now - p->killed_at >= world_->settings.participant_lease;
-      out.push_back({ParticipantName("roadrig " + p->name, p->run_id), "", {}, left, false, ""});
+      out.push_back(
+          {ParticipantName("roadrig " + p->name, p->run_id), "", {}, left, left, false, ""});
     }
     return out;
   }

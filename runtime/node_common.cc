@@ -498,12 +498,12 @@ std::string DescribeHeard(const std::vector<runtime::Participant>& seen, const s
                           const std::vector<std::string>& missing) {
   struct Heard {
     std::string role, run, address;
-    bool left;
+    bool left, lease_ended;
   };
   std::vector<Heard> heard;
   int others = 0;
   for (const runtime::Participant& p : seen) {
-    Heard h{"", "", p.address, p.left};
+    Heard h{"", "", p.address, p.left, p.lease_ended};
     if (runtime::ParseParticipantName(p.name, &h.role, &h.run)) {
       heard.push_back(h);
     } else {
@@ -511,7 +511,10 @@ std::string DescribeHeard(const std::vector<runtime::Participant>& seen, const s
     }
   }
   const auto at = [](const Heard& h) {
-    return (h.address.empty() ? "" : " at " + h.address) + (h.left ? " (left since)" : "");
+    return (h.address.empty() ? "" : " at " + h.address) +
+           (h.lease_ended ? " (dropped since: its lease ended)"
+            : h.left      ? " (left since)"
+                          : "");
   };
   const std::string other_programs = others == 0
                                          ? ""

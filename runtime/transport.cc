@@ -35,6 +35,7 @@ std::string RunPartition(const std::string& run_id) { return "roadrig." + run_id
 // prefix: added when discovered, marked as left when removed or dropped (its lease ended).
 class DiscoveryListener : public dds::DomainParticipantListener {
  public:
+  explicit DiscoveryListener(bool secured) : secured_(secured) {}
   void on_participant_discovery(
       dds::DomainParticipant* /*participant*/,
       eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
@@ -43,8 +44,25 @@ class DiscoveryListener : public dds::DomainParticipantListener {
     const Key key = KeyOf(data.m_guid.guidPrefix);
     std::lock_guard<std::mutex> lock(mutex_);
     if (info.status == Status::REMOVED_PARTICIPANT || info.status == Status::DROPPED_PARTICIPANT) {
-      const auto it = seen_.find(key);
-      if (it != seen_.end()) it->second.left = true;
+      const bool dropped = info.status == Status::DROPPED_PARTICIPANT;
+      auto it = seen_.find(key);
+      if (it == seen_.end() && dropped && secured_) {
+        // With DDS Security discovery reports a participant once it is authenticated; one
+        // dropped before is named too (the barrier's timeout says what it heard).
+        runtime::Participant p;
+        p.name = data.m_participantName.to_string();
+        it = seen_.emplace(key, std::move(p)).first;
+      }
+      if (it == seen_.end()) return;
+      it->second.left = true;
+      it->second.lease_ended = dropped;
+      if (dropped && secured_) {
+        log::Warn(
+            "{} was dropped: its participant's lease ended. With DDS Security, Fast DDS 2.9 "
+            "authenticates it again only if it dropped this process too; should it not be heard "
+            "again, start the processes of the run again (docs/security.md)",
+            it->second.name);
+      }
       return;
     }
     runtime::Participant p;
@@ -103,6 +121,7 @@ class DiscoveryListener : public dds::DomainParticipantListener {
   }
   mutable std::mutex mutex_;
   std::map<Key, runtime::Participant> seen_;
+  const bool secured_;  // DDS Security (BusOptions::security)
 };
 
 namespace {
@@ -196,7 +215,7 @@ std::unique_ptr<Bus> Bus::Create(const BusOptions& options, std::string* error) 
   const std::string version = std::string(runtime::kVersionPrefix) + ROADRIG_VERSION;
   pqos.user_data().data_vec(
       std::vector<eprosima::fastrtps::rtps::octet>(version.begin(), version.end()));
-  bus->listener_ = std::make_unique<DiscoveryListener>();
+  bus->listener_ = std::make_unique<DiscoveryListener>(!options.security.dir.empty());
   if (!options.peers.empty() && !options.discovery_servers.empty()) {
     *error = "--peers and --discovery-server exclude each other";
     return nullptr;
@@ -266,6 +285,8 @@ std::unique_ptr<Bus> Bus::Create(const BusOptions& options, std::string* error) 
     for (const auto& [name, value] : security::ParticipantProperties(options.security)) {
       pqos.properties().properties().emplace_back(name, value);
     }
+    pqos.wire_protocol().builtin.discovery_config.leaseDuration = eprosima::fastrtps::Duration_t(
+        static_cast<std::int32_t>(security::kSecuredParticipantLease.count()), 0);
   }
   {
     std::lock_guard<std::mutex> lock(g_ids_mutex);

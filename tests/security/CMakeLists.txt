@@ -28,10 +28,7 @@ function(security_test name domain mode scenario)
            COMMAND ${SEC} $<TARGET_FILE:roadrig> ${ROADRIG_SOURCE_ROOT}
                    ${CMAKE_CURRENT_BINARY_DIR}/${name} ${domain} ${mode} ${scenario}
                    $<TARGET_FILE:intruder> "${CYCLONE_READER}")
-  # Alone: beside the rest of the suite, Fast DDS 2.9's authentication handshake between two
-  # secured participants that start together was seen not to complete within the barrier (2 of
-  # 9 tests in one CI run; 0 of 36 with only these tests running, docs/security.md).
-  set_tests_properties(security.${name} PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+  set_tests_properties(security.${name} PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
 endfunction()
 security_test(init_checks 150 init_checks ${SC}/paper/step.yaml)
 security_test(secured_equals_run 151 same ${SC}/paper/step.yaml)
@@ -42,3 +39,4 @@ security_test(unauthenticated_driver_changes_nothing 155 intruding_driver ${SC}/
 security_test(driver_cannot_write_state 156 driver_writes_state ${SC}/paper/step.yaml)
 security_test(refused_participants 157 refusals ${SC}/paper/step.yaml)
 security_test(added_driver_steers 158 added_driver ${SC}/paper/step.yaml)
+security_test(paused_at_the_barrier_starts 162 paused ${SC}/paper/step.yaml)

@@ -185,6 +185,22 @@ case "$MODE" in
     grep -q "a participant was refused: it failed authentication" "$WORK/plant.log" \
       || fail "the plant did not say it refused a participant: $(tail -n 3 "$WORK/plant.log")"
     grep -q "timed out waiting for road" "$WORK/plant.log" || fail "the plant heard the road" ;;
+  paused)
+    # A secured process starved of CPU at the barrier for longer than an unsecured lease (0.6 s;
+    # here 2 s, SIGSTOP): with that lease its peers dropped it and Fast DDS 2.9 never
+    # authenticated it again (security::kSecuredParticipantLease). The run starts and equals
+    # `roadrig run`.
+    node plant --security "$LAB"
+    node road --security "$LAB"
+    road=${pids[-1]}
+    node driver --security "$LAB"
+    sleep 3
+    kill -STOP "$road"; sleep 2; kill -CONT "$road"
+    sleep 1
+    node monitor --security "$LAB" --out "$WORK/secured" --quiet
+    for p in "${pids[@]}"; do wait "$p" || fail "a process failed"; done
+    pids=()
+    same "$WORK/inproc" "$WORK/secured" ;;
   added_driver)
     # roadrig security add-driver: a driver of its own name steers a secured run.
     "$BIN" security add-driver "$LAB" alice > /dev/null || fail "add-driver failed"
