@@ -6,6 +6,8 @@
 #include <functional>
 #include <string>
 
+#include "sim/check.h"
+
 namespace roadrig::cli {
 
 inline constexpr int kExitDone = 0;
@@ -55,6 +57,20 @@ void RegisterSecurityCommand(CLI::App& app, CommandRegistry* registry);
 /// `roadrig describe SCENARIO`: parameter hash, grid, topics and QoS for a process of another
 /// author (docs/protocol.md).
 void RegisterDescribeCommand(CLI::App& app, CommandRegistry* registry);
+
+/// `roadrig check DIR`: a recording judged against expectations (docs/ci.md).
+void RegisterCheckCommand(CLI::App& app, CommandRegistry* registry);
+/// Prints every outcome of `result` with its value, writes JUnit XML to `junit` when given:
+/// kExitDone when all passed, else kExitFailed (the failed ones named in the log).
+int ReportCheck(const sim::CheckResult& result, const std::string& junit);
+/// The end of `roadrig run` and `roadrig launch` in DIR: judged when the scenario has an expect
+/// block (`scenario_expects`), or `expect` (a file) or `junit` is given; kExitDone when there is
+/// nothing to judge. Throws config::ConfigError as sim::CheckRecording.
+int JudgeAfterRun(const std::string& dir, bool scenario_expects, const std::string& expect,
+                  const std::string& junit);
+
+/// --expect FILE and --junit FILE of run and launch.
+void AddExpectOptions(CLI::App* sub, std::string* expect, std::string* junit);
 
 /// `roadrig report paper`: the paper's sweeps as figures, tables and verdicts (report.html).
 void RegisterReportCommand(CLI::App& app, CommandRegistry* registry);

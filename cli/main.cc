@@ -38,6 +38,7 @@ int main(int argc, char** argv) {
   roadrig::cli::RegisterDoctorCommand(app, &registry);
   roadrig::cli::RegisterSecurityCommand(app, &registry);
   roadrig::cli::RegisterDescribeCommand(app, &registry);
+  roadrig::cli::RegisterCheckCommand(app, &registry);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

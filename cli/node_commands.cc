@@ -47,6 +47,8 @@ struct NodeArgs {
   std::vector<std::string> overrides;
   node::NodeOptions options;
   std::string out;     // monitor and launch
+  std::string expect;  // launch: --expect FILE
+  std::string junit;   // launch: --junit FILE
   bool quiet = false;  // monitor and launch: no live view
   int view_fd = 2;     // monitor: where the live view goes
   std::string clock = "lockstep";
@@ -264,7 +266,7 @@ int Launch(NodeArgs* a) {
   if (failed != 0) return kExitFailed;
   std::printf("results: %s/trace.csv %s/summary.json (process status: %s/status.json)\n",
               out.c_str(), out.c_str(), out.c_str());
-  return kExitDone;
+  return JudgeAfterRun(out, !l.scenario.expect.empty(), a->expect, a->junit);
 }
 
 }  // namespace
@@ -290,6 +292,7 @@ void RegisterNodeCommands(CLI::App& app, CommandRegistry* registry) {
       sub->add_option("--out", args->out, "output folder (default results/NAME)");
       sub->add_flag("--quiet", args->quiet, "no live view of the run");
     }
+    if (std::string(role.name) == "launch") AddExpectOptions(sub, &args->expect, &args->junit);
     if (std::string(role.name) == "road" || std::string(role.name) == "driver") {
       sub->add_flag("--rejoin", args->options.rejoin,
                     "restarted while the run goes on: take up at the plant's progress");

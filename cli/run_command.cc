@@ -28,6 +28,8 @@ struct RunArgs {
   std::vector<std::string> overrides;
   std::string inputs;
   bool quiet = false;
+  std::string expect;  // --expect FILE
+  std::string junit;   // --junit FILE
 };
 
 int RunScenarioCommand(const RunArgs& args) {
@@ -100,7 +102,7 @@ int RunScenarioCommand(const RunArgs& args) {
   }
   std::printf("results: %s %s%s\n", trace_path.c_str(), summary_path.c_str(),
               sampled ? (" " + inputs_path).c_str() : "");
-  return kExitDone;
+  return JudgeAfterRun(out, !scenario.expect.empty(), args.expect, args.junit);
 }
 
 }  // namespace
@@ -115,6 +117,7 @@ void RegisterRunCommand(CLI::App& app, CommandRegistry* registry) {
   sub->add_option("--inputs", args->inputs, "sampled (exchange contract) or analytic")
       ->check(CLI::IsMember({"sampled", "analytic"}));
   sub->add_flag("--quiet", args->quiet, "print only where the results are");
+  AddExpectOptions(sub, &args->expect, &args->junit);
   registry->Add(sub, [args] { return RunScenarioCommand(*args); });
 }
 

@@ -745,7 +745,17 @@ Scenario ResolveScenario(YAML::Node root, const std::string& source, const std::
   s.realtime.fifo_priority = static_cast<int>(priority);
   s.realtime.cpus = realtime.Indices("cpus");
   realtime.Finish();
+  if (top.Has("expect")) {
+    const nlohmann::ordered_json block = ScenarioJson(top.Child("expect"));
+    std::string key, reason;
+    const auto parsed = ParseExpectations(
+        block, s.closed_loop.has_value() && s.closed_loop->track.has_value(), &key, &reason);
+    if (!parsed) ctx.Fail(key.empty() ? "expect" : "expect." + key, reason);
+    s.expect = *parsed;
+  }
   top.Finish();
+  // What a run must show is not what it is: out of the resolved scenario and its hash.
+  s.resolved.remove("expect");
   return s;
 }
 

@@ -17,6 +17,7 @@
 #include "plant/config/run_settings.h"
 #include "plant/core/model.h"
 #include "plant/integrator/simulate.h"
+#include "scenario/expect.h"
 #include "scenario/profile_inputs.h"
 
 namespace roadrig::scenario {
@@ -61,6 +62,9 @@ struct Scenario {
   Road road;
   config::InputPolicy input_policy;   ///< scenario key input_policy
   config::RealtimeSettings realtime;  ///< scenario key realtime
+  /// Scenario key expect (scenario/expect.h): judged at the end of a run. Not part of `resolved`
+  /// (nor so of the parameter hash); summary.json records it as "expect".
+  Expectations expect;
 
   long long steps() const;           ///< integration steps in the run
   long long exchange_steps() const;  ///< exchange steps N = T_end / h_x

@@ -64,6 +64,7 @@ std::string SummaryJson(const scenario::Scenario& s, const plant::Metrics& m,
   const nlohmann::json scenario = scenario::ScenarioJson(s.resolved);
   nlohmann::ordered_json out;
   out["code_version"] = CodeVersion();
+  if (!s.expect.empty()) out["expect"] = s.expect.written;
   out["inputs"] = s.closed_loop                               ? "closed_loop"
                   : s.inputs == scenario::InputMode::kSampled ? "sampled"
                                                               : "analytic";

@@ -57,3 +57,8 @@ add_test(NAME cli.report_paper_verdicts_follow_the_sweep
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/report_cli.py --bin ${ROADRIG_BIN}
                  --work ${CMAKE_CURRENT_BINARY_DIR}/report_cli
                  --sweep ${ROADRIG_SOURCE_ROOT}/scenarios/sweeps/paper.yaml)
+# Pass/fail runs: expect blocks, roadrig check, JUnit XML (docs/ci.md); a launch on domain 163.
+add_test(NAME cli.expectations_pass_and_fail
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_cli.sh ${ROADRIG_BIN} ${ROADRIG_SOURCE_ROOT}
+                 ${CMAKE_CURRENT_BINARY_DIR}/check 163)
+set_tests_properties(cli.expectations_pass_and_fail PROPERTIES TIMEOUT 300)

@@ -96,3 +96,11 @@ set_tests_properties(${hogs} distributed.driver_killed distributed.two_runs_one_
                      distributed.monitor_late_join distributed.monitor_restarted
                      distributed.monitor_killed_restarted
                      ${realtime_tests} PROPERTIES RUN_SERIAL TRUE)
+
+# docs/ci.md's complete example (examples/ci/test_controller.sh): a controller tested with an
+# expect block, JUnit XML; with the Cyclone DDS example driver too where it is built.
+add_test(NAME distributed.ci_example
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ci_example_test.sh $<TARGET_FILE:roadrig>
+                 ${ROADRIG_SOURCE_ROOT} ${CMAKE_CURRENT_BINARY_DIR}/ci_example 164
+                 "${CYCLONE_DRIVER}")
+set_tests_properties(distributed.ci_example PROPERTIES TIMEOUT 300)

@@ -1,2 +1,3 @@
 roadrig_test(scenario_test scenario_test.cc)
 roadrig_test(scenario_fuzz_test scenario_fuzz_test.cc)
+roadrig_test(scenario_expect_test expect_test.cc)

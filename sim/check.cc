@@ -1,0 +1,113 @@
+#include "sim/check.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <limits>
+
+#include "driver/core/path_follower.h"
+#include "monitor/core/csv_format.h"
+#include "monitor/core/trace_format.h"
+#include "plant/config/config_error.h"
+#include "plant/config/json_file.h"
+#include "plant/config/text_file.h"
+#include "plant/config/yaml_file.h"
+#include "scenario/scenario.h"
+
+namespace roadrig::sim {
+
+using config::ConfigError;
+
+namespace {
+
+bool Needs(const scenario::Expectations& e, const char* name) {
+  return std::any_of(e.items.begin(), e.items.end(),
+                     [name](const scenario::Expectation& x) { return x.name == name; });
+}
+
+// The worst reach outside the track's gates over the rows of `trace_path` (the footprint of
+// the closed-loop driver's check: the axle distances ahead and behind, half the vehicle's
+// width to each side).
+double WorstGate(const scenario::Scenario& s, const std::string& trace_path) {
+  config::CheckReadableFile(trace_path, config::kRecordingFileLimit, "a recording");
+  std::ifstream in(trace_path);
+  std::string line;
+  if (!in || !std::getline(in, line)) throw ConfigError(trace_path, "", "cannot read");
+  std::string header = monitor::TraceHeaderLine();
+  header.pop_back();
+  if (line != header) {
+    throw ConfigError(trace_path + ":1", "", "the header is not trace.csv's: '" + line + "'");
+  }
+  const auto column = [](const char* name) {
+    const auto& h = monitor::kTraceHeader;
+    return static_cast<std::size_t>(std::find(std::begin(h), std::end(h), std::string(name)) -
+                                    std::begin(h));
+  };
+  const std::size_t cx = column("X"), cy = column("Y"), cpsi = column("psi");
+  const driver::Footprint footprint{s.vehicle.lf_m, s.vehicle.lr_m,
+                                    s.closed_loop->vehicle_width_m / 2.0};
+  double worst = -std::numeric_limits<double>::infinity();
+  long long n = 1;
+  while (std::getline(in, line)) {
+    ++n;
+    if (line.empty()) continue;
+    const std::vector<std::string> cells = monitor::SplitCsvLine(line);
+    double x = 0.0, y = 0.0, psi = 0.0;
+    std::string why;
+    for (const auto& [c, v] : {std::pair{cx, &x}, std::pair{cy, &y}, std::pair{cpsi, &psi}}) {
+      if (c >= cells.size() || !monitor::ParseCsvNumber(cells[c], v, &why)) {
+        throw ConfigError(trace_path + ":" + std::to_string(n), monitor::kTraceHeader[c],
+                          c >= cells.size() ? "missing" : why);
+      }
+    }
+    worst = std::max(worst, driver::GateViolation(*s.closed_loop->track, footprint, x, y, psi));
+  }
+  return worst;
+}
+
+}  // namespace
+
+CheckResult CheckRecording(const std::string& dir, const std::string& expect_file) {
+  const std::string summary_path = dir + "/summary.json";
+  const nlohmann::json summary = config::LoadJsonFile(summary_path);
+  if (!summary.is_object() || !summary.contains("scenario") || !summary["scenario"].is_object()) {
+    throw ConfigError(summary_path, "scenario", "missing: the resolved scenario of the run");
+  }
+  const scenario::Scenario s = scenario::ResolveScenario(
+      scenario::ScenarioYaml(summary["scenario"]), summary_path + ": scenario", dir);
+  const bool has_track = s.closed_loop && s.closed_loop->track;
+  nlohmann::ordered_json block;
+  std::string source;
+  if (!expect_file.empty()) {
+    const YAML::Node root = config::LoadYamlFile(expect_file);
+    const bool in_scenario = root.IsMap() && root["expect"];
+    if (!in_scenario && root.IsMap() && root["vehicle"]) {
+      throw ConfigError(expect_file, "expect", "missing: a scenario without an expect block");
+    }
+    block = scenario::ScenarioJson(in_scenario ? root["expect"] : root);
+    source = expect_file + (in_scenario ? ": expect" : "");
+  } else {
+    if (!summary.contains("expect")) {
+      throw ConfigError(summary_path, "expect",
+                        "missing: the run's scenario has no expect block; give one with --expect "
+                        "FILE (docs/ci.md)");
+    }
+    block = summary["expect"];
+    source = summary_path + ": expect";
+  }
+  std::string key, reason;
+  const auto e = scenario::ParseExpectations(block, has_track, &key, &reason);
+  if (!e) throw ConfigError(source, key, reason);
+  scenario::RecordingFacts facts;
+  facts.summary = summary;
+  if (Needs(*e, "recording_complete")) {
+    facts.trace_sha256 = scenario::Sha256OfFile(dir + "/trace.csv");
+  }
+  if (has_track && Needs(*e, "lane_kept")) facts.worst_gate_m = WorstGate(s, dir + "/trace.csv");
+  CheckResult result;
+  result.suite = "roadrig." + s.name;
+  result.outcomes = scenario::Judge(*e, facts);
+  return result;
+}
+
+}  // namespace roadrig::sim
