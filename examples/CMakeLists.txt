@@ -1,6 +1,7 @@
 # Example processes of other authors, built with the tests and run by them (tests/distributed):
 # a driver on Eclipse Cyclone DDS (Debian's cyclonedds-dev), its types made from idl/roadrig.idl
-# by Cyclone's idlc.
+# by Cyclone's idlc. examples/fastdds_driver is a project of its own, built by its test against
+# the installed package (find_package(roadrig)); examples/ci is docs/ci.md's job.
 find_package(CycloneDDS CONFIG QUIET)
 if(CycloneDDS_FOUND)
   enable_language(C)

@@ -104,3 +104,10 @@ add_test(NAME distributed.ci_example
                  ${ROADRIG_SOURCE_ROOT} ${CMAKE_CURRENT_BINARY_DIR}/ci_example 164
                  "${CYCLONE_DRIVER}")
 set_tests_properties(distributed.ci_example PROPERTIES TIMEOUT 300)
+
+# The example driver on Fast DDS (examples/fastdds_driver), built against the installed package
+# through find_package(roadrig), steers the closed-loop lane change; domain 165.
+add_test(NAME distributed.fastdds_example_driver_steers
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fastdds_example_test.sh ${CMAKE_BINARY_DIR}
+                 ${ROADRIG_SOURCE_ROOT} ${CMAKE_CURRENT_BINARY_DIR}/fastdds_example 165)
+set_tests_properties(distributed.fastdds_example_driver_steers PROPERTIES TIMEOUT 600)
