@@ -14,7 +14,8 @@ target_link_libraries(roadrig_log PUBLIC spdlog::spdlog fmt::fmt)
 add_library(roadrig_transport STATIC clock.cc bus.cc dds_bus.cc memory_bus.cc transport.cc
   node_common.cc status.cc launch.cc lifecycle.cc security.cc)
 target_include_directories(roadrig_transport PUBLIC ${ROADRIG_SOURCE_ROOT})
-# Announced in each participant's user data (runtime::Participant::version, roadrig doctor).
-set_source_files_properties(transport.cc PROPERTIES COMPILE_DEFINITIONS
+# Announced in each participant's user data (runtime::Participant::version, roadrig doctor) and
+# in every run-control message (RunControl.version).
+set_source_files_properties(transport.cc node_common.cc PROPERTIES COMPILE_DEFINITIONS
   ROADRIG_VERSION="${PROJECT_VERSION}+${ROADRIG_GIT_VERSION}")
 target_link_libraries(roadrig_transport PUBLIC roadrig_msg roadrig_log PRIVATE OpenSSL::Crypto)

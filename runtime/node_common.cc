@@ -91,6 +91,8 @@ std::unique_ptr<Control> Control::Create(runtime::Bus* bus, std::uint32_t role,
   c->reader_ = std::make_unique<runtime::Reader<msg::RunControl>>(bus);
   std::random_device random;
   c->instance_ = ((static_cast<std::uint64_t>(random()) << 32) | random()) | 1;
+  c->name_ = std::string("roadrig ") + RoleName(role);
+  c->inputs_source_ = role == msg::kRoleRoad || role == msg::kRoleDriver ? msg::kSourceScenario : 0;
   char host[64] = {};
   ::gethostname(host, sizeof host - 1);
   c->host_ = host;
@@ -220,6 +222,15 @@ bool Control::Announce(Command command) {
   m.host(host);
   m.pid(pid_);
   m.since_ns(since_ns_);
+  const auto text = [](const std::string& v) {
+    std::array<char, 32> out{};
+    std::memcpy(out.data(), v.data(), std::min<std::size_t>(v.size(), 31));
+    return out;
+  };
+  m.name(text(name_));
+  m.vendor(text("roadrig"));
+  m.version(text(ROADRIG_VERSION));
+  m.inputs_source(inputs_source_);
   last_[role_] = command;
   const bool written = writer_->Write(m);
   // The last words of a process must reach the peers before its participant goes. An abort
@@ -416,6 +427,10 @@ bool Control::Pump(std::chrono::milliseconds timeout, std::string* error) {
     j.command = std::max(j.command, m.command());
     j.session = m.session();
     j.participant = info.participant;
+    j.name = m.name();
+    j.vendor = m.vendor();
+    j.version = m.version();
+    j.inputs_source = m.inputs_source();
     // Per process, not per role: a second driver (a person who may take over) reads the states
     // too, and the plant must wait for its reader as well as the scripted driver's.
     reads_of_[sender] = m.reads();
@@ -435,6 +450,24 @@ bool Control::OfThisRun(std::uint64_t sender) const {
   const auto plant = plants_.find(bound_);
   return plant == plants_.end() || plant->second.command < kStart ||
          Contains(plant->second.admitted, sender);
+}
+
+bool Control::Identify(std::uint64_t participant, std::uint32_t role, msg::InputSource* out) const {
+  *out = msg::InputSource();
+  out->role(role);
+  for (const auto& [instance, j] : joiners_) {
+    if (j.participant != participant || j.role != role) continue;
+    out->name(j.name);
+    out->vendor(j.vendor);
+    out->version(j.version);
+    out->inputs_source(j.inputs_source);
+    out->instance(instance);
+    return true;
+  }
+  std::array<char, 32> unknown{};
+  std::memcpy(unknown.data(), "unknown", 7);
+  out->name(unknown);
+  return false;
 }
 
 int Control::Readers(std::uint32_t mask) const {

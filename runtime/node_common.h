@@ -46,8 +46,9 @@ struct NodeOptions {
 };
 
 /// The version of the run-control protocol (docs/protocol.md): 2 since RunControl told who sent
-/// it (instance, session, admitted, host, pid, since_ns).
-inline constexpr int kProtocolVersion = 2;
+/// it (instance, session, admitted, host, pid, since_ns); 3 since it says what the sender is
+/// (name, vendor, version, inputs_source) and the plant's report whose samples it integrated.
+inline constexpr int kProtocolVersion = 3;
 
 /// Run-control commands (RunControl::command).
 enum Command : std::uint32_t { kReady = 1, kStart = 2, kEnd = 3, kAbort = 4 };
@@ -175,6 +176,17 @@ class Control {
     late_ok_ = options.rejoin || role_ == msg::kRoleDriver ||
                (role_ == msg::kRoleMonitor && !options.monitor_required);
   }
+  /// What this process says it is in its messages (RunControl name, vendor, version,
+  /// inputs_source): by default "roadrig ROLE", "roadrig", this build's version, and for a road
+  /// or driver its scenario's own inputs (msg::kSourceScenario).
+  void SetIdentity(const std::string& name, std::uint32_t inputs_source) {
+    name_ = name;
+    inputs_source_ = inputs_source;
+  }
+  /// The plant: what the process of `participant` (runtime::SampleInfo::participant) said it is
+  /// in its ready, as an InputSource of role `role`; false (name "unknown", instance 0) when no
+  /// message of it was heard.
+  bool Identify(std::uint64_t participant, std::uint32_t role, msg::InputSource* out) const;
   /// The plant, before its start: admits the processes heard ready (one road, the first; every
   /// driver and monitor; none of another launch) and returns how many.
   std::size_t Admit();
@@ -257,6 +269,8 @@ class Control {
     std::int64_t since_ns = 0;
     std::vector<std::uint64_t> admitted;
     std::uint64_t participant = 0;  // runtime::SampleInfo::participant of its messages
+    std::array<char, 32> name{}, vendor{}, version{};  // what it said it is (protocol 3)
+    std::uint32_t inputs_source = 0;
   };
   bool Refuse(const std::string& why, std::string* error);
   // The live plant participants of this run id that discovery found (this process's excluded).
@@ -268,6 +282,8 @@ class Control {
   bool FromPlant(const msg::RunControl& m, std::uint64_t from, std::uint64_t participant,
                  std::string* error);
   std::uint64_t instance_ = 0;
+  std::string name_;  // SetIdentity
+  std::uint32_t inputs_source_ = 0;
   std::uint64_t session_ = 0;
   int domain_ = 0;
   std::string host_;

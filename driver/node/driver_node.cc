@@ -36,6 +36,8 @@ class DriverRole final : public runtime::Role {
         bus, msg::kRoleDriver, run_.parameter_hash, grid.steps, grid.exchange_step_ns,
         answers_ ? msg::kReadsState : msg::kReadsProgress, options_.realtime);
     control_->Apply(options_);
+    // A person at the wheel steers from outside the scenario (provenance, docs/protocol.md).
+    if (human_ != nullptr) control_->SetIdentity("roadrig driver", msg::kSourceExternal);
     // An answering driver that joins a run under way owns the topic only from its first
     // answer: were its writer there before it heard a state, a stronger one would silence the
     // driver that steers while it has nothing to say, and a lockstep plant would wait forever

@@ -28,6 +28,7 @@
 #define END 3u
 #define ABORT 4u
 #define READS_STATE 4u
+#define SOURCE_EXTERNAL 2u
 #define STRENGTH 10u
 #define TARGET_Y 1.0   /* m, to the left */
 #define K_Y 0.02       /* rad per m of lateral error */
@@ -143,6 +144,11 @@ int main(int argc, char** argv) {
   gethostname(ready.host, sizeof ready.host - 1);
   ready.pid = (uint32_t)getpid();
   ready.since_ns = (int64_t)dds_time();
+  /* What it is (protocol 3): the plant's record of who steered names it. */
+  snprintf(ready.name, sizeof ready.name, "cyclone_driver");
+  snprintf(ready.vendor, sizeof ready.vendor, "roadrig examples");
+  snprintf(ready.version, sizeof ready.version, "1");
+  ready.inputs_source = SOURCE_EXTERNAL;
   dds_write(control_out, &ready);
 
   const dds_entity_t waitset = dds_create_waitset(participant);

@@ -169,6 +169,16 @@ int main(int argc, char** argv) {
   ready.since_ns(std::chrono::duration_cast<std::chrono::nanoseconds>(
                      std::chrono::system_clock::now().time_since_epoch())
                      .count());
+  // What it is (protocol 3): the plant's record of who steered names it.
+  const auto text = [](const char* v) {
+    std::array<char, 32> out{};
+    std::snprintf(out.data(), out.size(), "%s", v);
+    return out;
+  };
+  ready.name(text("fastdds_driver"));
+  ready.vendor(text("roadrig examples"));
+  ready.version(text("1"));
+  ready.inputs_source(msg::kSourceExternal);
 
   // Woken by the control topic and the states: a WaitSet, never a spin.
   fdds::WaitSet waitset;

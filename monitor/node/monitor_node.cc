@@ -343,7 +343,9 @@ class MonitorRole final : public runtime::Role {
                             files_.inputs_name(),
                             {},
                             DriverOwnersOf(report),
-                            report.driver_owner_changes()};
+                            report.driver_owner_changes(),
+                            SourcesOf(report),
+                            report.header().step()};
     for (const Topic* t : {&state_, &road_, &driver_}) {
       recording.topics.push_back({t->name, &t->stream, &t->latency, t->beyond});
     }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 
 #include "runtime/node_common.h"
@@ -116,15 +117,66 @@ std::vector<OwnerChange> DriverOwnersOf(const msg::PlantReport& report) {
   const std::size_t n =
       std::min<std::size_t>(report.driver_owner_changes(), report.driver_owners().size());
   for (std::size_t i = 0; i < n; ++i) {
-    owners.push_back({report.driver_owners()[i].from_step(), report.driver_owners()[i].strength()});
+    const msg::DriverOwner& o = report.driver_owners()[i];
+    owners.push_back({o.from_step(), o.strength(), o.source()});
   }
   return owners;
 }
 
-nlohmann::ordered_json OwnersJson(const std::vector<OwnerChange>& owners) {
+namespace {
+std::string Text(const std::array<char, 32>& text) {
+  return std::string(text.data(), strnlen(text.data(), text.size()));
+}
+
+nlohmann::ordered_json SourceJson(const SourceInfo& s) {
+  return {{"name", s.name},
+          {"vendor", s.vendor},
+          {"version", s.version},
+          {"source", s.scenario ? "scenario" : "external"}};
+}
+
+// "scenario" when every process of `role` whose samples were integrated said they are its
+// scenario's own, "external" when none did, "mixed" otherwise (and "none" without any).
+std::string SourceOfRole(const std::vector<SourceInfo>& sources, std::uint32_t role,
+                         const std::vector<std::uint32_t>& used) {
+  bool scenario = false, external = false;
+  for (const std::uint32_t i : used) {
+    if (i >= sources.size() || sources[i].role != role) continue;
+    (sources[i].scenario ? scenario : external) = true;
+  }
+  return scenario && external ? "mixed" : scenario ? "scenario" : external ? "external" : "none";
+}
+}  // namespace
+
+std::vector<SourceInfo> SourcesOf(const msg::PlantReport& report) {
+  std::vector<SourceInfo> out;
+  const std::size_t n = std::min<std::size_t>(report.source_count(), report.sources().size());
+  for (std::size_t i = 0; i < n; ++i) {
+    const msg::InputSource& s = report.sources()[i];
+    out.push_back({Text(s.name()), Text(s.vendor()), Text(s.version()), s.role(),
+                   s.inputs_source() == msg::kSourceScenario});
+  }
+  return out;
+}
+
+nlohmann::ordered_json OwnersJson(const RecordingInfo& r) {
   nlohmann::ordered_json out = nlohmann::ordered_json::array();
-  for (const OwnerChange& o : owners) {
-    out.push_back({{"from_step", o.step}, {"strength", o.strength}});
+  const bool cut = r.driver_owner_changes > r.driver_owners.size();
+  for (std::size_t i = 0; i < r.driver_owners.size(); ++i) {
+    const OwnerChange& o = r.driver_owners[i];
+    nlohmann::ordered_json stretch;
+    stretch["from_step"] = o.step;
+    // To the step before the next stretch, or N; unknown past the report's list.
+    if (i + 1 < r.driver_owners.size()) {
+      stretch["to_step"] = r.driver_owners[i + 1].step - (r.driver_owners[i + 1].step > 0 ? 1 : 0);
+    } else {
+      stretch["to_step"] =
+          cut ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(r.last_step);
+    }
+    stretch["strength"] = o.strength;
+    stretch["driver"] = o.source < r.sources.size() ? SourceJson(r.sources[o.source])
+                                                    : nlohmann::ordered_json(nullptr);
+    out.push_back(std::move(stretch));
   }
   return out;
 }
@@ -138,10 +190,22 @@ nlohmann::ordered_json RecordingJson(const RecordingInfo& r) {
   out["inputs_file"] = r.inputs_file;
   nlohmann::ordered_json& topics = out["topics"] = nlohmann::ordered_json::object();
   for (const TopicRecord& t : r.topics) topics[t.name] = TopicJson(t);
-  out["driver_owners"] = OwnersJson(r.driver_owners);
+  out["driver_owners"] = OwnersJson(r);
   if (r.driver_owner_changes > r.driver_owners.size()) {
     out["driver_owner_changes"] = r.driver_owner_changes;  // the list holds the first of them
   }
+  // Who gave the inputs: the scenario's own processes, or others (another program, a person).
+  std::vector<std::uint32_t> drivers, roads;
+  nlohmann::ordered_json& road = out["road"] = nlohmann::ordered_json::array();
+  for (std::size_t i = 0; i < r.sources.size(); ++i) {
+    if (r.sources[i].role == msg::kRoleRoad) {
+      roads.push_back(static_cast<std::uint32_t>(i));
+      road.push_back(SourceJson(r.sources[i]));
+    }
+  }
+  for (const OwnerChange& o : r.driver_owners) drivers.push_back(o.source);
+  out["steering_source"] = SourceOfRole(r.sources, msg::kRoleDriver, drivers);
+  out["road_source"] = SourceOfRole(r.sources, msg::kRoleRoad, roads);
   return out;
 }
 

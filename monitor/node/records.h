@@ -25,6 +25,14 @@ namespace roadrig::monitor_node {
 struct OwnerChange {
   std::uint64_t step;
   std::uint32_t strength;
+  std::uint32_t source = 0;  ///< an index into RecordingInfo::sources
+};
+
+/// A process whose samples the plant integrated, as its ready said (msg::InputSource).
+struct SourceInfo {
+  std::string name, vendor, version;
+  std::uint32_t role = 0;
+  bool scenario = false;  ///< its samples are its scenario's own (msg::kSourceScenario)
 };
 
 /// What arrived on one recorded topic. Views: the stream and histogram must outlive the record.
@@ -45,10 +53,14 @@ struct RecordingInfo {
   std::vector<TopicRecord> topics;  ///< in the order shown (state, road, driver)
   std::vector<OwnerChange> driver_owners;  ///< the first of them (the report holds 32)
   std::uint64_t driver_owner_changes = 0;  ///< all of them
+  std::vector<SourceInfo> sources;         ///< of the plant's report
+  std::uint64_t last_step = 0;             ///< N: the last stretch ends there
 };
 
 /// The stretches of the driver's owner in the plant's report.
 std::vector<OwnerChange> DriverOwnersOf(const msg::PlantReport& report);
+/// The processes whose samples the plant integrated, from its report.
+std::vector<SourceInfo> SourcesOf(const msg::PlantReport& report);
 
 /// A wall-clock figure in microseconds as written: rounded to 3 decimals (the nanosecond), the
 /// double that "%.3f" reads back as.
@@ -73,8 +85,8 @@ nlohmann::ordered_json PlantAccountJson(const msg::PlantReport& report);
 /// first problems as text.
 nlohmann::ordered_json TopicJson(const TopicRecord& topic);
 
-/// The changes of the driver topic's owner.
-nlohmann::ordered_json OwnersJson(const std::vector<OwnerChange>& owners);
+/// The stretches of the driver topic's owner: from and to step, strength, and who steered.
+nlohmann::ordered_json OwnersJson(const RecordingInfo& recording);
 
 /// The recording section of summary.json.
 nlohmann::ordered_json RecordingJson(const RecordingInfo& recording);

@@ -50,6 +50,7 @@ class InputGate {
         samples_(window),
         refused_(window),
         conflicted_(window),
+        origins_(window),
         conflicts_matter_(conflicts),
         held_steps_(window, 0) {}
 
@@ -61,7 +62,9 @@ class InputGate {
   /// A second, different sample of a step not yet integrated: neither is (the step is refused,
   /// the policy covers it), counted as a conflict.
   static constexpr int kConflict = -3;
-  int Offer(std::uint64_t step, const Sample& sample, int refused_kind) {
+  /// `origin`: who sent it (runtime::SampleInfo::participant), told by last_origin() once the
+  /// sample is integrated.
+  int Offer(std::uint64_t step, const Sample& sample, int refused_kind, std::uint64_t origin = 0) {
     if (refused_kind >= 0) {
       ++counts_.bad[static_cast<std::size_t>(refused_kind)];
       if (step >= samples_.first() && step - samples_.first() < samples_.window()) {
@@ -72,11 +75,13 @@ class InputGate {
     if (conflicts_matter_ && conflicted_.Get(step) != nullptr) return kConflict;
     switch (samples_.Put(step, sample)) {
       case Admission::kStored:
+        origins_.Put(step, origin);
         return -1;
       case Admission::kDuplicate:
         if (conflicts_matter_ && !(*samples_.Get(step) == sample)) {
           ++counts_.conflicts;
           samples_.Drop(step);
+          origins_.Drop(step);
           conflicted_.Put(step, 1);
           refused_.Put(step, 1);
           return kConflict;
@@ -118,6 +123,8 @@ class InputGate {
   bool Resolve(std::uint64_t step, bool late, Sample* out, std::string* error) {
     if (const Sample* s = samples_.Get(step)) {
       last_ = *s;
+      const std::uint64_t* origin = origins_.Get(step);
+      last_origin_ = origin != nullptr ? *origin : 0;
       hold_run_ = 0;
       recent_[step % kRecent] = *s;
       recent_step_[step % kRecent] = step + 1;
@@ -146,8 +153,12 @@ class InputGate {
     samples_.ReleaseBefore(step + 1);
     refused_.ReleaseBefore(step + 1);
     conflicted_.ReleaseBefore(step + 1);
+    origins_.ReleaseBefore(step + 1);
     return true;
   }
+
+  /// Who sent the sample the last Resolve gave (a held step's: the sample held); 0 before any.
+  std::uint64_t last_origin() const { return last_origin_; }
 
   /// Consecutive steps held up to the last Resolve (0: the last step had its own sample).
   std::uint64_t hold_run() const { return hold_run_; }
@@ -159,7 +170,8 @@ class InputGate {
   config::InputPolicy policy_;
   StepBuffer<Sample> samples_;
   StepBuffer<char> refused_;
-  StepBuffer<char> conflicted_;  // steps whose samples conflicted: later copies are not taken
+  StepBuffer<char> conflicted_;        // steps whose samples conflicted: later copies are not taken
+  StepBuffer<std::uint64_t> origins_;  // who sent each stored sample
   bool conflicts_matter_ = false;
   std::vector<std::uint64_t> held_steps_;  // step + 1 of the held steps, by step % window
   // The samples of the last steps consumed: a copy sent again (a driver that heard no state for
@@ -168,6 +180,7 @@ class InputGate {
   std::array<Sample, kRecent> recent_{};
   std::array<std::uint64_t, kRecent> recent_step_{};
   Sample last_{};
+  std::uint64_t last_origin_ = 0;
   std::uint64_t hold_run_ = 0;
   GateCounts counts_;
 };

@@ -275,6 +275,8 @@ class TopicExchange {
     r.event(events_);
     r.driver_owner_changes(static_cast<std::uint32_t>(owner_changes_));
     r.driver_owners(owners_);
+    r.source_count(static_cast<std::uint32_t>(source_count_));
+    r.sources(sources_);
     return r;
   }
 
@@ -287,6 +289,12 @@ class TopicExchange {
   /// (node::Control::Admitted); without it, every writer's samples are taken.
   void AdmitOnly(std::function<bool(std::uint64_t participant, std::uint32_t role)> admitted) {
     admitted_ = std::move(admitted);
+  }
+  /// What the process of `participant` said it is, for the report's sources
+  /// (node::Control::Identify); without it, every source is "unknown".
+  void IdentifyWith(
+      std::function<bool(std::uint64_t participant, std::uint32_t role, msg::InputSource*)> f) {
+    identify_ = std::move(f);
   }
 
   /// False with error() when fewer than `required` (default: those of RequireStateReaders)
@@ -450,7 +458,7 @@ class TopicExchange {
     // samples queued ahead of a dead producer would otherwise hide it for their length.
     if (!options_.realtime) watch->Heard();
     const Refusal r = CheckValues(s, run_.policy);
-    const int kind = gate->Offer(step, s, r.kind);
+    const int kind = gate->Offer(step, s, r.kind, info.participant);
     if (kind == InputGate<Sample>::kConflict) {
       if (conflict_limit_.Due(bus_->clock().Now(), &line)) {
         line.kind = LoopLine::kConflict;
@@ -512,21 +520,49 @@ class TopicExchange {
     if (drivers_.hold_run() == 1) {
       Event(step, msg::kEventHoldBegan, msg::kRoleDriver, "driver");
     }
-    NoteDriverOwner(step, d.ownership_strength());
+    NoteDriverOwner(step, d.ownership_strength(), drivers_.last_origin());
+    if (roads_.last_origin() != road_origin_) {
+      road_origin_ = roads_.last_origin();
+      SourceIndex(road_origin_, msg::kRoleRoad);
+    }
     last_ = ToInputSample(r, d);
     return true;
   }
 
-  // The owner of the driver topic as integrated: a new stretch where the strength of the
-  // command the plant uses changes (a held command keeps its writer's).
-  void NoteDriverOwner(std::uint64_t step, std::uint32_t strength) {
-    if (owner_changes_ > 0 && strength == owner_strength_) return;
+  // The owner of the driver topic as integrated: a new stretch where the process (or the
+  // strength) of the command the plant uses changes; a held command keeps its sender's.
+  void NoteDriverOwner(std::uint64_t step, std::uint32_t strength, std::uint64_t origin) {
+    if (owner_changes_ > 0 && strength == owner_strength_ && origin == owner_origin_) return;
     if (owner_changes_ < owners_.size()) {
       owners_[owner_changes_].from_step(step);
       owners_[owner_changes_].strength(strength);
+      owners_[owner_changes_].source(SourceIndex(origin, msg::kRoleDriver));
     }
     ++owner_changes_;
     owner_strength_ = strength;
+    owner_origin_ = origin;
+  }
+
+  // The index in sources_ of the process of `origin` (runtime::SampleInfo::participant) as a
+  // `role`, added when new (what it said it is: identify_); at most sources_.size(), the last
+  // standing for the rest. Rare (a new owner or road), never per step.
+  std::uint32_t SourceIndex(std::uint64_t origin, std::uint32_t role) {
+    for (std::size_t i = 0; i < source_count_; ++i) {
+      if (source_origins_[i] == origin && sources_[i].role() == role) {
+        return static_cast<std::uint32_t>(i);
+      }
+    }
+    if (source_count_ == sources_.size()) return static_cast<std::uint32_t>(source_count_ - 1);
+    msg::InputSource& out = sources_[source_count_];
+    if (!identify_ || !identify_(origin, role, &out)) {
+      out = msg::InputSource();
+      out.role(role);
+      std::array<char, 32> unknown{};
+      std::memcpy(unknown.data(), "unknown", 7);
+      out.name(unknown);
+    }
+    source_origins_[source_count_] = origin;
+    return static_cast<std::uint32_t>(source_count_++);
   }
 
   // Blocks until road and driver samples of `step` are held or refused, a peer vanished, or the
@@ -647,6 +683,12 @@ class TopicExchange {
   std::array<msg::DriverOwner, 32> owners_{};
   std::uint64_t owner_changes_ = 0;
   std::uint32_t owner_strength_ = 0;
+  std::uint64_t owner_origin_ = 0;
+  std::uint64_t road_origin_ = ~std::uint64_t{0};  // none yet: the first road is noted
+  std::array<msg::InputSource, 8> sources_{};
+  std::array<std::uint64_t, 8> source_origins_{};
+  std::size_t source_count_ = 0;
+  std::function<bool(std::uint64_t, std::uint32_t, msg::InputSource*)> identify_;
   int required_state_readers_ = 0;
   int state_readers_seen_ = 0;  // NoteStateReaders
   // Last: destroyed first, writing what is left while everything it names exists.
@@ -732,6 +774,10 @@ class PlantRole final : public runtime::Role {
     exchange_->AdmitOnly([this](std::uint64_t participant, std::uint32_t role) {
       return control_->Admitted(participant, role);
     });
+    exchange_->IdentifyWith(
+        [this](std::uint64_t participant, std::uint32_t role, msg::InputSource* out) {
+          return control_->Identify(participant, role, out);
+        });
     if (!exchange_->Gather(0, stepper_->state(), &at_k1_)) {
       *error = exchange_->error();
       return false;

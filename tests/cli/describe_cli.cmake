@@ -34,7 +34,7 @@ foreach(variant plain set)
   endif()
   if(NOT steps EQUAL expected_steps OR NOT step_ns EQUAL 1000000 OR NOT delay EQUAL 0.5
      OR NOT topics EQUAL 8 OR NOT first STREQUAL "roadrig/road"
-     OR NOT type STREQUAL "roadrig::msg::RoadSample" OR NOT version EQUAL 2)
+     OR NOT type STREQUAL "roadrig::msg::RoadSample" OR NOT version EQUAL 3)
     message(FATAL_ERROR "${variant}: N ${steps}, h_x ${step_ns} ns, delay ${delay}, ${topics} topics, "
                         "first ${first} (${type}), protocol ${version}")
   endif()

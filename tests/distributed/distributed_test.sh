@@ -42,6 +42,10 @@ assert p["clock"] == sys.argv[3], p["clock"]
 for topic, i in p["inputs"].items():
     assert i["late"] == i["held"] == sum(i["refused"].values()) == 0, (topic, i)
 assert p["events_total"] == 0, p["events"]
+# Provenance: roadrig's own road and driver, the scenario's inputs.
+assert rec["steering_source"] == rec["road_source"] == "scenario", rec
+assert [o["driver"]["name"] for o in rec["driver_owners"]] == ["roadrig driver"], rec["driver_owners"]
+assert [r["name"] for r in rec["road"]] == ["roadrig road"], rec["road"]
 PY
 }
 node() {  # node ROLE [ARGS...] &: one process in the background, its log in WORK
@@ -229,6 +233,15 @@ for r in rows:
     assert float(r["delta"]) == sent[int(r["step"])], (r["step"], r["delta"], sent[int(r["step"])])
 assert max(abs(v) for v in sent.values()) > 0.01, "the driver never steered"
 print(f"{n + 1} commands of the Cyclone DDS driver, each integrated as sent")
+PY
+    python3 - "$WORK/dist/summary.json" <<'PY' || fail "the record of who steered"
+import json, sys
+rec = json.load(open(sys.argv[1]))["recording"]
+assert rec["steering_source"] == "external" and rec["road_source"] == "scenario", rec
+o = rec["driver_owners"]
+assert len(o) == 1 and o[0]["from_step"] == 0 and o[0]["to_step"] == 8500, o
+assert o[0]["driver"] == {"name": "cyclone_driver", "vendor": "roadrig examples",
+                          "version": "1", "source": "external"}, o
 PY
     ;;
   impostor_road)
@@ -784,6 +797,10 @@ assert owners[0] == (0, 10) and owners[-1][1] == 10 and 2000 <= owners[-1][0] < 
 assert any(s == 20 and 1000 <= k < 1100 for k, s in owners), owners
 assert all(1000 <= k < 1100 or 2000 <= k < 2100 for k, _ in owners[1:]), owners
 assert rec["topics"]["driver"]["missing_steps"] == 0, rec["topics"]["driver"]
+# Who: the person's stretches come from outside the scenario, the scripted driver's from it.
+for o in rec["driver_owners"]:
+    assert o["driver"]["source"] == ("external" if o["strength"] == 20 else "scenario"), o
+assert rec["steering_source"] == "mixed", rec["steering_source"]
 dist = {int(r["step"]): r for r in csv.DictReader(open(f"{work}/dist/inputs.csv"))}
 inproc = {int(r["step"]): r for r in csv.DictReader(open(f"{work}/inproc/inputs.csv"))}
 ratio = float(json.load(open(f"{work}/dist/summary.json"))["scenario"]["vehicle"]["steering_ratio"])

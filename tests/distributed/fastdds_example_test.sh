@@ -55,6 +55,13 @@ for r in rows:
 assert max(abs(v) for v in sent.values()) > 0.01, "the driver never steered"
 print(f"{n + 1} commands of the Fast DDS example driver, each integrated as sent")
 PY
+python3 - dist/summary.json <<'PY' || fail "the record of who steered"
+import json, sys
+rec = json.load(open(sys.argv[1]))["recording"]
+assert rec["steering_source"] == "external" and rec["road_source"] == "scenario", rec
+o = rec["driver_owners"]
+assert len(o) == 1 and o[0]["driver"]["name"] == "fastdds_driver", o
+PY
 # The recording replays: the plant integrated what it recorded.
 "$R" replay "$WORK/dist" > replay.log 2>&1 || fail "replay: $(tail -n 3 replay.log)"
 echo PASS

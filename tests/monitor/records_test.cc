@@ -175,7 +175,11 @@ TEST(Records, RecordingOfTheTopics) {
   r.trace_file = "trace.csv";
   r.inputs_file = "inputs.csv";
   r.topics = {{"state", &state, &latency, 0}, {"road", &road, &latency, 2}};
-  r.driver_owners = {{0, 10}, {50, 20}};
+  r.driver_owners = {{0, 10, 0}, {50, 20, 1}};
+  r.sources = {{"roadrig driver", "roadrig", "0.1.0+abc", msg::kRoleDriver, true},
+               {"my controller", "ACME", "2.1", msg::kRoleDriver, false},
+               {"roadrig road", "roadrig", "0.1.0+abc", msg::kRoleRoad, true}};
+  r.last_step = 100;
   const json back = json::parse(JsonText(RecordingJson(r)));
   EXPECT_EQ(back["complete"], false);
   EXPECT_EQ(back["input_topics_complete"], false);
@@ -189,8 +193,25 @@ TEST(Records, RecordingOfTheTopics) {
   EXPECT_EQ(back["topics"]["state"]["latency_us"]["max"].get<double>(), 3.0);
   EXPECT_EQ(back["topics"]["road"]["problems"],
             json::array({"2 samples of steps after the run's last"}));
-  EXPECT_EQ(back["driver_owners"], json::array({{{"from_step", 0}, {"strength", 10}},
-                                                {{"from_step", 50}, {"strength", 20}}}));
+  // Who steered each stretch, from and to which step, and where the inputs came from.
+  const json scripted = {{"name", "roadrig driver"},
+                         {"vendor", "roadrig"},
+                         {"version", "0.1.0+abc"},
+                         {"source", "scenario"}};
+  const json theirs = {
+      {"name", "my controller"}, {"vendor", "ACME"}, {"version", "2.1"}, {"source", "external"}};
+  EXPECT_EQ(
+      back["driver_owners"],
+      json::array({{{"from_step", 0}, {"to_step", 49}, {"strength", 10}, {"driver", scripted}},
+                   {{"from_step", 50}, {"to_step", 100}, {"strength", 20}, {"driver", theirs}}}));
+  EXPECT_EQ(back["steering_source"], "mixed");
+  EXPECT_EQ(back["road_source"], "scenario");
+  EXPECT_EQ(back["road"], json::array({{{"name", "roadrig road"},
+                                        {"vendor", "roadrig"},
+                                        {"version", "0.1.0+abc"},
+                                        {"source", "scenario"}}}));
+  r.driver_owners = {{0, 20, 1}};
+  EXPECT_EQ(json::parse(JsonText(RecordingJson(r)))["steering_source"], "external");
   EXPECT_FALSE(back.contains("driver_owner_changes"));  // only when the list is cut short
 }
 
@@ -214,6 +235,8 @@ TEST(Records, TheDriversOwnersAreThePlantsAndSayWhenCutShort) {
   const json back = json::parse(JsonText(RecordingJson(r)));
   EXPECT_EQ(back["driver_owners"].size(), 32u);
   EXPECT_EQ(back["driver_owner_changes"], 40);
+  EXPECT_TRUE(back["driver_owners"][31]["to_step"].is_null());  // the next stretch is unknown
+  EXPECT_TRUE(back["driver_owners"][0]["driver"].is_null());    // no source in the report
 }
 
 TEST(Records, WriteJsonFile) {

@@ -469,6 +469,12 @@ TEST(MemoryRun, AStrongerDriverThatJoinsLateTakesOverWithoutStallingTheRun) {
     const long long first = FirstStepWithDelta(m.dir + "/inputs.csv", 0.02);
     EXPECT_GT(first, 1000);
     EXPECT_EQ(first, owners[1]["from_step"].get<long long>());
+    EXPECT_EQ(owners[0]["to_step"].get<long long>(), first - 1);
+    EXPECT_EQ(owners[1]["to_step"], 6000);
+    // Who: two processes, both roadrig drivers that said they steer the scenario's way.
+    EXPECT_EQ(owners[0]["driver"]["name"], "roadrig driver");
+    EXPECT_EQ(owners[1]["driver"]["name"], "roadrig driver");
+    EXPECT_EQ(Json(m.dir + "/summary.json")["recording"]["steering_source"], "scenario");
     EXPECT_EQ(LastDelta(m.dir + "/inputs.csv"), 0.02);
   }
 }
