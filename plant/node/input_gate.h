@@ -25,7 +25,8 @@ struct GateCounts {
   std::uint64_t held = 0;      ///< steps integrated with the last good sample
   std::uint64_t max_hold = 0;  ///< the longest run of consecutive held steps
   std::uint64_t duplicates = 0;
-  std::uint64_t late_arrivals = 0;  ///< samples that came after their step was held (not bad)
+  std::uint64_t late_arrivals = 0;  ///< samples that came after their step was held, or a new
+                                    ///< owner's for steps already integrated (not bad)
   std::uint64_t first_held = 0;     ///< step + 1 of the first held step; 0: none
   std::uint64_t conflicts = 0;      ///< steps with two different samples (none integrated)
   std::array<std::uint64_t, kBadKinds> bad{};
@@ -63,8 +64,11 @@ class InputGate {
   /// the policy covers it), counted as a conflict.
   static constexpr int kConflict = -3;
   /// `origin`: who sent it (runtime::SampleInfo::participant), told by last_origin() once the
-  /// sample is integrated.
-  int Offer(std::uint64_t step, const Sample& sample, int refused_kind, std::uint64_t origin = 0) {
+  /// sample is integrated. `switching`: it comes from another sender than the last integrated
+  /// one's, under ownership (a driver taking over, or the driver a person hands back to): its
+  /// samples for steps already integrated are the switch's, late arrivals, not refused.
+  int Offer(std::uint64_t step, const Sample& sample, int refused_kind, std::uint64_t origin = 0,
+            bool switching = false) {
     if (refused_kind >= 0) {
       ++counts_.bad[static_cast<std::size_t>(refused_kind)];
       if (step >= samples_.first() && step - samples_.first() < samples_.window()) {
@@ -94,8 +98,8 @@ class InputGate {
           ++counts_.duplicates;  // a re-send of a step just consumed (idl: driver re-sends)
           return -1;
         }
-        if (held_steps_[step % held_steps_.size()] == step + 1) {
-          ++counts_.late_arrivals;  // already counted late when its step was held
+        if (held_steps_[step % held_steps_.size()] == step + 1 || switching) {
+          ++counts_.late_arrivals;  // already counted late when its step was held, or a switch's
           return kLateArrival;
         }
         ++counts_.bad[msg::kBadPast];

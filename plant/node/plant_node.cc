@@ -63,16 +63,17 @@ std::int64_t WallNs() {
 // the real-time loop neither formats nor allocates to log.
 struct LoopLine {
   enum Kind : std::uint8_t {
-    kMissed,        // a deadline missed: `number` microseconds late
-    kHeld,          // `topic` began to be held
-    kForeignRun,    // a sample of run `run_id`
-    kLateArrival,   // a sample of a step already held
-    kRefused,       // `refusal`
-    kFromThePast,   // a step before `due`
-    kBeyondWindow,  // a step beyond the window
-    kPeer,          // a peer event: `topic` is its text, `number` the wall clock (ns)
-    kUnadmitted,    // a sample from a writer of participant `number` the plant did not admit
-    kConflict,      // a second, different sample of a step
+    kMissed,         // a deadline missed: `number` microseconds late
+    kHeld,           // `topic` began to be held
+    kForeignRun,     // a sample of run `run_id`
+    kLateArrival,    // a sample of a step already held
+    kSwitchArrival,  // a new owner's sample of a step integrated from the one before
+    kRefused,        // `refusal`
+    kFromThePast,    // a step before `due`
+    kBeyondWindow,   // a step beyond the window
+    kPeer,           // a peer event: `topic` is its text, `number` the wall clock (ns)
+    kUnadmitted,     // a sample from a writer of participant `number` the plant did not admit
+    kConflict,       // a second, different sample of a step
   };
   Kind kind = kMissed;
   const char* topic = "";  // static text
@@ -100,6 +101,12 @@ void WriteLoopLine(const LoopLine& l, std::uint64_t dropped, const std::string& 
       break;
     case LoopLine::kLateArrival:
       log::Warn("{}: step {} arrived after its deadline (the step was held)", l.topic, l.step);
+      break;
+    case LoopLine::kSwitchArrival:
+      log::Info(
+          "{}: step {} of the new owner came after the step was integrated from the one before "
+          "(the switch of drivers; a late arrival, not refused)",
+          l.topic, l.step);
       break;
     case LoopLine::kConflict:
       log::Warn(
@@ -458,7 +465,12 @@ class TopicExchange {
     // samples queued ahead of a dead producer would otherwise hide it for their length.
     if (!options_.realtime) watch->Heard();
     const Refusal r = CheckValues(s, run_.policy);
-    const int kind = gate->Offer(step, s, r.kind, info.participant);
+    // Under ownership a sender other than the last integrated one's is a switch of owner: its
+    // first samples may be for steps the plant integrated from the one before (a driver that
+    // joined the run under way answers the states it had heard).
+    const bool switching =
+        role == msg::kRoleDriver && owner_changes_ > 0 && info.participant != gate->last_origin();
+    const int kind = gate->Offer(step, s, r.kind, info.participant, switching);
     if (kind == InputGate<Sample>::kConflict) {
       if (conflict_limit_.Due(bus_->clock().Now(), &line)) {
         line.kind = LoopLine::kConflict;
@@ -468,7 +480,7 @@ class TopicExchange {
     }
     if (kind == InputGate<Sample>::kLateArrival) {
       if (late_limit_.Due(bus_->clock().Now(), &line)) {
-        line.kind = LoopLine::kLateArrival;
+        line.kind = switching ? LoopLine::kSwitchArrival : LoopLine::kLateArrival;
         loop_log_.Post(line);
       }
       return;

@@ -430,9 +430,10 @@ double LastDelta(const std::string& inputs_csv) {
   return std::stod(last.substr(last.rfind(',') + 1));
 }
 
-// Disabled: about 1 run in 10 the monitor records a third owner change at the end of the run
-// (back to strength 10 at step 5998, when the joiner's writer goes while the scripted driver's
-// re-sent last command is on the topic). Two drivers' records are issue 16's; this is its start.
+// The record was once by strength: about 1 run in 10 it showed a third owner change at the end
+// of the run (back to strength 10 at step 5998, when the joiner's writer went while the scripted
+// driver's re-sent last command was on the topic). It is now by the process whose command was
+// integrated (TwoDriversTheRecordIsWhatWasIntegrated); 16 of 16 repeats of both passed.
 TEST(MemoryRun, AStrongerDriverThatJoinsLateTakesOverWithoutStallingTheRun) {
   // The scripted driver (strength 10) answers the states, so that it can be taken over; a
   // second driver of strength 20 joins once the plant has published the state of step 1000
@@ -476,6 +477,91 @@ TEST(MemoryRun, AStrongerDriverThatJoinsLateTakesOverWithoutStallingTheRun) {
     EXPECT_EQ(owners[1]["driver"]["name"], "roadrig driver");
     EXPECT_EQ(Json(m.dir + "/summary.json")["recording"]["steering_source"], "scenario");
     EXPECT_EQ(LastDelta(m.dir + "/inputs.csv"), 0.02);
+  }
+}
+
+// The stretches of inputs.csv by who steered: a new one wherever the delta changes from the
+// scripted driver's (`scripted`, the same run in process) to 0.02 (the second driver's) or
+// back: (first step, true when the second driver's).
+std::vector<std::pair<long long, bool>> StretchesOf(const std::string& inputs_csv,
+                                                    const std::string& scripted_csv) {
+  std::istringstream in(Slurp(inputs_csv)), ref(Slurp(scripted_csv));
+  std::string line, other;
+  std::getline(in, line);
+  std::getline(ref, other);
+  std::vector<std::pair<long long, bool>> out;
+  while (std::getline(in, line) && std::getline(ref, other)) {
+    const double d = std::stod(line.substr(line.rfind(',') + 1));
+    const double r = std::stod(other.substr(other.rfind(',') + 1));
+    const bool second = d == 0.02 && r != 0.02;
+    if (out.empty() || out.back().second != second) {
+      out.emplace_back(std::stoll(line.substr(0, line.find(','))), second);
+    }
+  }
+  return out;
+}
+
+// Two drivers, right (issue 16): a second driver that starts with the others (heard at the
+// barrier) or joins once the run is under way, stronger or weaker than the scripted one. In each
+// case the plant's record of who steered is what inputs.csv shows, the weaker never steers while
+// the stronger is there, and no command of either is counted as refused.
+TEST(MemoryRun, TwoDriversTheRecordIsWhatWasIntegrated) {
+  const std::string scenario = Source("scenarios/paper/step.yaml");
+  node::NodeOptions options;
+  options.run_id = "mem";
+  const cli::RoleScenario l = cli::LoadRoleScenario(scenario, {}, &options);
+  const std::string scripted_dir = Dir("two_drivers_scripted");
+  {
+    // The scripted driver alone, for the deltas it gives.
+    const MemoryRun alone = RunInMemory(scenario, "two_drivers_alone", false);
+    for (const auto& [role, code] : alone.codes) ASSERT_EQ(code, 0) << role;
+    std::filesystem::copy_file(alone.dir + "/inputs.csv", scripted_dir + "_inputs.csv",
+                               std::filesystem::copy_options::overwrite_existing);
+  }
+  struct Case {
+    const char* name;
+    bool late;
+    std::uint32_t strength;
+  };
+  for (const Case c : {Case{"before_stronger", false, 20}, Case{"before_weaker", false, 5},
+                       Case{"late_stronger", true, 20}, Case{"late_weaker", true, 5}}) {
+    const auto second = [&](SimWorld* world, Bus* bus) {
+      if (c.late) AwaitState(bus, 1000);
+      driver_node::DriverRun run = cli::DriverRunOf(l, {c.strength, true});
+      run.law = driver_node::ClosedLoop([](const std::array<double, 19>&) { return 0.02; });
+      node::NodeOptions o = options;
+      o.rejoin = c.late;
+      auto own = world->Join("driver2", "mem");
+      EXPECT_EQ(driver_node::RunDriver(own.get(), o, run), 0) << c.name;
+    };
+    driver_node::DriverSetup scripted;
+    scripted.answer_states = true;
+    const MemoryRun m =
+        RunInMemory(scenario, std::string("two_drivers_") + c.name, false, {}, second, scripted);
+    for (const auto& [role, code] : m.codes) EXPECT_EQ(code, 0) << role << " " << c.name;
+    const nlohmann::json summary = Json(m.dir + "/summary.json");
+    const nlohmann::json owners = summary["recording"]["driver_owners"];
+    const auto shown = StretchesOf(m.dir + "/inputs.csv", scripted_dir + "_inputs.csv");
+    std::vector<std::pair<long long, bool>> recorded;
+    for (const auto& o : owners) {
+      recorded.emplace_back(o["from_step"].get<long long>(), o["strength"] == c.strength);
+    }
+    EXPECT_EQ(recorded, shown) << c.name << ": " << owners;
+    if (c.strength < 10) {
+      EXPECT_EQ(shown.size(), 1u) << c.name << ": the weaker driver steered";
+      EXPECT_FALSE(shown.front().second) << c.name;
+    } else {
+      EXPECT_TRUE(shown.back().second)
+          << c.name << ": the stronger driver does not steer at the end";
+      if (!c.late) {
+        EXPECT_EQ(shown.size(), 1u) << c.name << ": heard at the barrier, it steers from step 0";
+      }
+    }
+    const nlohmann::json account = summary["plant"]["inputs"]["driver"];
+    for (const auto& [kind, n] : account["refused"].items()) {
+      EXPECT_EQ(n, 0) << c.name << ": commands refused as " << kind;
+    }
+    EXPECT_EQ(account["held"], 0) << c.name;
   }
 }
 
