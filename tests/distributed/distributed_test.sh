@@ -218,22 +218,8 @@ PY
     pids+=($!); echo "$! cyclone_driver" >> "$WORK/pids"
     for p in "${pids[@]}"; do wait "$p" || fail "a process failed (pid $p)"; done
     pids=()
-    python3 - "$WORK/sent.txt" "$WORK/dist/inputs.csv" "$steps" <<'PY' || fail "inputs.csv is not what the driver sent"
-import csv, sys
-sent = {}
-for line in open(sys.argv[1]):
-    k, d = line.split()
-    assert int(k) not in sent, ("sent twice", k)
-    sent[int(k)] = float(d)
-rows = list(csv.DictReader(open(sys.argv[2])))
-n = int(sys.argv[3])
-assert len(rows) == n + 1, (len(rows), n)
-assert sorted(sent) == list(range(n + 1)), "the driver did not send every step once"
-for r in rows:
-    assert float(r["delta"]) == sent[int(r["step"])], (r["step"], r["delta"], sent[int(r["step"])])
-assert max(abs(v) for v in sent.values()) > 0.01, "the driver never steered"
-print(f"{n + 1} commands of the Cyclone DDS driver, each integrated as sent")
-PY
+    "$SRC/tests/distributed/sent_equals_inputs.py" "$WORK/sent.txt" "$WORK/dist/inputs.csv" "$steps" "Cyclone DDS driver" \
+      || fail "inputs.csv is not what the driver sent"
     python3 - "$WORK/dist/summary.json" <<'PY' || fail "the record of who steered"
 import json, sys
 rec = json.load(open(sys.argv[1]))["recording"]

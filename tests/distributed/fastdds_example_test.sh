@@ -39,22 +39,8 @@ pids+=($!)
 for p in "${pids[@]}"; do wait "$p" || fail "a process failed (pid $p)"; done
 pids=()
 grep -q "the plant ended the run" fastdds_driver.log || fail "the driver did not see the end"
-python3 - sent.txt dist/inputs.csv "$steps" <<'PY' || fail "inputs.csv is not what the driver sent"
-import csv, sys
-sent = {}
-for line in open(sys.argv[1]):
-    k, d = line.split()
-    assert int(k) not in sent, ("sent twice", k)
-    sent[int(k)] = float(d)
-rows = list(csv.DictReader(open(sys.argv[2])))
-n = int(sys.argv[3])
-assert len(rows) == n + 1, (len(rows), n)
-assert sorted(sent) == list(range(n + 1)), "the driver did not send every step once"
-for r in rows:
-    assert float(r["delta"]) == sent[int(r["step"])], (r["step"], r["delta"], sent[int(r["step"])])
-assert max(abs(v) for v in sent.values()) > 0.01, "the driver never steered"
-print(f"{n + 1} commands of the Fast DDS example driver, each integrated as sent")
-PY
+"$SRC/tests/distributed/sent_equals_inputs.py" sent.txt dist/inputs.csv "$steps" "Fast DDS example driver" \
+  || fail "inputs.csv is not what the driver sent"
 python3 - dist/summary.json <<'PY' || fail "the record of who steered"
 import json, sys
 rec = json.load(open(sys.argv[1]))["recording"]
