@@ -37,6 +37,7 @@ int ReportCheck(const sim::CheckResult& result, const std::string& junit) {
   if (!junit.empty()) {
     std::ofstream out(junit);
     out << scenario::JunitXml(result.suite, result.outcomes);
+    out.close();
     if (!out) {
       log::Error("failed: cannot write {}", junit);
       return kExitFailed;

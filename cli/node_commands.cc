@@ -196,6 +196,7 @@ int Launch(NodeArgs* a) {
   // This launch's processes belong to its plant only (node::Control::Apply).
   a->options.session = ((static_cast<std::uint64_t>(random()) << 32) | random()) | 1;
   const RoleScenario l = Load(a, "");  // refuse a bad scenario before starting anything
+  sim::CheckExpectOptions(l.scenario, a->expect, a->junit);
   const std::string out = a->out.empty() ? "results/" + l.scenario.name : a->out;
   fs::create_directories(out + "/logs");
   const std::string exe = fs::read_symlink("/proc/self/exe").string();

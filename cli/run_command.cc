@@ -36,6 +36,7 @@ int RunScenarioCommand(const RunArgs& args) {
   std::vector<std::string> overrides = args.overrides;
   if (!args.inputs.empty()) overrides.push_back("inputs=" + args.inputs);  // the flag wins
   const scenario::Scenario scenario = scenario::LoadScenario(args.scenario, overrides);
+  sim::CheckExpectOptions(scenario, args.expect, args.junit);  // refused before the run
   const plant::Model model = scenario::MakeModel(scenario);
   const std::string out = args.out.empty() ? "results/" + scenario.name : args.out;
   std::filesystem::create_directories(out);

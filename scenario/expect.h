@@ -32,7 +32,7 @@ struct Expectation {
 };
 struct Expectations {
   std::vector<Expectation> items;
-  nlohmann::ordered_json written;  ///< the block as given, for summary.json ("expect")
+  nlohmann::ordered_json written;  ///< the block, keys sorted, for summary.json ("expect")
   bool empty() const { return items.empty(); }
 };
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <optional>
 
 #include "driver/core/path_follower.h"
 #include "monitor/core/csv_format.h"
@@ -48,6 +49,7 @@ double WorstGate(const scenario::Scenario& s, const std::string& trace_path) {
                                     s.closed_loop->vehicle_width_m / 2.0};
   double worst = -std::numeric_limits<double>::infinity();
   long long n = 1;
+  long long rows = 0;
   while (std::getline(in, line)) {
     ++n;
     if (line.empty()) continue;
@@ -61,11 +63,38 @@ double WorstGate(const scenario::Scenario& s, const std::string& trace_path) {
       }
     }
     worst = std::max(worst, driver::GateViolation(*s.closed_loop->track, footprint, x, y, psi));
+    ++rows;
   }
+  if (rows == 0) throw ConfigError(trace_path, "", "no rows: nothing to judge the lanes on");
   return worst;
 }
 
+// The expectations of `expect_file` (a mapping of them, or a scenario with an expect block).
+scenario::Expectations LoadExpectFile(const std::string& expect_file, bool has_track) {
+  const YAML::Node root = config::LoadYamlFile(expect_file);
+  const bool in_scenario = root.IsMap() && root["expect"];
+  if (!in_scenario && root.IsMap() && root["vehicle"]) {
+    throw ConfigError(expect_file, "expect", "missing: a scenario without an expect block");
+  }
+  const nlohmann::ordered_json block = scenario::ScenarioJson(in_scenario ? root["expect"] : root);
+  std::string key, reason;
+  const auto e = scenario::ParseExpectations(block, has_track, &key, &reason);
+  if (!e) throw ConfigError(expect_file + (in_scenario ? ": expect" : ""), key, reason);
+  return *e;
+}
+
 }  // namespace
+
+void CheckExpectOptions(const scenario::Scenario& s, const std::string& expect_file,
+                        const std::string& junit) {
+  if (!expect_file.empty()) {
+    LoadExpectFile(expect_file, s.closed_loop && s.closed_loop->track);
+  } else if (!junit.empty() && s.expect.empty()) {
+    throw ConfigError("--junit " + junit, "",
+                      "nothing to judge: " + s.file +
+                          " has no expect block and no --expect FILE is given (docs/ci.md)");
+  }
+}
 
 CheckResult CheckRecording(const std::string& dir, const std::string& expect_file) {
   const std::string summary_path = dir + "/summary.json";
@@ -76,34 +105,30 @@ CheckResult CheckRecording(const std::string& dir, const std::string& expect_fil
   const scenario::Scenario s = scenario::ResolveScenario(
       scenario::ScenarioYaml(summary["scenario"]), summary_path + ": scenario", dir);
   const bool has_track = s.closed_loop && s.closed_loop->track;
-  nlohmann::ordered_json block;
-  std::string source;
+  std::optional<scenario::Expectations> e;
   if (!expect_file.empty()) {
-    const YAML::Node root = config::LoadYamlFile(expect_file);
-    const bool in_scenario = root.IsMap() && root["expect"];
-    if (!in_scenario && root.IsMap() && root["vehicle"]) {
-      throw ConfigError(expect_file, "expect", "missing: a scenario without an expect block");
-    }
-    block = scenario::ScenarioJson(in_scenario ? root["expect"] : root);
-    source = expect_file + (in_scenario ? ": expect" : "");
+    e = LoadExpectFile(expect_file, has_track);
   } else {
     if (!summary.contains("expect")) {
       throw ConfigError(summary_path, "expect",
                         "missing: the run's scenario has no expect block; give one with --expect "
                         "FILE (docs/ci.md)");
     }
-    block = summary["expect"];
-    source = summary_path + ": expect";
+    std::string key, reason;
+    e = scenario::ParseExpectations(summary["expect"], has_track, &key, &reason);
+    if (!e) throw ConfigError(summary_path + ": expect", key, reason);
   }
-  std::string key, reason;
-  const auto e = scenario::ParseExpectations(block, has_track, &key, &reason);
-  if (!e) throw ConfigError(source, key, reason);
+  // The trace the recording names (a monitor that joined late writes trace.fromK.csv).
+  std::string trace = "trace.csv";
+  if (summary.contains("recording") && summary["recording"].is_object()) {
+    const std::string named = summary["recording"].value("trace_file", std::string());
+    if (!named.empty() && named.find('/') == std::string::npos) trace = named;
+  }
   scenario::RecordingFacts facts;
   facts.summary = summary;
-  if (Needs(*e, "recording_complete")) {
-    facts.trace_sha256 = scenario::Sha256OfFile(dir + "/trace.csv");
-  }
-  if (has_track && Needs(*e, "lane_kept")) facts.worst_gate_m = WorstGate(s, dir + "/trace.csv");
+  if (Needs(*e, "recording_complete"))
+    facts.trace_sha256 = scenario::Sha256OfFile(dir + "/" + trace);
+  if (has_track && Needs(*e, "lane_kept")) facts.worst_gate_m = WorstGate(s, dir + "/" + trace);
   CheckResult result;
   result.suite = "roadrig." + s.name;
   result.outcomes = scenario::Judge(*e, facts);

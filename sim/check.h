@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "scenario/expect.h"
+#include "scenario/scenario.h"
 
 namespace roadrig::sim {
 
@@ -27,5 +28,10 @@ struct CheckResult {
 /// config::ConfigError naming the file and key: no summary.json or a broken one, a broken
 /// expect file, no expectation at all, a trace.csv that cannot be read.
 CheckResult CheckRecording(const std::string& dir, const std::string& expect_file);
+
+/// Before a run (`roadrig run`, `roadrig launch`) of `scenario`: `expect_file` readable and
+/// valid, and something to judge when `junit` is asked for. Throws config::ConfigError.
+void CheckExpectOptions(const scenario::Scenario& scenario, const std::string& expect_file,
+                        const std::string& junit);
 
 }  // namespace roadrig::sim

@@ -20,7 +20,7 @@ OUT=${2:-results/ci}
 ROADRIG=${ROADRIG:-roadrig}
 DOMAIN=${DOMAIN:-0}
 RUN_ID=${RUN_ID:-ci-$$}
-CONTROLLER=${CONTROLLER:-"$ROADRIG driver $SCENARIO --domain $DOMAIN --run-id $RUN_ID"}
+CONTROLLER=${CONTROLLER:-"exec $(printf '%q ' "$ROADRIG" driver "$SCENARIO" --domain "$DOMAIN" --run-id "$RUN_ID")"}
 
 mkdir -p "$OUT/logs"
 # What a controller of another author needs to join (docs/protocol.md).
@@ -28,7 +28,8 @@ mkdir -p "$OUT/logs"
 read -r ROADRIG_HASH ROADRIG_STEPS ROADRIG_STEP_NS < <(python3 -c '
 import json, sys
 d = json.load(open(sys.argv[1]))
-print(d["parameter_hash_sha256"], d["exchange_steps"], d["exchange_step_ns"])' "$OUT/describe.json")
+print(d["parameter_hash_sha256"], d["exchange_steps"], d["exchange_step_ns"])' "$OUT/describe.json") \
+  || exit 2
 export ROADRIG_DOMAIN=$DOMAIN ROADRIG_RUN_ID=$RUN_ID ROADRIG_HASH ROADRIG_STEPS ROADRIG_STEP_NS
 
 # Every process started here is stopped here, whatever happens.

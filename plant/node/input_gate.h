@@ -98,7 +98,10 @@ class InputGate {
           ++counts_.duplicates;  // a re-send of a step just consumed (idl: driver re-sends)
           return -1;
         }
-        if (held_steps_[step % held_steps_.size()] == step + 1 || switching) {
+        // A switch's samples: only those within a window of the steps integrated (older
+        // ones are from the past whoever sent them).
+        if (held_steps_[step % held_steps_.size()] == step + 1 ||
+            (switching && step + samples_.window() >= samples_.first())) {
           ++counts_.late_arrivals;  // already counted late when its step was held, or a switch's
           return kLateArrival;
         }

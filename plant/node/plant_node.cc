@@ -468,8 +468,8 @@ class TopicExchange {
     // Under ownership a sender other than the last integrated one's is a switch of owner: its
     // first samples may be for steps the plant integrated from the one before (a driver that
     // joined the run under way answers the states it had heard).
-    const bool switching =
-        role == msg::kRoleDriver && owner_changes_ > 0 && info.participant != gate->last_origin();
+    const bool switching = role == msg::kRoleDriver && gate->last_origin() != 0 &&
+                           info.participant != gate->last_origin();
     const int kind = gate->Offer(step, s, r.kind, info.participant, switching);
     if (kind == InputGate<Sample>::kConflict) {
       if (conflict_limit_.Due(bus_->clock().Now(), &line)) {
@@ -535,7 +535,7 @@ class TopicExchange {
     NoteDriverOwner(step, d.ownership_strength(), drivers_.last_origin());
     if (roads_.last_origin() != road_origin_) {
       road_origin_ = roads_.last_origin();
-      SourceIndex(road_origin_, msg::kRoleRoad);
+      if (road_origin_ != 0) SourceIndex(road_origin_, msg::kRoleRoad);
     }
     last_ = ToInputSample(r, d);
     return true;
@@ -556,15 +556,17 @@ class TopicExchange {
   }
 
   // The index in sources_ of the process of `origin` (runtime::SampleInfo::participant) as a
-  // `role`, added when new (what it said it is: identify_); at most sources_.size(), the last
-  // standing for the rest. Rare (a new owner or road), never per step.
+  // `role`, added when new (what it said it is: identify_). kNoSource for none (origin 0: held
+  // before any sample) and once the table is full. Rare (a new owner or road), never per step.
+  static constexpr std::uint32_t kNoSource = 0xFFFFFFFF;
   std::uint32_t SourceIndex(std::uint64_t origin, std::uint32_t role) {
+    if (origin == 0) return kNoSource;
     for (std::size_t i = 0; i < source_count_; ++i) {
       if (source_origins_[i] == origin && sources_[i].role() == role) {
         return static_cast<std::uint32_t>(i);
       }
     }
-    if (source_count_ == sources_.size()) return static_cast<std::uint32_t>(source_count_ - 1);
+    if (source_count_ == sources_.size()) return kNoSource;
     msg::InputSource& out = sources_[source_count_];
     if (!identify_ || !identify_(origin, role, &out)) {
       out = msg::InputSource();

@@ -72,6 +72,12 @@ grep -q "typo.yaml: max_ayy: unknown expectation" out.log || fail "not named: $(
   || fail "a broken expect block ran"
 grep -q "expect.max_ay_m_per_s2.max: expected a number" out.log || fail "not named: $(cat out.log)"
 [ -e bad/trace.csv ] && fail "a broken expect block ran"
+# --junit with nothing to judge, or a broken --expect file: refused before the run.
+[ "$(code_of "$BIN" run "$STEP" --out nojudge --quiet --junit nojudge.xml)" = 2 ] || fail "--junit without expectations ran"
+grep -q "nothing to judge: .*step.yaml has no expect block" out.log || fail "not said: $(cat out.log)"
+[ -e nojudge/trace.csv ] && fail "--junit without expectations ran"
+[ "$(code_of "$BIN" run "$STEP" --out nojudge --quiet --expect typo.yaml)" = 2 ] || fail "a broken --expect ran"
+[ -e nojudge/trace.csv ] && fail "a broken --expect ran"
 # A trace changed after the run: the recording is not complete.
 cp -r good changed
 echo >> changed/trace.csv  # one byte more

@@ -34,7 +34,7 @@ if [ -n "$CYCLONE" ]; then
   # The example driver steers to a lateral offset of 1 m, not through the lanes: the job
   # fails on lane_kept alone, as it must for such a controller.
   code=0
-  CONTROLLER="$CYCLONE \$ROADRIG_DOMAIN \$ROADRIG_RUN_ID \$ROADRIG_HASH \$ROADRIG_STEPS \$ROADRIG_STEP_NS $WORK/sent.txt" \
+  CONTROLLER="exec $CYCLONE \$ROADRIG_DOMAIN \$ROADRIG_RUN_ID \$ROADRIG_HASH \$ROADRIG_STEPS \$ROADRIG_STEP_NS $WORK/sent.txt" \
     RUN_ID="c$$c" "$EXAMPLE" "$SCENARIO" "$WORK/cyclone" > cyclone.log 2>&1 || code=$?
   [ "$code" = 1 ] || fail "with the Cyclone DDS driver: exit $code, not 1: $(tail -n 5 cyclone.log)"
   [ "$(junit cyclone/junit.xml)" = "6 1" ] || fail "cyclone/junit.xml: $(cat cyclone/junit.xml)"

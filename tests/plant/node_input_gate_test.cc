@@ -162,6 +162,43 @@ TEST(InputGate, PastFutureForeignAndResentSamples) {
   EXPECT_EQ(gate.counts().duplicates, 2u);
 }
 
+TEST(InputGate, TellsWhoSentTheSampleItGaveAndAHeldStepKeepsIt) {
+  InputGate<Sample> gate("driver", 16, {true, 5});
+  std::string error;
+  Sample s;
+  EXPECT_EQ(gate.last_origin(), 0u);  // nothing integrated yet
+  EXPECT_EQ(gate.Offer(0, {1.0}, -1, 7), -1);
+  EXPECT_EQ(gate.Offer(1, {2.0}, -1, 9), -1);
+  ASSERT_TRUE(gate.Resolve(0, false, &s, &error));
+  EXPECT_EQ(gate.last_origin(), 7u);
+  ASSERT_TRUE(gate.Resolve(1, false, &s, &error));
+  EXPECT_EQ(gate.last_origin(), 9u);
+  ASSERT_TRUE(gate.Resolve(2, true, &s, &error));  // held: the sample of step 1, by 9
+  EXPECT_EQ(s.value, 2.0);
+  EXPECT_EQ(gate.last_origin(), 9u);
+}
+
+TEST(InputGate, ASwitchsSamplesForIntegratedStepsAreLateArrivalsNotFromThePast) {
+  // Under ownership a new owner's first samples may be for steps integrated from the one before:
+  // late arrivals of the switch. The same sender's, or a switch's far behind, are from the past.
+  InputGate<Sample> gate("driver", 16, {true, 5});
+  std::string error;
+  Sample s;
+  for (std::uint64_t k = 0; k < 40; ++k) {
+    ASSERT_EQ(gate.Offer(k, {1.0}, -1, 7), -1);
+    ASSERT_TRUE(gate.Resolve(k, false, &s, &error));
+  }
+  EXPECT_EQ(gate.Offer(38, {2.0}, -1, 9, true), InputGate<Sample>::kLateArrival);
+  EXPECT_EQ(gate.counts().late_arrivals, 1u);
+  EXPECT_EQ(gate.Offer(37, {2.0}, -1, 7, false), kPast);  // its own: from the past
+  EXPECT_EQ(gate.Offer(10, {2.0}, -1, 9, true), kPast);   // beyond a window behind
+  EXPECT_EQ(gate.counts().bad[kPast], 2u);
+  EXPECT_EQ(gate.Offer(40, {2.0}, -1, 9, true), -1);  // its first step in time: stored
+  ASSERT_TRUE(gate.Resolve(40, false, &s, &error));
+  EXPECT_EQ(gate.last_origin(), 9u);
+  EXPECT_EQ(s.value, 2.0);
+}
+
 TEST(DeadlineClock, DeadlinesAreAbsoluteAndAPassedOneIsMissed) {
   runtime::WallClock wall;
   const auto start = std::chrono::steady_clock::now();
