@@ -14,8 +14,12 @@ namespace {
 class RoadRole final : public runtime::Role {
  public:
   RoadRole(const node::NodeOptions& options, const node::ExchangeGrid& grid, std::string hash,
-           RoadProfile profile)
-      : options_(options), grid_(grid), hash_(std::move(hash)), profile_(std::move(profile)) {}
+           RoadProfile profile, RoadIdentity identity = {})
+      : options_(options),
+        grid_(grid),
+        hash_(std::move(hash)),
+        profile_(std::move(profile)),
+        identity_(std::move(identity)) {}
 
   void Configure(runtime::Bus* bus) override {
     bus_ = bus;
@@ -23,6 +27,8 @@ class RoadRole final : public runtime::Role {
         node::Control::Create(bus, msg::kRoleRoad, hash_, grid_.steps, grid_.exchange_step_ns,
                               msg::kReadsProgress, options_.realtime);
     control_->Apply(options_);
+    control_->SetIdentity(identity_.name,
+                          identity_.scenario_profile ? msg::kSourceScenario : msg::kSourceExternal);
     writer_ = std::make_unique<runtime::Writer<msg::RoadSample>>(bus);
     pacer_ = node::Pacer::Create(bus, node::kProducerWindow, options_.realtime, control_.get());
     status_ = node::StatusReporter::Create(bus, msg::kRoleRoad, grid_.exchange_step_ns);
@@ -78,6 +84,7 @@ class RoadRole final : public runtime::Role {
   const node::ExchangeGrid grid_;
   const std::string hash_;
   const RoadProfile profile_;
+  const RoadIdentity identity_;
   runtime::Bus* bus_ = nullptr;
   std::unique_ptr<node::Control> control_;
   std::unique_ptr<runtime::Writer<msg::RoadSample>> writer_;
@@ -95,8 +102,9 @@ int RunRoad(runtime::Bus* bus, const node::NodeOptions& options, const node::Exc
 }
 
 int RunRoadNode(const node::NodeOptions& options, const node::ExchangeGrid& grid,
-                const std::string& parameter_hash, const RoadProfile& profile) {
-  RoadRole role(options, grid, parameter_hash, profile);
+                const std::string& parameter_hash, const RoadProfile& profile,
+                const RoadIdentity& identity) {
+  RoadRole role(options, grid, parameter_hash, profile, identity);
   return runtime::RunRoleProcess(&role, options, "roadrig road");
 }
 

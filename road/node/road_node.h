@@ -18,8 +18,16 @@ using RoadProfile = std::function<road::WheelRoad(double t_s)>;
 int RunRoad(runtime::Bus* bus, const node::NodeOptions& options, const node::ExchangeGrid& grid,
             const std::string& parameter_hash, const RoadProfile& profile);
 
+/// What a road says it is (RunControl name, inputs_source): roadrig's own road gives its
+/// scenario's profile; a program that gives another says so.
+struct RoadIdentity {
+  std::string name = "roadrig road";
+  bool scenario_profile = true;  ///< its samples are its scenario's own road
+};
+
 /// The road process: joins the Fast DDS bus of `options` and runs the road role on it.
 int RunRoadNode(const node::NodeOptions& options, const node::ExchangeGrid& grid,
-                const std::string& parameter_hash, const RoadProfile& profile);
+                const std::string& parameter_hash, const RoadProfile& profile,
+                const RoadIdentity& identity = {});
 
 }  // namespace roadrig::road_node

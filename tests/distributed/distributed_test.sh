@@ -561,7 +561,15 @@ PY
     for p in "${pids[@]}"; do wait "$p" || fail "a process failed"; done
     pids=()
     cmp "$WORK/inproc_pit/trace.csv" "$WORK/dist/trace.csv" || fail "the trace does not follow the topic"
-    cmp -s "$WORK/inproc/trace.csv" "$WORK/dist/trace.csv" && fail "the plant ignored the topic" ;;
+    cmp -s "$WORK/inproc/trace.csv" "$WORK/dist/trace.csv" && fail "the plant ignored the topic"
+    # The record says the road came from outside the scenario, and from whom.
+    python3 - "$WORK/dist/summary.json" <<'PY' || fail "the record of the road: $(grep -A3 '"road":' "$WORK/dist/summary.json" | head -8)"
+import json, sys
+rec = json.load(open(sys.argv[1]))["recording"]
+assert rec["road_source"] == "external" and rec["steering_source"] == "scenario", rec
+assert [r["name"] for r in rec["road"]] == ["foreign_road"], rec["road"]
+PY
+    ;;
   rt_same)
     # Real time (--clock realtime): with nothing late, the same trace.csv, inputs.csv and summary
     # (but for the recording and the plant's account) as `roadrig run`, byte for byte. Open-loop

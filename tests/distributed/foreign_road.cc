@@ -108,13 +108,15 @@ int main(int argc, char** argv) {
   if (mix) rogue = std::thread([&] { rogue_code = Rogue(options, grid); });
   const scenario::Road road = other.road;
   const int code = road_node::RunRoadNode(
-      options, grid, scenario::Sha256Hex(scenario::CanonicalJson(joined.resolved)), [&](double t) {
+      options, grid, scenario::Sha256Hex(scenario::CanonicalJson(joined.resolved)),
+      [&](double t) {
         road::WheelRoad w = scenario::RoadAt(road, t);
         if (t == nan_t) w.u_m[0] = std::numeric_limits<double>::quiet_NaN();
         if (t == range_t) w.u_m[1] = 5.0;
         if (t == inf_t) w.ud_m_per_s[2] = std::numeric_limits<double>::infinity();
         return w;
-      });
+      },
+      road_node::RoadIdentity{"foreign_road", false});  // another road than the scenario's
   if (rogue.joinable()) rogue.join();
   return code != 0 ? code : rogue_code;
 }
