@@ -464,9 +464,6 @@ bool Control::Identify(std::uint64_t participant, std::uint32_t role, msg::Input
     out->instance(instance);
     return true;
   }
-  std::array<char, 32> unknown{};
-  std::memcpy(unknown.data(), "unknown", 7);
-  out->name(unknown);
   return false;
 }
 

@@ -184,8 +184,8 @@ class Control {
     inputs_source_ = inputs_source;
   }
   /// The plant: what the process of `participant` (runtime::SampleInfo::participant) said it is
-  /// in its ready, as an InputSource of role `role`; false (name "unknown", instance 0) when no
-  /// message of it was heard.
+  /// in its ready, as an InputSource of role `role`; false (only the role set) when no message
+  /// of it was heard.
   bool Identify(std::uint64_t participant, std::uint32_t role, msg::InputSource* out) const;
   /// The plant, before its start: admits the processes heard ready (one road, the first; every
   /// driver and monitor; none of another launch) and returns how many.
