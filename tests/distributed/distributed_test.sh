@@ -175,8 +175,11 @@ PY
     # One run per run id. A run on RUN; once it runs the same launch again, then a lone plant,
     # then a launch of another scenario, all on RUN: each is refused (exit 2) naming the plant
     # that holds it, and the first run goes on untouched, byte for byte roadrig run's.
-    LONG=(--set duration_s=20)
-    "$BIN" run "$SCENARIO" "${LONG[@]}" --out "$WORK/inproc20" --quiet > /dev/null
+    # The first run must outlast the three refused starts: 20 s of simulated time were 3.7 s
+    # on a quiet machine, and it had ended before the second launch's monitor heard it (which
+    # then waited for its own plant, gone already, and timed out instead of naming the run id).
+    LONG=(--set duration_s=90)
+    "$BIN" run "$SCENARIO" "${LONG[@]}" --out "$WORK/inproc_long" --quiet > /dev/null
     "$BIN" launch "$SCENARIO" "${LONG[@]}" --out "$WORK/dist" --domain "$DOMAIN" --run-id "$RUN" \
       --quiet > "$WORK/victim.log" 2>&1 &
     victim=$!; pids+=($victim)
@@ -204,7 +207,7 @@ PY
     [ -f "$WORK/pit/trace.csv" ] && fail "the refused monitor recorded"
     wait "$victim" || fail "the first run failed: $(tail -n 3 "$WORK/victim.log")"
     pids=()
-    same "$WORK/inproc20" "$WORK/dist" ;;
+    same "$WORK/inproc_long" "$WORK/dist" ;;
   cyclone_driver)
     # The example driver on Eclipse Cyclone DDS (examples/cyclone_driver/cyclone_driver.c), given
     # what `roadrig describe --json` says, takes the driver's role of a closed-loop run: the run
