@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 
 #include "plant/core/tyre.h"
 
@@ -21,8 +22,9 @@ struct ModelAccess {
 namespace {
 
 /// Tyre contribution to the generalized forces (docs/model.md 6.3 iv), from loads, lateral forces
-/// and moments. Shared by the RHS and by the static reference Q_tyre^0.
-void AddTyreForces(const VehicleParams& p, const DerivedQuantities& d, const WheelArray& fz,
+/// and moments. Shared by the RHS and by the static reference Q_tyre^0; inline, so that the RHS
+/// pays no call for it (6 % of a step as a call, measured with perf).
+inline void AddTyreForces(const VehicleParams& p, const DerivedQuantities& d, const WheelArray& fz,
                    const WheelArray& fy, const WheelArray& mz, double cos_delta, double sin_delta,
                    GeneralizedVector* q) {
   const double half_tf = 0.5 * p.tf_m;
@@ -59,12 +61,32 @@ inline double TanSlip(double tan_delta, double vy, double vx, double delta) {
   return (tan_delta * vx - vy) / den;
 }
 
+/// sin, cos and tan of delta, from `trig` when it holds the same bits of delta (and into it when
+/// not), else from one sincos call and one division.
+inline void SteerAngleTrig(double delta, SteerTrig* trig, double* sin_delta, double* cos_delta,
+                           double* tan_delta) {
+  std::uint64_t key = 0;
+  std::memcpy(&key, &delta, sizeof key);
+  if (trig != nullptr && trig->valid && trig->key == key) {
+    *sin_delta = trig->sin;
+    *cos_delta = trig->cos;
+    *tan_delta = trig->tan;
+    return;
+  }
+  double s = 0.0, c = 1.0;
+  ::sincos(delta, &s, &c);  // one libm call for both (glibc; same values)
+  *sin_delta = s;
+  *cos_delta = c;
+  *tan_delta = s / c;
+  if (trig != nullptr) *trig = SteerTrig{true, key, s, c, s / c};
+}
+
 // How much of Outputs an evaluation fills.
 enum class Detail { kNone, kCore, kFull };
 
 template <Detail kDetail>
 void Evaluate(const Model& model, const StateVector& x, const Inputs& in, GeneralizedVector* fout,
-              StateVector* xdot, Outputs* out) {
+              StateVector* xdot, Outputs* out, SteerTrig* trig) {
   const VehicleParams& p = model.params();
   const DerivedQuantities& d = model.derived();
   const auto& c = ModelAccess::Coef(model);
@@ -124,9 +146,8 @@ void Evaluate(const Model& model, const StateVector& x, const Inputs& in, Genera
 
   // 5.7 and 7.2 contact velocities and slip; 7.5 inclinations.
   const double delta = in.delta_rad;
-  double sin_delta = 0.0, cos_delta = 1.0;
-  ::sincos(delta, &sin_delta, &cos_delta);  // one libm call for both (glibc; same values)
-  const double tan_delta = sin_delta / cos_delta;
+  double sin_delta = 0.0, cos_delta = 1.0, tan_delta = 0.0;
+  SteerAngleTrig(delta, trig, &sin_delta, &cos_delta, &tan_delta);
   const double vy_f = v + p.lf_m * r;
   const double vy_r = v - p.lr_m * r;
   const WheelArray vx = {speed + half_tf * r, speed - half_tf * r, speed + half_tr * r,
@@ -367,25 +388,26 @@ std::optional<Model> Model::Create(const VehicleParams& p, double speed_mps, Mod
 
 void CalcGeneralizedForces(const Model& model, const StateVector& x, const Inputs& inputs,
                            GeneralizedVector* f) {
-  Evaluate<Detail::kNone>(model, x, inputs, f, nullptr, nullptr);
+  Evaluate<Detail::kNone>(model, x, inputs, f, nullptr, nullptr, nullptr);
 }
 
 void CalcTimeDerivatives(const Model& model, const StateVector& x, const Inputs& inputs,
-                         StateVector* xdot) {
-  Evaluate<Detail::kNone>(model, x, inputs, nullptr, xdot, nullptr);
+                         StateVector* xdot, SteerTrig* trig) {
+  Evaluate<Detail::kNone>(model, x, inputs, nullptr, xdot, nullptr, trig);
 }
 
 void CalcOutputs(const Model& model, const StateVector& x, const Inputs& inputs, Outputs* out) {
   StateVector xdot;
-  Evaluate<Detail::kFull>(model, x, inputs, nullptr, &xdot, out);
+  Evaluate<Detail::kFull>(model, x, inputs, nullptr, &xdot, out, nullptr);
 }
 
 void CalcTimeDerivativesAndOutputs(const Model& model, const StateVector& x, const Inputs& inputs,
-                                   StateVector* xdot, Outputs* out, bool slip_angles) {
+                                   StateVector* xdot, Outputs* out, bool slip_angles,
+                                   SteerTrig* trig) {
   if (slip_angles) {
-    Evaluate<Detail::kFull>(model, x, inputs, nullptr, xdot, out);
+    Evaluate<Detail::kFull>(model, x, inputs, nullptr, xdot, out, trig);
   } else {
-    Evaluate<Detail::kCore>(model, x, inputs, nullptr, xdot, out);
+    Evaluate<Detail::kCore>(model, x, inputs, nullptr, xdot, out, trig);
   }
 }
 

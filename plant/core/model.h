@@ -5,6 +5,7 @@
 // state and inputs are passed in; nothing is allocated, logged or thrown after Model::Create.
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <optional>
 #include <string>
 
@@ -93,14 +94,28 @@ class Model {
   double block_inverse_[4][4] = {};
 };
 
+/// sin, cos and tan of the last steering angle an evaluation used, kept by its caller (an
+/// integrator) between right-hand-side calls: RK4's two middle stages share their angle, the end
+/// of one step and the start of the next share theirs, and a held steer shares it across every
+/// stage. A memo of a pure function, keyed by the angle's bits (so that -0 and NaN are their own
+/// keys): what it gives is what sincos gives, bit for bit. Two of the RHS's four library calls.
+struct SteerTrig {
+  bool valid = false;
+  std::uint64_t key = 0;  ///< the bits of delta [rad]
+  double sin = 0.0;
+  double cos = 1.0;
+  double tan = 0.0;  ///< sin / cos
+};
+
 /// Generalized forces f(x, t) of docs/model.md 6.3: Q_susp + Q_grav + Q_gyro + Q_tyre - Q_tyre^0,
 /// in the order of w. Real-time safe.
 void CalcGeneralizedForces(const Model& model, const StateVector& x, const Inputs& inputs,
                            GeneralizedVector* f);
 
-/// Time derivative of the 19-entry state (docs/model.md 4 and 6.4). Real-time safe.
+/// Time derivative of the 19-entry state (docs/model.md 4 and 6.4). Real-time safe. `trig`: the
+/// caller's memo of the steering angle's sines (nullptr: computed here).
 void CalcTimeDerivatives(const Model& model, const StateVector& x, const Inputs& inputs,
-                         StateVector* xdot);
+                         StateVector* xdot, SteerTrig* trig = nullptr);
 
 /// The signals of docs/model.md 9 at (x, inputs), from one RHS evaluation. Real-time safe.
 void CalcOutputs(const Model& model, const StateVector& x, const Inputs& inputs, Outputs* out);
@@ -109,6 +124,7 @@ void CalcOutputs(const Model& model, const StateVector& x, const Inputs& inputs,
 /// With slip_angles = false, Outputs::alpha_rad and Outputs::beta_rad are left as they were: they
 /// cost five atan2 calls, a third of an evaluation, and the metrics do not need them.
 void CalcTimeDerivativesAndOutputs(const Model& model, const StateVector& x, const Inputs& inputs,
-                                   StateVector* xdot, Outputs* out, bool slip_angles = true);
+                                   StateVector* xdot, Outputs* out, bool slip_angles = true,
+                                   SteerTrig* trig = nullptr);
 
 }  // namespace roadrig::plant

@@ -48,6 +48,7 @@ struct CvodeIntegrator::Impl {
   Inputs in;
   Outputs out;
   StateVector xdot;
+  SteerTrig trig;  // the memo of the last steering angle's sines (plant/core/model.h)
 
   Impl(const Model& m, const InputSource& src, const CvodeOptions& opt)
       : model(m), inputs(src), options(opt) {}
@@ -77,7 +78,7 @@ struct CvodeIntegrator::Impl {
             ? std::nextafter(self->left_limit_from, -std::numeric_limits<double>::infinity())
             : t;
     self->inputs.Evaluate(te, &self->in);
-    CalcTimeDerivatives(self->model, state, self->in, &self->xdot);
+    CalcTimeDerivatives(self->model, state, self->in, &self->xdot, &self->trig);
     if (!self->xdot.allFinite()) return 1;  // recoverable: CVODE retries with a smaller step
     Eigen::Map<StateVector>(N_VGetArrayPointer(ydotv)) = self->xdot;
     return 0;
@@ -145,7 +146,7 @@ struct CvodeIntegrator::Impl {
   void ObserveAt(StepObserver* observer) {
     const double t = GridTime(n, options.grid_step_s);
     inputs.Evaluate(t, &in);
-    CalcTimeDerivativesAndOutputs(model, x, in, &xdot, &out, observer->NeedsSlipAngles(n));
+    CalcTimeDerivativesAndOutputs(model, x, in, &xdot, &out, observer->NeedsSlipAngles(n), &trig);
     observer->OnSample(StepSample{n, t, x, in, out});
   }
 

@@ -22,19 +22,20 @@ void Rk4Integrator::Step(StepObserver* observer) {
 
   inputs_.Evaluate(t0, &in_);
   if (observer != nullptr) {
-    CalcTimeDerivativesAndOutputs(model_, x_, in_, &k1_, &out_, observer->NeedsSlipAngles(n_));
+    CalcTimeDerivativesAndOutputs(model_, x_, in_, &k1_, &out_, observer->NeedsSlipAngles(n_),
+                                  &trig_);
     observer->OnSample(StepSample{n_, t0, x_, in_, out_});
   } else {
-    CalcTimeDerivatives(model_, x_, in_, &k1_);
+    CalcTimeDerivatives(model_, x_, in_, &k1_, &trig_);
   }
   inputs_.Evaluate(t_mid, &in_);
   stage_ = x_ + half * k1_;
-  CalcTimeDerivatives(model_, stage_, in_, &k2_);
+  CalcTimeDerivatives(model_, stage_, in_, &k2_, &trig_);
   stage_ = x_ + half * k2_;
-  CalcTimeDerivatives(model_, stage_, in_, &k3_);
+  CalcTimeDerivatives(model_, stage_, in_, &k3_, &trig_);
   inputs_.Evaluate(t1, &in_);
   stage_ = x_ + h_ * k3_;
-  CalcTimeDerivatives(model_, stage_, in_, &k4_);
+  CalcTimeDerivatives(model_, stage_, in_, &k4_, &trig_);
   x_ += (h_ / 6.0) * (k1_ + 2.0 * k2_ + 2.0 * k3_ + k4_);
   ++n_;
 }

@@ -35,6 +35,7 @@ class Rk4Integrator final : public Integrator {
   StateVector k1_, k2_, k3_, k4_, stage_;
   Inputs in_;
   Outputs out_;
+  SteerTrig trig_;  // the memo of the last steering angle's sines (plant/core/model.h)
   std::string error_;
 };
 
