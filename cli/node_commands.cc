@@ -110,6 +110,10 @@ void AddNodeOptions(CLI::App* sub, NodeArgs* a) {
                   "holds a sample that is late (scenario key input_policy)")
       ->check(CLI::IsMember({"lockstep", "realtime"}))
       ->capture_default_str();
+  sub->add_flag("--normal-scheduler", a->options.normal_scheduler,
+                "--clock realtime: the plant and a closed-loop driver keep the normal scheduler "
+                "and pageable memory instead of SCHED_FIFO 80 and locked memory "
+                "(docs/realtime.md)");
 }
 
 // The scenario as every process loads it, checked for a distributed run; `role` (plant, road,
@@ -214,6 +218,7 @@ int Launch(NodeArgs* a) {
         std::string("--session"), std::to_string(a->options.session)}) {
     common.push_back(s);
   }
+  if (a->options.normal_scheduler) common.push_back("--normal-scheduler");
   if (!a->security.empty()) {
     common.push_back("--security");
     common.push_back(a->options.security.dir);

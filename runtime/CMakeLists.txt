@@ -12,7 +12,7 @@ target_include_directories(roadrig_log PUBLIC ${ROADRIG_SOURCE_ROOT})
 target_link_libraries(roadrig_log PUBLIC spdlog::spdlog fmt::fmt)
 
 add_library(roadrig_transport STATIC clock.cc bus.cc dds_bus.cc memory_bus.cc transport.cc
-  node_common.cc status.cc launch.cc lifecycle.cc security.cc)
+  node_common.cc status.cc launch.cc lifecycle.cc security.cc scheduling.cc)
 target_include_directories(roadrig_transport PUBLIC ${ROADRIG_SOURCE_ROOT})
 # Announced in each participant's user data (runtime::Participant::version, roadrig doctor) and
 # in every run-control message (RunControl.version).

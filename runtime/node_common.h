@@ -32,6 +32,10 @@ struct NodeOptions {
   /// `--clock realtime`: the plant paces itself on the wall clock; every process offers a
   /// shorter liveliness lease (kRealtimeLease) and its writers never block on a reader.
   bool realtime = false;
+  /// `--normal-scheduler`: in real time, the plant and a closed-loop driver keep the normal
+  /// scheduler and pageable memory instead of SCHED_FIFO and locked memory
+  /// (runtime/scheduling.h).
+  bool normal_scheduler = false;
   /// `--rejoin`: a producer restarted while its run goes on takes up at the plant's progress
   /// (plus the producers' window) instead of step 0; the steps it missed were held by the plant.
   bool rejoin = false;

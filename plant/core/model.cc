@@ -25,8 +25,8 @@ namespace {
 /// and moments. Shared by the RHS and by the static reference Q_tyre^0; inline, so that the RHS
 /// pays no call for it (6 % of a step as a call, measured with perf).
 inline void AddTyreForces(const VehicleParams& p, const DerivedQuantities& d, const WheelArray& fz,
-                   const WheelArray& fy, const WheelArray& mz, double cos_delta, double sin_delta,
-                   GeneralizedVector* q) {
+                          const WheelArray& fy, const WheelArray& mz, double cos_delta,
+                          double sin_delta, GeneralizedVector* q) {
   const double half_tf = 0.5 * p.tf_m;
   const double half_tr = 0.5 * p.tr_m;
   const double fyh1 = fy[0] * cos_delta;

@@ -760,7 +760,11 @@ class PlantRole final : public runtime::Role {
     if (options_.realtime) {
       // After every entity (and the shared-memory segments) exists: a small RLIMIT_MEMLOCK then
       // fails here, as a warning, not in the participant's creation.
-      for (const std::string& w : LockMemory(run_.realtime)) log::Warn("{}", w);
+      const runtime::SchedulingRequest sched =
+          PlantScheduling(run_.realtime, options_.normal_scheduler);
+      const std::vector<std::string> warnings = runtime::LockMemory(sched);
+      for (const std::string& w : warnings) log::Warn("{}", w);
+      log::Info("real time: {}", runtime::CurrentScheduling());
     }
   }
 
@@ -956,7 +960,8 @@ int RunPlantNode(const node::NodeOptions& options, const PlantRun& run) {
     // SCHED_FIFO, so that the loop never waits on a lock held by a thread that a CPU hog has
     // preempted (measured: with only the loop thread at SCHED_FIFO 80, 1665 deadline misses in
     // 60 s under a hog).
-    for (const std::string& w : ApplySchedulingSettings(run.realtime)) log::Warn("{}", w);
+    const runtime::SchedulingRequest sched = PlantScheduling(run.realtime, options.normal_scheduler);
+    for (const std::string& w : runtime::ApplyScheduling(sched)) log::Warn("{}", w);
   }
   PlantRole role(options, run);
   return runtime::RunRoleProcess(&role, options, "roadrig plant");

@@ -1,7 +1,7 @@
 #pragma once
 // Real-time mode of the plant process: absolute deadlines on the monotonic clock (no drift: step
-// k's deadline is start + k * exchange step, whatever the previous steps took) and the
-// application of the process settings a real-time run may ask for (config::RealtimeSettings).
+// k's deadline is start + k * exchange step, whatever the previous steps took). The scheduling it
+// asks for is runtime/scheduling.h's.
 
 #include <chrono>
 #include <cstdint>
@@ -10,15 +10,14 @@
 
 #include "plant/config/run_settings.h"
 #include "runtime/clock.h"
+#include "runtime/scheduling.h"
 
 namespace roadrig::plant_node {
 
-/// Applies the CPU affinity and SCHED_FIFO of `settings` to this thread and the threads it
-/// creates after (and a timer slack of 1 ns, always); returns a warning for each one that is not
-/// permitted (or not possible) here, which the run survives.
-std::vector<std::string> ApplySchedulingSettings(const config::RealtimeSettings& settings);
-/// Locks the process's memory when `settings` asks; a warning when it cannot.
-std::vector<std::string> LockMemory(const config::RealtimeSettings& settings);
+/// The scheduling of the plant in real time: the scenario's settings (config::RealtimeSettings),
+/// the defaults of runtime::RealtimeRequest where it names none.
+runtime::SchedulingRequest PlantScheduling(const config::RealtimeSettings& settings,
+                                           bool normal_scheduler);
 
 /// Step deadlines on a runtime::Clock (CLOCK_MONOTONIC in a process, simulated in a test).
 class DeadlineClock {

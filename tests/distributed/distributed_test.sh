@@ -596,6 +596,19 @@ PY
     wait "${pids[0]}" || fail "launch --clock realtime failed"
     pids=()
     grep -q "in real time" "$WORK/dist/logs/plant.log" || fail "the plant did not run in real time"
+    # Real time's default scheduling (docs/realtime.md): SCHED_FIFO 80 and locked memory for the
+    # plant and a closed-loop driver where permitted (root here, as in CI), else a warning.
+    sched_roles=(plant); grep -q "closed_loop" "$SCENARIO" && sched_roles+=(driver)
+    for role in "${sched_roles[@]}"; do
+      log="$WORK/dist/logs/$role.log"
+      if [ "$(id -u)" = 0 ]; then
+        grep -q "real time: SCHED_FIFO 80, memory locked" "$log" \
+          || fail "the $role (root) is not at SCHED_FIFO 80 with locked memory: $(grep 'real time' "$log")"
+      else
+        grep -q "real time: SCHED_FIFO 80\|SCHED_FIFO 80 (the default) not permitted" "$log" \
+          || fail "the $role neither runs at SCHED_FIFO 80 nor says why not"
+      fi
+    done
     plant_account 'assert p["clock"] == "realtime" and p["steps"] > 0 and p["lateness_us"]["p50"] > 0, p'
     late=$(python3 -c "import json; p = json.load(open('$WORK/dist/summary.json'))['plant']; print(p['inputs']['driver']['late'] + p['inputs']['road']['late'])")
     if [ "$late" -eq 0 ]; then
@@ -733,8 +746,10 @@ PY
     # holds for the three steps whose sample was refused. Lockstep, or the plant in real time.
     # The second writer's samples (the past, the far future, another run) come from a process
     # the plant did not admit: refused as foreign, whatever they say.
+    # In real time the plant keeps the normal scheduler here (--normal-scheduler), and says so.
     CLK=(); [ "$MODE" = rt_bad_samples ] && CLK=(--clock realtime)
-    node plant "${CLK[@]}"; node driver "${CLK[@]}"; node monitor "${CLK[@]}" --out "$WORK/dist"
+    PLANT_SCHED=(); [ "$MODE" = rt_bad_samples ] && PLANT_SCHED=(--normal-scheduler)
+    node plant "${CLK[@]}" "${PLANT_SCHED[@]}"; node driver "${CLK[@]}"; node monitor "${CLK[@]}" --out "$WORK/dist"
     "$FOREIGN" "$SCENARIO" 'road={type: smooth}' "$DOMAIN" "$RUN" "$QOS" mix "${CLK[@]}" > "$WORK/road.log" 2>&1 &
     pids+=($!)
     wait "${pids[0]}" || fail "the plant failed on refused samples"
@@ -748,6 +763,10 @@ PY
                 "road: step [0-9]* from a writer this run did not admit (participant [0-9a-f]*: not the road"; do
       grep -q "$what" "$WORK/plant.log" || fail "the plant's log does not say '$what'"
     done
+    if [ "$MODE" = rt_bad_samples ]; then
+      grep -q "real time: the normal scheduler, memory pageable" "$WORK/plant.log" \
+        || fail "the plant with --normal-scheduler did not say it kept the normal scheduler"
+    fi
     plant_account '
 road = p["inputs"]["road"]
 assert road["refused"] == {"nan": 1, "inf": 1, "range": 1, "past": 0, "future": 0, "run_id": 0,

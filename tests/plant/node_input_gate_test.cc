@@ -218,7 +218,8 @@ TEST(DeadlineClock, DeadlinesAreAbsoluteAndAPassedOneIsMissed) {
 TEST(RealtimeSettings, WhatCannotBeAppliedIsAWarningNamingTheKey) {
   config::RealtimeSettings s;
   s.cpus = {1000};  // no such CPU here
-  const std::vector<std::string> warnings = ApplySchedulingSettings(s);
+  // --normal-scheduler: nothing but the CPUs asked for.
+  const std::vector<std::string> warnings = runtime::ApplyScheduling(PlantScheduling(s, true));
   ASSERT_EQ(warnings.size(), 1u);
   EXPECT_EQ(warnings[0].rfind("realtime.cpus: sched_setaffinity failed", 0), 0u) << warnings[0];
 }

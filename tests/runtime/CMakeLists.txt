@@ -24,3 +24,5 @@ target_compile_definitions(runtime_memory_run_test PRIVATE ROADRIG_BIN="$<TARGET
 add_dependencies(runtime_memory_run_test roadrig)
 roadrig_test(runtime_log_test log_test.cc)
 target_link_libraries(runtime_log_test PRIVATE roadrig_log)
+roadrig_test(runtime_scheduling_test scheduling_test.cc)
+target_link_libraries(runtime_scheduling_test PRIVATE roadrig_transport)
