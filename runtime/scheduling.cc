@@ -75,7 +75,8 @@ std::vector<std::string> LockMemory(const SchedulingRequest& r) {
   std::vector<std::string> warnings;
   if (!r.lock_memory) return warnings;
   rlimit limit{};
-  const bool unlimited = ::getrlimit(RLIMIT_MEMLOCK, &limit) == 0 && limit.rlim_cur == RLIM_INFINITY;
+  const bool unlimited =
+      ::getrlimit(RLIMIT_MEMLOCK, &limit) == 0 && limit.rlim_cur == RLIM_INFINITY;
   if (::geteuid() != 0 && !unlimited) {
     warnings.push_back("real time: memory not locked: RLIMIT_MEMLOCK is " +
                        std::to_string(limit.rlim_cur / 1024) +

@@ -8,8 +8,8 @@
 #include "driver/node/adapters.h"
 #include "runtime/header.h"
 #include "runtime/lifecycle.h"
-#include "runtime/scheduling.h"
 #include "runtime/log.h"
+#include "runtime/scheduling.h"
 #include "runtime/status.h"
 
 namespace roadrig::driver_node {

@@ -159,13 +159,8 @@ void Evaluate(const Model& model, const StateVector& x, const Inputs& in, Genera
   const WheelArray eps = {-cam - p.kcf * phi, cam - p.kcf * phi, -cam - gam, cam - gam};
 
   // 7.3 to 7.6 tyre forces, then 6.3 (iv) and (v).
-  WheelArray fy, mz;
-  TyreForces tyre[kNumWheels];
-  for (int i = 0; i < kNumWheels; ++i) {
-    tyre[i] = CalspanTyre(p.tyre, fz[i], tan_alpha[i], eps[i]);
-    fy[i] = tyre[i].fy_n;
-    mz[i] = tyre[i].mz_n_m;
-  }
+  WheelArray fy, mz, abar;
+  CalspanTyres(p.tyre, fz, tan_alpha, eps, &fy, &mz, &abar);
   GeneralizedVector qt = GeneralizedVector::Zero();
   AddTyreForces(p, d, fz, fy, mz, cos_delta, sin_delta, &qt);
   const GeneralizedVector& qt0 = model.q_tyre0();
@@ -225,7 +220,7 @@ void Evaluate(const Model& model, const StateVector& x, const Inputs& in, Genera
       if constexpr (kDetail == Detail::kFull) {
         o.alpha_rad[i] = (i < 2 ? delta : 0.0) - std::atan2(vy[i], vx[i]);
       }
-      o.abar[i] = tyre[i].abar;
+      o.abar[i] = abar[i];
       o.mz_n_m[i] = mz[i];
       o.eps_rad[i] = eps[i];
     }

@@ -3,9 +3,11 @@
 // safe (no allocation, no I/O, no exceptions).
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 
 #include "plant/core/params.h"
+#include "plant/core/state.h"
 
 namespace roadrig::plant {
 
@@ -60,6 +62,72 @@ inline TyreForces CalspanTyre(const TyreParams& tyre, double fz_n, double tan_al
   const double limit = std::max(0.0, mu * fz_n);
   out.fy_n = std::clamp(fy_slip + fy_cam, -limit, limit);
   return out;
+}
+
+}  // namespace roadrig::plant
+
+namespace roadrig::plant {
+
+/// The four tyres of one evaluation at once, two lanes at a time (SSE2, part of every x86-64):
+/// exactly CalspanTyre's operations in CalspanTyre's order on each lane, its branches as
+/// selections, so that each lane's result has CalspanTyre's bits (tests/plant/tyre_test.cc holds
+/// them equal, guards and saturation included). Half the divisions' issue slots of four scalar
+/// calls; with mu <= 0 (no slip force) it is the scalar CalspanTyre.
+inline void CalspanTyres(const TyreParams& tyre, const WheelArray& fz_n, const WheelArray& tan_alpha,
+                         const WheelArray& eps_rad, WheelArray* fy_n, WheelArray* mz_n_m,
+                         WheelArray* abar) {
+  const double mu = tyre.sn * tyre.mu0;
+  if (!(mu > 0.0)) {
+    for (int i = 0; i < kNumWheels; ++i) {
+      const TyreForces t = CalspanTyre(tyre, fz_n[i], tan_alpha[i], eps_rad[i]);
+      (*fy_n)[i] = t.fy_n;
+      (*mz_n_m)[i] = t.mz_n_m;
+      (*abar)[i] = t.abar;
+    }
+    return;
+  }
+  using V = double __attribute__((vector_size(16)));
+  using M = long long __attribute__((vector_size(16)));
+  const V zero = {0.0, 0.0};
+  const V one = {1.0, 1.0};
+  const V three = {3.0, 3.0};
+  const double a1_over_a2 = tyre.a1_per_rad / tyre.a2_n;
+  const M magnitude_bits = {0x7fffffffffffffffLL, 0x7fffffffffffffffLL};
+  for (int pair = 0; pair < kNumWheels; pair += 2) {
+    const V fz = {fz_n[pair], fz_n[pair + 1]};
+    const V tan = {tan_alpha[pair], tan_alpha[pair + 1]};
+    const V eps = {eps_rad[pair], eps_rad[pair + 1]};
+    // CorneringStiffness: max(0, (A0 + A1 Fz) - (A1/A2) Fz^2).
+    const V c_raw = (tyre.a0_n_per_rad + tyre.a1_per_rad * fz) - a1_over_a2 * (fz * fz);
+    const V c = (zero < c_raw) ? c_raw : zero;
+    const V fy_cam = (tyre.cgam_per_rad * fz) * eps;
+    const V mu_fz = mu * fz;
+    const V ab = (c * tan) / mu_fz;
+    // SaturationCurve.
+    const V mag = std::bit_cast<V>(std::bit_cast<M>(ab) & magnitude_bits);
+    const V poly = (ab - (ab * mag) / 3.0) + ((ab * ab) * ab) / 27.0;
+    const V sign = (ab > zero) ? one : -one;
+    const V curve = (mag > three) ? sign : poly;
+    const V fy_slip = mu_fz * curve;
+    // Trail.
+    const V lambda = ab / 3.0;
+    const V rest = 1.0 - std::bit_cast<V>(std::bit_cast<M>(lambda) & magnitude_bits);
+    const V mz_raw = (((-3.0 * tyre.tp0_m) * mu_fz) * lambda) * ((rest * rest) * rest);
+    const V mz = (rest > zero) ? mz_raw : zero;
+    // Clamp to the friction limit.
+    const V limit = (zero < mu * fz) ? mu * fz : zero;
+    const V total = fy_slip + fy_cam;
+    const V neg_limit = -limit;
+    const V fy = (total < neg_limit) ? neg_limit : ((limit < total) ? limit : total);
+    // Airborne (Fz <= 0): no force, no moment, no slip.
+    const M airborne = fz <= zero;
+    for (int lane = 0; lane < 2; ++lane) {
+      const bool off = airborne[lane] != 0;
+      (*fy_n)[pair + lane] = off ? 0.0 : fy[lane];
+      (*mz_n_m)[pair + lane] = off ? 0.0 : mz[lane];
+      (*abar)[pair + lane] = off ? 0.0 : ab[lane];
+    }
+  }
 }
 
 }  // namespace roadrig::plant

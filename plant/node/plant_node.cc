@@ -960,7 +960,8 @@ int RunPlantNode(const node::NodeOptions& options, const PlantRun& run) {
     // SCHED_FIFO, so that the loop never waits on a lock held by a thread that a CPU hog has
     // preempted (measured: with only the loop thread at SCHED_FIFO 80, 1665 deadline misses in
     // 60 s under a hog).
-    const runtime::SchedulingRequest sched = PlantScheduling(run.realtime, options.normal_scheduler);
+    const runtime::SchedulingRequest sched =
+        PlantScheduling(run.realtime, options.normal_scheduler);
     for (const std::string& w : runtime::ApplyScheduling(sched)) log::Warn("{}", w);
   }
   PlantRole role(options, run);

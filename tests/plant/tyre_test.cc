@@ -5,6 +5,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <random>
+#include <vector>
 
 #include "tests/plant/test_support.h"
 
@@ -118,6 +123,52 @@ TEST(CalspanTyre, FullSlidingSlipAngleAtStaticLoads) {
     const TyreForces at = CalspanTyre(p.tyre, fz, 3.0 * 0.85 * fz / c, 0.0);
     EXPECT_NEAR(at.abar, 3.0, 1e-12);
     EXPECT_NEAR(at.fy_n, 0.85 * fz, 1e-9);
+  }
+}
+
+// CalspanTyres (four at once, the RHS's) gives CalspanTyre's bits on every lane: loads from
+// airborne to far past the peak, slips from none to saturated and beyond the trail's end, both
+// signs, signed zeros, NaN and infinities. A NaN is held to be a NaN, not to its sign: which of
+// two NaN operands propagates depends on the operand order the compiler picks for a commutative
+// operation, in scalar code as well (and a NaN ends the run either way).
+TEST(CalspanTyres, EveryLaneHasTheBitsOfCalspanTyre) {
+  auto bits = [](double v) {
+    if (std::isnan(v)) return std::uint64_t{0x7ff8000000000000};
+    std::uint64_t b = 0;
+    std::memcpy(&b, &v, sizeof b);
+    return b;
+  };
+  const double inf = std::numeric_limits<double>::infinity();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const std::vector<double> loads = {0.0, -0.0, -5.0, 1e-300, 1.0, 800.0, 3000.0, 7000.0, 4.2e4, 1e6,
+                                     nan, inf};
+  const std::vector<double> slips = {0.0, -0.0, 1e-9, -1e-9, 0.03, -0.03, 0.2, -0.2, 0.7, -0.7,
+                                     3.0, -40.0, nan, inf, -inf};
+  const std::vector<double> cambers = {0.0, -0.0, 0.02, -0.05, nan};
+  std::mt19937_64 random(17);
+  std::uniform_real_distribution<double> load(-500.0, 9000.0), slip(-1.5, 1.5), camber(-0.1, 0.1);
+  for (const TyreParams& tyre : {testing::PaperParams().tyre, [] {
+                                   TyreParams t = testing::PaperParams().tyre;
+                                   t.sn = 0.0;  // no friction: the scalar path
+                                   return t;
+                                 }()}) {
+    for (int n = 0; n < 20000; ++n) {
+      WheelArray fz, tan, eps;
+      for (int i = 0; i < kNumWheels; ++i) {
+        const bool pick = n < 4000;
+        fz[i] = pick ? loads[(n + 3 * i) % loads.size()] : load(random);
+        tan[i] = pick ? slips[(n / 3 + 5 * i) % slips.size()] : slip(random);
+        eps[i] = pick ? cambers[(n / 7 + i) % cambers.size()] : camber(random);
+      }
+      WheelArray fy, mz, abar;
+      CalspanTyres(tyre, fz, tan, eps, &fy, &mz, &abar);
+      for (int i = 0; i < kNumWheels; ++i) {
+        const TyreForces t = CalspanTyre(tyre, fz[i], tan[i], eps[i]);
+        ASSERT_EQ(bits(fy[i]), bits(t.fy_n)) << "fz " << fz[i] << " tan " << tan[i] << " eps " << eps[i];
+        ASSERT_EQ(bits(mz[i]), bits(t.mz_n_m)) << "fz " << fz[i] << " tan " << tan[i];
+        ASSERT_EQ(bits(abar[i]), bits(t.abar)) << "fz " << fz[i] << " tan " << tan[i];
+      }
+    }
   }
 }
 
