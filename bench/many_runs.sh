@@ -27,7 +27,7 @@ steps=$(python3 -c "import json; print(json.load(open('$work/ref/summary.json'))
 now() { date +%s.%N; }
 launch() {  # launch N DOMAIN: one run in the background
   "$build/bin/roadrig" launch "$scenario" --out "$work/run$1" --domain "$2" --run-id "many$$-$1" \
-    --quiet --barrier-timeout-s 120 > "$work/launch$1.log" 2>&1 &
+    --quiet --barrier-timeout-s 120 ${EXTRA:-} > "$work/launch$1.log" 2>&1 &
   pids+=($!)
 }
 # One run alone: the baseline.

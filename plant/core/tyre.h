@@ -73,9 +73,9 @@ namespace roadrig::plant {
 /// selections, so that each lane's result has CalspanTyre's bits (tests/plant/tyre_test.cc holds
 /// them equal, guards and saturation included). Half the divisions' issue slots of four scalar
 /// calls; with mu <= 0 (no slip force) it is the scalar CalspanTyre.
-inline void CalspanTyres(const TyreParams& tyre, const WheelArray& fz_n, const WheelArray& tan_alpha,
-                         const WheelArray& eps_rad, WheelArray* fy_n, WheelArray* mz_n_m,
-                         WheelArray* abar) {
+inline void CalspanTyres(const TyreParams& tyre, const WheelArray& fz_n,
+                         const WheelArray& tan_alpha, const WheelArray& eps_rad, WheelArray* fy_n,
+                         WheelArray* mz_n_m, WheelArray* abar) {
   const double mu = tyre.sn * tyre.mu0;
   if (!(mu > 0.0)) {
     for (int i = 0; i < kNumWheels; ++i) {

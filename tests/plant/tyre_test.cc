@@ -140,10 +140,10 @@ TEST(CalspanTyres, EveryLaneHasTheBitsOfCalspanTyre) {
   };
   const double inf = std::numeric_limits<double>::infinity();
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  const std::vector<double> loads = {0.0, -0.0, -5.0, 1e-300, 1.0, 800.0, 3000.0, 7000.0, 4.2e4, 1e6,
-                                     nan, inf};
-  const std::vector<double> slips = {0.0, -0.0, 1e-9, -1e-9, 0.03, -0.03, 0.2, -0.2, 0.7, -0.7,
-                                     3.0, -40.0, nan, inf, -inf};
+  const std::vector<double> loads = {0.0,    -0.0,   -5.0,  1e-300, 1.0, 800.0,
+                                     3000.0, 7000.0, 4.2e4, 1e6,    nan, inf};
+  const std::vector<double> slips = {0.0, -0.0, 1e-9, -1e-9, 0.03, -0.03, 0.2, -0.2,
+                                     0.7, -0.7, 3.0,  -40.0, nan,  inf,   -inf};
   const std::vector<double> cambers = {0.0, -0.0, 0.02, -0.05, nan};
   std::mt19937_64 random(17);
   std::uniform_real_distribution<double> load(-500.0, 9000.0), slip(-1.5, 1.5), camber(-0.1, 0.1);
@@ -164,7 +164,8 @@ TEST(CalspanTyres, EveryLaneHasTheBitsOfCalspanTyre) {
       CalspanTyres(tyre, fz, tan, eps, &fy, &mz, &abar);
       for (int i = 0; i < kNumWheels; ++i) {
         const TyreForces t = CalspanTyre(tyre, fz[i], tan[i], eps[i]);
-        ASSERT_EQ(bits(fy[i]), bits(t.fy_n)) << "fz " << fz[i] << " tan " << tan[i] << " eps " << eps[i];
+        ASSERT_EQ(bits(fy[i]), bits(t.fy_n))
+            << "fz " << fz[i] << " tan " << tan[i] << " eps " << eps[i];
         ASSERT_EQ(bits(mz[i]), bits(t.mz_n_m)) << "fz " << fz[i] << " tan " << tan[i];
         ASSERT_EQ(bits(abar[i]), bits(t.abar)) << "fz " << fz[i] << " tan " << tan[i];
       }
