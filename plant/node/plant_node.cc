@@ -189,7 +189,9 @@ class TopicExchange {
         roads_("road", 4096, run.policy, true),
         drivers_("driver", 4096, run.policy),
         road_watch_(node::VanishWatch::For(&bus->clock(), options.realtime)),
-        driver_watch_(node::VanishWatch::For(&bus->clock(), options.realtime)) {
+        driver_watch_(node::VanishWatch::For(&bus->clock(), options.realtime)),
+        final_step_(
+            static_cast<std::uint64_t>(plant::WholeSteps(run.duration_s, run.exchange_step_s))) {
     status_->SetExtra([this](msg::ProcessStatus* s) { FillStatus(s); });
     if (options.realtime) progress_every_ = 8;
   }
@@ -403,8 +405,13 @@ class TopicExchange {
       }
     }
     if (step % progress_every_ == 0) {
-      if (!StateReadersThere(step)) return;
-      NoteStateReaders(step);
+      // Not at the last step: an answering driver leaves once it answered the state before, and
+      // the end of the run counts the monitors' readers then (PlantRole::Finish). A run of N
+      // steps, N a multiple of the progress interval, failed here, blaming its monitor.
+      if (step < final_step_) {
+        if (!StateReadersThere(step)) return;
+        NoteStateReaders(step);
+      }
       PublishProgress(step);
     }
   }
@@ -680,6 +687,7 @@ class TopicExchange {
   std::string error_;
   node::VanishWatch road_watch_;
   node::VanishWatch driver_watch_;
+  const std::uint64_t final_step_;  // N: the state of the last step
   bool road_gone_ = false;
   bool driver_gone_ = false;
   std::optional<DeadlineClock> clock_;

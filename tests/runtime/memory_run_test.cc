@@ -203,6 +203,20 @@ TEST(MemoryRun, ClosedLoopLaneChangeEqualsTheInProcessRun) {
   ExpectSameRecording(RunInProcess(scenario, "closed_loop"), m.dir);
 }
 
+// 3.2 s at 1 ms: the last step, 3200, is a progress step (every 64). The driver, done once it
+// answered state 3199, has left when the plant publishes state 3200; the plant took that for a
+// lost monitor and failed the run (seen in real time, every 8 steps, with 3 s).
+TEST(MemoryRun, AClosedLoopWhoseLastStepIsAProgressStepEnds) {
+  const std::string scenario = Source("scenarios/dlc_closed_loop_60kph.yaml");
+  Faults faults;
+  faults.overrides = {"duration_s=3.2"};
+  const MemoryRun m = RunInMemory(scenario, "closed_loop_3200", false, faults);
+  for (const auto& [role, code] : m.codes) EXPECT_EQ(code, 0) << role;
+  const nlohmann::json s = Json(m.dir + "/summary.json");
+  EXPECT_TRUE(s["recording"]["complete"].get<bool>());
+  EXPECT_EQ(s["plant"]["events"], nlohmann::json::array());
+}
+
 TEST(MemoryRun, RealTimeRunsOnItsDeadlinesAndEqualsTheInProcessRun) {
   const std::string scenario = Source("scenarios/paper/pit.yaml");
   const MemoryRun m = RunInMemory(scenario, "pit_rt", true);
