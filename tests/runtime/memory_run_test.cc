@@ -568,11 +568,7 @@ TEST(MemoryRun, TwoDriversTheRecordIsWhatWasIntegrated) {
       EXPECT_TRUE(shown.back().second)
           << c.name << ": the stronger driver does not steer at the end";
       if (!c.late) {
-        // Started with the others: heard at the barrier, it steers from step 0. The barrier waits
-        // for one ready driver, not for both, so on a busy machine this one may be ready only
-        // after the start (seen with 4 busy loops, 3 in 12): then one hand-over, to it, at once.
-        EXPECT_LE(shown.size(), 2u) << c.name << ": more than one hand-over";
-        EXPECT_TRUE(shown.size() == 1 || !shown.front().second) << c.name;
+        EXPECT_EQ(shown.size(), 1u) << c.name << ": heard at the barrier, it steers from step 0";
       }
     }
     const nlohmann::json account = summary["plant"]["inputs"]["driver"];
