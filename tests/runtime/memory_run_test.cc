@@ -568,7 +568,11 @@ TEST(MemoryRun, TwoDriversTheRecordIsWhatWasIntegrated) {
       EXPECT_TRUE(shown.back().second)
           << c.name << ": the stronger driver does not steer at the end";
       if (!c.late) {
-        EXPECT_EQ(shown.size(), 1u) << c.name << ": heard at the barrier, it steers from step 0";
+        // Started with the others: heard at the barrier, it steers from step 0. The barrier waits
+        // for one ready driver, not for both, so on a busy machine this one may be ready only
+        // after the start (1 in 12 beside 4 busy loops): then one hand-over, to it, at once.
+        EXPECT_LE(shown.size(), 2u) << c.name << ": more than one hand-over";
+        EXPECT_TRUE(shown.size() == 1 || !shown.front().second) << c.name;
       }
     }
     const nlohmann::json account = summary["plant"]["inputs"]["driver"];
