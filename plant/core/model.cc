@@ -75,10 +75,11 @@ inline void SteerAngleTrig(double delta, SteerTrig* trig, double* sin_delta, dou
   }
   double s = 0.0, c = 1.0;
   ::sincos(delta, &s, &c);  // one libm call for both (glibc; same values)
+  const double t = s / c;
   *sin_delta = s;
   *cos_delta = c;
-  *tan_delta = s / c;
-  if (trig != nullptr) *trig = SteerTrig{true, key, s, c, s / c};
+  *tan_delta = t;
+  if (trig != nullptr) *trig = SteerTrig{true, key, s, c, t};
 }
 
 // How much of Outputs an evaluation fills.
