@@ -221,6 +221,9 @@ class Bus {
   /// The participants of other processes discovered so far, of every run, those that left
   /// since included (a peer that gave up first is still worth naming).
   virtual std::vector<Participant> Participants() const = 0;
+  /// Whether the participant authenticates its peers (DDS Security): a peer discovered but
+  /// never heard may then be a handshake that stalled (node::Control, kUnheardPlantRejoin).
+  virtual bool secured() const { return false; }
 };
 
 /// A typed writer of T on its topic.

@@ -21,6 +21,7 @@ class DdsBus final : public Bus {
   const std::string& run_id() const override { return participant_->options().run_id; }
   bool stop_requested() const override;
   std::vector<Participant> Participants() const override { return participant_->Participants(); }
+  bool secured() const override { return !participant_->options().security.dir.empty(); }
   transport::Bus& participant() { return *participant_; }
 
  private:

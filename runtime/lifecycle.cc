@@ -34,14 +34,20 @@ void ArmTeardownWatchdog(int code) {
   }).detach();
 }
 
-int RunRole(Role* role, Bus* bus, const std::function<void(int)>& on_teardown) {
+namespace {
+
+// RunRole's body. With `rejoin` (RunRejoiningRole may join again): an Activate that fails with
+// Role::Rejoin sets *rejoin and returns at once, the failure neither logged nor told, and the
+// teardown not armed (the process goes on).
+int RunRoleOnce(Role* role, Bus* bus, const std::function<void(int)>& on_teardown, bool* rejoin) {
   // Shutdown on every way out, a simulated kill's unwinding included; `code` is the run's.
   struct Shutdown {
     Role* role;
     const std::function<void(int)>& on_teardown;
     int code = 1;
+    bool rejoin = false;
     ~Shutdown() {
-      if (on_teardown) on_teardown(code);
+      if (on_teardown && !rejoin) on_teardown(code);
       role->Shutdown();
     }
   } shutdown{role, on_teardown};
@@ -51,7 +57,14 @@ int RunRole(Role* role, Bus* bus, const std::function<void(int)>& on_teardown) {
     return shutdown.code = Failed(role, e.what(), false);
   }
   std::string error;
-  if (!role->Activate(&error)) return shutdown.code = Failed(role, error, true);
+  if (!role->Activate(&error)) {
+    if (rejoin != nullptr && role->Rejoin()) {
+      log::Warn("{}", error);
+      *rejoin = shutdown.rejoin = true;
+      return shutdown.code = 1;
+    }
+    return shutdown.code = Failed(role, error, true);
+  }
   for (;;) {
     const Role::StepResult r = role->Step(&error);
     if (r == Role::StepResult::kFailed) return shutdown.code = Failed(role, error, true);
@@ -61,17 +74,37 @@ int RunRole(Role* role, Bus* bus, const std::function<void(int)>& on_teardown) {
   return shutdown.code = 0;
 }
 
-int RunRoleProcess(Role* role, const node::NodeOptions& options,
+}  // namespace
+
+int RunRole(Role* role, Bus* bus, const std::function<void(int)>& on_teardown) {
+  return RunRoleOnce(role, bus, on_teardown, nullptr);
+}
+
+int RunRejoiningRole(const RoleMaker& make_role, const BusJoiner& join,
+                     const std::function<void(int)>& on_teardown) {
+  for (int rejoins = 0;; ++rejoins) {
+    std::unique_ptr<Bus> bus;
+    try {
+      bus = join();
+    } catch (const Error& e) {
+      log::Error("failed: {}", e.what());
+      return 1;
+    }
+    const bool may_rejoin = rejoins < kMaxRejoins;
+    const std::unique_ptr<Role> role = make_role(may_rejoin);
+    bool rejoin = false;
+    const int code =
+        RunRoleOnce(role.get(), bus.get(), on_teardown, may_rejoin ? &rejoin : nullptr);
+    if (!rejoin) return code;
+    log::Info("joining again with a new participant ({} of {})", rejoins + 1, kMaxRejoins);
+  }
+}
+
+int RunRoleProcess(const RoleMaker& make_role, const node::NodeOptions& options,
                    const std::string& participant_name) {
   node::InstallStopHandlers();
-  std::unique_ptr<Bus> bus;
-  try {
-    bus = node::JoinBus(options, participant_name);
-  } catch (const Error& e) {
-    log::Error("failed: {}", e.what());
-    return 1;
-  }
-  return RunRole(role, bus.get(), ArmTeardownWatchdog);
+  return RunRejoiningRole(
+      make_role, [&] { return node::JoinBus(options, participant_name); }, ArmTeardownWatchdog);
 }
 
 }  // namespace roadrig::runtime

@@ -40,6 +40,9 @@ class Role {
   virtual void Shutdown() = 0;
   /// The failure was a refusal of this process's run id (node::Control::refused): exit 2.
   virtual bool Refused() const { return false; }
+  /// Activate failed because a secured peer was discovered but never heard
+  /// (node::Control::rejoin): a new participant may fix it (RunRejoiningRole).
+  virtual bool Rejoin() const { return false; }
 };
 
 /// Configure, Activate, Step until done, Finish, and Shutdown on every path. Exit codes: 0 done,
@@ -47,13 +50,30 @@ class Role {
 /// called with that code once the run is over, before Shutdown.
 int RunRole(Role* role, Bus* bus, const std::function<void(int)>& on_teardown = {});
 
+/// A new role for each time RunRejoiningRole joins, and a new bus (a new participant).
+/// `may_rejoin`: whether the role may ask to join again (node::NodeOptions::may_rejoin).
+using RoleMaker = std::function<std::unique_ptr<Role>(bool may_rejoin)>;
+using BusJoiner = std::function<std::unique_ptr<Bus>()>;
+
+/// How many times a process joins again, at most, before its start (RunRejoiningRole).
+inline constexpr int kMaxRejoins = 2;
+
+/// RunRole, and when Activate fails with Role::Rejoin (with DDS Security: its plant discovered,
+/// never heard; Fast DDS 2.9's handshake between the two stalled), joins again: the role's
+/// Shutdown, the bus deleted (its participant leaves), a new bus from `join` and a new role from
+/// `make_role`, up to kMaxRejoins times, each logged. A rejoin tells no peer of a failure: none
+/// has heard this process's participant. Exit codes as RunRole's.
+int RunRejoiningRole(const RoleMaker& make_role, const BusJoiner& join,
+                     const std::function<void(int)>& on_teardown = {});
+
 /// A role as a process: the stop handlers of SIGINT/SIGTERM, the Fast DDS bus of `options`
-/// (joined as `participant_name`), then RunRole. Once the run is over, the teardown (endpoints,
-/// participant, exit) has kTeardownBound: a process whose teardown hangs says so and exits then
-/// with the run's exit code, so that no launch, test or operator waits on a process whose run
-/// has ended. (Seen: a driver's teardown after Ctrl-C to launch, about once in 80 under load.)
+/// (joined as `participant_name`), then RunRejoiningRole. Once the run is over, the teardown
+/// (endpoints, participant, exit) has kTeardownBound: a process whose teardown hangs says so and
+/// exits then with the run's exit code, so that no launch, test or operator waits on a process
+/// whose run has ended. (Seen: a driver's teardown after Ctrl-C to launch, about once in 80 under
+/// load.)
 inline constexpr std::chrono::seconds kTeardownBound{3};
-int RunRoleProcess(Role* role, const node::NodeOptions& options,
+int RunRoleProcess(const RoleMaker& make_role, const node::NodeOptions& options,
                    const std::string& participant_name);
 
 /// From the end of a process's work on: if it has not exited kTeardownBound later (a Fast DDS

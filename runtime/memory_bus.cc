@@ -60,6 +60,7 @@ struct Proc {
   std::string run_id;
   bool realtime = false;
   bool killed = false;
+  bool closed = false;  // its bus is gone (a process that joined again has a new Proc)
   bool stop = false;
   TimePoint killed_at;
 };
@@ -108,6 +109,12 @@ class SimWorld::Impl {
   std::uint64_t next_id = 1;
   std::vector<std::thread> threads;
   std::map<std::string, int> codes;
+  std::set<std::pair<const Proc*, const Proc*>> severed;        // Sever, both ways
+  std::set<std::pair<std::string, std::string>> severed_names;  // later_joins_too
+
+  bool Severed(const Proc* a, const Proc* b) const {
+    return severed.count({a, b}) != 0 || severed_names.count({a->name, b->name}) != 0;
+  }
 
   void Notify() {
     ++epoch;
@@ -153,7 +160,7 @@ class SimWorld::Impl {
     if (w.deleted || r.deleted || w.topic != r.topic || w.proc->run_id != r.proc->run_id) {
       return false;
     }
-    if (!Present(w.proc) || !Present(r.proc)) return false;
+    if (!Present(w.proc) || !Present(r.proc) || Severed(w.proc, r.proc)) return false;
     // Liveliness QoS: a writer's offered lease must not exceed the reader's requested one
     // (a lockstep reader and a real-time writer match; the other way round they do not).
     if (QosOf(w.topic).liveliness && LeaseOf(w.proc) > LeaseOf(r.proc)) return false;
@@ -339,6 +346,11 @@ class SimClock final : public Clock {
 class MemBus final : public Bus {
  public:
   MemBus(SimWorld::Impl* world, Proc* proc) : world_(world), proc_(proc), clock_(world, proc) {}
+  ~MemBus() override {
+    std::lock_guard<std::mutex> lock(world_->mu);
+    proc_->closed = true;
+    world_->Notify();
+  }
   std::unique_ptr<UntypedWriter> CreateWriter(TopicId topic, const WriterOptions& o) override {
     std::lock_guard<std::mutex> lock(world_->mu);
     world_->CheckAlive(proc_);
@@ -376,17 +388,23 @@ class MemBus final : public Bus {
     std::lock_guard<std::mutex> lock(world_->mu);
     return proc_->stop;
   }
+  bool secured() const override { return world_->settings.secured; }
   // Every other process of the world, of any run; a killed one left after its participant's
-  // lease.
+  // lease, one whose bus is gone at once (it said it was leaving).
   std::vector<Participant> Participants() const override {
     std::lock_guard<std::mutex> lock(world_->mu);
     std::vector<Participant> out;
     for (const auto& p : world_->procs) {
       if (p.get() == proc_) continue;
-      const bool left =
+      const bool lease_ended =
           p->killed && world_->now - p->killed_at >= world_->settings.participant_lease;
-      out.push_back(
-          {ParticipantName("roadrig " + p->name, p->run_id), "", {}, left, left, false, ""});
+      out.push_back({ParticipantName("roadrig " + p->name, p->run_id),
+                     "",
+                     {},
+                     lease_ended || (p->closed && !p->killed),
+                     lease_ended,
+                     false,
+                     ""});
     }
     return out;
   }
@@ -458,10 +476,27 @@ void SimWorld::Release() {
 void SimWorld::Kill(const std::string& process) {
   std::lock_guard<std::mutex> lock(impl_->mu);
   for (const auto& p : impl_->procs) {
-    if (p->name == process && !p->killed) {
+    if (p->name == process && !p->killed && !p->closed) {
       p->killed = true;
       p->killed_at = impl_->now;
     }
+  }
+  impl_->Notify();
+}
+
+void SimWorld::Sever(const std::string& a, const std::string& b, bool later_joins_too) {
+  std::lock_guard<std::mutex> lock(impl_->mu);
+  for (const auto& p : impl_->procs) {
+    for (const auto& q : impl_->procs) {
+      if (p->name == a && q->name == b && !p->closed && !q->closed) {
+        impl_->severed.insert({p.get(), q.get()});
+        impl_->severed.insert({q.get(), p.get()});
+      }
+    }
+  }
+  if (later_joins_too) {
+    impl_->severed_names.insert({a, b});
+    impl_->severed_names.insert({b, a});
   }
   impl_->Notify();
 }

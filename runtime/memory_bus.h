@@ -31,6 +31,8 @@ struct SimSettings {
   /// Liveliness leases of the writers of the lockstep topics: lockstep and --clock realtime.
   std::chrono::nanoseconds lockstep_lease = std::chrono::milliseconds(200);
   std::chrono::nanoseconds realtime_lease = std::chrono::milliseconds(100);
+  /// Every process authenticates its peers (DDS Security: Bus::secured).
+  bool secured = false;
 };
 
 /// A simulated network and clock shared by the processes of one test.
@@ -43,6 +45,8 @@ class SimWorld {
 
   /// The bus of process `process` (a name unique in the world) in the partition of `run_id`;
   /// `realtime`: the short liveliness lease and never-blocking writers of --clock realtime.
+  /// Joining again under a name whose bus is gone is a new participant of that process (its
+  /// peers see the old one leave).
   std::unique_ptr<Bus> Join(const std::string& process, const std::string& run_id,
                             bool realtime = false);
   /// Runs `body` on a thread of its own, an actor of the clock; its return value is the
@@ -59,6 +63,11 @@ class SimWorld {
   /// writers stop asserting liveliness (lost after their lease) and its endpoints leave their
   /// peers after the participant lease. Callable from any thread.
   void Kill(const std::string& process);
+  /// As a DDS Security handshake that stalled leaves two participants: the buses of `a` and
+  /// `b` joined so far list each other (discovery) but match no endpoint of each other, so
+  /// neither hears the other. A bus joined later under either name is not severed, unless
+  /// `later_joins_too`.
+  void Sever(const std::string& a, const std::string& b, bool later_joins_too = false);
   /// Asks `process` to stop (SIGTERM): its bus's stop_requested() turns true.
   void Stop(const std::string& process);
   /// Simulated now.

@@ -173,6 +173,26 @@ bool Control::HearOtherPlants(std::chrono::milliseconds timeout, std::string* er
   }
 }
 
+bool Control::PlantUnheard(std::string* error) {
+  if (role_ == msg::kRolePlant || !may_rejoin_ || !bus_->secured() || !plants_.empty()) {
+    return false;
+  }
+  const runtime::TimePoint now = bus_->clock().Now();
+  if (PlantsDiscovered() == 0) {
+    plant_discovered_at_.reset();
+    return false;
+  }
+  if (!plant_discovered_at_) plant_discovered_at_ = now;
+  if (now - *plant_discovered_at_ < kUnheardPlantRejoin) return false;
+  rejoin_ = true;
+  *error = "the plant of run " + run_id_ + " was discovered " +
+           std::to_string(kUnheardPlantRejoin.count()) +
+           " s ago but not one of its messages arrived; with DDS Security, most likely the "
+           "authentication handshake between the two participants stalled (Fast DDS 2.9; "
+           "docs/security.md, \"Known limits\")";
+  return true;
+}
+
 std::size_t Control::Admit() {
   admitted_.clear();
   bool road = false;
@@ -496,16 +516,18 @@ bool Control::AwaitWriters(std::chrono::milliseconds timeout, std::string* error
     if (bus_->clock().Now() >= deadline && role_ != msg::kRolePlant && Last(msg::kRolePlant) == 0) {
       // No plant heard at all: that is what to say, with what was heard.
       *error = "timed out waiting for plant." +
-               DescribeHeard(bus_->Participants(), bus_->run_id(), {"plant"});
+               DescribeHeard(bus_->Participants(), bus_->run_id(), {"plant"}, bus_->secured());
       return false;
     }
     if (bus_->clock().Now() >= deadline || bus_->stop_requested()) {
-      *error = bus_->stop_requested() ? "stopped while waiting for " + missing
-                                      : "timed out waiting for " + missing +
-                                            " to match this process's endpoint on its own side." +
-                                            DescribeHeard(bus_->Participants(), bus_->run_id(), {});
+      *error = bus_->stop_requested()
+                   ? "stopped while waiting for " + missing
+                   : "timed out waiting for " + missing +
+                         " to match this process's endpoint on its own side." +
+                         DescribeHeard(bus_->Participants(), bus_->run_id(), {}, bus_->secured());
       return false;
     }
+    if (PlantUnheard(error)) return false;
     for (const auto& hold : holds_) hold();
     if (!Pump(std::chrono::milliseconds(20), error)) return false;
   }
@@ -525,7 +547,7 @@ std::uint32_t Control::Last(std::uint32_t role) const {
 }
 
 std::string DescribeHeard(const std::vector<runtime::Participant>& seen, const std::string& run_id,
-                          const std::vector<std::string>& missing) {
+                          const std::vector<std::string>& missing, bool secured) {
   struct Heard {
     std::string role, run, address;
     bool left, lease_ended;
@@ -571,7 +593,10 @@ std::string DescribeHeard(const std::vector<runtime::Participant>& seen, const s
     if (same != nullptr) {
       text += " The " + role + " of run " + run_id + " was discovered" + at(*same) +
               " but none of its start-up messages arrived: its QoS file or version does not "
-              "match this one's, or it is still starting.";
+              "match this one's, or it is still starting" +
+              (secured ? ", or the DDS Security handshake between the two stalled (Fast DDS 2.9; "
+                         "starting the processes of the run again ends it: docs/security.md)."
+                       : ".");
     } else if (other != nullptr) {
       text += " A " + role + " of run " + other->run + " was discovered" + at(*other) +
               ": started with another --run-id (this one is " + run_id + ")?";
@@ -605,15 +630,16 @@ bool Control::WaitFor(std::initializer_list<std::uint32_t> roles, Command comman
                      "log names which).";
         }
       }
-      *error =
-          bus_->stop_requested()
-              ? "stopped while waiting for " + missing
-              : "timed out waiting for " + missing + "." +
-                    (unheard.empty()
-                         ? waiting
-                         : DescribeHeard(bus_->Participants(), bus_->run_id(), unheard) + waiting);
+      *error = bus_->stop_requested()
+                   ? "stopped while waiting for " + missing
+                   : "timed out waiting for " + missing + "." +
+                         (unheard.empty() ? waiting
+                                          : DescribeHeard(bus_->Participants(), bus_->run_id(),
+                                                          unheard, bus_->secured()) +
+                                                waiting);
       return false;
     }
+    if (!started() && PlantUnheard(error)) return false;
     // With readers to hold: often enough that a writer of another run is never held up by
     // them (1024 samples of a KEEP_ALL reader are 0.2 s of a run at 5000 steps/s).
     const bool hold = !holds_.empty() && !started();

@@ -9,6 +9,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -47,7 +48,18 @@ struct NodeOptions {
   std::uint64_t session = 0;
   /// `--security DIR [--identity NAME]`, checked (security::Check): DDS Security; empty: none.
   security::Identity security{};
+  /// Not a flag: set by runtime::RunRejoiningRole while this process may still join again
+  /// with a new participant (Control's kUnheardPlantRejoin).
+  bool may_rejoin = false;
 };
+
+/// A joiner of a secured run that has discovered its plant (and no other plant heard) but has
+/// not heard one message of it this long before its start asks to join again with a new
+/// participant (Control::rejoin, runtime::RunRejoiningRole). Fast DDS 2.9's authentication
+/// handshake between two participants sometimes stalls for good, logging nothing; a new
+/// participant has a handshake of its own. A healthy plant's ready arrives within a second or
+/// two of its discovery, also on a loaded machine.
+inline constexpr std::chrono::seconds kUnheardPlantRejoin{8};
 
 /// The version of the run-control protocol (docs/protocol.md): 2 since RunControl told who sent
 /// it (instance, session, admitted, host, pid, since_ns); 3 since it says what the sender is
@@ -152,9 +164,10 @@ const char* RoleName(std::uint32_t role);
 /// What a process waiting at the start-up barrier heard, for its timeout's message: the
 /// roadrig processes discovered on its domain (role, run, address), and for each role of
 /// `missing` its likely cause (another --run-id, topics that do not match, not discovered at
-/// all); with nothing discovered, what to check. `seen`: Bus::Participants().
+/// all); with nothing discovered, what to check. `seen`: Bus::Participants(); `secured`: the
+/// run has DDS Security (Bus::secured: a peer discovered but unheard may be a stalled handshake).
 std::string DescribeHeard(const std::vector<runtime::Participant>& seen, const std::string& run_id,
-                          const std::vector<std::string>& missing);
+                          const std::vector<std::string>& missing, bool secured = false);
 
 /// One process's view of the control topic.
 class Control {
@@ -179,7 +192,11 @@ class Control {
     domain_ = options.domain_id;
     late_ok_ = options.rejoin || role_ == msg::kRoleDriver ||
                (role_ == msg::kRoleMonitor && !options.monitor_required);
+    may_rejoin_ = options.may_rejoin;
   }
+  /// The last error was kUnheardPlantRejoin's: this process may join again
+  /// (runtime::Role::Rejoin).
+  bool rejoin() const { return rejoin_; }
   /// What this process says it is in its messages (RunControl name, vendor, version,
   /// inputs_source): by default "roadrig ROLE", "roadrig", this build's version, and for a road
   /// or driver its scenario's own inputs (msg::kSourceScenario).
@@ -277,6 +294,9 @@ class Control {
     std::uint32_t inputs_source = 0;
   };
   bool Refuse(const std::string& why, std::string* error);
+  // A joiner of a secured run that may join again, before its start: true (rejoin(), with
+  // `error`) once its plant has been discovered kUnheardPlantRejoin ago and no plant was heard.
+  bool PlantUnheard(std::string* error);
   // The live plant participants of this run id that discovery found (this process's excluded).
   int PlantsDiscovered() const;
   // A sender counted among this run's processes (its plant's admitted, once known).
@@ -295,6 +315,9 @@ class Control {
   std::int64_t since_ns_ = 0;
   bool late_ok_ = false;
   bool refused_ = false;
+  bool may_rejoin_ = false;
+  bool rejoin_ = false;
+  std::optional<runtime::TimePoint> plant_discovered_at_;  // PlantUnheard
   std::uint64_t bound_ = 0;                   // a joiner: the plant instance of its run
   std::map<std::uint64_t, Sender> plants_;    // every other plant instance heard
   std::map<std::uint64_t, Sender> joiners_;   // the plant: every process heard ready

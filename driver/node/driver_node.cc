@@ -97,6 +97,7 @@ class DriverRole final : public runtime::Role {
   }
 
   bool Refused() const override { return control_ != nullptr && control_->refused(); }
+  bool Rejoin() const override { return control_ != nullptr && control_->rejoin(); }
   void OnFailure(const std::string& /*error*/) override {
     if (status_) status_->Set(node::kStatusFailed);
   }
@@ -287,6 +288,17 @@ int RunDriver(runtime::Bus* bus, const node::NodeOptions& options, const DriverR
   return runtime::RunRole(&role, bus);
 }
 
+int RunDriver(const runtime::BusJoiner& join, const node::NodeOptions& options,
+              const DriverRun& run) {
+  return runtime::RunRejoiningRole(
+      [&](bool may_rejoin) {
+        node::NodeOptions o = options;
+        o.may_rejoin = may_rejoin;
+        return std::make_unique<DriverRole>(o, run);
+      },
+      join);
+}
+
 int RunDriverNode(const node::NodeOptions& options, const DriverRun& run) {
   const bool answers = !std::holds_alternative<OpenLoop>(run.law) || run.setup.answer_states;
   if (options.realtime && answers) {
@@ -299,8 +311,13 @@ int RunDriverNode(const node::NodeOptions& options, const DriverRun& run) {
     for (const std::string& w : warnings) log::Warn("driver: {}", w);
     log::Info("real time: {} (a closed-loop driver)", runtime::CurrentScheduling());
   }
-  DriverRole role(options, run);
-  return runtime::RunRoleProcess(&role, options, "roadrig driver");
+  return runtime::RunRoleProcess(
+      [&](bool may_rejoin) {
+        node::NodeOptions o = options;
+        o.may_rejoin = may_rejoin;
+        return std::make_unique<DriverRole>(o, run);
+      },
+      options, "roadrig driver");
 }
 
 }  // namespace roadrig::driver_node

@@ -13,6 +13,7 @@
 #include <string>
 #include <variant>
 
+#include "runtime/lifecycle.h"
 #include "runtime/producer.h"
 
 namespace roadrig::driver_node {
@@ -59,6 +60,10 @@ struct DriverRun {
 /// unless setup.answer_states. A person's writer exists only while engaged (deleting it hands
 /// the topic back to the next strongest driver at once). Exit codes: 0 done, 1 failed.
 int RunDriver(runtime::Bus* bus, const node::NodeOptions& options, const DriverRun& run);
+
+/// The same on the buses of `join`, joining again as a process does (runtime::RunRejoiningRole).
+int RunDriver(const runtime::BusJoiner& join, const node::NodeOptions& options,
+              const DriverRun& run);
 
 /// The driver process: joins the Fast DDS bus of `options` and runs the driver role on it.
 int RunDriverNode(const node::NodeOptions& options, const DriverRun& run);

@@ -392,6 +392,7 @@ class MonitorRole final : public runtime::Role {
   }
 
   bool Refused() const override { return control_ != nullptr && control_->refused(); }
+  bool Rejoin() const override { return control_ != nullptr && control_->rejoin(); }
   void OnFailure(const std::string& error) override {
     if (plain_failure_ || !status_) return;
     std::string close_error;
@@ -548,9 +549,25 @@ int RunMonitor(runtime::Bus* bus, const node::NodeOptions& options, const Monito
   return runtime::RunRole(&role, bus);
 }
 
+int RunMonitor(const runtime::BusJoiner& join, const node::NodeOptions& options,
+               const MonitorRun& run) {
+  return runtime::RunRejoiningRole(
+      [&](bool may_rejoin) {
+        node::NodeOptions o = options;
+        o.may_rejoin = may_rejoin;
+        return std::make_unique<MonitorRole>(o, run);
+      },
+      join);
+}
+
 int RunMonitorNode(const node::NodeOptions& options, const MonitorRun& run) {
-  MonitorRole role(options, run);
-  return runtime::RunRoleProcess(&role, options, "roadrig monitor");
+  return runtime::RunRoleProcess(
+      [&](bool may_rejoin) {
+        node::NodeOptions o = options;
+        o.may_rejoin = may_rejoin;
+        return std::make_unique<MonitorRole>(o, run);
+      },
+      options, "roadrig monitor");
 }
 
 }  // namespace roadrig::monitor_node

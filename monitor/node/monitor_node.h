@@ -16,6 +16,7 @@
 #include <string>
 
 #include "idl/roadrig.h"
+#include "runtime/lifecycle.h"
 #include "runtime/producer.h"
 
 namespace roadrig::monitor_node {
@@ -44,5 +45,9 @@ int RunMonitorNode(const node::NodeOptions& options, const MonitorRun& run);
 
 /// The monitor role on `bus` (the process's Fast DDS bus, or an in-memory one in a test).
 int RunMonitor(runtime::Bus* bus, const node::NodeOptions& options, const MonitorRun& run);
+
+/// The same on the buses of `join`, joining again as a process does (runtime::RunRejoiningRole).
+int RunMonitor(const runtime::BusJoiner& join, const node::NodeOptions& options,
+               const MonitorRun& run);
 
 }  // namespace roadrig::monitor_node

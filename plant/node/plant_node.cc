@@ -872,6 +872,7 @@ class PlantRole final : public runtime::Role {
   }
 
   bool Refused() const override { return control_ != nullptr && control_->refused(); }
+  bool Rejoin() const override { return control_ != nullptr && control_->rejoin(); }
 
   // The control messages of the others during the run: a plant that started on this run id
   // before this one (neither heard the other at the barrier) takes it, and this one gives way
@@ -972,8 +973,13 @@ int RunPlantNode(const node::NodeOptions& options, const PlantRun& run) {
         PlantScheduling(run.realtime, options.normal_scheduler);
     for (const std::string& w : runtime::ApplyScheduling(sched)) log::Warn("{}", w);
   }
-  PlantRole role(options, run);
-  return runtime::RunRoleProcess(&role, options, "roadrig plant");
+  return runtime::RunRoleProcess(
+      [&](bool may_rejoin) {
+        node::NodeOptions o = options;
+        o.may_rejoin = may_rejoin;
+        return std::make_unique<PlantRole>(o, run);
+      },
+      options, "roadrig plant");
 }
 
 }  // namespace roadrig::plant_node

@@ -68,6 +68,7 @@ class RoadRole final : public runtime::Role {
   }
 
   bool Refused() const override { return control_ != nullptr && control_->refused(); }
+  bool Rejoin() const override { return control_ != nullptr && control_->rejoin(); }
   void OnFailure(const std::string& /*error*/) override {
     if (status_) status_->Set(node::kStatusFailed);
   }
@@ -101,11 +102,28 @@ int RunRoad(runtime::Bus* bus, const node::NodeOptions& options, const node::Exc
   return runtime::RunRole(&role, bus);
 }
 
+int RunRoad(const runtime::BusJoiner& join, const node::NodeOptions& options,
+            const node::ExchangeGrid& grid, const std::string& parameter_hash,
+            const RoadProfile& profile) {
+  return runtime::RunRejoiningRole(
+      [&](bool may_rejoin) {
+        node::NodeOptions o = options;
+        o.may_rejoin = may_rejoin;
+        return std::make_unique<RoadRole>(o, grid, parameter_hash, profile);
+      },
+      join);
+}
+
 int RunRoadNode(const node::NodeOptions& options, const node::ExchangeGrid& grid,
                 const std::string& parameter_hash, const RoadProfile& profile,
                 const RoadIdentity& identity) {
-  RoadRole role(options, grid, parameter_hash, profile, identity);
-  return runtime::RunRoleProcess(&role, options, "roadrig road");
+  return runtime::RunRoleProcess(
+      [&](bool may_rejoin) {
+        node::NodeOptions o = options;
+        o.may_rejoin = may_rejoin;
+        return std::make_unique<RoadRole>(o, grid, parameter_hash, profile, identity);
+      },
+      options, "roadrig road");
 }
 
 }  // namespace roadrig::road_node

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "road/core/pit.h"
+#include "runtime/lifecycle.h"
 #include "runtime/producer.h"
 
 namespace roadrig::road_node {
@@ -17,6 +18,11 @@ using RoadProfile = std::function<road::WheelRoad(double t_s)>;
 /// `profile`. Exit codes: 0 done, 1 failed.
 int RunRoad(runtime::Bus* bus, const node::NodeOptions& options, const node::ExchangeGrid& grid,
             const std::string& parameter_hash, const RoadProfile& profile);
+
+/// The same on the buses of `join`, joining again as a process does (runtime::RunRejoiningRole).
+int RunRoad(const runtime::BusJoiner& join, const node::NodeOptions& options,
+            const node::ExchangeGrid& grid, const std::string& parameter_hash,
+            const RoadProfile& profile);
 
 /// What a road says it is (RunControl name, inputs_source): roadrig's own road gives its
 /// scenario's profile; a program that gives another says so.

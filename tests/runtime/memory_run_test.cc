@@ -66,6 +66,10 @@ struct Faults {
   std::vector<std::string> overrides;   // --set KEY=VALUE of every role
   std::string road_hash;                // a road of another scenario
   double joiner_barrier_timeout_s = 0;  // > 0: road's, driver's and monitor's barrier timeout
+  bool secured = false;  // DDS Security: every process authenticates its peers (SimSettings)
+  std::string severed;   // "road" or "monitor": it and the plant never hear each other (a
+                         // stalled handshake, SimWorld::Sever); it may join again, as a process
+  bool severed_for_good = false;  // ... not even once it joined again
 };
 
 struct MemoryRun {
@@ -96,7 +100,9 @@ MemoryRun RunInMemory(const std::string& scenario, const std::string& name, bool
   monitor_node::MonitorRun monitor = cli::MonitorRunOf(l, result.dir);
   monitor.quiet = true;
 
-  SimWorld world;
+  SimSettings settings;
+  settings.secured = faults.secured;
+  SimWorld world(settings);
   if (faults.stall_road_at_s >= 0.0) {
     road = [road, &world, &faults](double t) {
       if (t == faults.stall_road_at_s) world.SleepUntil(world.Now() + faults.stall_for);
@@ -112,13 +118,26 @@ MemoryRun RunInMemory(const std::string& scenario, const std::string& name, bool
       faults.no_driver ? nullptr : world.Join("driver", driver_options.run_id, realtime);
   auto monitor_bus = world.Join("monitor", "mem", realtime);
   auto watcher_bus = during ? world.Join("watcher", "mem", realtime) : nullptr;
+  if (!faults.severed.empty()) world.Sever("plant", faults.severed, faults.severed_for_good);
+  // A joiner that joins again as a process does: its first bus, then a new one each time.
+  const auto rejoining = [&](std::unique_ptr<Bus>* first, const std::string& process) {
+    return [first, process, &world, realtime]() -> std::unique_ptr<Bus> {
+      if (*first) return std::move(*first);
+      return world.Join(process, "mem", realtime);
+    };
+  };
   world.Hold();  // until every role is spawned: the first may not run the clock on alone
-  world.Spawn("monitor",
-              [&] { return monitor_node::RunMonitor(monitor_bus.get(), joiner, monitor); });
+  world.Spawn("monitor", [&] {
+    return faults.severed == "monitor"
+               ? monitor_node::RunMonitor(rejoining(&monitor_bus, "monitor"), joiner, monitor)
+               : monitor_node::RunMonitor(monitor_bus.get(), joiner, monitor);
+  });
   world.Spawn("plant", [&] { return plant_node::RunPlant(plant_bus.get(), options, plant.run); });
   world.Spawn("road", [&] {
-    return road_node::RunRoad(road_bus.get(), joiner, l.grid,
-                              faults.road_hash.empty() ? l.hash : faults.road_hash, road);
+    const std::string& hash = faults.road_hash.empty() ? l.hash : faults.road_hash;
+    return faults.severed == "road"
+               ? road_node::RunRoad(rejoining(&road_bus, "road"), joiner, l.grid, hash, road)
+               : road_node::RunRoad(road_bus.get(), joiner, l.grid, hash, road);
   });
   if (!faults.no_driver) {
     world.Spawn("driver",
@@ -581,6 +600,75 @@ TEST(MemoryRun, TwoDriversTheRecordIsWhatWasIntegrated) {
     }
     EXPECT_EQ(account["held"], 0) << c.name;
   }
+}
+
+// Fast DDS 2.9's authentication handshake between two secured participants sometimes stalls for
+// good: each discovered the other, neither ever hears the other. A joiner that never hears its
+// plant joins again with a new participant (node::kUnheardPlantRejoin), whose handshake is new.
+TEST(MemoryRun, ASecuredJoinerThatNeverHearsItsPlantJoinsAgainAndTheRunIsTheInProcessOne) {
+  const std::string scenario = Source("scenarios/paper/step.yaml");
+  const std::string in_process = RunInProcess(scenario, "rejoin");
+  for (const std::string role : {"monitor", "road"}) {
+    SCOPED_TRACE(role);
+    Faults f;
+    f.secured = true;
+    f.severed = role;
+    MemoryRun m;
+    const std::string log = LogOf([&] { m = RunInMemory(scenario, "rejoin_" + role, false, f); });
+    for (const auto& [r, code] : m.codes) EXPECT_EQ(code, 0) << r << "\n" << log;
+    ExpectSameRecording(in_process, m.dir);
+    EXPECT_NE(log.find("the plant of run mem was discovered 8 s ago but not one of its messages "
+                       "arrived; with DDS Security, most likely the authentication handshake "
+                       "between the two participants stalled"),
+              std::string::npos)
+        << log;
+    EXPECT_NE(log.find("joining again with a new participant (1 of 2)"), std::string::npos) << log;
+    EXPECT_EQ(log.find("(2 of 2)"), std::string::npos) << log;
+    // Once, at 8 s of simulated time: the rest of the run in lockstep takes none.
+    EXPECT_GE(m.sim_seconds, 8.0);
+    EXPECT_LT(m.sim_seconds, 8.5);
+  }
+}
+
+TEST(MemoryRun, ASecuredJoinerThatHearsNoPlantAfterTwoRejoinsFailsAtTheBarrierNamingIt) {
+  Faults f;
+  f.secured = true;
+  f.severed = "monitor";
+  f.severed_for_good = true;
+  MemoryRun m;
+  const std::string log = LogOf(
+      [&] { m = RunInMemory(Source("scenarios/paper/step.yaml"), "rejoin_fails", false, f); });
+  for (const auto& [role, code] : m.codes) EXPECT_EQ(code, 1) << role;
+  EXPECT_NE(log.find("joining again with a new participant (2 of 2)"), std::string::npos) << log;
+  EXPECT_EQ(log.find("(3 of 2)"), std::string::npos) << log;
+  // The plant names the monitor it never heard.
+  EXPECT_NE(log.find("failed: start-up barrier: timed out waiting for monitor."), std::string::npos)
+      << log;
+  // The monitor's last participant waits the whole barrier (joined at 16 s), then names the
+  // plant it never heard, and the handshake as a cause.
+  EXPECT_NE(log.find("timed out waiting for plant. Discovered: "), std::string::npos) << log;
+  EXPECT_NE(log.find("or the DDS Security handshake between the two stalled"), std::string::npos)
+      << log;
+  EXPECT_GE(m.sim_seconds, 46.0);
+  EXPECT_LT(m.sim_seconds, 49.0);
+}
+
+TEST(MemoryRun, WithoutSecurityAJoinerThatNeverHearsItsPlantDoesNotJoinAgain) {
+  // Unsecured, a plant discovered but never heard is another QoS file or version: a new
+  // participant would not change that.
+  Faults f;
+  f.severed = "monitor";
+  MemoryRun m;
+  const std::string log =
+      LogOf([&] { m = RunInMemory(Source("scenarios/paper/step.yaml"), "no_rejoin", false, f); });
+  for (const auto& [role, code] : m.codes) EXPECT_EQ(code, 1) << role;
+  EXPECT_EQ(log.find("joining again"), std::string::npos) << log;
+  EXPECT_EQ(log.find("DDS Security"), std::string::npos) << log;
+  EXPECT_NE(log.find("timed out waiting for plant. Discovered: "), std::string::npos) << log;
+  // The barrier's 30 s; a joiner that hears the plant's abort may listen up to 2 s more for
+  // another plant of the run id (Control::FromPlant).
+  EXPECT_GE(m.sim_seconds, 30.0);
+  EXPECT_LT(m.sim_seconds, 33.0);
 }
 
 TEST(MemoryRun, AKilledOptionalMonitorIsAnEventAndTheRunGoesOn) {

@@ -1,7 +1,7 @@
 # DDS Security with real processes (docs/security.md): a lab's folder from roadrig security
 # init, secured runs equal to roadrig run, and what a participant without the lab's credentials
 # (plain Fast DDS, and Eclipse Cyclone DDS) gets and changes: nothing. Each test has its own
-# domain id (150-158) and run ids.
+# domain id (150-158, 162, 166) and run ids.
 set(SEC ${CMAKE_CURRENT_SOURCE_DIR}/security_test.sh)
 set(SC ${ROADRIG_SOURCE_ROOT}/scenarios)
 add_executable(intruder intruder.cc)
@@ -40,3 +40,4 @@ security_test(driver_cannot_write_state 156 driver_writes_state ${SC}/paper/step
 security_test(refused_participants 157 refusals ${SC}/paper/step.yaml)
 security_test(added_driver_steers 158 added_driver ${SC}/paper/step.yaml)
 security_test(paused_at_the_barrier_starts 162 paused ${SC}/paper/step.yaml)
+security_test(unheard_plant_monitor_joins_again 166 rejoined ${SC}/paper/step.yaml)

@@ -7,6 +7,9 @@
 //       strongest there is) for SECONDS; prints "commands N"
 //   intruder write-state DOMAIN RUN_ID QOS DIR IDENTITY
 //       tries to create a writer of the state topic; prints the error and exits 3 when refused
+//   intruder mute-plant DOMAIN RUN_ID QOS SECONDS DIR IDENTITY
+//       a participant named as the run's plant, authenticated, that says nothing for SECONDS
+//       (a plant whose handshake with its peers stalled looks so to them)
 // Exit 0, 1 on a failure to join, 2 on bad usage, 3 on write-state refused.
 
 #include <chrono>
@@ -74,6 +77,13 @@ int main(int argc, char** argv) {
         if (k % 100 == 0) std::this_thread::sleep_for(1ms);
       }
       std::printf("commands %ld\n", n);
+      return 0;
+    }
+    if (mode == "mute-plant" && argc >= 8) {
+      transport::BusOptions o = Options(argv, argc, 6);
+      o.participant_name = "roadrig plant";  // the bus adds " run RUN_ID"
+      runtime::DdsBus bus(o);
+      std::this_thread::sleep_for(std::chrono::seconds(std::stoi(argv[5])));
       return 0;
     }
     if (mode == "write-state" && argc >= 7) {

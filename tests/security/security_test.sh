@@ -201,6 +201,33 @@ case "$MODE" in
     for p in "${pids[@]}"; do wait "$p" || fail "a process failed"; done
     pids=()
     same "$WORK/inproc" "$WORK/secured" ;;
+  rejoined)
+    # A monitor that discovers its plant but never hears it (here a participant named as the
+    # plant, authenticated, mute: what a stalled Fast DDS 2.9 handshake looks like from the
+    # monitor's side) joins again with a new participant 8 s later (node::kUnheardPlantRejoin);
+    # meanwhile the run's own plant came, and the run equals `roadrig run`.
+    "$INTRUDER" mute-plant "$DOMAIN" "$RUN" "$QOS" 60 "$LAB" plant > "$WORK/mute.log" 2>&1 &
+    mute=$!; pids+=($mute)
+    sleep 1
+    node monitor --security "$LAB" --out "$WORK/secured" --quiet
+    monitor=${pids[-1]}
+    for _ in $(seq 1 300); do
+      grep -q "joining again with a new participant (1 of 2)" "$WORK/monitor.log" && break
+      kill -0 "$monitor" 2>/dev/null || fail "the monitor ended before it joined again"
+      sleep 0.1
+    done
+    grep -q "joining again with a new participant (1 of 2)" "$WORK/monitor.log" \
+      || fail "the monitor did not join again within 30 s"
+    grep -q "the plant of run $RUN was discovered 8 s ago but not one of its messages arrived" \
+      "$WORK/monitor.log" || fail "the monitor did not say why it joined again"
+    kill "$mute"; wait "$mute" || true
+    node plant --security "$LAB"
+    node road --security "$LAB"
+    node driver --security "$LAB"
+    for p in "${pids[@]}"; do [ "$p" = "$mute" ] || wait "$p" || fail "a process failed"; done
+    pids=()
+    grep -q "(2 of 2)" "$WORK/monitor.log" && fail "the monitor joined again twice"
+    same "$WORK/inproc" "$WORK/secured" ;;
   added_driver)
     # roadrig security add-driver: a driver of its own name steers a secured run.
     "$BIN" security add-driver "$LAB" alice > /dev/null || fail "add-driver failed"
