@@ -43,15 +43,16 @@ inline bool LeadReady(const NodeOptions& options, Control* control, StatusReport
   return true;
 }
 
-/// Every process that said (in its ready) that it reads `mask` matched as a reader of `writer`,
-/// so that none misses the first samples. False with `error` naming `topic` and the count.
+/// Every process that said (in its ready) that it reads `mask` matched as a reader of `writer`
+/// (by its participant: a reader of anyone else does not count), so that none misses the first
+/// samples. False with `error` naming `topic` and the counts.
 template <class T>
 bool AwaitReaders(const NodeOptions& options, Control* control, runtime::Writer<T>* writer,
                   std::uint32_t mask, const char* topic, std::string* error) {
-  const int readers = control->Readers(mask);
-  if (writer->WaitForReaders(readers, BarrierTimeout(options))) return true;
-  *error = std::to_string(writer->matched()) + " of " + std::to_string(readers) + " readers of " +
-           topic + " matched";
+  const std::vector<std::uint64_t> readers = control->ReaderParticipants(mask);
+  if (writer->WaitForReadersOf(readers, BarrierTimeout(options))) return true;
+  *error = std::to_string(writer->matched()) + " readers of " + topic + " matched, not one of " +
+           "each of the " + std::to_string(readers.size()) + " processes that read it";
   return false;
 }
 

@@ -136,6 +136,10 @@ class UntypedWriter {
   virtual int matched() const = 0;
   /// Blocks until at least `count` readers are matched, or `timeout`.
   virtual bool WaitForReaders(int count, std::chrono::nanoseconds timeout) = 0;
+  /// Blocks until a reader of each process in `participants` (SampleInfo::participant of its
+  /// samples) is matched, or `timeout`: readers of others (another program's) do not count.
+  virtual bool WaitForReadersOf(const std::vector<std::uint64_t>& participants,
+                                std::chrono::nanoseconds timeout) = 0;
   /// Blocks until every matched reader acknowledged what was written, or `timeout`.
   virtual bool Flush(std::chrono::nanoseconds timeout) = 0;
 };
@@ -236,6 +240,10 @@ class Writer {
   int matched() const { return impl_->matched(); }
   bool WaitForReaders(int count, std::chrono::nanoseconds timeout) {
     return impl_->WaitForReaders(count, timeout);
+  }
+  bool WaitForReadersOf(const std::vector<std::uint64_t>& participants,
+                        std::chrono::nanoseconds timeout) {
+    return impl_->WaitForReadersOf(participants, timeout);
   }
   bool Flush(std::chrono::nanoseconds timeout) { return impl_->Flush(timeout); }
 

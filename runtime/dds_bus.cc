@@ -22,6 +22,11 @@ class DdsWriter final : public UntypedWriter {
     return writer_->WaitForReaders(count,
                                    std::chrono::duration_cast<std::chrono::milliseconds>(timeout));
   }
+  bool WaitForReadersOf(const std::vector<std::uint64_t>& participants,
+                        std::chrono::nanoseconds timeout) override {
+    return writer_->WaitForReadersOf(
+        participants, std::chrono::duration_cast<std::chrono::milliseconds>(timeout));
+  }
   bool Flush(std::chrono::nanoseconds timeout) override {
     return writer_->Flush(std::chrono::duration_cast<std::chrono::milliseconds>(timeout));
   }

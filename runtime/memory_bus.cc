@@ -238,6 +238,20 @@ class MemWriter final : public UntypedWriter {
     return world_->Wait(lock, state_->proc, world_->now + timeout,
                         [&] { return world_->MatchedReaders(*state_) >= count; });
   }
+  bool WaitForReadersOf(const std::vector<std::uint64_t>& participants,
+                        std::chrono::nanoseconds timeout) override {
+    std::unique_lock<std::mutex> lock(world_->mu);
+    return world_->Wait(lock, state_->proc, world_->now + timeout, [&] {
+      for (const std::uint64_t p : participants) {
+        bool found = false;
+        for (const auto& r : world_->readers) {
+          found = found || (ProcId(r->proc) == p && world_->Matched(*state_, *r));
+        }
+        if (!found) return false;
+      }
+      return true;
+    });
+  }
   bool Flush(std::chrono::nanoseconds timeout) override {
     // Delivery is immediate; a reader of a killed process never acknowledges.
     std::unique_lock<std::mutex> lock(world_->mu);

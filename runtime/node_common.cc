@@ -503,6 +503,21 @@ int Control::Readers(std::uint32_t mask, std::uint32_t role) const {
   return n;
 }
 
+std::vector<std::uint64_t> Control::ReaderParticipants(std::uint32_t mask) const {
+  std::vector<std::uint64_t> out;
+  for (const auto& [sender, reads] : reads_of_) {
+    if ((reads & mask) == 0 || !OfThisRun(sender)) continue;
+    const auto joiner = joiners_.find(sender);
+    const auto plant = plants_.find(sender);
+    if (joiner != joiners_.end()) {
+      out.push_back(joiner->second.participant);
+    } else if (plant != plants_.end()) {
+      out.push_back(plant->second.participant);
+    }
+  }
+  return out;
+}
+
 bool Control::AwaitWriters(std::chrono::milliseconds timeout, std::string* error) {
   const auto deadline = bus_->clock().Now() + timeout;
   for (;;) {

@@ -263,6 +263,10 @@ class Control {
   int Readers(std::uint32_t mask) const;
   /// Those of them of role `role`.
   int Readers(std::uint32_t mask, std::uint32_t role) const;
+  /// The participants (runtime::SampleInfo::participant) of the processes Readers(mask) counts:
+  /// whose readers a writer of those topics awaits (Writer::WaitForReadersOf), so that a reader
+  /// of someone else (another program's, a process of another run) does not stand in for one.
+  std::vector<std::uint64_t> ReaderParticipants(std::uint32_t mask) const;
 
  private:
   Control() = default;

@@ -124,6 +124,28 @@ class DiscoveryListener : public dds::DomainParticipantListener {
   const bool secured_;  // DDS Security (BusOptions::security)
 };
 
+void WriterMatches::on_publication_matched(
+    eprosima::fastdds::dds::DataWriter* /*writer*/,
+    const eprosima::fastdds::dds::PublicationMatchedStatus& info) {
+  const std::uint64_t participant = detail::ParticipantHash(info.last_subscription_handle);
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (info.current_count_change > 0) {
+      participants_.insert(participant);
+    } else if (info.current_count_change < 0) {
+      const auto it = participants_.find(participant);
+      if (it != participants_.end()) participants_.erase(it);
+    }
+  }
+  changed_.notify_all();
+}
+
+bool WriterMatches::WaitUntil(const std::function<bool(const std::multiset<std::uint64_t>&)>& done,
+                              std::chrono::steady_clock::time_point deadline) {
+  std::unique_lock<std::mutex> lock(mutex_);
+  return changed_.wait_until(lock, deadline, [&] { return done(participants_); });
+}
+
 namespace {
 
 // The UDP receive buffer asked for with --peers (and in deploy/qos/lab.xml); the kernel caps it

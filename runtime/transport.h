@@ -12,13 +12,16 @@
 #include <fastdds/dds/core/condition/WaitSet.hpp>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/DataWriterListener.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
+#include <functional>
 #include <memory>
 #include <mutex>
+#include <set>
 #include <string>
 #include <thread>
 #include <vector>
@@ -95,6 +98,23 @@ std::string RunPartition(const std::string& run_id);
 
 class DiscoveryListener;
 
+/// The readers a writer has matched, by participant (its match listener: Fast DDS 2.9 does not
+/// implement DataWriter::get_matched_subscriptions), for Writer::WaitForReaders(Of).
+class WriterMatches final : public eprosima::fastdds::dds::DataWriterListener {
+ public:
+  void on_publication_matched(
+      eprosima::fastdds::dds::DataWriter* writer,
+      const eprosima::fastdds::dds::PublicationMatchedStatus& info) override;
+  /// Until `done(participants of the matched readers, one entry per reader)`, or `deadline`.
+  bool WaitUntil(const std::function<bool(const std::multiset<std::uint64_t>&)>& done,
+                 std::chrono::steady_clock::time_point deadline);
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::multiset<std::uint64_t> participants_;
+};
+
 /// One process's participant, publisher and subscriber in the partition of its run.
 class Bus {
  public:
@@ -155,14 +175,20 @@ class Writer {
   bool Write(const T& sample);
   /// Readers matched right now.
   int matched() const;
-  /// Blocks (on a WaitSet, no polling) until at least `count` readers are matched, or `timeout`.
+  /// Blocks (on a condition variable the match listener signals, no polling) until at least
+  /// `count` readers are matched, or `timeout`.
   bool WaitForReaders(int count, std::chrono::milliseconds timeout);
+  /// The same until a reader of each participant in `participants` is matched (a hash of the
+  /// participant's GUID prefix, as runtime::SampleInfo::participant gives a writer's).
+  bool WaitForReadersOf(const std::vector<std::uint64_t>& participants,
+                        std::chrono::milliseconds timeout);
   /// Waits until every matched reader acknowledged what was written (the flush before exit).
   bool Flush(std::chrono::milliseconds timeout);
 
  private:
   Writer() = default;
   Bus* bus_ = nullptr;
+  std::unique_ptr<WriterMatches> matches_;  // outlives writer_ (deleted in ~Writer)
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
 };
 

@@ -49,7 +49,9 @@ std::unique_ptr<Writer<T>> Writer<T>::Create(Bus* bus, std::string* error,
   }
   std::unique_ptr<Writer> w(new Writer());
   w->bus_ = bus;
-  w->writer_ = bus->publisher()->create_datawriter(topic, qos);
+  w->matches_ = std::make_unique<WriterMatches>();
+  w->writer_ = bus->publisher()->create_datawriter(topic, qos, w->matches_.get(),
+                                                   dds::StatusMask::publication_matched());
   if (w->writer_ == nullptr) {
     *error = std::string("cannot create the writer of ") + topic->get_name() + " (profile " +
              TopicTraits<T>::kWriterProfile + ")";
@@ -91,21 +93,20 @@ int Writer<T>::matched() const {
 
 template <class T>
 bool Writer<T>::WaitForReaders(int count, std::chrono::milliseconds timeout) {
-  eprosima::fastdds::dds::WaitSet waitset;
-  auto& condition = writer_->get_statuscondition();
-  condition.set_enabled_statuses(eprosima::fastdds::dds::StatusMask::publication_matched());
-  waitset.attach_condition(condition);
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
-  bool ok = matched() >= count;
-  while (!ok) {
-    const auto left = deadline - std::chrono::steady_clock::now();
-    if (left <= std::chrono::nanoseconds::zero()) break;
-    eprosima::fastdds::dds::ConditionSeq active;
-    waitset.wait(active, ToDuration(left));
-    ok = matched() >= count;
-  }
-  waitset.detach_condition(condition);
-  return ok;
+  const std::size_t n = count < 0 ? 0 : static_cast<std::size_t>(count);
+  return matches_->WaitUntil([n](const std::multiset<std::uint64_t>& p) { return p.size() >= n; },
+                             std::chrono::steady_clock::now() + timeout);
+}
+
+template <class T>
+bool Writer<T>::WaitForReadersOf(const std::vector<std::uint64_t>& participants,
+                                 std::chrono::milliseconds timeout) {
+  return matches_->WaitUntil(
+      [&participants](const std::multiset<std::uint64_t>& p) {
+        return std::all_of(participants.begin(), participants.end(),
+                           [&p](std::uint64_t id) { return p.count(id) != 0; });
+      },
+      std::chrono::steady_clock::now() + timeout);
 }
 
 template <class T>
@@ -171,12 +172,15 @@ inline std::uint64_t WriterHash(const eprosima::fastdds::dds::SampleInfo& info) 
   for (int b = 0; b < 16; ++b) writer = writer * 131 + handle[b];
   return writer;
 }
-/// A hash of a sample's writer's participant (the GUID prefix, the first 12 bytes of the handle).
-inline std::uint64_t ParticipantHash(const eprosima::fastdds::dds::SampleInfo& info) {
+/// A hash of an endpoint's participant (the GUID prefix, the first 12 bytes of its handle).
+inline std::uint64_t ParticipantHash(const eprosima::fastdds::dds::InstanceHandle_t& handle) {
   std::uint64_t participant = 0;
-  const eprosima::fastrtps::rtps::octet* handle = info.publication_handle.value;
-  for (int b = 0; b < 12; ++b) participant = participant * 131 + handle[b];
+  for (int b = 0; b < 12; ++b) participant = participant * 131 + handle.value[b];
   return participant;
+}
+/// A hash of a sample's writer's participant.
+inline std::uint64_t ParticipantHash(const eprosima::fastdds::dds::SampleInfo& info) {
+  return ParticipantHash(info.publication_handle);
 }
 }  // namespace detail
 

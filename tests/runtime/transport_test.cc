@@ -173,6 +173,35 @@ TEST(Control, CountsTheReadersOfATopicPerProcessNotPerRole) {
   EXPECT_EQ(plant->Last(msg::kRoleDriver), node::kReady);
 }
 
+TEST(Control, AReaderOfSomeoneElseDoesNotStandInForAProcessThatSaidItReadsTheTopic) {
+  // The monitor said (in its ready) that it reads the states; a reader of another program
+  // matched the plant's state writer first. The plant waits for the monitor's reader, not for
+  // a count of readers (with a count, the other program's reader let it start early and the
+  // monitor missed the first steps).
+  std::string error;
+  runtime::DdsBus p(Options("id"));
+  runtime::DdsBus m(Options("id"));
+  runtime::DdsBus other(Options("id"));
+  auto plant = node::Control::Create(&p, msg::kRolePlant, "h", 10, 1000000, 0, false);
+  auto monitor =
+      node::Control::Create(&m, msg::kRoleMonitor, "h", 10, 1000000, msg::kReadsState, false);
+  runtime::Writer<msg::VehicleState> states(&p);
+  runtime::Reader<msg::VehicleState> foreign(&other);
+  ASSERT_TRUE(states.WaitForReaders(1, 10s));
+  monitor->Announce(node::kReady);
+  const auto deadline = std::chrono::steady_clock::now() + 10s;
+  while (plant->Readers(msg::kReadsState) < 1 && std::chrono::steady_clock::now() < deadline) {
+    ASSERT_TRUE(plant->Pump(100ms, &error)) << error;
+  }
+  const std::vector<std::uint64_t> readers = plant->ReaderParticipants(msg::kReadsState);
+  ASSERT_EQ(readers.size(), 1u);
+  EXPECT_EQ(states.matched(), 1);
+  EXPECT_FALSE(states.WaitForReadersOf(readers, 1s));  // the foreign reader does not count
+  runtime::Reader<msg::VehicleState> monitors(&m);
+  EXPECT_TRUE(states.WaitForReadersOf(readers, 10s));
+  EXPECT_EQ(states.matched(), 2);
+}
+
 TEST(Control, OfTwoPlantsThatBothStartedTheLaterGivesWay) {
   // One run per run id when discovery was late (a busy machine): two plants started, neither
   // having heard the other. As soon as they hear each other, the one that started later refuses
