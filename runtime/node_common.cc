@@ -551,6 +551,12 @@ bool Control::AwaitWriters(std::chrono::milliseconds timeout, std::string* error
 // The plant's own start (Announce) or, for a joiner, its plant's: both are last_[plant].
 bool Control::started() const { return Last(msg::kRolePlant) >= kStart; }
 
+bool Control::AdmittedAtStart() const {
+  const auto plant = plants_.find(bound_);
+  return plant != plants_.end() && plant->second.command >= kStart &&
+         Contains(plant->second.admitted, instance_);
+}
+
 bool Control::FromOurPlant(std::uint64_t participant) const {
   return plant_participant_ != 0 ? participant == plant_participant_
                                  : others_.count(participant) == 0;

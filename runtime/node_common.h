@@ -231,6 +231,10 @@ class Control {
   std::uint32_t Last(std::uint32_t role) const;
   /// This process announced its start (the plant) or heard its plant's (a joiner).
   bool started() const;
+  /// A joiner, once started(): its plant's start took this process into the run (it was heard
+  /// ready at the barrier); false for one that joined a run under way (its barrier waits for
+  /// one ready driver, not for every one).
+  bool AdmittedAtStart() const;
   /// A joiner: whether a sample of a writer of `participant` (runtime::SampleInfo::participant)
   /// may be its plant's (the participant of the plant it is bound to; before it is bound, any
   /// not known to be another run's). For Reader::AcceptOnly of the plant's topics.

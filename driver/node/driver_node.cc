@@ -42,7 +42,17 @@ class DriverRole final : public runtime::Role {
     // An answering driver that joins a run under way owns the topic only from its first
     // answer: were its writer there before it heard a state, a stronger one would silence the
     // driver that steers while it has nothing to say, and a lockstep plant would wait forever
-    // (the in-memory test of a late take-over found it).
+    // (the in-memory test of a late take-over found it). One started without --rejoin learns
+    // that it joins under way from the plant's start on the control topic (transient local),
+    // before its writer exists: it waits up to kHearPlantFor to hear the plant.
+    if (answers_ && human_ == nullptr && !options_.rejoin) {
+      const auto by = bus->clock().Now() + kHearPlantFor;
+      while (control_->Last(msg::kRolePlant) == 0 && bus->clock().Now() < by) {
+        if (!control_->Pump(std::chrono::milliseconds(20), &configure_error_)) break;
+      }
+      late_ = configure_error_.empty() && control_->started();
+      if (late_) log::Info("the run started without this driver: it joins under way");
+    }
     if (!Joining()) {
       writer_ = std::make_unique<runtime::Writer<msg::DriverCommand>>(bus, run_.setup.strength);
     }
@@ -62,6 +72,10 @@ class DriverRole final : public runtime::Role {
   }
 
   bool Activate(std::string* error) override {
+    if (!configure_error_.empty()) {  // an abort or another scenario, heard in Configure
+      *error = configure_error_;
+      return false;
+    }
     if (Joining()) {
       // Ready, the plant's start; the readers are awaited with the writer, at the first answer.
       if (!node::JoinStart(options_, control_.get(), status_.get(), error)) return false;
@@ -165,7 +179,7 @@ class DriverRole final : public runtime::Role {
         }
       }
       const std::uint64_t s = x.header().step();
-      if (k_ == 0 && options_.rejoin) {
+      if (k_ == 0 && (options_.rejoin || late_)) {
         k_ = s;
         log::Info("rejoining at step {}", s + 1);
       }
@@ -199,8 +213,10 @@ class DriverRole final : public runtime::Role {
     }
   }
 
-  // An answering driver restarted or started while the run goes on (--rejoin).
-  bool Joining() const { return answers_ && options_.rejoin && human_ == nullptr; }
+  // An answering driver restarted or started while the run goes on (--rejoin, or late_).
+  bool Joining() const { return answers_ && (options_.rejoin || late_) && human_ == nullptr; }
+  // How long Configure listens for the plant (late_).
+  static constexpr std::chrono::seconds kHearPlantFor{1};
 
   static StepResult Failed(const std::string& what, std::string* error) {
     *error = what;
@@ -279,6 +295,8 @@ class DriverRole final : public runtime::Role {
   msg::DriverCommand last_;  // the newest command sent
   bool sent_ = false;
   bool joined_ = false;  // Joining(): the writer was made at the first answer
+  bool late_ = false;    // started without --rejoin, it heard the plant's start in Configure
+  std::string configure_error_;  // what Configure's listening for the plant heard (an abort)
 };
 
 }  // namespace

@@ -555,15 +555,18 @@ TEST(MemoryRun, TwoDriversTheRecordIsWhatWasIntegrated) {
     const char* name;
     bool late;
     std::uint32_t strength;
+    bool rejoin;  // --rejoin (a late one without it answers 0 and 1 first, then takes up)
   };
-  for (const Case c : {Case{"before_stronger", false, 20}, Case{"before_weaker", false, 5},
-                       Case{"late_stronger", true, 20}, Case{"late_weaker", true, 5}}) {
+  for (const Case c :
+       {Case{"before_stronger", false, 20, false}, Case{"before_weaker", false, 5, false},
+        Case{"late_stronger", true, 20, true}, Case{"late_weaker", true, 5, true},
+        Case{"late_stronger_without_rejoin", true, 20, false}}) {
     const auto second = [&](SimWorld* world, Bus* bus) {
       if (c.late) AwaitState(bus, 1000);
       driver_node::DriverRun run = cli::DriverRunOf(l, {c.strength, true});
       run.law = driver_node::ClosedLoop([](const std::array<double, 19>&) { return 0.02; });
       node::NodeOptions o = options;
-      o.rejoin = c.late;
+      o.rejoin = c.rejoin;
       auto own = world->Join("driver2", "mem");
       EXPECT_EQ(driver_node::RunDriver(own.get(), o, run), 0) << c.name;
     };
@@ -580,9 +583,15 @@ TEST(MemoryRun, TwoDriversTheRecordIsWhatWasIntegrated) {
       recorded.emplace_back(o["from_step"].get<long long>(), o["strength"] == c.strength);
     }
     EXPECT_EQ(recorded, shown) << c.name << ": " << owners;
-    if (c.strength < 10) {
+    if (c.strength < 10 && c.late) {
       EXPECT_EQ(shown.size(), 1u) << c.name << ": the weaker driver steered";
       EXPECT_FALSE(shown.front().second) << c.name;
+    } else if (c.strength < 10) {
+      // Started with the others. The barrier waits for one ready driver, not for both: on a busy
+      // machine the stronger (scripted) one may be heard only after the start (1 in 16 beside 4
+      // busy loops); it then joins under way, and the weaker steers until it takes over.
+      EXPECT_FALSE(shown.back().second) << c.name << ": the weaker driver steers at the end";
+      EXPECT_LE(shown.size(), 2u) << c.name << ": more than one hand-over";
     } else {
       EXPECT_TRUE(shown.back().second)
           << c.name << ": the stronger driver does not steer at the end";
