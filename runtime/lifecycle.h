@@ -55,6 +55,17 @@ int RunRole(Role* role, Bus* bus, const std::function<void(int)>& on_teardown = 
 using RoleMaker = std::function<std::unique_ptr<Role>(bool may_rejoin)>;
 using BusJoiner = std::function<std::unique_ptr<Bus>()>;
 
+/// The RoleMaker of a role of type R made as R(options, args...), with the options'
+/// NodeOptions::may_rejoin set on each call. `options` and `args` must outlive the maker.
+template <class R, class... Args>
+RoleMaker MakerOf(const node::NodeOptions& options, const Args&... args) {
+  return [&options, &args...](bool may_rejoin) -> std::unique_ptr<Role> {
+    node::NodeOptions o = options;
+    o.may_rejoin = may_rejoin;
+    return std::make_unique<R>(o, args...);
+  };
+}
+
 /// How many times a process joins again, at most, before its start (RunRejoiningRole).
 inline constexpr int kMaxRejoins = 2;
 

@@ -308,13 +308,7 @@ int RunDriver(runtime::Bus* bus, const node::NodeOptions& options, const DriverR
 
 int RunDriver(const runtime::BusJoiner& join, const node::NodeOptions& options,
               const DriverRun& run) {
-  return runtime::RunRejoiningRole(
-      [&](bool may_rejoin) {
-        node::NodeOptions o = options;
-        o.may_rejoin = may_rejoin;
-        return std::make_unique<DriverRole>(o, run);
-      },
-      join);
+  return runtime::RunRejoiningRole(runtime::MakerOf<DriverRole>(options, run), join);
 }
 
 int RunDriverNode(const node::NodeOptions& options, const DriverRun& run) {
@@ -329,13 +323,8 @@ int RunDriverNode(const node::NodeOptions& options, const DriverRun& run) {
     for (const std::string& w : warnings) log::Warn("driver: {}", w);
     log::Info("real time: {} (a closed-loop driver)", runtime::CurrentScheduling());
   }
-  return runtime::RunRoleProcess(
-      [&](bool may_rejoin) {
-        node::NodeOptions o = options;
-        o.may_rejoin = may_rejoin;
-        return std::make_unique<DriverRole>(o, run);
-      },
-      options, "roadrig driver");
+  return runtime::RunRoleProcess(runtime::MakerOf<DriverRole>(options, run), options,
+                                 "roadrig driver");
 }
 
 }  // namespace roadrig::driver_node

@@ -551,23 +551,12 @@ int RunMonitor(runtime::Bus* bus, const node::NodeOptions& options, const Monito
 
 int RunMonitor(const runtime::BusJoiner& join, const node::NodeOptions& options,
                const MonitorRun& run) {
-  return runtime::RunRejoiningRole(
-      [&](bool may_rejoin) {
-        node::NodeOptions o = options;
-        o.may_rejoin = may_rejoin;
-        return std::make_unique<MonitorRole>(o, run);
-      },
-      join);
+  return runtime::RunRejoiningRole(runtime::MakerOf<MonitorRole>(options, run), join);
 }
 
 int RunMonitorNode(const node::NodeOptions& options, const MonitorRun& run) {
-  return runtime::RunRoleProcess(
-      [&](bool may_rejoin) {
-        node::NodeOptions o = options;
-        o.may_rejoin = may_rejoin;
-        return std::make_unique<MonitorRole>(o, run);
-      },
-      options, "roadrig monitor");
+  return runtime::RunRoleProcess(runtime::MakerOf<MonitorRole>(options, run), options,
+                                 "roadrig monitor");
 }
 
 }  // namespace roadrig::monitor_node

@@ -973,13 +973,8 @@ int RunPlantNode(const node::NodeOptions& options, const PlantRun& run) {
         PlantScheduling(run.realtime, options.normal_scheduler);
     for (const std::string& w : runtime::ApplyScheduling(sched)) log::Warn("{}", w);
   }
-  return runtime::RunRoleProcess(
-      [&](bool may_rejoin) {
-        node::NodeOptions o = options;
-        o.may_rejoin = may_rejoin;
-        return std::make_unique<PlantRole>(o, run);
-      },
-      options, "roadrig plant");
+  return runtime::RunRoleProcess(runtime::MakerOf<PlantRole>(options, run), options,
+                                 "roadrig plant");
 }
 
 }  // namespace roadrig::plant_node

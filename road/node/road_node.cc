@@ -106,24 +106,15 @@ int RunRoad(const runtime::BusJoiner& join, const node::NodeOptions& options,
             const node::ExchangeGrid& grid, const std::string& parameter_hash,
             const RoadProfile& profile) {
   return runtime::RunRejoiningRole(
-      [&](bool may_rejoin) {
-        node::NodeOptions o = options;
-        o.may_rejoin = may_rejoin;
-        return std::make_unique<RoadRole>(o, grid, parameter_hash, profile);
-      },
-      join);
+      runtime::MakerOf<RoadRole>(options, grid, parameter_hash, profile), join);
 }
 
 int RunRoadNode(const node::NodeOptions& options, const node::ExchangeGrid& grid,
                 const std::string& parameter_hash, const RoadProfile& profile,
                 const RoadIdentity& identity) {
   return runtime::RunRoleProcess(
-      [&](bool may_rejoin) {
-        node::NodeOptions o = options;
-        o.may_rejoin = may_rejoin;
-        return std::make_unique<RoadRole>(o, grid, parameter_hash, profile, identity);
-      },
-      options, "roadrig road");
+      runtime::MakerOf<RoadRole>(options, grid, parameter_hash, profile, identity), options,
+      "roadrig road");
 }
 
 }  // namespace roadrig::road_node
