@@ -220,7 +220,12 @@ case "$MODE" in
       || fail "the monitor did not join again within 30 s"
     grep -q "the plant of run $RUN was discovered 8 s ago but not one of its messages arrived" \
       "$WORK/monitor.log" || fail "the monitor did not say why it joined again"
+    # The mute participant gone and the monitor's new one settled before the run's own
+    # processes start: a participant that leaves while others authenticate is where Fast DDS
+    # 2.9's handshakes were seen to stall, here once between the new monitor and the road (a
+    # stall between two joiners, which no process mends: docs/security.md, "Known limits").
     kill "$mute"; wait "$mute" || true
+    sleep 2
     node plant --security "$LAB"
     node road --security "$LAB"
     node driver --security "$LAB"
