@@ -621,13 +621,17 @@ w = sys.argv[1]
 p = json.load(open(f"{w}/dist/summary.json"))["plant"]
 i = p["inputs"]["driver"]
 assert json.load(open(f"{w}/dist/summary.json"))["inputs"] == "closed_loop", "open-loop producers were late"
-assert p["inputs"]["road"]["late"] == 0 and i["late"] == i["held"] and sum(i["refused"].values()) == 0, p["inputs"]
-first = i["first_held_step"]
+# On a busy machine the road (not on the plant's critical path, normal scheduler) may be late
+# too: the trace is the in-process one up to the first step held for either input.
+r = p["inputs"]["road"]
+late = [t for t in (i, r) if t["late"] > 0]
+assert all(t["late"] == t["held"] and sum(t["refused"].values()) == 0 for t in (i, r)), p["inputs"]
+first = min(t["first_held_step"] for t in late)
 a = open(f"{w}/inproc/trace.csv").read().splitlines()
 b = open(f"{w}/dist/trace.csv").read().splitlines()
 rows = 1 + (first + 9) // 10  # header + the rows of steps 0, 10, ... below first
 assert len(b) == len(a) and a[:rows] == b[:rows], f"differs before step {first}"
-print(f"identical up to step {first}, the first of {i['held']} held steps")
+print(f"identical up to step {first}, the first of {i['held'] + r['held']} held steps")
 PY
     fi ;;
   rt_kill_road|rt_kill_driver)
