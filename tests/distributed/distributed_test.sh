@@ -646,7 +646,7 @@ PY
     kill -9 "${pids[$victim]}"
     killed_ns=$(date +%s%N)
     wait_line "$WORK/plant.log" "the $ROLE vanished" 5 || fail "the plant did not notice the dead $ROLE"
-    seen_ns=$(sed -n "s/.*the $ROLE vanished.*(wall \([0-9]*\) ns)/\1/p" "$WORK/plant.log")
+    seen_ns=$(sed -n "s/.*the $ROLE vanished.*(wall \([0-9]*\) ns)/\1/p" "$WORK/plant.log" | head -n 1)
     ms=$(( (seen_ns - killed_ns) / 1000000 ))
     echo "the plant noticed the dead $ROLE $ms ms after the kill"
     [ "$ms" -lt 250 ] || fail "the dead $ROLE was noticed after $ms ms (lease 100 ms + 50 ms grace; bound 250 ms)"
