@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <atomic>
 #include <cstdlib>
 #include <thread>
 
@@ -22,7 +23,14 @@ int Failed(Role* role, const std::string& what, bool tell_peers) {
 // log's flush, exit): past it, it says so on stderr and exits with the run's exit code (the
 // run's files are complete or not whatever the teardown does). Detached: a normal exit ends it.
 // It writes with write(2), not through the log, which may already be gone at exit.
+namespace {
+std::atomic<int> g_run_over{-1};
+}  // namespace
+
+int RunOverCode() { return g_run_over.load(); }
+
 void ArmTeardownWatchdog(int code) {
+  g_run_over.store(code);
   std::thread([code] {
     std::this_thread::sleep_for(kTeardownBound);
     static constexpr char kText[] =
@@ -46,8 +54,13 @@ int RunRoleOnce(Role* role, Bus* bus, const std::function<void(int)>& on_teardow
     const std::function<void(int)>& on_teardown;
     int code = 1;
     bool rejoin = false;
+    bool final = false;
+    void Final() {  // the outcome is `code`, whatever follows
+      if (on_teardown && !rejoin && !final) on_teardown(code);
+      final = true;
+    }
     ~Shutdown() {
-      if (on_teardown && !rejoin) on_teardown(code);
+      Final();
       role->Shutdown();
     }
   } shutdown{role, on_teardown};
@@ -71,7 +84,10 @@ int RunRoleOnce(Role* role, Bus* bus, const std::function<void(int)>& on_teardow
     if (r == Role::StepResult::kDone) break;
   }
   if (!role->Finish(&error)) return shutdown.code = Failed(role, error, true);
-  return shutdown.code = 0;
+  shutdown.code = 0;
+  shutdown.Final();
+  role->AfterEnd();
+  return 0;
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 //   Activate   ready, the start-up barrier of the role (the plant's start, the readers matched)
 //   Step       one exchange step, until the role says it is done
 //   Finish     the last words: flushes, the end of the run, the records
+//   AfterEnd   once the outcome is final (exit 0): what changes nothing of it
 //   Shutdown   every endpoint deleted, on every path, before the bus goes
 // RunRole drives a role through them in one place for all four roles: it logs a failure once,
 // as "failed: WHAT", lets the role say so to its peers (OnFailure: status failed, an abort),
@@ -34,6 +35,10 @@ class Role {
   virtual StepResult Step(std::string* error) = 0;
   /// After the last step; false with `error`.
   virtual bool Finish(std::string* error) = 0;
+  /// After a Finish that succeeded, the outcome final (exit 0, `on_teardown` of RunRole called):
+  /// what the role still does before Shutdown that cannot change it (the plant lets its peers
+  /// hear the end).
+  virtual void AfterEnd() {}
   /// After a phase failed (and was logged): tell the peers (status failed; the plant aborts).
   virtual void OnFailure(const std::string& error) = 0;
   /// Deletes every endpoint Configure made (the bus may go after this).
@@ -45,9 +50,10 @@ class Role {
   virtual bool Rejoin() const { return false; }
 };
 
-/// Configure, Activate, Step until done, Finish, and Shutdown on every path. Exit codes: 0 done,
-/// 1 failed, 2 refused (Role::Refused: another run holds the run id). `on_teardown`, when given, is
-/// called with that code once the run is over, before Shutdown.
+/// Configure, Activate, Step until done, Finish, AfterEnd, and Shutdown on every path. Exit codes:
+/// 0 done, 1 failed, 2 refused (Role::Refused: another run holds the run id). `on_teardown`, when
+/// given, is called with that code once the outcome is final: before AfterEnd, or before Shutdown
+/// on a failure.
 int RunRole(Role* role, Bus* bus, const std::function<void(int)>& on_teardown = {});
 
 /// A new role for each time RunRejoiningRole joins, and a new bus (a new participant).
@@ -88,7 +94,11 @@ int RunRoleProcess(const RoleMaker& make_role, const node::NodeOptions& options,
                    const std::string& participant_name);
 
 /// From the end of a process's work on: if it has not exited kTeardownBound later (a Fast DDS
-/// teardown that hangs), it says so on stderr and exits with `code`.
+/// teardown that hangs), it says so on stderr and exits with `code`. Marks the run over with
+/// `code` (RunOverCode).
 void ArmTeardownWatchdog(int code);
+
+/// The exit code of this process's run once its outcome is final (ArmTeardownWatchdog), -1 before.
+int RunOverCode();
 
 }  // namespace roadrig::runtime

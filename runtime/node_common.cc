@@ -58,6 +58,8 @@ void InstallStopHandlers() {
 
 bool StopRequested() { return g_stop.load(); }
 
+void RequestStop() { g_stop.store(true); }
+
 const char* RoleName(std::uint32_t role) {
   switch (role) {
     case msg::kRolePlant:

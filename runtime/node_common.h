@@ -78,6 +78,8 @@ std::unique_ptr<runtime::Bus> JoinBus(const NodeOptions& options,
 void InstallStopHandlers();
 /// True once SIGINT or SIGTERM arrived (a process's bus reports it: runtime::Bus::stop_requested).
 bool StopRequested();
+/// Sets the stop flag as the signals do (runtime/known_faults.h: Fast DDS can no longer serve).
+void RequestStop();
 
 /// Lockstep: how long a peer's writers, still matched, must stay not alive with no sample of it
 /// before it counts as vanished. In lockstep a lapse alone is only a suspicion: a process starved

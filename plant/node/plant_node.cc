@@ -864,11 +864,16 @@ class PlantRole final : public runtime::Role {
     status_->Set(node::kStatusDone, n + 1);
     status_->Flush();
     control_->Announce(node::kEnd);
-    // Let the peers hear the end before the participant goes.
+    return true;
+  }
+
+  // Lets the peers hear the end before the participant goes. The outcome is final by now: the
+  // peers leave meanwhile, and a Fast DDS assertion their leaving may trip (docs/fast-dds.md,
+  // "A known race") no longer fails the run.
+  void AfterEnd() override {
     std::string ignored;
     control_->Pump(200ms, &ignored);
     PrintDone();
-    return true;
   }
 
   bool Refused() const override { return control_ != nullptr && control_->refused(); }

@@ -26,3 +26,14 @@ roadrig_test(runtime_log_test log_test.cc)
 target_link_libraries(runtime_log_test PRIVATE roadrig_log)
 roadrig_test(runtime_scheduling_test scheduling_test.cc)
 target_link_libraries(runtime_scheduling_test PRIVATE roadrig_transport)
+# Fast DDS 2.9.1's known race (runtime/known_faults.h), its assertion failed by a shared library.
+add_library(roadrig_assert_probe SHARED assert_probe.cc)
+roadrig_test(runtime_known_faults_test known_faults_test.cc)
+target_link_libraries(runtime_known_faults_test PRIVATE roadrig_assert_hook roadrig_assert_probe)
+# Fast DDS's assertions in the binary every process runs reach its __assert_fail: the dynamic
+# linker's own account of the binding (every symbol bound at start).
+add_test(NAME KnownFastDdsRace.LibfastrtpsBindsToTheRoadrigBinarysAssertFail
+         COMMAND sh -c "LD_BIND_NOW=1 LD_DEBUG=bindings \"$1\" --version 2>&1 >/dev/null | grep -q 'libfastrtps[^ ]* .* to [^ ]*roadrig .*__assert_fail'" sh
+                 $<TARGET_FILE:roadrig>)
+roadrig_test(runtime_lifecycle_test lifecycle_test.cc)
+target_link_libraries(runtime_lifecycle_test PRIVATE roadrig_transport)
