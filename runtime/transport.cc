@@ -11,8 +11,11 @@
 
 #include <algorithm>
 #include <array>
+#include <cstring>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
+#include <fastdds/dds/log/Log.hpp>
+#include <fastdds/dds/log/StdoutConsumer.hpp>
 #include <fastdds/dds/publisher/qos/PublisherQos.hpp>
 #include <fastdds/dds/subscriber/qos/SubscriberQos.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
@@ -186,6 +189,37 @@ bool ShmPortLeftBehind(int port) {
   return std::filesystem::exists("/dev/shm/fastrtps_port" + std::to_string(port));
 }
 
+// Fast DDS's own log: its errors as before (on stdout, in its format), and the warnings of its
+// shared-memory transport about a port (one found not healthy, reset as a zombie, removed, made
+// anew) into this process's log: a port made anew while a peer still holds the old one is one
+// way that peer goes deaf to this process for good (docs/fast-dds.md, "Tests and faults"), and
+// Fast DDS says so only as a warning. Its other warnings stay out, as before (a buffer recycled
+// while still queued, once in every run, costs a retransmission).
+class FastDdsLog final : public dds::LogConsumer {
+ public:
+  void Consume(const dds::Log::Entry& entry) override {
+    if (entry.kind == dds::Log::Kind::Error) {
+      errors_.Consume(entry);
+    } else if (entry.kind == dds::Log::Kind::Warning && entry.context.category != nullptr &&
+               std::strcmp(entry.context.category, "RTPS_TRANSPORT_SHM") == 0 &&
+               entry.message.find("Port") != std::string::npos) {
+      log::Warn("Fast DDS shared-memory transport: {}", entry.message);
+    }
+  }
+
+ private:
+  dds::StdoutConsumer errors_;
+};
+
+void RouteFastDdsLog() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    dds::Log::ClearConsumers();
+    dds::Log::RegisterConsumer(std::make_unique<FastDdsLog>());
+    dds::Log::SetVerbosity(dds::Log::Kind::Warning);
+  });
+}
+
 int ParticipantIdFor(int domain_id) {
   constexpr int kIds = kParticipantIds;  // domain 232 leaves room for 62 below port 65535
   const int start = static_cast<int>(::getpid() % kIds);
@@ -216,6 +250,7 @@ std::unique_ptr<Bus> Bus::Create(const BusOptions& options, std::string* error) 
     *error = "run id '" + options.run_id + "' must have 1 to 31 characters";
     return nullptr;
   }
+  RouteFastDdsLog();
   auto* factory = dds::DomainParticipantFactory::get_instance();
   // The profiles first: the default file is loaded lazily, and reading QoS before that gives the
   // built-in defaults silently (docs/fast-dds.md).
