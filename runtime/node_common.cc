@@ -30,6 +30,9 @@ std::unique_ptr<runtime::Bus> JoinBus(const NodeOptions& options,
   if (options.realtime) {
     bus.liveliness_lease = kRealtimeLease;
     bus.never_block = true;
+    // The liveliness of a road, monitor or open-loop driver (the normal scheduler) must not
+    // lapse on a busy machine: its keeper runs at SCHED_FIFO where permitted.
+    if (!options.normal_scheduler) bus.keeper_fifo_priority = transport::kKeeperFifoPriority;
     // Without shared memory in local.xml: a peer SIGKILLed while it held the lock of its
     // shared-memory port leaves it locked, and every send to it then blocks for Fast DDS's 1 s
     // lock timeout, holding the sending endpoint's mutex (seen: the plant stalled 1-5 s after a

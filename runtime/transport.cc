@@ -6,6 +6,8 @@
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
 #include <netinet/in.h>
+#include <pthread.h>
+#include <sched.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
@@ -440,6 +442,19 @@ void Bus::Forget(dds::DataWriter* writer) {
 }
 
 void Bus::KeepLoop() {
+  int policy = SCHED_OTHER;
+  sched_param param{};
+  if (options_.keeper_fifo_priority > 0 &&
+      pthread_getschedparam(pthread_self(), &policy, &param) == 0 && policy == SCHED_OTHER) {
+    param.sched_priority = options_.keeper_fifo_priority;
+    if (const int e = pthread_setschedparam(pthread_self(), SCHED_FIFO, &param); e != 0) {
+      log::Warn(
+          "real time: the thread that asserts this process's liveliness stays at the normal "
+          "scheduler (SCHED_FIFO {}: {}); on a busy machine its peers may take it for vanished "
+          "for a moment (docs/realtime.md)",
+          options_.keeper_fifo_priority, std::strerror(e));
+    }
+  }
   std::unique_lock<std::mutex> lock(keep_mutex_);
   while (!keep_stop_) {
     // Under the lock, so that Forget (before a writer is deleted) waits for this round.

@@ -57,6 +57,11 @@ ROADRIG_TOPIC(ProcessStatus, "status", "roadrig_control_writer", "roadrig_contro
 ROADRIG_TOPIC(DoctorProbe, "doctor", "roadrig_control_writer", "roadrig_control_reader")
 #undef ROADRIG_TOPIC
 
+/// The keeper's SCHED_FIFO priority in real time (BusOptions::keeper_fifo_priority): the lowest,
+/// above every thread of the normal scheduler and below everything of real time (the plant's
+/// loop, the kernel's threaded interrupts). It works for microseconds every lease / 4.
+inline constexpr int kKeeperFifoPriority = 1;
+
 /// How a process joins the bus.
 struct BusOptions {
   int domain_id = 0;   ///< 0 to 232
@@ -70,6 +75,11 @@ struct BusOptions {
   /// loses samples, which it records as gaps, instead of holding the plant's clock).
   std::chrono::nanoseconds liveliness_lease{0};
   bool never_block = false;
+  /// Real time: the SCHED_FIFO priority of the thread that asserts the writers' liveliness
+  /// (KeepAlive) when the process itself runs at the normal scheduler (0: as the process). With
+  /// a 100 ms lease, a road or monitor starved by a busy machine was taken for vanished and back
+  /// (kKeeperFifoPriority).
+  int keeper_fifo_priority = 0;
   /// The participant profile of the QoS file; a file without it uses "roadrig_participant".
   std::string participant_profile = "roadrig_participant";
   /// Unicast discovery (--peers): the IPv4 addresses of the rig's hosts. Non-empty: the transports
