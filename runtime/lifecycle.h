@@ -62,7 +62,10 @@ using RoleMaker = std::function<std::unique_ptr<Role>(bool may_rejoin)>;
 using BusJoiner = std::function<std::unique_ptr<Bus>()>;
 
 /// The RoleMaker of a role of type R made as R(options, args...), with the options'
-/// NodeOptions::may_rejoin set on each call. `options` and `args` must outlive the maker.
+/// NodeOptions::may_rejoin set on each call. `options` and `args` must outlive the maker; the
+/// NodeOptions R is given lives only for the call, so R keeps a copy of it, never a reference
+/// (the four roles held one, dangling: a plant read freed memory for its run id and crashed on
+/// a failure, seen in CI).
 template <class R, class... Args>
 RoleMaker MakerOf(const node::NodeOptions& options, const Args&... args) {
   return [&options, &args...](bool may_rejoin) -> std::unique_ptr<Role> {

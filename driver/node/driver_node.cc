@@ -278,7 +278,7 @@ class DriverRole final : public runtime::Role {
     return true;
   }
 
-  const node::NodeOptions& options_;
+  const node::NodeOptions options_;  // a copy: the maker's options die with its call
   const DriverRun& run_;
   const OpenLoop* open_loop_;
   const ClosedLoop* closed_loop_;

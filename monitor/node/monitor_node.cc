@@ -510,7 +510,7 @@ class MonitorRole final : public runtime::Role {
     status_->EndStep(k + 1);
   }
 
-  const node::NodeOptions& options_;
+  const node::NodeOptions options_;  // a copy: the maker's options die with its call
   const MonitorRun& run_;
   const std::uint64_t last_step_;
   Files files_;

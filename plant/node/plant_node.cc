@@ -940,7 +940,7 @@ class PlantRole final : public runtime::Role {
     }
   }
 
-  const node::NodeOptions& options_;
+  const node::NodeOptions options_;  // a copy: the maker's options die with its call
   const PlantRun& run_;
   const long long steps_;
   const std::int64_t step_ns_;

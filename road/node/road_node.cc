@@ -81,7 +81,7 @@ class RoadRole final : public runtime::Role {
   }
 
  private:
-  const node::NodeOptions& options_;
+  const node::NodeOptions options_;  // a copy: the maker's options die with its call
   const node::ExchangeGrid grid_;
   const std::string hash_;
   const RoadProfile profile_;
