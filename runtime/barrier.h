@@ -37,6 +37,8 @@ inline bool LeadReady(const NodeOptions& options, Control* control, StatusReport
   if (!control->WaitFor(roles, kReady, BarrierTimeout(options), error)) return false;
   // One run per run id: a plant that holds it is heard before this one starts.
   if (!control->HearOtherPlants(std::chrono::seconds(2), error)) return false;
+  // Every driver of the run id that discovery found, ready too (at most 2 s more).
+  if (!control->HearDiscoveredDrivers(std::chrono::seconds(2), error)) return false;
   // Its readers matched the producers' writers on its own side (Control::NeedsWriter).
   if (!control->AwaitWriters(BarrierTimeout(options), error)) return false;
   control->Admit();  // who is part of the run: its start names them

@@ -154,12 +154,11 @@ bool Control::Admitted(std::uint64_t participant, std::uint32_t role) {
   return known();
 }
 
-int Control::PlantsDiscovered() const {
+int Control::Discovered(const std::string& role) const {
   int n = 0;
   for (const runtime::Participant& p : bus_->Participants()) {
-    std::string role, run;
-    n += !p.left && runtime::ParseParticipantName(p.name, &role, &run) && role == "plant" &&
-                 run == run_id_
+    std::string r, run;
+    n += !p.left && runtime::ParseParticipantName(p.name, &r, &run) && r == role && run == run_id_
              ? 1
              : 0;
   }
@@ -173,6 +172,21 @@ bool Control::HearOtherPlants(std::chrono::milliseconds timeout, std::string* er
     int heard = 0;
     for (const auto& [instance, s] : plants_) heard += s.pid != 0 ? 1 : 0;
     if (heard >= others || bus_->clock().Now() >= deadline) return true;
+    for (const auto& hold : holds_) hold();  // (before the start: the readers exist)
+    if (!Pump(std::chrono::milliseconds(20), error)) return false;
+  }
+}
+
+bool Control::HearDiscoveredDrivers(std::chrono::milliseconds timeout, std::string* error) {
+  const auto deadline = bus_->clock().Now() + timeout;
+  for (;;) {
+    std::set<std::uint64_t> heard;  // by participant: a driver's ready arrives again and again
+    for (const auto& [instance, s] : joiners_) {
+      if (s.role == msg::kRoleDriver) heard.insert(s.participant);
+    }
+    if (static_cast<int>(heard.size()) >= Discovered("driver") || bus_->clock().Now() >= deadline) {
+      return true;
+    }
     for (const auto& hold : holds_) hold();  // (before the start: the readers exist)
     if (!Pump(std::chrono::milliseconds(20), error)) return false;
   }

@@ -223,6 +223,11 @@ class Control {
   /// that discovery found has arrived (at most `timeout`), so that a plant that holds the run id
   /// is heard, and this one refuses itself (false with error, refused()).
   bool HearOtherPlants(std::chrono::milliseconds timeout, std::string* error);
+  /// The plant, before it admits: until every driver of this run id that discovery found has
+  /// said ready (at most `timeout`), so that two drivers started together are both admitted and
+  /// the stronger steers from step 0, instead of one being ready only as the run starts (it then
+  /// had its writer made and could not follow). False with `error` as Pump.
+  bool HearDiscoveredDrivers(std::chrono::milliseconds timeout, std::string* error);
   /// The last error was a refusal of this process's run id (another run holds it, or the run
   /// started without this process): exit 2, bad usage, not a failure of the run.
   bool refused() const { return refused_; }
@@ -307,8 +312,10 @@ class Control {
   // A joiner of a secured run that may join again, before its start: true (rejoin(), with
   // `error`) once its plant has been discovered kUnheardPlantRejoin ago and no plant was heard.
   bool PlantUnheard(std::string* error);
-  // The live plant participants of this run id that discovery found (this process's excluded).
-  int PlantsDiscovered() const;
+  // The live participants of `role` ("plant", "driver") and this run id that discovery found
+  // (this process's excluded).
+  int Discovered(const std::string& role) const;
+  int PlantsDiscovered() const { return Discovered("plant"); }
   // A sender counted among this run's processes (its plant's admitted, once known).
   bool OfThisRun(std::uint64_t sender) const;
   std::string InUse(const Sender& plant) const;

@@ -556,18 +556,23 @@ TEST(MemoryRun, TwoDriversTheRecordIsWhatWasIntegrated) {
     bool late;
     std::uint32_t strength;
     bool rejoin;  // --rejoin (a late one without it answers 0 and 1 first, then takes up)
+    // Discovered with the others, but its role begins this much later (its ready after the
+    // others'): the plant waits for every driver it discovered, so it is admitted all the same.
+    std::chrono::milliseconds slow{0};
   };
   for (const Case c :
        {Case{"before_stronger", false, 20, false}, Case{"before_weaker", false, 5, false},
         Case{"late_stronger", true, 20, true}, Case{"late_weaker", true, 5, true},
-        Case{"late_stronger_without_rejoin", true, 20, false}}) {
+        Case{"late_stronger_without_rejoin", true, 20, false},
+        Case{"discovered_stronger_ready_later", false, 20, false, 1500ms}}) {
     const auto second = [&](SimWorld* world, Bus* bus) {
       if (c.late) AwaitState(bus, 1000);
       driver_node::DriverRun run = cli::DriverRunOf(l, {c.strength, true});
       run.law = driver_node::ClosedLoop([](const std::array<double, 19>&) { return 0.02; });
       node::NodeOptions o = options;
       o.rejoin = c.rejoin;
-      auto own = world->Join("driver2", "mem");
+      auto own = world->Join("driver", "mem");  // a driver of the run, as discovery names it
+      if (c.slow.count() > 0) own->clock().SleepUntil(own->clock().Now() + c.slow);
       EXPECT_EQ(driver_node::RunDriver(own.get(), o, run), 0) << c.name;
     };
     driver_node::DriverSetup scripted;
@@ -583,22 +588,27 @@ TEST(MemoryRun, TwoDriversTheRecordIsWhatWasIntegrated) {
       recorded.emplace_back(o["from_step"].get<long long>(), o["strength"] == c.strength);
     }
     EXPECT_EQ(recorded, shown) << c.name << ": " << owners;
-    if (c.strength < 10 && c.late) {
+    if (c.slow.count() > 0) {
+      // Admitted at the barrier: the stronger steers from step 0 to the end, no hand-over.
+      const std::vector<std::pair<long long, bool>> throughout{{0, true}};
+      EXPECT_EQ(shown, throughout) << c.name << ": " << owners;
+    } else if (c.strength < 10 && c.late) {
       EXPECT_EQ(shown.size(), 1u) << c.name << ": the weaker driver steered";
       EXPECT_FALSE(shown.front().second) << c.name;
     } else if (c.strength < 10) {
-      // Started with the others. The barrier waits for one ready driver, not for both: on a busy
-      // machine the stronger (scripted) one may be heard only after the start (1 in 16 beside 4
-      // busy loops); it then joins under way, and the weaker steers until it takes over.
+      // Started with the others: the plant waits for every driver it discovered (at most 2 s),
+      // so both are admitted and the scripted one steers throughout. Should this one's thread
+      // not even have joined by then (a busy machine), the stronger scripted one is heard only
+      // after the start: it joins under way, and the weaker steers until it takes over.
       EXPECT_FALSE(shown.back().second) << c.name << ": the weaker driver steers at the end";
       EXPECT_LE(shown.size(), 2u) << c.name << ": more than one hand-over";
     } else {
       EXPECT_TRUE(shown.back().second)
           << c.name << ": the stronger driver does not steer at the end";
       if (!c.late) {
-        // Started with the others: heard at the barrier, it steers from step 0. The barrier waits
-        // for one ready driver, not for both, so on a busy machine this one may be ready only
-        // after the start (1 in 12 beside 4 busy loops): then one hand-over, to it, at once.
+        // Started with the others: heard at the barrier (the plant waits for every driver it
+        // discovered), it steers from step 0; should its thread not have joined by then (a busy
+        // machine), it is ready only after the start: then one hand-over, to it, at once.
         EXPECT_LE(shown.size(), 2u) << c.name << ": more than one hand-over";
         EXPECT_TRUE(shown.size() == 1 || !shown.front().second) << c.name;
       }
