@@ -139,21 +139,17 @@ inline constexpr std::uint64_t kProgressEvery = 64;
 
 /// The start of a producer (road or driver), after its entities exist (runtime/barrier.h): ready,
 /// the plant's start, a required monitor's ready (the control topic is transient local, but the
-/// plant's start may arrive before it), every reader of its topic (`mask`) matched, running. A
-/// monitor that is optional may join late and misses what came before (it records that as a
-/// gap). False with `error`.
+/// plant's start may arrive before it), every process that says it reads its topic (`mask`)
+/// matched, running. False with `error`.
 template <class T>
 bool StartProducing(const NodeOptions& options, Control* control, StatusReporter* status,
                     runtime::Writer<T>* writer, std::uint32_t mask, std::string* error) {
-  // Ready once its writer has matched its readers (the plant's, and a required monitor's) on its
-  // own side: with DDS Security that side can come late, and in real time the plant's clock
-  // starts soon after the start.
-  const int readers = options.monitor_required ? 2 : 1;
+  // Ready once its writer has matched the plant's reader on its own side: with DDS Security that
+  // side can come late, and in real time the plant's clock starts soon after the start. Other
+  // readers of the topic (a monitor that says it reads it) are awaited by their reads bits below;
+  // roadrig's own monitor does not read the input topics (the plant's account covers them).
   control->NeedsWriter([writer] { return writer->matched(); },
-                       readers == 2
-                           ? "the plant's and the monitor's readers of this process's topic"
-                           : "the plant's reader of this process's topic",
-                       readers);
+                       "the plant's reader of this process's topic");
   if (!JoinStart(options, control, status, error, /*running=*/false)) return false;
   if (options.monitor_required &&
       !control->WaitFor({msg::kRoleMonitor}, kReady, BarrierTimeout(options), error)) {

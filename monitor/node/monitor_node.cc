@@ -168,26 +168,27 @@ class LiveView {
   std::uint64_t last_step_ = 0;
 };
 
-// A producer is late when the plant waits for it: nothing of the step after the newest state
-// has arrived for half a second.
-std::string LatePeers(const Topic& state, const Topic& road, const Topic& driver) {
+// A producer is late when the plant waits for it: no new state for half a second, and the
+// producer's newest status (every 500 ms, node::StatusReporter) has not done the step after the
+// newest state.
+std::string LatePeers(const Topic& state, const Statuses& heard) {
   std::string late;
-  for (const Topic* t : {&road, &driver}) {
-    const bool behind = !t->seen || (state.seen && t->newest <= state.newest);
-    const double quiet_s = std::chrono::duration<double>(Clock::now() - t->last_arrival).count();
-    if (behind && quiet_s > 0.5) {
-      char text[64];
-      std::snprintf(text, sizeof text, "%s%s late %.1f s", late.empty() ? "" : ", ", t->name,
-                    quiet_s);
-      late += text;
-    }
+  const double quiet_s = std::chrono::duration<double>(Clock::now() - state.last_arrival).count();
+  if (quiet_s <= 0.5) return late;
+  for (const auto& [role, status] : heard) {
+    if (role != msg::kRoleRoad && role != msg::kRoleDriver) continue;
+    if (state.seen && status.steps_done() > state.newest + 1) continue;
+    char text[64];
+    std::snprintf(text, sizeof text, "%s%s late %.1f s", late.empty() ? "" : ", ",
+                  role == msg::kRoleRoad ? "road" : "driver", quiet_s);
+    late += text;
   }
   return late;
 }
 
 // The monitor role: ready, the plant's start, then every state as it comes (trace and inputs
-// rows written as the run goes, the road and driver topics taken between), then the inputs of
-// the last steps, the plant's metrics and account, summary.json, the end and status.json.
+// rows written as the run goes), then the plant's metrics and account, summary.json, the end and
+// status.json.
 class MonitorRole final : public runtime::Role {
  public:
   MonitorRole(const node::NodeOptions& options, const MonitorRun& run)
@@ -201,14 +202,11 @@ class MonitorRole final : public runtime::Role {
 
   void Configure(runtime::Bus* bus) override {
     bus_ = bus;
-    control_ = node::Control::Create(
-        bus, msg::kRoleMonitor, run_.parameter_hash, run_.grid.steps, run_.grid.exchange_step_ns,
-        msg::kReadsState | msg::kReadsRoad | msg::kReadsDriver | msg::kReadsMetrics,
-        options_.realtime);
+    control_ = node::Control::Create(bus, msg::kRoleMonitor, run_.parameter_hash, run_.grid.steps,
+                                     run_.grid.exchange_step_ns,
+                                     msg::kReadsState | msg::kReadsMetrics, options_.realtime);
     control_->Apply(options_);
     states_ = std::make_unique<runtime::Reader<msg::VehicleState>>(bus);
-    roads_ = std::make_unique<runtime::Reader<msg::RoadSample>>(bus);
-    drivers_ = std::make_unique<runtime::Reader<msg::DriverCommand>>(bus);
     metrics_ = std::make_unique<runtime::Reader<msg::RunMetrics>>(bus);
     reports_ = std::make_unique<runtime::Reader<msg::PlantReport>>(bus);
     statuses_ = std::make_unique<runtime::Reader<msg::ProcessStatus>>(bus);
@@ -217,17 +215,12 @@ class MonitorRole final : public runtime::Role {
     // that another run on this run id is never held up by this one.
     node::Control* c = control_.get();
     const auto ours = [c](std::uint64_t p) { return c->FromOurPlant(p); };
-    const auto not_theirs = [c](std::uint64_t p) { return !c->OfAnotherRun(p); };
     states_->AcceptOnly(ours);
     metrics_->AcceptOnly(ours);
     reports_->AcceptOnly(ours);
-    roads_->AcceptOnly(not_theirs);
-    drivers_->AcceptOnly(not_theirs);
     control_->NeedsWriter([this] { return states_->matched(); }, "a writer of the state topic");
     control_->WhileWaiting([this] {
       states_->Hold();
-      roads_->Hold();
-      drivers_->Hold();
       metrics_->Hold();
       reports_->Hold();
     });
@@ -248,7 +241,6 @@ class MonitorRole final : public runtime::Role {
     if (state_.Reached(last_step_)) return StepResult::kDone;
     // SIGINT/SIGTERM, even while data flows.
     if (bus_->stop_requested()) return Failed("stopped", error);
-    TakeInputs();
     if (states_->TakeAll([this](const msg::VehicleState& s, const runtime::SampleInfo& i) {
           OnState(s, i.latency);
         }) > 0) {
@@ -275,7 +267,7 @@ class MonitorRole final : public runtime::Role {
       return Failed(bus_->stop_requested() ? "stopped" : control_error, error);
     }
     Hear(statuses_.get(), options_.run_id, &heard_);
-    view_.Update(state_.newest, row_, LatePeers(state_, road_, driver_), false);
+    view_.Update(state_.newest, row_, LatePeers(state_, heard_), false);
     // The plant's state writer vanished (node::VanishWatch): the plant died, hung or was cut off.
     if (plant_watch_->Vanished(states_->alive_writers(), states_->matched())) {
       return Failed(std::string("the plant vanished (state: ") + plant_watch_->why() +
@@ -291,24 +283,8 @@ class MonitorRole final : public runtime::Role {
   }
 
   bool Finish(std::string* error) override {
-    // The inputs of the last steps may still be on their way to this reader: wait for them on
-    // the WaitSet of the one behind.
-    const auto inputs_deadline = bus_->clock().Now() + timeout_;
-    while (!(road_.Reached(last_step_) && driver_.Reached(last_step_)) &&
-           bus_->clock().Now() < inputs_deadline && !bus_->stop_requested()) {
-      TakeInputs();
-      runtime::SampleInfo info;
-      if (!road_.Reached(last_step_)) {
-        msg::RoadSample r;
-        if (roads_->Take(&r, std::chrono::milliseconds(100), &info)) OnRoad(r, info.latency);
-      } else if (!driver_.Reached(last_step_)) {
-        msg::DriverCommand d;
-        if (drivers_->Take(&d, std::chrono::milliseconds(100), &info)) OnDriver(d, info.latency);
-      }
-    }
-    TakeInputs();
     view_.Update(state_.newest, row_, "", true);
-    for (Topic* t : {&state_, &road_, &driver_}) t->stream.Finish(last_step_);
+    state_.stream.Finish(last_step_);
     std::string close_error;
     if (!files_.Close(&close_error)) return FinishFailed(close_error, error);
 
@@ -326,11 +302,11 @@ class MonitorRole final : public runtime::Role {
     }
     if (!have_report) return FinishFailed("the plant's report did not arrive", error);
     // The recording (trace.csv, inputs.csv) comes from the state topic: complete when every
-    // state arrived once and in order. The road and driver topics are recorded for what arrived
-    // (their gaps are the plant's holds, in its account), not for the files.
+    // state arrived once and in order. The road and driver topics are the plant's account (it
+    // reads them; this monitor does not, two deliveries a step fewer): complete when every step
+    // integrated its own sample of each, none held, none refused.
     const bool complete = state_.stream.complete();
-    const bool input_topics_complete = road_.stream.complete() && driver_.stream.complete() &&
-                                       road_.beyond == 0 && driver_.beyond == 0;
+    const bool input_topics_complete = InputTopicsComplete(report);
     // The recording: where this monitor joined, its files, and per topic what arrived.
     std::uint64_t joined_at = 0;
     if (!files_.trace_name().empty() && files_.trace_name() != "trace.csv") {
@@ -346,9 +322,7 @@ class MonitorRole final : public runtime::Role {
                             report.driver_owner_changes(),
                             SourcesOf(report),
                             report.header().step()};
-    for (const Topic* t : {&state_, &road_, &driver_}) {
-      recording.topics.push_back({t->name, &t->stream, &t->latency, t->beyond});
-    }
+    recording.topics.push_back({state_.name, &state_.stream, &state_.latency, state_.beyond});
     if (!run_.summary(m,
                       files_.trace_name().empty() ? "" : run_.sha256_of_file(files_.trace_path()),
                       RecordingJson(recording), PlantAccountJson(report))) {
@@ -412,8 +386,6 @@ class MonitorRole final : public runtime::Role {
     statuses_.reset();
     reports_.reset();
     metrics_.reset();
-    drivers_.reset();
-    roads_.reset();
     states_.reset();
     control_.reset();
   }
@@ -430,58 +402,6 @@ class MonitorRole final : public runtime::Role {
   bool FinishFailed(const std::string& what, std::string* error) {
     Failed(what, error);
     return false;
-  }
-
-  // Road and driver samples: taken as they come, between the states, many at a time.
-  void TakeInputs() {
-    constexpr int kBatch = 256;
-    const auto road_sample = [this](const msg::RoadSample& r, const runtime::SampleInfo& i) {
-      OnRoad(r, i.latency);
-    };
-    const auto driver_sample = [this](const msg::DriverCommand& d, const runtime::SampleInfo& i) {
-      OnDriver(d, i.latency, i.writer);
-    };
-    while (roads_->TakeAll(road_sample, kBatch) == kBatch) {
-    }
-    while (drivers_->TakeAll(driver_sample, kBatch) == kBatch) {
-    }
-  }
-
-  void OnRoad(const msg::RoadSample& r, std::chrono::nanoseconds latency) {
-    if (msg::RunId(r.header()) != options_.run_id) return;
-    if (r.header().step() > last_step_) {
-      ++road_.beyond;
-      return;
-    }
-    road_.Note(r.header().step(), latency);
-  }
-
-  void OnDriver(const msg::DriverCommand& d, std::chrono::nanoseconds latency,
-                std::uint64_t writer = 0) {
-    if (msg::RunId(d.header()) != options_.run_id) return;
-    if (d.header().step() > last_step_) {
-      ++driver_.beyond;
-      return;
-    }
-    if (writer != 0 && writer != owner_) {
-      catching_up_ = owner_ != 0;
-      owner_ = writer;
-    }
-    // The new owner's samples of steps already recorded from the one before (both answer every
-    // state; a new writer's first samples may arrive late, once it is matched): the switch, not
-    // duplicates. The first sample of a step stays, as in the plant.
-    if (catching_up_) {
-      if (driver_.Reached(d.header().step())) return;
-      catching_up_ = false;
-    }
-    // A driver that heard no state for a while sends its newest command again (a reader may
-    // have dropped it during an ownership switch): the same step and value is no new sample.
-    if (driver_.Reached(d.header().step()) && d.header().step() == driver_.newest &&
-        d.delta_rad() == newest_delta_) {
-      return;
-    }
-    newest_delta_ = d.delta_rad();
-    driver_.Note(d.header().step(), latency);
   }
 
   // Every step's state; trace rows at the output interval, in order.
@@ -505,7 +425,7 @@ class MonitorRole final : public runtime::Role {
         write_failed_ = true;
         return;
       }
-      view_.Update(k, row_, LatePeers(state_, road_, driver_), false);
+      view_.Update(k, row_, LatePeers(state_, heard_), false);
     }
     status_->EndStep(k + 1);
   }
@@ -520,8 +440,6 @@ class MonitorRole final : public runtime::Role {
   runtime::Bus* bus_ = nullptr;
   std::unique_ptr<node::Control> control_;
   std::unique_ptr<runtime::Reader<msg::VehicleState>> states_;
-  std::unique_ptr<runtime::Reader<msg::RoadSample>> roads_;
-  std::unique_ptr<runtime::Reader<msg::DriverCommand>> drivers_;
   std::unique_ptr<runtime::Reader<msg::RunMetrics>> metrics_;
   std::unique_ptr<runtime::Reader<msg::PlantReport>> reports_;
   std::unique_ptr<runtime::Reader<msg::ProcessStatus>> statuses_;
@@ -529,12 +447,7 @@ class MonitorRole final : public runtime::Role {
   std::optional<node::VanishWatch> plant_watch_;
   Statuses heard_;
   Topic state_{"state"};
-  Topic road_{"road"};
-  Topic driver_{"driver"};
   monitor::TraceValues row_{};
-  std::uint64_t owner_ = 0;
-  bool catching_up_ = false;
-  double newest_delta_ = 0.0;
   bool write_failed_ = false;
   std::string write_error_;
   runtime::TimePoint last_progress_;

@@ -1,11 +1,12 @@
 #pragma once
-// The monitor process (`roadrig monitor`): records every step-numbered topic of a run and checks
-// that it is complete (every step of 0..N once and in order, per topic), writes trace.csv and
+// The monitor process (`roadrig monitor`): records the state topic of a run and checks that it
+// is complete (every step of 0..N once and in order), writes trace.csv and
 // inputs.csv from the state topic (the trace writer of `roadrig run`, flushed row by row; the
 // inputs as the plant integrated them, held or not) as the run goes, shows the run live, and at
 // the end writes summary.json (the plant's metrics, its account, a "recording" section) and
-// status.json. The recording is complete when the state topic is; gaps of the road and driver
-// topics are recorded (input_topics_complete) and were covered by the plant's input policy.
+// status.json. The recording is complete when the state topic is. The road and driver topics are
+// not read here: the plant's report accounts for them (input_topics_complete), two deliveries a
+// step fewer.
 //
 // A monitor that joins late (or is restarted) records from where it joined into part files,
 // trace.from<K>.csv and inputs.from<K>.csv, and counts the steps before K as a gap: a run with

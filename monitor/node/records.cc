@@ -65,6 +65,16 @@ nlohmann::ordered_json InputJson(const msg::InputAccount& a) {
   return out;
 }
 
+bool InputTopicsComplete(const msg::PlantReport& report) {
+  for (const msg::InputAccount* a : {&report.road(), &report.driver()}) {
+    if (a->held() != 0) return false;
+    for (std::size_t i = 0; i < node::kBadKinds; ++i) {
+      if (a->bad()[i] != 0) return false;
+    }
+  }
+  return true;
+}
+
 nlohmann::ordered_json PlantAccountJson(const msg::PlantReport& r) {
   nlohmann::ordered_json out;
   out["clock"] = r.clock() == 2 ? "realtime" : "lockstep";

@@ -45,17 +45,22 @@ struct TopicRecord {
 
 /// The recording of a run: where the monitor joined, its files, and per topic what arrived.
 struct RecordingInfo {
-  bool complete = false;               ///< the state topic: every step once and in order
-  bool input_topics_complete = false;  ///< the road and driver topics likewise
+  bool complete = false;  ///< the state topic: every step once and in order
+  /// The road and driver topics, from the plant's account (InputTopicsComplete).
+  bool input_topics_complete = false;
   std::uint64_t joined_at_step = 0;
   std::string trace_file;           ///< as named in the run's folder; empty when none was written
   std::string inputs_file;          ///< likewise
-  std::vector<TopicRecord> topics;  ///< in the order shown (state, road, driver)
+  std::vector<TopicRecord> topics;  ///< the topics this monitor reads (the state)
   std::vector<OwnerChange> driver_owners;  ///< the first of them (the report holds 32)
   std::uint64_t driver_owner_changes = 0;  ///< all of them
   std::vector<SourceInfo> sources;         ///< of the plant's report
   std::uint64_t last_step = 0;             ///< N: the last stretch ends there
 };
+
+/// Whether the plant integrated, at every step, its own sample of the road and of the driver:
+/// none held (missing, late or refused), none refused (its account, `report`).
+bool InputTopicsComplete(const msg::PlantReport& report);
 
 /// The stretches of the driver's owner in the plant's report.
 std::vector<OwnerChange> DriverOwnersOf(const msg::PlantReport& report);

@@ -358,9 +358,9 @@ PY
 import json, sys
 r = json.load(open(sys.argv[1]))["recording"]
 fault, code = sys.argv[2], int(sys.argv[3])
-st, road, driver = (r["topics"][t] for t in ("state", "road", "driver"))
-for t in (road, driver):  # the inputs are clean in every mode
-    assert t["gaps"] == t["duplicates"] == t["out_of_order"] == 0 and t["samples"] == 6001, t
+# The monitor reads the state topic only (the plant accounts for the inputs).
+assert sorted(r["topics"]) == ["state"], r["topics"]
+st = r["topics"]["state"]
 want = {"clean": (0, 0, 0, 0), "gap": (1, 5, 0, 0), "duplicate": (0, 0, 1, 0),
         "reorder": (0, 0, 0, 1)}[fault]
 got = (st["gaps"], st["missing_steps"], st["duplicates"], st["out_of_order"])
@@ -673,7 +673,7 @@ assert i['held'] > 100 and i['late'] > 100 and i['max_hold_steps'] > 100, i
 assert p['inputs'][other]['held'] == 0, p['inputs'][other]
 t = r['topics']
 assert r['complete'] and not r['input_topics_complete'], r
-assert t['state']['missing_steps'] == 0 and t[role]['missing_steps'] > 0, t
+assert t['state']['missing_steps'] == 0 and sorted(t) == ['state'], t
 print('held', i['held'], 'steps of the', role, '; events', ev)
 "
     [ "$(wc -l < "$WORK/dist/trace.csv")" -eq 1502 ] || fail "the trace is not complete" ;;
@@ -816,7 +816,7 @@ owners = [(o["from_step"], o["strength"]) for o in rec["driver_owners"]]
 assert owners[0] == (0, 10) and owners[-1][1] == 10 and 2000 <= owners[-1][0] < 2100, owners
 assert any(s == 20 and 1000 <= k < 1100 for k, s in owners), owners
 assert all(1000 <= k < 1100 or 2000 <= k < 2100 for k, _ in owners[1:]), owners
-assert rec["topics"]["driver"]["missing_steps"] == 0, rec["topics"]["driver"]
+assert json.load(open(f"{work}/dist/summary.json"))["plant"]["inputs"]["driver"]["held"] == 0
 # Who: the person's stretches come from outside the scenario, the scripted driver's from it.
 for o in rec["driver_owners"]:
     assert o["driver"]["source"] == ("external" if o["strength"] == 20 else "scenario"), o

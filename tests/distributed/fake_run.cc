@@ -67,8 +67,7 @@ int main(int argc, char** argv) {
   }
   control->Announce(node::kReady);
   if (!control->WaitFor({msg::kRoleMonitor}, node::kReady, 20s, &error) || control->Admit() == 0 ||
-      !state->WaitForReaders(1, 20s) || !road->WaitForReaders(1, 20s) ||
-      !driver->WaitForReaders(1, 20s)) {
+      !state->WaitForReaders(1, 20s)) {
     log::Error("no monitor: {}", error);
     return 1;
   }

@@ -41,7 +41,7 @@ int Rogue(const node::NodeOptions& options, const node::ExchangeGrid& grid) {
     log::Error("rogue: {}", e.what());
     return 1;
   }
-  writer->WaitForReaders(2, std::chrono::seconds(30));  // the plant and the monitor
+  writer->WaitForReaders(1, std::chrono::seconds(30));  // the plant
   std::uint64_t progress = 0;
   while (progress < 1000) {
     if (!pacer->Latest(&progress, 30.0, &error)) {

@@ -27,6 +27,12 @@ declare -A ADDR=([p]="$NET.1" [r]="$NET.2" [m]="$NET.3")
 pids=()
 cleanup() {
   for p in "${pids[@]:-}"; do [ -n "$p" ] && kill -9 "$p" 2> /dev/null || true; done
+  # And whatever still runs inside the hosts (the discovery server that `fastdds discovery`
+  # starts as its child outlived a kill of the wrapper): a namespace deleted leaves its
+  # processes running.
+  for h in p r m b; do
+    ip netns pids "$NS$h" 2> /dev/null | xargs -r kill -9 2> /dev/null || true
+  done
   for h in p r m b; do ip netns del "$NS$h" 2> /dev/null || true; done
   for h in p r m; do umount "$WORK/mnt_$h" 2> /dev/null || true; done
 }

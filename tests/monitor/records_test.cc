@@ -109,6 +109,23 @@ TEST(Records, PlantAccountHasTheReportsValues) {
                                              "foreign"}));
 }
 
+// The road and driver topics complete: every step integrated its own sample of each, from the
+// plant's account. A hold or a refusal of either makes them incomplete; duplicates and late
+// arrivals after a hold do not count on their own (a hand-over of drivers sends both).
+TEST(Records, InputTopicsCompleteFromThePlantsAccount) {
+  msg::PlantReport clean;
+  clean.road().duplicates(3);
+  clean.driver().late_arrivals(0);
+  EXPECT_TRUE(InputTopicsComplete(clean));
+  msg::PlantReport held = clean;
+  held.driver().held(1);
+  EXPECT_FALSE(InputTopicsComplete(held));
+  msg::PlantReport refused = clean;
+  refused.road().bad()[msg::kBadNan] = 1;
+  EXPECT_FALSE(InputTopicsComplete(refused));
+  EXPECT_FALSE(InputTopicsComplete(SomeReport()));
+}
+
 TEST(Records, RoundedMicrosecondsReadsAsPercent3f) {
   for (const double us : {0.0, 1.0005, 2.0004, 123.4567, 1e-4, 99999.9995, -0.0}) {
     char text[32];
