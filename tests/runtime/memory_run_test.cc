@@ -83,7 +83,8 @@ struct MemoryRun {
 MemoryRun RunInMemory(const std::string& scenario, const std::string& name, bool realtime,
                       const Faults& faults = {},
                       const std::function<void(SimWorld*, Bus*)>& during = {},
-                      const driver_node::DriverSetup& driver_setup = {}) {
+                      const driver_node::DriverSetup& driver_setup = {},
+                      const std::string& during_as = "watcher") {
   MemoryRun result;
   result.dir = Dir(name + "_memory");
   node::NodeOptions options;
@@ -117,7 +118,8 @@ MemoryRun RunInMemory(const std::string& scenario, const std::string& name, bool
   auto driver_bus =
       faults.no_driver ? nullptr : world.Join("driver", driver_options.run_id, realtime);
   auto monitor_bus = world.Join("monitor", "mem", realtime);
-  auto watcher_bus = during ? world.Join("watcher", "mem", realtime) : nullptr;
+  // `during`'s own bus, joined with the others: discovered before any role begins.
+  auto watcher_bus = during ? world.Join(during_as, "mem", realtime) : nullptr;
   if (!faults.severed.empty()) world.Sever("plant", faults.severed, faults.severed_for_good);
   // A joiner that joins again as a process does: its first bus, then a new one each time.
   const auto rejoining = [&](std::unique_ptr<Bus>* first, const std::string& process) {
@@ -571,14 +573,20 @@ TEST(MemoryRun, TwoDriversTheRecordIsWhatWasIntegrated) {
       run.law = driver_node::ClosedLoop([](const std::array<double, 19>&) { return 0.02; });
       node::NodeOptions o = options;
       o.rejoin = c.rejoin;
+      if (c.slow.count() > 0) {
+        // Its bus (named as a driver) joined with the others': discovered by the plant from the
+        // start, whatever the threads do; its role begins c.slow later in simulated time.
+        bus->clock().SleepUntil(bus->clock().Now() + c.slow);
+        EXPECT_EQ(driver_node::RunDriver(bus, o, run), 0) << c.name;
+        return;
+      }
       auto own = world->Join("driver", "mem");  // a driver of the run, as discovery names it
-      if (c.slow.count() > 0) own->clock().SleepUntil(own->clock().Now() + c.slow);
       EXPECT_EQ(driver_node::RunDriver(own.get(), o, run), 0) << c.name;
     };
     driver_node::DriverSetup scripted;
     scripted.answer_states = true;
-    const MemoryRun m =
-        RunInMemory(scenario, std::string("two_drivers_") + c.name, false, {}, second, scripted);
+    const MemoryRun m = RunInMemory(scenario, std::string("two_drivers_") + c.name, false, {},
+                                    second, scripted, c.slow.count() > 0 ? "driver" : "watcher");
     for (const auto& [role, code] : m.codes) EXPECT_EQ(code, 0) << role << " " << c.name;
     const nlohmann::json summary = Json(m.dir + "/summary.json");
     const nlohmann::json owners = summary["recording"]["driver_owners"];
