@@ -19,16 +19,16 @@ int Failed(Role* role, const std::string& what, bool tell_peers) {
 
 }  // namespace
 
-// From the end of a run on, the process has kTeardownBound to go (endpoints, participant, the
-// log's flush, exit): past it, it says so on stderr and exits with the run's exit code (the
-// run's files are complete or not whatever the teardown does). Detached: a normal exit ends it.
-// It writes with write(2), not through the log, which may already be gone at exit.
 namespace {
 std::atomic<int> g_run_over{-1};
 }  // namespace
 
 int RunOverCode() { return g_run_over.load(); }
 
+// From the end of a run on, the process has kTeardownBound to go (endpoints, participant, the
+// log's flush, exit): past it, it says so on stderr and exits with the run's exit code (the
+// run's files are complete or not whatever the teardown does). Detached: a normal exit ends it.
+// It writes with write(2), not through the log, which may already be gone at exit.
 void ArmTeardownWatchdog(int code) {
   g_run_over.store(code);
   std::thread([code] {

@@ -165,31 +165,36 @@ int Control::Discovered(const std::string& role) const {
   return n;
 }
 
-bool Control::HearOtherPlants(std::chrono::milliseconds timeout, std::string* error) {
+bool Control::PumpUntil(const std::function<bool()>& done, std::chrono::milliseconds timeout,
+                        std::string* error) {
   const auto deadline = bus_->clock().Now() + timeout;
-  for (;;) {
-    const int others = PlantsDiscovered();  // other plants of this run id
-    int heard = 0;
-    for (const auto& [instance, s] : plants_) heard += s.pid != 0 ? 1 : 0;
-    if (heard >= others || bus_->clock().Now() >= deadline) return true;
+  while (!done() && bus_->clock().Now() < deadline) {
     for (const auto& hold : holds_) hold();  // (before the start: the readers exist)
     if (!Pump(std::chrono::milliseconds(20), error)) return false;
   }
+  return true;
+}
+
+bool Control::HearOtherPlants(std::chrono::milliseconds timeout, std::string* error) {
+  return PumpUntil(
+      [this] {
+        int heard = 0;
+        for (const auto& [instance, s] : plants_) heard += s.pid != 0 ? 1 : 0;
+        return heard >= PlantsDiscovered();  // other plants of this run id
+      },
+      timeout, error);
 }
 
 bool Control::HearDiscoveredDrivers(std::chrono::milliseconds timeout, std::string* error) {
-  const auto deadline = bus_->clock().Now() + timeout;
-  for (;;) {
-    std::set<std::uint64_t> heard;  // by participant: a driver's ready arrives again and again
-    for (const auto& [instance, s] : joiners_) {
-      if (s.role == msg::kRoleDriver) heard.insert(s.participant);
-    }
-    if (static_cast<int>(heard.size()) >= Discovered("driver") || bus_->clock().Now() >= deadline) {
-      return true;
-    }
-    for (const auto& hold : holds_) hold();  // (before the start: the readers exist)
-    if (!Pump(std::chrono::milliseconds(20), error)) return false;
-  }
+  return PumpUntil(
+      [this] {
+        std::set<std::uint64_t> heard;  // by participant: a driver's ready arrives again and again
+        for (const auto& [instance, s] : joiners_) {
+          if (s.role == msg::kRoleDriver) heard.insert(s.participant);
+        }
+        return static_cast<int>(heard.size()) >= Discovered("driver");
+      },
+      timeout, error);
 }
 
 bool Control::PlantUnheard(std::string* error) {

@@ -315,6 +315,10 @@ class Control {
   // The live participants of `role` ("plant", "driver") and this run id that discovery found
   // (this process's excluded).
   int Discovered(const std::string& role) const;
+  // Pumps the control topic (holding the readers) until `done` or `timeout`; false (with
+  // `error`) as Pump.
+  bool PumpUntil(const std::function<bool()>& done, std::chrono::milliseconds timeout,
+                 std::string* error);
   int PlantsDiscovered() const { return Discovered("plant"); }
   // A sender counted among this run's processes (its plant's admitted, once known).
   bool OfThisRun(std::uint64_t sender) const;
