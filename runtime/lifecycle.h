@@ -62,10 +62,9 @@ using RoleMaker = std::function<std::unique_ptr<Role>(bool may_rejoin)>;
 using BusJoiner = std::function<std::unique_ptr<Bus>()>;
 
 /// The RoleMaker of a role of type R made as R(options, args...), with the options'
-/// NodeOptions::may_rejoin set on each call. `options` and `args` must outlive the maker; the
-/// NodeOptions R is given lives only for the call, so R keeps a copy of it, never a reference
-/// (the four roles held one, dangling: a plant read freed memory for its run id and crashed on
-/// a failure, seen in CI).
+/// NodeOptions::may_rejoin set on each call. `options` and `args` must outlive the maker; R keeps
+/// a copy of its NodeOptions, never a reference: the NodeOptions passed to R lives only for the
+/// call.
 template <class R, class... Args>
 RoleMaker MakerOf(const node::NodeOptions& options, const Args&... args) {
   return [&options, &args...](bool may_rejoin) -> std::unique_ptr<Role> {
@@ -90,8 +89,7 @@ int RunRejoiningRole(const RoleMaker& make_role, const BusJoiner& join,
 /// (joined as `participant_name`), then RunRejoiningRole. Once the run is over, the teardown
 /// (endpoints, participant, exit) has kTeardownBound: a process whose teardown hangs says so and
 /// exits then with the run's exit code, so that no launch, test or operator waits on a process
-/// whose run has ended. (Seen: a driver's teardown after Ctrl-C to launch, about once in 80 under
-/// load.)
+/// whose run has ended (a Fast DDS teardown can hang, a driver's after Ctrl-C to launch, say).
 inline constexpr std::chrono::seconds kTeardownBound{3};
 int RunRoleProcess(const RoleMaker& make_role, const node::NodeOptions& options,
                    const std::string& participant_name);

@@ -35,8 +35,8 @@ std::unique_ptr<runtime::Bus> JoinBus(const NodeOptions& options,
     if (!options.normal_scheduler) bus.keeper_fifo_priority = transport::kKeeperFifoPriority;
     // Without shared memory in local.xml: a peer SIGKILLed while it held the lock of its
     // shared-memory port leaves it locked, and every send to it then blocks for Fast DDS's 1 s
-    // lock timeout, holding the sending endpoint's mutex (seen: the plant stalled 1-5 s after a
-    // driver was killed, and its peers took it for dead). A real-time run must survive a kill.
+    // lock timeout, holding the sending endpoint's mutex: a plant stalls for seconds after a
+    // driver is killed, and its peers take it for dead. A real-time run must survive a kill.
     bus.participant_profile = "roadrig_realtime_participant";
   }
   bus.peers = options.peers;

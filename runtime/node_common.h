@@ -83,8 +83,8 @@ void RequestStop();
 
 /// Lockstep: how long a peer's writers, still matched, must stay not alive with no sample of it
 /// before it counts as vanished. In lockstep a lapse alone is only a suspicion: a process starved
-/// of CPU can miss its writers' 200 ms lease while it is alive (false alarms under load threw
-/// recordings away). The confirmation is the participant's lease (kParticipantLease): a peer whose
+/// of CPU can miss its writers' 200 ms lease while it is alive (a false alarm under load throws
+/// a recording away). The confirmation is the participant's lease (kParticipantLease): a peer whose
 /// writers left (its lease ended, or it quit) has vanished at once. A peer of another DDS
 /// implementation whose participant lease is long is found by its lapse after this.
 inline constexpr std::chrono::milliseconds kLockstepLapse{2000};
@@ -225,8 +225,8 @@ class Control {
   bool HearOtherPlants(std::chrono::milliseconds timeout, std::string* error);
   /// The plant, before it admits: until every driver of this run id that discovery found has
   /// said ready (at most `timeout`), so that two drivers started together are both admitted and
-  /// the stronger steers from step 0, instead of one being ready only as the run starts (it then
-  /// had its writer made and could not follow). False with `error` as Pump.
+  /// the stronger steers from step 0: one that turns ready only as the run starts has its writer
+  /// made already and cannot follow. False with `error` as Pump.
   bool HearDiscoveredDrivers(std::chrono::milliseconds timeout, std::string* error);
   /// The last error was a refusal of this process's run id (another run holds it, or the run
   /// started without this process): exit 2, bad usage, not a failure of the run.

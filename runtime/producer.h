@@ -32,8 +32,8 @@ struct ExchangeGrid {
 /// by step and leaves the rest in the DDS history, so this window, not the history size, is what
 /// bounds how far a producer runs ahead (docs/model.md 10: "open-loop producers may run ahead
 /// inside a bounded window"). Reads the progress topic (every kProgressEvery steps), not the state
-/// topic: measured, a state sample per step to each producer cost more than the plant's work, and
-/// leaving the bound to the DDS history (a full reader) was slower still. Blocks on a WaitSet.
+/// topic: a state sample per step to each producer costs more than the plant's work, and leaving
+/// the bound to the DDS history (a full reader) is slower still. Blocks on a WaitSet.
 class Pacer {
  public:
   /// Throws runtime::Error. `realtime`: the peers' vanish grace of --clock realtime. `control`

@@ -23,12 +23,12 @@ namespace roadrig::security {
 /// (node::kParticipantLease). Fast DDS 2.9 does not authenticate a participant again once one
 /// side alone has dropped it: the side that dropped it starts a new handshake, the other still
 /// holds the first one and ignores every message of the new one, and the two never talk again
-/// (reproduced: a secured road paused 0.7-3 s at the barrier, past the lease of its peers, and
-/// the run never started; 7 of 8). A process starved of CPU for its peers' lease does that; on
-/// a busy machine 0.6 s happened (docs/security.md). The cost: a secured process that is gone
-/// is dropped after this, not after 0.6 s; in lockstep its peers still name it after the 2 s of
-/// a lapsed liveliness with no sample (node::kLockstepLapse), but a lost monitor, which has no
-/// writer the plant reads, is named after this lease.
+/// (a secured road paused at the barrier past the lease of its peers never starts its run). A
+/// process starved of CPU for its peers' lease does that, and a busy machine can starve one for
+/// 0.6 s (docs/security.md). The cost: a secured process that is gone is dropped after this, not
+/// after 0.6 s; in lockstep its peers still name it after the 2 s of a lapsed liveliness with no
+/// sample (node::kLockstepLapse), but a lost monitor, which has no writer the plant reads, is
+/// named after this lease.
 inline constexpr std::chrono::seconds kSecuredParticipantLease{5};
 
 /// The roles of the project's processes.

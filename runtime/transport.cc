@@ -155,9 +155,9 @@ namespace {
 
 // The UDP receive buffer asked for with --peers (and in deploy/qos/lab.xml); the kernel caps it
 // at net.core.rmem_max (212992 on a default Debian: then 425984, twice that, is what a socket
-// gets). With the default (212992) the monitor's socket overflowed across hosts (thousands of
-// drops a second, each resent): the pit at 0.47-0.50 x the steps/s of one host, with this
-// 0.78-0.81 x (bench/lab_bench.sh, docs/performance.md).
+// gets). With the default (212992) the monitor's socket overflows across hosts (thousands of
+// drops a second, each resent), and a run across hosts goes at about half the steps/s of one
+// host instead of 0.8 x (bench/lab_bench.sh, docs/performance.md).
 constexpr std::uint32_t kReceiveBufferBytes = 4 << 20;
 
 // True when UDP port `port` on any address can be bound now (nobody listens there).
@@ -177,9 +177,9 @@ bool UdpPortFree(int port) {
 // discovery, + 11 + 2 p for data) are free, searched from a place that depends on this process's
 // pid, avoiding ids whose shared-memory ports a killed process left behind. Fast DDS's own choice
 // is the lowest free id, which after a SIGKILL is the dead process's: its shared-memory port
-// (named by the same number) is left behind, and a peer that had it open kept pushing into the
-// dead one's queue, so a restarted monitor was never heard (measured). -1 (Fast DDS chooses)
-// when none is free.
+// (named by the same number) is left behind, and a peer that has it open keeps pushing into the
+// dead one's queue, so a restarted monitor that takes the id is never heard. -1 (Fast DDS
+// chooses) when none is free.
 // Ids of this process's own participants (a test process may hold two), under the mutex that
 // also covers their creation, so that two threads never pick the same one.
 std::mutex g_ids_mutex;
@@ -191,12 +191,12 @@ bool ShmPortLeftBehind(int port) {
   return std::filesystem::exists("/dev/shm/fastrtps_port" + std::to_string(port));
 }
 
-// Fast DDS's own log: its errors as before (on stdout, in its format), and the warnings of its
+// Fast DDS's own log: its errors as by default (on stdout, in its format), and the warnings of its
 // shared-memory transport about a port (one found not healthy, reset as a zombie, removed, made
 // anew) into this process's log: a port made anew while a peer still holds the old one is one
 // way that peer goes deaf to this process for good (docs/fast-dds.md, "Tests and faults"), and
-// Fast DDS says so only as a warning. Its other warnings stay out, as before (a buffer recycled
-// while still queued, once in every run, costs a retransmission).
+// Fast DDS says so only as a warning. Its other warnings stay out, as by default (a buffer
+// recycled while still queued, once in every run, costs a retransmission).
 class FastDdsLog final : public dds::LogConsumer {
  public:
   void Consume(const dds::Log::Entry& entry) override {

@@ -77,7 +77,7 @@ struct BusOptions {
   bool never_block = false;
   /// Real time: the SCHED_FIFO priority of the thread that asserts the writers' liveliness
   /// (KeepAlive) when the process itself runs at the normal scheduler (0: as the process). With
-  /// a 100 ms lease, a road or monitor starved by a busy machine was taken for vanished and back
+  /// a 100 ms lease, a road or monitor starved by a busy machine is taken for vanished and back
   /// (kKeeperFifoPriority).
   int keeper_fifo_priority = 0;
   /// The participant profile of the QoS file; a file without it uses "roadrig_participant".

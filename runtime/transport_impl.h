@@ -127,8 +127,8 @@ std::unique_ptr<Reader<T>> Reader<T>::Create(Bus* bus, std::string* error) {
              TopicTraits<T>::kReaderProfile + "'";
     return nullptr;
   }
-  // Real time: the reader judges a writer by its own lease (measured: a 100 ms writer lease read
-  // with a 200 ms reader lease was reported after ~200 ms), so both ends get the short one.
+  // Real time: the reader judges a writer by its own lease (a lapse of a 100 ms writer lease read
+  // with a 200 ms reader lease is reported after ~200 ms), so both ends get the short one.
   if (qos.liveliness().kind == dds::MANUAL_BY_TOPIC_LIVELINESS_QOS &&
       qos.liveliness().lease_duration != eprosima::fastrtps::c_TimeInfinite &&
       bus->options().liveliness_lease.count() > 0) {
@@ -284,8 +284,8 @@ template <class T>
 int Reader<T>::alive_writers() const {
   eprosima::fastdds::dds::LivelinessChangedStatus status;
   reader_->get_liveliness_changed_status(status);
-  // A writer deleted in good order (its process failed and exited) leaves the match but was
-  // seen to stay in the alive count: it is not alive for us once unmatched.
+  // A writer deleted in good order (its process failed and exited) leaves the match but can
+  // stay in the alive count: it is not alive for us once unmatched.
   return std::min(status.alive_count, matched());
 }
 

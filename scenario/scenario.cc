@@ -657,7 +657,7 @@ Scenario ResolveScenario(YAML::Node root, const std::string& source, const std::
     ctx.Fail(dotted, reason);
   }
   s.speed_mps = top.Positive("speed_mps");
-  // The model is a passenger car's ride and handling (speed 1e6 m/s ran).
+  // The model is a passenger car's ride and handling (speed 1e6 m/s would run).
   if (s.speed_mps > 100.0) {
     ctx.Fail("speed_mps", Format(s.speed_mps) + " m/s (" + Format(s.speed_mps * 3.6) +
                               " km/h) is beyond the 100 m/s of a road vehicle here");
@@ -685,7 +685,7 @@ Scenario ResolveScenario(YAML::Node root, const std::string& source, const std::
             Format(s.output_interval_s * 1e3) + " ms)");
   // A run of absurd size is refused before anything is built for it (a profile per exchange
   // step, a trace of gigabytes): `allow_large_run: true` confirms one (the key is not written
-  // unless given, so that the parameter hash of every ordinary scenario stays as it was).
+  // unless given, so that the parameter hash of an ordinary scenario does not depend on it).
   if (!(top.Has("allow_large_run") && top.Bool("allow_large_run", false))) {
     const double integration_steps = s.duration_s / s.integration_step_s;
     const double rows = s.duration_s / s.output_interval_s;

@@ -41,10 +41,10 @@ class DriverRole final : public runtime::Role {
     if (human_ != nullptr) control_->SetIdentity("roadrig driver", msg::kSourceExternal);
     // An answering driver that joins a run under way owns the topic only from its first
     // answer: were its writer there before it heard a state, a stronger one would silence the
-    // driver that steers while it has nothing to say, and a lockstep plant would wait forever
-    // (the in-memory test of a late take-over found it). One started without --rejoin learns
-    // that it joins under way from the plant's start on the control topic (transient local),
-    // before its writer exists: it waits up to kHearPlantFor to hear the plant.
+    // driver that steers while it has nothing to say, and a lockstep plant would wait forever.
+    // One started without --rejoin learns that it joins under way from the plant's start on the
+    // control topic (transient local), before its writer exists: it waits up to kHearPlantFor to
+    // hear the plant.
     if (answers_ && human_ == nullptr && !options_.rejoin) {
       const auto by = bus->clock().Now() + kHearPlantFor;
       while (control_->Last(msg::kRolePlant) == 0 && bus->clock().Now() < by) {

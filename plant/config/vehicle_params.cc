@@ -193,7 +193,7 @@ void ValidateVehicleParams(const VehicleParams& p, const std::string& source) {
   if (p.omega_rad >= std::numbers::pi / 2.0) {
     throw ConfigError(source, "omega_deg", "the rear damper inclination must be below 90 deg");
   }
-  // Physically absurd values pass a sign check (mu0 = 1e9 ran): a tyre on a road grips with a
+  // Physically absurd values pass a sign check (mu0 = 1e9 would run): a tyre on a road grips with a
   // peak friction of about 0.1 to 1.5.
   if (p.tyre.mu0 > 3.0) {
     throw ConfigError(source, "mu0", "a peak friction beyond 3 is not a tyre on a road");

@@ -23,7 +23,7 @@ namespace {
 
 /// Tyre contribution to the generalized forces (docs/model.md 6.3 iv), from loads, lateral forces
 /// and moments. Shared by the RHS and by the static reference Q_tyre^0; inline, so that the RHS
-/// pays no call for it (6 % of a step as a call, measured with perf).
+/// pays no call for it (as a call it would cost 6 % of a step).
 inline void AddTyreForces(const VehicleParams& p, const DerivedQuantities& d, const WheelArray& fz,
                           const WheelArray& fy, const WheelArray& mz, double cos_delta,
                           double sin_delta, GeneralizedVector* q) {

@@ -32,7 +32,7 @@ inline double CorneringStiffness(const TyreParams& tyre, double fz_n) {
 inline double SaturationCurve(double abar) {
   const double mag = std::abs(abar);
   if (mag > 3.0) return abar > 0.0 ? 1.0 : -1.0;
-  // Integer powers by multiplication: pow() was the costliest call of the RHS
+  // Integer powers by multiplication: pow() would be the costliest call of the RHS
   // (docs/performance.md), and x*x*x is exact to the same rounding here.
   return abar - abar * mag / 3.0 + abar * abar * abar / 27.0;
 }

@@ -1,4 +1,4 @@
-# plant/node: the plant process's DDS edge (adapters so far).
+# plant/node: the plant process's DDS edge: adapters, the node, its real-time deadlines.
 add_library(roadrig_plant_node STATIC adapters.cc plant_node.cc realtime.cc)
 # The plant process takes its inputs from the topics alone: neither road nor driver core here.
 target_link_libraries(roadrig_plant_node PUBLIC roadrig_transport roadrig_plant_integrator)

@@ -406,8 +406,9 @@ class TopicExchange {
     }
     if (step % progress_every_ == 0) {
       // Not at the last step: an answering driver leaves once it answered the state before, and
-      // the end of the run counts the monitors' readers then (PlantRole::Finish). A run of N
-      // steps, N a multiple of the progress interval, failed here, blaming its monitor.
+      // the end of the run counts the monitors' readers then (PlantRole::Finish). Checked at the
+      // last step, a run of N steps, N a multiple of the progress interval, would fail here,
+      // blaming its monitor.
       if (step < final_step_) {
         if (!StateReadersThere(step)) return;
         NoteStateReaders(step);
@@ -678,8 +679,8 @@ class TopicExchange {
   InputGate<msg::DriverCommand> drivers_;
   std::uint64_t step_ = 0;  // the step last asked for: the one due
   // Real time: the open-loop producers' window moves on every 8 steps, so that they publish a
-  // few samples at a time; measured, a burst of 64 road samples every 64 ms (the lockstep
-  // setting) made the closed-loop driver's answer late at every burst.
+  // few samples at a time: a burst of 64 road samples every 64 ms (the lockstep setting) makes
+  // the closed-loop driver's answer late at every burst.
   std::uint64_t progress_every_ = node::kProgressEvery;
   std::array<RateLimit, kBadKinds> road_limits_;  // per kind of refusal
   std::array<RateLimit, kBadKinds> driver_limits_;
@@ -869,7 +870,7 @@ class PlantRole final : public runtime::Role {
 
   // Lets the peers hear the end before the participant goes. The outcome is final by now: the
   // peers leave meanwhile, and a Fast DDS assertion their leaving may trip (docs/fast-dds.md,
-  // "A known race") no longer fails the run.
+  // "A known race") cannot fail the run.
   void AfterEnd() override {
     std::string ignored;
     control_->Pump(200ms, &ignored);
@@ -972,8 +973,8 @@ int RunPlantNode(const node::NodeOptions& options, const PlantRun& run) {
   if (options.realtime) {
     // Before the participant: its threads (receive, events, the liveliness keeper) inherit
     // SCHED_FIFO, so that the loop never waits on a lock held by a thread that a CPU hog has
-    // preempted (measured: with only the loop thread at SCHED_FIFO 80, 1665 deadline misses in
-    // 60 s under a hog).
+    // preempted (with only the loop thread at SCHED_FIFO, a hog makes it miss deadlines by the
+    // thousand a minute).
     const runtime::SchedulingRequest sched =
         PlantScheduling(run.realtime, options.normal_scheduler);
     for (const std::string& w : runtime::ApplyScheduling(sched)) log::Warn("{}", w);

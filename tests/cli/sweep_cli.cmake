@@ -44,7 +44,7 @@ if(NOT code EQUAL 2 OR NOT e MATCHES "is missing")
 endif()
 # A shard is checked, not trusted (each refused with exit 2, naming the file): without its runs,
 # with a NaN result, with a garbage summary, with a summary of another case, with a corrupt
-# sweep.json. Seen before: 50 of 75 summaries merged, exit 0.
+# sweep.json: a merge of summaries that are not all there must not exit 0.
 function(refused what edit_dir expect)
   file(REMOVE_RECURSE ${out}/bad ${out}/bad_merged)
   file(COPY ${out}/s2/ DESTINATION ${out}/bad)

@@ -24,9 +24,9 @@ function(distributed_test name domain mode scenario)
                    "${CYCLONE_DRIVER}")
   set_tests_properties(distributed.${name} PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
 endfunction()
-# The four scenarios of the issue, each launched plainly, over one transport only (shared memory,
-# UDP), with the processes started in reverse order and under a CPU hog: all byte for byte equal
-# to `roadrig run`.
+# Four scenarios (step, pit, random_C, the closed loop), each launched plainly, over one
+# transport only (shared memory, UDP), with the processes started in reverse order and under a
+# CPU hog: all byte for byte equal to `roadrig run`.
 set(domain 171)
 set(hogs "")
 foreach(case step:paper/step pit:paper/pit random_C:paper/random_C closed_loop:dlc_closed_loop_60kph)
@@ -66,10 +66,10 @@ distributed_test(monitor_late_join 200 late_monitor ${SC}/paper/step.yaml)
 distributed_test(replay_distributed_recording 201 replay ${SC}/paper/step.yaml)
 distributed_test(monitor_restarted 202 monitor_restart ${SC}/paper/step.yaml)
 distributed_test(launch_interrupted 203 interrupt ${SC}/paper/step.yaml)
-# Issue 13: unicast discovery (the lab profile, --peers).
+# Unicast discovery (the lab profile, --peers).
 distributed_test(lab_peers 219 peers ${SC}/paper/pit.yaml)
 distributed_test(nan_road_refused 204 nan_road ${SC}/paper/step.yaml)
-# Issue 6: real time, faults and bad samples, two drivers.
+# Real time, faults and bad samples, two drivers.
 distributed_test(realtime_step 205 rt_same ${SC}/paper/step.yaml)
 distributed_test(realtime_closed_loop 206 rt_same ${SC}/dlc_closed_loop_60kph.yaml)
 distributed_test(realtime_road_killed 207 rt_kill_road ${SC}/paper/step.yaml)

@@ -57,8 +57,8 @@ node() {  # node ROLE [ARGS...] &: one process in the background, its log in WOR
 }
 udp_only() {  # QOS without shared memory, for a lockstep test that SIGKILLs a process and times
               # the others: one killed while it held the lock of its shared-memory port leaves it
-              # locked, and each send to it then blocks for Fast DDS's 1 s lock timeout (seen in
-              # 1 of 40 kills: the plant stalled and its peers took it for dead). Real time runs
+              # locked, and each send to it then blocks for Fast DDS's 1 s lock timeout (the
+              # plant can stall, and its peers take it for dead). Real time runs
               # without shared memory anyway (roadrig_realtime_participant); docs/realtime.md, "Faults in real time".
   QOS="$WORK/qos_udp.xml"
   sed '/<participant profile_name="roadrig_participant">/,/<\/participant>/{/roadrig_shm/d}' \
@@ -175,15 +175,16 @@ PY
     # One run per run id. A run on RUN; once it runs the same launch again, then a lone plant,
     # then a launch of another scenario, all on RUN: each is refused (exit 2) naming the plant
     # that holds it, and the first run goes on untouched, byte for byte roadrig run's.
-    # The first run must outlast the three refused starts: 20 s of simulated time were 3.7 s
-    # on a quiet machine, and it had ended before the second launch's monitor heard it (which
-    # then waited for its own plant, gone already, and timed out instead of naming the run id).
+    # The first run must outlast the three refused starts (20 s of simulated time take 3.7 s on
+    # a quiet machine): one that has ended before the second launch's monitor hears it leaves
+    # that monitor waiting for its own plant, gone already, until it times out instead of
+    # naming the run id.
     LONG=(--set duration_s=90)
     "$BIN" run "$SCENARIO" "${LONG[@]}" --out "$WORK/inproc_long" --quiet > /dev/null
     "$BIN" launch "$SCENARIO" "${LONG[@]}" --out "$WORK/dist" --domain "$DOMAIN" --run-id "$RUN" \
       --quiet > "$WORK/victim.log" 2>&1 &
     victim=$!; pids+=($victim)
-    # Once it runs (its monitor records): before, on a busy machine, the "first" run may in
+    # Once it runs (its monitor records): until then, on a busy machine, the "first" run may in
     # fact start second, and rightly be the one refused.
     wait_rows "$WORK/dist/trace.csv" 2 60 || fail "the first run did not start: $(tail -n 3 "$WORK/victim.log")"
     said="run id $RUN is in use on domain $DOMAIN by the plant on $(hostname) (pid [0-9]*) since "
@@ -236,8 +237,8 @@ PY
   impostor_road)
     # A road of another profile that claims the run's id and hash, started 0.5 s before the
     # launch: the launch's plant admits its own road, the impostor refuses itself (exit 2) on the
-    # start that did not admit it, and the run is byte for byte roadrig run's. Seen before: it
-    # steered steps 501-843 of the run, which exited 0.
+    # start that did not admit it, and the run is byte for byte roadrig run's. An impostor taken
+    # in would give part of the run's road, and the run would still exit 0.
     PIT='road={type: pit, side: right, entry_s: 0.50037, depth_m: 0.05, ramp_m: 1.5, flat_m: 4.5}'
     LONG=(--set duration_s=20)
     "$BIN" run "$SCENARIO" "${LONG[@]}" --out "$WORK/inproc20" --quiet > /dev/null
@@ -377,9 +378,9 @@ PY
   monitor_killed)
     # The monitor SIGKILLed mid-run: trace.csv and inputs.csv parse and are exact prefixes of the
     # in-process ones (rows flushed as written). Over UDP, as the other lockstep kill tests: over
-    # shared memory a monitor killed holding its port's lock stalled the plant's sends for 1 s
-    # each, the road and the driver took the plant for dead, and one process segfaulted (once in
-    # CI; docs/protocol.md, "Faults (lockstep)").
+    # shared memory a monitor killed holding its port's lock stalls the plant's sends for 1 s
+    # each, the road and the driver take the plant for dead, and a process may even crash
+    # (docs/protocol.md, "Faults (lockstep)").
     udp_only
     node monitor --out "$WORK/dist"; node plant; node road; node driver
     for i in $(seq 1 200); do
@@ -849,8 +850,9 @@ PY
   peers)
     # Unicast discovery as across machines, here to loopback: the lab profile (no multicast) and
     # then --peers 127.0.0.1 on launch (passed on to every role). Both equal `roadrig run` byte
-    # for byte, whatever participant ids the pids give; before, the lab profile reached ids 0-3
-    # only, and a run of four discovered nothing.
+    # for byte, whatever participant ids the pids give: the lab profile reaches every id a
+    # process may take (one that reached ids 0-3 only would leave a run of four discovering
+    # nothing).
     LAB=(--qos "$SRC/deploy/qos/lab.xml" --domain "$DOMAIN" --quiet --barrier-timeout-s 60)
     "$BIN" run "$SCENARIO" --out "$WORK/inproc" --quiet > /dev/null
     "$BIN" launch "$SCENARIO" "${LAB[@]}" --run-id "${RUN}a" --out "$WORK/lab" > "$WORK/lab.log" 2>&1 \

@@ -28,7 +28,7 @@ pids=()
 cleanup() {
   for p in "${pids[@]:-}"; do [ -n "$p" ] && kill -9 "$p" 2> /dev/null || true; done
   # And whatever still runs inside the hosts (the discovery server that `fastdds discovery`
-  # starts as its child outlived a kill of the wrapper): a namespace deleted leaves its
+  # starts as its child outlives a kill of the wrapper): a namespace deleted leaves its
   # processes running.
   for h in p r m b; do
     ip netns pids "$NS$h" 2> /dev/null | xargs -r kill -9 2> /dev/null || true

@@ -26,8 +26,8 @@ TEST(CsvFormat, NumbersAreWrittenAsPercent17g) {
   EXPECT_EQ(FormatDouble(123456789012345678.0), "1.2345678901234568e+17");
   EXPECT_EQ(FormatDouble(std::numeric_limits<double>::infinity()), "inf");
   EXPECT_EQ(FormatDouble(std::nan("")), "nan");
-  // And printf's own text, for doubles of every magnitude (the recordings used to be written by
-  // fprintf: their bytes must not change).
+  // And printf's own text, for doubles of every magnitude: a recording's bytes are fprintf's
+  // %.17g, whatever code writes them.
   std::mt19937_64 bits(17);
   for (int i = 0; i < 100000; ++i) {
     const double v =

@@ -1,4 +1,4 @@
-// The monitor's status line: every figure the issue names, a bar that fills, late peers shown.
+// The monitor's status line: each of its figures, a bar that fills, late peers shown.
 #include "monitor/core/live_view.h"
 
 #include <gtest/gtest.h>

@@ -87,7 +87,7 @@ TEST(Records, PlantAccountHasTheReportsValues) {
   EXPECT_EQ(p["events"][1]["kind"], "policy_stop");
   EXPECT_EQ(p["events"][1]["peer"], "");
   EXPECT_EQ(p["events"][1]["after_s"].get<double>(), 0.25);
-  // The keys in the order they were always written.
+  // The keys in the order they are written, the same in every summary.json.
   const nlohmann::ordered_json ordered = PlantAccountJson(SomeReport());
   std::vector<std::string> keys;
   for (const auto& [key, value] : ordered.items()) keys.push_back(key);

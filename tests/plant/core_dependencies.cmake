@@ -1,4 +1,4 @@
-# plant/core links Eigen only (issue: "plant/core builds with Eigen as its only dependency").
+# plant/core links Eigen only (docs/architecture.md).
 # Checks every #include of plant/core: the standard library, Eigen, and plant/core itself.
 file(GLOB sources ${SOURCE_DIR}/plant/core/*.h ${SOURCE_DIR}/plant/core/*.cc)
 set(bad "")

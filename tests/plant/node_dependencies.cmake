@@ -1,5 +1,5 @@
-# The plant process takes its inputs from the topics alone (issue: "it links neither the road nor
-# the driver core"). Checks every #include of plant/node and the link line of its target.
+# The plant process takes its inputs from the topics alone: it links neither the road nor the
+# driver core. Checks every #include of plant/node and the link line of its target.
 file(GLOB sources ${SOURCE_DIR}/plant/node/*.h ${SOURCE_DIR}/plant/node/*.cc)
 set(bad "")
 foreach(f ${sources})

@@ -186,7 +186,7 @@ class MetricsObserver final : public StepObserver {
 };
 
 TEST(ExchangeStepper, IsTheIntegratorOnExchangeInputs) {
-  // Independent of SimulateSampled (which is now a loop over the stepper): the stepper gives what
+  // Independent of SimulateSampled (which is a loop over the stepper): the stepper gives what
   // an integrator driven directly on ExchangeInputs over each [t_k, t_k+1] gives, bit for bit.
   const Case c = MakeCase("pit", 1.0);
   for (const IntegratorKind kind : {IntegratorKind::kRk4, IntegratorKind::kCvodeAdams}) {

@@ -8,7 +8,7 @@ target_link_libraries(runtime_transport_test PRIVATE roadrig_transport roadrig_m
 roadrig_test(runtime_histogram_test histogram_test.cc)
 roadrig_test(runtime_vanish_watch_test vanish_watch_test.cc)
 target_link_libraries(runtime_vanish_watch_test PRIVATE roadrig_transport)
-# Fast DDS's parser forgives XML that is not well formed (a "--" inside a comment was); other
+# Fast DDS's parser forgives XML that is not well formed (a "--" inside a comment, say); other
 # tools that read the profiles (xmllint, editors, another vendor's loader) do not.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 foreach(file local lab)

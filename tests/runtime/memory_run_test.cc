@@ -192,7 +192,7 @@ TEST(MemoryRun, StepSteerInLockstepEqualsTheInProcessRunAndTakesNoSimulatedTime)
 TEST(MemoryRun, ASecondPlantOnTheRunIdIsRefusedAndTheRunGoesOnUntouched) {
   // A run id is one run's: a second plant started while the run goes on (here once the first
   // published the state of step 1000) refuses itself, exit 2, naming the plant that holds it.
-  // Seen before: it passed its barrier and broke the first run ("no driver sample ...").
+  // Past its barrier, it would break the first run ("no driver sample ...").
   const std::string scenario = Source("scenarios/paper/step.yaml");
   node::NodeOptions options;
   options.run_id = "mem";
@@ -225,8 +225,9 @@ TEST(MemoryRun, ClosedLoopLaneChangeEqualsTheInProcessRun) {
 }
 
 // 3.2 s at 1 ms: the last step, 3200, is a progress step (every 64). The driver, done once it
-// answered state 3199, has left when the plant publishes state 3200; the plant took that for a
-// lost monitor and failed the run (seen in real time, every 8 steps, with 3 s).
+// answered state 3199, has left when the plant publishes state 3200; a plant that counted its
+// state readers there would take that for a lost monitor and fail the run (in real time too,
+// with progress every 8 steps: a run of 3 s).
 TEST(MemoryRun, AClosedLoopWhoseLastStepIsAProgressStepEnds) {
   const std::string scenario = Source("scenarios/dlc_closed_loop_60kph.yaml");
   Faults faults;
@@ -266,8 +267,7 @@ TEST(MemoryRun, AMissingDriverEndsTheBarrierAtItsTimeoutNamingIt) {
   Faults f;
   f.no_driver = true;
   // The joiners give up a second before the plant: with equal timeouts, which of them is first
-  // (the plant's abort, or the road's own timeout with its diagnosis) was a race (1 run in 30
-  // beside 4 busy loops).
+  // (the plant's abort, or the road's own timeout with its diagnosis) is a race.
   f.joiner_barrier_timeout_s = 29.0;
   MemoryRun m;
   const std::string log =
@@ -422,8 +422,8 @@ TEST(MemoryRun, AKilledRoadEndsTheRunAndTheRecordingIsAPrefix) {
 
 TEST(MemoryRun, AKilledRequiredMonitorFailsEveryRole) {
   // The run's monitor is required (the default): once it is gone, no process says done, and the
-  // plant names the lost reader. Seen on real hosts before: plant, road and driver ran to the
-  // end and exited 0 with a third of the recording.
+  // plant names the lost reader. Else plant, road and driver would run to the end and exit 0
+  // with part of the recording.
   const std::string scenario = Source("scenarios/paper/step.yaml");
   std::ostringstream lines;
   log::Init("test", log::Level::kInfo, std::make_shared<spdlog::sinks::ostream_sink_mt>(lines));
@@ -465,16 +465,16 @@ double LastDelta(const std::string& inputs_csv) {
   return std::stod(last.substr(last.rfind(',') + 1));
 }
 
-// The record was once by strength: about 1 run in 10 it showed a third owner change at the end
-// of the run (back to strength 10 at step 5998, when the joiner's writer went while the scripted
-// driver's re-sent last command was on the topic). It is now by the process whose command was
-// integrated (TwoDriversTheRecordIsWhatWasIntegrated); 16 of 16 repeats of both passed.
+// The record is by the process whose command was integrated
+// (TwoDriversTheRecordIsWhatWasIntegrated), not by strength: by strength it could show a third
+// owner change at the end of the run (back to strength 10 at step 5998, when the joiner's writer
+// goes while the scripted driver's re-sent last command is on the topic).
 TEST(MemoryRun, AStrongerDriverThatJoinsLateTakesOverWithoutStallingTheRun) {
   // The scripted driver (strength 10) answers the states, so that it can be taken over; a
   // second driver of strength 20 joins once the plant has published the state of step 1000
-  // (--rejoin: it answers from the first state it hears) and holds 0.02 rad to the end. Found
-  // here first: a joiner that owned the topic before it had heard a state silenced the driver
-  // that steered, and the lockstep plant waited for a command that never came.
+  // (--rejoin: it answers from the first state it hears) and holds 0.02 rad to the end. A
+  // joiner that owned the topic before it had heard a state would silence the driver that
+  // steers, and the lockstep plant would wait for a command that never comes.
   const std::string scenario = Source("scenarios/paper/step.yaml");
   node::NodeOptions options;
   options.run_id = "mem";
@@ -536,10 +536,10 @@ std::vector<std::pair<long long, bool>> StretchesOf(const std::string& inputs_cs
   return out;
 }
 
-// Two drivers, right (issue 16): a second driver that starts with the others (heard at the
-// barrier) or joins once the run is under way, stronger or weaker than the scripted one. In each
-// case the plant's record of who steered is what inputs.csv shows, the weaker never steers while
-// the stronger is there, and no command of either is counted as refused.
+// Two drivers: a second driver that starts with the others (heard at the barrier) or joins once
+// the run is under way, stronger or weaker than the scripted one. In each case the plant's record
+// of who steered is what inputs.csv shows, the weaker never steers while the stronger is there,
+// and no command of either is counted as refused.
 TEST(MemoryRun, TwoDriversTheRecordIsWhatWasIntegrated) {
   const std::string scenario = Source("scenarios/paper/step.yaml");
   node::NodeOptions options;

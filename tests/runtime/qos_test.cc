@@ -97,7 +97,7 @@ void CheckProfileFile(const std::string& name) {
   EXPECT_EQ(w.reliability().kind, eprosima::fastdds::dds::RELIABLE_RELIABILITY_QOS);
   EXPECT_EQ(w.history().kind, eprosima::fastdds::dds::KEEP_ALL_HISTORY_QOS);
   EXPECT_EQ(w.liveliness().lease_duration.nanosec, 200000000u);
-  // AUTOMATIC kept a killed peer alive for the participant lease (deploy/qos/local.xml).
+  // AUTOMATIC keeps a killed peer alive for the participant lease (deploy/qos/local.xml).
   EXPECT_EQ(w.liveliness().kind, eprosima::fastdds::dds::MANUAL_BY_TOPIC_LIVELINESS_QOS);
   EXPECT_EQ(w.reliable_writer_qos().times.heartbeatPeriod.nanosec, 10000000u);
   // max_samples >= max_instances * max_samples_per_instance (docs/fast-dds.md).

@@ -176,8 +176,8 @@ TEST(Control, CountsTheReadersOfATopicPerProcessNotPerRole) {
 TEST(Control, AReaderOfSomeoneElseDoesNotStandInForAProcessThatSaidItReadsTheTopic) {
   // The monitor said (in its ready) that it reads the states; a reader of another program
   // matched the plant's state writer first. The plant waits for the monitor's reader, not for
-  // a count of readers (with a count, the other program's reader let it start early and the
-  // monitor missed the first steps).
+  // a count of readers (with a count, the other program's reader would let it start early, and
+  // the monitor would miss the first steps).
   std::string error;
   runtime::DdsBus p(Options("id"));
   runtime::DdsBus m(Options("id"));

@@ -1,9 +1,9 @@
-// The scenario parser against mutated files (issue: 4000 mutated scenarios, nothing crashed; this
-// keeps it so): every paper scenario mutated a fixed number of times with a fixed seed (line
-// deleted, doubled or cut, a number replaced by an edge case, a byte changed, a YAML token put
-// in), each loaded as `roadrig run` loads it. A file is read or refused with config::ConfigError
-// (exit 2, named); any other exception is a failure, and its input is kept under the build tree
-// to be added to tests/scenario/fuzz_regressions/, whose files are loaded the same way.
+// The scenario parser against mutated files, none of which may crash it: every paper scenario
+// mutated a fixed number of times with a fixed seed (line deleted, doubled or cut, a number
+// replaced by an edge case, a byte changed, a YAML token put in), each loaded as `roadrig run`
+// loads it. A file is read or refused with config::ConfigError (exit 2, named); any other
+// exception is a failure, and its input is kept under the build tree to be added to
+// tests/scenario/fuzz_regressions/, whose files are loaded the same way.
 // ROADRIG_FUZZ_CASES=N runs N mutations per scenario instead of the CI budget.
 
 #include <gtest/gtest.h>

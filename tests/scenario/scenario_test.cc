@@ -142,9 +142,8 @@ TEST(CanonicalJson, SortsKeysAndPrintsNumbersExactly) {
             "{\"a\":[1,\"x\",true],\"b\":0.10000000000000001,\"c\":{\"y\":\"3\",\"z\":2}}");
 }
 
-// A fixed test vector of the parameter hash: the canonical text and its SHA-256 as the hand-
-// written form before nlohmann-json gave them (checked against that build). A change here changes
-// the parameter hash of every recorded run.
+// A fixed test vector of the parameter hash: the canonical text and its SHA-256, written out
+// here rather than computed. A change here changes the parameter hash of every recorded run.
 TEST(CanonicalJson, FixedTestVector) {
   const YAML::Node n = YAML::Load(
       "z: 0.1\n"
@@ -313,7 +312,7 @@ ConfigError RefusedText(const std::string& file) {
 }
 
 TEST(BadScenario, ADuplicatedKeyIsRefusedWithBothLines) {
-  // yaml-cpp keeps the first of two equal keys; "speed_mps: 10" then "speed_mps: 30" ran at 10.
+  // yaml-cpp keeps the first of two equal keys: "speed_mps: 10", "speed_mps: 30" would run at 10.
   const std::string file =
       WriteScenarioText("dup", StepText("steering:\n  type: none\nspeed_mps: 10\n"));
   const ConfigError e = RefusedText(file);
@@ -338,8 +337,8 @@ TEST(BadScenario, AnOverrideWithADuplicatedKeyIsRefused) {
 }
 
 TEST(BadScenario, CsvCellsMustBeWholeNumbers) {
-  // Read as their leading number before: "2 garbage here", "0.5abc", "2.5.3e9", an extra field,
-  // a NUL byte. Named with line, column and text.
+  // Refused, not read as their leading number: "2 garbage here", "0.5abc", "2.5.3e9", an extra
+  // field, a NUL byte. Named with line, column and text.
   const std::string pid = std::to_string(::getpid());
   const std::string steer =
       "steering:\n  type: trace\n  file: steer_" + pid + ".csv\n  angle_unit: deg\n";
@@ -361,7 +360,7 @@ TEST(BadScenario, CsvCellsMustBeWholeNumbers) {
     EXPECT_NE(e.reason().find(said), std::string::npos) << e.what();
     std::filesystem::remove(file);
   }
-  // A subnormal is a number ("1e-320 is not a number" before).
+  // A subnormal is a number, though strtod reports ERANGE for it.
   const std::string file =
       WriteScenarioText("subnormal", StepText(steer), "t_s,delta_deg\n0,0\n0.5,1e-320\n1,0\n");
   EXPECT_NO_THROW(LoadScenario(file));
@@ -369,7 +368,7 @@ TEST(BadScenario, CsvCellsMustBeWholeNumbers) {
 }
 
 TEST(BadScenario, DevicesFifosAndHugeFilesAreNotRead) {
-  // /dev/zero as a scenario or a trace grew memory until killed.
+  // /dev/zero as a scenario or a trace would grow memory until killed.
   EXPECT_NE(RefusedText("/dev/zero").reason().find("not a regular file"), std::string::npos);
   const std::string steer_zero =
       WriteScenarioText("zero", StepText("steering:\n  type: trace\n  file: /dev/zero\n"
@@ -389,8 +388,8 @@ TEST(BadScenario, DevicesFifosAndHugeFilesAreNotRead) {
 }
 
 TEST(BadScenario, RunsOfAbsurdSizeAreRefusedUnlessConfirmed) {
-  // duration_s = 1e7 spent 40 s resolving without a word; 1e5 s wrote a trace until the disk was
-  // full; integration_step_ms = 1e-6 would have run for days.
+  // duration_s = 1e7 would spend 40 s resolving without a word; 1e5 s would write a trace until
+  // the disk is full; integration_step_ms = 1e-6 would run for days.
   const auto refused = [](const std::vector<std::string>& sets, const std::string& key,
                           const std::string& said) {
     try {
@@ -405,8 +404,8 @@ TEST(BadScenario, RunsOfAbsurdSizeAreRefusedUnlessConfirmed) {
   refused({"integration_step_ms=1e-6", "exchange_step_ms=1e-6"}, "integration_step_ms",
           "integration steps, more than the limit");
   refused({"duration_s=1e5"}, "duration_s", "a trace of about 9 GB (10000000 rows)");
-  // Confirmed, it is accepted; and the key is written only when given (every ordinary
-  // scenario's parameter hash stays as it was).
+  // Confirmed, it is accepted; and the key is written only when given (an ordinary scenario's
+  // parameter hash does not depend on it).
   const Scenario big = LoadScenario(
       Paper("step"), {"duration_s=1e5", "output_interval_ms=1000", "allow_large_run=true"});
   EXPECT_EQ(big.duration_s, 1e5);
@@ -427,13 +426,13 @@ TEST(BadScenario, PhysicallyAbsurdValuesAndFolderNamesAreRefused) {
   refused({"speed_mps=1e6"}, "speed_mps", "beyond the 100 m/s");
   refused({"vehicle.mu0=1e9"}, "vehicle.mu0", "not a tyre on a road");
   refused({"vehicle.sn=50"}, "vehicle.sn", "not a road");
-  refused({"name=.."}, "name", "not a folder name of its own");  // wrote into results/..
+  refused({"name=.."}, "name", "not a folder name of its own");  // would write into results/..
   EXPECT_NO_THROW(LoadScenario(Paper("step"), {"speed_mps=100", "vehicle.mu0=1.2"}));
 }
 
 TEST(BadScenario, AVehicleKeyIsNamedWhereItIsWritten) {
-  // Seen before: an inline vehicle key's error said "(line 1)" for line 32, and one in a vehicle
-  // file gave that file's line with the scenario's name.
+  // The error names the file that has the key and the key's line there: the vehicle file for a
+  // vehicle given by file (and the scenario it belongs to), the scenario for an inline one.
   const std::string vehicle_text =
       Slurp(testing::SourcePath("scenarios/vehicles/paper_table1.yaml"));
   std::string bad_vehicle;

@@ -187,8 +187,8 @@ case "$MODE" in
     grep -q "timed out waiting for road" "$WORK/plant.log" || fail "the plant heard the road" ;;
   paused)
     # A secured process starved of CPU at the barrier for longer than an unsecured lease (0.6 s;
-    # here 2 s, SIGSTOP): with that lease its peers dropped it and Fast DDS 2.9 never
-    # authenticated it again (security::kSecuredParticipantLease). The run starts and equals
+    # here 2 s, SIGSTOP): with that lease its peers would drop it and Fast DDS 2.9 would never
+    # authenticate it again (security::kSecuredParticipantLease). The run starts and equals
     # `roadrig run`.
     node plant --security "$LAB"
     node road --security "$LAB"
@@ -222,8 +222,8 @@ case "$MODE" in
       "$WORK/monitor.log" || fail "the monitor did not say why it joined again"
     # The mute participant gone and the monitor's new one settled before the run's own
     # processes start: a participant that leaves while others authenticate is where Fast DDS
-    # 2.9's handshakes were seen to stall, here once between the new monitor and the road (a
-    # stall between two joiners, which no process mends: docs/security.md, "Known limits").
+    # 2.9's handshakes can stall, here between the new monitor and the road (a stall between
+    # two joiners, which no process mends: docs/security.md, "Known limits").
     kill "$mute"; wait "$mute" || true
     sleep 2
     node plant --security "$LAB"
