@@ -9,4 +9,4 @@ target_compile_definitions(sweep_bench PRIVATE ROADRIG_SOURCE_DIR="${ROADRIG_SOU
 target_link_libraries(sweep_bench PRIVATE roadrig_sim benchmark::benchmark)
 add_executable(pingpong pingpong.cc)
 target_include_directories(pingpong PRIVATE ${ROADRIG_SOURCE_ROOT})
-target_link_libraries(pingpong PRIVATE roadrig_transport roadrig_log)
+target_link_libraries(pingpong PRIVATE roadrig_dds roadrig_log)

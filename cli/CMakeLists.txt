@@ -12,7 +12,8 @@ target_include_directories(roadrig PRIVATE ${ROADRIG_SOURCE_ROOT})
 # (cli/data_files.h: PREFIX/share/roadrig installed, build/share/roadrig in the build tree).
 target_compile_definitions(roadrig PRIVATE
   ROADRIG_VERSION="${PROJECT_VERSION}+${ROADRIG_GIT_VERSION}")
-target_link_libraries(roadrig PRIVATE roadrig_roles roadrig_log roadrig_assert_hook CLI11::CLI11)
+target_link_libraries(roadrig PRIVATE roadrig_roles roadrig_plant_process roadrig_road_process
+  roadrig_driver_process roadrig_monitor_process roadrig_log roadrig_assert_hook CLI11::CLI11)
 # The figures: `roadrig plot` and `roadrig report`, gnuplot run as a child process.
 target_sources(roadrig PRIVATE plot_command.cc report_command.cc)
 target_link_libraries(roadrig PRIVATE roadrig_report)

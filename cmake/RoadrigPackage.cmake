@@ -36,7 +36,7 @@ if(EXISTS ${CMAKE_SOURCE_DIR}/docs)
   install(DIRECTORY ${CMAKE_SOURCE_DIR}/docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
 endif()
 
-install(TARGETS roadrig_types roadrig_plant_core EXPORT roadrigTargets
+install(TARGETS roadrig_idl_types roadrig_types roadrig_plant_core EXPORT roadrigTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(EXPORT roadrigTargets NAMESPACE roadrig:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/roadrig)
 configure_package_config_file(${CMAKE_SOURCE_DIR}/cmake/roadrigConfig.cmake.in

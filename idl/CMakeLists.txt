@@ -17,12 +17,22 @@ add_custom_command(
   DEPENDS ${IDL_FILE}
   COMMENT "fastddsgen roadrig.idl"
   VERBATIM)
-add_library(roadrig_types STATIC ${GEN_SOURCES})
-target_compile_options(roadrig_types PRIVATE -w)
-target_include_directories(roadrig_types SYSTEM PUBLIC
+# Two libraries: the types themselves (roadrig_idl_types: Fast CDR only, so that what handles
+# messages without DDS links no Fast DDS library; the generated header uses Fast DDS's
+# header-only fixed_string) and their DDS type support (roadrig_types, the PubSubTypes: Fast DDS).
+get_target_property(fastrtps_includes fastrtps INTERFACE_INCLUDE_DIRECTORIES)
+add_library(roadrig_idl_types STATIC ${GEN_DIR}/roadrig.cxx)
+target_compile_options(roadrig_idl_types PRIVATE -w)
+target_include_directories(roadrig_idl_types SYSTEM PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
+  $<BUILD_INTERFACE:${fastrtps_includes}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/roadrig>)
-target_link_libraries(roadrig_types PUBLIC fastrtps fastcdr)
+target_link_libraries(roadrig_idl_types PUBLIC fastcdr)
+set_target_properties(roadrig_idl_types PROPERTIES EXPORT_NAME idl_types)
+add_library(roadrig::idl_types ALIAS roadrig_idl_types)
+add_library(roadrig_types STATIC ${GEN_DIR}/roadrigPubSubTypes.cxx)
+target_compile_options(roadrig_types PRIVATE -w)
+target_link_libraries(roadrig_types PUBLIC roadrig_idl_types fastrtps)
 # Installed and exported as roadrig::types (cmake/RoadrigPackage.cmake): the generated headers
 # as <idl/roadrig.h>, <idl/roadrigPubSubTypes.h>, the IDL beside them.
 set_target_properties(roadrig_types PROPERTIES EXPORT_NAME types)

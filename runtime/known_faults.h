@@ -1,7 +1,9 @@
 #pragma once
 // Faults of the middleware we ship on (Debian 12's Fast DDS 2.9.1, built with its assertions on)
 // that are known races, not a damaged process, and what a process does when one trips
-// (docs/fast-dds.md, "A known race in Fast DDS 2.9.1").
+// (docs/fast-dds.md, "A known race in Fast DDS 2.9.1"). Defined, with the __assert_fail that
+// calls them, in runtime/fastdds_known_race.cc, the one file of the workaround: built against
+// another Fast DDS than 2.9.1, IsKnownFastDdsRace is false for every assertion.
 
 namespace roadrig::runtime {
 

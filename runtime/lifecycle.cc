@@ -116,11 +116,4 @@ int RunRejoiningRole(const RoleMaker& make_role, const BusJoiner& join,
   }
 }
 
-int RunRoleProcess(const RoleMaker& make_role, const node::NodeOptions& options,
-                   const std::string& participant_name) {
-  node::InstallStopHandlers();
-  return RunRejoiningRole(
-      make_role, [&] { return node::JoinBus(options, participant_name); }, ArmTeardownWatchdog);
-}
-
 }  // namespace roadrig::runtime

@@ -9,7 +9,7 @@
 //   Shutdown   every endpoint deleted, on every path, before the bus goes
 // RunRole drives a role through them in one place for all four roles: it logs a failure once,
 // as "failed: WHAT", lets the role say so to its peers (OnFailure: status failed, an abort),
-// and gives the exit code. RunRoleProcess adds what only a process has: the stop signals and
+// and gives the exit code. runtime/process.h adds what only a process has: the stop signals and
 // the Fast DDS bus.
 
 #include <chrono>
@@ -85,14 +85,11 @@ inline constexpr int kMaxRejoins = 2;
 int RunRejoiningRole(const RoleMaker& make_role, const BusJoiner& join,
                      const std::function<void(int)>& on_teardown = {});
 
-/// A role as a process: the stop handlers of SIGINT/SIGTERM, the Fast DDS bus of `options`
-/// (joined as `participant_name`), then RunRejoiningRole. Once the run is over, the teardown
-/// (endpoints, participant, exit) has kTeardownBound: a process whose teardown hangs says so and
+/// Once the run is over, the teardown (endpoints, participant, exit) has this long
+/// (ArmTeardownWatchdog): a process whose teardown hangs (a Fast DDS teardown can) says so and
 /// exits then with the run's exit code, so that no launch, test or operator waits on a process
-/// whose run has ended (a Fast DDS teardown can hang, a driver's after Ctrl-C to launch, say).
+/// whose run has ended. runtime/process.h runs a role as such a process.
 inline constexpr std::chrono::seconds kTeardownBound{3};
-int RunRoleProcess(const RoleMaker& make_role, const node::NodeOptions& options,
-                   const std::string& participant_name);
 
 /// From the end of a process's work on: if it has not exited kTeardownBound later (a Fast DDS
 /// teardown that hangs), it says so on stderr and exits with `code`. Marks the run over with

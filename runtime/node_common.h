@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "runtime/bus.h"
-#include "runtime/transport.h"
+#include "runtime/security.h"
 
 namespace roadrig::node {
 
@@ -68,11 +68,6 @@ inline constexpr int kProtocolVersion = 3;
 
 /// Run-control commands (RunControl::command).
 enum Command : std::uint32_t { kReady = 1, kStart = 2, kEnd = 3, kAbort = 4 };
-
-/// The Fast DDS bus of the run in `options`, joined as `participant_name`; throws
-/// runtime::Error naming what failed.
-std::unique_ptr<runtime::Bus> JoinBus(const NodeOptions& options,
-                                      const std::string& participant_name);
 
 /// Installs handlers that set the stop flag on SIGINT and SIGTERM.
 void InstallStopHandlers();

@@ -65,7 +65,9 @@ int RunDriver(runtime::Bus* bus, const node::NodeOptions& options, const DriverR
 int RunDriver(const runtime::BusJoiner& join, const node::NodeOptions& options,
               const DriverRun& run);
 
-/// The driver process: joins the Fast DDS bus of `options` and runs the driver role on it.
-int RunDriverNode(const node::NodeOptions& options, const DriverRun& run);
+/// The driver role, made anew for each participant a process joins with
+/// (runtime::RunRejoiningRole); the arguments must outlive the maker. A process runs it
+/// with driver/node/driver_process.h.
+runtime::RoleMaker DriverRoleMaker(const node::NodeOptions& options, const DriverRun& run);
 
 }  // namespace roadrig::driver_node

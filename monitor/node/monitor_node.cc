@@ -27,10 +27,6 @@ namespace roadrig::monitor_node {
 
 namespace {
 
-// The live view and the late-peer hint are for a person watching: wall clock. The protocol's
-// waits are on the bus's clock.
-using Clock = std::chrono::steady_clock;
-
 // ---- status of the peers ----
 
 // The last status heard from each process, by role.
@@ -51,16 +47,17 @@ struct Topic {
   monitor::StepStream stream;
   node::DurationHistogram latency;
   bool seen = false;
-  std::uint64_t newest = 0;  // the highest step received
-  Clock::time_point last_arrival = Clock::now();
+  std::uint64_t newest = 0;           // the highest step received
+  runtime::TimePoint last_arrival{};  // on the bus's clock
 
   std::uint64_t beyond = 0;  // samples of steps after the run's last (not of this run)
 
-  monitor::StepStream::Kind Note(std::uint64_t step, std::chrono::nanoseconds publish_to_receive) {
+  monitor::StepStream::Kind Note(std::uint64_t step, std::chrono::nanoseconds publish_to_receive,
+                                 runtime::TimePoint now) {
     latency.Add(publish_to_receive);
     newest = seen ? std::max(newest, step) : step;
     seen = true;
-    last_arrival = Clock::now();
+    last_arrival = now;
     return stream.Feed(step);
   }
   bool Reached(std::uint64_t step) const { return seen && newest >= step; }
@@ -121,10 +118,11 @@ class LiveView {
         duration_s_(run.duration_s),
         step_s_(static_cast<double>(run.grid.exchange_step_ns) * 1e-9) {}
 
-  void Update(std::uint64_t step, const monitor::TraceValues& row, const std::string& late,
-              bool final_line) {
+  /// `now` on the bus's clock: the wall clock in a process, so that steps/s is what a person
+  /// watching sees.
+  void Update(runtime::TimePoint now, std::uint64_t step, const monitor::TraceValues& row,
+              const std::string& late, bool final_line) {
     if (quiet_) return;
-    const auto now = Clock::now();
     const auto period = tty_ ? std::chrono::milliseconds(100) : std::chrono::milliseconds(1000);
     if (!started_) {
       started_ = true;
@@ -164,16 +162,16 @@ class LiveView {
   double duration_s_;
   double step_s_;
   bool started_ = false;
-  Clock::time_point last_;
+  runtime::TimePoint last_;
   std::uint64_t last_step_ = 0;
 };
 
 // A producer is late when the plant waits for it: no new state for half a second, and the
 // producer's newest status (every 500 ms, node::StatusReporter) has not done the step after the
 // newest state.
-std::string LatePeers(const Topic& state, const Statuses& heard) {
+std::string LatePeers(const Topic& state, const Statuses& heard, runtime::TimePoint now) {
   std::string late;
-  const double quiet_s = std::chrono::duration<double>(Clock::now() - state.last_arrival).count();
+  const double quiet_s = std::chrono::duration<double>(now - state.last_arrival).count();
   if (quiet_s <= 0.5) return late;
   for (const auto& [role, status] : heard) {
     if (role != msg::kRoleRoad && role != msg::kRoleDriver) continue;
@@ -234,6 +232,7 @@ class MonitorRole final : public runtime::Role {
       return false;
     }
     last_progress_ = bus_->clock().Now();
+    state_.last_arrival = last_progress_;
     return true;
   }
 
@@ -267,14 +266,15 @@ class MonitorRole final : public runtime::Role {
       return Failed(bus_->stop_requested() ? "stopped" : control_error, error);
     }
     Hear(statuses_.get(), options_.run_id, &heard_);
-    view_.Update(state_.newest, row_, LatePeers(state_, heard_), false);
+    const runtime::TimePoint now = bus_->clock().Now();
+    view_.Update(now, state_.newest, row_, LatePeers(state_, heard_, now), false);
     // The plant's state writer vanished (node::VanishWatch): the plant died, hung or was cut off.
     if (plant_watch_->Vanished(states_->alive_writers(), states_->matched())) {
       return Failed(std::string("the plant vanished (state: ") + plant_watch_->why() +
                         ") after step " + std::to_string(state_.newest),
                     error);
     }
-    if (bus_->clock().Now() - last_progress_ > timeout_) {
+    if (now - last_progress_ > timeout_) {
       return Failed("no state for step " + std::to_string(state_.seen ? state_.newest + 1 : 0) +
                         " within " + std::to_string(options_.peer_timeout_s) + " s",
                     error);
@@ -283,7 +283,7 @@ class MonitorRole final : public runtime::Role {
   }
 
   bool Finish(std::string* error) override {
-    view_.Update(state_.newest, row_, "", true);
+    view_.Update(bus_->clock().Now(), state_.newest, row_, "", true);
     state_.stream.Finish(last_step_);
     std::string close_error;
     if (!files_.Close(&close_error)) return FinishFailed(close_error, error);
@@ -409,7 +409,8 @@ class MonitorRole final : public runtime::Role {
     if (msg::RunId(s.header()) != options_.run_id || write_failed_) return;
     status_->BeginStep();
     const std::uint64_t k = s.header().step();
-    const monitor::StepStream::Kind kind = state_.Note(k, latency);
+    const runtime::TimePoint now = bus_->clock().Now();
+    const monitor::StepStream::Kind kind = state_.Note(k, latency, now);
     // Only a new newest step goes into the trace: a duplicate or a late one cannot be put back
     // in order in a file written as the run goes (the record counts them).
     if (kind == monitor::StepStream::Kind::kInOrder ||
@@ -425,7 +426,7 @@ class MonitorRole final : public runtime::Role {
         write_failed_ = true;
         return;
       }
-      view_.Update(k, row_, LatePeers(state_, heard_), false);
+      view_.Update(now, k, row_, LatePeers(state_, heard_, now), false);
     }
     status_->EndStep(k + 1);
   }
@@ -467,9 +468,8 @@ int RunMonitor(const runtime::BusJoiner& join, const node::NodeOptions& options,
   return runtime::RunRejoiningRole(runtime::MakerOf<MonitorRole>(options, run), join);
 }
 
-int RunMonitorNode(const node::NodeOptions& options, const MonitorRun& run) {
-  return runtime::RunRoleProcess(runtime::MakerOf<MonitorRole>(options, run), options,
-                                 "roadrig monitor");
+runtime::RoleMaker MonitorRoleMaker(const node::NodeOptions& options, const MonitorRun& run) {
+  return runtime::MakerOf<MonitorRole>(options, run);
 }
 
 }  // namespace roadrig::monitor_node

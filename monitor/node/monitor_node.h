@@ -41,14 +41,16 @@ struct MonitorRun {
   int view_fd = 2;
 };
 
-/// Runs the monitor process. Exit codes: 0 done and complete, 1 failed or incomplete.
-int RunMonitorNode(const node::NodeOptions& options, const MonitorRun& run);
-
 /// The monitor role on `bus` (the process's Fast DDS bus, or an in-memory one in a test).
 int RunMonitor(runtime::Bus* bus, const node::NodeOptions& options, const MonitorRun& run);
 
 /// The same on the buses of `join`, joining again as a process does (runtime::RunRejoiningRole).
 int RunMonitor(const runtime::BusJoiner& join, const node::NodeOptions& options,
                const MonitorRun& run);
+
+/// The monitor role, made anew for each participant a process joins with
+/// (runtime::RunRejoiningRole); the arguments must outlive the maker. A process runs it
+/// with monitor/node/monitor_process.h.
+runtime::RoleMaker MonitorRoleMaker(const node::NodeOptions& options, const MonitorRun& run);
 
 }  // namespace roadrig::monitor_node

@@ -1,4 +1,7 @@
 # plant/node: the plant process's DDS edge: adapters, the node, its real-time deadlines.
 add_library(roadrig_plant_node STATIC adapters.cc plant_node.cc realtime.cc)
 # The plant process takes its inputs from the topics alone: neither road nor driver core here.
-target_link_libraries(roadrig_plant_node PUBLIC roadrig_transport roadrig_plant_integrator)
+target_link_libraries(roadrig_plant_node PUBLIC roadrig_runtime roadrig_plant_integrator)
+# The plant role as a process, on the Fast DDS bus.
+add_library(roadrig_plant_process STATIC plant_process.cc)
+target_link_libraries(roadrig_plant_process PUBLIC roadrig_plant_node roadrig_dds)

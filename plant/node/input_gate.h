@@ -37,6 +37,25 @@ struct GateCounts {
   }
 };
 
+/// What became of a sample offered to an input gate (InputGate::Offer).
+struct Offered {
+  enum class Outcome {
+    kStored,       ///< stored for its step, or a duplicate of what is stored (not bad)
+    kRefused,      ///< refused as `refused_as`, never integrated
+    kLateArrival,  ///< the sample of a step that was held, or a new owner's for a step done
+    kConflict,     ///< a second, different sample of a step: neither is integrated
+  };
+  Outcome outcome = Outcome::kStored;
+  /// With kRefused: the kind it was refused as (a msg::kBad* index).
+  std::uint32_t refused_as = 0;
+
+  static constexpr Offered Stored() { return {}; }
+  static constexpr Offered Refused(std::uint32_t kind) { return {Outcome::kRefused, kind}; }
+  static constexpr Offered LateArrival() { return {Outcome::kLateArrival, 0}; }
+  static constexpr Offered Conflict() { return {Outcome::kConflict, 0}; }
+  friend bool operator==(const Offered&, const Offered&) = default;
+};
+
 template <class Sample>
 class InputGate {
  public:
@@ -57,30 +76,27 @@ class InputGate {
 
   /// A sample whose values were checked (`refused_kind` a kBad* index, -1 when fine), for
   /// `step`. A refused sample of a step inside the window marks the step as refused, so that the
-  /// policy applies to it at once. Returns what became of it: -1 stored or a duplicate, else the
-  /// kind it was refused as, or kLateArrival for the sample of a step that was held.
-  static constexpr int kLateArrival = -2;
-  /// A second, different sample of a step not yet integrated: neither is (the step is refused,
-  /// the policy covers it), counted as a conflict.
-  static constexpr int kConflict = -3;
-  /// `origin`: who sent it (runtime::SampleInfo::participant), told by last_origin() once the
-  /// sample is integrated. `switching`: it comes from another sender than the last integrated
-  /// one's, under ownership (a driver taking over, or the driver a person hands back to): its
-  /// samples for steps already integrated are the switch's, late arrivals, not refused.
-  int Offer(std::uint64_t step, const Sample& sample, int refused_kind, std::uint64_t origin = 0,
-            bool switching = false) {
+  /// policy applies to it at once. A second, different sample of a step not yet integrated is a
+  /// conflict: neither is integrated (the step is refused, the policy covers it), counted as a
+  /// conflict. Returns what became of it. `origin`: who sent it (runtime::SampleInfo::participant),
+  /// told by last_origin() once the sample is integrated. `switching`: it comes from another sender
+  /// than the last integrated one's, under ownership (a driver taking over, or the driver a person
+  /// hands back to): its samples for steps already integrated are the switch's, late arrivals, not
+  /// refused.
+  Offered Offer(std::uint64_t step, const Sample& sample, int refused_kind,
+                std::uint64_t origin = 0, bool switching = false) {
     if (refused_kind >= 0) {
       ++counts_.bad[static_cast<std::size_t>(refused_kind)];
       if (step >= samples_.first() && step - samples_.first() < samples_.window()) {
         refused_.Put(step, 1);
       }
-      return refused_kind;
+      return Offered::Refused(static_cast<std::uint32_t>(refused_kind));
     }
-    if (conflicts_matter_ && conflicted_.Get(step) != nullptr) return kConflict;
+    if (conflicts_matter_ && conflicted_.Get(step) != nullptr) return Offered::Conflict();
     switch (samples_.Put(step, sample)) {
       case Admission::kStored:
         origins_.Put(step, origin);
-        return -1;
+        return Offered::Stored();
       case Admission::kDuplicate:
         if (conflicts_matter_ && !(*samples_.Get(step) == sample)) {
           ++counts_.conflicts;
@@ -88,30 +104,30 @@ class InputGate {
           origins_.Drop(step);
           conflicted_.Put(step, 1);
           refused_.Put(step, 1);
-          return kConflict;
+          return Offered::Conflict();
         }
         ++counts_.duplicates;
-        return -1;
+        return Offered::Stored();
       case Admission::kStale:
         if (step + kRecent > samples_.first() && recent_step_[step % kRecent] == step + 1 &&
             recent_[step % kRecent] == sample) {
           ++counts_.duplicates;  // a re-send of a step just consumed (idl: driver re-sends)
-          return -1;
+          return Offered::Stored();
         }
         // A switch's samples: only those within a window of the steps integrated (older
         // ones are from the past whoever sent them).
         if (held_steps_[step % held_steps_.size()] == step + 1 ||
             (switching && step + samples_.window() >= samples_.first())) {
           ++counts_.late_arrivals;  // already counted late when its step was held, or a switch's
-          return kLateArrival;
+          return Offered::LateArrival();
         }
         ++counts_.bad[msg::kBadPast];
-        return static_cast<int>(msg::kBadPast);
+        return Offered::Refused(msg::kBadPast);
       case Admission::kTooFar:
         ++counts_.bad[msg::kBadFuture];
-        return static_cast<int>(msg::kBadFuture);
+        return Offered::Refused(msg::kBadFuture);
     }
-    return -1;
+    return Offered::Stored();
   }
   /// A sample of another run (its step means nothing here).
   void OfferForeign() { ++counts_.bad[msg::kBadRunId]; }

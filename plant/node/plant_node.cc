@@ -478,23 +478,24 @@ class TopicExchange {
     // joined the run under way answers the states it had heard).
     const bool switching = role == msg::kRoleDriver && gate->last_origin() != 0 &&
                            info.participant != gate->last_origin();
-    const int kind = gate->Offer(step, s, r.kind, info.participant, switching);
-    if (kind == InputGate<Sample>::kConflict) {
+    const Offered offered = gate->Offer(step, s, r.kind, info.participant, switching);
+    if (offered.outcome == Offered::Outcome::kConflict) {
       if (conflict_limit_.Due(bus_->clock().Now(), &line)) {
         line.kind = LoopLine::kConflict;
         loop_log_.Post(line);
       }
       return;
     }
-    if (kind == InputGate<Sample>::kLateArrival) {
+    if (offered.outcome == Offered::Outcome::kLateArrival) {
       if (late_limit_.Due(bus_->clock().Now(), &line)) {
         line.kind = switching ? LoopLine::kSwitchArrival : LoopLine::kLateArrival;
         loop_log_.Post(line);
       }
       return;
     }
-    if (kind < 0) return;
-    if (!(*limits)[static_cast<std::size_t>(kind)].Due(bus_->clock().Now(), &line)) return;
+    if (offered.outcome != Offered::Outcome::kRefused) return;
+    const std::uint32_t kind = offered.refused_as;
+    if (!(*limits)[kind].Due(bus_->clock().Now(), &line)) return;
     line.kind = r.kind >= 0             ? LoopLine::kRefused
                 : kind == msg::kBadPast ? LoopLine::kFromThePast
                                         : LoopLine::kBeyondWindow;
@@ -969,18 +970,8 @@ int RunPlant(runtime::Bus* bus, const node::NodeOptions& options, const PlantRun
   return runtime::RunRole(&role, bus);
 }
 
-int RunPlantNode(const node::NodeOptions& options, const PlantRun& run) {
-  if (options.realtime) {
-    // Before the participant: its threads (receive, events, the liveliness keeper) inherit
-    // SCHED_FIFO, so that the loop never waits on a lock held by a thread that a CPU hog has
-    // preempted (with only the loop thread at SCHED_FIFO, a hog makes it miss deadlines by the
-    // thousand a minute).
-    const runtime::SchedulingRequest sched =
-        PlantScheduling(run.realtime, options.normal_scheduler);
-    for (const std::string& w : runtime::ApplyScheduling(sched)) log::Warn("{}", w);
-  }
-  return runtime::RunRoleProcess(runtime::MakerOf<PlantRole>(options, run), options,
-                                 "roadrig plant");
+runtime::RoleMaker PlantRoleMaker(const node::NodeOptions& options, const PlantRun& run) {
+  return runtime::MakerOf<PlantRole>(options, run);
 }
 
 }  // namespace roadrig::plant_node

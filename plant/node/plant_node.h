@@ -11,6 +11,7 @@
 #include "plant/node/adapters.h"
 #include "plant/node/input_gate.h"
 #include "plant/node/realtime.h"
+#include "runtime/lifecycle.h"
 #include "runtime/node_common.h"
 
 namespace roadrig::plant_node {
@@ -29,14 +30,13 @@ struct PlantRun {
   config::RealtimeSettings realtime;  ///< used with NodeOptions::realtime
 };
 
-/// Runs the plant process. Lockstep (the default): every step waits for its samples; real time
-/// (NodeOptions::realtime): every step runs at its absolute deadline with what has arrived, the
-/// input policy covering the rest. Exit codes: 0 done, 1 failed (a peer vanished in lockstep, the
-/// input policy stopped the run, a step waited beyond the peer timeout, the integrator failed).
-int RunPlantNode(const node::NodeOptions& options, const PlantRun& run);
-
 /// The plant role on `bus` (the process's Fast DDS bus, or an in-memory one in a test); the
 /// process's own settings (scheduling, signal handlers) are RunPlantNode's.
 int RunPlant(runtime::Bus* bus, const node::NodeOptions& options, const PlantRun& run);
+
+/// The plant role, made anew for each participant a process joins with
+/// (runtime::RunRejoiningRole); the arguments must outlive the maker. A process runs it
+/// with plant/node/plant_process.h.
+runtime::RoleMaker PlantRoleMaker(const node::NodeOptions& options, const PlantRun& run);
 
 }  // namespace roadrig::plant_node

@@ -109,12 +109,10 @@ int RunRoad(const runtime::BusJoiner& join, const node::NodeOptions& options,
       runtime::MakerOf<RoadRole>(options, grid, parameter_hash, profile), join);
 }
 
-int RunRoadNode(const node::NodeOptions& options, const node::ExchangeGrid& grid,
-                const std::string& parameter_hash, const RoadProfile& profile,
-                const RoadIdentity& identity) {
-  return runtime::RunRoleProcess(
-      runtime::MakerOf<RoadRole>(options, grid, parameter_hash, profile, identity), options,
-      "roadrig road");
+runtime::RoleMaker RoadRoleMaker(const node::NodeOptions& options, const node::ExchangeGrid& grid,
+                                 const std::string& parameter_hash, const RoadProfile& profile,
+                                 const RoadIdentity& identity) {
+  return runtime::MakerOf<RoadRole>(options, grid, parameter_hash, profile, identity);
 }
 
 }  // namespace roadrig::road_node

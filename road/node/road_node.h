@@ -31,9 +31,11 @@ struct RoadIdentity {
   bool scenario_profile = true;  ///< its samples are its scenario's own road
 };
 
-/// The road process: joins the Fast DDS bus of `options` and runs the road role on it.
-int RunRoadNode(const node::NodeOptions& options, const node::ExchangeGrid& grid,
-                const std::string& parameter_hash, const RoadProfile& profile,
-                const RoadIdentity& identity = {});
+/// The road role, made anew for each participant a process joins with
+/// (runtime::RunRejoiningRole); the arguments must outlive the maker. A process runs it
+/// with road/node/road_process.h.
+runtime::RoleMaker RoadRoleMaker(const node::NodeOptions& options, const node::ExchangeGrid& grid,
+                                 const std::string& parameter_hash, const RoadProfile& profile,
+                                 const RoadIdentity& identity);
 
 }  // namespace roadrig::road_node

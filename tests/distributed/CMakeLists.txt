@@ -4,12 +4,12 @@ set(SC ${ROADRIG_SOURCE_ROOT}/scenarios)
 # A road process of another author (tests/distributed/foreign_road.cc).
 add_executable(foreign_road foreign_road.cc)
 target_include_directories(foreign_road PRIVATE ${ROADRIG_SOURCE_ROOT})
-target_link_libraries(foreign_road PRIVATE roadrig_road_node roadrig_sim roadrig_log)
+target_link_libraries(foreign_road PRIVATE roadrig_road_process roadrig_sim roadrig_log)
 
 # A run as the monitor sees it, with a fault injected into the state topic.
 add_executable(fake_run fake_run.cc)
 target_include_directories(fake_run PRIVATE ${ROADRIG_SOURCE_ROOT})
-target_link_libraries(fake_run PRIVATE roadrig_transport roadrig_sim roadrig_log)
+target_link_libraries(fake_run PRIVATE roadrig_dds roadrig_sim roadrig_log)
 
 # The example driver on Cyclone DDS (examples/), when Cyclone DDS is there.
 set(CYCLONE_DRIVER "")

@@ -11,6 +11,7 @@
 #include "runtime/header.h"
 #include "runtime/log.h"
 #include "runtime/node_common.h"
+#include "runtime/process.h"
 #include "runtime/transport.h"
 #include "scenario/scenario.h"
 
@@ -52,7 +53,7 @@ int main(int argc, char** argv) {
   std::unique_ptr<runtime::Writer<msg::RunMetrics>> metrics;
   std::unique_ptr<runtime::Writer<msg::PlantReport>> report;
   try {
-    bus = node::JoinBus(options, "fake run");
+    bus = runtime::JoinBus(options, "fake run");
     control = node::Control::Create(bus.get(), msg::kRolePlant,
                                     scenario::Sha256Hex(scenario::CanonicalJson(s.resolved)), steps,
                                     step_ns, 0, false);

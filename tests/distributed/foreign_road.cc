@@ -17,9 +17,10 @@
 #include <thread>
 #include <vector>
 
-#include "road/node/road_node.h"
+#include "road/node/road_process.h"
 #include "runtime/header.h"
 #include "runtime/log.h"
+#include "runtime/process.h"
 #include "runtime/producer.h"
 #include "scenario/scenario.h"
 
@@ -34,7 +35,7 @@ int Rogue(const node::NodeOptions& options, const node::ExchangeGrid& grid) {
   std::unique_ptr<runtime::Writer<msg::RoadSample>> writer;
   std::unique_ptr<node::Pacer> pacer;
   try {
-    bus = node::JoinBus(options, "roadrig rogue road");
+    bus = runtime::JoinBus(options, "roadrig rogue road");
     writer = std::make_unique<runtime::Writer<msg::RoadSample>>(bus.get());
     pacer = node::Pacer::Create(bus.get(), 0, false);
   } catch (const runtime::Error& e) {

@@ -23,7 +23,7 @@ TEST(InputGate, ItsOwnSampleAtEveryStep) {
   InputGate<Sample> gate("road", 16, {});
   std::string error;
   for (std::uint64_t k = 0; k < 40; ++k) {
-    EXPECT_EQ(gate.Offer(k, {static_cast<double>(k)}, -1), -1);
+    EXPECT_EQ(gate.Offer(k, {static_cast<double>(k)}, -1), Offered::Stored());
     EXPECT_TRUE(gate.Decided(k));
     Sample s;
     ASSERT_TRUE(gate.Resolve(k, true, &s, &error)) << error;
@@ -41,13 +41,13 @@ TEST(InputGate, TwoDifferentSamplesOfAStepAreAConflictNotADuplicate) {
   InputGate<Sample> gate("road", 16, {true, 2}, true);
   std::string error;
   Sample s;
-  EXPECT_EQ(gate.Offer(0, {1.0}, -1), -1);
-  EXPECT_EQ(gate.Offer(0, {1.0}, -1), -1);  // a re-send
+  EXPECT_EQ(gate.Offer(0, {1.0}, -1), Offered::Stored());
+  EXPECT_EQ(gate.Offer(0, {1.0}, -1), Offered::Stored());  // a re-send
   EXPECT_EQ(gate.counts().duplicates, 1u);
   ASSERT_TRUE(gate.Resolve(0, false, &s, &error));
-  EXPECT_EQ(gate.Offer(1, {2.0}, -1), -1);
-  EXPECT_EQ(gate.Offer(1, {7.0}, -1), InputGate<Sample>::kConflict);
-  EXPECT_EQ(gate.Offer(1, {2.0}, -1), InputGate<Sample>::kConflict);  // later copies neither
+  EXPECT_EQ(gate.Offer(1, {2.0}, -1), Offered::Stored());
+  EXPECT_EQ(gate.Offer(1, {7.0}, -1), Offered::Conflict());
+  EXPECT_EQ(gate.Offer(1, {2.0}, -1), Offered::Conflict());  // later copies neither
   EXPECT_TRUE(gate.Decided(1));
   ASSERT_TRUE(gate.Resolve(1, false, &s, &error)) << error;
   EXPECT_EQ(s.value, 1.0);  // held
@@ -56,8 +56,8 @@ TEST(InputGate, TwoDifferentSamplesOfAStepAreAConflictNotADuplicate) {
   EXPECT_EQ(gate.counts().duplicates, 1u);
   // Under ownership (the driver) the owner's is taken: no conflicts there.
   InputGate<Sample> owned("driver", 16, {true, 2});
-  EXPECT_EQ(owned.Offer(0, {2.0}, -1), -1);
-  EXPECT_EQ(owned.Offer(0, {7.0}, -1), -1);
+  EXPECT_EQ(owned.Offer(0, {2.0}, -1), Offered::Stored());
+  EXPECT_EQ(owned.Offer(0, {7.0}, -1), Offered::Stored());
   EXPECT_EQ(owned.counts().conflicts, 0u);
 }
 
@@ -76,7 +76,7 @@ TEST(InputGate, AMissingStepHoldsTheLastGoodSampleAndCountsItLate) {
   EXPECT_EQ(gate.counts().held, 2u);
   EXPECT_EQ(gate.counts().first_held, 2u);  // step 1, + 1
   // The sample of step 1 arrives after its step was held: a late arrival, not a refused one.
-  EXPECT_EQ(gate.Offer(1, {9.0}, -1), InputGate<Sample>::kLateArrival);
+  EXPECT_EQ(gate.Offer(1, {9.0}, -1), Offered::LateArrival());
   EXPECT_EQ(gate.counts().late_arrivals, 1u);
   EXPECT_EQ(gate.counts().bad[kPast], 0u);
   // A third held step in a row is more than max_held_steps 2: the run ends, named.
@@ -119,7 +119,7 @@ TEST(InputGate, ARefusedSampleDecidesItsStepWhichIsHeldNotLate) {
   Sample s;
   gate.Offer(0, {1.0}, -1);
   gate.Resolve(0, false, &s, &error);
-  EXPECT_EQ(gate.Offer(1, {-1.0}, kNan), kNan);
+  EXPECT_EQ(gate.Offer(1, {-1.0}, kNan), Offered::Refused(kNan));
   EXPECT_TRUE(gate.Decided(1));  // lockstep need not wait for it
   EXPECT_FALSE(gate.Has(1));
   ASSERT_TRUE(gate.Resolve(1, false, &s, &error));
@@ -142,14 +142,14 @@ TEST(InputGate, PastFutureForeignAndResentSamples) {
     gate.Resolve(k, false, &s, &error);
   }
   // A copy of a step just consumed: a re-send, counted as a duplicate.
-  EXPECT_EQ(gate.Offer(19, {19.0}, -1), -1);
+  EXPECT_EQ(gate.Offer(19, {19.0}, -1), Offered::Stored());
   EXPECT_EQ(gate.counts().duplicates, 1u);
   // Another value for it, or a step long consumed: from the past.
-  EXPECT_EQ(gate.Offer(19, {7.0}, -1), kPast);
-  EXPECT_EQ(gate.Offer(0, {0.0}, -1), kPast);
+  EXPECT_EQ(gate.Offer(19, {7.0}, -1), Offered::Refused(kPast));
+  EXPECT_EQ(gate.Offer(0, {0.0}, -1), Offered::Refused(kPast));
   EXPECT_EQ(gate.counts().bad[kPast], 2u);
   // Beyond the window of 16 steps: the far future.
-  EXPECT_EQ(gate.Offer(20 + 16, {1.0}, -1), kFuture);
+  EXPECT_EQ(gate.Offer(20 + 16, {1.0}, -1), Offered::Refused(kFuture));
   EXPECT_EQ(gate.counts().bad[kFuture], 1u);
   gate.OfferForeign();
   EXPECT_EQ(gate.counts().bad[kRunId], 1u);
@@ -167,8 +167,8 @@ TEST(InputGate, TellsWhoSentTheSampleItGaveAndAHeldStepKeepsIt) {
   std::string error;
   Sample s;
   EXPECT_EQ(gate.last_origin(), 0u);  // nothing integrated yet
-  EXPECT_EQ(gate.Offer(0, {1.0}, -1, 7), -1);
-  EXPECT_EQ(gate.Offer(1, {2.0}, -1, 9), -1);
+  EXPECT_EQ(gate.Offer(0, {1.0}, -1, 7), Offered::Stored());
+  EXPECT_EQ(gate.Offer(1, {2.0}, -1, 9), Offered::Stored());
   ASSERT_TRUE(gate.Resolve(0, false, &s, &error));
   EXPECT_EQ(gate.last_origin(), 7u);
   ASSERT_TRUE(gate.Resolve(1, false, &s, &error));
@@ -185,15 +185,17 @@ TEST(InputGate, ASwitchsSamplesForIntegratedStepsAreLateArrivalsNotFromThePast) 
   std::string error;
   Sample s;
   for (std::uint64_t k = 0; k < 40; ++k) {
-    ASSERT_EQ(gate.Offer(k, {1.0}, -1, 7), -1);
+    ASSERT_EQ(gate.Offer(k, {1.0}, -1, 7), Offered::Stored());
     ASSERT_TRUE(gate.Resolve(k, false, &s, &error));
   }
-  EXPECT_EQ(gate.Offer(38, {2.0}, -1, 9, true), InputGate<Sample>::kLateArrival);
+  EXPECT_EQ(gate.Offer(38, {2.0}, -1, 9, true), Offered::LateArrival());
   EXPECT_EQ(gate.counts().late_arrivals, 1u);
-  EXPECT_EQ(gate.Offer(37, {2.0}, -1, 7, false), kPast);  // its own: from the past
-  EXPECT_EQ(gate.Offer(10, {2.0}, -1, 9, true), kPast);   // beyond a window behind
+  EXPECT_EQ(gate.Offer(37, {2.0}, -1, 7, false),
+            Offered::Refused(kPast));                                      // its own: from the past
+  EXPECT_EQ(gate.Offer(10, {2.0}, -1, 9, true), Offered::Refused(kPast));  // beyond a window behind
   EXPECT_EQ(gate.counts().bad[kPast], 2u);
-  EXPECT_EQ(gate.Offer(40, {2.0}, -1, 9, true), -1);  // its first step in time: stored
+  EXPECT_EQ(gate.Offer(40, {2.0}, -1, 9, true),
+            Offered::Stored());  // its first step in time: stored
   ASSERT_TRUE(gate.Resolve(40, false, &s, &error));
   EXPECT_EQ(gate.last_origin(), 9u);
   EXPECT_EQ(s.value, 2.0);

@@ -6,7 +6,7 @@ set(SEC ${CMAKE_CURRENT_SOURCE_DIR}/security_test.sh)
 set(SC ${ROADRIG_SOURCE_ROOT}/scenarios)
 add_executable(intruder intruder.cc)
 target_include_directories(intruder PRIVATE ${ROADRIG_SOURCE_ROOT})
-target_link_libraries(intruder PRIVATE roadrig_transport roadrig_log)
+target_link_libraries(intruder PRIVATE roadrig_dds roadrig_log)
 
 # The Cyclone DDS reader (Debian's cyclonedds-dev; deploy/setup --test installs it), its types
 # made from idl/roadrig.idl by Cyclone's idlc.

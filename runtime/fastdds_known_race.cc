@@ -1,5 +1,11 @@
-#include "runtime/known_faults.h"
-
+// The one place of a workaround for Fast DDS 2.9.1 (runtime/known_faults.h, docs/fast-dds.md):
+// glibc's __assert_fail, defined in the executable so that it comes before libc's for every
+// library (the executable exports it: runtime/CMakeLists.txt). Fast DDS 2.9.1's known race goes
+// to OnKnownFastDdsRace; every other failed assertion to glibc's own, which prints it and aborts
+// as always. The assertion's text and file were read in Fast DDS 2.9.1's source: built against
+// another version the hook recognizes nothing and every assertion aborts.
+#include <dlfcn.h>
+#include <fastrtps/config.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -9,12 +15,16 @@
 #include <string>
 #include <thread>
 
+#include "runtime/known_faults.h"
 #include "runtime/lifecycle.h"
 #include "runtime/node_common.h"
 
 namespace roadrig::runtime {
 
 namespace {
+
+constexpr bool kWrittenForThisFastDds =
+    FASTRTPS_VERSION_MAJOR == 2 && FASTRTPS_VERSION_MINOR == 9 && FASTRTPS_VERSION_MICRO == 1;
 
 bool EndsWith(const char* text, const char* tail) {
   const std::size_t n = std::strlen(text);
@@ -31,7 +41,7 @@ void Say(const std::string& text) {
 }  // namespace
 
 bool IsKnownFastDdsRace(const char* assertion, const char* file) {
-  return assertion != nullptr && file != nullptr &&
+  return kWrittenForThisFastDds && assertion != nullptr && file != nullptr &&
          std::strcmp(assertion, "GUID_t::unknown() != remote_participant->m_guid") == 0 &&
          EndsWith(file, "/discovery/participant/PDP.cpp");
 }
@@ -59,3 +69,14 @@ void OnKnownFastDdsRace() {
 }
 
 }  // namespace roadrig::runtime
+
+// NOLINTNEXTLINE(bugprone-reserved-identifier,cert-dcl37-c,cert-dcl51-cpp): glibc's name
+extern "C" [[noreturn]] void __assert_fail(const char* assertion, const char* file,
+                                           unsigned int line, const char* function) noexcept {
+  if (roadrig::runtime::IsKnownFastDdsRace(assertion, file)) roadrig::runtime::OnKnownFastDdsRace();
+  using AssertFail = void (*)(const char*, const char*, unsigned int, const char*);
+  // NOLINTNEXTLINE(cppcoreguidelines-pro-type-reinterpret-cast): dlsym's result
+  const auto glibc = reinterpret_cast<AssertFail>(dlsym(RTLD_NEXT, "__assert_fail"));
+  if (glibc != nullptr) glibc(assertion, file, line, function);
+  std::abort();
+}
