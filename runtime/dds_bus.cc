@@ -19,17 +19,13 @@ class DdsWriter final : public UntypedWriter {
   bool Write(const void* sample) override { return writer_->Write(*static_cast<const T*>(sample)); }
   int matched() const override { return writer_->matched(); }
   bool WaitForReaders(int count, std::chrono::nanoseconds timeout) override {
-    return writer_->WaitForReaders(count,
-                                   std::chrono::duration_cast<std::chrono::milliseconds>(timeout));
+    return writer_->WaitForReaders(count, timeout);
   }
   bool WaitForReadersOf(const std::vector<std::uint64_t>& participants,
                         std::chrono::nanoseconds timeout) override {
-    return writer_->WaitForReadersOf(
-        participants, std::chrono::duration_cast<std::chrono::milliseconds>(timeout));
+    return writer_->WaitForReadersOf(participants, timeout);
   }
-  bool Flush(std::chrono::nanoseconds timeout) override {
-    return writer_->Flush(std::chrono::duration_cast<std::chrono::milliseconds>(timeout));
-  }
+  bool Flush(std::chrono::nanoseconds timeout) override { return writer_->Flush(timeout); }
 
  private:
   std::unique_ptr<transport::Writer<T>> writer_;
@@ -50,9 +46,7 @@ class DdsReader final : public UntypedReader {
     std::uint64_t participant = 0;
     const bool got = timeout.count() <= 0
                          ? reader_->TryTakeFrom(s, &latency, &writer, &participant)
-                         : reader_->TakeWithinFrom(
-                               s, std::chrono::duration_cast<std::chrono::milliseconds>(timeout),
-                               &latency, &writer, &participant);
+                         : reader_->TakeWithinFrom(s, timeout, &latency, &writer, &participant);
     if (got && info != nullptr) *info = SampleInfo{latency, writer, participant};
     return got;
   }

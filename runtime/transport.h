@@ -187,13 +187,13 @@ class Writer {
   int matched() const;
   /// Blocks (on a condition variable the match listener signals, no polling) until at least
   /// `count` readers are matched, or `timeout`.
-  bool WaitForReaders(int count, std::chrono::milliseconds timeout);
+  bool WaitForReaders(int count, std::chrono::nanoseconds timeout);
   /// The same until a reader of each participant in `participants` is matched (a hash of the
   /// participant's GUID prefix, as runtime::SampleInfo::participant gives a writer's).
   bool WaitForReadersOf(const std::vector<std::uint64_t>& participants,
-                        std::chrono::milliseconds timeout);
+                        std::chrono::nanoseconds timeout);
   /// Waits until every matched reader acknowledged what was written (the flush before exit).
-  bool Flush(std::chrono::milliseconds timeout);
+  bool Flush(std::chrono::nanoseconds timeout);
 
  private:
   Writer() = default;
@@ -215,11 +215,11 @@ class Reader {
   /// their synchronization).
   bool TryTake(T* sample, std::chrono::nanoseconds* latency);
   /// Blocks until a sample is there, Wake() is called, or `timeout` passes. True with a sample.
-  bool Take(T* sample, std::chrono::milliseconds timeout);
+  bool Take(T* sample, std::chrono::nanoseconds timeout);
   /// The same, with the sample's publish-to-receive latency (see TryTake).
-  bool Take(T* sample, std::chrono::milliseconds timeout, std::chrono::nanoseconds* latency);
+  bool Take(T* sample, std::chrono::nanoseconds timeout, std::chrono::nanoseconds* latency);
   /// The same, with a hash of the sample's writer (as TakeAll's): which process sent it.
-  bool TakeFrom(T* sample, std::chrono::milliseconds timeout, std::uint64_t* writer);
+  bool TakeFrom(T* sample, std::chrono::nanoseconds timeout, std::uint64_t* writer);
   /// Takes every sample there (at most `max`) in one call, on loan, and hands each with its
   /// latency, its writer and its writer's participant to `each(const T&,
   /// std::chrono::nanoseconds, std::uint64_t writer, std::uint64_t participant)` (hashes of the
@@ -235,7 +235,7 @@ class Reader {
     return TakeNext(sample, latency, writer, participant);
   }
   /// The same, blocking up to `timeout`.
-  bool TakeWithinFrom(T* sample, std::chrono::milliseconds timeout,
+  bool TakeWithinFrom(T* sample, std::chrono::nanoseconds timeout,
                       std::chrono::nanoseconds* latency, std::uint64_t* writer,
                       std::uint64_t* participant = nullptr) {
     return TakeWithin(sample, timeout, latency, writer, participant);
@@ -250,7 +250,7 @@ class Reader {
   Reader() = default;
   bool TakeNext(T* sample, std::chrono::nanoseconds* latency, std::uint64_t* writer,
                 std::uint64_t* participant = nullptr);
-  bool TakeWithin(T* sample, std::chrono::milliseconds timeout, std::chrono::nanoseconds* latency,
+  bool TakeWithin(T* sample, std::chrono::nanoseconds timeout, std::chrono::nanoseconds* latency,
                   std::uint64_t* writer, std::uint64_t* participant = nullptr);
   Bus* bus_ = nullptr;
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;

@@ -92,7 +92,7 @@ int Writer<T>::matched() const {
 }
 
 template <class T>
-bool Writer<T>::WaitForReaders(int count, std::chrono::milliseconds timeout) {
+bool Writer<T>::WaitForReaders(int count, std::chrono::nanoseconds timeout) {
   const std::size_t n = count < 0 ? 0 : static_cast<std::size_t>(count);
   return matches_->WaitUntil([n](const std::multiset<std::uint64_t>& p) { return p.size() >= n; },
                              std::chrono::steady_clock::now() + timeout);
@@ -100,7 +100,7 @@ bool Writer<T>::WaitForReaders(int count, std::chrono::milliseconds timeout) {
 
 template <class T>
 bool Writer<T>::WaitForReadersOf(const std::vector<std::uint64_t>& participants,
-                                 std::chrono::milliseconds timeout) {
+                                 std::chrono::nanoseconds timeout) {
   return matches_->WaitUntil(
       [&participants](const std::multiset<std::uint64_t>& p) {
         return std::all_of(participants.begin(), participants.end(),
@@ -110,7 +110,7 @@ bool Writer<T>::WaitForReadersOf(const std::vector<std::uint64_t>& participants,
 }
 
 template <class T>
-bool Writer<T>::Flush(std::chrono::milliseconds timeout) {
+bool Writer<T>::Flush(std::chrono::nanoseconds timeout) {
   return writer_->wait_for_acknowledgments(ToDuration(timeout)) ==
          eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
 }
@@ -234,23 +234,23 @@ int Reader<T>::TakeAll(Each each, int max) {
 }
 
 template <class T>
-bool Reader<T>::Take(T* sample, std::chrono::milliseconds timeout) {
+bool Reader<T>::Take(T* sample, std::chrono::nanoseconds timeout) {
   return TakeWithin(sample, timeout, nullptr, nullptr);
 }
 
 template <class T>
-bool Reader<T>::Take(T* sample, std::chrono::milliseconds timeout,
+bool Reader<T>::Take(T* sample, std::chrono::nanoseconds timeout,
                      std::chrono::nanoseconds* latency) {
   return TakeWithin(sample, timeout, latency, nullptr);
 }
 
 template <class T>
-bool Reader<T>::TakeFrom(T* sample, std::chrono::milliseconds timeout, std::uint64_t* writer) {
+bool Reader<T>::TakeFrom(T* sample, std::chrono::nanoseconds timeout, std::uint64_t* writer) {
   return TakeWithin(sample, timeout, nullptr, writer);
 }
 
 template <class T>
-bool Reader<T>::TakeWithin(T* sample, std::chrono::milliseconds timeout,
+bool Reader<T>::TakeWithin(T* sample, std::chrono::nanoseconds timeout,
                            std::chrono::nanoseconds* latency, std::uint64_t* writer,
                            std::uint64_t* participant) {
   const auto take = [&] { return TakeNext(sample, latency, writer, participant); };
