@@ -7,6 +7,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "cli/commands.h"
@@ -66,10 +67,10 @@ int Describe(DescribeArgs* a) {
   const RoleScenario l = LoadRoleScenario(a->scenario, a->overrides, &options);
   const scenario::Scenario& s = l.scenario;
   const std::string canonical = scenario::CanonicalJson(s.resolved);
-  const std::vector<TopicRow> topics = {Row<msg::RoadSample>(),   Row<msg::DriverCommand>(),
-                                        Row<msg::VehicleState>(), Row<msg::Progress>(),
-                                        Row<msg::RunControl>(),   Row<msg::RunMetrics>(),
-                                        Row<msg::PlantReport>(),  Row<msg::ProcessStatus>()};
+  // Every topic of a run, in the order of their table (runtime/topics.h).
+  const std::vector<TopicRow> topics =
+      std::apply([](auto... types) { return std::vector<TopicRow>{Row<decltype(types)>()...}; },
+                 runtime::TopicTypes{});
   nlohmann::ordered_json out;
   out["protocol_version"] = node::kProtocolVersion;
   out["name"] = s.name;

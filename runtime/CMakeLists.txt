@@ -16,7 +16,7 @@ add_library(roadrig_log STATIC log.cc)
 target_include_directories(roadrig_log PUBLIC ${ROADRIG_SOURCE_ROOT})
 target_link_libraries(roadrig_log PUBLIC spdlog::spdlog fmt::fmt)
 
-add_library(roadrig_runtime STATIC clock.cc bus.cc node_common.cc status.cc launch.cc
+add_library(roadrig_runtime STATIC clock.cc node_common.cc status.cc launch.cc
   lifecycle.cc scheduling.cc)
 target_include_directories(roadrig_runtime PUBLIC ${ROADRIG_SOURCE_ROOT})
 # Announced in every run-control message (RunControl.version).

@@ -2,7 +2,8 @@
 // The bus seam of the runtime: what a role's node does with its topics (write a sample, take
 // samples, wait for readers, flush, watch a peer's liveliness) as interfaces, implemented over
 // Fast DDS for processes (runtime/dds_bus.h) and in memory on a simulated clock for tests
-// (runtime/memory_bus.h). The QoS each topic has (deploy/qos) is the contract both keep:
+// (runtime/memory_bus.h). The QoS each topic has is the contract both keep, written once in
+// runtime/topics.h (kTopics) and checked against the Fast DDS profiles of deploy/qos:
 //   road, state       reliable, KEEP_ALL 1024 (a full reader blocks the writer; in real time
 //                     KEEP_LAST 1024, never blocking), writer liveliness MANUAL_BY_TOPIC
 //   driver            the same, with exclusive ownership (the strongest alive writer steers)
@@ -23,6 +24,7 @@
 
 #include "idl/roadrig.h"
 #include "runtime/clock.h"
+#include "runtime/topics.h"
 
 namespace roadrig::runtime {
 
@@ -36,83 +38,6 @@ class Error : public std::runtime_error {
 /// its role stops where it is, as a SIGKILLed process would. Not a std::exception: no handler of
 /// errors catches it.
 struct ProcessKilled {};
-
-/// The topics of a run.
-enum class TopicId : int {
-  kRoad,
-  kDriver,
-  kState,
-  kProgress,
-  kControl,
-  kMetrics,
-  kPlantReport,
-  kStatus,
-};
-inline constexpr int kTopicCount = 8;
-
-/// The topic of a message type.
-template <class T>
-struct TopicOf;
-template <>
-struct TopicOf<msg::RoadSample> {
-  static constexpr TopicId kId = TopicId::kRoad;
-};
-template <>
-struct TopicOf<msg::DriverCommand> {
-  static constexpr TopicId kId = TopicId::kDriver;
-};
-template <>
-struct TopicOf<msg::VehicleState> {
-  static constexpr TopicId kId = TopicId::kState;
-};
-template <>
-struct TopicOf<msg::Progress> {
-  static constexpr TopicId kId = TopicId::kProgress;
-};
-template <>
-struct TopicOf<msg::RunControl> {
-  static constexpr TopicId kId = TopicId::kControl;
-};
-template <>
-struct TopicOf<msg::RunMetrics> {
-  static constexpr TopicId kId = TopicId::kMetrics;
-};
-template <>
-struct TopicOf<msg::PlantReport> {
-  static constexpr TopicId kId = TopicId::kPlantReport;
-};
-template <>
-struct TopicOf<msg::ProcessStatus> {
-  static constexpr TopicId kId = TopicId::kStatus;
-};
-
-/// The name of a topic under the prefix: "road", "driver", "state", ...
-const char* TopicName(TopicId topic);
-
-/// Calls `f(static_cast<T*>(nullptr))` with T the message type of `topic`: one switch over the
-/// topics for the bus implementations, which create typed endpoints from a TopicId.
-template <class F>
-decltype(auto) WithTopicType(TopicId topic, F&& f) {
-  switch (topic) {
-    case TopicId::kRoad:
-      return f(static_cast<msg::RoadSample*>(nullptr));
-    case TopicId::kDriver:
-      return f(static_cast<msg::DriverCommand*>(nullptr));
-    case TopicId::kState:
-      return f(static_cast<msg::VehicleState*>(nullptr));
-    case TopicId::kProgress:
-      return f(static_cast<msg::Progress*>(nullptr));
-    case TopicId::kControl:
-      return f(static_cast<msg::RunControl*>(nullptr));
-    case TopicId::kMetrics:
-      return f(static_cast<msg::RunMetrics*>(nullptr));
-    case TopicId::kPlantReport:
-      return f(static_cast<msg::PlantReport*>(nullptr));
-    case TopicId::kStatus:
-      break;
-  }
-  return f(static_cast<msg::ProcessStatus*>(nullptr));
-}
 
 /// What a reader learns of a sample besides its data.
 struct SampleInfo {

@@ -31,27 +31,8 @@ TypeOps OpsFor(TopicId topic) {
                        [](auto* type) { return OpsOf<std::remove_pointer_t<decltype(type)>>(); });
 }
 
-// The QoS of a topic (deploy/qos, runtime/bus.h).
-struct TopicQos {
-  bool keep_all = false;    // a full reader blocks the writer (lockstep)
-  bool transient = false;   // a late reader gets each writer's last sample
-  bool liveliness = false;  // manual-by-topic writer liveliness with a lease
-  bool exclusive = false;   // exclusive ownership
-  std::size_t reader_depth = 32;
-};
-TopicQos QosOf(TopicId topic) {
-  switch (topic) {
-    case TopicId::kRoad:
-    case TopicId::kState:
-      return {true, false, true, false, 1024};
-    case TopicId::kDriver:
-      return {true, false, true, true, 1024};
-    case TopicId::kProgress:
-      return {false, true, true, false, 1};
-    default:
-      return {false, true, false, false, 32};
-  }
-}
+// The QoS contract of a topic (runtime/topics.h).
+const TopicQos& QosOf(TopicId topic) { return SpecOf(topic).qos; }
 
 }  // namespace
 
@@ -202,14 +183,15 @@ class MemWriter final : public UntypedWriter {
   bool Write(const void* sample) override {
     std::unique_lock<std::mutex> lock(world_->mu);
     world_->CheckAlive(state_->proc);
-    const TopicQos qos = QosOf(state_->topic);
+    const TopicQos& qos = QosOf(state_->topic);
     const bool blocking = qos.keep_all && !state_->proc->realtime;
     if (blocking) {
       // Back-pressure: wait (up to the profile's max_blocking_time) for room in every reader.
       const bool room = world_->Wait(
           lock, state_->proc, world_->now + std::chrono::milliseconds(100), [this, &qos] {
             for (const auto& r : world_->readers) {
-              if (world_->Matched(*state_, *r) && r->queue.size() >= qos.reader_depth) {
+              if (world_->Matched(*state_, *r) &&
+                  r->queue.size() >= static_cast<std::size_t>(qos.reader_depth)) {
                 return false;
               }
             }
@@ -223,7 +205,8 @@ class MemWriter final : public UntypedWriter {
       if (!world_->Matched(*state_, *r)) continue;
       if (qos.exclusive && world_->Owner(*r) != state_) continue;  // not the owner: dropped
       r->queue.push_back({s, state_->id, ProcId(state_->proc)});
-      while (r->queue.size() > qos.reader_depth) r->queue.pop_front();  // keep last
+      while (r->queue.size() > static_cast<std::size_t>(qos.reader_depth))
+        r->queue.pop_front();  // keep last
     }
     world_->Notify();
     return true;

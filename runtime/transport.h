@@ -32,30 +32,43 @@
 
 namespace roadrig::transport {
 
-/// Where a topic lives: its name under the prefix and the QoS profiles of its endpoints.
+/// The DDS type support of a message type (fastddsgen's PubSubType).
 template <class T>
-struct TopicTraits;
-
-#define ROADRIG_TOPIC(Type, topic_name, writer_profile, reader_profile) \
-  template <>                                                           \
-  struct TopicTraits<msg::Type> {                                       \
-    using PubSubType = msg::Type##PubSubType;                           \
-    static constexpr const char* kName = topic_name;                    \
-    static constexpr const char* kWriterProfile = writer_profile;       \
-    static constexpr const char* kReaderProfile = reader_profile;       \
+struct PubSubTypeOf;
+#define ROADRIG_PUBSUB_TYPE(Type)       \
+  template <>                           \
+  struct PubSubTypeOf<msg::Type> {      \
+    using type = msg::Type##PubSubType; \
   };
-ROADRIG_TOPIC(RoadSample, "road", "roadrig_lockstep_writer", "roadrig_lockstep_reader")
-// Exclusive ownership: of several drivers only the strongest alive one steers (a person takes
-// over from the scripted driver and hands back).
-ROADRIG_TOPIC(DriverCommand, "driver", "roadrig_driver_writer", "roadrig_driver_reader")
-ROADRIG_TOPIC(VehicleState, "state", "roadrig_lockstep_writer", "roadrig_lockstep_reader")
-ROADRIG_TOPIC(Progress, "progress", "roadrig_progress_writer", "roadrig_progress_reader")
-ROADRIG_TOPIC(RunControl, "control", "roadrig_control_writer", "roadrig_control_reader")
-ROADRIG_TOPIC(RunMetrics, "metrics", "roadrig_control_writer", "roadrig_control_reader")
-ROADRIG_TOPIC(PlantReport, "plant_report", "roadrig_control_writer", "roadrig_control_reader")
-ROADRIG_TOPIC(ProcessStatus, "status", "roadrig_control_writer", "roadrig_control_reader")
-ROADRIG_TOPIC(DoctorProbe, "doctor", "roadrig_control_writer", "roadrig_control_reader")
-#undef ROADRIG_TOPIC
+ROADRIG_PUBSUB_TYPE(RoadSample)
+ROADRIG_PUBSUB_TYPE(DriverCommand)
+ROADRIG_PUBSUB_TYPE(VehicleState)
+ROADRIG_PUBSUB_TYPE(Progress)
+ROADRIG_PUBSUB_TYPE(RunControl)
+ROADRIG_PUBSUB_TYPE(RunMetrics)
+ROADRIG_PUBSUB_TYPE(PlantReport)
+ROADRIG_PUBSUB_TYPE(ProcessStatus)
+ROADRIG_PUBSUB_TYPE(DoctorProbe)
+#undef ROADRIG_PUBSUB_TYPE
+
+/// Where a topic lives: its name under the prefix and the QoS profiles of its endpoints, those
+/// of the run's topics from their one table (runtime/topics.h).
+template <class T>
+struct TopicTraits {
+  using PubSubType = typename PubSubTypeOf<T>::type;
+  static constexpr const runtime::TopicSpec& kSpec = runtime::SpecOf(runtime::TopicOf<T>::kId);
+  static constexpr const char* kName = kSpec.name;
+  static constexpr const char* kWriterProfile = kSpec.writer_profile;
+  static constexpr const char* kReaderProfile = kSpec.reader_profile;
+};
+/// `roadrig doctor`'s probe: not a topic of a run, with the control topic's profiles.
+template <>
+struct TopicTraits<msg::DoctorProbe> {
+  using PubSubType = msg::DoctorProbePubSubType;
+  static constexpr const char* kName = "doctor";
+  static constexpr const char* kWriterProfile = "roadrig_control_writer";
+  static constexpr const char* kReaderProfile = "roadrig_control_reader";
+};
 
 /// The keeper's SCHED_FIFO priority in real time (BusOptions::keeper_fifo_priority): the lowest,
 /// above every thread of the normal scheduler and below everything of real time (the plant's
