@@ -63,3 +63,21 @@ add_test(NAME Seam.MemoryRunTestLinksNoFastDds
 add_test(NAME Seam.TheRoadrigBinaryIsSeenToLinkFastDds
          COMMAND ${CMAKE_COMMAND} -DMODE=links -DBINARY=$<TARGET_FILE:roadrig> -DEXPECT=found
                  -P ${ROADRIG_SEAM_CHECK})
+# The topic table (runtime/topics.h) is the one place of each topic's name, profiles and QoS
+# contract; the Fast DDS profiles of deploy/qos must say what it says, and the check must see a
+# profile that does not (the driver topic's ownership made shared).
+add_executable(topic_table topic_table.cc)
+target_link_libraries(topic_table PRIVATE roadrig_idl_types)
+target_include_directories(topic_table PRIVATE ${ROADRIG_SOURCE_ROOT})
+foreach(file local lab)
+  add_test(NAME TopicTable.QosProfilesOf_${file}_AgreeWithIt
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/topic_qos.py
+                   $<TARGET_FILE:topic_table> ${ROADRIG_SOURCE_ROOT}/deploy/qos/${file}.xml)
+endforeach()
+add_test(NAME TopicTable.AProfileThatDisagreesIsNamed
+         COMMAND sh -c "sed 's/EXCLUSIVE/SHARED/' \"$2\" > \"$3\" && \"$0\" \"$1\" \"$4\" \"$3\""
+                 ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/topic_qos.py
+                 ${ROADRIG_SOURCE_ROOT}/deploy/qos/local.xml
+                 ${CMAKE_CURRENT_BINARY_DIR}/qos_driver_shared.xml $<TARGET_FILE:topic_table>)
+set_tests_properties(TopicTable.AProfileThatDisagreesIsNamed PROPERTIES PASS_REGULAR_EXPRESSION
+  "topic driver, data_writer profile 'roadrig_driver_writer': qos/ownership/kind is 'SHARED'")
