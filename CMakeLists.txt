@@ -54,6 +54,7 @@ include(GNUInstallDirs)
 # Every core is checked pure by the build (roadrig_pure_core).
 include(cmake/RoadrigPurity.cmake)
 
+add_subdirectory(config)
 add_subdirectory(idl)
 add_subdirectory(runtime)
 add_subdirectory(plant)

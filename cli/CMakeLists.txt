@@ -6,7 +6,7 @@ target_include_directories(roadrig_roles PUBLIC ${ROADRIG_SOURCE_ROOT})
 target_link_libraries(roadrig_roles PUBLIC roadrig_sim roadrig_plant_config roadrig_plant_node
   roadrig_road_node roadrig_driver_node roadrig_monitor_node)
 add_executable(roadrig main.cc data_files.cc commands.cc case_command.cc run_command.cc replay_command.cc progress.cc sweep_command.cc node_commands.cc
-  doctor_command.cc security_command.cc describe_command.cc check_command.cc)
+  doctor_command.cc security_command.cc security_documents.cc describe_command.cc check_command.cc)
 target_include_directories(roadrig PRIVATE ${ROADRIG_SOURCE_ROOT})
 # No path of the source tree is compiled in: the binary finds its data next to itself
 # (cli/data_files.h: PREFIX/share/roadrig installed, build/share/roadrig in the build tree).

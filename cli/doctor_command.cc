@@ -22,7 +22,7 @@
 
 #include "cli/commands.h"
 #include "cli/data_files.h"
-#include "plant/config/config_error.h"
+#include "config/config_error.h"
 #include "runtime/header.h"
 #include "runtime/lifecycle.h"
 #include "runtime/log.h"

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "cli/commands.h"
-#include "plant/config/config_error.h"
+#include "config/config_error.h"
 #include "runtime/log.h"
 
 int main(int argc, char** argv) {

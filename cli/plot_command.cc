@@ -10,9 +10,9 @@
 #include <vector>
 
 #include "cli/commands.h"
+#include "config/config_error.h"
+#include "config/json_file.h"
 #include "monitor/core/csv_format.h"
-#include "plant/config/config_error.h"
-#include "plant/config/json_file.h"
 #include "report/gnuplot.h"
 #include "report/trace_plot.h"
 #include "runtime/log.h"

@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "plant/config/config_error.h"
+#include "config/config_error.h"
 #include "plant/node/adapters.h"
 #include "sim/closed_loop.h"
 #include "sim/run.h"

@@ -21,7 +21,8 @@
 #include <vector>
 
 #include "cli/commands.h"
-#include "plant/config/config_error.h"
+#include "cli/security_documents.h"
+#include "config/config_error.h"
 #include "runtime/log.h"
 #include "runtime/security.h"
 
@@ -147,8 +148,8 @@ bool Issue(const fs::path& root, const std::string& name, const std::string& rol
   }
   fs::remove(request, ec);
   fs::permissions(key, fs::perms::owner_read | fs::perms::owner_write, ec);
-  const std::string permissions = security::PermissionsXml(
-      name, role, prefix, Iso(now), Iso(now + static_cast<std::time_t>(days) * 86400));
+  const std::string permissions = PermissionsXml(name, role, prefix, Iso(now),
+                                                 Iso(now + static_cast<std::time_t>(days) * 86400));
   return WriteText(own / "role", role + "\n", error) &&
          WriteText(own / "permissions.xml", permissions, error) &&
          Sign(root, own / "permissions.xml", own / "permissions.p7s", error);
@@ -208,7 +209,7 @@ int Init(const SecurityArgs& a) {
                 "/O=roadrig lab/CN=roadrig lab authority"},
                "make the authority's certificate", &error) &&
        WriteText(root / "prefix", a.prefix + "\n", &error) &&
-       WriteText(root / "governance.xml", security::GovernanceXml(), &error) &&
+       WriteText(root / "governance.xml", GovernanceXml(), &error) &&
        Sign(root, root / "governance.xml", root / "governance.p7s", &error);
   std::vector<std::pair<std::string, std::string>> identities = {{"plant", "plant"},
                                                                  {"road", "road"},

@@ -11,10 +11,10 @@
 #include <vector>
 
 #include "cli/commands.h"
+#include "config/config_error.h"
+#include "config/json_file.h"
+#include "config/text_file.h"
 #include "monitor/core/csv_format.h"
-#include "plant/config/config_error.h"
-#include "plant/config/json_file.h"
-#include "plant/config/text_file.h"
 #include "runtime/log.h"
 #include "sim/run.h"
 #include "sim/sweep.h"

@@ -26,7 +26,7 @@ target_compile_options(roadrig_idl_types PRIVATE -w)
 target_include_directories(roadrig_idl_types SYSTEM PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
   $<BUILD_INTERFACE:${fastrtps_includes}>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/roadrig>)
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(roadrig_idl_types PUBLIC fastcdr)
 set_target_properties(roadrig_idl_types PROPERTIES EXPORT_NAME idl_types)
 add_library(roadrig::idl_types ALIAS roadrig_idl_types)
@@ -34,7 +34,8 @@ add_library(roadrig_types STATIC ${GEN_DIR}/roadrigPubSubTypes.cxx)
 target_compile_options(roadrig_types PRIVATE -w)
 target_link_libraries(roadrig_types PUBLIC roadrig_idl_types fastrtps)
 # Installed and exported as roadrig::types (cmake/RoadrigPackage.cmake): the generated headers
-# as <idl/roadrig.h>, <idl/roadrigPubSubTypes.h>, the IDL beside them.
+# under the one prefix of the installed headers, <roadrig/idl/roadrig.h> and
+# <roadrig/idl/roadrigPubSubTypes.h>, the IDL beside them.
 set_target_properties(roadrig_types PROPERTIES EXPORT_NAME types)
 add_library(roadrig::types ALIAS roadrig_types)
 install(FILES ${GEN_HEADERS} ${IDL_FILE} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/roadrig/idl)

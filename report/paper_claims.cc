@@ -6,8 +6,8 @@
 #include <set>
 #include <utility>
 
-#include "plant/config/config_error.h"
-#include "plant/config/yaml_file.h"
+#include "config/config_error.h"
+#include "config/yaml_file.h"
 
 namespace roadrig::report {
 

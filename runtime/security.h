@@ -45,17 +45,6 @@ Grant GrantOf(const std::string& role);
 /// The subject of an identity's certificate in RFC 2253 form: "CN=roadrig plant,O=roadrig lab".
 std::string SubjectOf(const std::string& identity);
 
-/// The governance document of every lab: only authenticated participants join (on every domain),
-/// discovery and liveliness encrypted, every topic's data encrypted (AES-GCM) and its messages
-/// signed, reading and writing of every topic under access control.
-std::string GovernanceXml();
-/// The permissions document of `identity` of `role` for topics under `prefix`: its grant valid
-/// from `not_before` to `not_after` (ISO 8601, UTC), on every domain, in the partitions of
-/// runs (roadrig.*); everything else denied.
-std::string PermissionsXml(const std::string& identity, const std::string& role,
-                           const std::string& prefix, const std::string& not_before,
-                           const std::string& not_after);
-
 /// One identity of a folder, resolved.
 struct Identity {
   std::string dir;   ///< the folder, absolute

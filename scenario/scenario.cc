@@ -15,11 +15,11 @@
 #include <sstream>
 #include <vector>
 
+#include "config/config_error.h"
+#include "config/text_file.h"
+#include "config/yaml_file.h"
 #include "monitor/core/csv_format.h"
-#include "plant/config/config_error.h"
-#include "plant/config/text_file.h"
 #include "plant/config/vehicle_params.h"
-#include "plant/config/yaml_file.h"
 #include "road/core/profile_road.h"
 #include "road/core/random_road.h"
 

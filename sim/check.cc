@@ -6,13 +6,13 @@
 #include <limits>
 #include <optional>
 
+#include "config/config_error.h"
+#include "config/json_file.h"
+#include "config/text_file.h"
+#include "config/yaml_file.h"
 #include "driver/core/path_follower.h"
 #include "monitor/core/csv_format.h"
 #include "monitor/core/trace_format.h"
-#include "plant/config/config_error.h"
-#include "plant/config/json_file.h"
-#include "plant/config/text_file.h"
-#include "plant/config/yaml_file.h"
 #include "scenario/scenario.h"
 
 namespace roadrig::sim {

@@ -4,11 +4,11 @@
 #include <filesystem>
 #include <fstream>
 
+#include "config/config_error.h"
+#include "config/json_file.h"
+#include "config/text_file.h"
 #include "monitor/core/trace_format.h"
 #include "monitor/recording/inputs_file.h"
-#include "plant/config/config_error.h"
-#include "plant/config/json_file.h"
-#include "plant/config/text_file.h"
 #include "scenario/scenario.h"
 #include "sim/run.h"
 

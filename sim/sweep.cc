@@ -10,9 +10,9 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "config/config_error.h"
+#include "config/yaml_file.h"
 #include "monitor/core/csv_format.h"
-#include "plant/config/config_error.h"
-#include "plant/config/yaml_file.h"
 #include "scenario/scenario.h"
 #include "sim/run.h"
 

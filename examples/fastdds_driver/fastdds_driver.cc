@@ -11,8 +11,8 @@
 // can compare it with the plant's inputs.csv. Exit 0 when the plant ended the run, 1 on a
 // failure, 2 on bad usage.
 
-#include <idl/roadrig.h>
-#include <idl/roadrigPubSubTypes.h>
+#include <roadrig/idl/roadrig.h>
+#include <roadrig/idl/roadrigPubSubTypes.h>
 #include <unistd.h>
 
 #include <algorithm>

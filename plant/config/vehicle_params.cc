@@ -5,7 +5,7 @@
 #include <numbers>
 #include <set>
 
-#include "plant/config/yaml_file.h"
+#include "config/yaml_file.h"
 #include "plant/core/model.h"
 
 namespace roadrig::plant {

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "plant/config/config_error.h"
+#include "config/config_error.h"
 #include "plant/core/params.h"
 
 namespace roadrig::plant {

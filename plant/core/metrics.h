@@ -3,7 +3,7 @@
 
 #include <cstdint>
 
-#include "plant/core/state.h"
+#include "state.h"
 
 namespace roadrig::plant {
 

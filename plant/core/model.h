@@ -9,8 +9,8 @@
 #include <optional>
 #include <string>
 
-#include "plant/core/params.h"
-#include "plant/core/state.h"
+#include "params.h"
+#include "state.h"
 
 namespace roadrig::plant {
 

@@ -6,8 +6,8 @@
 #include <bit>
 #include <cmath>
 
-#include "plant/core/params.h"
-#include "plant/core/state.h"
+#include "params.h"
+#include "state.h"
 
 namespace roadrig::plant {
 
@@ -70,9 +70,9 @@ namespace roadrig::plant {
 
 /// The four tyres of one evaluation at once, two lanes at a time (SSE2, part of every x86-64):
 /// exactly CalspanTyre's operations in CalspanTyre's order on each lane, its branches as
-/// selections, so that each lane's result has CalspanTyre's bits (tests/plant/tyre_test.cc holds
-/// them equal, guards and saturation included). Half the divisions' issue slots of four scalar
-/// calls; with mu <= 0 (no slip force) it is the scalar CalspanTyre.
+/// selections, so that each lane's result has CalspanTyre's bits (tests/plant/core/tyre_test.cc
+/// holds them equal, guards and saturation included). Half the divisions' issue slots of four
+/// scalar calls; with mu <= 0 (no slip force) it is the scalar CalspanTyre.
 inline void CalspanTyres(const TyreParams& tyre, const WheelArray& fz_n,
                          const WheelArray& tan_alpha, const WheelArray& eps_rad, WheelArray* fy_n,
                          WheelArray* mz_n_m, WheelArray* abar) {

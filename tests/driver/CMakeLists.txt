@@ -1,7 +1,7 @@
-roadrig_test(driver_steering_test steering_test.cc)
-roadrig_test(driver_path_follower_test path_follower_test.cc)
+roadrig_test(driver_steering_test core/steering_test.cc)
+roadrig_test(driver_path_follower_test core/path_follower_test.cc)
 # driver/core human input, pure (no device, file or terminal).
-roadrig_test(driver_human_input_test human_input_test.cc)
+roadrig_test(driver_human_input_test core/human_input_test.cc)
 # driver/node's devices: event files, evdev through uinput, the raw terminal.
-roadrig_test(driver_human_devices_test human_devices_test.cc)
+roadrig_test(driver_human_devices_test node/human_devices_test.cc)
 target_link_libraries(driver_human_devices_test PRIVATE roadrig_driver_node)

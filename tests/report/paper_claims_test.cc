@@ -13,8 +13,8 @@
 #include <utility>
 #include <vector>
 
-#include "plant/config/config_error.h"
-#include "tests/plant/test_support.h"
+#include "config/config_error.h"
+#include "tests/support/test_support.h"
 
 namespace roadrig::report {
 namespace {

@@ -18,7 +18,7 @@
 
 #include "report/paper_claims.h"
 #include "sim/run.h"
-#include "tests/plant/test_support.h"
+#include "tests/support/test_support.h"
 
 namespace roadrig::report {
 namespace {

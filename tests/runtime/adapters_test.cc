@@ -17,7 +17,7 @@
 #include "runtime/header.h"
 #include "scenario/scenario.h"
 #include "sim/run.h"
-#include "tests/plant/test_support.h"
+#include "tests/support/test_support.h"
 
 namespace roadrig {
 namespace {

@@ -18,7 +18,7 @@
 #include <string>
 
 #include "runtime/node_common.h"
-#include "tests/plant/test_support.h"
+#include "tests/support/test_support.h"
 
 namespace roadrig {
 namespace {

@@ -18,7 +18,7 @@
 #include "runtime/dds_bus.h"
 #include "runtime/header.h"
 #include "runtime/node_common.h"
-#include "tests/plant/test_support.h"
+#include "tests/support/test_support.h"
 
 namespace roadrig::transport {
 namespace {

@@ -7,10 +7,10 @@
 
 #include <string>
 
-#include "plant/config/config_error.h"
+#include "config/config_error.h"
 #include "scenario/scenario.h"
 #include "sim/run.h"
-#include "tests/plant/test_support.h"
+#include "tests/support/test_support.h"
 
 namespace roadrig::scenario {
 namespace {

@@ -17,9 +17,9 @@
 #include <string>
 #include <vector>
 
-#include "plant/config/config_error.h"
+#include "config/config_error.h"
 #include "scenario/scenario.h"
-#include "tests/plant/test_support.h"
+#include "tests/support/test_support.h"
 
 namespace roadrig::scenario {
 namespace {

@@ -16,12 +16,12 @@
 #include <numbers>
 #include <sstream>
 
+#include "config/config_error.h"
 #include "monitor/core/csv_format.h"
-#include "plant/config/config_error.h"
 #include "road/core/pit.h"
 #include "sim/run.h"
-#include "tests/plant/reference_values.h"
-#include "tests/plant/test_support.h"
+#include "tests/support/reference_values.h"
+#include "tests/support/test_support.h"
 
 namespace roadrig::scenario {
 namespace {

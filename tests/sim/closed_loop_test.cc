@@ -14,7 +14,7 @@
 #include "monitor/core/csv_format.h"
 #include "scenario/scenario.h"
 #include "sim/run.h"
-#include "tests/plant/test_support.h"
+#include "tests/support/test_support.h"
 
 namespace roadrig::sim {
 namespace {

@@ -13,8 +13,8 @@
 #include <map>
 #include <sstream>
 
-#include "plant/config/config_error.h"
-#include "tests/plant/test_support.h"
+#include "config/config_error.h"
+#include "tests/support/test_support.h"
 
 namespace roadrig::sim {
 namespace {

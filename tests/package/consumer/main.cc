@@ -2,9 +2,9 @@
 // plant core refusing parameters that cannot make a model, and the IDL and QoS files it exports.
 #include <fastcdr/Cdr.h>
 #include <fastrtps/rtps/common/SerializedPayload.h>
-#include <idl/roadrig.h>
-#include <idl/roadrigPubSubTypes.h>
-#include <plant/core/model.h>
+#include <roadrig/idl/roadrig.h>
+#include <roadrig/idl/roadrigPubSubTypes.h>
+#include <roadrig/plant/core/model.h>
 
 #include <cstdio>
 #include <filesystem>

@@ -1,6 +1,6 @@
 // driver/core human input, pure: axis calibration, the engage toggle, recordings decoded from
 // bytes and replayed against simulation time, and the keyboard fallback. No device, file or
-// terminal here (tests/driver/human_devices_test.cc has those).
+// terminal here (tests/driver/node/human_devices_test.cc has those).
 
 #include "driver/core/human_input.h"
 

@@ -1,10 +1,10 @@
-#include "plant/config/text_file.h"
+#include "config/text_file.h"
 
 #include <sys/stat.h>
 
 #include <fstream>
 
-#include "plant/config/config_error.h"
+#include "config/config_error.h"
 
 namespace roadrig::config {
 namespace {

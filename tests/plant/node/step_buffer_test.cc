@@ -1,8 +1,8 @@
 // The plant's step buffer: inputs by step number, whatever order the network delivers them in.
 
-#include <gtest/gtest.h>
-
 #include "plant/node/step_buffer.h"
+
+#include <gtest/gtest.h>
 
 namespace roadrig::plant_node {
 namespace {

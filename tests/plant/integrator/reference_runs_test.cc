@@ -11,8 +11,8 @@
 
 #include "plant/integrator/simulate.h"
 #include "scenario/cases.h"
-#include "tests/plant/reference_values.h"
-#include "tests/plant/test_support.h"
+#include "tests/support/reference_values.h"
+#include "tests/support/test_support.h"
 
 namespace roadrig::plant {
 namespace {

@@ -5,7 +5,9 @@ set(bad "")
 foreach(f ${sources})
   file(STRINGS ${f} includes REGEX "^#include")
   foreach(line ${includes})
-    if(line MATCHES "^#include <Eigen/" OR line MATCHES "^#include \"plant/core/")
+    # A header of its own folder, by path or (the installed headers) by its file name.
+    if(line MATCHES "^#include <Eigen/" OR line MATCHES "^#include \"plant/core/" OR
+       line MATCHES "^#include \"[a-z_]+\\.h\"")
       continue()
     endif()
     if(line MATCHES "^#include <([a-z_]+)>$")

@@ -1,11 +1,12 @@
 // The plant's input gate (plant/node/input_gate.h): samples by step, refused ones counted by
 // kind, the hold policy for a step without its sample, and what a late or re-sent sample is.
 
+#include "plant/node/input_gate.h"
+
 #include <gtest/gtest.h>
 
 #include <string>
 
-#include "plant/node/input_gate.h"
 #include "plant/node/realtime.h"
 
 namespace roadrig::plant_node {

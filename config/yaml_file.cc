@@ -1,9 +1,9 @@
-#include "plant/config/yaml_file.h"
+#include "config/yaml_file.h"
 
 #include <map>
 
-#include "plant/config/config_error.h"
-#include "plant/config/text_file.h"
+#include "config/config_error.h"
+#include "config/text_file.h"
 
 namespace roadrig::config {
 

@@ -1,7 +1,7 @@
-#include "plant/config/json_file.h"
+#include "config/json_file.h"
 
-#include "plant/config/config_error.h"
-#include "plant/config/text_file.h"
+#include "config/config_error.h"
+#include "config/text_file.h"
 
 namespace roadrig::config {
 

@@ -15,7 +15,7 @@
 #include "plant/integrator/rk4.h"
 #include "plant/integrator/stepper.h"
 #include "scenario/cases.h"
-#include "tests/plant/test_support.h"
+#include "tests/support/test_support.h"
 
 namespace {
 std::atomic<long> g_allocations{0};

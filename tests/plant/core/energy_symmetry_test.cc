@@ -9,7 +9,7 @@
 #include "plant/integrator/simulate.h"
 #include "scenario/cases.h"
 #include "scenario/profile_inputs.h"
-#include "tests/plant/test_support.h"
+#include "tests/support/test_support.h"
 
 namespace roadrig::plant {
 namespace {

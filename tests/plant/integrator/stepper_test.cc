@@ -17,7 +17,7 @@
 #include "plant/integrator/rk4.h"
 #include "plant/integrator/simulate.h"
 #include "scenario/cases.h"
-#include "tests/plant/test_support.h"
+#include "tests/support/test_support.h"
 
 namespace roadrig::plant {
 namespace {

@@ -8,7 +8,7 @@
 namespace roadrig::config {
 
 /// Parses the YAML file at `path`. Throws ConfigError naming the file when it is not a regular
-/// file within kYamlFileLimit (plant/config/text_file.h), is not valid YAML ("YAML syntax error:
+/// file within kYamlFileLimit (config/text_file.h), is not valid YAML ("YAML syntax error:
 /// ...", with line and column), or gives one key twice in a mapping ("KEY: given twice (lines A
 /// and B)").
 YAML::Node LoadYamlFile(const std::string& path);

@@ -11,7 +11,7 @@
 #include <fstream>
 #include <numbers>
 
-#include "tests/plant/test_support.h"
+#include "tests/support/test_support.h"
 
 namespace roadrig::plant {
 namespace {

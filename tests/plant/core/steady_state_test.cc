@@ -8,7 +8,7 @@
 #include "plant/core/tyre.h"
 #include "plant/integrator/simulate.h"
 #include "scenario/profile_inputs.h"
-#include "tests/plant/test_support.h"
+#include "tests/support/test_support.h"
 
 namespace roadrig::plant {
 namespace {
