@@ -3,10 +3,12 @@
 // samples, wait for readers, flush, watch a peer's liveliness) as interfaces, implemented over
 // Fast DDS for processes (runtime/dds_bus.h) and in memory on a simulated clock for tests
 // (runtime/memory_bus.h). The QoS each topic has is the contract both keep, written once in
-// runtime/topics.h (kTopics) and checked against the Fast DDS profiles of deploy/qos:
-//   road, state       reliable, KEEP_ALL 1024 (a full reader blocks the writer; in real time
+// runtime/topics.h (kTopics) and checked against the Fast DDS profiles of deploy/qos; the same
+// cases run on both buses (tests/runtime/bus_contract_test.cc):
+//   road, state       reliable, KEEP_ALL 1024 (a full reader holds up the writer; in real time
 //                     KEEP_LAST 1024, never blocking), writer liveliness MANUAL_BY_TOPIC
-//   driver            the same, with exclusive ownership (the strongest alive writer steers)
+//   driver            the same, with exclusive ownership (the strongest alive writer steers;
+//                     over DDS of those that have written, in memory from its creation)
 //   progress          reliable, transient local, KEEP_LAST 1, writer liveliness
 //   control, metrics, plant report, status
 //                     reliable, transient local, KEEP_LAST 1 per writer (a reader keeps 32)
@@ -54,8 +56,9 @@ struct SampleInfo {
 class UntypedWriter {
  public:
   virtual ~UntypedWriter() = default;
-  /// Publishes; a full reader of a KEEP_ALL topic blocks the call up to 100 ms (back-pressure),
-  /// then false.
+  /// Publishes; a full reader of a KEEP_ALL topic blocks the call for 100 ms (back-pressure),
+  /// then false. Fast DDS holds up the writer only once its own history (1024) is full as well,
+  /// after 2048 samples unread; the in-memory bus holds no writer history, after 1024.
   virtual bool Write(const void* sample) = 0;
   /// Readers matched now.
   virtual int matched() const = 0;

@@ -150,7 +150,9 @@ class SimWorld::Impl {
   bool Alive(const WriterState& w) const {
     return !w.proc->killed || now < w.proc->killed_at + LeaseOf(w.proc);
   }
-  // The owner of the exclusive topic for `r`: the strongest alive matched writer.
+  // The owner of the exclusive topic for `r`: the strongest alive matched writer, from its
+  // creation (DDS: from its first sample; tests/runtime/bus_contract_test.cc names the
+  // divergence).
   const WriterState* Owner(const ReaderState& r) const {
     const WriterState* owner = nullptr;
     for (const auto& w : writers) {
@@ -368,12 +370,15 @@ class MemBus final : public Bus {
     r->proc = proc_;
     r->topic = topic;
     r->id = world_->next_id++;
-    // Transient local: each matched writer's last sample.
+    // Transient local: each matched writer's last sample, held to the reader's depth as what
+    // comes later is.
+    const TopicQos& qos = QosOf(topic);
     for (const auto& w : world_->writers) {
       if (w->last && world_->Matched(*w, *r)) {
         r->queue.push_back({w->last, w->id, ProcId(w->proc)});
       }
     }
+    while (r->queue.size() > static_cast<std::size_t>(qos.reader_depth)) r->queue.pop_front();
     ReaderState* state = r.get();
     world_->readers.push_back(std::move(r));
     world_->Notify();

@@ -63,6 +63,12 @@ add_test(NAME Seam.MemoryRunTestLinksNoFastDds
 add_test(NAME Seam.TheRoadrigBinaryIsSeenToLinkFastDds
          COMMAND ${CMAKE_COMMAND} -DMODE=links -DBINARY=$<TARGET_FILE:roadrig> -DEXPECT=found
                  -P ${ROADRIG_SEAM_CHECK})
+# runtime/bus.h's contract, the same cases on the in-memory bus and on Fast DDS over the
+# project's QoS file (Fast DDS domains 10-19, one per case).
+roadrig_test(runtime_bus_contract_test bus_contract_test.cc)
+target_link_libraries(runtime_bus_contract_test PRIVATE roadrig_memory_bus roadrig_dds)
+target_compile_definitions(runtime_bus_contract_test PRIVATE
+                           ROADRIG_LOCAL_QOS="${ROADRIG_SOURCE_ROOT}/deploy/qos/local.xml")
 # The topic table (runtime/topics.h) is the one place of each topic's name, profiles and QoS
 # contract; the Fast DDS profiles of deploy/qos must say what it says, and the check must see a
 # profile that does not (the driver topic's ownership made shared).
