@@ -55,10 +55,15 @@ struct DriverRun {
   DriverSetup setup;
 };
 
-/// Runs the driver role on `bus`. A closed-loop law and a person answer the plant's states
-/// (command k + 1 on state k); an open-loop profile runs ahead inside the producers' window
-/// unless setup.answer_states. A person's writer exists only while engaged (deleting it hands
-/// the topic back to the next strongest driver at once). Exit codes: 0 done, 1 failed.
+/// Whether the driver of `run` answers the plant's states (command k + 1 on state k: a
+/// closed-loop law, a person, or an open-loop profile with setup.answer_states; the role
+/// AnsweringDriver of driver/node/answering_driver.h) rather than run ahead inside the
+/// producers' window (an open-loop profile; OpenLoopDriver of driver/node/open_loop_driver.h).
+bool AnswersStates(const DriverRun& run);
+
+/// Runs the driver role of `run` (AnswersStates) on `bus`. A person's writer exists only while
+/// engaged (deleting it hands the topic back to the next strongest driver at once). Exit codes:
+/// 0 done, 1 failed.
 int RunDriver(runtime::Bus* bus, const node::NodeOptions& options, const DriverRun& run);
 
 /// The same on the buses of `join`, joining again as a process does (runtime::RunRejoiningRole).

@@ -1,7 +1,6 @@
 #include "driver/node/driver_process.h"
 
 #include <string>
-#include <variant>
 #include <vector>
 
 #include "runtime/log.h"
@@ -11,8 +10,7 @@
 namespace roadrig::driver_node {
 
 int RunDriverNode(const node::NodeOptions& options, const DriverRun& run) {
-  const bool answers = !std::holds_alternative<OpenLoop>(run.law) || run.setup.answer_states;
-  if (options.realtime && answers) {
+  if (options.realtime && AnswersStates(run)) {
     // On the plant's critical path: each step waits for this answer. The plant's scheduling
     // (runtime/scheduling.h), before the participant so that its DDS threads inherit it.
     const runtime::SchedulingRequest sched =

@@ -5,3 +5,6 @@ roadrig_test(driver_human_input_test core/human_input_test.cc)
 # driver/node's devices: event files, evdev through uinput, the raw terminal.
 roadrig_test(driver_human_devices_test node/human_devices_test.cc)
 target_link_libraries(driver_human_devices_test PRIVATE roadrig_driver_node)
+# driver/node's two roles alone, each against a fake plant on the in-memory bus.
+roadrig_test(driver_roles_test node/roles_test.cc)
+target_link_libraries(driver_roles_test PRIVATE roadrig_driver_node roadrig_memory_bus)
