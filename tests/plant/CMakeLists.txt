@@ -15,6 +15,11 @@ add_test(NAME plant.core_depends_on_eigen_only
 roadrig_test(plant_node_step_buffer_test node/step_buffer_test.cc)
 roadrig_test(plant_node_input_gate_test node/input_gate_test.cc)
 target_link_libraries(plant_node_input_gate_test PRIVATE roadrig_plant_node)
+# The three parts of the plant's loop, each alone on the in-memory bus.
+foreach(part plant_account input_admission state_publisher)
+  roadrig_test(plant_node_${part}_test node/${part}_test.cc)
+  target_link_libraries(plant_node_${part}_test PRIVATE roadrig_plant_node roadrig_memory_bus)
+endforeach()
 add_test(NAME plant.node_links_no_road_or_driver
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${ROADRIG_SOURCE_ROOT}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/node/dependencies.cmake)
