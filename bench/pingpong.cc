@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -24,22 +25,25 @@ int main(int argc, char** argv) {
   log::SetRunId(argv[3]);
   const std::string mode = argv[1];
   const int rounds = argc > 5 ? std::atoi(argv[5]) : 5000;
-  std::string error;
-  auto bus =
-      transport::Bus::Create({std::atoi(argv[2]), argv[3], "pingpong", argv[4], mode}, &error);
-  if (!bus) {
-    log::Error("{}", error);
+  std::unique_ptr<transport::Bus> bus;
+  // ping writes "road" samples and reads "driver" samples; pong the other way round.
+  std::unique_ptr<transport::Writer<msg::RoadSample>> out_road;
+  std::unique_ptr<transport::Reader<msg::RoadSample>> in_road;
+  std::unique_ptr<transport::Writer<msg::DriverCommand>> out_cmd;
+  std::unique_ptr<transport::Reader<msg::DriverCommand>> in_cmd;
+  try {
+    bus = transport::Bus::Create({std::atoi(argv[2]), argv[3], "pingpong", argv[4], mode});
+    if (mode == "ping") {
+      out_road = transport::Writer<msg::RoadSample>::Create(bus.get());
+      in_cmd = transport::Reader<msg::DriverCommand>::Create(bus.get());
+    } else if (mode == "pong") {
+      in_road = transport::Reader<msg::RoadSample>::Create(bus.get());
+      out_cmd = transport::Writer<msg::DriverCommand>::Create(bus.get());
+    }
+  } catch (const runtime::Error& e) {
+    log::Error("{}", e.what());
     return 1;
   }
-  // ping writes "road" samples and reads "driver" samples; pong the other way round.
-  auto out_road =
-      mode == "ping" ? transport::Writer<msg::RoadSample>::Create(bus.get(), &error) : nullptr;
-  auto in_road =
-      mode == "pong" ? transport::Reader<msg::RoadSample>::Create(bus.get(), &error) : nullptr;
-  auto out_cmd =
-      mode == "pong" ? transport::Writer<msg::DriverCommand>::Create(bus.get(), &error) : nullptr;
-  auto in_cmd =
-      mode == "ping" ? transport::Reader<msg::DriverCommand>::Create(bus.get(), &error) : nullptr;
   if (mode == "pong") {
     if (!out_cmd->WaitForReaders(1, 30s)) return 1;
     msg::RoadSample s;

@@ -52,8 +52,13 @@ int RunCase(const CaseArgs& args) {
   const scenario::ProfileInputs inputs(definition->steering, definition->road);
 
   const auto start = std::chrono::steady_clock::now();
-  const plant::SimulationResult result =
-      plant::Simulate(*model, inputs, definition->duration_s, options);
+  plant::SimulationResult result;
+  try {
+    result = plant::Simulate(*model, inputs, definition->duration_s, options);
+  } catch (const plant::IntegratorError& e) {  // a --step-ms that does not divide the grids
+    log::Error("failed: case {}: {}", args.name, e.what());
+    return kExitFailed;
+  }
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!result.ok) {

@@ -99,20 +99,21 @@ int RunDoctor(const DoctorArgs& a) {
   o.participant_name = "roadrig doctor";
   o.peers = a.peers;
   o.discovery_servers = a.discovery_servers;
-  std::string error;
   if (!a.security.empty()) {
     const std::string why = security::Check(a.security, "doctor", "doctor", &o.security);
     if (!why.empty()) throw config::ConfigError("--security", "", why);
   }
-  auto bus = transport::Bus::Create(o, &error);
+  std::unique_ptr<transport::Bus> bus;
   std::unique_ptr<transport::Reader<msg::RunControl>> controls;
   std::unique_ptr<transport::Reader<msg::DoctorProbe>> probes_in;
   std::unique_ptr<transport::Writer<msg::DoctorProbe>> probes_out;
-  if (bus) controls = transport::Reader<msg::RunControl>::Create(bus.get(), &error);
-  if (controls) probes_in = transport::Reader<msg::DoctorProbe>::Create(bus.get(), &error);
-  if (probes_in) probes_out = transport::Writer<msg::DoctorProbe>::Create(bus.get(), &error);
-  if (!probes_out) {
-    log::Error("failed: {}", error);
+  try {
+    bus = transport::Bus::Create(o);
+    controls = transport::Reader<msg::RunControl>::Create(bus.get());
+    probes_in = transport::Reader<msg::DoctorProbe>::Create(bus.get());
+    probes_out = transport::Writer<msg::DoctorProbe>::Create(bus.get());
+  } catch (const runtime::Error& e) {
+    log::Error("failed: {}", e.what());
     return kExitFailed;
   }
   std::printf("roadrig doctor on domain %d: %s; listening %.1f s\n", a.domain,

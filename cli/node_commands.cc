@@ -29,6 +29,7 @@
 #include "plant/node/adapters.h"
 #include "plant/node/plant_process.h"
 #include "road/node/road_process.h"
+#include "runtime/bus.h"
 #include "runtime/launch.h"
 #include "runtime/log.h"
 #include "runtime/security.h"
@@ -163,9 +164,12 @@ int Driver(NodeArgs* a) {
     params.steering_ratio = s.vehicle.steering_ratio;
     params.engage_button = a->engage_button;
     if (!a->strength_given) a->driver.strength = 20;
-    std::string error;
-    auto human = driver_node::OpenHumanInput(a->input, params, a->engaged, &error);
-    if (!human) throw config::ConfigError(a->input, "", error);
+    std::unique_ptr<driver_node::HumanInput> human;
+    try {
+      human = driver_node::OpenHumanInput(a->input, params, a->engaged);
+    } catch (const runtime::Error& e) {  // a bad --input: bad input (exit 2)
+      throw config::ConfigError(a->input, "", e.what());
+    }
     driver_node::DriverRun run = DriverRunOf(l, a->driver);
     run.law = human.get();
     return driver_node::RunDriverNode(a->options, run);

@@ -59,18 +59,25 @@ int RunScenarioCommand(const RunArgs& args) {
   Progress progress(scenario.duration_s, !args.quiet && ::isatty(STDERR_FILENO) == 1);
   const auto start = std::chrono::steady_clock::now();
   bool write_ok = true;
-  const plant::SimulationResult result = sim::RunScenario(
-      scenario, model,
-      [&](const plant::StepSample& s) {
-        write_ok = trace.Write(sim::TraceRowValues(s)) && write_ok;
-        progress.Update(s.t_s);
-      },
-      false,
-      [&](long long k, double t_k, const plant::InputSample& in) {
-        write_ok = inputs.Write(
-                       {static_cast<std::uint64_t>(k), t_k, in.u_m, in.ud_m_per_s, in.delta_rad}) &&
-                   write_ok;
-      });
+  plant::SimulationResult result;
+  try {
+    result = sim::RunScenario(
+        scenario, model,
+        [&](const plant::StepSample& s) {
+          write_ok = trace.Write(sim::TraceRowValues(s)) && write_ok;
+          progress.Update(s.t_s);
+        },
+        false,
+        [&](long long k, double t_k, const plant::InputSample& in) {
+          write_ok = inputs.Write({static_cast<std::uint64_t>(k), t_k, in.u_m, in.ud_m_per_s,
+                                   in.delta_rad}) &&
+                     write_ok;
+        });
+  } catch (const plant::IntegratorError& e) {  // the run could not be set up: no row written
+    log::Error("failed: {}: {} (the trace up to there is in {})", args.scenario, e.what(),
+               trace_path);
+    return kExitFailed;
+  }
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   progress.Finish();

@@ -11,11 +11,8 @@ namespace {
 template <class T>
 class DdsWriter final : public UntypedWriter {
  public:
-  DdsWriter(transport::Bus* bus, std::uint32_t strength) {
-    std::string error;
-    writer_ = transport::Writer<T>::Create(bus, &error, strength);
-    if (!writer_) throw Error(error);
-  }
+  DdsWriter(transport::Bus* bus, std::uint32_t strength)
+      : writer_(transport::Writer<T>::Create(bus, strength)) {}
   bool Write(const void* sample) override { return writer_->Write(*static_cast<const T*>(sample)); }
   int matched() const override { return writer_->matched(); }
   bool WaitForReaders(int count, std::chrono::nanoseconds timeout) override {
@@ -34,11 +31,7 @@ class DdsWriter final : public UntypedWriter {
 template <class T>
 class DdsReader final : public UntypedReader {
  public:
-  explicit DdsReader(transport::Bus* bus) {
-    std::string error;
-    reader_ = transport::Reader<T>::Create(bus, &error);
-    if (!reader_) throw Error(error);
-  }
+  explicit DdsReader(transport::Bus* bus) : reader_(transport::Reader<T>::Create(bus)) {}
   bool Take(void* sample, std::chrono::nanoseconds timeout, SampleInfo* info) override {
     T* s = static_cast<T*>(sample);
     std::chrono::nanoseconds latency{0};
@@ -68,11 +61,8 @@ class DdsReader final : public UntypedReader {
 
 }  // namespace
 
-DdsBus::DdsBus(const transport::BusOptions& options) {
-  std::string error;
-  participant_ = transport::Bus::Create(options, &error);
-  if (!participant_) throw Error(error);
-}
+DdsBus::DdsBus(const transport::BusOptions& options)
+    : participant_(transport::Bus::Create(options)) {}
 
 DdsBus::~DdsBus() = default;
 

@@ -243,22 +243,19 @@ int ParticipantIdFor(int domain_id) {
 
 }  // namespace
 
-std::unique_ptr<Bus> Bus::Create(const BusOptions& options, std::string* error) {
+std::unique_ptr<Bus> Bus::Create(const BusOptions& options) {
   if (options.domain_id < 0 || options.domain_id > 232) {
-    *error = "domain id " + std::to_string(options.domain_id) + " is outside 0..232";
-    return nullptr;
+    throw runtime::Error("domain id " + std::to_string(options.domain_id) + " is outside 0..232");
   }
   if (options.run_id.empty() || options.run_id.size() > 31) {
-    *error = "run id '" + options.run_id + "' must have 1 to 31 characters";
-    return nullptr;
+    throw runtime::Error("run id '" + options.run_id + "' must have 1 to 31 characters");
   }
   RouteFastDdsLog();
   auto* factory = dds::DomainParticipantFactory::get_instance();
   // The profiles first: the default file is loaded lazily, and reading QoS before that gives the
   // built-in defaults silently (docs/fast-dds.md).
   if (factory->load_XML_profiles_file(options.qos_file) != ReturnCode_t::RETCODE_OK) {
-    *error = "cannot load the QoS profiles of " + options.qos_file;
-    return nullptr;
+    throw runtime::Error("cannot load the QoS profiles of " + options.qos_file);
   }
   std::unique_ptr<Bus> bus(new Bus(options));
   dds::DomainParticipantQos pqos;
@@ -266,8 +263,7 @@ std::unique_ptr<Bus> Bus::Create(const BusOptions& options, std::string* error) 
           ReturnCode_t::RETCODE_OK &&
       factory->get_participant_qos_from_profile("roadrig_participant", pqos) !=
           ReturnCode_t::RETCODE_OK) {
-    *error = options.qos_file + ": no participant profile 'roadrig_participant'";
-    return nullptr;
+    throw runtime::Error(options.qos_file + ": no participant profile 'roadrig_participant'");
   }
   pqos.name(runtime::ParticipantName(
       options.participant_name.empty() ? "roadrig" : options.participant_name, options.run_id));
@@ -276,8 +272,7 @@ std::unique_ptr<Bus> Bus::Create(const BusOptions& options, std::string* error) 
       std::vector<eprosima::fastrtps::rtps::octet>(version.begin(), version.end()));
   bus->listener_ = std::make_unique<DiscoveryListener>(!options.security.dir.empty());
   if (!options.peers.empty() && !options.discovery_servers.empty()) {
-    *error = "--peers and --discovery-server exclude each other";
-    return nullptr;
+    throw runtime::Error("--peers and --discovery-server exclude each other");
   }
   if (!options.peers.empty() || !options.discovery_servers.empty()) {
     // Unicast discovery to every participant id at every peer: a locator without a port is
@@ -298,8 +293,7 @@ std::unique_ptr<Bus> Bus::Create(const BusOptions& options, std::string* error) 
     for (const std::string& address : options.peers) {
       in_addr parsed{};
       if (::inet_pton(AF_INET, address.c_str(), &parsed) != 1) {
-        *error = "--peers: '" + address + "' is not an IPv4 address";
-        return nullptr;
+        throw runtime::Error("--peers: '" + address + "' is not an IPv4 address");
       }
       eprosima::fastrtps::rtps::Locator_t locator;
       locator.kind = LOCATOR_KIND_UDPv4;
@@ -324,8 +318,7 @@ std::unique_ptr<Bus> Bus::Create(const BusOptions& options, std::string* error) 
       if (colon == std::string::npos ||
           ::inet_pton(AF_INET, server.substr(0, colon).c_str(), &parsed) != 1 || port <= 0 ||
           port > 65535) {
-        *error = "--discovery-server: '" + server + "' is not IPV4:PORT";
-        return nullptr;
+        throw runtime::Error("--discovery-server: '" + server + "' is not IPV4:PORT");
       }
       eprosima::fastdds::rtps::RemoteServerAttributes remote;
       eprosima::fastdds::rtps::get_server_client_default_guidPrefix(static_cast<int>(i),
@@ -366,12 +359,12 @@ std::unique_ptr<Bus> Bus::Create(const BusOptions& options, std::string* error) 
     }
   }
   if (bus->participant_ == nullptr) {
-    *error = "cannot create a participant on domain " + std::to_string(options.domain_id);
+    std::string why = "cannot create a participant on domain " + std::to_string(options.domain_id);
     if (!options.security.dir.empty()) {
-      *error += " with the security of " + options.security.dir + "/" + options.security.name +
-                " (Fast DDS refused it: its message above says why)";
+      why += " with the security of " + options.security.dir + "/" + options.security.name +
+             " (Fast DDS refused it: its message above says why)";
     }
-    return nullptr;
+    throw runtime::Error(why);
   }
   dds::PublisherQos pub_qos = dds::PUBLISHER_QOS_DEFAULT;
   pub_qos.partition().push_back(RunPartition(options.run_id).c_str());
@@ -380,8 +373,7 @@ std::unique_ptr<Bus> Bus::Create(const BusOptions& options, std::string* error) 
   sub_qos.partition().push_back(RunPartition(options.run_id).c_str());
   bus->subscriber_ = bus->participant_->create_subscriber(sub_qos);
   if (bus->publisher_ == nullptr || bus->subscriber_ == nullptr) {
-    *error = "cannot create the publisher and subscriber of run " + options.run_id;
-    return nullptr;
+    throw runtime::Error("cannot create the publisher and subscriber of run " + options.run_id);
   }
   return bus;
 }
@@ -463,20 +455,18 @@ void Bus::KeepLoop() {
   }
 }
 
-dds::Topic* Bus::FindOrCreateTopic(const std::string& name, dds::TopicDataType* type,
-                                   std::string* error) {
+dds::Topic* Bus::FindOrCreateTopic(const std::string& name, dds::TopicDataType* type) {
   dds::TypeSupport support(type);  // owns `type`
   if (participant_->find_type(support.get_type_name()).empty() &&
       support.register_type(participant_) != ReturnCode_t::RETCODE_OK) {
-    *error = "cannot register type " + support.get_type_name();
-    return nullptr;
+    throw runtime::Error("cannot register type " + support.get_type_name());
   }
   if (auto* existing = dynamic_cast<dds::Topic*>(participant_->lookup_topicdescription(name))) {
     return existing;
   }
   dds::Topic* topic =
       participant_->create_topic(name, support.get_type_name(), dds::TOPIC_QOS_DEFAULT);
-  if (topic == nullptr) *error = "cannot create topic " + name;
+  if (topic == nullptr) throw runtime::Error("cannot create topic " + name);
   return topic;
 }
 

@@ -2,8 +2,8 @@
 // The DDS edge shared by every node: one participant per process from the project's QoS file,
 // the run id as a DDS partition (runs on one domain neither see nor slow each other), topic
 // names behind one prefix, and typed writers and readers that block on WaitSets, never spin.
-// Lifecycle of docs/architecture.md: Create (configure: every entity made here, failing loudly),
-// use, and the destructor deletes what was made.
+// Lifecycle of docs/architecture.md: Create (configure: every entity made here, throwing
+// runtime::Error that names what failed), use, and the destructor deletes what was made.
 
 #include <chrono>
 #include <condition_variable>
@@ -141,9 +141,10 @@ class WriterMatches final : public eprosima::fastdds::dds::DataWriterListener {
 /// One process's participant, publisher and subscriber in the partition of its run.
 class Bus {
  public:
-  /// Loads the QoS file, creates the participant and the partitioned publisher and subscriber.
-  /// nullptr with `error` naming what failed.
-  static std::unique_ptr<Bus> Create(const BusOptions& options, std::string* error);
+  /// Loads the QoS file, creates the participant and the partitioned publisher and subscriber;
+  /// never null. Throws runtime::Error naming what failed (an option, the QoS file, the
+  /// participant).
+  static std::unique_ptr<Bus> Create(const BusOptions& options);
   ~Bus();
   Bus(const Bus&) = delete;
   Bus& operator=(const Bus&) = delete;
@@ -152,9 +153,9 @@ class Bus {
   eprosima::fastdds::dds::DomainParticipant* participant() { return participant_; }
   eprosima::fastdds::dds::Publisher* publisher() { return publisher_; }
   eprosima::fastdds::dds::Subscriber* subscriber() { return subscriber_; }
-  /// The topic of T, registered once; nullptr with `error` on failure.
+  /// The topic of T, registered once; never null. Throws runtime::Error naming the type or topic.
   template <class T>
-  eprosima::fastdds::dds::Topic* TopicOf(std::string* error);
+  eprosima::fastdds::dds::Topic* TopicOf();
 
   /// Asserts the liveliness of `writer` (MANUAL_BY_TOPIC) every quarter of `lease` from the
   /// bus's keeper thread until Forget, so that a process blocked on its peers stays alive and
@@ -169,8 +170,7 @@ class Bus {
   explicit Bus(BusOptions options);
   void KeepLoop();
   eprosima::fastdds::dds::Topic* FindOrCreateTopic(const std::string& name,
-                                                   eprosima::fastdds::dds::TopicDataType* type,
-                                                   std::string* error);
+                                                   eprosima::fastdds::dds::TopicDataType* type);
   BusOptions options_;
   std::unique_ptr<DiscoveryListener> listener_;  // outlives the participant
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
@@ -190,9 +190,9 @@ template <class T>
 class Writer {
  public:
   /// `ownership_strength`: for a topic of exclusive ownership (the driver's), this writer's
-  /// strength; ignored otherwise.
-  static std::unique_ptr<Writer> Create(Bus* bus, std::string* error,
-                                        std::uint32_t ownership_strength = 0);
+  /// strength; ignored otherwise. Never null; throws runtime::Error naming the topic and profile
+  /// (and, with DDS Security, the identity whose permissions refuse it).
+  static std::unique_ptr<Writer> Create(Bus* bus, std::uint32_t ownership_strength = 0);
   ~Writer();
   /// Publishes; with the lockstep profile a full reader blocks this call (back-pressure).
   bool Write(const T& sample);
@@ -219,7 +219,8 @@ class Writer {
 template <class T>
 class Reader {
  public:
-  static std::unique_ptr<Reader> Create(Bus* bus, std::string* error);
+  /// Never null; throws runtime::Error as Writer::Create does.
+  static std::unique_ptr<Reader> Create(Bus* bus);
   ~Reader();
   /// Takes the next sample if one is there (never blocks).
   bool TryTake(T* sample);

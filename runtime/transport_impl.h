@@ -16,24 +16,35 @@ inline eprosima::fastrtps::Duration_t ToDuration(std::chrono::nanoseconds d) {
 }
 
 template <class T>
-eprosima::fastdds::dds::Topic* Bus::TopicOf(std::string* error) {
+eprosima::fastdds::dds::Topic* Bus::TopicOf() {
   using Traits = TopicTraits<T>;
   return FindOrCreateTopic(options_.topic_prefix + "/" + Traits::kName,
-                           new typename Traits::PubSubType(), error);
+                           new typename Traits::PubSubType());
 }
 
+namespace detail {
+/// Why an endpoint of `topic` could not be created: `what` ("cannot create the writer of
+/// roadrig/state (profile ...)"), and under DDS Security first the identity whose permissions do
+/// not allow `action` ("writing", "reading") on it, the likely cause.
+inline std::string EndpointRefused(const Bus& bus, const std::string& what, const char* action,
+                                   const std::string& topic) {
+  const BusOptions& o = bus.options();
+  if (o.security.dir.empty()) return what;
+  return "the permissions of identity '" + o.security.name + "' (" + o.security.dir + "/" +
+         o.security.name + "/permissions.xml) do not allow " + action + " " + topic +
+         " in partition " + RunPartition(o.run_id) + ": " + what;
+}
+}  // namespace detail
+
 template <class T>
-std::unique_ptr<Writer<T>> Writer<T>::Create(Bus* bus, std::string* error,
-                                             std::uint32_t ownership_strength) {
+std::unique_ptr<Writer<T>> Writer<T>::Create(Bus* bus, std::uint32_t ownership_strength) {
   namespace dds = eprosima::fastdds::dds;
-  dds::Topic* topic = bus->TopicOf<T>(error);
-  if (topic == nullptr) return nullptr;
+  dds::Topic* topic = bus->TopicOf<T>();
   dds::DataWriterQos qos;
   if (bus->publisher()->get_datawriter_qos_from_profile(TopicTraits<T>::kWriterProfile, qos) !=
       eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
-    *error = bus->options().qos_file + ": no data_writer profile '" +
-             TopicTraits<T>::kWriterProfile + "'";
-    return nullptr;
+    throw runtime::Error(bus->options().qos_file + ": no data_writer profile '" +
+                         TopicTraits<T>::kWriterProfile + "'");
   }
   if (qos.ownership().kind == dds::EXCLUSIVE_OWNERSHIP_QOS) {
     qos.ownership_strength().value = ownership_strength;
@@ -53,15 +64,11 @@ std::unique_ptr<Writer<T>> Writer<T>::Create(Bus* bus, std::string* error,
   w->writer_ = bus->publisher()->create_datawriter(topic, qos, w->matches_.get(),
                                                    dds::StatusMask::publication_matched());
   if (w->writer_ == nullptr) {
-    *error = std::string("cannot create the writer of ") + topic->get_name() + " (profile " +
-             TopicTraits<T>::kWriterProfile + ")";
-    if (!bus->options().security.dir.empty()) {
-      *error = "the permissions of identity '" + bus->options().security.name + "' (" +
-               bus->options().security.dir + "/" + bus->options().security.name +
-               "/permissions.xml) do not allow writing " + topic->get_name() + " in partition " +
-               RunPartition(bus->options().run_id) + ": " + *error;
-    }
-    return nullptr;
+    throw runtime::Error(detail::EndpointRefused(*bus,
+                                                 "cannot create the writer of " +
+                                                     topic->get_name() + " (profile " +
+                                                     TopicTraits<T>::kWriterProfile + ")",
+                                                 "writing", topic->get_name()));
   }
   if (manual) {
     const auto& lease = w->writer_->get_qos().liveliness().lease_duration;
@@ -116,16 +123,14 @@ bool Writer<T>::Flush(std::chrono::nanoseconds timeout) {
 }
 
 template <class T>
-std::unique_ptr<Reader<T>> Reader<T>::Create(Bus* bus, std::string* error) {
-  eprosima::fastdds::dds::Topic* topic = bus->TopicOf<T>(error);
-  if (topic == nullptr) return nullptr;
+std::unique_ptr<Reader<T>> Reader<T>::Create(Bus* bus) {
+  eprosima::fastdds::dds::Topic* topic = bus->TopicOf<T>();
   namespace dds = eprosima::fastdds::dds;
   dds::DataReaderQos qos;
   if (bus->subscriber()->get_datareader_qos_from_profile(TopicTraits<T>::kReaderProfile, qos) !=
       eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
-    *error = bus->options().qos_file + ": no data_reader profile '" +
-             TopicTraits<T>::kReaderProfile + "'";
-    return nullptr;
+    throw runtime::Error(bus->options().qos_file + ": no data_reader profile '" +
+                         TopicTraits<T>::kReaderProfile + "'");
   }
   // Real time: the reader judges a writer by its own lease (a lapse of a 100 ms writer lease read
   // with a 200 ms reader lease is reported after ~200 ms), so both ends get the short one.
@@ -138,15 +143,11 @@ std::unique_ptr<Reader<T>> Reader<T>::Create(Bus* bus, std::string* error) {
   r->bus_ = bus;
   r->reader_ = bus->subscriber()->create_datareader(topic, qos);
   if (r->reader_ == nullptr) {
-    *error = std::string("cannot create the reader of ") + topic->get_name() + " (profile " +
-             TopicTraits<T>::kReaderProfile + ")";
-    if (!bus->options().security.dir.empty()) {
-      *error = "the permissions of identity '" + bus->options().security.name + "' (" +
-               bus->options().security.dir + "/" + bus->options().security.name +
-               "/permissions.xml) do not allow reading " + topic->get_name() + " in partition " +
-               RunPartition(bus->options().run_id) + ": " + *error;
-    }
-    return nullptr;
+    throw runtime::Error(detail::EndpointRefused(*bus,
+                                                 "cannot create the reader of " +
+                                                     topic->get_name() + " (profile " +
+                                                     TopicTraits<T>::kReaderProfile + ")",
+                                                 "reading", topic->get_name()));
   }
   r->reader_->get_statuscondition().set_enabled_statuses(
       eprosima::fastdds::dds::StatusMask::data_available());

@@ -52,12 +52,7 @@ ReplayResult Replay(const std::string& dir) {
   }
   config::CheckReadableFile(inputs_path, config::kRecordingFileLimit, "a recording");
   config::CheckReadableFile(trace_path, config::kRecordingFileLimit, "a recording");
-  std::vector<monitor::InputsRow> inputs;
-  std::string error;
-  if (!monitor::ReadInputs(inputs_path, &inputs, &error)) {
-    const std::size_t colon = error.find(": ");  // "FILE:LINE: reason"
-    throw ConfigError(error.substr(0, colon), "", error.substr(colon + 2));
-  }
+  const std::vector<monitor::InputsRow> inputs = monitor::ReadInputs(inputs_path);
   const long long steps = s.exchange_steps();
   for (std::size_t i = 0; i < inputs.size(); ++i) {
     if (inputs[i].step != i) {
@@ -126,8 +121,13 @@ ReplayResult Replay(const std::string& dir) {
     ++result.rows_compared;
   };
   RecordedSource source(inputs);
-  const plant::SimulationResult sim = plant::SimulateSampled(
-      scenario::MakeModel(s), source, s.duration_s, s.exchange_step_s, options);
+  plant::SimulationResult sim;
+  try {
+    sim = plant::SimulateSampled(scenario::MakeModel(s), source, s.duration_s, s.exchange_step_s,
+                                 options);
+  } catch (const plant::IntegratorError& e) {
+    throw ConfigError(dir, "", std::string("the replay failed: ") + e.what());
+  }
   if (!sim.ok) throw ConfigError(dir, "", "the replay failed: " + sim.error);
   if (result.difference.empty() && std::getline(recorded, line) && !line.empty()) {
     result.difference = "the recorded trace has rows after the last step of the run (" +

@@ -20,7 +20,8 @@ using InputObserver = std::function<void(long long k, double t_k, const plant::I
 
 /// Runs `scenario` on `model` (MakeModel(scenario)). `on_row` sees every output row; with
 /// keep_trace the rows are also returned. `on_input` (may be empty) sees every exchange sample;
-/// analytic inputs have none.
+/// analytic inputs have none. Throws plant::IntegratorError when the run cannot be set up (as
+/// plant::Simulate and plant::SimulateSampled do); a failure while integrating is in the result.
 plant::SimulationResult RunScenario(const scenario::Scenario& scenario, const plant::Model& model,
                                     const std::function<void(const plant::StepSample&)>& on_row,
                                     bool keep_trace = false, const InputObserver& on_input = {});
@@ -32,10 +33,9 @@ class ObservedSource final : public plant::ExchangeSource {
       : inner_(inner), observer_(observer) {}
   plant::InputSample Sample(long long k, double t_k, const plant::StateVector& latest) override {
     const plant::InputSample s = inner_.Sample(k, t_k, latest);
-    if (observer_ && inner_.ok()) observer_(k, t_k, s);
+    if (observer_) observer_(k, t_k, s);
     return s;
   }
-  bool ok() const override { return inner_.ok(); }
 
  private:
   plant::ExchangeSource& inner_;

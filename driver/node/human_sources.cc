@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "driver/node/human_devices.h"
+#include "runtime/bus.h"
 #include "runtime/log.h"
 
 namespace roadrig::driver_node {
@@ -117,35 +118,33 @@ class KeyboardInput final : public HumanInput {
 }  // namespace
 
 std::unique_ptr<HumanInput> OpenHumanInput(const std::string& spec,
-                                           const driver::HumanInputParams& params, bool engaged,
-                                           std::string* error) {
+                                           const driver::HumanInputParams& params, bool engaged) {
   if (const std::string bad = driver::CheckHumanInputParams(params); !bad.empty()) {
-    *error = "--input: " + bad;
-    return nullptr;
+    throw runtime::Error("--input: " + bad);
   }
   if (spec.rfind("events:", 0) == 0) {
     try {
       return std::make_unique<RecordedInput>(ReadEventFile(spec.substr(7)), params, engaged);
-    } catch (const std::runtime_error& e) {
-      *error = e.what();
-      return nullptr;
+    } catch (const std::runtime_error& e) {  // ReadEventFile's, naming the file
+      throw runtime::Error(e.what());
     }
   }
+  std::string error;
   if (spec.rfind("evdev:", 0) == 0) {
     auto device = std::make_unique<DeviceInput>(params, engaged);
     driver::AxisCalibration axis = params.axis;
-    if (!device->Open(spec.substr(6), &axis, error)) return nullptr;
+    if (!device->Open(spec.substr(6), &axis, &error)) throw runtime::Error(error);
     log::Info("steering with {} ({}), axis {} {}..{} centre {}", spec.substr(6), device->name(),
               axis.code, axis.min, axis.max, axis.center);
     return device;
   }
   if (spec == "keyboard") {
     auto keyboard = std::make_unique<KeyboardInput>(params, engaged);
-    if (!keyboard->Open(error)) return nullptr;
+    if (!keyboard->Open(&error)) throw runtime::Error(error);
     return keyboard;
   }
-  *error = "--input '" + spec + "': use evdev:/dev/input/eventN, events:FILE or keyboard";
-  return nullptr;
+  throw runtime::Error("--input '" + spec +
+                       "': use evdev:/dev/input/eventN, events:FILE or keyboard");
 }
 
 }  // namespace roadrig::driver_node

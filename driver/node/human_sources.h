@@ -11,11 +11,11 @@
 
 namespace roadrig::driver_node {
 
-/// What `--input` names: "evdev:PATH", "events:FILE" or "keyboard". nullptr with `error` for a
-/// bad spec, a device that cannot be opened or a file that cannot be read. `engaged` is how the
-/// person starts (a press of the engage button, or 'e' on the keyboard, toggles it).
+/// What `--input` names: "evdev:PATH", "events:FILE" or "keyboard"; never null. Throws
+/// runtime::Error saying why for a bad spec, a device that cannot be opened or a file that cannot
+/// be read. `engaged` is how the person starts (a press of the engage button, or 'e' on the
+/// keyboard, toggles it).
 std::unique_ptr<HumanInput> OpenHumanInput(const std::string& spec,
-                                           const driver::HumanInputParams& params, bool engaged,
-                                           std::string* error);
+                                           const driver::HumanInputParams& params, bool engaged);
 
 }  // namespace roadrig::driver_node

@@ -4,6 +4,8 @@
 #include <cstring>
 #include <fstream>
 
+#include "config/config_error.h"
+
 namespace roadrig::monitor {
 
 bool InputsWriter::Write(const InputsRow& row) {
@@ -12,30 +14,25 @@ bool InputsWriter::Write(const InputsRow& row) {
   return csv_.WriteRow(line_);
 }
 
-bool ReadInputs(const std::string& path, std::vector<InputsRow>* rows, std::string* error) {
+std::vector<InputsRow> ReadInputs(const std::string& path) {
   std::ifstream in(path);
-  if (!in) {
-    *error = path + ": " + std::strerror(errno);
-    return false;
-  }
+  if (!in) throw config::ConfigError(path, "", std::strerror(errno));
   std::string line;
   std::string expected_header = InputsHeaderLine();
   expected_header.pop_back();  // getline drops the '\n'
   if (!std::getline(in, line) || line != expected_header) {
-    *error = path + ":1: the header is not '" + expected_header + "'";
-    return false;
+    throw config::ConfigError(path + ":1", "", "the header is not '" + expected_header + "'");
   }
-  rows->clear();
+  std::vector<InputsRow> rows;
   for (long long number = 2; std::getline(in, line); ++number) {
     InputsRow row;
     std::string bad;
     if (!ParseInputsRow(line, &row, &bad)) {
-      *error = path + ":" + std::to_string(number) + ": " + bad;
-      return false;
+      throw config::ConfigError(path + ":" + std::to_string(number), "", bad);
     }
-    rows->push_back(row);
+    rows.push_back(row);
   }
-  return true;
+  return rows;
 }
 
 }  // namespace roadrig::monitor

@@ -28,8 +28,8 @@ class InputsWriter {
   std::string line_;  // the row being written; keeps its capacity from row to row
 };
 
-/// Reads an inputs.csv. False with `error` naming the file, line and column of the first thing
-/// wrong (a wrong header, a short row, a number that does not parse).
-bool ReadInputs(const std::string& path, std::vector<InputsRow>* rows, std::string* error);
+/// Reads an inputs.csv. Throws config::ConfigError naming the file and line ("FILE:LINE") and the
+/// column of the first thing wrong (a wrong header, a short row, a number that does not parse).
+std::vector<InputsRow> ReadInputs(const std::string& path);
 
 }  // namespace roadrig::monitor

@@ -186,17 +186,16 @@ struct CvodeIntegrator::Impl {
 CvodeIntegrator::CvodeIntegrator(const Model& model, const InputSource& inputs,
                                  const CvodeOptions& options)
     : impl_(std::make_unique<Impl>(model, inputs, options)) {
-  impl_->Create();  // on failure impl_->error says why, and ok() is false
+  // What was made before the failure is freed by ~Impl.
+  if (!impl_->Create()) throw IntegratorError(impl_->error);
 }
 
 CvodeIntegrator::~CvodeIntegrator() = default;
 
-bool CvodeIntegrator::ok() const { return impl_->error.empty(); }
 double CvodeIntegrator::grid_step_s() const { return impl_->options.grid_step_s; }
 
-bool CvodeIntegrator::Reset(const StateVector& x0) {
-  // A failure of an earlier run does not stick; only a solver that could not be built does.
-  if (impl_->mem == nullptr) return false;
+StepStatus CvodeIntegrator::Reset(const StateVector& x0) {
+  // A failure of an earlier run does not stick.
   impl_->error.clear();
   Impl& s = *impl_;
   s.n = 0;
@@ -204,12 +203,13 @@ bool CvodeIntegrator::Reset(const StateVector& x0) {
   s.t_reached = 0.0;
   s.solver_message.clear();
   Eigen::Map<StateVector>(N_VGetArrayPointer(s.y)) = x0;
-  return s.Check(CVodeReInit(s.mem, 0.0, s.y), "CVodeReInit");
+  return s.Check(CVodeReInit(s.mem, 0.0, s.y), "CVodeReInit") ? StepStatus::kOk
+                                                              : StepStatus::kIntegratorFailed;
 }
 
-bool CvodeIntegrator::AdvanceTo(std::int64_t index, StepObserver* observer) {
-  if (!impl_->error.empty()) return false;
-  return impl_->AdvanceTo(index, observer);
+StepStatus CvodeIntegrator::AdvanceTo(std::int64_t index, StepObserver* observer) {
+  if (!impl_->error.empty()) return StepStatus::kIntegratorFailed;  // the run is over
+  return impl_->AdvanceTo(index, observer) ? StepStatus::kOk : StepStatus::kIntegratorFailed;
 }
 
 void CvodeIntegrator::Observe(StepObserver* observer) {
@@ -222,13 +222,12 @@ const std::string& CvodeIntegrator::error() const { return impl_->error; }
 
 long CvodeIntegrator::num_steps() const {  // NOLINT(google-runtime-int)
   long count = 0;                          // NOLINT(google-runtime-int)
-  return impl_->mem != nullptr && CVodeGetNumSteps(impl_->mem, &count) == CV_SUCCESS ? count : -1;
+  return CVodeGetNumSteps(impl_->mem, &count) == CV_SUCCESS ? count : -1;
 }
 
 long CvodeIntegrator::num_rhs_evals() const {  // NOLINT(google-runtime-int)
   long count = 0;                              // NOLINT(google-runtime-int)
-  return impl_->mem != nullptr && CVodeGetNumRhsEvals(impl_->mem, &count) == CV_SUCCESS ? count
-                                                                                        : -1;
+  return CVodeGetNumRhsEvals(impl_->mem, &count) == CV_SUCCESS ? count : -1;
 }
 
 }  // namespace roadrig::plant

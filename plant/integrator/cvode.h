@@ -32,17 +32,16 @@ struct CvodeOptions {
 /// smooth. At a breakpoint the piece that ends there is evaluated by its left limit.
 class CvodeIntegrator final : public Integrator {
  public:
-  /// `model` and `inputs` must outlive the integrator. Check ok() before use.
+  /// `model` and `inputs` must outlive the integrator. Throws IntegratorError, naming the
+  /// SUNDIALS call, when the solver's objects cannot be created.
   CvodeIntegrator(const Model& model, const InputSource& inputs, const CvodeOptions& options);
   ~CvodeIntegrator() override;
   CvodeIntegrator(const CvodeIntegrator&) = delete;
   CvodeIntegrator& operator=(const CvodeIntegrator&) = delete;
 
-  /// False when the SUNDIALS objects could not be created (error() says why).
-  bool ok() const;
   double grid_step_s() const override;
-  bool Reset(const StateVector& x0) override;
-  bool AdvanceTo(std::int64_t index, StepObserver* observer) override;
+  StepStatus Reset(const StateVector& x0) override;
+  StepStatus AdvanceTo(std::int64_t index, StepObserver* observer) override;
   void Observe(StepObserver* observer) override;
   std::int64_t index() const override;
   const StateVector& state() const override;

@@ -5,6 +5,7 @@
 // metrics are taken there: every RK4 step, or the CVODE sample grid).
 
 #include <cstdint>
+#include <stdexcept>
 #include <string>
 
 #include "plant/core/model.h"
@@ -32,23 +33,45 @@ class StepObserver {
   virtual bool NeedsSlipAngles(std::int64_t /*index*/) const { return true; }
 };
 
-/// A plant integrator bound to one model and one input source.
+/// An integration that cannot be set up: grids that do not fit one another, or a solver whose
+/// objects cannot be built. Thrown by the constructors and factories of plant/integrator and by
+/// Simulate and SimulateSampled before their first step, never on the step path; `what()` is
+/// the reason.
+class IntegratorError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// What a call on the step path did: an integrator's Reset or AdvanceTo, an ExchangeStepper's
+/// Reset, Advance or Finish. Carries no text: the error() of the object that failed gives the
+/// message, made once, when the failure happens.
+enum class StepStatus {
+  kOk,                ///< the call succeeded
+  kNotReset,          ///< no run in progress: Reset was never called, or the run was finished
+  kPastEnd,           ///< Advance at step N: the run has no exchange step left
+  kNotAtEnd,          ///< Finish before step N: the run ended early (the rows so far are kept)
+  kIntegratorFailed,  ///< the integrator failed in Reset or Advance(To); the run is over
+};
+
+/// A plant integrator bound to one model and one input source. A constructed integrator is
+/// ready to run: one that cannot be built throws IntegratorError.
 class Integrator {
  public:
   virtual ~Integrator() = default;
   /// Grid step h [s]: the RK4 step, or the CVODE output grid.
   virtual double grid_step_s() const = 0;
-  /// Restarts at grid index 0 (t = 0) from state x0.
-  virtual bool Reset(const StateVector& x0) = 0;
+  /// Restarts at grid index 0 (t = 0) from state x0: kOk, or kIntegratorFailed with error().
+  virtual StepStatus Reset(const StateVector& x0) = 0;
   /// Advances from the current index to `index`, showing the observer (if any) every grid point
   /// in [current, index). The state at `index` itself is shown by a later call or by Observe().
-  /// Never evaluates the inputs beyond t = index h. Returns false, with error(), on failure.
-  virtual bool AdvanceTo(std::int64_t index, StepObserver* observer) = 0;
+  /// Never evaluates the inputs beyond t = index h. kOk, or kIntegratorFailed with error().
+  virtual StepStatus AdvanceTo(std::int64_t index, StepObserver* observer) = 0;
   /// Shows the observer the current grid point (the last one of a run).
   virtual void Observe(StepObserver* observer) = 0;
   virtual std::int64_t index() const = 0;
   virtual const StateVector& state() const = 0;
-  /// Why the last call failed.
+  /// Why the run failed (the Reset or AdvanceTo that gave kIntegratorFailed); empty from a
+  /// successful Reset until a failure. Made once, when the step fails.
   virtual const std::string& error() const = 0;
 };
 

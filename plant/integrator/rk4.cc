@@ -7,11 +7,11 @@ Rk4Integrator::Rk4Integrator(const Model& model, const InputSource& inputs, doub
   error_.reserve(128);  // so that a failure message never allocates in the loop
 }
 
-bool Rk4Integrator::Reset(const StateVector& x0) {
+StepStatus Rk4Integrator::Reset(const StateVector& x0) {
   n_ = 0;
   x_ = x0;
   error_.clear();
-  return true;
+  return StepStatus::kOk;
 }
 
 void Rk4Integrator::Step(StepObserver* observer) {
@@ -40,15 +40,15 @@ void Rk4Integrator::Step(StepObserver* observer) {
   ++n_;
 }
 
-bool Rk4Integrator::AdvanceTo(std::int64_t index, StepObserver* observer) {
+StepStatus Rk4Integrator::AdvanceTo(std::int64_t index, StepObserver* observer) {
   while (n_ < index) Step(observer);
   if (!x_.allFinite()) {
     error_.assign("RK4: state is not finite at t = ");
     error_.append(std::to_string(GridTime(n_, h_)));
     error_.append(" s");
-    return false;
+    return StepStatus::kIntegratorFailed;
   }
-  return true;
+  return StepStatus::kOk;
 }
 
 void Rk4Integrator::Observe(StepObserver* observer) {

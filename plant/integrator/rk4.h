@@ -16,8 +16,8 @@ class Rk4Integrator final : public Integrator {
   Rk4Integrator(const Model& model, const InputSource& inputs, double step_s);
 
   double grid_step_s() const override { return h_; }
-  bool Reset(const StateVector& x0) override;
-  bool AdvanceTo(std::int64_t index, StepObserver* observer) override;
+  StepStatus Reset(const StateVector& x0) override;
+  StepStatus AdvanceTo(std::int64_t index, StepObserver* observer) override;
   void Observe(StepObserver* observer) override;
   std::int64_t index() const override { return n_; }
   const StateVector& state() const override { return x_; }

@@ -6,7 +6,7 @@
 namespace roadrig::plant::internal {
 
 std::unique_ptr<Integrator> MakeIntegrator(const Model& model, const InputSource& inputs,
-                                           const SimulationOptions& options, std::string* error) {
+                                           const SimulationOptions& options) {
   if (options.integrator == IntegratorKind::kRk4) {
     return std::make_unique<Rk4Integrator>(model, inputs, options.step_s);
   }
@@ -14,12 +14,7 @@ std::unique_ptr<Integrator> MakeIntegrator(const Model& model, const InputSource
   cv.grid_step_s = options.step_s;
   cv.method = options.integrator == IntegratorKind::kCvodeBdf ? CvodeOptions::Method::kBdf
                                                               : CvodeOptions::Method::kAdams;
-  auto cvode = std::make_unique<CvodeIntegrator>(model, inputs, cv);
-  if (!cvode->ok()) {
-    *error = cvode->error();
-    return nullptr;
-  }
-  return cvode;
+  return std::make_unique<CvodeIntegrator>(model, inputs, cv);
 }
 
 }  // namespace roadrig::plant::internal

@@ -5,7 +5,6 @@
 
 #include <functional>
 #include <memory>
-#include <string>
 #include <vector>
 
 #include "plant/core/metrics.h"
@@ -42,8 +41,8 @@ class RunObserver final : public StepObserver {
 };
 
 /// The integrator that `options` names, on grid options.step_s, bound to `model` and `inputs`
-/// (both must outlive it). Returns nullptr and fills `error` when it cannot be built.
+/// (both must outlive it). Throws IntegratorError when it cannot be built.
 std::unique_ptr<Integrator> MakeIntegrator(const Model& model, const InputSource& inputs,
-                                           const SimulationOptions& options, std::string* error);
+                                           const SimulationOptions& options);
 
 }  // namespace roadrig::plant::internal

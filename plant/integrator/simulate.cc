@@ -19,23 +19,17 @@ long long WholeSteps(double span_s, double step_s) {
 SimulationResult Simulate(const plant::Model& model, const plant::InputSource& inputs,
                           double duration_s, const SimulationOptions& options,
                           const plant::StateVector& x0) {
-  SimulationResult result;
   const long long steps = WholeSteps(duration_s, options.step_s);
   const long long stride = WholeSteps(options.output_interval_s, options.step_s);
-  if (steps < 0) {
-    result.error = "duration is not a whole number of steps";
-    return result;
-  }
-  if (stride <= 0) {
-    result.error = "output interval is not a whole number of steps";
-    return result;
-  }
-  std::unique_ptr<plant::Integrator> integrator =
-      internal::MakeIntegrator(model, inputs, options, &result.error);
-  if (!integrator) return result;
+  if (steps < 0) throw IntegratorError("duration is not a whole number of steps");
+  if (stride <= 0) throw IntegratorError("output interval is not a whole number of steps");
+  const std::unique_ptr<plant::Integrator> integrator =
+      internal::MakeIntegrator(model, inputs, options);
+  SimulationResult result;
   if (options.keep_trace) result.trace.reserve(static_cast<std::size_t>(steps / stride + 1));
   internal::RunObserver observer(stride, options, &result.trace);
-  if (!integrator->Reset(x0) || !integrator->AdvanceTo(steps, &observer)) {
+  if (integrator->Reset(x0) != StepStatus::kOk ||
+      integrator->AdvanceTo(steps, &observer) != StepStatus::kOk) {
     result.error = integrator->error();
     return result;
   }
@@ -56,11 +50,10 @@ plant::InputSample ProfileSampler::Sample(long long /*k*/, double t_k,
 SimulationResult SimulateSampled(const plant::Model& model, ExchangeSource& source,
                                  double duration_s, double exchange_step_s,
                                  const SimulationOptions& options, const plant::StateVector& x0) {
-  SimulationResult result;
   const std::unique_ptr<ExchangeStepper> stepper =
-      ExchangeStepper::Create(model, {options, exchange_step_s, duration_s}, &result.error);
-  if (!stepper) return result;
-  if (!stepper->Reset(x0)) {
+      ExchangeStepper::Create(model, {options, exchange_step_s, duration_s});
+  if (stepper->Reset(x0) != StepStatus::kOk) {
+    SimulationResult result;
     result.error = stepper->error();
     return result;
   }
@@ -71,13 +64,7 @@ SimulationResult SimulateSampled(const plant::Model& model, ExchangeSource& sour
     const long long k = stepper->step();
     const plant::InputSample current = next;
     next = source.Sample(k + 1, stepper->time_s(k + 1), stepper->state());
-    if (!source.ok()) {
-      // The source has no message (its owner knows why); the rows so far are kept.
-      result = stepper->Finish();
-      result.error.clear();
-      return result;
-    }
-    if (!stepper->Advance(current, next)) break;
+    if (stepper->Advance(current, next) != StepStatus::kOk) break;
   }
   return stepper->Finish();
 }

@@ -34,6 +34,8 @@ struct TraceRow {
   plant::Outputs outputs;
 };
 
+/// The outcome of a run that was set up: ok, or the failure of its step path (the integrator's
+/// message, made once when it failed) with the rows reached so far.
 struct SimulationResult {
   bool ok = false;
   std::string error;
@@ -42,7 +44,9 @@ struct SimulationResult {
   plant::StateVector final_state;
 };
 
-/// Integrates from x0 (zero by default) over [0, duration_s].
+/// Integrates from x0 (zero by default) over [0, duration_s]. Throws IntegratorError when the
+/// run cannot be set up (a duration or output interval that is not a whole number of steps, an
+/// integrator that cannot be built); a failure while integrating is in the result.
 SimulationResult Simulate(const plant::Model& model, const plant::InputSource& inputs,
                           double duration_s, const SimulationOptions& options,
                           const plant::StateVector& x0 = plant::StateVector::Zero());
@@ -56,9 +60,6 @@ class ExchangeSource {
   /// k = 0 and 1, x_{k-1} after (one exchange step of transport delay; docs/model.md 10).
   virtual plant::InputSample Sample(long long k, double t_k,
                                     const plant::StateVector& latest_state) = 0;
-  /// False once the source could not deliver a sample (a peer vanished, a bad sample): the run
-  /// stops there, it never advances on stale or missing data.
-  virtual bool ok() const { return true; }
 };
 
 /// Samples analytic profiles at the exchange instants (open-loop road and driver).
@@ -73,7 +74,9 @@ class ProfileSampler final : public ExchangeSource {
 
 /// Integrates under the exchange contract of docs/model.md 10 (class C): `source` gives one sample
 /// per exchange step at t_k = k h_x (h_x a whole multiple of options.step_s), and the plant sees
-/// only those samples through plant::ExchangeInputs, as a distributed run does.
+/// only those samples through plant::ExchangeInputs, as a distributed run does. Throws
+/// IntegratorError when the run cannot be set up (ExchangeStepper::Create); a failure while
+/// integrating is in the result.
 SimulationResult SimulateSampled(const plant::Model& model, ExchangeSource& source,
                                  double duration_s, double exchange_step_s,
                                  const SimulationOptions& options,

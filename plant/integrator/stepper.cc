@@ -7,34 +7,24 @@
 namespace roadrig::plant {
 
 std::unique_ptr<ExchangeStepper> ExchangeStepper::Create(const Model& model,
-                                                         const ExchangeStepperConfig& config,
-                                                         std::string* error) {
+                                                         const ExchangeStepperConfig& config) {
   const SimulationOptions& options = config.options;
   const long long per_exchange = WholeSteps(config.exchange_step_s, options.step_s);
   const long long exchanges = WholeSteps(config.duration_s, config.exchange_step_s);
   if (per_exchange <= 0) {
-    *error = "exchange step is not a whole number of integration steps";
-    return nullptr;
+    throw IntegratorError("exchange step is not a whole number of integration steps");
   }
-  if (exchanges < 0) {
-    *error = "duration is not a whole number of exchange steps";
-    return nullptr;
-  }
+  if (exchanges < 0) throw IntegratorError("duration is not a whole number of exchange steps");
   if (WholeSteps(config.duration_s, options.step_s) != exchanges * per_exchange) {
-    *error = "duration is not a whole number of steps";
-    return nullptr;
+    throw IntegratorError("duration is not a whole number of steps");
   }
   const long long stride = WholeSteps(options.output_interval_s, options.step_s);
-  if (stride <= 0) {
-    *error = "output interval is not a whole number of steps";
-    return nullptr;
-  }
+  if (stride <= 0) throw IntegratorError("output interval is not a whole number of steps");
   // The integrator reads the stepper's own ExchangeInputs, so it is made once the stepper is.
   std::unique_ptr<ExchangeStepper> stepper(
       new ExchangeStepper(config, per_exchange, exchanges, stride));
   stepper->integrator_ =
-      internal::MakeIntegrator(model, stepper->exchange_, stepper->config_.options, error);
-  if (!stepper->integrator_) return nullptr;
+      internal::MakeIntegrator(model, stepper->exchange_, stepper->config_.options);
   return stepper;
 }
 
@@ -48,7 +38,7 @@ ExchangeStepper::ExchangeStepper(const ExchangeStepperConfig& config, long long 
 
 ExchangeStepper::~ExchangeStepper() = default;
 
-bool ExchangeStepper::Reset(const StateVector& x0) {
+StepStatus ExchangeStepper::Reset(const StateVector& x0) {
   k_ = 0;
   failed_ = false;
   trace_.clear();
@@ -57,24 +47,22 @@ bool ExchangeStepper::Reset(const StateVector& x0) {
     trace_.reserve(static_cast<std::size_t>(exchange_steps_ * per_exchange_ / stride_ + 1));
   }
   observer_ = std::make_unique<internal::RunObserver>(stride_, config_.options, &trace_);
-  running_ = integrator_->Reset(x0);
+  running_ = integrator_->Reset(x0) == StepStatus::kOk;
   if (!running_) return Fail(StepStatus::kIntegratorFailed);
-  status_ = StepStatus::kOk;
-  return true;
+  return status_ = StepStatus::kOk;
 }
 
-bool ExchangeStepper::Advance(const InputSample& at_k, const InputSample& at_k1) {
+StepStatus ExchangeStepper::Advance(const InputSample& at_k, const InputSample& at_k1) {
   if (!running_) return Fail(StepStatus::kNotReset);
   if (failed_) return Fail(StepStatus::kIntegratorFailed);  // the message of the failure stays
   if (k_ >= exchange_steps_) return Fail(StepStatus::kPastEnd);
   exchange_.SetInterval(time_s(k_), time_s(k_ + 1), at_k, at_k1);
-  if (!integrator_->AdvanceTo((k_ + 1) * per_exchange_, observer_.get())) {
+  if (integrator_->AdvanceTo((k_ + 1) * per_exchange_, observer_.get()) != StepStatus::kOk) {
     failed_ = true;
     return Fail(StepStatus::kIntegratorFailed);
   }
   ++k_;
-  status_ = StepStatus::kOk;
-  return true;
+  return status_ = StepStatus::kOk;
 }
 
 SimulationResult ExchangeStepper::Finish() {
@@ -116,9 +104,6 @@ std::string_view ExchangeStepper::error() const {
   return {};
 }
 
-bool ExchangeStepper::Fail(StepStatus status) {
-  status_ = status;
-  return false;
-}
+StepStatus ExchangeStepper::Fail(StepStatus status) { return status_ = status; }
 
 }  // namespace roadrig::plant

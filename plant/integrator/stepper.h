@@ -5,7 +5,6 @@
 // is the distributed plant's node loop.
 
 #include <memory>
-#include <string>
 #include <string_view>
 #include <vector>
 
@@ -28,16 +27,6 @@ struct ExchangeStepperConfig {
   double duration_s = 0.0;        ///< T_end [s]: a whole number of exchange steps (N = T_end / h_x)
 };
 
-/// What the last call of an ExchangeStepper did. Carries no text: ExchangeStepper::error() gives
-/// the message, which is only formatted when an integrator fails.
-enum class StepStatus {
-  kOk,                ///< the call succeeded
-  kNotReset,          ///< no run in progress: Reset was never called, or the run was finished
-  kPastEnd,           ///< Advance at step N: the run has no exchange step left
-  kNotAtEnd,          ///< Finish before step N: the run ended early (the rows so far are kept)
-  kIntegratorFailed,  ///< Reset or Advance failed in the integrator; the run is over
-};
-
 /// The in-process plant stepped by its caller, one exchange step [t_k, t_k+1] at a time, with
 /// t_k = k h_x computed from the integer k. On each step the plant sees only the two end samples,
 /// through ExchangeInputs (cubic Hermite road, linear steering), and every grid point of the step
@@ -45,32 +34,33 @@ enum class StepStatus {
 ///
 /// Lifecycle: Create, then per run Reset, Advance N times, Finish. Reset and Finish are not
 /// real-time safe (Reset reserves the trace rows); Advance is, with RK4 and when options.on_row
-/// is (no heap allocation; CVODE may allocate inside SUNDIALS).
+/// is (no heap allocation; CVODE may allocate inside SUNDIALS). Errors: Create throws; Reset and
+/// Advance return a StepStatus (plant/integrator/integrator.h), Finish a SimulationResult (and
+/// status()), each failure with error().
 class ExchangeStepper {
  public:
-  /// Builds a stepper bound to `model` (which must outlive it). Returns nullptr and fills `error`
-  /// when the grids do not fit (h_x not a whole number of steps h, T_end not a whole number of
-  /// exchange steps, an output interval not a whole number of steps) or the integrator cannot be
-  /// built.
+  /// Builds a stepper bound to `model` (which must outlive it); never null. Throws
+  /// IntegratorError when the grids do not fit (h_x not a whole number of steps h, T_end not a
+  /// whole number of exchange steps, an output interval not a whole number of steps) or the
+  /// integrator cannot be built.
   static std::unique_ptr<ExchangeStepper> Create(const Model& model,
-                                                 const ExchangeStepperConfig& config,
-                                                 std::string* error);
+                                                 const ExchangeStepperConfig& config);
 
   ExchangeStepper(const ExchangeStepper&) = delete;
   ExchangeStepper& operator=(const ExchangeStepper&) = delete;
   ~ExchangeStepper();
 
-  /// Starts a run at step 0 (t = 0) from state x0, discarding any earlier run. Returns false, with
-  /// status() kIntegratorFailed and error(), when the integrator cannot restart.
-  bool Reset(const StateVector& x0);
+  /// Starts a run at step 0 (t = 0) from state x0, discarding any earlier run. kOk, or
+  /// kIntegratorFailed with error() when the integrator cannot restart.
+  StepStatus Reset(const StateVector& x0);
 
   /// Integrates [t_k, t_k+1] (k = step()) with the inputs of `at_k` (sample k) and `at_k1`
   /// (sample k + 1) and moves to step k + 1. The grid points t_k <= t_n < t_k+1 are shown to the
   /// observer; t_k+1 is shown by the next Advance or by Finish. `at_k` must be the `at_k1` of the
-  /// previous call for the inputs to be continuous. Returns false, with status(), before Reset
-  /// (kNotReset), at step N (kPastEnd) or when the integrator fails (kIntegratorFailed, which
-  /// ends the run). Real-time safe with RK4 (see the class comment).
-  bool Advance(const InputSample& at_k, const InputSample& at_k1);
+  /// previous call for the inputs to be continuous. kOk; before Reset kNotReset, at step N
+  /// kPastEnd, and kIntegratorFailed when the integrator fails (which ends the run), each with
+  /// error(). Real-time safe with RK4 (see the class comment).
+  StepStatus Advance(const InputSample& at_k, const InputSample& at_k1);
 
   /// Ends the run. At step N: shows the observer the last grid point (t = T_end) and returns
   /// ok with the metrics over 0..T_end, the final state and the trace rows (when kept). Before
@@ -94,7 +84,7 @@ class ExchangeStepper {
  private:
   ExchangeStepper(const ExchangeStepperConfig& config, long long per_exchange,
                   long long exchange_steps, long long stride);
-  bool Fail(StepStatus status);
+  StepStatus Fail(StepStatus status);
 
   ExchangeStepperConfig config_;
   long long per_exchange_;    // grid steps h per exchange step h_x

@@ -68,10 +68,12 @@ class PlantRole final : public runtime::Role {
     report_ = std::make_unique<runtime::Writer<msg::PlantReport>>(bus);
     status_ = node::StatusReporter::Create(bus, msg::kRolePlant, step_ns_);
     // The integration, checked before anything is announced: a grid that does not fit fails.
-    std::string error;
-    stepper_ = plant::ExchangeStepper::Create(
-        *run_.model, {run_.integration, run_.exchange_step_s, run_.duration_s}, &error);
-    if (!stepper_) throw runtime::Error(error);
+    try {
+      stepper_ = plant::ExchangeStepper::Create(
+          *run_.model, {run_.integration, run_.exchange_step_s, run_.duration_s});
+    } catch (const plant::IntegratorError& e) {
+      throw runtime::Error(e.what());
+    }
     stepper_->Reset(plant::StateVector::Zero());  // docs/model.md 4: x(0) = 0
     if (options_.realtime) {
       // After every entity (and the shared-memory segments) exists: a small RLIMIT_MEMLOCK then
@@ -115,7 +117,7 @@ class PlantRole final : public runtime::Role {
       loop_log_->Drain();  // the loop's lines before the failure's
       return StepResult::kFailed;
     }
-    if (!stepper_->Advance(at_k_, at_k1_)) {
+    if (stepper_->Advance(at_k_, at_k1_) != plant::StepStatus::kOk) {
       *error = stepper_->error();
       return StepResult::kFailed;
     }

@@ -43,13 +43,10 @@ msg::RoadSample Sample(std::uint64_t k, const std::string& run) {
 }
 
 TEST(Transport, SamplesCrossBetweenParticipantsOfOneRun) {
-  std::string error;
-  auto a = Bus::Create(Options("a"), &error);
-  auto b = Bus::Create(Options("a"), &error);
-  ASSERT_TRUE(a && b) << error;
-  auto writer = Writer<msg::RoadSample>::Create(a.get(), &error);
-  auto reader = Reader<msg::RoadSample>::Create(b.get(), &error);
-  ASSERT_TRUE(writer && reader) << error;
+  auto a = Bus::Create(Options("a"));
+  auto b = Bus::Create(Options("a"));
+  auto writer = Writer<msg::RoadSample>::Create(a.get());
+  auto reader = Reader<msg::RoadSample>::Create(b.get());
   ASSERT_TRUE(writer->WaitForReaders(1, 5s)) << "no reader matched within 5 s";
   for (std::uint64_t k = 0; k < 50; ++k) ASSERT_TRUE(writer->Write(Sample(k, a->options().run_id)));
   for (std::uint64_t k = 0; k < 50; ++k) {
@@ -64,15 +61,12 @@ TEST(Transport, SamplesCrossBetweenParticipantsOfOneRun) {
 }
 
 TEST(Transport, AnotherRunOnTheSameDomainSeesNothing) {
-  std::string error;
-  auto a = Bus::Create(Options("a"), &error);
-  auto a_peer = Bus::Create(Options("a"), &error);
-  auto other = Bus::Create(Options("other"), &error);
-  ASSERT_TRUE(a && a_peer && other) << error;
-  auto writer = Writer<msg::RoadSample>::Create(a.get(), &error);
-  auto reader = Reader<msg::RoadSample>::Create(a_peer.get(), &error);
-  auto stranger = Reader<msg::RoadSample>::Create(other.get(), &error);
-  ASSERT_TRUE(writer && reader && stranger) << error;
+  auto a = Bus::Create(Options("a"));
+  auto a_peer = Bus::Create(Options("a"));
+  auto other = Bus::Create(Options("other"));
+  auto writer = Writer<msg::RoadSample>::Create(a.get());
+  auto reader = Reader<msg::RoadSample>::Create(a_peer.get());
+  auto stranger = Reader<msg::RoadSample>::Create(other.get());
   ASSERT_TRUE(writer->WaitForReaders(1, 5s));
   for (std::uint64_t k = 0; k < 20; ++k) writer->Write(Sample(k, a->options().run_id));
   msg::RoadSample got;
@@ -83,11 +77,8 @@ TEST(Transport, AnotherRunOnTheSameDomainSeesNothing) {
 }
 
 TEST(Transport, WakeReleasesABlockedTake) {
-  std::string error;
-  auto bus = Bus::Create(Options("wake"), &error);
-  ASSERT_TRUE(bus) << error;
-  auto reader = Reader<msg::RoadSample>::Create(bus.get(), &error);
-  ASSERT_TRUE(reader) << error;
+  auto bus = Bus::Create(Options("wake"));
+  auto reader = Reader<msg::RoadSample>::Create(bus.get());
   const auto start = std::chrono::steady_clock::now();
   std::thread waker([&] {
     std::this_thread::sleep_for(100ms);
@@ -101,15 +92,12 @@ TEST(Transport, WakeReleasesABlockedTake) {
 }
 
 TEST(Transport, TakeFromNamesTheWriter) {
-  std::string error;
-  auto a = Bus::Create(Options("w"), &error);
-  auto b = Bus::Create(Options("w"), &error);
-  auto c = Bus::Create(Options("w"), &error);
-  ASSERT_TRUE(a && b && c) << error;
-  auto wa = Writer<msg::RoadSample>::Create(a.get(), &error);
-  auto wb = Writer<msg::RoadSample>::Create(b.get(), &error);
-  auto reader = Reader<msg::RoadSample>::Create(c.get(), &error);
-  ASSERT_TRUE(wa && wb && reader) << error;
+  auto a = Bus::Create(Options("w"));
+  auto b = Bus::Create(Options("w"));
+  auto c = Bus::Create(Options("w"));
+  auto wa = Writer<msg::RoadSample>::Create(a.get());
+  auto wb = Writer<msg::RoadSample>::Create(b.get());
+  auto reader = Reader<msg::RoadSample>::Create(c.get());
   ASSERT_TRUE(wa->WaitForReaders(1, 5s) && wb->WaitForReaders(1, 5s));
   for (std::uint64_t k = 0; k < 3; ++k) {
     ASSERT_TRUE(wa->Write(Sample(k, a->options().run_id)));
@@ -129,12 +117,10 @@ TEST(Transport, TakeFromNamesTheWriter) {
 }
 
 TEST(Transport, TheRealTimeProfileHasNoSharedMemory) {
-  std::string error;
   BusOptions o = Options("rt");
   o.participant_profile = "roadrig_realtime_participant";
-  auto rt = Bus::Create(o, &error);
-  auto lockstep = Bus::Create(Options("rt"), &error);
-  ASSERT_TRUE(rt && lockstep) << error;
+  auto rt = Bus::Create(o);
+  auto lockstep = Bus::Create(Options("rt"));
   const auto shm_transports = [](Bus* bus) {
     int n = 0;
     for (const auto& t : bus->participant()->get_qos().transport().user_transports) {
@@ -147,8 +133,7 @@ TEST(Transport, TheRealTimeProfileHasNoSharedMemory) {
   EXPECT_EQ(shm_transports(lockstep.get()), 1);
   // A profile the file lacks: roadrig_participant.
   o.participant_profile = "no_such_profile";
-  auto fallback = Bus::Create(o, &error);
-  ASSERT_TRUE(fallback) << error;
+  auto fallback = Bus::Create(o);
   EXPECT_EQ(shm_transports(fallback.get()), 1);
 }
 
@@ -277,19 +262,28 @@ TEST(Control, AJoinerTakesThePlantsTopicsOnlyFromItsOwnPlant) {
 }
 
 TEST(Transport, BadOptionsAreRefused) {
-  std::string error;
+  // The reason of the runtime::Error that Bus::Create throws for `o`.
+  const auto refusal = [](const BusOptions& o) -> std::string {
+    try {
+      Bus::Create(o);
+    } catch (const runtime::Error& e) {
+      return e.what();
+    }
+    return "(not refused)";
+  };
   BusOptions o = Options("bad");
   o.domain_id = 300;
-  EXPECT_FALSE(Bus::Create(o, &error));
-  EXPECT_NE(error.find("domain id 300"), std::string::npos) << error;
+  EXPECT_EQ(refusal(o), "domain id 300 is outside 0..232");
   o = Options("bad");
   o.qos_file = "/nonexistent/qos.xml";
-  EXPECT_FALSE(Bus::Create(o, &error));
-  EXPECT_NE(error.find("/nonexistent/qos.xml"), std::string::npos) << error;
+  EXPECT_EQ(refusal(o), "cannot load the QoS profiles of /nonexistent/qos.xml");
   o = Options("bad");
   o.run_id = std::string(40, 'r');
-  EXPECT_FALSE(Bus::Create(o, &error));
-  EXPECT_NE(error.find("1 to 31"), std::string::npos) << error;
+  EXPECT_NE(refusal(o).find("must have 1 to 31 characters"), std::string::npos) << refusal(o);
+  // Refused once the bus is half made (the QoS file loaded): what was made is deleted.
+  o = Options("bad");
+  o.peers = {"10.0.0.300"};
+  EXPECT_EQ(refusal(o), "--peers: '10.0.0.300' is not an IPv4 address");
 }
 
 }  // namespace

@@ -5,10 +5,38 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <ostream>
 #include <string>
 
 #include "plant/config/vehicle_params.h"
 #include "plant/core/model.h"
+#include "plant/integrator/integrator.h"
+
+namespace roadrig::plant {
+
+/// A StepStatus in a failed expectation, by its name.
+inline void PrintTo(StepStatus status, std::ostream* os) {
+  switch (status) {
+    case StepStatus::kOk:
+      *os << "kOk";
+      return;
+    case StepStatus::kNotReset:
+      *os << "kNotReset";
+      return;
+    case StepStatus::kPastEnd:
+      *os << "kPastEnd";
+      return;
+    case StepStatus::kNotAtEnd:
+      *os << "kNotAtEnd";
+      return;
+    case StepStatus::kIntegratorFailed:
+      *os << "kIntegratorFailed";
+      return;
+  }
+  *os << static_cast<int>(status);
+}
+
+}  // namespace roadrig::plant
 
 namespace roadrig::testing {
 

@@ -7,6 +7,11 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "config/config_error.h"
 
 namespace roadrig::monitor {
 namespace {
@@ -34,8 +39,7 @@ TEST(InputsFile, RoundTripsEveryBit) {
     written.push_back(r);
   }
   ASSERT_TRUE(w.Close(&error)) << error;
-  std::vector<InputsRow> read;
-  ASSERT_TRUE(ReadInputs(path, &read, &error)) << error;
+  const std::vector<InputsRow> read = ReadInputs(path);
   ASSERT_EQ(read.size(), written.size());
   for (std::size_t i = 0; i < read.size(); ++i) {
     EXPECT_EQ(read[i].step, written[i].step);
@@ -49,29 +53,36 @@ TEST(InputsFile, RoundTripsEveryBit) {
 
 TEST(InputsFile, ErrorsNameFileLineAndColumn) {
   const std::string path = TempPath("bad_inputs.csv");
+  // The config::ConfigError that ReadInputs throws: its file ("FILE:LINE") and its reason.
+  const auto refusal = [&path]() -> std::pair<std::string, std::string> {
+    try {
+      ReadInputs(path);
+    } catch (const config::ConfigError& e) {
+      EXPECT_EQ(e.what(), e.file() + ": " + e.reason());
+      return {e.file(), e.reason()};
+    }
+    return {"(not refused)", ""};
+  };
   {
     std::ofstream f(path);
     f << "step,t,u1,u2,u3,u4,ud1,ud2,ud3,ud4,delta\n";
     f << "0,0,0,0,0,0,0,0,0,0,0\n";
     f << "1,0.001,0,0,x,0,0,0,0,0,0\n";
   }
-  std::vector<InputsRow> rows;
-  std::string error;
-  EXPECT_FALSE(ReadInputs(path, &rows, &error));
-  EXPECT_EQ(error, path + ":3: column u3: 'x' is not a number");
+  EXPECT_EQ(refusal(), std::make_pair(path + ":3", std::string("column u3: 'x' is not a number")));
   {
     std::ofstream f(path);
     f << "step,t,u1\n";
   }
-  EXPECT_FALSE(ReadInputs(path, &rows, &error));
-  EXPECT_NE(error.find(path + ":1: the header"), std::string::npos) << error;
+  EXPECT_EQ(refusal().first, path + ":1");
+  EXPECT_EQ(refusal().second.rfind("the header is not '", 0), 0u) << refusal().second;
   {
     std::ofstream f(path);
     f << "step,t,u1,u2,u3,u4,ud1,ud2,ud3,ud4,delta\n0,0,0\n";
   }
-  EXPECT_FALSE(ReadInputs(path, &rows, &error));
-  EXPECT_EQ(error, path + ":2: 3 columns, not 11");
+  EXPECT_EQ(refusal(), std::make_pair(path + ":2", std::string("3 columns, not 11")));
   std::remove(path.c_str());
+  EXPECT_EQ(refusal().first, path);  // no such file: the file, and why it cannot be opened
 }
 
 }  // namespace

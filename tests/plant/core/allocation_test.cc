@@ -70,7 +70,7 @@ TEST(Allocation, PlantStepsAllocateNothing) {
     Outputs out;
     Inputs in;
     const long count = CountAllocations([&] {
-      ASSERT_TRUE(rk4.AdvanceTo(4000, &observer));  // 2 s, through the input changes
+      ASSERT_EQ(rk4.AdvanceTo(4000, &observer), StepStatus::kOk);  // 2 s, through the input changes
       inputs.Evaluate(1.0, &in);
       CalcTimeDerivatives(m, rk4.state(), in, &xdot);
       CalcOutputs(m, rk4.state(), in, &out);
@@ -92,10 +92,8 @@ TEST(Allocation, ExchangeStepsAllocateNothing) {
   config.options.output_interval_s = 0.5e-3;  // a row at every step: the most pushes
   config.exchange_step_s = 1e-3;
   config.duration_s = 2.0;  // through the pothole
-  std::string error;
-  const std::unique_ptr<ExchangeStepper> stepper = ExchangeStepper::Create(m, config, &error);
-  ASSERT_NE(stepper, nullptr) << error;
-  ASSERT_TRUE(stepper->Reset(StateVector::Zero()));
+  const std::unique_ptr<ExchangeStepper> stepper = ExchangeStepper::Create(m, config);
+  ASSERT_EQ(stepper->Reset(StateVector::Zero()), StepStatus::kOk);
   ProfileSampler source(inputs);
   SimulationResult result;
   const long count = CountAllocations([&] {
@@ -104,7 +102,7 @@ TEST(Allocation, ExchangeStepsAllocateNothing) {
       const long long k = stepper->step();
       const InputSample current = next;
       next = source.Sample(k + 1, stepper->time_s(k + 1), stepper->state());
-      if (!stepper->Advance(current, next)) break;
+      if (stepper->Advance(current, next) != StepStatus::kOk) break;
     }
     result = stepper->Finish();
   });

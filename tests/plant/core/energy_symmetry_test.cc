@@ -68,7 +68,7 @@ TEST(EnergyConservation, Model11_5) {
   MinLoadObserver loads;
   double worst = 0.0;
   for (int n = 1; n <= 40000; ++n) {  // 10 s at h = 0.25 ms
-    ASSERT_TRUE(rk4.AdvanceTo(n, &loads));
+    ASSERT_EQ(rk4.AdvanceTo(n, &loads), StepStatus::kOk);
     worst = std::max(worst, std::abs(Energy(m, rk4.state()) / e0 - 1.0));
   }
   // The reference gives 3.0e-9; 1e-7 is docs/model.md's tolerance.

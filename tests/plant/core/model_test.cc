@@ -133,7 +133,7 @@ TEST(StaticEquilibrium, StaysAtRestFor10s) {
     const scenario::ProfileInputs none{scenario::NoSteer{}, scenario::SmoothRoad{}};
     Rk4Integrator rk4(m, none, 0.5e-3);
     rk4.Reset(StateVector::Zero());
-    ASSERT_TRUE(rk4.AdvanceTo(20000, nullptr));
+    ASSERT_EQ(rk4.AdvanceTo(20000, nullptr), StepStatus::kOk);
     const StateVector& x = rk4.state();
     EXPECT_LT(x.head<kNumDynamicStates>().cwiseAbs().maxCoeff(), 1e-12) << "V = " << speed;
     EXPECT_NEAR(x[kX], speed * 10.0, 1e-9 * speed * 10.0);  // X is the distance run

@@ -51,7 +51,7 @@ TEST(Rk4, FourthOrderConvergence) {
   auto final_state = [&](double h) {
     Rk4Integrator rk4(m, none, h);
     rk4.Reset(x0);
-    EXPECT_TRUE(rk4.AdvanceTo(std::lround(2.0 / h), nullptr));
+    EXPECT_EQ(rk4.AdvanceTo(std::lround(2.0 / h), nullptr), StepStatus::kOk);
     return rk4.state();
   };
   const StateVector reference = final_state(0.125e-3);
@@ -240,13 +240,12 @@ TEST(Integrators, NeverEvaluateTheInputsPastTheTarget) {
   const SpyInputs spy(c.inputs);
   Rk4Integrator rk4(c.model, spy, 0.5e-3);
   CvodeIntegrator cvode(c.model, spy, CvodeOptions{});
-  ASSERT_TRUE(cvode.ok()) << cvode.error();
   for (Integrator* integrator :
        {static_cast<Integrator*>(&rk4), static_cast<Integrator*>(&cvode)}) {
     integrator->Reset(StateVector::Zero());
     for (std::int64_t k = 1; k <= 3000; ++k) {  // exchange steps of 1 ms, through the pit
       spy.latest = -1.0;
-      ASSERT_TRUE(integrator->AdvanceTo(2 * k, nullptr)) << integrator->error();
+      ASSERT_EQ(integrator->AdvanceTo(2 * k, nullptr), StepStatus::kOk) << integrator->error();
       ASSERT_LE(spy.latest, GridTime(2 * k, 0.5e-3)) << "step " << k;
     }
   }
@@ -268,12 +267,46 @@ TEST(Integrators, ReportANonFiniteState) {
   const NanInputs nan;
   Rk4Integrator rk4(m, nan, 0.5e-3);
   rk4.Reset(StateVector::Zero());
-  EXPECT_FALSE(rk4.AdvanceTo(1000, nullptr));
+  EXPECT_EQ(rk4.AdvanceTo(1000, nullptr), StepStatus::kIntegratorFailed);
   EXPECT_NE(rk4.error().find("not finite"), std::string::npos) << rk4.error();
   CvodeIntegrator cvode(m, nan, CvodeOptions{});
   cvode.Reset(StateVector::Zero());
-  EXPECT_FALSE(cvode.AdvanceTo(1000, nullptr));
+  EXPECT_EQ(cvode.AdvanceTo(1000, nullptr), StepStatus::kIntegratorFailed);
   EXPECT_NE(cvode.error().find("CVODE"), std::string::npos) << cvode.error();
+}
+
+TEST(Integrators, ThatCannotBeSetUpAreNeverMade) {
+  // Construction throws, with the reason; no integrator or run exists in a failed state.
+  const Model m = testing::MakeModel(testing::PaperParams(), 20.0);
+  const scenario::ProfileInputs none{scenario::NoSteer{}, scenario::SmoothRoad{}};
+  CvodeOptions bad;
+  bad.rtol = -1.0;  // CVodeSStolerances refuses it
+  try {
+    CvodeIntegrator cvode(m, none, bad);
+    ADD_FAILURE() << "a CVODE integrator with rtol < 0 was made";
+  } catch (const IntegratorError& e) {
+    EXPECT_NE(std::string(e.what()).find("CVodeSStolerances"), std::string::npos) << e.what();
+  }
+  SimulationOptions options;
+  options.integrator = IntegratorKind::kCvodeAdams;
+  options.cvode = bad;
+  EXPECT_THROW(Simulate(m, none, 1.0, options), IntegratorError);
+  EXPECT_THROW(SimulateSampled(m, none, 1.0, 1e-3, options), IntegratorError);
+  // Grids that do not fit: refused before any step, with the same reasons as before.
+  options = SimulationOptions{};
+  try {
+    Simulate(m, none, 1.00025, options);
+    ADD_FAILURE() << "a duration of 2000.5 steps was run";
+  } catch (const IntegratorError& e) {
+    EXPECT_STREQ(e.what(), "duration is not a whole number of steps");
+  }
+  options.output_interval_s = 0.3e-3;
+  try {
+    Simulate(m, none, 1.0, options);
+    ADD_FAILURE() << "an output interval of 0.6 steps was run";
+  } catch (const IntegratorError& e) {
+    EXPECT_STREQ(e.what(), "output interval is not a whole number of steps");
+  }
 }
 
 }  // namespace

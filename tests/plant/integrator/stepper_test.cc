@@ -100,14 +100,6 @@ SimulationOptions EveryGridPoint(IntegratorKind kind) {
   return options;
 }
 
-std::unique_ptr<ExchangeStepper> MustCreate(const Model& model,
-                                            const ExchangeStepperConfig& config) {
-  std::string error;
-  std::unique_ptr<ExchangeStepper> stepper = ExchangeStepper::Create(model, config, &error);
-  EXPECT_NE(stepper, nullptr) << error;
-  return stepper;
-}
-
 // For each integrator: the same samples, stepped by hand and through SimulateSampled.
 void ExpectHandSteppedEqualsSimulateSampled(const std::string& name, double duration_s) {
   const Case c = MakeCase(name, duration_s);
@@ -125,10 +117,9 @@ void ExpectHandSteppedEqualsSimulateSampled(const std::string& name, double dura
 
     // The caller owns the sequence: samples k and k + 1, then the integration over [t_k, t_k+1].
     std::unique_ptr<ExchangeStepper> stepper =
-        MustCreate(c.model, {options, exchange_step_s, c.duration_s});
-    ASSERT_NE(stepper, nullptr);
+        ExchangeStepper::Create(c.model, {options, exchange_step_s, c.duration_s});
     FeedbackSource source(c.inputs);
-    ASSERT_TRUE(stepper->Reset(StateVector::Zero()));
+    ASSERT_EQ(stepper->Reset(StateVector::Zero()), StepStatus::kOk);
     std::vector<StateVector> states;
     InputSample next = source.Sample(0, stepper->time_s(0), stepper->state());
     for (long long k = 0; k < stepper->exchange_steps(); ++k) {
@@ -136,7 +127,7 @@ void ExpectHandSteppedEqualsSimulateSampled(const std::string& name, double dura
       states.push_back(stepper->state());  // x_k, what a node publishes as step k
       const InputSample current = next;
       next = source.Sample(k + 1, stepper->time_s(k + 1), stepper->state());
-      ASSERT_TRUE(stepper->Advance(current, next)) << stepper->error();
+      ASSERT_EQ(stepper->Advance(current, next), StepStatus::kOk) << stepper->error();
       ASSERT_EQ(stepper->status(), StepStatus::kOk);
     }
     const SimulationResult stepped = stepper->Finish();
@@ -202,19 +193,19 @@ TEST(ExchangeStepper, IsTheIntegratorOnExchangeInputs) {
     } else {
       direct = std::make_unique<CvodeIntegrator>(c.model, exchange, cv);
     }
-    std::unique_ptr<ExchangeStepper> stepper = MustCreate(c.model, {options, 1e-3, c.duration_s});
-    ASSERT_NE(stepper, nullptr);
+    std::unique_ptr<ExchangeStepper> stepper =
+        ExchangeStepper::Create(c.model, {options, 1e-3, c.duration_s});
     ProfileSampler source(c.inputs);
     MetricsObserver observer;
-    ASSERT_TRUE(direct->Reset(StateVector::Zero()));
-    ASSERT_TRUE(stepper->Reset(StateVector::Zero()));
+    ASSERT_EQ(direct->Reset(StateVector::Zero()), StepStatus::kOk);
+    ASSERT_EQ(stepper->Reset(StateVector::Zero()), StepStatus::kOk);
     for (long long k = 0; k < stepper->exchange_steps(); ++k) {
       const double t_k = 1e-3 * static_cast<double>(k);
       const InputSample a = source.Sample(k, stepper->time_s(k), stepper->state());
       const InputSample b = source.Sample(k + 1, stepper->time_s(k + 1), stepper->state());
       exchange.SetInterval(GridTime(2 * k, 0.5e-3), GridTime(2 * k + 2, 0.5e-3), a, b);
-      ASSERT_TRUE(direct->AdvanceTo(2 * k + 2, &observer)) << direct->error();
-      ASSERT_TRUE(stepper->Advance(a, b)) << stepper->error();
+      ASSERT_EQ(direct->AdvanceTo(2 * k + 2, &observer), StepStatus::kOk) << direct->error();
+      ASSERT_EQ(stepper->Advance(a, b), StepStatus::kOk) << stepper->error();
       ASSERT_TRUE(SameState(stepper->state(), direct->state())) << "t = " << t_k;
     }
     direct->Observe(&observer);
@@ -228,16 +219,15 @@ TEST(ExchangeStepper, SecondRunAfterResetRepeatsTheFirst) {
   const Case c = MakeCase("lc", 1.0);
   for (const IntegratorKind kind : {IntegratorKind::kRk4, IntegratorKind::kCvodeAdams}) {
     std::unique_ptr<ExchangeStepper> stepper =
-        MustCreate(c.model, {EveryGridPoint(kind), 1e-3, c.duration_s});
-    ASSERT_NE(stepper, nullptr);
+        ExchangeStepper::Create(c.model, {EveryGridPoint(kind), 1e-3, c.duration_s});
     ProfileSampler source(c.inputs);
     SimulationResult runs[2];
     for (SimulationResult& run : runs) {
-      ASSERT_TRUE(stepper->Reset(StateVector::Zero()));
+      ASSERT_EQ(stepper->Reset(StateVector::Zero()), StepStatus::kOk);
       for (long long k = 0; k < stepper->exchange_steps(); ++k) {
-        ASSERT_TRUE(
-            stepper->Advance(source.Sample(k, stepper->time_s(k), stepper->state()),
-                             source.Sample(k + 1, stepper->time_s(k + 1), stepper->state())));
+        ASSERT_EQ(stepper->Advance(source.Sample(k, stepper->time_s(k), stepper->state()),
+                                   source.Sample(k + 1, stepper->time_s(k + 1), stepper->state())),
+                  StepStatus::kOk);
       }
       run = stepper->Finish();
       ASSERT_TRUE(run.ok) << run.error;
@@ -251,14 +241,12 @@ TEST(ExchangeStepper, SecondRunAfterResetRepeatsTheFirst) {
 TEST(ExchangeStepper, AdvanceOutsideARunFailsWithAClearStatus) {
   const Case c = MakeCase("step", 0.01);
   std::unique_ptr<ExchangeStepper> stepper =
-      MustCreate(c.model, {EveryGridPoint(IntegratorKind::kRk4), 1e-3, c.duration_s});
-  ASSERT_NE(stepper, nullptr);
+      ExchangeStepper::Create(c.model, {EveryGridPoint(IntegratorKind::kRk4), 1e-3, c.duration_s});
   const InputSample zero;
   EXPECT_EQ(stepper->exchange_steps(), 10);
 
   // Before Reset.
-  EXPECT_FALSE(stepper->Advance(zero, zero));
-  EXPECT_EQ(stepper->status(), StepStatus::kNotReset);
+  EXPECT_EQ(stepper->Advance(zero, zero), StepStatus::kNotReset);
   EXPECT_NE(stepper->error().find("Reset"), std::string_view::npos) << stepper->error();
   SimulationResult early = stepper->Finish();
   EXPECT_FALSE(early.ok);
@@ -266,13 +254,12 @@ TEST(ExchangeStepper, AdvanceOutsideARunFailsWithAClearStatus) {
   EXPECT_FALSE(early.error.empty());
 
   // Through the last step, then one more.
-  ASSERT_TRUE(stepper->Reset(StateVector::Zero()));
+  ASSERT_EQ(stepper->Reset(StateVector::Zero()), StepStatus::kOk);
   EXPECT_TRUE(stepper->error().empty());
-  for (long long k = 0; k < 10; ++k) ASSERT_TRUE(stepper->Advance(zero, zero));
+  for (long long k = 0; k < 10; ++k) ASSERT_EQ(stepper->Advance(zero, zero), StepStatus::kOk);
   EXPECT_EQ(stepper->step(), 10);
   const StateVector at_end = stepper->state();
-  EXPECT_FALSE(stepper->Advance(zero, zero));
-  EXPECT_EQ(stepper->status(), StepStatus::kPastEnd);
+  EXPECT_EQ(stepper->Advance(zero, zero), StepStatus::kPastEnd);
   EXPECT_NE(stepper->error().find("last exchange step"), std::string_view::npos)
       << stepper->error();
   EXPECT_EQ(stepper->step(), 10);  // nothing moved
@@ -282,13 +269,12 @@ TEST(ExchangeStepper, AdvanceOutsideARunFailsWithAClearStatus) {
   EXPECT_EQ(done.metrics.samples, 21);  // the failed Advance observed nothing
 
   // After Finish the run is over.
-  EXPECT_FALSE(stepper->Advance(zero, zero));
-  EXPECT_EQ(stepper->status(), StepStatus::kNotReset);
+  EXPECT_EQ(stepper->Advance(zero, zero), StepStatus::kNotReset);
   EXPECT_FALSE(stepper->Finish().ok);
 
   // Finish before the last step ends the run early, keeping the rows so far.
-  ASSERT_TRUE(stepper->Reset(StateVector::Zero()));
-  for (long long k = 0; k < 4; ++k) ASSERT_TRUE(stepper->Advance(zero, zero));
+  ASSERT_EQ(stepper->Reset(StateVector::Zero()), StepStatus::kOk);
+  for (long long k = 0; k < 4; ++k) ASSERT_EQ(stepper->Advance(zero, zero), StepStatus::kOk);
   const SimulationResult cut = stepper->Finish();
   EXPECT_FALSE(cut.ok);
   EXPECT_EQ(stepper->status(), StepStatus::kNotAtEnd);
@@ -299,33 +285,30 @@ TEST(ExchangeStepper, AdvanceOutsideARunFailsWithAClearStatus) {
 TEST(ExchangeStepper, IntegratorFailureEndsTheRunWithItsMessage) {
   const Case c = MakeCase("step", 0.01);
   std::unique_ptr<ExchangeStepper> stepper =
-      MustCreate(c.model, {EveryGridPoint(IntegratorKind::kRk4), 1e-3, c.duration_s});
-  ASSERT_NE(stepper, nullptr);
+      ExchangeStepper::Create(c.model, {EveryGridPoint(IntegratorKind::kRk4), 1e-3, c.duration_s});
   StateVector x0 = StateVector::Zero();
   x0[kV] = std::numeric_limits<double>::quiet_NaN();
-  ASSERT_TRUE(stepper->Reset(x0));
+  ASSERT_EQ(stepper->Reset(x0), StepStatus::kOk);
   const InputSample zero;
-  EXPECT_FALSE(stepper->Advance(zero, zero));
-  EXPECT_EQ(stepper->status(), StepStatus::kIntegratorFailed);
+  EXPECT_EQ(stepper->Advance(zero, zero), StepStatus::kIntegratorFailed);
   EXPECT_NE(stepper->error().find("not finite"), std::string_view::npos) << stepper->error();
   EXPECT_EQ(stepper->step(), 0);
   // The failure sticks until Reset, with the same message.
-  EXPECT_FALSE(stepper->Advance(zero, zero));
-  EXPECT_EQ(stepper->status(), StepStatus::kIntegratorFailed);
+  EXPECT_EQ(stepper->Advance(zero, zero), StepStatus::kIntegratorFailed);
   EXPECT_NE(stepper->error().find("not finite"), std::string_view::npos) << stepper->error();
   const SimulationResult r = stepper->Finish();
   EXPECT_FALSE(r.ok);
   EXPECT_NE(r.error.find("not finite"), std::string::npos) << r.error;
-  ASSERT_TRUE(stepper->Reset(StateVector::Zero()));
-  EXPECT_TRUE(stepper->Advance(zero, zero)) << stepper->error();
+  ASSERT_EQ(stepper->Reset(StateVector::Zero()), StepStatus::kOk);
+  EXPECT_EQ(stepper->Advance(zero, zero), StepStatus::kOk) << stepper->error();
 }
 
 TEST(ExchangeStepper, TimeComesFromTheIntegerStep) {
   const Case c = MakeCase("step", 6.0);
   SimulationOptions options = EveryGridPoint(IntegratorKind::kRk4);
   options.keep_trace = false;
-  std::unique_ptr<ExchangeStepper> stepper = MustCreate(c.model, {options, 1e-3, c.duration_s});
-  ASSERT_NE(stepper, nullptr);
+  std::unique_ptr<ExchangeStepper> stepper =
+      ExchangeStepper::Create(c.model, {options, 1e-3, c.duration_s});
   ASSERT_EQ(stepper->exchange_steps(), 6000);
   // t_k = (2k) h on the grid h = 0.5 ms: what the integrator and the trace use.
   double accumulated = 0.0;
@@ -342,14 +325,14 @@ TEST(ExchangeStepper, TimeComesFromTheIntegerStep) {
   // And the observed grid points carry those times, stepping by hand.
   options.keep_trace = true;
   options.output_interval_s = 1e-3;  // a row per exchange step
-  std::unique_ptr<ExchangeStepper> traced = MustCreate(c.model, {options, 1e-3, 0.5});
-  ASSERT_NE(traced, nullptr);
+  std::unique_ptr<ExchangeStepper> traced = ExchangeStepper::Create(c.model, {options, 1e-3, 0.5});
   ProfileSampler source(c.inputs);
-  ASSERT_TRUE(traced->Reset(StateVector::Zero()));
+  ASSERT_EQ(traced->Reset(StateVector::Zero()), StepStatus::kOk);
   while (traced->step() < traced->exchange_steps()) {
     const long long k = traced->step();
-    ASSERT_TRUE(traced->Advance(source.Sample(k, traced->time_s(k), traced->state()),
-                                source.Sample(k + 1, traced->time_s(k + 1), traced->state())));
+    ASSERT_EQ(traced->Advance(source.Sample(k, traced->time_s(k), traced->state()),
+                              source.Sample(k + 1, traced->time_s(k + 1), traced->state())),
+              StepStatus::kOk);
     EXPECT_EQ(traced->step(), k + 1);
   }
   const SimulationResult r = traced->Finish();
@@ -363,19 +346,22 @@ TEST(ExchangeStepper, TimeComesFromTheIntegerStep) {
 TEST(ExchangeStepper, CreateRefusesGridsThatDoNotFit) {
   const Case c = MakeCase("step", 1.0);
   const SimulationOptions options = EveryGridPoint(IntegratorKind::kRk4);
-  std::string error;
-  EXPECT_EQ(ExchangeStepper::Create(c.model, {options, 0.75e-3, 1.0}, &error), nullptr);
-  EXPECT_NE(error.find("exchange step"), std::string::npos) << error;
-  error.clear();
-  EXPECT_EQ(ExchangeStepper::Create(c.model, {options, 1e-3, 1.0005}, &error), nullptr);
-  EXPECT_NE(error.find("duration"), std::string::npos) << error;
-  error.clear();
+  // The reason of the IntegratorError that Create throws for `config`.
+  const auto refusal = [&](const ExchangeStepperConfig& config) -> std::string {
+    try {
+      ExchangeStepper::Create(c.model, config);
+    } catch (const IntegratorError& e) {
+      return e.what();
+    }
+    return "(not refused)";
+  };
+  EXPECT_EQ(refusal({options, 0.75e-3, 1.0}),
+            "exchange step is not a whole number of integration steps");
+  EXPECT_EQ(refusal({options, 1e-3, 1.0005}), "duration is not a whole number of exchange steps");
   SimulationOptions rows = options;
   rows.output_interval_s = 0.3e-3;
-  EXPECT_EQ(ExchangeStepper::Create(c.model, {rows, 1e-3, 1.0}, &error), nullptr);
-  EXPECT_NE(error.find("output interval"), std::string::npos) << error;
-  error.clear();
-  EXPECT_NE(ExchangeStepper::Create(c.model, {options, 1e-3, 1.0}, &error), nullptr) << error;
+  EXPECT_EQ(refusal({rows, 1e-3, 1.0}), "output interval is not a whole number of steps");
+  EXPECT_NE(ExchangeStepper::Create(c.model, {options, 1e-3, 1.0}), nullptr);
 }
 
 }  // namespace
