@@ -45,14 +45,15 @@ struct Context {
   std::map<std::string, std::string> overridden;  // key path -> the --set text
   std::string base_dir;
 
-  [[noreturn]] void Fail(const std::string& key, const std::string& reason) const {
+  /// `line`: of the key in the file (ConfigError::line), 0 when unknown.
+  [[noreturn]] void Fail(const std::string& key, const std::string& reason, int line = 0) const {
     // The --set that put this value (or a mapping above it) there.
     for (const auto& [set_key, text] : overridden) {
       if (key == set_key || key.rfind(set_key + ".", 0) == 0) {
-        throw ConfigError(file + " (--set " + text + ")", key, reason);
+        throw ConfigError(file + " (--set " + text + ")", key, reason, line);
       }
     }
-    throw ConfigError(file, key, reason);
+    throw ConfigError(file, key, reason, line);
   }
 };
 
@@ -640,21 +641,17 @@ Scenario ResolveScenario(YAML::Node root, const std::string& source, const std::
     s.vehicle = plant::ParseVehicleParams(top.Child("vehicle"), source + ": vehicle");
   } catch (const ConfigError& e) {
     // The line as the file that has the key says it (none for a value given by --set).
-    std::string reason = e.reason();
-    const std::size_t at = reason.rfind(" (line ");
-    if (at != std::string::npos && reason.back() == ')') reason.erase(at);
     const std::string dotted = e.key().empty() ? "vehicle" : "vehicle." + e.key();
     const bool overridden = ctx.overridden.count(dotted) != 0;
     const YAML::Node written = !overridden && vehicle_source.IsMap() && !e.key().empty()
                                    ? vehicle_source[e.key()]
                                    : YAML::Node();
-    if (written && written.Mark().line >= 0) {
-      reason += " (line " + std::to_string(written.Mark().line + 1) + ")";
-    }
+    const int line = written && written.Mark().line >= 0 ? written.Mark().line + 1 : 0;
     if (!vehicle_file.empty() && !overridden) {
-      throw ConfigError(vehicle_file + " (the vehicle of " + source + ")", e.key(), reason);
+      throw ConfigError(vehicle_file + " (the vehicle of " + source + ")", e.key(), e.reason(),
+                        line);
     }
-    ctx.Fail(dotted, reason);
+    ctx.Fail(dotted, e.reason(), line);
   }
   s.speed_mps = top.Positive("speed_mps");
   // The model is a passenger car's ride and handling (speed 1e6 m/s would run).

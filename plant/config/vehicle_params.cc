@@ -96,22 +96,23 @@ const Alternative kAlternatives[] = {
 /// Free-text keys that a vehicle file may carry.
 const char* const kTextKeys[] = {"name", "description", "source"};
 
-std::string Line(const YAML::Node& node) {
+// The 1-based line of `node` in its file (ConfigError::line); 0 when it has none.
+int Line(const YAML::Node& node) {
   const YAML::Mark mark = node.Mark();
-  return mark.line >= 0 ? " (line " + std::to_string(mark.line + 1) + ")" : std::string();
+  return mark.line >= 0 ? mark.line + 1 : 0;
 }
 
 double ReadNumber(const YAML::Node& node, const std::string& source, const std::string& key) {
   if (!node.IsScalar()) {
-    throw ConfigError(source, key, "expected a number" + Line(node));
+    throw ConfigError(source, key, "expected a number", Line(node));
   }
   double value = 0.0;
   try {
     value = node.as<double>();
   } catch (const YAML::Exception&) {
-    throw ConfigError(source, key, "'" + node.Scalar() + "' is not a number" + Line(node));
+    throw ConfigError(source, key, "'" + node.Scalar() + "' is not a number", Line(node));
   }
-  if (!std::isfinite(value)) throw ConfigError(source, key, "must be finite" + Line(node));
+  if (!std::isfinite(value)) throw ConfigError(source, key, "must be finite", Line(node));
   return value;
 }
 
@@ -147,7 +148,7 @@ VehicleParams ParseVehicleParams(const YAML::Node& node, const std::string& sour
   for (const auto& entry : node) {
     const std::string key = entry.first.as<std::string>();
     if (known.count(key) == 0) {
-      throw ConfigError(source, key, "unknown key" + Line(entry.first));
+      throw ConfigError(source, key, "unknown key", Line(entry.first));
     }
   }
 

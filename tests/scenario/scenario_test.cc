@@ -459,7 +459,12 @@ TEST(BadScenario, AVehicleKeyIsNamedWhereItIsWritten) {
   const ConfigError f = RefusedText(by_file);
   EXPECT_EQ(f.file(), vehicle + " (the vehicle of " + by_file + ")");
   EXPECT_EQ(f.key(), "kf_n_per_m");
-  EXPECT_EQ(f.reason(), "'abc' is not a number (line " + std::to_string(kf_line) + ")");
+  EXPECT_EQ(f.reason(), "'abc' is not a number");
+  EXPECT_EQ(f.line(), kf_line);
+  EXPECT_NE(
+      std::string(f.what()).find("'abc' is not a number (line " + std::to_string(kf_line) + ")"),
+      std::string::npos)
+      << f.what();
   // Inline: the scenario's own line.
   std::string inline_text =
       "name: t\nspeed_mps: 30\nduration_s: 1\nroad:\n  type: smooth\n"
@@ -482,7 +487,11 @@ TEST(BadScenario, AVehicleKeyIsNamedWhereItIsWritten) {
   const ConfigError i = RefusedText(inline_file);
   EXPECT_EQ(i.file(), inline_file);
   EXPECT_EQ(i.key(), "vehicle.kf_n_per_m");
-  EXPECT_EQ(i.reason(), "'abc' is not a number (line " + std::to_string(inline_kf) + ")");
+  EXPECT_EQ(i.reason(), "'abc' is not a number");
+  EXPECT_EQ(i.line(), inline_kf);
+  EXPECT_EQ(std::string(i.what()), inline_file +
+                                       ": vehicle.kf_n_per_m: 'abc' is not a number (line " +
+                                       std::to_string(inline_kf) + ")");
   for (const std::string& file : {vehicle, by_file, inline_file}) std::filesystem::remove(file);
 }
 
