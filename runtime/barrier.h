@@ -34,7 +34,9 @@ inline bool LeadReady(const NodeOptions& options, Control* control, StatusReport
                       std::initializer_list<std::uint32_t> roles, std::string* error) {
   control->Announce(kReady);
   status->Set(kStatusReady);
-  if (!control->WaitFor(roles, kReady, BarrierTimeout(options), error)) return false;
+  if (control->WaitFor(roles, kReady, BarrierTimeout(options), error) != WaitOutcome::kDone) {
+    return false;
+  }
   // One run per run id: a plant that holds it is heard before this one starts.
   if (!control->HearOtherPlants(std::chrono::seconds(2), error)) return false;
   // Every driver of the run id that discovery found, ready too (at most 2 s more).
@@ -73,7 +75,10 @@ inline bool JoinStart(const NodeOptions& options, Control* control, StatusReport
   if (!control->AwaitWriters(BarrierTimeout(options), error)) return false;
   control->Announce(kReady);
   status->Set(kStatusReady);
-  if (!control->WaitFor({msg::kRolePlant}, kStart, BarrierTimeout(options), error)) return false;
+  if (control->WaitFor({msg::kRolePlant}, kStart, BarrierTimeout(options), error) !=
+      WaitOutcome::kDone) {
+    return false;
+  }
   if (running) status->Set(kStatusRunning);
   return true;
 }

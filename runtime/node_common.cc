@@ -57,7 +57,7 @@ std::unique_ptr<Control> Control::Create(runtime::Bus* bus, std::uint32_t role,
   c->steps_ = exchange_steps;
   c->step_ns_ = exchange_step_ns;
   c->run_id_ = bus->run_id();
-  c->clock_ = realtime ? 2 : 1;
+  c->clock_ = realtime ? msg::kClockRealtime : msg::kClockLockstep;
   c->bus_ = bus;
   c->writer_ = std::make_unique<runtime::Writer<msg::RunControl>>(bus);
   c->reader_ = std::make_unique<runtime::Reader<msg::RunControl>>(bus);
@@ -314,15 +314,14 @@ bool Control::FromPlant(const msg::RunControl& m, std::uint64_t from, std::uint6
   }
   const std::string hash(m.parameter_hash_sha256().data(),
                          strnlen(m.parameter_hash_sha256().data(), 65));
-  const auto clock_name = [](std::uint32_t c) { return c == 2 ? "realtime" : "lockstep"; };
-  const std::uint32_t their_clock = m.clock() == 2 ? 2 : 1;  // 0 (a field left out): lockstep
+  const std::uint32_t their_clock = ClockOf(m);
   if (hash != hash_ || their_clock != clock_) {
     // The plant judges (it sees every peer's ready) and aborts, which then names both here.
     mismatch_ =
         hash != hash_
             ? "the plant runs another scenario: its parameter hash " + hash + ", ours " + hash_
-            : std::string("the plant runs with --clock ") + clock_name(their_clock) +
-                  ", this process with --clock " + clock_name(clock_);
+            : std::string("the plant runs with --clock ") + ClockName(their_clock) +
+                  ", this process with --clock " + ClockName(clock_);
   }
   if (m.command() == kAbort) {
     // A plant that gave way to another one on this run id: say which holds it (its messages
@@ -387,10 +386,9 @@ bool Control::Pump(std::chrono::milliseconds timeout, std::string* error) {
       // A process that joins the run under way, of its scenario and clock: a driver (by
       // ownership), a monitor, a road in real time (one restarted). Any other is not of this
       // run and is ignored (it refuses itself on our start).
-      const bool joins = their_hash == hash_ && (m.clock() == 2 ? 2u : 1u) == clock_ &&
-                         m.command() == kReady &&
+      const bool joins = their_hash == hash_ && ClockOf(m) == clock_ && m.command() == kReady &&
                          (from == msg::kRoleDriver || from == msg::kRoleMonitor ||
-                          (from == msg::kRoleRoad && clock_ == 2));
+                          (from == msg::kRoleRoad && clock_ == msg::kClockRealtime));
       if (!joins) continue;
       late_.push_back(sender);
     }
@@ -408,8 +406,7 @@ bool Control::Pump(std::chrono::milliseconds timeout, std::string* error) {
                            strnlen(m.parameter_hash_sha256().data(), 65));
     // A peer of another clock: its liveliness lease differs, and DDS would match nothing
     // between the two, silently. Refused like another scenario.
-    const auto clock_name = [](std::uint32_t c) { return c == 2 ? "realtime" : "lockstep"; };
-    const std::uint32_t their_clock = m.clock() == 2 ? 2 : 1;  // 0 (a field left out): lockstep
+    const std::uint32_t their_clock = ClockOf(m);
     if (hash != hash_ || their_clock != clock_) {
       if (role_ != msg::kRolePlant) continue;  // the plant judges
       const std::string mismatch =
@@ -417,7 +414,7 @@ bool Control::Pump(std::chrono::milliseconds timeout, std::string* error) {
               ? std::string("the ") + RoleName(from) +
                     " runs another scenario: its parameter hash " + hash + ", ours " + hash_
               : std::string("the ") + RoleName(from) + " runs with --clock " +
-                    clock_name(their_clock) + ", this process with --clock " + clock_name(clock_);
+                    ClockName(their_clock) + ", this process with --clock " + ClockName(clock_);
       // The plant refuses the run. First every process heard so far must match its control
       // writer, or the abort could leave with the plant, unread.
       last_[from] = std::max(last_[from], m.command());
@@ -619,15 +616,16 @@ std::string DescribeHeard(const std::vector<runtime::Participant>& seen, const s
   return text;
 }
 
-bool Control::WaitFor(std::initializer_list<std::uint32_t> roles, Command command,
-                      std::chrono::milliseconds timeout, std::string* error) {
+WaitOutcome Control::WaitFor(std::initializer_list<std::uint32_t> roles, Command command,
+                             std::chrono::milliseconds timeout, std::string* error) {
   const auto deadline = bus_->clock().Now() + timeout;
   for (;;) {
     bool all = true;
     for (const std::uint32_t r : roles) all = all && Last(r) >= command;
-    if (all) return true;
+    if (all) return WaitOutcome::kDone;
     const auto left = deadline - bus_->clock().Now();
-    if (left <= std::chrono::nanoseconds::zero() || bus_->stop_requested()) {
+    const bool stopped = bus_->stop_requested();
+    if (left <= std::chrono::nanoseconds::zero() || stopped) {
       std::string missing;
       std::string waiting;  // heard, but not at `command` yet: it waits for others in turn
       std::vector<std::string> unheard;
@@ -642,16 +640,15 @@ bool Control::WaitFor(std::initializer_list<std::uint32_t> roles, Command comman
                      "log names which).";
         }
       }
-      *error = bus_->stop_requested()
-                   ? "stopped while waiting for " + missing
-                   : "timed out waiting for " + missing + "." +
-                         (unheard.empty() ? waiting
-                                          : DescribeHeard(bus_->Participants(), bus_->run_id(),
-                                                          unheard, bus_->secured()) +
-                                                waiting);
-      return false;
+      *error = stopped ? "stopped while waiting for " + missing
+                       : "timed out waiting for " + missing + "." +
+                             (unheard.empty() ? waiting
+                                              : DescribeHeard(bus_->Participants(), bus_->run_id(),
+                                                              unheard, bus_->secured()) +
+                                                    waiting);
+      return stopped ? WaitOutcome::kStopped : WaitOutcome::kTimedOut;
     }
-    if (!started() && PlantUnheard(error)) return false;
+    if (!started() && PlantUnheard(error)) return WaitOutcome::kEnded;
     // With readers to hold: often enough that a writer of another run is never held up by
     // them (1024 samples of a KEEP_ALL reader are 0.2 s of a run at 5000 steps/s).
     const bool hold = !holds_.empty() && !started();
@@ -660,7 +657,7 @@ bool Control::WaitFor(std::initializer_list<std::uint32_t> roles, Command comman
       for (const auto& h : holds_) h();
     }
     if (!Pump(std::min(std::chrono::duration_cast<std::chrono::milliseconds>(left), most), error)) {
-      return false;
+      return WaitOutcome::kEnded;
     }
   }
 }

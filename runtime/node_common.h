@@ -67,7 +67,20 @@ inline constexpr std::chrono::seconds kUnheardPlantRejoin{8};
 inline constexpr int kProtocolVersion = 3;
 
 /// Run-control commands (RunControl::command).
-enum Command : std::uint32_t { kReady = 1, kStart = 2, kEnd = 3, kAbort = 4 };
+enum Command : std::uint32_t {
+  kReady = msg::kCommandReady,
+  kStart = msg::kCommandStart,
+  kEnd = msg::kCommandEnd,
+  kAbort = msg::kCommandAbort,
+};
+
+/// How a wait on the control topic ended (Control::WaitFor); all but kDone with the error text.
+enum class WaitOutcome {
+  kDone,      ///< every role awaited announced the command
+  kTimedOut,  ///< the timeout passed first
+  kStopped,   ///< the process was asked to stop
+  kEnded,     ///< a peer ended this process's part: an abort, another parameter hash, a refusal
+};
 
 /// Installs handlers that set the stop flag on SIGINT and SIGTERM.
 void InstallStopHandlers();
@@ -157,6 +170,15 @@ class VanishWatch {
 
 /// The role names of the processes, for messages: "plant", "road", "driver", "monitor".
 const char* RoleName(std::uint32_t role);
+
+/// The clock a control message says its sender runs on (a field left out, 0, is lockstep).
+inline std::uint32_t ClockOf(const msg::RunControl& m) {
+  return m.clock() == msg::kClockRealtime ? msg::kClockRealtime : msg::kClockLockstep;
+}
+/// "realtime" or "lockstep", as --clock names them.
+inline const char* ClockName(std::uint32_t clock) {
+  return clock == msg::kClockRealtime ? "realtime" : "lockstep";
+}
 
 /// What a process waiting at the start-up barrier heard, for its timeout's message: the
 /// roadrig processes discovered on its domain (role, run, address), and for each role of
@@ -260,10 +282,10 @@ class Control {
   /// Until every NeedsWriter reader matched a writer (at most `timeout`); false with `error`
   /// naming the topics still without one.
   bool AwaitWriters(std::chrono::milliseconds timeout, std::string* error);
-  /// Waits until every role in `roles` announced `command` (or a later one). On a timeout the
-  /// error names the processes that are missing.
-  bool WaitFor(std::initializer_list<std::uint32_t> roles, Command command,
-               std::chrono::milliseconds timeout, std::string* error);
+  /// Waits until every role in `roles` announced `command` (or a later one): kDone, or what
+  /// ended the wait with `error` (on a timeout it names the processes that are missing).
+  WaitOutcome WaitFor(std::initializer_list<std::uint32_t> roles, Command command,
+                      std::chrono::milliseconds timeout, std::string* error);
   /// How many processes heard so far read any of the topics in `mask` (each process counted
   /// once, however many share its role; one killed before the start still counts).
   int Readers(std::uint32_t mask) const;
@@ -288,8 +310,8 @@ class Control {
   std::map<std::uint64_t, std::uint32_t> reads_of_;  // by the sender's control writer
   std::map<std::uint64_t, std::uint32_t> role_of_;   // likewise
   std::uint32_t reads_ = 0;
-  std::uint32_t clock_ = 1;  // RunControl::clock of this process
-  std::string mismatch_;     // a plant of another scenario, heard by a peer
+  std::uint32_t clock_ = msg::kClockLockstep;  // RunControl::clock of this process
+  std::string mismatch_;                       // a plant of another scenario, heard by a peer
   // One run per run id (docs/protocol.md): who this process is, and the plants it heard.
   struct Sender {
     std::uint32_t role = 0;

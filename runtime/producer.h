@@ -152,7 +152,8 @@ bool StartProducing(const NodeOptions& options, Control* control, StatusReporter
                        "the plant's reader of this process's topic");
   if (!JoinStart(options, control, status, error, /*running=*/false)) return false;
   if (options.monitor_required &&
-      !control->WaitFor({msg::kRoleMonitor}, kReady, BarrierTimeout(options), error)) {
+      control->WaitFor({msg::kRoleMonitor}, kReady, BarrierTimeout(options), error) !=
+          WaitOutcome::kDone) {
     return false;
   }
   if (!AwaitReaders(options, control, writer, mask, "this process's topic", error)) return false;
@@ -197,8 +198,10 @@ bool PublishBlocking(const runtime::Bus& bus, runtime::Writer<T>* writer, const 
 template <class T>
 bool AwaitEnd(Control* control, runtime::Writer<T>* watched, std::string* error) {
   for (;;) {
-    if (!control->WaitFor({msg::kRolePlant}, kEnd, std::chrono::milliseconds(500), error)) {
-      if (error->rfind("timed out", 0) != 0) return false;  // stop, abort or a foreign hash
+    const WaitOutcome waited =
+        control->WaitFor({msg::kRolePlant}, kEnd, std::chrono::milliseconds(500), error);
+    if (waited != WaitOutcome::kDone) {
+      if (waited != WaitOutcome::kTimedOut) return false;  // stop, abort or a foreign hash
       if (watched->matched() == 0) {
         *error = "the plant vanished before the end of the run";
         return false;

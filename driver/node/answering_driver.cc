@@ -166,8 +166,9 @@ bool AnsweringDriver::Finish(std::string* error) {
     status_->Set(node::kStatusDone, run_.grid.steps + 1);
     status_->Flush();
     return control_->WaitFor(
-        {msg::kRolePlant}, node::kEnd,
-        std::chrono::milliseconds(std::llround(options_.peer_timeout_s * 1000)), error);
+               {msg::kRolePlant}, node::kEnd,
+               std::chrono::milliseconds(std::llround(options_.peer_timeout_s * 1000)),
+               error) == node::WaitOutcome::kDone;
   }
   return node::FinishProducing(run_.grid, control_.get(), status_.get(), writer_.get(), error);
 }

@@ -21,14 +21,15 @@
 #include "dds/dds.h"
 #include "roadrig.h"
 
-#define ROLE_PLANT 1u
-#define ROLE_DRIVER 3u
-#define READY 1u
-#define START 2u
-#define END 3u
-#define ABORT 4u
-#define READS_STATE 4u
-#define SOURCE_EXTERNAL 2u
+/* The protocol's numbers, as roadrig.idl names them (idlc: roadrig_msg_k...). */
+#define ROLE_PLANT roadrig_msg_kRolePlant
+#define ROLE_DRIVER roadrig_msg_kRoleDriver
+#define READY roadrig_msg_kCommandReady
+#define START roadrig_msg_kCommandStart
+#define END roadrig_msg_kCommandEnd
+#define ABORT roadrig_msg_kCommandAbort
+#define READS_STATE roadrig_msg_kReadsState
+#define SOURCE_EXTERNAL roadrig_msg_kSourceExternal
 #define STRENGTH 10u
 #define TARGET_Y 1.0   /* m, to the left */
 #define K_Y 0.02       /* rad per m of lateral error */
@@ -139,7 +140,7 @@ int main(int argc, char** argv) {
   ready.exchange_steps = steps;
   ready.exchange_step_ns = g_step_ns;
   ready.reads = READS_STATE;
-  ready.clock = 1; /* lockstep */
+  ready.clock = roadrig_msg_kClockLockstep;
   ready.instance = g_instance;
   gethostname(ready.host, sizeof ready.host - 1);
   ready.pid = (uint32_t)getpid();

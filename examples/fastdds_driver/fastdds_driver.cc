@@ -40,8 +40,10 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-constexpr std::uint32_t kRolePlant = 1, kRoleDriver = 3;
-constexpr std::uint32_t kReady = 1, kStart = 2, kEnd = 3, kAbort = 4;
+// The protocol's numbers, as roadrig.idl names them.
+constexpr std::uint32_t kRolePlant = msg::kRolePlant, kRoleDriver = msg::kRoleDriver;
+constexpr std::uint32_t kReady = msg::kCommandReady, kStart = msg::kCommandStart,
+                        kEnd = msg::kCommandEnd, kAbort = msg::kCommandAbort;
 constexpr std::uint32_t kStrength = 10;
 constexpr double kTargetY = 1.0;  // m, to the left
 constexpr double kGainY = 0.02;   // rad per m of lateral error
@@ -160,7 +162,7 @@ int main(int argc, char** argv) {
   ready.exchange_steps(run.steps);
   ready.exchange_step_ns(run.step_ns);
   ready.reads(msg::kReadsState);
-  ready.clock(1);  // lockstep
+  ready.clock(msg::kClockLockstep);
   ready.instance(instance);
   std::array<char, 64> host{};
   ::gethostname(host.data(), host.size() - 1);

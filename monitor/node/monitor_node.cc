@@ -328,7 +328,8 @@ class MonitorRole final : public runtime::Role {
                       RecordingJson(recording), PlantAccountJson(report))) {
       return FinishFailed("cannot write the summary", error);
     }
-    if (!control_->WaitFor({msg::kRolePlant}, node::kEnd, barrier_, error)) {
+    if (control_->WaitFor({msg::kRolePlant}, node::kEnd, barrier_, error) !=
+        node::WaitOutcome::kDone) {
       return FinishFailed(*error, error);
     }
     // The plant said done before its end; the producers said it after their last sample. A

@@ -77,8 +77,8 @@ bool InputTopicsComplete(const msg::PlantReport& report) {
 
 nlohmann::ordered_json PlantAccountJson(const msg::PlantReport& r) {
   nlohmann::ordered_json out;
-  out["clock"] = r.clock() == 2 ? "realtime" : "lockstep";
-  out["input_policy"] = {{"on_missing", r.on_missing() == 1 ? "hold" : "stop"},
+  out["clock"] = r.clock() == msg::kClockRealtime ? "realtime" : "lockstep";
+  out["input_policy"] = {{"on_missing", r.on_missing() == msg::kOnMissingHold ? "hold" : "stop"},
                          {"max_held_steps", r.max_held_steps()}};
   out["inputs"] = {{"road", InputJson(r.road())}, {"driver", InputJson(r.driver())}};
   out["steps"] = r.steps();

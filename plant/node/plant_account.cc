@@ -159,8 +159,8 @@ msg::PlantReport PlantAccount::Report(std::uint64_t step, const GateCounts& road
   msg::PlantReport r;
   r.header(
       msg::MakeHeader(settings_.options.run_id, step, settings_.exchange_step_ns, msg::kRolePlant));
-  r.clock(settings_.options.realtime ? 2 : 1);
-  r.on_missing(run.policy.hold ? 1 : 2);
+  r.clock(settings_.options.realtime ? msg::kClockRealtime : msg::kClockLockstep);
+  r.on_missing(run.policy.hold ? msg::kOnMissingHold : msg::kOnMissingStop);
   r.max_held_steps(run.policy.max_held_steps);
   r.road(ToAccount(road));
   r.driver(ToAccount(driver));

@@ -67,8 +67,9 @@ int main(int argc, char** argv) {
     return 1;
   }
   control->Announce(node::kReady);
-  if (!control->WaitFor({msg::kRoleMonitor}, node::kReady, 20s, &error) || control->Admit() == 0 ||
-      !state->WaitForReaders(1, 20s)) {
+  if (control->WaitFor({msg::kRoleMonitor}, node::kReady, 20s, &error) !=
+          node::WaitOutcome::kDone ||
+      control->Admit() == 0 || !state->WaitForReaders(1, 20s)) {
     log::Error("no monitor: {}", error);
     return 1;
   }

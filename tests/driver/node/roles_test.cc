@@ -81,7 +81,9 @@ class FakePlant {
   // False with `error`.
   bool Start(std::initializer_list<std::uint32_t> roles, std::string* error) {
     control_->Announce(node::kReady);
-    if (!control_->WaitFor(roles, node::kReady, 10s, error)) return false;
+    if (control_->WaitFor(roles, node::kReady, 10s, error) != node::WaitOutcome::kDone) {
+      return false;
+    }
     control_->Admit();
     if (!node::AwaitReaders(options_, control_.get(), &states_, msg::kReadsState, "the state topic",
                             error) ||
@@ -94,7 +96,8 @@ class FakePlant {
   }
   // A driver that joins under way: until its ready is heard.
   bool AwaitDriversReady(std::string* error) {
-    return control_->WaitFor({msg::kRoleDriver}, node::kReady, 10s, error);
+    return control_->WaitFor({msg::kRoleDriver}, node::kReady, 10s, error) ==
+           node::WaitOutcome::kDone;
   }
   void PublishState(std::uint64_t k, const State& x) {
     msg::VehicleState s;
