@@ -93,7 +93,7 @@ int Report(const ReportArgs& args) {
   report::PaperReport report;
   try {
     report = report::BuildPaperReport(results, baselines, claims);
-  } catch (const std::invalid_argument& e) {
+  } catch (const report::ReportError& e) {
     // The sweep file ran but lacks what the paper's figures need (an edited paper.yaml).
     log::Error("{}: {}", sweep_file, e.what());
     return kExitUsage;

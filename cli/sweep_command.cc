@@ -166,6 +166,7 @@ int RunSweep(const SweepArgs& args) {
 
 int MergeSweep(const SweepArgs& args) {
   std::vector<std::string> tables;
+  std::vector<std::string> files;  // of the tables, for MergeResults's errors
   long long total = -1;
   for (const std::string& dir : args.merge_dirs) {
     const std::string info_path = dir + "/sweep.json";
@@ -179,16 +180,12 @@ int MergeSweep(const SweepArgs& args) {
       throw config::ConfigError(dir + "/sweep.json", "cases_total", "shards of different sweeps");
     }
     total = t;
-    tables.push_back(ReadFile(dir + "/results.csv"));
+    files.push_back(dir + "/results.csv");
+    tables.push_back(ReadFile(files.back()));
     CheckShard(dir, tables.back());
   }
-  std::string merged;
-  try {
-    merged = sim::MergeResults(tables, static_cast<int>(total));
-  } catch (const std::runtime_error& e) {
-    log::Error("sweep merge: {}", e.what());
-    return kExitUsage;
-  }
+  // A foreign, repeated or missing row: config::ConfigError, exit 2 (bad input).
+  const std::string merged = sim::MergeResults(tables, static_cast<int>(total), files);
   fs::create_directories(args.merge_out + "/runs");
   for (const std::string& dir : args.merge_dirs) {
     if (!fs::exists(dir + "/runs")) continue;

@@ -196,12 +196,11 @@ double SettingValue(const sim::CaseResult& r, const std::string& key) {
     char* end = nullptr;
     const double v = std::strtod(text.c_str(), &end);
     if (end == text.c_str() || *end != '\0' || !std::isfinite(v)) {
-      throw std::invalid_argument("case " + r.c.id + ": " + key + " = '" + text +
-                                  "' is not a number");
+      throw ReportError("case " + r.c.id + ": " + key + " = '" + text + "' is not a number");
     }
     return v;
   }
-  throw std::invalid_argument("case " + r.c.id + " of sweep " + r.c.sweep + " sets no " + key);
+  throw ReportError("case " + r.c.id + " of sweep " + r.c.sweep + " sets no " + key);
 }
 
 // The factor of a case in its figure's axis unit.
@@ -210,21 +209,21 @@ double FactorOf(const sim::CaseResult& r, const SweepInfo& sweep,
   if (sweep.axis == Axis::kDamping) {
     const auto b = baselines.find(r.c.scenario);
     if (b == baselines.end() || b->second.cf_n_s_per_m <= 0.0 || b->second.cr_n_s_per_m <= 0.0) {
-      throw std::invalid_argument("no damping baseline for scenario " + r.c.scenario);
+      throw ReportError("no damping baseline for scenario " + r.c.scenario);
     }
     const double sf = SettingValue(r, "vehicle.cf_n_s_per_m") / b->second.cf_n_s_per_m;
     const double sr = SettingValue(r, "vehicle.cr_n_s_per_m") / b->second.cr_n_s_per_m;
     // The axis is one scale for both dampers; a case that scales them differently is not on it.
     if (std::fabs(sf - sr) > 1e-12 * std::fabs(sf)) {
-      throw std::invalid_argument("case " + r.c.id + " scales cf by " + FactorText(sf) +
-                                  " but cr by " + FactorText(sr));
+      throw ReportError("case " + r.c.id + " scales cf by " + FactorText(sf) + " but cr by " +
+                        FactorText(sr));
     }
     return sf;
   }
   if (std::string(sweep.sweep) == "k_both") {
     const double kf = SettingValue(r, "vehicle.kf_n_per_m");
     if (kf != SettingValue(r, "vehicle.kr_n_per_m")) {
-      throw std::invalid_argument("case " + r.c.id + " of k_both has kf != kr");
+      throw ReportError("case " + r.c.id + " of k_both has kf != kr");
     }
   }
   return SettingValue(r, sweep.key) / sweep.divide_by;
@@ -417,7 +416,7 @@ PaperReport BuildPaperReport(const std::vector<sim::CaseResult>& results,
                              const std::vector<Claim>& claims) {
   std::map<std::pair<std::string, std::string>, std::vector<const sim::CaseResult*>> cases;
   for (const sim::CaseResult& r : results) {
-    if (!r.ok) throw std::invalid_argument("case " + r.c.id + " failed: " + r.error);
+    if (!r.ok) throw ReportError("case " + r.c.id + " failed: " + r.error);
     cases[{r.c.scenario, r.c.sweep}].push_back(&r);
   }
   PaperReport report;
@@ -428,7 +427,7 @@ PaperReport BuildPaperReport(const std::vector<sim::CaseResult>& results,
     f.caption = spec.caption;
     const auto baseline = baselines.find(spec.scenario);
     if (spec.axis == Axis::kDamping && baseline == baselines.end()) {
-      throw std::invalid_argument("no damping baseline for scenario " + spec.scenario);
+      throw ReportError("no damping baseline for scenario " + spec.scenario);
     }
     f.x_label = AxisLabel(spec.axis, baseline == baselines.end() ? nullptr : &baseline->second);
     f.x_column = AxisColumn(spec.axis);
@@ -442,8 +441,8 @@ PaperReport BuildPaperReport(const std::vector<sim::CaseResult>& results,
       const SweepInfo& sweep = Sweep(sweep_name);
       const auto found = cases.find({spec.scenario, sweep_name});
       if (found == cases.end()) {
-        throw std::invalid_argument("the results have no sweep '" + sweep_name + "' on scenario '" +
-                                    spec.scenario + "' (figure " + spec.id + ")");
+        throw ReportError("the results have no sweep '" + sweep_name + "' on scenario '" +
+                          spec.scenario + "' (figure " + spec.id + ")");
       }
       Series s;
       s.key = {spec.scenario, sweep_name, metric};

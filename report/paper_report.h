@@ -10,6 +10,7 @@
 // the CLI's business (cli/report_command.cc).
 
 #include <map>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -107,6 +108,14 @@ struct DampingBaseline {
   double cr_n_s_per_m = 0.0;
 };
 
+/// Results of a sweep that the paper's figures cannot be made from (BuildPaperReport): `what()`
+/// names the case, series or scenario. The command maps it to exit code 2 (bad input: an edited
+/// sweep file).
+class ReportError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 /// The figures and verdicts of the report.
 struct PaperReport {
   std::vector<Claim> claims;
@@ -116,10 +125,10 @@ struct PaperReport {
 
 /// Builds the report from the results of the paper sweep (scenarios/sweeps/paper.yaml), the
 /// damping baseline of each scenario (by name) and the claims to judge (LoadPaperClaims), each on
-/// every series it names, in its order. Throws std::invalid_argument naming what is wrong: a
+/// every series it names, in its order. Throws ReportError naming what is wrong: a
 /// failed case, a series the figures need and the results lack, a k_both case with kf != kr, a
-/// c_both case that does not scale cf and cr alike; std::logic_error for a claim on a series no
-/// figure draws (LoadPaperClaims refuses those).
+/// c_both case that does not scale cf and cr alike; std::logic_error (a defect of the code, never
+/// bad input) for a claim on a series no figure draws (LoadPaperClaims refuses those).
 PaperReport BuildPaperReport(const std::vector<sim::CaseResult>& results,
                              const std::map<std::string, DampingBaseline>& baselines,
                              const std::vector<Claim>& claims);

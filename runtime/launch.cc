@@ -65,7 +65,7 @@ pid_t Spawn(const ChildSpec& spec) {
 
 std::vector<ChildExit> Supervise(const std::vector<ChildSpec>& children) {
   if (children.size() > static_cast<std::size_t>(kMaxChildren)) {
-    throw std::invalid_argument("a launch supervises at most 16 processes");
+    throw std::logic_error("a launch supervises at most 16 processes");
   }
   struct sigaction action {};
   action.sa_handler = &ForwardStop;

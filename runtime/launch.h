@@ -29,8 +29,8 @@ struct ChildExit {
 inline constexpr int kMaxChildren = 16;
 
 /// Starts every child (in order), forwards SIGINT and SIGTERM to all of them until they ended,
-/// and returns their exit codes in the order of `children`. Throws std::invalid_argument for
-/// more than kMaxChildren.
+/// and returns their exit codes in the order of `children`. Throws std::logic_error (a defect of
+/// the caller: no command starts more) for more than kMaxChildren.
 std::vector<ChildExit> Supervise(const std::vector<ChildSpec>& children);
 
 }  // namespace roadrig::runtime

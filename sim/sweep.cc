@@ -240,33 +240,46 @@ std::string ResultsCsv(const std::vector<CaseResult>& results) {
   return out.str();
 }
 
-std::string MergeResults(const std::vector<std::string>& tables, int total) {
+std::string MergeResults(const std::vector<std::string>& tables, int total,
+                         const std::vector<std::string>& files) {
+  const auto file_of = [&files](std::size_t i) {
+    return i < files.size() ? files[i] : "results table " + std::to_string(i + 1);
+  };
   std::string header;
   std::map<int, std::string> rows;
-  for (const std::string& table : tables) {
-    std::istringstream in(table);
+  for (std::size_t t = 0; t < tables.size(); ++t) {
+    std::istringstream in(tables[t]);
     std::string line;
     std::getline(in, line);
     if (header.empty()) header = line;
-    if (line != header) throw std::runtime_error("results tables with different columns");
+    if (line != header) {
+      throw config::ConfigError(file_of(t), "", "columns differ from those of " + file_of(0));
+    }
     while (std::getline(in, line)) {
       if (line.empty()) continue;
       int index = -1;
       try {
         index = std::stoi(line.substr(0, line.find(',')));
       } catch (const std::exception&) {
-        throw std::runtime_error("a row that is not a case: '" + line.substr(0, 40) + "'");
+        throw config::ConfigError(file_of(t), "",
+                                  "a row that is not a case: '" + line.substr(0, 40) + "'");
       }
       if (index < 0 || index >= total) {
-        throw std::runtime_error("case " + std::to_string(index) + " is not a case of this sweep");
+        throw config::ConfigError(file_of(t), "",
+                                  "case " + std::to_string(index) + " is not a case of this sweep");
       }
       if (!rows.emplace(index, line).second) {
-        throw std::runtime_error("case " + std::to_string(index) + " appears in two shards");
+        throw config::ConfigError(file_of(t), "",
+                                  "case " + std::to_string(index) + " appears in two shards");
       }
     }
   }
   for (int i = 0; i < total; ++i) {
-    if (rows.count(i) == 0) throw std::runtime_error("case " + std::to_string(i) + " is missing");
+    if (rows.count(i) == 0) {
+      std::string shards;
+      for (std::size_t t = 0; t < tables.size(); ++t) shards += (t ? ", " : "") + file_of(t);
+      throw config::ConfigError(shards, "", "case " + std::to_string(i) + " is missing");
+    }
   }
   std::string out = header + "\n";
   for (const auto& [index, line] : rows) out += line + "\n";

@@ -76,8 +76,10 @@ std::vector<CaseResult> RunCases(const std::vector<SweepCase>& cases, int jobs,
 std::string ResultsCsv(const std::vector<CaseResult>& results);
 
 /// Joins the results tables of shards (each with its header) into the table one run of all the
-/// cases writes. `total` is the number of cases of the whole sweep. Throws std::runtime_error for
-/// a missing, duplicated or foreign row.
-std::string MergeResults(const std::vector<std::string>& tables, int total);
+/// cases writes. `total` is the number of cases of the whole sweep; `files[i]` names `tables[i]`
+/// in errors. Throws config::ConfigError naming the table for a foreign or duplicated row (the
+/// shards, for a missing one).
+std::string MergeResults(const std::vector<std::string>& tables, int total,
+                         const std::vector<std::string>& files);
 
 }  // namespace roadrig::sim

@@ -10,9 +10,10 @@
 #include <cstddef>
 #include <cstring>
 #include <ctime>
-#include <stdexcept>
 #include <string_view>
 #include <utility>
+
+#include "runtime/bus.h"
 
 namespace roadrig::driver_node {
 
@@ -70,7 +71,7 @@ class FdGuard {
 std::vector<driver::InputEvent> ReadEventFile(const std::string& path) {
   FdGuard file(::open(path.c_str(), O_RDONLY | O_CLOEXEC));
   if (file.fd() < 0) {
-    throw std::runtime_error("event file " + path + ": cannot open: " + ErrnoText(errno));
+    throw runtime::Error("event file " + path + ": cannot open: " + ErrnoText(errno));
   }
   std::string bytes;
   char chunk[1 << 16];
@@ -78,8 +79,8 @@ std::vector<driver::InputEvent> ReadEventFile(const std::string& path) {
     const ssize_t n = ::read(file.fd(), chunk, sizeof(chunk));
     if (n < 0) {
       if (errno == EINTR) continue;
-      throw std::runtime_error("event file " + path + ": read error at byte " +
-                               std::to_string(bytes.size()) + ": " + ErrnoText(errno));
+      throw runtime::Error("event file " + path + ": read error at byte " +
+                           std::to_string(bytes.size()) + ": " + ErrnoText(errno));
     }
     if (n == 0) break;
     bytes.append(chunk, static_cast<std::size_t>(n));
@@ -87,7 +88,7 @@ std::vector<driver::InputEvent> ReadEventFile(const std::string& path) {
   std::vector<driver::InputEvent> events;
   std::string error;
   if (!driver::DecodeEventRecords(bytes, &events, &error)) {
-    throw std::runtime_error("event file " + path + ": " + error);
+    throw runtime::Error("event file " + path + ": " + error);
   }
   return events;
 }
@@ -96,20 +97,20 @@ void WriteEventFile(const std::string& path, const std::vector<driver::InputEven
   const std::string bytes = driver::EncodeEventRecords(events);
   FdGuard file(::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644));
   if (file.fd() < 0) {
-    throw std::runtime_error("event file " + path + ": cannot create: " + ErrnoText(errno));
+    throw runtime::Error("event file " + path + ": cannot create: " + ErrnoText(errno));
   }
   std::size_t done = 0;
   while (done < bytes.size()) {
     const ssize_t n = ::write(file.fd(), bytes.data() + done, bytes.size() - done);
     if (n < 0) {
       if (errno == EINTR) continue;
-      throw std::runtime_error("event file " + path + ": write error at byte " +
-                               std::to_string(done) + ": " + ErrnoText(errno));
+      throw runtime::Error("event file " + path + ": write error at byte " + std::to_string(done) +
+                           ": " + ErrnoText(errno));
     }
     done += static_cast<std::size_t>(n);
   }
   if (::close(file.Release()) != 0) {
-    throw std::runtime_error("event file " + path + ": close failed: " + ErrnoText(errno));
+    throw runtime::Error("event file " + path + ": close failed: " + ErrnoText(errno));
   }
 }
 

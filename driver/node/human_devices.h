@@ -15,12 +15,12 @@ namespace roadrig::driver_node {
 
 /// Reads a recording of raw struct input_event records, as `cat /dev/input/eventN > file` writes
 /// them (native layout: driver::EventRecord, 24 bytes on 64-bit Linux). Throws
-/// std::runtime_error naming the file, and the byte offset, when it cannot be read or its last
+/// runtime::Error naming the file, and the byte offset, when it cannot be read or its last
 /// record is cut short.
 std::vector<driver::InputEvent> ReadEventFile(const std::string& path);
 
 /// Writes events in the layout ReadEventFile reads (times truncated to whole microseconds).
-/// Replaces the file. Throws std::runtime_error naming the file on failure.
+/// Replaces the file. Throws runtime::Error naming the file on failure.
 void WriteEventFile(const std::string& path, const std::vector<driver::InputEvent>& events);
 
 /// A live evdev device (/dev/input/eventN), opened non-blocking. The caller poll()s fd() and

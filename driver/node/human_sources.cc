@@ -123,11 +123,8 @@ std::unique_ptr<HumanInput> OpenHumanInput(const std::string& spec,
     throw runtime::Error("--input: " + bad);
   }
   if (spec.rfind("events:", 0) == 0) {
-    try {
-      return std::make_unique<RecordedInput>(ReadEventFile(spec.substr(7)), params, engaged);
-    } catch (const std::runtime_error& e) {  // ReadEventFile's, naming the file
-      throw runtime::Error(e.what());
-    }
+    // ReadEventFile throws runtime::Error naming the file.
+    return std::make_unique<RecordedInput>(ReadEventFile(spec.substr(7)), params, engaged);
   }
   std::string error;
   if (spec.rfind("evdev:", 0) == 0) {

@@ -229,7 +229,7 @@ TEST(PaperReport, RefusesResultsItCannotDraw) {
   try {
     BuildPaperReport(failed, kBaselines, ShippedClaims());
     ADD_FAILURE() << "a failed case was drawn";
-  } catch (const std::invalid_argument& e) {
+  } catch (const ReportError& e) {
     EXPECT_THAT(e.what(), HasSubstr(failed[7].c.id + " failed: boom"));
   }
 
@@ -238,7 +238,7 @@ TEST(PaperReport, RefusesResultsItCannotDraw) {
   try {
     BuildPaperReport(no_k_both, kBaselines, ShippedClaims());
     ADD_FAILURE() << "the results lack k_both";
-  } catch (const std::invalid_argument& e) {
+  } catch (const ReportError& e) {
     EXPECT_THAT(e.what(), HasSubstr("no sweep 'k_both' on scenario 'step'"));
   }
 
@@ -249,7 +249,7 @@ TEST(PaperReport, RefusesResultsItCannotDraw) {
       if (s.rfind("vehicle.cr_n_s_per_m=", 0) == 0) s = "vehicle.cr_n_s_per_m=1234";
     }
   }
-  EXPECT_THROW(BuildPaperReport(odd_damping, kBaselines, ShippedClaims()), std::invalid_argument);
+  EXPECT_THROW(BuildPaperReport(odd_damping, kBaselines, ShippedClaims()), ReportError);
 }
 
 TEST(PaperReport, CsvHoldsTheFullValues) {

@@ -185,11 +185,24 @@ TEST(Sweep, ShardsMergeIntoTheWhole) {
     tables.push_back(ResultsCsv(RunCases(part, 1)));
   }
   EXPECT_EQ(count, cases.size());
-  EXPECT_EQ(MergeResults(tables, 10), whole);
+  const std::vector<std::string> files = {"s1/results.csv", "s2/results.csv", "s3/results.csv"};
+  EXPECT_EQ(MergeResults(tables, 10, files), whole);
   tables.pop_back();
-  EXPECT_THROW(MergeResults(tables, 10), std::runtime_error);  // a shard is missing
+  try {
+    MergeResults(tables, 10, files);
+    ADD_FAILURE() << "merged without the third shard";
+  } catch (const config::ConfigError& e) {
+    EXPECT_EQ(e.file(), "s1/results.csv, s2/results.csv") << e.what();
+    EXPECT_NE(e.reason().find("is missing"), std::string::npos) << e.what();
+  }
   tables.push_back(tables.front());
-  EXPECT_THROW(MergeResults(tables, 10), std::runtime_error);  // a shard twice
+  try {
+    MergeResults(tables, 10, files);
+    ADD_FAILURE() << "merged a shard twice";
+  } catch (const config::ConfigError& e) {
+    EXPECT_EQ(e.file(), "s3/results.csv") << e.what();  // the second copy of the first
+    EXPECT_NE(e.reason().find("appears in two shards"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Sweep, CaseOrderAndIds) {

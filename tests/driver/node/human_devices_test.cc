@@ -20,6 +20,8 @@
 #include <stdexcept>
 #include <thread>
 
+#include "runtime/bus.h"
+
 namespace roadrig::driver_node {
 namespace {
 
@@ -36,7 +38,7 @@ std::string TempPath(const char* name) {
 std::string ReadError(const std::string& path) {
   try {
     ReadEventFile(path);
-  } catch (const std::runtime_error& e) {
+  } catch (const runtime::Error& e) {
     return e.what();
   }
   return "";
@@ -148,7 +150,7 @@ TEST(EventFile, AnUnreadableFileIsAnErrorNamingIt) {
   const std::string dir = ::testing::TempDir();  // opens, but read() fails: EISDIR
   const std::string dir_error = ReadError(dir);
   EXPECT_TRUE(Contains(dir_error, dir) && Contains(dir_error, "byte 0")) << dir_error;
-  EXPECT_THROW(WriteEventFile(TempPath("no_dir/x.events"), {}), std::runtime_error);
+  EXPECT_THROW(WriteEventFile(TempPath("no_dir/x.events"), {}), runtime::Error);
 }
 
 // ---------------------------------------------------------------------------------------------
