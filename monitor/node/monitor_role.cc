@@ -1,0 +1,359 @@
+#include "monitor/node/monitor_role.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <vector>
+
+#include "monitor/core/live_view.h"
+#include "monitor/node/adapters.h"
+#include "monitor/node/records.h"
+#include "runtime/barrier.h"
+#include "runtime/header.h"
+#include "runtime/log.h"
+
+namespace roadrig::monitor_node {
+
+void MonitorRole::Hear(runtime::Reader<msg::ProcessStatus>* reader, const std::string& run_id,
+                       Statuses* heard) {
+  msg::ProcessStatus s;
+  while (reader->TryTake(&s)) {
+    if (msg::RunId(s.header()) == run_id) (*heard)[s.header().source_id()] = s;
+  }
+}
+
+monitor::StepStream::Kind MonitorRole::Topic::Note(std::uint64_t step,
+                                                   std::chrono::nanoseconds publish_to_receive,
+                                                   runtime::TimePoint now) {
+  latency.Add(publish_to_receive);
+  newest = seen ? std::max(newest, step) : step;
+  seen = true;
+  last_arrival = now;
+  return stream.Feed(step);
+}
+
+bool MonitorRole::Files::WriteTraceRow(std::uint64_t step, const monitor::TraceValues& row,
+                                       std::string* error) {
+  if (trace_name_.empty()) {
+    trace_name_ = step == 0 ? "trace.csv" : "trace.from" + std::to_string(step) + ".csv";
+    if (!trace_.Open(dir_ + "/" + trace_name_, /*flush_rows=*/true, error)) return false;
+  }
+  if (!trace_.Write(row)) {
+    *error = "cannot write " + trace_path();
+    return false;
+  }
+  return true;
+}
+
+bool MonitorRole::Files::WriteInputsRow(const monitor::InputsRow& row, std::string* error) {
+  if (inputs_name_.empty()) {
+    inputs_name_ = row.step == 0 ? "inputs.csv" : "inputs.from" + std::to_string(row.step) + ".csv";
+    if (!inputs_.Open(dir_ + "/" + inputs_name_, /*flush_rows=*/true, error)) return false;
+  }
+  if (!inputs_.Write(row)) {
+    *error = "cannot write " + dir_ + "/" + inputs_name_;
+    return false;
+  }
+  return true;
+}
+
+MonitorRole::LiveView::LiveView(const MonitorRun& run)
+    : quiet_(run.quiet),
+      fd_(run.view_fd),
+      tty_(::isatty(run.view_fd) == 1),
+      duration_s_(run.duration_s),
+      step_s_(static_cast<double>(run.grid.exchange_step_ns) * 1e-9) {}
+
+void MonitorRole::LiveView::Update(runtime::TimePoint now, std::uint64_t step,
+                                   const monitor::TraceValues& row, const std::string& late,
+                                   bool final_line) {
+  if (quiet_) return;
+  const auto period = tty_ ? std::chrono::milliseconds(100) : std::chrono::milliseconds(1000);
+  if (!started_) {
+    started_ = true;
+    last_ = now;
+    last_step_ = step;
+    return;
+  }
+  if (!final_line && now - last_ < period) return;
+  const double wall = std::chrono::duration<double>(now - last_).count();
+  const double steps_per_s = wall > 0.0 ? static_cast<double>(step - last_step_) / wall : 0.0;
+  constexpr double kDeg = 180.0 / std::numbers::pi;
+  // Trace columns (Appendix B): phi 4, theta 5, psi 6, ay 25.
+  monitor::LiveFigures f;
+  f.t_s = static_cast<double>(step) * step_s_;
+  f.duration_s = duration_s_;
+  f.steps_per_s = steps_per_s;
+  f.realtime_factor = steps_per_s * step_s_;
+  f.roll_deg = row[4] * kDeg;
+  f.pitch_deg = row[5] * kDeg;
+  f.yaw_deg = row[6] * kDeg;
+  f.ay_m_per_s2 = row[25];
+  f.late = late;
+  const std::string line = monitor::LiveLine(f);
+  if (tty_) {
+    ::dprintf(fd_, "\r%s\x1b[K%s", line.c_str(), final_line ? "\n" : "");
+  } else {
+    ::dprintf(fd_, "roadrig monitor: %s\n", line.c_str());
+  }
+  last_ = now;
+  last_step_ = step;
+}
+
+std::string MonitorRole::LatePeers(const Topic& state, const Statuses& heard,
+                                   runtime::TimePoint now) {
+  std::string late;
+  const double quiet_s = std::chrono::duration<double>(now - state.last_arrival).count();
+  if (quiet_s <= 0.5) return late;
+  for (const auto& [role, status] : heard) {
+    if (role != msg::kRoleRoad && role != msg::kRoleDriver) continue;
+    if (state.seen && status.steps_done() > state.newest + 1) continue;
+    char text[64];
+    std::snprintf(text, sizeof text, "%s%s late %.1f s", late.empty() ? "" : ", ",
+                  role == msg::kRoleRoad ? "road" : "driver", quiet_s);
+    late += text;
+  }
+  return late;
+}
+
+MonitorRole::MonitorRole(const node::NodeOptions& options, const MonitorRun& run)
+    : options_(options),
+      run_(run),
+      last_step_(run.grid.steps),
+      files_(run.out_dir),
+      view_(run),
+      timeout_(options.peer_timeout_s),
+      barrier_(std::llround(options.barrier_timeout_s * 1000)) {}
+
+void MonitorRole::Configure(runtime::Bus* bus) {
+  bus_ = bus;
+  control_ = node::Control::Create(bus, msg::kRoleMonitor, run_.parameter_hash, run_.grid.steps,
+                                   run_.grid.exchange_step_ns,
+                                   msg::kReadsState | msg::kReadsMetrics, options_.realtime);
+  control_->Apply(options_);
+  states_ = std::make_unique<runtime::Reader<msg::VehicleState>>(bus);
+  metrics_ = std::make_unique<runtime::Reader<msg::RunMetrics>>(bus);
+  reports_ = std::make_unique<runtime::Reader<msg::PlantReport>>(bus);
+  statuses_ = std::make_unique<runtime::Reader<msg::ProcessStatus>>(bus);
+  // One run per run id (docs/protocol.md): the states, metrics and report of its plant only,
+  // the inputs of none known to be another run's; every reader held while at the barrier, so
+  // that another run on this run id is never held up by this one.
+  node::Control* c = control_.get();
+  const auto ours = [c](std::uint64_t p) { return c->FromOurPlant(p); };
+  states_->AcceptOnly(ours);
+  metrics_->AcceptOnly(ours);
+  reports_->AcceptOnly(ours);
+  control_->NeedsWriter([this] { return states_->matched(); }, "a writer of the state topic");
+  control_->WhileWaiting([this] {
+    states_->Hold();
+    metrics_->Hold();
+    reports_->Hold();
+  });
+  status_ = node::StatusReporter::Create(bus, msg::kRoleMonitor, run_.grid.exchange_step_ns);
+  plant_watch_.emplace(node::VanishWatch::For(&bus->clock(), options_.realtime));
+}
+
+bool MonitorRole::Activate(std::string* error) {
+  if (!node::JoinStart(options_, control_.get(), status_.get(), error)) {
+    plain_failure_ = true;  // nothing recorded: no failure.json
+    return false;
+  }
+  last_progress_ = bus_->clock().Now();
+  state_.last_arrival = last_progress_;
+  return true;
+}
+
+runtime::Role::StepResult MonitorRole::Step(std::string* error) {
+  if (state_.Reached(last_step_)) return StepResult::kDone;
+  // SIGINT/SIGTERM, even while data flows.
+  if (bus_->stop_requested()) return Failed("stopped", error);
+  if (states_->TakeAll([this](const msg::VehicleState& s, const runtime::SampleInfo& i) {
+        OnState(s, i.latency);
+      }) > 0) {
+    plant_watch_->Heard();  // a state proves the plant alive
+    if (write_failed_) return Failed(write_error_, error);
+    last_progress_ = bus_->clock().Now();
+    return StepResult::kContinue;
+  }
+  // Nothing there: block on the state topic's WaitSet a little at a time, looking at the rest
+  // in between.
+  msg::VehicleState s;
+  runtime::SampleInfo info;
+  if (states_->Take(&s, std::chrono::milliseconds(100), &info)) {
+    plant_watch_->Heard();
+    OnState(s, info.latency);
+    if (write_failed_) return Failed(write_error_, error);
+    last_progress_ = bus_->clock().Now();
+    return StepResult::kContinue;
+  }
+  std::string control_error;
+  if (!control_->Pump(std::chrono::milliseconds(0), &control_error)) {
+    // Asked to stop too (SIGINT/SIGTERM reach every process of a launch; the plant's abort
+    // may be heard first on a busy machine): the monitor's own stop is what it says.
+    return Failed(bus_->stop_requested() ? "stopped" : control_error, error);
+  }
+  Hear(statuses_.get(), options_.run_id, &heard_);
+  const runtime::TimePoint now = bus_->clock().Now();
+  view_.Update(now, state_.newest, row_, LatePeers(state_, heard_, now), false);
+  // The plant's state writer vanished (node::VanishWatch): the plant died, hung or was cut off.
+  if (plant_watch_->Vanished(states_->alive_writers(), states_->matched())) {
+    return Failed(std::string("the plant vanished (state: ") + plant_watch_->why() +
+                      ") after step " + std::to_string(state_.newest),
+                  error);
+  }
+  if (now - last_progress_ > timeout_) {
+    return Failed("no state for step " + std::to_string(state_.seen ? state_.newest + 1 : 0) +
+                      " within " + std::to_string(options_.peer_timeout_s) + " s",
+                  error);
+  }
+  return StepResult::kContinue;
+}
+
+bool MonitorRole::Finish(std::string* error) {
+  view_.Update(bus_->clock().Now(), state_.newest, row_, "", true);
+  state_.stream.Finish(last_step_);
+  std::string close_error;
+  if (!files_.Close(&close_error)) return FinishFailed(close_error, error);
+
+  msg::RunMetrics m;
+  bool have_metrics = false;
+  const auto metrics_deadline = bus_->clock().Now() + timeout_;
+  while (!have_metrics && bus_->clock().Now() < metrics_deadline) {
+    have_metrics = metrics_->Take(&m, std::chrono::milliseconds(100));
+  }
+  if (!have_metrics) return FinishFailed("the plant's metrics did not arrive", error);
+  msg::PlantReport report;
+  bool have_report = false;
+  while (!have_report && bus_->clock().Now() < metrics_deadline) {
+    have_report = reports_->Take(&report, std::chrono::milliseconds(100));
+  }
+  if (!have_report) return FinishFailed("the plant's report did not arrive", error);
+  // The recording (trace.csv, inputs.csv) comes from the state topic: complete when every
+  // state arrived once and in order. The road and driver topics are the plant's account (it
+  // reads them; this monitor does not, two deliveries a step fewer): complete when every step
+  // integrated its own sample of each, none held, none refused.
+  const bool complete = state_.stream.complete();
+  const bool input_topics_complete = InputTopicsComplete(report);
+  // The recording: where this monitor joined, its files, and per topic what arrived.
+  std::uint64_t joined_at = 0;
+  if (!files_.trace_name().empty() && files_.trace_name() != "trace.csv") {
+    joined_at = std::stoull(files_.trace_name().substr(std::string("trace.from").size()));
+  }
+  RecordingInfo recording{complete,
+                          input_topics_complete,
+                          joined_at,
+                          files_.trace_name(),
+                          files_.inputs_name(),
+                          {},
+                          DriverOwnersOf(report),
+                          report.driver_owner_changes(),
+                          SourcesOf(report),
+                          report.header().step()};
+  recording.topics.push_back({state_.name, &state_.stream, &state_.latency, state_.beyond});
+  if (!run_.summary(m, files_.trace_name().empty() ? "" : run_.sha256_of_file(files_.trace_path()),
+                    RecordingJson(recording), PlantAccountJson(report))) {
+    return FinishFailed("cannot write the summary", error);
+  }
+  if (control_->WaitFor({msg::kRolePlant}, node::kEnd, barrier_, error) !=
+      node::WaitOutcome::kDone) {
+    return FinishFailed(*error, error);
+  }
+  // The plant said done before its end; the producers said it after their last sample. A
+  // short wait for whatever is still on its way, then the file (what was heard, by role).
+  status_->Set(complete ? node::kStatusDone : node::kStatusFailed, state_.stream.samples());
+  const auto status_deadline = bus_->clock().Now() + std::chrono::seconds(2);
+  Hear(statuses_.get(), options_.run_id, &heard_);
+  while (bus_->clock().Now() < status_deadline) {
+    bool all_ended = heard_.size() >= 4;
+    for (const auto& [role, s] : heard_) all_ended = all_ended && s.state() >= node::kStatusDone;
+    if (all_ended) break;
+    msg::ProcessStatus s;
+    if (statuses_->Take(&s, std::chrono::milliseconds(100)) &&
+        msg::RunId(s.header()) == options_.run_id) {
+      heard_[s.header().source_id()] = s;
+    }
+  }
+  plain_failure_ = true;  // from here on the files are complete: no failure.json
+  const std::string status_path = run_.out_dir + "/status.json";
+  if (!WriteJsonFile(status_path, StatusesJson(heard_))) {
+    *error = "cannot write " + status_path;
+    return false;
+  }
+  if (!complete) {
+    const monitor::StepStream& st = state_.stream;
+    *error = "the recording is incomplete: state: " + std::to_string(st.missing()) +
+             " steps missing, " + std::to_string(st.duplicates()) + " duplicates, " +
+             std::to_string(st.out_of_order()) + " out of order" +
+             (st.notes().empty() ? "" : " (first: " + st.notes()[0] + ")") + "; see " +
+             run_.out_dir + "/summary.json";
+    return false;
+  }
+  std::printf("roadrig monitor: %s\n", files_.trace_path().c_str());
+  return true;
+}
+
+void MonitorRole::OnFailure(const std::string& error) {
+  if (plain_failure_ || !status_) return;
+  std::string close_error;
+  files_.Close(&close_error);  // what was written stays a valid prefix
+  status_->Set(node::kStatusFailed);
+  // failure.json: the error, and the plant's account when it sent one (it does before an
+  // abort: the policy's stop, a vanished peer).
+  msg::PlantReport report;
+  const bool have_report = reports_->Take(&report, std::chrono::milliseconds(300));
+  WriteJsonFile(run_.out_dir + "/failure.json",
+                FailureJson(failure_.empty() ? error : failure_, have_report ? &report : nullptr,
+                            files_.trace_name()));
+}
+
+void MonitorRole::Shutdown() {
+  status_.reset();
+  statuses_.reset();
+  reports_.reset();
+  metrics_.reset();
+  states_.reset();
+  control_.reset();
+}
+
+runtime::Role::StepResult MonitorRole::Failed(const std::string& what, std::string* error) {
+  failure_ = what;
+  *error =
+      what +
+      (files_.trace_name().empty() ? "" : "; the trace up to here is in " + files_.trace_path());
+  return StepResult::kFailed;
+}
+
+bool MonitorRole::FinishFailed(const std::string& what, std::string* error) {
+  Failed(what, error);
+  return false;
+}
+
+void MonitorRole::OnState(const msg::VehicleState& s, std::chrono::nanoseconds latency) {
+  if (msg::RunId(s.header()) != options_.run_id || write_failed_) return;
+  status_->BeginStep();
+  const std::uint64_t k = s.header().step();
+  const runtime::TimePoint now = bus_->clock().Now();
+  const monitor::StepStream::Kind kind = state_.Note(k, latency, now);
+  // Only a new newest step goes into the trace: a duplicate or a late one cannot be put back
+  // in order in a file written as the run goes (the record counts them).
+  if (kind == monitor::StepStream::Kind::kInOrder || kind == monitor::StepStream::Kind::kAfterGap) {
+    row_ = ToTraceValues(s, run_.grid.Time(k));
+    if (static_cast<long long>(k) % run_.exchange_steps_per_row == 0 &&
+        !files_.WriteTraceRow(k, row_, &write_error_)) {
+      write_failed_ = true;
+      return;
+    }
+    // inputs.csv: what the plant integrated at this step, as its state says.
+    if (!files_.WriteInputsRow(ToInputsRow(s, run_.grid.Time(k)), &write_error_)) {
+      write_failed_ = true;
+      return;
+    }
+    view_.Update(now, k, row_, LatePeers(state_, heard_, now), false);
+  }
+  status_->EndStep(k + 1);
+}
+
+}  // namespace roadrig::monitor_node
