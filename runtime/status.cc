@@ -29,7 +29,6 @@ std::unique_ptr<StatusReporter> StatusReporter::Create(runtime::Bus* bus, std::u
   r->role_ = role;
   r->step_ns_ = exchange_step_ns;
   r->run_id_ = bus->run_id();
-  r->Publish();
   return r;
 }
 

@@ -18,7 +18,7 @@ namespace roadrig::node {
 
 /// ProcessStatus::state.
 enum StatusState : std::uint32_t {
-  kStatusConfigured = 1,
+  kStatusConfigured = 1,  ///< a reporter's state before its first Set: never published
   kStatusReady = 2,
   kStatusRunning = 3,
   kStatusDone = 4,
@@ -30,7 +30,9 @@ const char* StatusStateName(std::uint32_t state);
 
 class StatusReporter {
  public:
-  /// Throws runtime::Error.
+  /// Makes the writer of the status topic and publishes nothing: a process's first status is
+  /// the one its Activate sets (ready, at its start-up barrier), so that Configure announces
+  /// nothing. Throws runtime::Error.
   static std::unique_ptr<StatusReporter> Create(runtime::Bus* bus, std::uint32_t role,
                                                 std::int64_t exchange_step_ns);
   /// Publishes `state` now.

@@ -45,8 +45,8 @@ bool AnsweringDriver::Activate(std::string* error) {
   // writer there before it heard a state, a stronger one would silence the driver that steers
   // while it has nothing to say, and a lockstep plant would wait forever. One started without
   // --rejoin learns that it joins under way from the plant's start on the control topic, before
-  // its writer exists. Then the status (its creation publishes "configured"), so that a failure
-  // to make the writer, like one to make any endpoint, is not told to the peers.
+  // its writer exists. Then the status, so that a failure to make the writer, like one to make
+  // any endpoint, is not told to the peers (OnFailure has no status to set).
   std::string heard;
   try {
     if (person_ == nullptr && !options_.rejoin) {

@@ -27,7 +27,7 @@ std::unique_ptr<node::Control> MakeDriverControl(runtime::Bus* bus,
 std::unique_ptr<runtime::Writer<msg::DriverCommand>> MakeCommandWriter(runtime::Bus* bus,
                                                                        const DriverRun& run);
 
-/// The status of a driver process; publishes "configured". Throws runtime::Error.
+/// The status of a driver process (publishes nothing yet). Throws runtime::Error.
 std::unique_ptr<node::StatusReporter> MakeDriverStatus(runtime::Bus* bus, const DriverRun& run);
 
 /// The command of exchange step `k`: the road-wheel angle `delta_rad` (and i_s * delta for
