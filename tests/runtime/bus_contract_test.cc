@@ -390,6 +390,26 @@ bool TakeUntilStrength(Reader<msg::DriverCommand>* reader, Clock* clock, std::ui
   return false;
 }
 
+// Takes until `run` samples in a row are of `strength`; `others`: how many of another strength
+// came between the first of `strength` and that run.
+bool TakeUntilSteady(Reader<msg::DriverCommand>* reader, Clock* clock, std::uint32_t strength,
+                     int run, int* others) {
+  const TimePoint deadline = clock->Now() + kPatience;
+  msg::DriverCommand command;
+  int in_a_row = 0;
+  *others = 0;
+  while (clock->Now() < deadline && in_a_row < run) {
+    if (!reader->Take(&command, kPoll)) continue;
+    if (command.ownership_strength() == strength) {
+      ++in_a_row;
+    } else {
+      in_a_row = 0;
+      ++*others;
+    }
+  }
+  return in_a_row >= run;
+}
+
 // road, state: reliable, KEEP_ALL. A burst within the depth, written before the reader takes
 // any, arrives whole, in order, once.
 template <class T>
@@ -493,6 +513,13 @@ TEST_P(BusContract, TheStrongestAliveDriverSteersAndTheWeakerTakesOverWhenItIsKi
     world->StartPeer("scripted", run, {TopicId::kDriver, kScripted});
     world->StartPeer("person", run, {TopicId::kDriver, kPerson});
     ASSERT_TRUE(TakeUntilStrength(&commands, clock, kPerson)) << "the person never steered";
+    // At the switch Fast DDS may still hand over a sample of the weaker writer after the
+    // stronger's first (seen once in some hundreds of runs beside the whole suite); what the
+    // plant integrated at a hand-over is what its record shows (docs/protocol.md). Then the
+    // stronger alone.
+    int others = 0;
+    ASSERT_TRUE(TakeUntilSteady(&commands, clock, kPerson, 5, &others));
+    EXPECT_LE(others, 2) << "the weaker went on steering beside the stronger";
     msg::DriverCommand c;
     for (int i = 0; i < 30; ++i) {
       ASSERT_TRUE(commands.Take(&c, kPatience));
