@@ -176,7 +176,7 @@ int RunDoctor(const DoctorArgs& a) {
       process.role = c.header().source_id();
       process.run_id = msg::RunId(c.header());
       process.hash = Text(c.parameter_hash_sha256().data(), c.parameter_hash_sha256().size());
-      process.clock = c.clock() == msg::kClockRealtime ? msg::kClockRealtime : msg::kClockLockstep;
+      process.clock = node::ClockOf(c);
       process.command = c.command();
     }
   }
@@ -207,8 +207,7 @@ int RunDoctor(const DoctorArgs& a) {
   if (processes.empty()) std::printf("  none\n");
   for (const auto& [writer, p] : processes) {
     std::printf("  %-7s run %-12s clock %-8s hash %.12s  %s\n", node::RoleName(p.role),
-                p.run_id.c_str(), p.clock == msg::kClockRealtime ? "realtime" : "lockstep",
-                p.hash.c_str(), CommandName(p.command));
+                p.run_id.c_str(), node::ClockName(p.clock), p.hash.c_str(), CommandName(p.command));
   }
   std::printf("doctors (round trip and clock offset to their hosts):\n");
   if (doctors.empty()) std::printf("  none (run roadrig doctor on the other hosts meanwhile)\n");

@@ -77,7 +77,7 @@ bool InputTopicsComplete(const msg::PlantReport& report) {
 
 nlohmann::ordered_json PlantAccountJson(const msg::PlantReport& r) {
   nlohmann::ordered_json out;
-  out["clock"] = r.clock() == msg::kClockRealtime ? "realtime" : "lockstep";
+  out["clock"] = node::ClockName(r.clock());
   out["input_policy"] = {{"on_missing", r.on_missing() == msg::kOnMissingHold ? "hold" : "stop"},
                          {"max_held_steps", r.max_held_steps()}};
   out["inputs"] = {{"road", InputJson(r.road())}, {"driver", InputJson(r.driver())}};

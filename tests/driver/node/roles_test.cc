@@ -19,11 +19,11 @@
 
 #include "driver/node/answering_driver.h"
 #include "driver/node/open_loop_driver.h"
-#include "runtime/barrier.h"
 #include "runtime/header.h"
 #include "runtime/log.h"
 #include "runtime/memory_bus.h"
 #include "runtime/producer.h"
+#include "tests/support/fake_plant.h"
 
 namespace roadrig::driver_node {
 namespace {
@@ -61,94 +61,7 @@ State StateOf(std::uint64_t k) {
   return x;
 }
 
-// The plant reduced to its protocol: ready, the roles it waits for ready and their readers of its
-// topics matched, start; then the states, progress and end a test publishes, and the commands
-// it takes.
-class FakePlant {
- public:
-  FakePlant(runtime::Bus* bus, const node::NodeOptions& options, const DriverRun& run)
-      : bus_(bus),
-        options_(options),
-        run_(run),
-        control_(node::Control::Create(bus, msg::kRolePlant, run.parameter_hash, run.grid.steps,
-                                       run.grid.exchange_step_ns, msg::kReadsDriver, false)),
-        states_(bus),
-        progress_(bus),
-        commands_(bus) {
-    control_->Apply(options);
-  }
-
-  // False with `error`.
-  bool Start(std::initializer_list<std::uint32_t> roles, std::string* error) {
-    control_->Announce(node::kReady);
-    if (control_->WaitFor(roles, node::kReady, 10s, error) != node::WaitOutcome::kDone) {
-      return false;
-    }
-    control_->Admit();
-    if (!node::AwaitReaders(options_, control_.get(), &states_, msg::kReadsState, "the state topic",
-                            error) ||
-        !node::AwaitReaders(options_, control_.get(), &progress_, msg::kReadsProgress,
-                            "the progress topic", error)) {
-      return false;
-    }
-    control_->Announce(node::kStart);
-    return true;
-  }
-  // A driver that joins under way: until its ready is heard.
-  bool AwaitDriversReady(std::string* error) {
-    return control_->WaitFor({msg::kRoleDriver}, node::kReady, 10s, error) ==
-           node::WaitOutcome::kDone;
-  }
-  void PublishState(std::uint64_t k, const State& x) {
-    msg::VehicleState s;
-    s.header(Header(k));
-    s.state(x);
-    std::string error;
-    EXPECT_TRUE(node::PublishBlocking(*bus_, &states_, s, &error)) << error;
-  }
-  void PublishProgress(std::uint64_t k) {
-    msg::Progress p;
-    p.header(Header(k));
-    std::string error;
-    EXPECT_TRUE(node::PublishBlocking(*bus_, &progress_, p, &error)) << error;
-  }
-  // The next command of step `step` or later (re-sent copies of earlier ones skipped).
-  bool CommandFrom(std::uint64_t step, msg::DriverCommand* c,
-                   std::chrono::nanoseconds timeout = 1s) {
-    while (commands_.Take(c, timeout)) {
-      if (c->header().step() >= step) return true;
-    }
-    return false;
-  }
-  // Every command until none came for 1 s (simulated), appended to `got`.
-  void Collect(std::vector<msg::DriverCommand>* got) {
-    msg::DriverCommand c;
-    while (commands_.Take(&c, 1s)) got->push_back(c);
-  }
-  // Every command for the next `span` (simulated), appended to `got`.
-  void CollectFor(std::chrono::nanoseconds span, std::vector<msg::DriverCommand>* got) {
-    const runtime::TimePoint end = bus_->clock().Now() + span;
-    msg::DriverCommand c;
-    for (runtime::TimePoint now = bus_->clock().Now(); now < end; now = bus_->clock().Now()) {
-      if (commands_.Take(&c, end - now)) got->push_back(c);
-    }
-  }
-  void End() { control_->Announce(node::kEnd); }
-  // Writers of the driver topic matched.
-  int command_writers() const { return commands_.matched(); }
-
- private:
-  msg::CommonHeader Header(std::uint64_t k) const {
-    return msg::MakeHeader(options_.run_id, k, run_.grid.exchange_step_ns, msg::kRolePlant);
-  }
-  runtime::Bus* bus_;
-  const node::NodeOptions& options_;
-  const DriverRun& run_;
-  std::unique_ptr<node::Control> control_;
-  runtime::Writer<msg::VehicleState> states_;
-  runtime::Writer<msg::Progress> progress_;
-  runtime::Reader<msg::DriverCommand> commands_;
-};
+using FakePlant = testing::FakePlant<msg::DriverCommand>;
 
 // The lifecycle as runtime::RunRole drives it, by hand: whether every phase succeeded, and the
 // steps that continued.
@@ -202,7 +115,8 @@ TEST(OpenLoopDriver, RunsAheadOfThePlantByTheProducersWindowAndNoFurther) {
   Driven driven;
   world.Hold();
   world.Spawn("plant", [&] {
-    FakePlant plant(plant_bus.get(), options, run);
+    FakePlant plant(plant_bus.get(), options, run.parameter_hash, run.grid, msg::kReadsDriver);
+    plant.ExpectPaced();
     std::string error;
     EXPECT_TRUE(plant.Start({msg::kRoleDriver}, &error)) << error;
     plant.Collect(&ahead);  // no progress heard: steps 0..window, then none for 1 s
@@ -211,7 +125,7 @@ TEST(OpenLoopDriver, RunsAheadOfThePlantByTheProducersWindowAndNoFurther) {
     plant.PublishProgress(kSteps);
     msg::DriverCommand c;  // the rest, at once (then the end: no wait that ties with its own)
     for (std::uint64_t k = 64 + node::kProducerWindow + 1; k <= kSteps; ++k) {
-      EXPECT_TRUE(plant.CommandFrom(k, &c)) << "no command of step " << k;
+      EXPECT_TRUE(plant.TakeFrom(k, &c)) << "no command of step " << k;
       rest.push_back(c);
     }
     plant.End();
@@ -249,12 +163,12 @@ TEST(AnsweringDriver, AnswersStateKWithTheCommandOfStepKPlusOneAndX0Twice) {
   Driven driven;
   world.Hold();
   world.Spawn("plant", [&] {
-    FakePlant plant(plant_bus.get(), options, run);
+    FakePlant plant(plant_bus.get(), options, run.parameter_hash, run.grid, msg::kReadsDriver);
     std::string error;
     EXPECT_TRUE(plant.Start({msg::kRoleDriver}, &error)) << error;
     msg::DriverCommand c;
     for (std::uint64_t k = 0; k <= 1; ++k) {  // g(x_0) for steps 0 and 1
-      EXPECT_TRUE(plant.CommandFrom(k, &c)) << "no command of step " << k;
+      EXPECT_TRUE(plant.TakeFrom(k, &c)) << "no command of step " << k;
       answers.push_back(c);
     }
     // Nothing new without a state: its last command, re-sent while it waits.
@@ -262,7 +176,7 @@ TEST(AnsweringDriver, AnswersStateKWithTheCommandOfStepKPlusOneAndX0Twice) {
     plant.PublishState(0, run.initial_state);  // answered already
     for (std::uint64_t k = 1; k < kSteps; ++k) {
       plant.PublishState(k, StateOf(k));
-      EXPECT_TRUE(plant.CommandFrom(k + 1, &c)) << "no answer to state " << k;
+      EXPECT_TRUE(plant.TakeFrom(k + 1, &c)) << "no answer to state " << k;
       answers.push_back(c);
     }
     plant.End();
@@ -306,17 +220,17 @@ TEST(AnsweringDriver, StartedAfterItsPlantsStartItJoinsUnderWayAndOwnsTheTopicFr
   const std::string log = LogOf([&] {
     world.Hold();
     world.Spawn("plant", [&] {
-      FakePlant plant(plant_bus.get(), options, run);
+      FakePlant plant(plant_bus.get(), options, run.parameter_hash, run.grid, msg::kReadsDriver);
       std::string error;
       EXPECT_TRUE(plant.Start({}, &error)) << error;  // alone
-      EXPECT_TRUE(plant.AwaitDriversReady(&error)) << error;
-      writers_at_ready = plant.command_writers();
+      EXPECT_TRUE(plant.AwaitReady(msg::kRoleDriver, &error)) << error;
+      writers_at_ready = plant.writers();
       msg::DriverCommand c;
       for (std::uint64_t k = kFirst; k < kSteps; ++k) {
         plant.PublishState(k, StateOf(k));
-        EXPECT_TRUE(plant.CommandFrom(k + 1, &c)) << "no answer to state " << k;
+        EXPECT_TRUE(plant.TakeFrom(k + 1, &c)) << "no answer to state " << k;
         answers.push_back(c);
-        if (k == kFirst) writers_after = plant.command_writers();
+        if (k == kFirst) writers_after = plant.writers();
       }
       plant.End();
       return 0;
@@ -371,15 +285,15 @@ TEST(AnsweringDriver, APersonsWriterExistsOnlyWhileTheyTakeOver) {
   const std::string log = LogOf([&] {
     world.Hold();
     world.Spawn("plant", [&] {
-      FakePlant plant(plant_bus.get(), options, run);
+      FakePlant plant(plant_bus.get(), options, run.parameter_hash, run.grid, msg::kReadsDriver);
       std::string error;
       EXPECT_TRUE(plant.Start({msg::kRoleDriver}, &error)) << error;
       msg::DriverCommand c;
       for (std::uint64_t k = 0; k < kSteps; ++k) {
         plant.PublishState(k, StateOf(k));
         // Its answer, if it steers at t_k+1: the plant waits 100 ms for it.
-        if (plant.CommandFrom(k + 1, &c, 100ms)) got.push_back(c);
-        writers.push_back(plant.command_writers());
+        if (plant.TakeFrom(k + 1, &c, 100ms)) got.push_back(c);
+        writers.push_back(plant.writers());
       }
       plant.End();
       return 0;

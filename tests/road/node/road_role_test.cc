@@ -1,88 +1,24 @@
 // The road role alone (road/node/road_role.h), run through its lifecycle on the in-memory bus
-// (runtime/memory_bus.h) against a fake plant: the plant's side of the start-up barrier, its
-// progress, and the road samples it takes. On the simulated clock, "nothing for 1 s" is exact.
+// (runtime/memory_bus.h) against a fake plant (tests/support/fake_plant.h).
 
 #include "road/node/road_role.h"
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cstdint>
 #include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
-#include "runtime/barrier.h"
-#include "runtime/header.h"
 #include "runtime/memory_bus.h"
 #include "runtime/producer.h"
+#include "tests/support/fake_plant.h"
 
 namespace roadrig::road_node {
 namespace {
 
-using namespace std::chrono_literals;
-
-// The plant reduced to its protocol: ready, the road ready and its reader of the progress topic
-// matched, start; then the progress a test publishes, the road samples it takes, and the end.
-class FakePlant {
- public:
-  FakePlant(runtime::Bus* bus, const node::NodeOptions& options, const node::ExchangeGrid& grid,
-            const std::string& hash)
-      : bus_(bus),
-        options_(options),
-        grid_(grid),
-        control_(node::Control::Create(bus, msg::kRolePlant, hash, grid.steps,
-                                       grid.exchange_step_ns, msg::kReadsRoad, false)),
-        progress_(bus),
-        samples_(bus) {
-    control_->Apply(options);
-  }
-
-  // False with `error`.
-  bool Start(std::string* error) {
-    control_->Announce(node::kReady);
-    if (control_->WaitFor({msg::kRoleRoad}, node::kReady, 10s, error) != node::WaitOutcome::kDone) {
-      return false;
-    }
-    control_->Admit();
-    if (!node::AwaitReaders(options_, control_.get(), &progress_, msg::kReadsProgress,
-                            "the progress topic", error)) {
-      return false;
-    }
-    control_->Announce(node::kStart);
-    return true;
-  }
-  void PublishProgress(std::uint64_t k) {
-    msg::Progress p;
-    p.header(msg::MakeHeader(options_.run_id, k, grid_.exchange_step_ns, msg::kRolePlant));
-    std::string error;
-    EXPECT_TRUE(node::PublishBlocking(*bus_, &progress_, p, &error)) << error;
-    progress_step_ = k;
-  }
-  // The next sample within 1 s (simulated), checked to be within the producers' window ahead
-  // of the progress published so far (none: step 0).
-  bool Take(msg::RoadSample* s) {
-    if (!samples_.Take(s, 1s)) return false;
-    EXPECT_LE(s->header().step(), progress_step_ + node::kProducerWindow);
-    return true;
-  }
-  // Every sample until none came for 1 s, appended to `got`.
-  void Collect(std::vector<msg::RoadSample>* got) {
-    msg::RoadSample s;
-    while (Take(&s)) got->push_back(s);
-  }
-  void End() { control_->Announce(node::kEnd); }
-
- private:
-  runtime::Bus* bus_;
-  const node::NodeOptions& options_;
-  const node::ExchangeGrid& grid_;
-  std::unique_ptr<node::Control> control_;
-  runtime::Writer<msg::Progress> progress_;
-  runtime::Reader<msg::RoadSample> samples_;
-  std::uint64_t progress_step_ = 0;
-};
+using FakePlant = testing::FakePlant<msg::RoadSample>;
 
 // Wheel i: u = (i + 1) t, ud = i + 1.
 road::WheelRoad RoadAt(double t_s) {
@@ -112,16 +48,17 @@ TEST(RoadRole, RunsAheadOfThePlantByTheProducersWindowAndNoFurther) {
   std::vector<msg::RoadSample> ahead, after_64, rest;
   world.Hold();
   world.Spawn("plant", [&] {
-    FakePlant plant(plant_bus.get(), options, grid, hash);
+    FakePlant plant(plant_bus.get(), options, hash, grid, msg::kReadsRoad);
+    plant.ExpectPaced();
     std::string error;
-    EXPECT_TRUE(plant.Start(&error)) << error;
+    EXPECT_TRUE(plant.Start({msg::kRoleRoad}, &error)) << error;
     plant.Collect(&ahead);  // no progress heard: steps 0..window, then none for 1 s
     plant.PublishProgress(64);
     plant.Collect(&after_64);
     plant.PublishProgress(kSteps);
     msg::RoadSample s;  // the rest, at once (then the end: no wait that ties with its own)
     for (std::uint64_t k = 64 + node::kProducerWindow + 1; k <= kSteps; ++k) {
-      EXPECT_TRUE(plant.Take(&s)) << "no sample of step " << k;
+      EXPECT_TRUE(plant.TakeFrom(k, &s)) << "no sample of step " << k;
       rest.push_back(s);
     }
     plant.End();
