@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstdlib>
 #include <thread>
@@ -44,6 +45,49 @@ void ArmTeardownWatchdog(int code) {
 
 namespace {
 
+// Steps `role` until it is done: false with `error` when a step failed or RunRole found a failure
+// between two steps (a stop, a vanished peer, the patience's end).
+bool RunSteps(Role* role, Bus* bus, std::string* error) {
+  Clock& clock = bus->clock();
+  TimePoint progress = clock.Now();  // the role's patience counts from here
+  const auto stopped = [&] {
+    if (!bus->stop_requested()) return false;
+    *error = role->Failure("stopped");
+    return true;
+  };
+  for (;;) {
+    if (stopped()) return false;  // before every step, not only while waiting
+    StepTime time;
+    if (const std::optional<TimePoint> deadline = role->Deadline()) {
+      time.missed = clock.Now() > *deadline;
+      if (!time.missed) clock.SleepUntil(*deadline);
+      time.now = clock.Now();
+      time.late = time.now - *deadline;
+    } else {
+      time.now = clock.Now();
+    }
+    switch (role->Step(time, error)) {
+      case Role::StepResult::kDone:
+        return true;
+      case Role::StepResult::kFailed:
+        return false;
+      case Role::StepResult::kProgress:
+        progress = clock.Now();
+        continue;
+      case Role::StepResult::kWaiting:
+        break;
+    }
+    // A stop first: the peers of a process asked to stop are likely stopping too.
+    if (stopped() || !role->PeersThere(error)) return false;
+    const double patience_s = role->patience_s();
+    if (clock.Now() - progress > std::chrono::duration<double>(patience_s)) {
+      *error =
+          role->Failure("no " + role->Awaited() + " within " + std::to_string(patience_s) + " s");
+      return false;
+    }
+  }
+}
+
 // RunRole's body. With `rejoin` (RunRejoiningRole may join again): an Activate that fails with
 // Role::Rejoin sets *rejoin and returns at once, the failure neither logged nor told, and the
 // teardown not armed (the process goes on).
@@ -78,11 +122,7 @@ int RunRoleOnce(Role* role, Bus* bus, const std::function<void(int)>& on_teardow
     }
     return shutdown.code = Failed(role, error, true);
   }
-  for (;;) {
-    const Role::StepResult r = role->Step(&error);
-    if (r == Role::StepResult::kFailed) return shutdown.code = Failed(role, error, true);
-    if (r == Role::StepResult::kDone) break;
-  }
+  if (!RunSteps(role, bus, &error)) return shutdown.code = Failed(role, error, true);
   if (!role->Finish(&error)) return shutdown.code = Failed(role, error, true);
   shutdown.code = 0;
   shutdown.Final();
@@ -91,6 +131,20 @@ int RunRoleOnce(Role* role, Bus* bus, const std::function<void(int)>& on_teardow
 }
 
 }  // namespace
+
+Waited WaitWithin(Bus& bus, std::chrono::nanoseconds timeout,
+                  const std::function<bool(std::chrono::nanoseconds slice)>& attempt) {
+  const TimePoint deadline = bus.clock().Now() + timeout;
+  for (;;) {
+    if (bus.stop_requested()) return Waited::kStopped;
+    const TimePoint now = bus.clock().Now();
+    const std::chrono::nanoseconds left =
+        now < deadline ? std::chrono::duration_cast<std::chrono::nanoseconds>(deadline - now)
+                       : std::chrono::nanoseconds::zero();
+    if (attempt(std::min<std::chrono::nanoseconds>(left, kWaitSlice))) return Waited::kDone;
+    if (bus.clock().Now() >= deadline) return Waited::kTimedOut;
+  }
+}
 
 int RunRole(Role* role, Bus* bus, const std::function<void(int)>& on_teardown) {
   return RunRoleOnce(role, bus, on_teardown, nullptr);

@@ -3,7 +3,9 @@
 // nodes):
 //   Configure  every endpoint made (an exception names what failed), nothing announced yet
 //   Activate   ready, the start-up barrier of the role (the plant's start, the readers matched)
-//   Step       one exchange step, until the role says it is done
+//   Step       one exchange step, until the role says it is done; RunRole owns the time between
+//              steps: the sleep to a paced role's deadline, and while a role waits, the stop
+//              request, its peers' vanishing and its patience
 //   Finish     the last words: flushes, the end of the run, the records
 //   AfterEnd   once the outcome is final (exit 0): what changes nothing of it
 //   Shutdown   every endpoint deleted, on every path, before the bus goes
@@ -15,6 +17,7 @@
 #include <chrono>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "runtime/bus.h"
@@ -22,17 +25,53 @@
 
 namespace roadrig::runtime {
 
+/// How long one Step may block for what its role waits on (a sample, the plant's progress):
+/// between two such waits RunRole checks the stop request, the peers and the role's patience.
+inline constexpr std::chrono::milliseconds kWaitSlice{100};
+
+/// What RunRole gives each Step (as ros2_control's update(time, period)).
+struct StepTime {
+  /// The process's clock as the step begins (after a paced role's sleep to its deadline).
+  TimePoint now;
+  /// How long the step may block for what it waits on (kWaitSlice).
+  std::chrono::nanoseconds period{kWaitSlice};
+  /// A paced role (Role::Deadline): how long after its deadline the step begins (>= 0), and
+  /// whether the deadline had passed before RunRole could sleep to it (the last step overran).
+  std::chrono::nanoseconds late{0};
+  bool missed = false;
+};
+
 /// One role of a run, driven by RunRole.
 class Role {
  public:
-  enum class StepResult { kContinue, kDone, kFailed };
+  enum class StepResult {
+    kProgress,  ///< the role moved on (its patience counts from now)
+    kWaiting,   ///< what it waits for did not come within the period; RunRole checks, then steps
+    kDone,
+    kFailed,
+  };
   virtual ~Role() = default;
   /// Makes every endpoint on `bus`; throws runtime::Error.
   virtual void Configure(Bus* bus) = 0;
   /// Ready and the start-up barrier; false with `error`.
   virtual bool Activate(std::string* error) = 0;
-  /// One exchange step; kFailed with `error`.
-  virtual StepResult Step(std::string* error) = 0;
+  /// One exchange step, or one wait of at most `time.period` for what the next one needs;
+  /// kFailed with `error`.
+  virtual StepResult Step(const StepTime& time, std::string* error) = 0;
+  /// A role paced on absolute deadlines (the plant in real time): the deadline before which its
+  /// next Step may not begin. RunRole sleeps to it.
+  virtual std::optional<TimePoint> Deadline() const { return std::nullopt; }
+  /// After a Step that waited: whether the peers it waits on are still there; false with `error`
+  /// naming the one that vanished.
+  virtual bool PeersThere(std::string* error) = 0;
+  /// What the role waits for ("state for step 12"), for the error of its patience's end: "no
+  /// state for step 12 within 5.000000 s".
+  virtual std::string Awaited() const = 0;
+  /// How long the role waits without progress (NodeOptions::peer_timeout_s).
+  virtual double patience_s() const = 0;
+  /// A failure RunRole found (a stop, the patience's end) as the role tells it: by default
+  /// `what`; the monitor adds where its trace is.
+  virtual std::string Failure(const std::string& what) { return what; }
   /// After the last step; false with `error`.
   virtual bool Finish(std::string* error) = 0;
   /// After a Finish that succeeded, the outcome final (exit 0, `on_teardown` of RunRole called):
@@ -50,7 +89,18 @@ class Role {
   virtual bool Rejoin() const { return false; }
 };
 
-/// Configure, Activate, Step until done, Finish, AfterEnd, and Shutdown on every path. Exit codes:
+/// How a wait outside the steps ended (WaitWithin).
+enum class Waited { kDone, kStopped, kTimedOut };
+
+/// The wait of the phases outside the steps (Activate, Finish): `attempt(slice)` blocks at most
+/// `slice` (kWaitSlice) for what the caller waits on and says whether it is there; repeated until
+/// it is, the process is asked to stop, or `timeout` has passed on `bus`'s clock.
+Waited WaitWithin(Bus& bus, std::chrono::nanoseconds timeout,
+                  const std::function<bool(std::chrono::nanoseconds slice)>& attempt);
+
+/// Configure, Activate, Step until done, Finish, AfterEnd, and Shutdown on every path. Between
+/// the steps: a paced role's sleep to its deadline, the stop request before every step, and after
+/// a step that waited, the role's peers and its patience. Exit codes:
 /// 0 done, 1 failed, 2 refused (Role::Refused: another run holds the run id). `on_teardown`, when
 /// given, is called with that code once the outcome is final: before AfterEnd, or before Shutdown
 /// on a failure.

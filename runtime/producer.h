@@ -9,6 +9,7 @@
 #include <string>
 
 #include "runtime/barrier.h"
+#include "runtime/lifecycle.h"
 #include "runtime/log.h"
 #include "runtime/node_common.h"
 #include "runtime/status.h"
@@ -54,57 +55,62 @@ class Pacer {
   /// Blocks until the plant's progress is heard (its last value is kept for late joiners) and
   /// returns it: where a producer restarted mid-run (--rejoin) takes up. False with `error`.
   bool Latest(std::uint64_t* step, double timeout_s, std::string* error) {
-    const auto start = bus_->clock().Now();
     Drain();
-    while (!seen_) {
-      if (bus_->stop_requested()) {
-        *error = "stopped";
-        return false;
-      }
-      if (bus_->clock().Now() - start > std::chrono::duration<double>(timeout_s)) {
-        *error = "no progress of the plant heard within " + std::to_string(timeout_s) +
-                 " s: is the run under way?";
-        return false;
-      }
-      msg::Progress s;
-      if (progress_->Take(&s, std::chrono::milliseconds(100))) Note(s);
+    const runtime::Waited waited =
+        runtime::WaitWithin(*bus_,
+                            std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                std::chrono::duration<double>(timeout_s)),
+                            [this](std::chrono::nanoseconds slice) {
+                              msg::Progress s;
+                              if (!seen_ && progress_->Take(&s, slice)) Note(s);
+                              return seen_;
+                            });
+    if (waited == runtime::Waited::kStopped) *error = "stopped";
+    if (waited == runtime::Waited::kTimedOut) {
+      *error = "no progress of the plant heard within " + std::to_string(timeout_s) +
+               " s: is the run under way?";
     }
     *step = latest_;
-    return true;
+    return waited == runtime::Waited::kDone;
   }
   /// The first step a producer publishes: 0, or with --rejoin kRejoinMargin steps after the
   /// plant's progress (said in the log). False with `error`.
   bool FirstStep(const NodeOptions& options, std::uint64_t last_step, std::uint64_t* first,
                  std::string* error);
-  /// Blocks until step j may be published; false with `error` on a stop or a silent plant.
-  template <class W>
-  bool Allow(std::uint64_t j, runtime::Writer<W>* watched, double timeout_s, std::string* error) {
+  /// What Allow found.
+  enum class Pace {
+    kAllowed,  ///< step j may be published
+    kHeard,    ///< the plant's progress came, not yet far enough
+    kWaiting,  ///< nothing came within the period
+  };
+  /// Whether step j may be published; if not, blocks up to `period` for the plant's progress.
+  Pace Allow(std::uint64_t j, std::chrono::nanoseconds period) {
     Drain();
-    const auto start = bus_->clock().Now();
-    while (j > window_ && (!seen_ || latest_ + window_ < j)) {
-      if (bus_->stop_requested()) {
-        *error = "stopped";
-        return false;
-      }
-      // The plant's reader left with its participant, or its progress writer vanished
-      // (node::VanishWatch).
-      const bool vanished = plant_watch_.Vanished(progress_->alive_writers(), progress_->matched());
-      if (watched->matched() == 0 || vanished) {
-        *error = watched->matched() == 0
-                     ? std::string("the plant vanished (its reader is gone)")
-                     : std::string("the plant vanished (progress: ") + plant_watch_.why() + ")";
-        return false;
-      }
-      if (bus_->clock().Now() - start > std::chrono::duration<double>(timeout_s)) {
-        *error = "the plant made no progress for " + std::to_string(timeout_s) + " s (step " +
-                 std::to_string(j) + ")";
-        return false;
-      }
-      msg::Progress s;
-      if (progress_->Take(&s, std::chrono::milliseconds(100))) Note(s);
-      Drain();
+    if (Allows(j)) return Pace::kAllowed;
+    msg::Progress s;
+    if (!progress_->Take(&s, period)) return Pace::kWaiting;
+    Note(s);
+    Drain();
+    return Allows(j) ? Pace::kAllowed : Pace::kHeard;
+  }
+  /// While Allow waits: false with `error` once the plant vanished: its reader of `watched` (a
+  /// writer of this process) left with its participant, or its progress writer vanished
+  /// (node::VanishWatch).
+  template <class W>
+  bool PlantThere(runtime::Writer<W>* watched, std::string* error) {
+    if (watched->matched() == 0) {
+      *error = "the plant vanished (its reader is gone)";
+      return false;
+    }
+    if (plant_watch_.Vanished(progress_->alive_writers(), progress_->matched())) {
+      *error = std::string("the plant vanished (progress: ") + plant_watch_.why() + ")";
+      return false;
     }
     return true;
+  }
+  /// What Allow waits for at step j, for the timeout's message (runtime::Role::Awaited).
+  static std::string Awaited(std::uint64_t j) {
+    return "progress of the plant for step " + std::to_string(j);
   }
 
  private:
@@ -119,6 +125,7 @@ class Pacer {
     msg::Progress s;
     while (progress_->TryTake(&s)) Note(s);
   }
+  bool Allows(std::uint64_t j) const { return j <= window_ || (seen_ && latest_ + window_ >= j); }
   runtime::Bus* bus_;
   std::unique_ptr<runtime::Reader<msg::Progress>> progress_;
   std::uint64_t window_ = 0;

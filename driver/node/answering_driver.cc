@@ -93,71 +93,61 @@ bool AnsweringDriver::HearWhetherUnderWay(std::string* heard) {
 }
 
 // The next state of the plant, answered with the command of the step after it.
-runtime::Role::StepResult AnsweringDriver::Step(std::string* error) {
+runtime::Role::StepResult AnsweringDriver::Step(const runtime::StepTime& time, std::string* error) {
   if (k_ >= run_.grid.steps) {
     states_.reset();
     return StepResult::kDone;
   }
-  const auto timeout = std::chrono::duration<double>(options_.peer_timeout_s);
-  for (;;) {
-    msg::VehicleState x;
-    const auto start = bus_->clock().Now();
-    bool got = false;
-    while (!got) {
-      if (bus_->stop_requested()) return Failed("stopped", error);
-      got = states_->Take(&x, std::chrono::milliseconds(100));
-      if (got) plant_watch_->Heard();  // a state proves the plant alive
-      // No state for 100 ms: the plant may be waiting for our last command, dropped by its
-      // reader while another driver still owned the topic (a person handing back). Sent
-      // again; a reader that has it counts the copy as a re-send, not a second sample.
-      if (!got && sent_ && writer_ && !node::PublishBlocking(*bus_, writer_.get(), last_, error)) {
-        return StepResult::kFailed;
-      }
-      // The plant's state writer vanished (node::VanishWatch).
-      if (plant_watch_->Vanished(states_->alive_writers(), states_->matched()) && !got) {
-        return Failed(std::string("the plant vanished (state: ") + plant_watch_->why() +
-                          ") at step " + std::to_string(k_),
-                      error);
-      }
-      if (!got && bus_->clock().Now() - start > timeout) {
-        return Failed("no state for step " + std::to_string(k_) + " within " +
-                          std::to_string(options_.peer_timeout_s) + " s",
-                      error);
-      }
+  msg::VehicleState x;
+  if (!states_->Take(&x, time.period)) {
+    // No state within the period: the plant may be waiting for our last command, dropped by its
+    // reader while another driver still owned the topic (a person handing back). Sent again; a
+    // reader that has it counts the copy as a re-send, not a second sample.
+    if (sent_ && writer_ && !node::PublishBlocking(*bus_, writer_.get(), last_, error)) {
+      return StepResult::kFailed;
     }
-    const std::uint64_t s = x.header().step();
-    if (k_ == 0 && (options_.rejoin || late_)) {
-      k_ = s;
-      log::Info("rejoining at step {}", s + 1);
-    }
-    if (s < k_) continue;  // state 0: already answered
-    if (s != k_ && !sent_) {
-      // Nothing of ours on the topic yet (a person watching, not steering): the states before
-      // were not ours to answer. Joined after the plant's start (its barrier waits for one
-      // ready driver, not for every one), or a state writer that dropped some in real time.
-      if (k_ <= 1) log::Info("watching from step {}", s);
-      k_ = s;
-    } else if (s != k_) {
-      // In real time the state writer keeps its last 1024 and never blocks: states may be
-      // lost to a driver that fell far behind; it answers from the next one it has (the plant
-      // held the steps between). A short backlog is answered state by state, so that the
-      // topic stays complete for the recording; the late answers count as late arrivals.
-      if (!options_.realtime) {
-        return Failed(
-            "state of step " + std::to_string(s) + " while waiting for " + std::to_string(k_),
-            error);
-      }
-      k_ = s;
-    }
-    if (!Poll(k_ + 1, error)) return StepResult::kFailed;
-    status_->BeginStep();
-    const double delta = Command(k_ + 1, x.state());
-    status_->Measure(k_ + 1);
-    if (!Publish(k_ + 1, delta, error)) return StepResult::kFailed;
-    status_->Tick();  // after the command: the status never delays it
-    ++k_;
-    return StepResult::kContinue;
+    return StepResult::kWaiting;
   }
+  plant_watch_->Heard();  // a state proves the plant alive
+  const std::uint64_t s = x.header().step();
+  if (k_ == 0 && (options_.rejoin || late_)) {
+    k_ = s;
+    log::Info("rejoining at step {}", s + 1);
+  }
+  if (s < k_) return StepResult::kProgress;  // state 0: already answered
+  if (s != k_ && !sent_) {
+    // Nothing of ours on the topic yet (a person watching, not steering): the states before
+    // were not ours to answer. Joined after the plant's start (its barrier waits for one ready
+    // driver, not for every one), or a state writer that dropped some in real time.
+    if (k_ <= 1) log::Info("watching from step {}", s);
+    k_ = s;
+  } else if (s != k_) {
+    // In real time the state writer keeps its last 1024 and never blocks: states may be lost to
+    // a driver that fell far behind; it answers from the next one it has (the plant held the
+    // steps between). A short backlog is answered state by state, so that the topic stays
+    // complete for the recording; the late answers count as late arrivals.
+    if (!options_.realtime) {
+      return Failed(
+          "state of step " + std::to_string(s) + " while waiting for " + std::to_string(k_), error);
+    }
+    k_ = s;
+  }
+  if (!Poll(k_ + 1, error)) return StepResult::kFailed;
+  status_->BeginStep();
+  const double delta = Command(k_ + 1, x.state());
+  status_->Measure(k_ + 1);
+  if (!Publish(k_ + 1, delta, error)) return StepResult::kFailed;
+  status_->Tick();  // after the command: the status never delays it
+  ++k_;
+  return StepResult::kProgress;
+}
+
+bool AnsweringDriver::PeersThere(std::string* error) {
+  // The plant's state writer vanished (node::VanishWatch).
+  if (!plant_watch_->Vanished(states_->alive_writers(), states_->matched())) return true;
+  *error = std::string("the plant vanished (state: ") + plant_watch_->why() + ") at step " +
+           std::to_string(k_);
+  return false;
 }
 
 bool AnsweringDriver::Finish(std::string* error) {

@@ -24,14 +24,18 @@ bool OpenLoopDriver::Activate(std::string* error) {
 }
 
 // Step k_ of the profile, inside the window ahead of the plant.
-runtime::Role::StepResult OpenLoopDriver::Step(std::string* error) {
+runtime::Role::StepResult OpenLoopDriver::Step(const runtime::StepTime& time, std::string* error) {
   if (k_ > run_.grid.steps) {
     pacer_.reset();  // all published: stop reading the progress topic
     return StepResult::kDone;
   }
-  if (bus_->stop_requested()) return Failed("stopped", error);  // every step, not only waiting
-  if (!pacer_->Allow(k_, writer_.get(), options_.peer_timeout_s, error)) {
-    return StepResult::kFailed;
+  switch (pacer_->Allow(k_, time.period)) {
+    case node::Pacer::Pace::kAllowed:
+      break;
+    case node::Pacer::Pace::kHeard:
+      return StepResult::kProgress;
+    case node::Pacer::Pace::kWaiting:
+      return StepResult::kWaiting;
   }
   status_->BeginStep();
   const double delta = profile_(run_.grid.Time(k_));
@@ -41,7 +45,11 @@ runtime::Role::StepResult OpenLoopDriver::Step(std::string* error) {
   }
   status_->Tick();
   ++k_;
-  return StepResult::kContinue;
+  return StepResult::kProgress;
+}
+
+bool OpenLoopDriver::PeersThere(std::string* error) {
+  return pacer_->PlantThere(writer_.get(), error);
 }
 
 bool OpenLoopDriver::Finish(std::string* error) {

@@ -23,7 +23,10 @@ class OpenLoopDriver final : public runtime::Role {
 
   void Configure(runtime::Bus* bus) override;
   bool Activate(std::string* error) override;
-  StepResult Step(std::string* error) override;
+  StepResult Step(const runtime::StepTime& time, std::string* error) override;
+  bool PeersThere(std::string* error) override;
+  std::string Awaited() const override { return node::Pacer::Awaited(k_); }
+  double patience_s() const override { return options_.peer_timeout_s; }
   bool Finish(std::string* error) override;
   bool Refused() const override { return control_ != nullptr && control_->refused(); }
   bool Rejoin() const override { return control_ != nullptr && control_->rejoin(); }

@@ -161,33 +161,27 @@ bool MonitorRole::Activate(std::string* error) {
     plain_failure_ = true;  // nothing recorded: no failure.json
     return false;
   }
-  last_progress_ = bus_->clock().Now();
-  state_.last_arrival = last_progress_;
+  state_.last_arrival = bus_->clock().Now();
   return true;
 }
 
-runtime::Role::StepResult MonitorRole::Step(std::string* error) {
+runtime::Role::StepResult MonitorRole::Step(const runtime::StepTime& time, std::string* error) {
   if (state_.Reached(last_step_)) return StepResult::kDone;
-  // SIGINT/SIGTERM, even while data flows.
-  if (bus_->stop_requested()) return Failed("stopped", error);
   if (states_->TakeAll([this](const msg::VehicleState& s, const runtime::SampleInfo& i) {
         OnState(s, i.latency);
       }) > 0) {
     plant_watch_->Heard();  // a state proves the plant alive
     if (write_failed_) return Failed(write_error_, error);
-    last_progress_ = bus_->clock().Now();
-    return StepResult::kContinue;
+    return StepResult::kProgress;
   }
-  // Nothing there: block on the state topic's WaitSet a little at a time, looking at the rest
-  // in between.
+  // Nothing there: block on the state topic's WaitSet for the period, looking at the rest after.
   msg::VehicleState s;
   runtime::SampleInfo info;
-  if (states_->Take(&s, std::chrono::milliseconds(100), &info)) {
+  if (states_->Take(&s, time.period, &info)) {
     plant_watch_->Heard();
     OnState(s, info.latency);
     if (write_failed_) return Failed(write_error_, error);
-    last_progress_ = bus_->clock().Now();
-    return StepResult::kContinue;
+    return StepResult::kProgress;
   }
   std::string control_error;
   if (!control_->Pump(std::chrono::milliseconds(0), &control_error)) {
@@ -198,18 +192,26 @@ runtime::Role::StepResult MonitorRole::Step(std::string* error) {
   Hear(statuses_.get(), options_.run_id, &heard_);
   const runtime::TimePoint now = bus_->clock().Now();
   view_.Update(now, state_.newest, row_, LatePeers(state_, heard_, now), false);
+  return StepResult::kWaiting;
+}
+
+bool MonitorRole::PeersThere(std::string* error) {
   // The plant's state writer vanished (node::VanishWatch): the plant died, hung or was cut off.
-  if (plant_watch_->Vanished(states_->alive_writers(), states_->matched())) {
-    return Failed(std::string("the plant vanished (state: ") + plant_watch_->why() +
-                      ") after step " + std::to_string(state_.newest),
-                  error);
-  }
-  if (now - last_progress_ > timeout_) {
-    return Failed("no state for step " + std::to_string(state_.seen ? state_.newest + 1 : 0) +
-                      " within " + std::to_string(options_.peer_timeout_s) + " s",
-                  error);
-  }
-  return StepResult::kContinue;
+  if (!plant_watch_->Vanished(states_->alive_writers(), states_->matched())) return true;
+  Failed(std::string("the plant vanished (state: ") + plant_watch_->why() + ") after step " +
+             std::to_string(state_.newest),
+         error);
+  return false;
+}
+
+std::string MonitorRole::Awaited() const {
+  return "state for step " + std::to_string(state_.seen ? state_.newest + 1 : 0);
+}
+
+std::string MonitorRole::Failure(const std::string& what) {
+  std::string error;
+  Failed(what, &error);
+  return error;
 }
 
 bool MonitorRole::Finish(std::string* error) {
@@ -218,19 +220,25 @@ bool MonitorRole::Finish(std::string* error) {
   std::string close_error;
   if (!files_.Close(&close_error)) return FinishFailed(close_error, error);
 
+  // The plant's metrics and report, within one peer timeout from here.
   msg::RunMetrics m;
-  bool have_metrics = false;
-  const auto metrics_deadline = bus_->clock().Now() + timeout_;
-  while (!have_metrics && bus_->clock().Now() < metrics_deadline) {
-    have_metrics = metrics_->Take(&m, std::chrono::milliseconds(100));
-  }
-  if (!have_metrics) return FinishFailed("the plant's metrics did not arrive", error);
   msg::PlantReport report;
-  bool have_report = false;
-  while (!have_report && bus_->clock().Now() < metrics_deadline) {
-    have_report = reports_->Take(&report, std::chrono::milliseconds(100));
+  const auto within = std::chrono::duration_cast<std::chrono::nanoseconds>(timeout_);
+  const runtime::TimePoint metrics_deadline = bus_->clock().Now() + within;
+  runtime::Waited waited = runtime::WaitWithin(
+      *bus_, within, [&](std::chrono::nanoseconds slice) { return metrics_->Take(&m, slice); });
+  if (waited == runtime::Waited::kStopped) return FinishFailed("stopped", error);
+  if (waited != runtime::Waited::kDone) {
+    return FinishFailed("the plant's metrics did not arrive", error);
   }
-  if (!have_report) return FinishFailed("the plant's report did not arrive", error);
+  const runtime::TimePoint now = bus_->clock().Now();
+  waited = runtime::WaitWithin(
+      *bus_, now < metrics_deadline ? metrics_deadline - now : std::chrono::nanoseconds::zero(),
+      [&](std::chrono::nanoseconds slice) { return reports_->Take(&report, slice); });
+  if (waited == runtime::Waited::kStopped) return FinishFailed("stopped", error);
+  if (waited != runtime::Waited::kDone) {
+    return FinishFailed("the plant's report did not arrive", error);
+  }
   // The recording (trace.csv, inputs.csv) comes from the state topic: complete when every
   // state arrived once and in order. The road and driver topics are the plant's account (it
   // reads them; this monitor does not, two deliveries a step fewer): complete when every step
@@ -264,18 +272,17 @@ bool MonitorRole::Finish(std::string* error) {
   // The plant said done before its end; the producers said it after their last sample. A
   // short wait for whatever is still on its way, then the file (what was heard, by role).
   status_->Set(complete ? node::kStatusDone : node::kStatusFailed, state_.stream.samples());
-  const auto status_deadline = bus_->clock().Now() + std::chrono::seconds(2);
   Hear(statuses_.get(), options_.run_id, &heard_);
-  while (bus_->clock().Now() < status_deadline) {
+  runtime::WaitWithin(*bus_, std::chrono::seconds(2), [this](std::chrono::nanoseconds slice) {
     bool all_ended = heard_.size() >= 4;
     for (const auto& [role, s] : heard_) all_ended = all_ended && s.state() >= node::kStatusDone;
-    if (all_ended) break;
+    if (all_ended) return true;
     msg::ProcessStatus s;
-    if (statuses_->Take(&s, std::chrono::milliseconds(100)) &&
-        msg::RunId(s.header()) == options_.run_id) {
+    if (statuses_->Take(&s, slice) && msg::RunId(s.header()) == options_.run_id) {
       heard_[s.header().source_id()] = s;
     }
-  }
+    return false;
+  });
   plain_failure_ = true;  // from here on the files are complete: no failure.json
   const std::string status_path = run_.out_dir + "/status.json";
   if (!WriteJsonFile(status_path, StatusesJson(heard_))) {

@@ -37,7 +37,11 @@ class MonitorRole final : public runtime::Role {
 
   void Configure(runtime::Bus* bus) override;
   bool Activate(std::string* error) override;
-  StepResult Step(std::string* error) override;
+  StepResult Step(const runtime::StepTime& time, std::string* error) override;
+  bool PeersThere(std::string* error) override;
+  std::string Awaited() const override;
+  double patience_s() const override { return options_.peer_timeout_s; }
+  std::string Failure(const std::string& what) override;
   bool Finish(std::string* error) override;
   bool Refused() const override { return control_ != nullptr && control_->refused(); }
   bool Rejoin() const override { return control_ != nullptr && control_->rejoin(); }
@@ -148,7 +152,6 @@ class MonitorRole final : public runtime::Role {
   monitor::TraceValues row_{};
   bool write_failed_ = false;
   std::string write_error_;
-  runtime::TimePoint last_progress_;
   std::string failure_;         // what failure.json says
   bool plain_failure_ = false;  // a failure that writes no failure.json
 };

@@ -102,47 +102,30 @@ void InputAdmission::Drain(std::uint64_t step) {
     Admit(d, info, msg::kRoleDriver, &drivers_, &driver_limits_, &driver_watch_, "driver");
 }
 
-InputStatus InputAdmission::Await(std::uint64_t step, std::string* error) {
+InputStatus InputAdmission::TakeFor(std::uint64_t step, std::chrono::nanoseconds period) {
   due_ = step;
-  auto last_progress = bus_->clock().Now();
-  const auto timeout = std::chrono::duration<double>(settings_.options.peer_timeout_s);
-  for (;;) {
-    // Take only what the step needs: samples beyond it stay in the DDS history, whose bounded
-    // size is what holds the producers back (back-pressure).
-    const bool have_road = roads_.Decided(step);
-    const bool have_driver = drivers_.Decided(step);
-    if (have_road && have_driver) return InputStatus::kReady;
-    if (bus_->stop_requested()) {
-      *error = "stopped";
-      return InputStatus::kStopped;
-    }
-    // A vanished peer ends the run, named: its writer's liveliness (200 ms lease,
-    // docs/fast-dds.md) is lost, or its participant is gone.
-    if (CheckPeers(step, error) != InputStatus::kReady) return InputStatus::kPeerVanished;
-    if (bus_->clock().Now() - last_progress > timeout) {
-      *error = std::string("no ") + (have_road ? "driver" : "road") + " sample for step " +
-               std::to_string(step) + " within " +
-               std::to_string(settings_.options.peer_timeout_s) + " s";
-      return InputStatus::kTimedOut;
-    }
-    // Block on whichever is missing (a WaitSet inside Take), 100 ms at a time; the samples of a
-    // writer arrive in order, so what is taken is never beyond the step.
-    if (!have_road) {
-      msg::RoadSample s;
-      runtime::SampleInfo info;
-      if (readers_.road->Take(&s, 100ms, &info)) {
-        Admit(s, info, msg::kRoleRoad, &roads_, &road_limits_, &road_watch_, "road");
-        last_progress = bus_->clock().Now();
-      }
-    } else {
-      msg::DriverCommand s;
-      runtime::SampleInfo info;
-      if (readers_.driver->Take(&s, 100ms, &info)) {
-        Admit(s, info, msg::kRoleDriver, &drivers_, &driver_limits_, &driver_watch_, "driver");
-        last_progress = bus_->clock().Now();
-      }
-    }
+  // Take only what the step needs: samples beyond it stay in the DDS history, whose bounded size
+  // is what holds the producers back (back-pressure).
+  const bool have_road = roads_.Decided(step);
+  if (have_road && drivers_.Decided(step)) return InputStatus::kReady;
+  // Block on whichever is missing (a WaitSet inside Take); the samples of a writer arrive in
+  // order, so what is taken is never beyond the step.
+  runtime::SampleInfo info;
+  if (!have_road) {
+    msg::RoadSample s;
+    if (!readers_.road->Take(&s, period, &info)) return InputStatus::kWaiting;
+    Admit(s, info, msg::kRoleRoad, &roads_, &road_limits_, &road_watch_, "road");
+  } else {
+    msg::DriverCommand s;
+    if (!readers_.driver->Take(&s, period, &info)) return InputStatus::kWaiting;
+    Admit(s, info, msg::kRoleDriver, &drivers_, &driver_limits_, &driver_watch_, "driver");
   }
+  return InputStatus::kTook;
+}
+
+std::string InputAdmission::Awaited(std::uint64_t step) const {
+  return std::string(roads_.Decided(step) ? "driver" : "road") + " sample for step " +
+         std::to_string(step);
 }
 
 std::optional<LoopEvent> InputAdmission::WatchRoad() {

@@ -8,6 +8,7 @@
 // deadline, and a vanished producer is an event while the policy holds its steps.
 
 #include <array>
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -24,13 +25,13 @@
 
 namespace roadrig::plant_node {
 
-/// What became of the inputs of a step (InputAdmission). Anything but kReady ends the run; its
-/// message is made once, when it happens.
+/// What became of the inputs of a step (InputAdmission). kPeerVanished and kPolicyStop end the
+/// run; their message is made once, when it happens.
 enum class InputStatus {
-  kReady,         ///< the samples are there or refused (Await), or resolved (Resolve)
-  kStopped,       ///< the process was asked to stop while it waited
+  kReady,         ///< the samples are there or refused (TakeFor), or resolved (Resolve)
+  kTook,          ///< lockstep: a sample of the step taken, another still awaited (TakeFor)
+  kWaiting,       ///< lockstep: nothing came within the period (TakeFor)
   kPeerVanished,  ///< lockstep: the road or the driver process vanished
-  kTimedOut,      ///< lockstep: no sample of a live peer within NodeOptions::peer_timeout_s
   kPolicyStop,    ///< the input policy ends the run (on_missing: stop, or too many held)
 };
 
@@ -43,7 +44,7 @@ struct InputReaders {
 /// The plant's input admission (see above); one thread (the loop's) uses it.
 class InputAdmission {
  public:
-  /// `bus`: the loop's clock and stop request; `status`: counts the late samples; `log`: the
+  /// `bus`: the loop's endpoints; `status`: counts the late samples; `log`: the
   /// loop's lines (a refused sample's, at a limited rate). All must outlive it. Allocates its
   /// gates' windows (4096 steps each).
   InputAdmission(const LoopSettings& settings, runtime::Bus* bus, const InputReaders& readers,
@@ -59,10 +60,12 @@ class InputAdmission {
   /// At most 1024 of each topic, so that a peer flooding a topic cannot stretch one step's work
   /// without bound (what is left waits for the next step).
   void Drain(std::uint64_t step);
-  /// Lockstep: blocks until the road and driver samples of `step` are there or refused (kReady),
-  /// the process is asked to stop, a peer vanished (CheckPeers) or no sample came within the
-  /// peer timeout.
-  InputStatus Await(std::uint64_t step, std::string* error);
+  /// Lockstep: kReady once the road and driver samples of `step` are there or refused; else
+  /// blocks up to `period` for the one missing: kTook with a sample, kWaiting without. The
+  /// waiting between (the stop, the peers, the timeout) is runtime::RunRole's.
+  InputStatus TakeFor(std::uint64_t step, std::chrono::nanoseconds period);
+  /// What TakeFor still waits for: "road sample for step 12" (the road's first).
+  std::string Awaited(std::uint64_t step) const;
 
   /// Real time: whether the road (WatchRoad) or the driver (WatchDriver) vanished or came back
   /// since the last call: the event of it, or none.
@@ -99,7 +102,7 @@ class InputAdmission {
   node::StatusReporter* status_;
   LoopLog* log_;
   std::function<bool(std::uint64_t, std::uint32_t)> admitted_;
-  std::uint64_t due_ = 0;  // the step Drain or Await takes samples for
+  std::uint64_t due_ = 0;  // the step Drain or TakeFor takes samples for
   InputGate<msg::RoadSample> roads_;
   InputGate<msg::DriverCommand> drivers_;
   std::array<RateLimit, kBadKinds> road_limits_;  // per kind of refusal

@@ -83,25 +83,87 @@ bool PlantRole::Activate(std::string* error) {
   node::LeadStart(control_.get(), status_.get());
   loop_start_ = bus_->clock().Now();
   MakeLoop();
-  return Gather(0, stepper_->state(), &at_k1_, error) == StepResult::kContinue;
+  if (options_.realtime) {
+    deadlines_.emplace(bus_->clock().Now() + std::chrono::nanoseconds(
+                                                 std::llround(run_.realtime.start_delay_s * 1e9)),
+                       step_ns_);
+  }
+  return true;
 }
 
-runtime::Role::StepResult PlantRole::Step(std::string* error) {
-  if (k_ >= steps_) return StepResult::kDone;
-  if ((k_ & (kHearEvery - 1)) == 0 && !HearOthers(error)) return StepResult::kFailed;
-  at_k_ = at_k1_;
-  if (Gather(static_cast<std::uint64_t>(k_ + 1), stepper_->state(), &at_k1_, error) !=
-      StepResult::kContinue) {
+std::optional<runtime::TimePoint> PlantRole::Deadline() const {
+  if (!deadlines_ || due_ > static_cast<std::uint64_t>(steps_)) return std::nullopt;
+  return deadlines_->Deadline(due_);
+}
+
+// Exchange step j = due_: its inputs (in lockstep a wait for them), the integration of
+// [t_j-1, t_j] with the inputs of both ends, and the state of step j published. The order
+// (publish, the deadline's sleep, drain, watch, resolve, integrate) is the run's determinism:
+// the closed-loop driver answers the state of j with its command of j + 1.
+runtime::Role::StepResult PlantRole::Step(const runtime::StepTime& time, std::string* error) {
+  const std::uint64_t j = due_;
+  if (j > static_cast<std::uint64_t>(steps_)) return StepResult::kDone;
+  if (options_.realtime) {
+    account_->NoteLateness(time.late);
+    if (time.missed) account_->NoteMiss(j, time.late);
+    // Drain: every sample there. Watch: a vanished peer is an event (the policy holds its
+    // steps meanwhile), and so is its return.
+    admission_->Drain(j);
+    if (const std::optional<LoopEvent> e = admission_->WatchRoad()) account_->Event(j, *e);
+    if (const std::optional<LoopEvent> e = admission_->WatchDriver()) account_->Event(j, *e);
+  } else {
+    switch (admission_->TakeFor(j, time.period)) {
+      case InputStatus::kReady:
+        break;
+      case InputStatus::kTook:
+        return StepResult::kProgress;
+      default:
+        return StepResult::kWaiting;
+    }
+  }
+  // Resolve: the samples of step j by the input policy, and what they tell the account.
+  if (admission_->Resolve(j, error) != InputStatus::kReady) {
+    account_->Event(j, {msg::kEventPolicyStop, 0, error->c_str()});
     loop_log_->Drain();  // the loop's lines before the failure's
     return StepResult::kFailed;
   }
-  if (stepper_->Advance(at_k_, at_k1_) != plant::StepStatus::kOk) {
-    *error = stepper_->error();
+  account_->NoteInputs(j, admission_->resolution());
+  at_k_ = at_k1_;
+  at_k1_ = admission_->sample();
+  status_->BeginStep();
+  ++due_;
+  if (j >= 1) {
+    if (stepper_->Advance(at_k_, at_k1_) != plant::StepStatus::kOk) {
+      *error = stepper_->error();
+      return StepResult::kFailed;
+    }
+    k_ = static_cast<long long>(j);
+  }
+  if (j == static_cast<std::uint64_t>(steps_)) return StepResult::kProgress;  // N: Finish's
+  if ((k_ & (kHearEvery - 1)) == 0 && !HearOthers(error)) return StepResult::kFailed;
+  // The integration since the inputs is this process's compute time of a step.
+  status_->Measure(j + 1);
+  // The state of step j with the inputs of its step (the closed-loop driver answers it with
+  // j + 1).
+  const auto publish_start = bus_->clock().Now();
+  if (publisher_->Publish(j, stepper_->state(), at_k1_, error) != PublishStatus::kOk) {
+    loop_log_->Drain();
     return StepResult::kFailed;
   }
-  ++k_;
-  return StepResult::kContinue;
+  account_->NotePublish(bus_->clock().Now() - publish_start);
+  status_->Tick();  // after the state (the driver waits for it), before the deadline's sleep
+  return StepResult::kProgress;
 }
+
+bool PlantRole::PeersThere(std::string* error) {
+  // A vanished peer ends a lockstep run, named: its writer's liveliness (200 ms lease,
+  // docs/fast-dds.md) is lost, or its participant is gone.
+  if (admission_->CheckPeers(due_, error) == InputStatus::kReady) return true;
+  loop_log_->Drain();
+  return false;
+}
+
+std::string PlantRole::Awaited() const { return admission_->Awaited(due_); }
 
 bool PlantRole::Finish(std::string* error) {
   loop_log_->Drain();  // the loop's lines before the end's
@@ -220,55 +282,6 @@ void PlantRole::MakeLoop() {
   });
   publisher_->TellEvents(
       [this](std::uint64_t step, const LoopEvent& e) { account_->Event(step, e); });
-}
-
-runtime::Role::StepResult PlantRole::Gather(std::uint64_t k, const plant::StateVector& latest,
-                                            plant::InputSample* sample, std::string* error) {
-  if (bus_->stop_requested()) {  // checked every step, not only while waiting
-    *error = "stopped";
-    return StepResult::kFailed;
-  }
-  due_ = k;
-  // The integration since the last sample is this process's compute time of a step.
-  if (k >= 1) status_->Measure(k);
-  // Publish first: the state of step k - 1 with the inputs of its step, the last resolved
-  // (the closed-loop driver answers it with k).
-  const auto publish_start = bus_->clock().Now();
-  if (k >= 1 &&
-      publisher_->Publish(k - 1, latest, admission_->sample(), error) != PublishStatus::kOk) {
-    return StepResult::kFailed;
-  }
-  account_->NotePublish(bus_->clock().Now() - publish_start);
-  status_->Tick();  // after the state (the driver waits for it), before the deadline's sleep
-  if (options_.realtime) {
-    // Sleep to the step's absolute deadline.
-    if (k == 0) {
-      deadlines_.emplace(&bus_->clock(),
-                         bus_->clock().Now() + std::chrono::nanoseconds(
-                                                   std::llround(run_.realtime.start_delay_s * 1e9)),
-                         step_ns_);
-    }
-    bool missed = false;
-    const std::chrono::nanoseconds late = deadlines_->SleepUntil(k, &missed);
-    account_->NoteLateness(late);
-    if (missed) account_->NoteMiss(k, late);
-    // Drain: every sample there. Watch: a vanished peer is an event (the policy holds its
-    // steps meanwhile), and so is its return.
-    admission_->Drain(k);
-    if (const std::optional<LoopEvent> e = admission_->WatchRoad()) account_->Event(k, *e);
-    if (const std::optional<LoopEvent> e = admission_->WatchDriver()) account_->Event(k, *e);
-  } else if (admission_->Await(k, error) != InputStatus::kReady) {
-    return StepResult::kFailed;
-  }
-  // Resolve: the samples of step k by the input policy, and what they tell the account.
-  if (admission_->Resolve(k, error) != InputStatus::kReady) {
-    account_->Event(k, {msg::kEventPolicyStop, 0, error->c_str()});
-    return StepResult::kFailed;
-  }
-  account_->NoteInputs(k, admission_->resolution());
-  *sample = admission_->sample();
-  status_->BeginStep();
-  return StepResult::kContinue;
 }
 
 msg::PlantReport PlantRole::Report(std::uint64_t step) const {

@@ -25,21 +25,27 @@
 namespace roadrig::plant_node {
 
 /// The start-up barrier (every peer ready with the run's parameter hash, every reader of its
-/// topics matched), then one exchange step at a time (communicate: publish the state of step k
-/// and gather the samples of k + 1, those of k gathered the step before; compute: integrate
-/// [t_k, t_k+1] with both, never touching the network), then the state of N, the account, the
-/// metrics and the end. Its loop is three parts it composes (Gather): the input admission, the
-/// plant's account and the state publisher; what the admission and the publisher notice goes into
-/// the account through the role. Configure makes every endpoint and the integration (a grid that
-/// does not fit throws runtime::Error); the loop's parts are made in Activate. `run` outlives the
-/// role.
+/// topics matched), then one exchange step at a time (communicate: gather the samples of step k,
+/// those of k - 1 gathered the step before; compute: integrate [t_k-1, t_k] with both, never
+/// touching the network; communicate: publish the state of k), then the state of N, the account,
+/// the metrics and the end. In real time each step begins at its absolute deadline (Deadline:
+/// runtime::RunRole sleeps to it) and takes what is there, the input policy covering the rest;
+/// in lockstep it waits for the samples. Its loop is three parts it composes: the input admission,
+/// the plant's account and the state publisher; what the admission and the publisher notice goes
+/// into the account through the role. Configure makes every endpoint and the integration (a grid
+/// that does not fit throws runtime::Error); the loop's parts are made in Activate. `run` outlives
+/// the role.
 class PlantRole final : public runtime::Role {
  public:
   PlantRole(const node::NodeOptions& options, const PlantRun& run);
 
   void Configure(runtime::Bus* bus) override;
   bool Activate(std::string* error) override;
-  StepResult Step(std::string* error) override;
+  StepResult Step(const runtime::StepTime& time, std::string* error) override;
+  std::optional<runtime::TimePoint> Deadline() const override;
+  bool PeersThere(std::string* error) override;
+  std::string Awaited() const override;
+  double patience_s() const override { return options_.peer_timeout_s; }
   bool Finish(std::string* error) override;
   void AfterEnd() override;
   bool Refused() const override { return control_ != nullptr && control_->refused(); }
@@ -60,17 +66,6 @@ class PlantRole final : public runtime::Role {
   // The loop's parts, made at the start (Activate). The account is told what the admission
   // and the publisher notice; the status topic carries the account's fields.
   void MakeLoop();
-
-  // The communicating half of exchange step k (the integration is the computing half,
-  // plant::ExchangeStepper): publishes the state the plant has reached, `latest` of step k - 1
-  // (nothing before step 1), then takes the road and driver samples of step k: in lockstep it
-  // blocks until they arrived (or were refused); in real time it sleeps to the step's absolute
-  // deadline and takes what is there, the input policy covering the rest. `sample`: the samples
-  // of step k as the policy resolved them. The order (publish, sleep, drain, watch, resolve) is
-  // the run's determinism: the closed-loop driver answers the state of k - 1 with its command
-  // of k.
-  StepResult Gather(std::uint64_t k, const plant::StateVector& latest, plant::InputSample* sample,
-                    std::string* error);
 
   // The account so far, with the input gates' counts.
   msg::PlantReport Report(std::uint64_t step) const;
@@ -95,12 +90,12 @@ class PlantRole final : public runtime::Role {
   std::unique_ptr<PlantAccount> account_;
   std::unique_ptr<InputAdmission> admission_;
   std::unique_ptr<StatePublisher> publisher_;
-  std::optional<DeadlineClock> deadlines_;  // real time: made at step 0
-  std::uint64_t due_ = 0;                   // the step Gather was last asked for
+  std::optional<DeadlineClock> deadlines_;  // real time: made at the start
+  std::uint64_t due_ = 0;                   // the step whose inputs are gathered next
   runtime::TimePoint loop_start_;
-  long long k_ = 0;  // the step the stepper has reached
-  plant::InputSample at_k_;
-  plant::InputSample at_k1_;
+  long long k_ = 0;           // the step the stepper has reached
+  plant::InputSample at_k_;   // the inputs of step due_ - 2 (the integration's start)
+  plant::InputSample at_k1_;  // of due_ - 1: the last resolved
 };
 
 }  // namespace roadrig::plant_node

@@ -1,7 +1,7 @@
 #pragma once
-// Real-time mode of the plant process: absolute deadlines on the monotonic clock (no drift: step
-// k's deadline is start + k * exchange step, whatever the previous steps took). The scheduling it
-// asks for is runtime/scheduling.h's.
+// Real-time mode of the plant process: absolute deadlines (no drift: step k's deadline is start +
+// k * exchange step, whatever the previous steps took). The scheduling it asks for is
+// runtime/scheduling.h's.
 
 #include <chrono>
 #include <cstdint>
@@ -19,23 +19,18 @@ namespace roadrig::plant_node {
 runtime::SchedulingRequest PlantScheduling(const config::RealtimeSettings& settings,
                                            bool normal_scheduler);
 
-/// Step deadlines on a runtime::Clock (CLOCK_MONOTONIC in a process, simulated in a test).
+/// Step deadlines: step k's is start + k * exchange step, whatever the steps before took
+/// (runtime::RunRole sleeps to them: Role::Deadline).
 class DeadlineClock {
  public:
-  DeadlineClock(runtime::Clock* clock, runtime::TimePoint start, std::int64_t step_ns)
-      : clock_(clock), start_(start), step_ns_(step_ns) {}
+  DeadlineClock(runtime::TimePoint start, std::int64_t step_ns)
+      : start_(start), step_ns_(step_ns) {}
   /// Step k's absolute deadline.
   runtime::TimePoint Deadline(std::uint64_t k) const {
     return start_ + std::chrono::nanoseconds(static_cast<std::int64_t>(k) * step_ns_);
   }
-  /// Sleeps (on the wall clock: clock_nanosleep, TIMER_ABSTIME) until step k's deadline, unless
-  /// it has passed.
-  /// Returns the lateness: how long after the deadline this thread runs again (>= 0), and sets
-  /// `missed` when the deadline had passed before the call (the previous step's work overran).
-  std::chrono::nanoseconds SleepUntil(std::uint64_t k, bool* missed) const;
 
  private:
-  runtime::Clock* clock_;
   runtime::TimePoint start_;
   std::int64_t step_ns_;
 };

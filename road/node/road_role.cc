@@ -33,17 +33,18 @@ bool RoadRole::Activate(std::string* error) {
          pacer_->FirstStep(options_, grid_.steps, &k_, error);
 }
 
-runtime::Role::StepResult RoadRole::Step(std::string* error) {
+runtime::Role::StepResult RoadRole::Step(const runtime::StepTime& time, std::string* error) {
   if (k_ > grid_.steps) {
     pacer_.reset();  // all published: stop reading the progress topic
     return StepResult::kDone;
   }
-  if (bus_->stop_requested()) {  // every step, not only while waiting
-    *error = "stopped";
-    return StepResult::kFailed;
-  }
-  if (!pacer_->Allow(k_, writer_.get(), options_.peer_timeout_s, error)) {
-    return StepResult::kFailed;
+  switch (pacer_->Allow(k_, time.period)) {
+    case node::Pacer::Pace::kAllowed:
+      break;
+    case node::Pacer::Pace::kHeard:
+      return StepResult::kProgress;
+    case node::Pacer::Pace::kWaiting:
+      return StepResult::kWaiting;
   }
   status_->BeginStep();
   const msg::RoadSample s =
@@ -53,8 +54,10 @@ runtime::Role::StepResult RoadRole::Step(std::string* error) {
   if (!node::PublishBlocking(*bus_, writer_.get(), s, error)) return StepResult::kFailed;
   status_->Tick();
   ++k_;
-  return StepResult::kContinue;
+  return StepResult::kProgress;
 }
+
+bool RoadRole::PeersThere(std::string* error) { return pacer_->PlantThere(writer_.get(), error); }
 
 bool RoadRole::Finish(std::string* error) {
   return node::FinishProducing(grid_, control_.get(), status_.get(), writer_.get(), error);

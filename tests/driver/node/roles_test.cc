@@ -63,26 +63,12 @@ State StateOf(std::uint64_t k) {
 
 using FakePlant = testing::FakePlant<msg::DriverCommand>;
 
-// The lifecycle as runtime::RunRole drives it, by hand: whether every phase succeeded, and the
-// steps that continued.
+// The role's run as runtime::RunRole drives it (its process's exit code 0): whether every phase
+// succeeded.
 struct Driven {
   bool ok = false;
-  std::uint64_t steps = 0;
 };
-Driven Drive(Role* role, runtime::Bus* bus) {
-  Driven d;
-  std::string error;
-  role->Configure(bus);
-  d.ok = role->Activate(&error);
-  EXPECT_TRUE(d.ok) << "Activate: " << error;
-  Role::StepResult r = Role::StepResult::kFailed;
-  while (d.ok && (r = role->Step(&error)) == Role::StepResult::kContinue) ++d.steps;
-  EXPECT_TRUE(!d.ok || r == Role::StepResult::kDone) << "Step: " << error;
-  d.ok = d.ok && r == Role::StepResult::kDone && role->Finish(&error);
-  EXPECT_TRUE(d.ok) << error;
-  role->Shutdown();
-  return d;
-}
+Driven Drive(Role* role, runtime::Bus* bus) { return Driven{runtime::RunRole(role, bus) == 0}; }
 
 // The run's log lines while `body` runs.
 std::string LogOf(const std::function<void()>& body) {
@@ -139,7 +125,6 @@ TEST(OpenLoopDriver, RunsAheadOfThePlantByTheProducersWindowAndNoFurther) {
   world.Release();
   const std::map<std::string, int> codes = world.JoinAll();
   EXPECT_EQ(codes.at("driver"), 0);
-  EXPECT_EQ(driven.steps, kSteps + 1);  // one step per command 0..N
   EXPECT_EQ(ahead.size(), node::kProducerWindow + 1);
   EXPECT_EQ(after_64.size(), 64u);  // to step 64 + window
   std::vector<msg::DriverCommand> all = ahead;
@@ -190,7 +175,6 @@ TEST(AnsweringDriver, AnswersStateKWithTheCommandOfStepKPlusOneAndX0Twice) {
   world.Release();
   const std::map<std::string, int> codes = world.JoinAll();
   EXPECT_EQ(codes.at("driver"), 0);
-  EXPECT_EQ(driven.steps, kSteps - 1);  // states 1..N-1
   ASSERT_EQ(answers.size(), kSteps + 1);
   ExpectCommand(answers[0], 0, law(run.initial_state), run);
   ExpectCommand(answers[1], 1, law(run.initial_state), run);
@@ -249,7 +233,6 @@ TEST(AnsweringDriver, StartedAfterItsPlantsStartItJoinsUnderWayAndOwnsTheTopicFr
   EXPECT_NE(log.find("rejoining at step " + std::to_string(kFirst + 1)), std::string::npos) << log;
   EXPECT_EQ(writers_at_ready, 0);  // ready, and no writer yet
   EXPECT_EQ(writers_after, 1);
-  EXPECT_EQ(driven.steps, kSteps - kFirst);
   ASSERT_EQ(answers.size(), kSteps - kFirst);
   for (std::uint64_t i = 0; i < answers.size(); ++i) {
     ExpectCommand(answers[i], kFirst + i + 1, law(StateOf(kFirst + i)), run);

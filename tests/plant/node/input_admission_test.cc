@@ -1,7 +1,7 @@
 // The plant's input admission (plant/node/input_admission.h) alone, on the in-memory bus with a
 // road and a driver process: a sample of a writer the run did not admit, or of another run, is
-// refused and never integrated; an admitted one is; lockstep waits for both samples of a step and
-// names the one that never came.
+// refused and never integrated; an admitted one is; lockstep takes both samples of a step, a
+// period at a time, and names the one it waits for.
 
 #include "plant/node/input_admission.h"
 
@@ -10,6 +10,7 @@
 #include <chrono>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "runtime/header.h"
 #include "runtime/memory_bus.h"
@@ -115,23 +116,36 @@ TEST(PlantInputAdmission, RefusesASampleOfAnotherRun) {
   EXPECT_EQ(a.admission.sample().u_m[0], 0.0);  // held
 }
 
-TEST(PlantInputAdmission, LockstepWaitsForBothSamplesAndNamesTheOneThatNeverCame) {
+TEST(PlantInputAdmission, LockstepTakesBothSamplesOfAStepAndNamesTheOneAwaited) {
   Admitting a;
-  a.options.peer_timeout_s = 1.0;
   a.SendDriver(0, 0.02);
-  InputStatus status = InputStatus::kReady;
-  std::string error;
+  std::vector<InputStatus> got;
+  std::vector<std::string> awaited;
+  runtime::TimePoint waited_until;
   const runtime::TimePoint start = a.world.Now();
   // An actor of the simulated clock: it moves on while the admission waits.
   a.world.Spawn("plant", [&] {
-    status = a.admission.Await(0, &error);
+    awaited.push_back(a.admission.Awaited(0));
+    got.push_back(a.admission.TakeFor(0, std::chrono::seconds(1)));  // no road sample
+    waited_until = a.world.Now();
+    a.SendRoad(0, 0.01, a.options.run_id);
+    got.push_back(a.admission.TakeFor(0, std::chrono::seconds(1)));  // the road's
+    awaited.push_back(a.admission.Awaited(0));
+    got.push_back(a.admission.TakeFor(0, std::chrono::seconds(1)));  // the driver's
+    got.push_back(a.admission.TakeFor(0, std::chrono::seconds(1)));
     return 0;
   });
   a.world.JoinAll();
-  EXPECT_EQ(status, InputStatus::kTimedOut);
-  EXPECT_EQ(error, "no road sample for step 0 within 1.000000 s");
-  EXPECT_GT(a.world.Now() - start, std::chrono::seconds(1));
-  EXPECT_TRUE(a.admission.driver_counts().BadTotal() == 0);
+  const std::vector<InputStatus> expected{InputStatus::kWaiting, InputStatus::kTook,
+                                          InputStatus::kTook, InputStatus::kReady};
+  EXPECT_EQ(got, expected);
+  EXPECT_EQ(awaited,
+            (std::vector<std::string>{"road sample for step 0", "driver sample for step 0"}));
+  EXPECT_EQ(waited_until - start, std::chrono::seconds(1));  // the period, no more
+  std::string error;
+  ASSERT_EQ(a.admission.Resolve(0, &error), InputStatus::kReady) << error;
+  EXPECT_EQ(a.admission.sample().u_m[0], 0.01);
+  EXPECT_EQ(a.admission.driver_counts().BadTotal(), 0u);
 }
 
 }  // namespace

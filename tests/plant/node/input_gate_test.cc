@@ -202,20 +202,11 @@ TEST(InputGate, ASwitchsSamplesForIntegratedStepsAreLateArrivalsNotFromThePast) 
   EXPECT_EQ(s.value, 2.0);
 }
 
-TEST(DeadlineClock, DeadlinesAreAbsoluteAndAPassedOneIsMissed) {
-  runtime::WallClock wall;
+TEST(DeadlineClock, DeadlinesAreAbsolute) {
   const auto start = std::chrono::steady_clock::now();
-  const DeadlineClock clock(&wall, start, 1000000);
+  const DeadlineClock clock(start, 1000000);
+  EXPECT_EQ(clock.Deadline(0), start);
   EXPECT_EQ(clock.Deadline(2500) - start, std::chrono::microseconds(2500000));
-  bool missed = false;
-  // A deadline before now: missed, no sleep, the lateness at least the time since it.
-  const DeadlineClock past(&wall, start - std::chrono::seconds(1), 1000000);
-  EXPECT_GE(past.SleepUntil(0, &missed), std::chrono::seconds(1));
-  EXPECT_TRUE(missed);
-  // One ahead: slept to, not missed, and never woken before it.
-  EXPECT_GE(clock.SleepUntil(2, &missed), std::chrono::nanoseconds(0));
-  EXPECT_FALSE(missed);
-  EXPECT_GE(std::chrono::steady_clock::now(), clock.Deadline(2));
 }
 
 TEST(RealtimeSettings, WhatCannotBeAppliedIsAWarningNamingTheKey) {
