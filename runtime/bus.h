@@ -2,7 +2,8 @@
 // The bus seam of the runtime: what a role's node does with its topics (write a sample, take
 // samples, wait for readers, flush, watch a peer's liveliness) as interfaces, implemented over
 // Fast DDS for processes (runtime/dds_bus.h) and in memory on a simulated clock for tests
-// (runtime/memory_bus.h). The QoS each topic has is the contract both keep, written once in
+// (runtime/memory_bus.h). The bus carries endpoints only; the process beside them is
+// runtime/process_context.h. The QoS each topic has is the contract both keep, written once in
 // runtime/topics.h (kTopics) and checked against the Fast DDS profiles of deploy/qos; the same
 // cases run on both buses (tests/runtime/bus_contract_test.cc):
 //   road, state       reliable, KEEP_ALL 1024 (a full reader holds up the writer; in real time
@@ -94,50 +95,9 @@ struct WriterOptions {
   std::uint32_t ownership_strength = 0;
 };
 
-/// Another participant this process discovered on its domain, whatever its run (for the
-/// diagnosis of a start that found nobody: node::DescribeHeard).
-struct Participant {
-  /// "roadrig plant run t1" for a process of the project (ParticipantName), or
-  /// another program's participant name.
-  std::string name;
-  /// Its first unicast IPv4 address, or "" when it announced none (shared memory only).
-  std::string address;
-  /// Every unicast IPv4 address it announced (a host with several interfaces).
-  std::vector<std::string> addresses;
-  /// It has left since (its process ended, or its lease expired).
-  bool left = false;
-  /// It left because its lease expired (it did not say it was leaving).
-  bool lease_ended = false;
-  /// DDS Security refused it: it failed authentication (`name` then says its GUID prefix).
-  bool refused = false;
-  /// What its participant's user data says: "roadrig 0.1.0+abc1234" for a process of the
-  /// project (kVersionPrefix), "" for most other programs.
-  std::string version;
-};
-
-/// The start of the user data every process of the project announces, followed by its version.
-inline constexpr const char* kVersionPrefix = "roadrig ";
-
-/// The participant name of a process of the project: "roadrig plant run t1" for `base`
-/// "roadrig plant" on run t1, so that a process of another run tells what it heard.
-inline std::string ParticipantName(const std::string& base, const std::string& run_id) {
-  return base + " run " + run_id;
-}
-
-/// The role and run id in a participant name of the project ("roadrig ROLE run RUN"); false
-/// for another program's participant.
-inline bool ParseParticipantName(const std::string& name, std::string* role, std::string* run) {
-  static constexpr char kPrefix[] = "roadrig ";
-  constexpr std::size_t kPrefixSize = sizeof kPrefix - 1;
-  const std::size_t at = name.find(" run ");
-  if (name.rfind(kPrefix, 0) != 0 || at == std::string::npos || at < kPrefixSize) return false;
-  *role = name.substr(kPrefixSize, at - kPrefixSize);
-  *run = name.substr(at + 5);
-  return true;
-}
-
-/// One process's view of the bus of its run: endpoints in the run's partition, the process's
-/// clock and its stop request.
+/// The endpoints of one process in its run's partition. What else a process has (its clock, its
+/// stop request, what its participant discovered) is its ProcessContext
+/// (runtime/process_context.h), beside the bus.
 class Bus {
  public:
   virtual ~Bus() = default;
@@ -145,17 +105,6 @@ class Bus {
   virtual std::unique_ptr<UntypedWriter> CreateWriter(TopicId topic,
                                                       const WriterOptions& options) = 0;
   virtual std::unique_ptr<UntypedReader> CreateReader(TopicId topic) = 0;
-  /// The clock every loop of this process reads and sleeps on.
-  virtual Clock& clock() = 0;
-  virtual const std::string& run_id() const = 0;
-  /// Whether this process was asked to stop (SIGINT/SIGTERM, or a test's stop).
-  virtual bool stop_requested() const = 0;
-  /// The participants of other processes discovered so far, of every run, those that left
-  /// since included (a peer that gave up first is still worth naming).
-  virtual std::vector<Participant> Participants() const = 0;
-  /// Whether the participant authenticates its peers (DDS Security): a peer discovered but
-  /// never heard may then be a handshake that stalled (node::Control, kUnheardPlantRejoin).
-  virtual bool secured() const { return false; }
 };
 
 /// A typed writer of T on its topic.
@@ -196,8 +145,13 @@ class Reader {
   /// none is lost).
   static constexpr std::size_t kHoldLimit = 65536;
 
-  explicit Reader(Bus* bus) : impl_(bus->CreateReader(TopicOf<T>::kId)), clock_(&bus->clock()) {}
-  void AcceptOnly(Accept accept) { accept_ = std::move(accept); }
+  explicit Reader(Bus* bus) : impl_(bus->CreateReader(TopicOf<T>::kId)) {}
+  /// `clock`: what a Take that drops a refused sample measures the rest of its timeout on; it
+  /// outlives the reader.
+  void AcceptOnly(Accept accept, const Clock* clock) {
+    accept_ = std::move(accept);
+    clock_ = clock;
+  }
   /// Never blocks.
   bool TryTake(T* sample, SampleInfo* info = nullptr) {
     return Take(sample, std::chrono::nanoseconds::zero(), info);
@@ -285,7 +239,7 @@ class Reader {
     return false;
   }
   std::unique_ptr<UntypedReader> impl_;
-  Clock* clock_;
+  const Clock* clock_ = nullptr;  // with accept_
   Accept accept_;
   std::deque<Held> held_;
   std::uint64_t dropped_ = 0;

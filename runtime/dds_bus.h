@@ -1,16 +1,18 @@
 #pragma once
-// The bus of a process over Fast DDS (runtime/transport.h): one participant from the project's
-// QoS file, the run id as its partition, the wall clock, and the stop flag of SIGINT/SIGTERM.
+// A process joined over Fast DDS (runtime/transport.h): its bus, one participant from the
+// project's QoS file with the run id as its partition, and its process context beside it (the
+// wall clock, the stop flag of SIGINT/SIGTERM, the participant's discovery).
 
 #include <memory>
 #include <string>
 
 #include "runtime/bus.h"
+#include "runtime/process_context.h"
 #include "runtime/transport.h"
 
 namespace roadrig::runtime {
 
-class DdsBus final : public Bus {
+class DdsBus final : public Joined {
  public:
   /// Joins the domain; throws Error naming what failed.
   explicit DdsBus(const transport::BusOptions& options);

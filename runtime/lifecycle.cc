@@ -47,11 +47,11 @@ namespace {
 
 // Steps `role` until it is done: false with `error` when a step failed or RunRole found a failure
 // between two steps (a stop, a vanished peer, the patience's end).
-bool RunSteps(Role* role, Bus* bus, std::string* error) {
-  Clock& clock = bus->clock();
+bool RunSteps(Role* role, ProcessContext* process, std::string* error) {
+  Clock& clock = process->clock();
   TimePoint progress = clock.Now();  // the role's patience counts from here
   const auto stopped = [&] {
-    if (!bus->stop_requested()) return false;
+    if (!process->stop_requested()) return false;
     *error = role->Failure("stopped");
     return true;
   };
@@ -91,7 +91,8 @@ bool RunSteps(Role* role, Bus* bus, std::string* error) {
 // RunRole's body. With `rejoin` (RunRejoiningRole may join again): an Activate that fails with
 // Role::Rejoin sets *rejoin and returns at once, the failure neither logged nor told, and the
 // teardown not armed (the process goes on).
-int RunRoleOnce(Role* role, Bus* bus, const std::function<void(int)>& on_teardown, bool* rejoin) {
+int RunRoleOnce(Role* role, Joined* joined, const std::function<void(int)>& on_teardown,
+                bool* rejoin) {
   // Shutdown on every way out, a simulated kill's unwinding included; `code` is the run's.
   struct Shutdown {
     Role* role;
@@ -109,7 +110,7 @@ int RunRoleOnce(Role* role, Bus* bus, const std::function<void(int)>& on_teardow
     }
   } shutdown{role, on_teardown};
   try {
-    role->Configure(bus);
+    role->Configure(joined, joined);
   } catch (const Error& e) {
     return shutdown.code = Failed(role, e.what(), false);
   }
@@ -122,7 +123,7 @@ int RunRoleOnce(Role* role, Bus* bus, const std::function<void(int)>& on_teardow
     }
     return shutdown.code = Failed(role, error, true);
   }
-  if (!RunSteps(role, bus, &error)) return shutdown.code = Failed(role, error, true);
+  if (!RunSteps(role, joined, &error)) return shutdown.code = Failed(role, error, true);
   if (!role->Finish(&error)) return shutdown.code = Failed(role, error, true);
   shutdown.code = 0;
   shutdown.Final();
@@ -132,28 +133,28 @@ int RunRoleOnce(Role* role, Bus* bus, const std::function<void(int)>& on_teardow
 
 }  // namespace
 
-Waited WaitWithin(Bus& bus, std::chrono::nanoseconds timeout,
+Waited WaitWithin(ProcessContext& process, std::chrono::nanoseconds timeout,
                   const std::function<bool(std::chrono::nanoseconds slice)>& attempt) {
-  const TimePoint deadline = bus.clock().Now() + timeout;
+  const TimePoint deadline = process.clock().Now() + timeout;
   for (;;) {
-    if (bus.stop_requested()) return Waited::kStopped;
-    const TimePoint now = bus.clock().Now();
+    if (process.stop_requested()) return Waited::kStopped;
+    const TimePoint now = process.clock().Now();
     const std::chrono::nanoseconds left =
         now < deadline ? std::chrono::duration_cast<std::chrono::nanoseconds>(deadline - now)
                        : std::chrono::nanoseconds::zero();
     if (attempt(std::min<std::chrono::nanoseconds>(left, kWaitSlice))) return Waited::kDone;
-    if (bus.clock().Now() >= deadline) return Waited::kTimedOut;
+    if (process.clock().Now() >= deadline) return Waited::kTimedOut;
   }
 }
 
-int RunRole(Role* role, Bus* bus, const std::function<void(int)>& on_teardown) {
-  return RunRoleOnce(role, bus, on_teardown, nullptr);
+int RunRole(Role* role, Joined* joined, const std::function<void(int)>& on_teardown) {
+  return RunRoleOnce(role, joined, on_teardown, nullptr);
 }
 
 int RunRejoiningRole(const RoleMaker& make_role, const BusJoiner& join,
                      const std::function<void(int)>& on_teardown) {
   for (int rejoins = 0;; ++rejoins) {
-    std::unique_ptr<Bus> bus;
+    std::unique_ptr<Joined> bus;
     try {
       bus = join();
     } catch (const Error& e) {

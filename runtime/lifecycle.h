@@ -22,6 +22,7 @@
 
 #include "runtime/bus.h"
 #include "runtime/node_common.h"
+#include "runtime/process_context.h"
 
 namespace roadrig::runtime {
 
@@ -51,8 +52,8 @@ class Role {
     kFailed,
   };
   virtual ~Role() = default;
-  /// Makes every endpoint on `bus`; throws runtime::Error.
-  virtual void Configure(Bus* bus) = 0;
+  /// Makes every endpoint on `bus`, in `process`; throws runtime::Error.
+  virtual void Configure(Bus* bus, ProcessContext* process) = 0;
   /// Ready and the start-up barrier; false with `error`.
   virtual bool Activate(std::string* error) = 0;
   /// One exchange step, or one wait of at most `time.period` for what the next one needs;
@@ -94,8 +95,8 @@ enum class Waited { kDone, kStopped, kTimedOut };
 
 /// The wait of the phases outside the steps (Activate, Finish): `attempt(slice)` blocks at most
 /// `slice` (kWaitSlice) for what the caller waits on and says whether it is there; repeated until
-/// it is, the process is asked to stop, or `timeout` has passed on `bus`'s clock.
-Waited WaitWithin(Bus& bus, std::chrono::nanoseconds timeout,
+/// it is, the process is asked to stop, or `timeout` has passed on its clock.
+Waited WaitWithin(ProcessContext& process, std::chrono::nanoseconds timeout,
                   const std::function<bool(std::chrono::nanoseconds slice)>& attempt);
 
 /// Configure, Activate, Step until done, Finish, AfterEnd, and Shutdown on every path. Between
@@ -104,12 +105,12 @@ Waited WaitWithin(Bus& bus, std::chrono::nanoseconds timeout,
 /// 0 done, 1 failed, 2 refused (Role::Refused: another run holds the run id). `on_teardown`, when
 /// given, is called with that code once the outcome is final: before AfterEnd, or before Shutdown
 /// on a failure.
-int RunRole(Role* role, Bus* bus, const std::function<void(int)>& on_teardown = {});
+int RunRole(Role* role, Joined* joined, const std::function<void(int)>& on_teardown = {});
 
 /// A new role for each time RunRejoiningRole joins, and a new bus (a new participant).
 /// `may_rejoin`: whether the role may ask to join again (node::NodeOptions::may_rejoin).
 using RoleMaker = std::function<std::unique_ptr<Role>(bool may_rejoin)>;
-using BusJoiner = std::function<std::unique_ptr<Bus>()>;
+using BusJoiner = std::function<std::unique_ptr<Joined>()>;
 
 /// The RoleMaker of a role of type R made as R(options, args...), with the options'
 /// NodeOptions::may_rejoin set on each call. `options` and `args` must outlive the maker; R keeps

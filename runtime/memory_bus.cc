@@ -342,7 +342,7 @@ class SimClock final : public Clock {
   const Proc* proc_;
 };
 
-class MemBus final : public Bus {
+class MemBus final : public Joined {
  public:
   MemBus(SimWorld::Impl* world, Proc* proc) : world_(world), proc_(proc), clock_(world, proc) {}
   ~MemBus() override {
@@ -423,8 +423,8 @@ SimWorld::SimWorld(SimSettings settings) : impl_(std::make_unique<Impl>(settings
 
 SimWorld::~SimWorld() { JoinAll(); }
 
-std::unique_ptr<Bus> SimWorld::Join(const std::string& process, const std::string& run_id,
-                                    bool realtime) {
+std::unique_ptr<Joined> SimWorld::Join(const std::string& process, const std::string& run_id,
+                                       bool realtime) {
   std::lock_guard<std::mutex> lock(impl_->mu);
   auto p = std::make_unique<Proc>();
   p->name = process;

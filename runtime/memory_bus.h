@@ -20,6 +20,7 @@
 #include <string>
 
 #include "runtime/bus.h"
+#include "runtime/process_context.h"
 
 namespace roadrig::runtime {
 
@@ -31,7 +32,7 @@ struct SimSettings {
   /// Liveliness leases of the writers of the lockstep topics: lockstep and --clock realtime.
   std::chrono::nanoseconds lockstep_lease = std::chrono::milliseconds(200);
   std::chrono::nanoseconds realtime_lease = std::chrono::milliseconds(100);
-  /// Every process authenticates its peers (DDS Security: Bus::secured).
+  /// Every process authenticates its peers (DDS Security: ProcessContext::secured).
   bool secured = false;
 };
 
@@ -47,8 +48,8 @@ class SimWorld {
   /// `realtime`: the short liveliness lease and never-blocking writers of --clock realtime.
   /// Joining again under a name whose bus is gone is a new participant of that process (its
   /// peers see the old one leave).
-  std::unique_ptr<Bus> Join(const std::string& process, const std::string& run_id,
-                            bool realtime = false);
+  std::unique_ptr<Joined> Join(const std::string& process, const std::string& run_id,
+                               bool realtime = false);
   /// Runs `body` on a thread of its own, an actor of the clock; its return value is the
   /// process's exit code (137 when it was killed).
   void Spawn(const std::string& process, std::function<int()> body);
@@ -68,7 +69,7 @@ class SimWorld {
   /// neither hears the other. A bus joined later under either name is not severed, unless
   /// `later_joins_too`.
   void Sever(const std::string& a, const std::string& b, bool later_joins_too = false);
-  /// Asks `process` to stop (SIGTERM): its bus's stop_requested() turns true.
+  /// Asks `process` to stop (SIGTERM): its stop_requested() turns true.
   void Stop(const std::string& process);
   /// Simulated now.
   TimePoint Now() const;

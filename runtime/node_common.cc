@@ -45,20 +45,18 @@ const char* RoleName(std::uint32_t role) {
   }
 }
 
-std::unique_ptr<Control> Control::Create(runtime::Bus* bus, std::uint32_t role,
-                                         const std::string& parameter_hash,
-                                         std::uint64_t exchange_steps,
-                                         std::int64_t exchange_step_ns, std::uint32_t reads,
-                                         bool realtime) {
+std::unique_ptr<Control> Control::Create(runtime::Bus* bus, runtime::ProcessContext* process,
+                                         const RunMember& member) {
+  const std::uint32_t role = member.role;
   std::unique_ptr<Control> c(new Control());
-  c->reads_ = reads;
+  c->reads_ = member.reads;
   c->role_ = role;
-  c->hash_ = parameter_hash;
-  c->steps_ = exchange_steps;
-  c->step_ns_ = exchange_step_ns;
-  c->run_id_ = bus->run_id();
-  c->clock_ = realtime ? msg::kClockRealtime : msg::kClockLockstep;
-  c->bus_ = bus;
+  c->hash_ = member.parameter_hash;
+  c->steps_ = member.exchange_steps;
+  c->step_ns_ = member.exchange_step_ns;
+  c->run_id_ = process->run_id();
+  c->clock_ = member.realtime ? msg::kClockRealtime : msg::kClockLockstep;
+  c->process_ = process;
   c->writer_ = std::make_unique<runtime::Writer<msg::RunControl>>(bus);
   c->reader_ = std::make_unique<runtime::Reader<msg::RunControl>>(bus);
   std::random_device random;
@@ -123,7 +121,7 @@ bool Control::Admitted(std::uint64_t participant, std::uint32_t role) {
 
 int Control::Discovered(const std::string& role) const {
   int n = 0;
-  for (const runtime::Participant& p : bus_->Participants()) {
+  for (const runtime::Participant& p : process_->Participants()) {
     std::string r, run;
     n += !p.left && runtime::ParseParticipantName(p.name, &r, &run) && r == role && run == run_id_
              ? 1
@@ -134,8 +132,8 @@ int Control::Discovered(const std::string& role) const {
 
 bool Control::PumpUntil(const std::function<bool()>& done, std::chrono::milliseconds timeout,
                         std::string* error) {
-  const auto deadline = bus_->clock().Now() + timeout;
-  while (!done() && bus_->clock().Now() < deadline) {
+  const auto deadline = process_->clock().Now() + timeout;
+  while (!done() && process_->clock().Now() < deadline) {
     for (const auto& hold : holds_) hold();  // (before the start: the readers exist)
     if (!Pump(std::chrono::milliseconds(20), error)) return false;
   }
@@ -165,10 +163,10 @@ bool Control::HearDiscoveredDrivers(std::chrono::milliseconds timeout, std::stri
 }
 
 bool Control::PlantUnheard(std::string* error) {
-  if (role_ == msg::kRolePlant || !may_rejoin_ || !bus_->secured() || !plants_.empty()) {
+  if (role_ == msg::kRolePlant || !may_rejoin_ || !process_->secured() || !plants_.empty()) {
     return false;
   }
-  const runtime::TimePoint now = bus_->clock().Now();
+  const runtime::TimePoint now = process_->clock().Now();
   if (PlantsDiscovered() == 0) {
     plant_discovered_at_.reset();
     return false;
@@ -336,10 +334,10 @@ bool Control::FromPlant(const msg::RunControl& m, std::uint64_t from, std::uint6
       }
       return nullptr;
     };
-    const auto deadline = bus_->clock().Now() + std::chrono::seconds(2);
+    const auto deadline = process_->clock().Now() + std::chrono::seconds(2);
     msg::RunControl other;
     runtime::SampleInfo info;
-    while (holder() == nullptr && bus_->clock().Now() < deadline &&
+    while (holder() == nullptr && process_->clock().Now() < deadline &&
            PlantsDiscovered() >= (before_start ? 1 : 2)) {
       if (!reader_->Take(&other, std::chrono::milliseconds(50), &info)) continue;
       if (other.header().source_id() != msg::kRolePlant || other.instance() == from) continue;
@@ -507,7 +505,7 @@ std::vector<std::uint64_t> Control::ReaderParticipants(std::uint32_t mask) const
 }
 
 bool Control::AwaitWriters(std::chrono::milliseconds timeout, std::string* error) {
-  const auto deadline = bus_->clock().Now() + timeout;
+  const auto deadline = process_->clock().Now() + timeout;
   for (;;) {
     std::string missing;
     for (const Need& n : needs_) {
@@ -516,18 +514,21 @@ bool Control::AwaitWriters(std::chrono::milliseconds timeout, std::string* error
     // A plant of another scenario or clock (whose endpoints may never match ours): ready at
     // once, so that the plant judges and names both (Pump).
     if (missing.empty() || !mismatch_.empty()) return true;
-    if (bus_->clock().Now() >= deadline && role_ != msg::kRolePlant && Last(msg::kRolePlant) == 0) {
+    if (process_->clock().Now() >= deadline && role_ != msg::kRolePlant &&
+        Last(msg::kRolePlant) == 0) {
       // No plant heard at all: that is what to say, with what was heard.
-      *error = "timed out waiting for plant." +
-               DescribeHeard(bus_->Participants(), bus_->run_id(), {"plant"}, bus_->secured());
+      *error = "timed out waiting for plant." + DescribeHeard(process_->Participants(),
+                                                              process_->run_id(), {"plant"},
+                                                              process_->secured());
       return false;
     }
-    if (bus_->clock().Now() >= deadline || bus_->stop_requested()) {
-      *error = bus_->stop_requested()
+    if (process_->clock().Now() >= deadline || process_->stop_requested()) {
+      *error = process_->stop_requested()
                    ? "stopped while waiting for " + missing
                    : "timed out waiting for " + missing +
                          " to match this process's endpoint on its own side." +
-                         DescribeHeard(bus_->Participants(), bus_->run_id(), {}, bus_->secured());
+                         DescribeHeard(process_->Participants(), process_->run_id(), {},
+                                       process_->secured());
       return false;
     }
     if (PlantUnheard(error)) return false;
@@ -618,13 +619,13 @@ std::string DescribeHeard(const std::vector<runtime::Participant>& seen, const s
 
 WaitOutcome Control::WaitFor(std::initializer_list<std::uint32_t> roles, Command command,
                              std::chrono::milliseconds timeout, std::string* error) {
-  const auto deadline = bus_->clock().Now() + timeout;
+  const auto deadline = process_->clock().Now() + timeout;
   for (;;) {
     bool all = true;
     for (const std::uint32_t r : roles) all = all && Last(r) >= command;
     if (all) return WaitOutcome::kDone;
-    const auto left = deadline - bus_->clock().Now();
-    const bool stopped = bus_->stop_requested();
+    const auto left = deadline - process_->clock().Now();
+    const bool stopped = process_->stop_requested();
     if (left <= std::chrono::nanoseconds::zero() || stopped) {
       std::string missing;
       std::string waiting;  // heard, but not at `command` yet: it waits for others in turn
@@ -642,10 +643,11 @@ WaitOutcome Control::WaitFor(std::initializer_list<std::uint32_t> roles, Command
       }
       *error = stopped ? "stopped while waiting for " + missing
                        : "timed out waiting for " + missing + "." +
-                             (unheard.empty() ? waiting
-                                              : DescribeHeard(bus_->Participants(), bus_->run_id(),
-                                                              unheard, bus_->secured()) +
-                                                    waiting);
+                             (unheard.empty()
+                                  ? waiting
+                                  : DescribeHeard(process_->Participants(), process_->run_id(),
+                                                  unheard, process_->secured()) +
+                                        waiting);
       return stopped ? WaitOutcome::kStopped : WaitOutcome::kTimedOut;
     }
     if (!started() && PlantUnheard(error)) return WaitOutcome::kEnded;

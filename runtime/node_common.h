@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "runtime/bus.h"
+#include "runtime/process_context.h"
 #include "runtime/security.h"
 
 namespace roadrig::node {
@@ -84,7 +85,8 @@ enum class WaitOutcome {
 
 /// Installs handlers that set the stop flag on SIGINT and SIGTERM.
 void InstallStopHandlers();
-/// True once SIGINT or SIGTERM arrived (a process's bus reports it: runtime::Bus::stop_requested).
+/// True once SIGINT or SIGTERM arrived (a process reports it:
+/// runtime::ProcessContext::stop_requested).
 bool StopRequested();
 /// Sets the stop flag as the signals do (runtime/known_faults.h: Fast DDS can no longer serve).
 void RequestStop();
@@ -183,21 +185,28 @@ inline const char* ClockName(std::uint32_t clock) {
 /// What a process waiting at the start-up barrier heard, for its timeout's message: the
 /// roadrig processes discovered on its domain (role, run, address), and for each role of
 /// `missing` its likely cause (another --run-id, topics that do not match, not discovered at
-/// all); with nothing discovered, what to check. `seen`: Bus::Participants(); `secured`: the
-/// run has DDS Security (Bus::secured: a peer discovered but unheard may be a stalled handshake).
+/// all); with nothing discovered, what to check. `seen`: ProcessContext::Participants(); `secured`:
+/// the run has DDS Security (ProcessContext::secured: a peer discovered but unheard may be a
+/// stalled handshake).
 std::string DescribeHeard(const std::vector<runtime::Participant>& seen, const std::string& run_id,
                           const std::vector<std::string>& missing, bool secured = false);
+
+/// What a process says of itself on the control topic (Control::Create).
+struct RunMember {
+  std::uint32_t role = 0;      ///< a msg::kRole* value
+  std::string parameter_hash;  ///< of the resolved scenario
+  std::uint64_t exchange_steps = 0;
+  std::int64_t exchange_step_ns = 0;
+  std::uint32_t reads = 0;  ///< the msg::kReads* bits of the topics this process reads
+  bool realtime = false;    ///< it runs with --clock realtime
+};
 
 /// One process's view of the control topic.
 class Control {
  public:
-  /// `reads`: the msg::kReads* bits of the topics this process reads; `realtime`: this process
-  /// runs with --clock realtime. Throws runtime::Error.
-  static std::unique_ptr<Control> Create(runtime::Bus* bus, std::uint32_t role,
-                                         const std::string& parameter_hash,
-                                         std::uint64_t exchange_steps,
-                                         std::int64_t exchange_step_ns, std::uint32_t reads,
-                                         bool realtime);
+  /// Throws runtime::Error. `process` outlives it.
+  static std::unique_ptr<Control> Create(runtime::Bus* bus, runtime::ProcessContext* process,
+                                         const RunMember& member);
   /// Publishes `command` for this process (the plant's start and end carry the instances it
   /// admitted: Admit).
   bool Announce(Command command);
@@ -303,7 +312,7 @@ class Control {
   std::uint64_t steps_ = 0;
   std::int64_t step_ns_ = 0;
   std::string run_id_;
-  runtime::Bus* bus_ = nullptr;
+  runtime::ProcessContext* process_ = nullptr;
   std::unique_ptr<runtime::Writer<msg::RunControl>> writer_;
   std::unique_ptr<runtime::Reader<msg::RunControl>> reader_;
   std::map<std::uint32_t, std::uint32_t> last_;

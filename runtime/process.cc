@@ -6,8 +6,8 @@
 
 namespace roadrig::runtime {
 
-std::unique_ptr<Bus> JoinBus(const node::NodeOptions& options,
-                             const std::string& participant_name) {
+std::unique_ptr<Joined> JoinBus(const node::NodeOptions& options,
+                                const std::string& participant_name) {
   transport::BusOptions bus;
   bus.domain_id = options.domain_id;
   bus.run_id = options.run_id;

@@ -11,12 +11,14 @@
 #include "runtime/bus.h"
 #include "runtime/lifecycle.h"
 #include "runtime/node_common.h"
+#include "runtime/process_context.h"
 
 namespace roadrig::runtime {
 
 /// The Fast DDS bus of the run in `options`, joined as `participant_name`; throws Error naming
 /// what failed.
-std::unique_ptr<Bus> JoinBus(const node::NodeOptions& options, const std::string& participant_name);
+std::unique_ptr<Joined> JoinBus(const node::NodeOptions& options,
+                                const std::string& participant_name);
 
 /// A role as a process: the stop handlers of SIGINT/SIGTERM, the Fast DDS bus of `options`
 /// (joined as `participant_name`), then RunRejoiningRole with the teardown watchdog

@@ -40,14 +40,16 @@ class Pacer {
   /// Throws runtime::Error. `realtime`: the peers' vanish grace of --clock realtime. `control`
   /// (when given) tells this process's plant from another run's: only its progress counts, and
   /// the reader is held while the process waits at its barrier.
-  static std::unique_ptr<Pacer> Create(runtime::Bus* bus, std::uint64_t window, bool realtime,
+  static std::unique_ptr<Pacer> Create(runtime::Bus* bus, runtime::ProcessContext* process,
+                                       std::uint64_t window, bool realtime,
                                        Control* control = nullptr) {
-    std::unique_ptr<Pacer> p(new Pacer(bus, realtime));
+    std::unique_ptr<Pacer> p(new Pacer(process, realtime));
     p->window_ = window;
     p->progress_ = std::make_unique<runtime::Reader<msg::Progress>>(bus);
     if (control != nullptr) {
       p->progress_->AcceptOnly(
-          [control](std::uint64_t participant) { return control->FromOurPlant(participant); });
+          [control](std::uint64_t participant) { return control->FromOurPlant(participant); },
+          &process->clock());
       control->WhileWaiting([reader = p->progress_.get()] { reader->Hold(); });
     }
     return p;
@@ -57,7 +59,7 @@ class Pacer {
   bool Latest(std::uint64_t* step, double timeout_s, std::string* error) {
     Drain();
     const runtime::Waited waited =
-        runtime::WaitWithin(*bus_,
+        runtime::WaitWithin(*process_,
                             std::chrono::duration_cast<std::chrono::nanoseconds>(
                                 std::chrono::duration<double>(timeout_s)),
                             [this](std::chrono::nanoseconds slice) {
@@ -114,8 +116,8 @@ class Pacer {
   }
 
  private:
-  Pacer(runtime::Bus* bus, bool realtime)
-      : bus_(bus), plant_watch_(VanishWatch::For(&bus->clock(), realtime)) {}
+  Pacer(runtime::ProcessContext* process, bool realtime)
+      : process_(process), plant_watch_(VanishWatch::For(&process->clock(), realtime)) {}
   void Note(const msg::Progress& s) {
     latest_ = seen_ ? std::max(latest_, s.header().step()) : s.header().step();
     seen_ = true;
@@ -126,7 +128,7 @@ class Pacer {
     while (progress_->TryTake(&s)) Note(s);
   }
   bool Allows(std::uint64_t j) const { return j <= window_ || (seen_ && latest_ + window_ >= j); }
-  runtime::Bus* bus_;
+  runtime::ProcessContext* process_;
   std::unique_ptr<runtime::Reader<msg::Progress>> progress_;
   std::uint64_t window_ = 0;
   std::uint64_t latest_ = 0;
@@ -185,10 +187,10 @@ bool FinishProducing(const ExchangeGrid& grid, Control* control, StatusReporter*
 /// Publishes `sample` through `writer`, retrying while the plant is alive and no stop was asked;
 /// false with `error` when the plant is gone.
 template <class T>
-bool PublishBlocking(const runtime::Bus& bus, runtime::Writer<T>* writer, const T& sample,
-                     std::string* error) {
+bool PublishBlocking(const runtime::ProcessContext& process, runtime::Writer<T>* writer,
+                     const T& sample, std::string* error) {
   while (!writer->Write(sample)) {
-    if (bus.stop_requested()) {
+    if (process.stop_requested()) {
       *error = "stopped";
       return false;
     }

@@ -21,14 +21,16 @@ const char* StatusStateName(std::uint32_t state) {
   }
 }
 
-std::unique_ptr<StatusReporter> StatusReporter::Create(runtime::Bus* bus, std::uint32_t role,
+std::unique_ptr<StatusReporter> StatusReporter::Create(runtime::Bus* bus,
+                                                       runtime::ProcessContext* process,
+                                                       std::uint32_t role,
                                                        std::int64_t exchange_step_ns) {
   std::unique_ptr<StatusReporter> r(new StatusReporter());
-  r->clock_ = &bus->clock();
+  r->clock_ = &process->clock();
   r->writer_ = std::make_unique<runtime::Writer<msg::ProcessStatus>>(bus);
   r->role_ = role;
   r->step_ns_ = exchange_step_ns;
-  r->run_id_ = bus->run_id();
+  r->run_id_ = process->run_id();
   return r;
 }
 

@@ -13,6 +13,7 @@
 
 #include "runtime/bus.h"
 #include "runtime/histogram.h"
+#include "runtime/process_context.h"
 
 namespace roadrig::node {
 
@@ -33,8 +34,8 @@ class StatusReporter {
   /// Makes the writer of the status topic and publishes nothing: a process's first status is
   /// the one its Activate sets (ready, at its start-up barrier), so that Configure announces
   /// nothing. Throws runtime::Error.
-  static std::unique_ptr<StatusReporter> Create(runtime::Bus* bus, std::uint32_t role,
-                                                std::int64_t exchange_step_ns);
+  static std::unique_ptr<StatusReporter> Create(runtime::Bus* bus, runtime::ProcessContext* process,
+                                                std::uint32_t role, std::int64_t exchange_step_ns);
   /// Publishes `state` now.
   void Set(StatusState state);
   /// Publishes `state` with `steps_done` now.

@@ -28,6 +28,7 @@
 
 #include "idl/roadrigPubSubTypes.h"
 #include "runtime/bus.h"
+#include "runtime/process_context.h"
 #include "runtime/security.h"
 
 namespace roadrig::transport {

@@ -21,9 +21,10 @@ HumanInput* PersonOf(const SteeringLaw& law) {
 AnsweringDriver::AnsweringDriver(const node::NodeOptions& options, const DriverRun& run)
     : options_(options), run_(run), person_(PersonOf(run.law)) {}
 
-void AnsweringDriver::Configure(runtime::Bus* bus) {
+void AnsweringDriver::Configure(runtime::Bus* bus, runtime::ProcessContext* process) {
   bus_ = bus;
-  control_ = MakeDriverControl(bus, options_, run_, msg::kReadsState);
+  process_ = process;
+  control_ = MakeDriverControl(bus, process, options_, run_, msg::kReadsState);
   if (person_ != nullptr) {
     // A person at the wheel steers from outside the scenario (provenance, docs/protocol.md).
     control_->SetIdentity("roadrig driver", msg::kSourceExternal);
@@ -33,11 +34,12 @@ void AnsweringDriver::Configure(runtime::Bus* bus) {
   // Every reader exists before this process reports ready (the plant waits for them).
   states_ = std::make_unique<runtime::Reader<msg::VehicleState>>(bus);
   // Only its plant's states (docs/protocol.md, "One run per run id"), held at the barrier.
-  states_->AcceptOnly([c = control_.get()](std::uint64_t p) { return c->FromOurPlant(p); });
+  states_->AcceptOnly([c = control_.get()](std::uint64_t p) { return c->FromOurPlant(p); },
+                      &process->clock());
   control_->WhileWaiting([r = states_.get()] { r->Hold(); });
   control_->NeedsWriter([r = states_.get()] { return r->matched(); },
                         "a writer of the state topic");
-  plant_watch_.emplace(node::VanishWatch::For(&bus->clock(), options_.realtime));
+  plant_watch_.emplace(node::VanishWatch::For(&process->clock(), options_.realtime));
 }
 
 bool AnsweringDriver::Activate(std::string* error) {
@@ -53,7 +55,7 @@ bool AnsweringDriver::Activate(std::string* error) {
       late_ = HearWhetherUnderWay(&heard);
       if (!late_) writer_ = MakeCommandWriter(bus_, run_);
     }
-    status_ = MakeDriverStatus(bus_, run_);
+    status_ = MakeDriverStatus(bus_, process_, run_);
   } catch (const runtime::Error& e) {
     *error = e.what();
     return false;
@@ -82,8 +84,8 @@ bool AnsweringDriver::Activate(std::string* error) {
 bool AnsweringDriver::HearWhetherUnderWay(std::string* heard) {
   // The plant's start is on the control topic (transient local): heard at once when the run is
   // under way. Meanwhile its states may arrive: held, so that no writer waits for this reader.
-  const auto by = bus_->clock().Now() + kHearPlantFor;
-  while (control_->Last(msg::kRolePlant) == 0 && bus_->clock().Now() < by) {
+  const auto by = process_->clock().Now() + kHearPlantFor;
+  while (control_->Last(msg::kRolePlant) == 0 && process_->clock().Now() < by) {
     states_->Hold();
     if (!control_->Pump(std::chrono::milliseconds(20), heard)) break;
   }
@@ -103,7 +105,7 @@ runtime::Role::StepResult AnsweringDriver::Step(const runtime::StepTime& time, s
     // No state within the period: the plant may be waiting for our last command, dropped by its
     // reader while another driver still owned the topic (a person handing back). Sent again; a
     // reader that has it counts the copy as a re-send, not a second sample.
-    if (sent_ && writer_ && !node::PublishBlocking(*bus_, writer_.get(), last_, error)) {
+    if (sent_ && writer_ && !node::PublishBlocking(*process_, writer_.get(), last_, error)) {
       return StepResult::kFailed;
     }
     return StepResult::kWaiting;
@@ -194,7 +196,7 @@ bool AnsweringDriver::Publish(std::uint64_t k, double delta, std::string* error)
   if (!writer_) return true;  // a person who handed back
   last_ = CommandOf(options_, run_, k, delta);
   sent_ = true;
-  return node::PublishBlocking(*bus_, writer_.get(), last_, error);
+  return node::PublishBlocking(*process_, writer_.get(), last_, error);
 }
 
 bool AnsweringDriver::Poll(std::uint64_t k, std::string* error) {

@@ -31,7 +31,7 @@ class AnsweringDriver final : public runtime::Role {
  public:
   AnsweringDriver(const node::NodeOptions& options, const DriverRun& run);
 
-  void Configure(runtime::Bus* bus) override;
+  void Configure(runtime::Bus* bus, runtime::ProcessContext* process) override;
   bool Activate(std::string* error) override;
   StepResult Step(const runtime::StepTime& time, std::string* error) override;
   bool PeersThere(std::string* error) override;
@@ -65,6 +65,7 @@ class AnsweringDriver final : public runtime::Role {
   const DriverRun& run_;
   HumanInput* const person_;  // the person at the wheel, when one steers
   runtime::Bus* bus_ = nullptr;
+  runtime::ProcessContext* process_ = nullptr;
   std::unique_ptr<node::Control> control_;
   std::unique_ptr<runtime::Writer<msg::DriverCommand>> writer_;  // none while a person watches
   std::unique_ptr<runtime::Reader<msg::VehicleState>> states_;

@@ -6,11 +6,13 @@
 namespace roadrig::driver_node {
 
 std::unique_ptr<node::Control> MakeDriverControl(runtime::Bus* bus,
+                                                 runtime::ProcessContext* process,
                                                  const node::NodeOptions& options,
                                                  const DriverRun& run, std::uint32_t reads) {
   std::unique_ptr<node::Control> control =
-      node::Control::Create(bus, msg::kRoleDriver, run.parameter_hash, run.grid.steps,
-                            run.grid.exchange_step_ns, reads, options.realtime);
+      node::Control::Create(bus, process,
+                            {msg::kRoleDriver, run.parameter_hash, run.grid.steps,
+                             run.grid.exchange_step_ns, reads, options.realtime});
   control->Apply(options);
   return control;
 }
@@ -20,8 +22,10 @@ std::unique_ptr<runtime::Writer<msg::DriverCommand>> MakeCommandWriter(runtime::
   return std::make_unique<runtime::Writer<msg::DriverCommand>>(bus, run.setup.strength);
 }
 
-std::unique_ptr<node::StatusReporter> MakeDriverStatus(runtime::Bus* bus, const DriverRun& run) {
-  return node::StatusReporter::Create(bus, msg::kRoleDriver, run.grid.exchange_step_ns);
+std::unique_ptr<node::StatusReporter> MakeDriverStatus(runtime::Bus* bus,
+                                                       runtime::ProcessContext* process,
+                                                       const DriverRun& run) {
+  return node::StatusReporter::Create(bus, process, msg::kRoleDriver, run.grid.exchange_step_ns);
 }
 
 msg::DriverCommand CommandOf(const node::NodeOptions& options, const DriverRun& run,

@@ -18,6 +18,7 @@ namespace roadrig::driver_node {
 /// `reads`: msg::kReadsState (a driver that answers the states) or msg::kReadsProgress (one that
 /// runs ahead). Announces nothing. Throws runtime::Error.
 std::unique_ptr<node::Control> MakeDriverControl(runtime::Bus* bus,
+                                                 runtime::ProcessContext* process,
                                                  const node::NodeOptions& options,
                                                  const DriverRun& run, std::uint32_t reads);
 
@@ -28,7 +29,9 @@ std::unique_ptr<runtime::Writer<msg::DriverCommand>> MakeCommandWriter(runtime::
                                                                        const DriverRun& run);
 
 /// The status of a driver process (publishes nothing yet). Throws runtime::Error.
-std::unique_ptr<node::StatusReporter> MakeDriverStatus(runtime::Bus* bus, const DriverRun& run);
+std::unique_ptr<node::StatusReporter> MakeDriverStatus(runtime::Bus* bus,
+                                                       runtime::ProcessContext* process,
+                                                       const DriverRun& run);
 
 /// The command of exchange step `k`: the road-wheel angle `delta_rad` (and i_s * delta for
 /// reporting), with the run's header and this process's ownership strength.

@@ -12,7 +12,7 @@ bool AnswersStates(const DriverRun& run) {
   return !std::holds_alternative<OpenLoop>(run.law) || run.setup.answer_states;
 }
 
-int RunDriver(runtime::Bus* bus, const node::NodeOptions& options, const DriverRun& run) {
+int RunDriver(runtime::Joined* bus, const node::NodeOptions& options, const DriverRun& run) {
   if (AnswersStates(run)) {
     AnsweringDriver role(options, run);
     return runtime::RunRole(&role, bus);

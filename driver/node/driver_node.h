@@ -64,7 +64,7 @@ bool AnswersStates(const DriverRun& run);
 /// Runs the driver role of `run` (AnswersStates) on `bus`. A person's writer exists only while
 /// engaged (deleting it hands the topic back to the next strongest driver at once). Exit codes:
 /// 0 done, 1 failed.
-int RunDriver(runtime::Bus* bus, const node::NodeOptions& options, const DriverRun& run);
+int RunDriver(runtime::Joined* bus, const node::NodeOptions& options, const DriverRun& run);
 
 /// The same on the buses of `join`, joining again as a process does (runtime::RunRejoiningRole).
 int RunDriver(const runtime::BusJoiner& join, const node::NodeOptions& options,

@@ -9,12 +9,14 @@ namespace roadrig::driver_node {
 OpenLoopDriver::OpenLoopDriver(const node::NodeOptions& options, const DriverRun& run)
     : options_(options), run_(run), profile_(std::get<OpenLoop>(run.law)) {}
 
-void OpenLoopDriver::Configure(runtime::Bus* bus) {
+void OpenLoopDriver::Configure(runtime::Bus* bus, runtime::ProcessContext* process) {
   bus_ = bus;
-  control_ = MakeDriverControl(bus, options_, run_, msg::kReadsProgress);
+  process_ = process;
+  control_ = MakeDriverControl(bus, process, options_, run_, msg::kReadsProgress);
   writer_ = MakeCommandWriter(bus, run_);
-  pacer_ = node::Pacer::Create(bus, node::kProducerWindow, options_.realtime, control_.get());
-  status_ = MakeDriverStatus(bus, run_);
+  pacer_ =
+      node::Pacer::Create(bus, process, node::kProducerWindow, options_.realtime, control_.get());
+  status_ = MakeDriverStatus(bus, process, run_);
 }
 
 bool OpenLoopDriver::Activate(std::string* error) {
@@ -40,7 +42,8 @@ runtime::Role::StepResult OpenLoopDriver::Step(const runtime::StepTime& time, st
   status_->BeginStep();
   const double delta = profile_(run_.grid.Time(k_));
   status_->Measure(k_);
-  if (!node::PublishBlocking(*bus_, writer_.get(), CommandOf(options_, run_, k_, delta), error)) {
+  if (!node::PublishBlocking(*process_, writer_.get(), CommandOf(options_, run_, k_, delta),
+                             error)) {
     return StepResult::kFailed;
   }
   status_->Tick();

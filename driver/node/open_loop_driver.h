@@ -21,7 +21,7 @@ class OpenLoopDriver final : public runtime::Role {
  public:
   OpenLoopDriver(const node::NodeOptions& options, const DriverRun& run);
 
-  void Configure(runtime::Bus* bus) override;
+  void Configure(runtime::Bus* bus, runtime::ProcessContext* process) override;
   bool Activate(std::string* error) override;
   StepResult Step(const runtime::StepTime& time, std::string* error) override;
   bool PeersThere(std::string* error) override;
@@ -38,6 +38,7 @@ class OpenLoopDriver final : public runtime::Role {
   const DriverRun& run_;
   const OpenLoop& profile_;
   runtime::Bus* bus_ = nullptr;
+  runtime::ProcessContext* process_ = nullptr;
   std::unique_ptr<node::Control> control_;
   std::unique_ptr<runtime::Writer<msg::DriverCommand>> writer_;
   std::unique_ptr<node::Pacer> pacer_;

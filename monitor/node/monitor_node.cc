@@ -5,7 +5,7 @@
 
 namespace roadrig::monitor_node {
 
-int RunMonitor(runtime::Bus* bus, const node::NodeOptions& options, const MonitorRun& run) {
+int RunMonitor(runtime::Joined* bus, const node::NodeOptions& options, const MonitorRun& run) {
   MonitorRole role(options, run);
   return runtime::RunRole(&role, bus);
 }

@@ -42,7 +42,7 @@ struct MonitorRun {
 };
 
 /// The monitor role on `bus` (the process's Fast DDS bus, or an in-memory one in a test).
-int RunMonitor(runtime::Bus* bus, const node::NodeOptions& options, const MonitorRun& run);
+int RunMonitor(runtime::Joined* bus, const node::NodeOptions& options, const MonitorRun& run);
 
 /// The same on the buses of `join`, joining again as a process does (runtime::RunRejoiningRole).
 int RunMonitor(const runtime::BusJoiner& join, const node::NodeOptions& options,

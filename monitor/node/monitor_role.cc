@@ -128,11 +128,13 @@ MonitorRole::MonitorRole(const node::NodeOptions& options, const MonitorRun& run
       timeout_(options.peer_timeout_s),
       barrier_(std::llround(options.barrier_timeout_s * 1000)) {}
 
-void MonitorRole::Configure(runtime::Bus* bus) {
+void MonitorRole::Configure(runtime::Bus* bus, runtime::ProcessContext* process) {
   bus_ = bus;
-  control_ = node::Control::Create(bus, msg::kRoleMonitor, run_.parameter_hash, run_.grid.steps,
-                                   run_.grid.exchange_step_ns,
-                                   msg::kReadsState | msg::kReadsMetrics, options_.realtime);
+  process_ = process;
+  control_ = node::Control::Create(
+      bus, process,
+      {msg::kRoleMonitor, run_.parameter_hash, run_.grid.steps, run_.grid.exchange_step_ns,
+       msg::kReadsState | msg::kReadsMetrics, options_.realtime});
   control_->Apply(options_);
   states_ = std::make_unique<runtime::Reader<msg::VehicleState>>(bus);
   metrics_ = std::make_unique<runtime::Reader<msg::RunMetrics>>(bus);
@@ -143,17 +145,18 @@ void MonitorRole::Configure(runtime::Bus* bus) {
   // that another run on this run id is never held up by this one.
   node::Control* c = control_.get();
   const auto ours = [c](std::uint64_t p) { return c->FromOurPlant(p); };
-  states_->AcceptOnly(ours);
-  metrics_->AcceptOnly(ours);
-  reports_->AcceptOnly(ours);
+  states_->AcceptOnly(ours, &process->clock());
+  metrics_->AcceptOnly(ours, &process->clock());
+  reports_->AcceptOnly(ours, &process->clock());
   control_->NeedsWriter([this] { return states_->matched(); }, "a writer of the state topic");
   control_->WhileWaiting([this] {
     states_->Hold();
     metrics_->Hold();
     reports_->Hold();
   });
-  status_ = node::StatusReporter::Create(bus, msg::kRoleMonitor, run_.grid.exchange_step_ns);
-  plant_watch_.emplace(node::VanishWatch::For(&bus->clock(), options_.realtime));
+  status_ =
+      node::StatusReporter::Create(bus, process, msg::kRoleMonitor, run_.grid.exchange_step_ns);
+  plant_watch_.emplace(node::VanishWatch::For(&process->clock(), options_.realtime));
 }
 
 bool MonitorRole::Activate(std::string* error) {
@@ -161,7 +164,7 @@ bool MonitorRole::Activate(std::string* error) {
     plain_failure_ = true;  // nothing recorded: no failure.json
     return false;
   }
-  state_.last_arrival = bus_->clock().Now();
+  state_.last_arrival = process_->clock().Now();
   return true;
 }
 
@@ -187,10 +190,10 @@ runtime::Role::StepResult MonitorRole::Step(const runtime::StepTime& time, std::
   if (!control_->Pump(std::chrono::milliseconds(0), &control_error)) {
     // Asked to stop too (SIGINT/SIGTERM reach every process of a launch; the plant's abort
     // may be heard first on a busy machine): the monitor's own stop is what it says.
-    return Failed(bus_->stop_requested() ? "stopped" : control_error, error);
+    return Failed(process_->stop_requested() ? "stopped" : control_error, error);
   }
   Hear(statuses_.get(), options_.run_id, &heard_);
-  const runtime::TimePoint now = bus_->clock().Now();
+  const runtime::TimePoint now = process_->clock().Now();
   view_.Update(now, state_.newest, row_, LatePeers(state_, heard_, now), false);
   return StepResult::kWaiting;
 }
@@ -215,7 +218,7 @@ std::string MonitorRole::Failure(const std::string& what) {
 }
 
 bool MonitorRole::Finish(std::string* error) {
-  view_.Update(bus_->clock().Now(), state_.newest, row_, "", true);
+  view_.Update(process_->clock().Now(), state_.newest, row_, "", true);
   state_.stream.Finish(last_step_);
   std::string close_error;
   if (!files_.Close(&close_error)) return FinishFailed(close_error, error);
@@ -224,16 +227,16 @@ bool MonitorRole::Finish(std::string* error) {
   msg::RunMetrics m;
   msg::PlantReport report;
   const auto within = std::chrono::duration_cast<std::chrono::nanoseconds>(timeout_);
-  const runtime::TimePoint metrics_deadline = bus_->clock().Now() + within;
+  const runtime::TimePoint metrics_deadline = process_->clock().Now() + within;
   runtime::Waited waited = runtime::WaitWithin(
-      *bus_, within, [&](std::chrono::nanoseconds slice) { return metrics_->Take(&m, slice); });
+      *process_, within, [&](std::chrono::nanoseconds slice) { return metrics_->Take(&m, slice); });
   if (waited == runtime::Waited::kStopped) return FinishFailed("stopped", error);
   if (waited != runtime::Waited::kDone) {
     return FinishFailed("the plant's metrics did not arrive", error);
   }
-  const runtime::TimePoint now = bus_->clock().Now();
+  const runtime::TimePoint now = process_->clock().Now();
   waited = runtime::WaitWithin(
-      *bus_, now < metrics_deadline ? metrics_deadline - now : std::chrono::nanoseconds::zero(),
+      *process_, now < metrics_deadline ? metrics_deadline - now : std::chrono::nanoseconds::zero(),
       [&](std::chrono::nanoseconds slice) { return reports_->Take(&report, slice); });
   if (waited == runtime::Waited::kStopped) return FinishFailed("stopped", error);
   if (waited != runtime::Waited::kDone) {
@@ -273,7 +276,7 @@ bool MonitorRole::Finish(std::string* error) {
   // short wait for whatever is still on its way, then the file (what was heard, by role).
   status_->Set(complete ? node::kStatusDone : node::kStatusFailed, state_.stream.samples());
   Hear(statuses_.get(), options_.run_id, &heard_);
-  runtime::WaitWithin(*bus_, std::chrono::seconds(2), [this](std::chrono::nanoseconds slice) {
+  runtime::WaitWithin(*process_, std::chrono::seconds(2), [this](std::chrono::nanoseconds slice) {
     bool all_ended = heard_.size() >= 4;
     for (const auto& [role, s] : heard_) all_ended = all_ended && s.state() >= node::kStatusDone;
     if (all_ended) return true;
@@ -342,7 +345,7 @@ void MonitorRole::OnState(const msg::VehicleState& s, std::chrono::nanoseconds l
   if (msg::RunId(s.header()) != options_.run_id || write_failed_) return;
   status_->BeginStep();
   const std::uint64_t k = s.header().step();
-  const runtime::TimePoint now = bus_->clock().Now();
+  const runtime::TimePoint now = process_->clock().Now();
   const monitor::StepStream::Kind kind = state_.Note(k, latency, now);
   // Only a new newest step goes into the trace: a duplicate or a late one cannot be put back
   // in order in a file written as the run goes (the record counts them).

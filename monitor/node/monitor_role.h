@@ -35,7 +35,7 @@ class MonitorRole final : public runtime::Role {
  public:
   MonitorRole(const node::NodeOptions& options, const MonitorRun& run);
 
-  void Configure(runtime::Bus* bus) override;
+  void Configure(runtime::Bus* bus, runtime::ProcessContext* process) override;
   bool Activate(std::string* error) override;
   StepResult Step(const runtime::StepTime& time, std::string* error) override;
   bool PeersThere(std::string* error) override;
@@ -66,7 +66,7 @@ class MonitorRole final : public runtime::Role {
     node::DurationHistogram latency;
     bool seen = false;
     std::uint64_t newest = 0;           // the highest step received
-    runtime::TimePoint last_arrival{};  // on the bus's clock
+    runtime::TimePoint last_arrival{};  // on the process's clock
 
     std::uint64_t beyond = 0;  // samples of steps after the run's last (not of this run)
 
@@ -104,7 +104,7 @@ class MonitorRole final : public runtime::Role {
    public:
     LiveView(const MonitorRun& run);
 
-    /// `now` on the bus's clock: the wall clock in a process, so that steps/s is what a person
+    /// `now` on the process's clock: the wall clock in a process, so that steps/s is what a person
     /// watching sees.
     void Update(runtime::TimePoint now, std::uint64_t step, const monitor::TraceValues& row,
                 const std::string& late, bool final_line);
@@ -140,6 +140,7 @@ class MonitorRole final : public runtime::Role {
   const std::chrono::duration<double> timeout_;
   const std::chrono::milliseconds barrier_;
   runtime::Bus* bus_ = nullptr;
+  runtime::ProcessContext* process_ = nullptr;
   std::unique_ptr<node::Control> control_;
   std::unique_ptr<runtime::Reader<msg::VehicleState>> states_;
   std::unique_ptr<runtime::Reader<msg::RunMetrics>> metrics_;

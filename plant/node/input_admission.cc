@@ -10,18 +10,18 @@ namespace roadrig::plant_node {
 
 using namespace std::chrono_literals;
 
-InputAdmission::InputAdmission(const LoopSettings& settings, runtime::Bus* bus,
+InputAdmission::InputAdmission(const LoopSettings& settings, runtime::Clock* clock,
                                const InputReaders& readers, node::StatusReporter* status,
                                LoopLog* log)
     : settings_(settings),
-      bus_(bus),
+      clock_(clock),
       readers_(readers),
       status_(status),
       log_(log),
       roads_("road", 4096, settings.run.policy, true),
       drivers_("driver", 4096, settings.run.policy),
-      road_watch_(node::VanishWatch::For(&bus->clock(), settings.options.realtime)),
-      driver_watch_(node::VanishWatch::For(&bus->clock(), settings.options.realtime)) {}
+      road_watch_(node::VanishWatch::For(clock, settings.options.realtime)),
+      driver_watch_(node::VanishWatch::For(clock, settings.options.realtime)) {}
 
 // Checks a sample and offers it to its gate: refused ones are counted by kind, logged at a
 // limited rate and never integrated (the policy covers their step).
@@ -37,7 +37,7 @@ void InputAdmission::Admit(const Sample& s, const runtime::SampleInfo& info, std
   // a publisher that claims the run's id and hash is not one of them.
   if (admitted_ && !admitted_(info.participant, role)) {
     gate->OfferUnadmitted();
-    if ((*limits)[msg::kBadForeign].Due(bus_->clock().Now(), &line)) {
+    if ((*limits)[msg::kBadForeign].Due(clock_->Now(), &line)) {
       line.kind = LoopLine::kUnadmitted;
       line.number = static_cast<std::int64_t>(info.participant);
       log_->Post(line);
@@ -46,7 +46,7 @@ void InputAdmission::Admit(const Sample& s, const runtime::SampleInfo& info, std
   }
   if (msg::RunId(s.header()) != settings_.options.run_id) {
     gate->OfferForeign();
-    if ((*limits)[msg::kBadRunId].Due(bus_->clock().Now(), &line)) {
+    if ((*limits)[msg::kBadRunId].Due(clock_->Now(), &line)) {
       line.kind = LoopLine::kForeignRun;
       const auto& id = s.header().run_id();
       std::copy(id.begin(), id.end(), line.run_id.begin());  // NUL-terminated by the 33rd
@@ -66,14 +66,14 @@ void InputAdmission::Admit(const Sample& s, const runtime::SampleInfo& info, std
                          info.participant != gate->last_origin();
   const Offered offered = gate->Offer(step, s, r.kind, info.participant, switching);
   if (offered.outcome == Offered::Outcome::kConflict) {
-    if (conflict_limit_.Due(bus_->clock().Now(), &line)) {
+    if (conflict_limit_.Due(clock_->Now(), &line)) {
       line.kind = LoopLine::kConflict;
       log_->Post(line);
     }
     return;
   }
   if (offered.outcome == Offered::Outcome::kLateArrival) {
-    if (late_limit_.Due(bus_->clock().Now(), &line)) {
+    if (late_limit_.Due(clock_->Now(), &line)) {
       line.kind = switching ? LoopLine::kSwitchArrival : LoopLine::kLateArrival;
       log_->Post(line);
     }
@@ -81,7 +81,7 @@ void InputAdmission::Admit(const Sample& s, const runtime::SampleInfo& info, std
   }
   if (offered.outcome != Offered::Outcome::kRefused) return;
   const std::uint32_t kind = offered.refused_as;
-  if (!(*limits)[kind].Due(bus_->clock().Now(), &line)) return;
+  if (!(*limits)[kind].Due(clock_->Now(), &line)) return;
   line.kind = r.kind >= 0             ? LoopLine::kRefused
               : kind == msg::kBadPast ? LoopLine::kFromThePast
                                       : LoopLine::kBeyondWindow;

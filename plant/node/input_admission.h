@@ -44,10 +44,10 @@ struct InputReaders {
 /// The plant's input admission (see above); one thread (the loop's) uses it.
 class InputAdmission {
  public:
-  /// `bus`: the loop's endpoints; `status`: counts the late samples; `log`: the
+  /// `clock`: the loop's; `status`: counts the late samples; `log`: the
   /// loop's lines (a refused sample's, at a limited rate). All must outlive it. Allocates its
   /// gates' windows (4096 steps each).
-  InputAdmission(const LoopSettings& settings, runtime::Bus* bus, const InputReaders& readers,
+  InputAdmission(const LoopSettings& settings, runtime::Clock* clock, const InputReaders& readers,
                  node::StatusReporter* status, LoopLog* log);
 
   /// Whether a sample of `role` from `participant` comes from a process of the run
@@ -97,7 +97,7 @@ class InputAdmission {
                                  const LoopEvent& vanished, const LoopEvent& back);
 
   const LoopSettings settings_;
-  runtime::Bus* bus_;
+  runtime::Clock* clock_;
   InputReaders readers_;
   node::StatusReporter* status_;
   LoopLog* log_;

@@ -5,7 +5,7 @@
 
 namespace roadrig::plant_node {
 
-int RunPlant(runtime::Bus* bus, const node::NodeOptions& options, const PlantRun& run) {
+int RunPlant(runtime::Joined* bus, const node::NodeOptions& options, const PlantRun& run) {
   PlantRole role(options, run);
   return runtime::RunRole(&role, bus);
 }

@@ -32,7 +32,7 @@ struct PlantRun {
 
 /// The plant role on `bus` (the process's Fast DDS bus, or an in-memory one in a test); the
 /// process's own settings (scheduling, signal handlers) are RunPlantNode's.
-int RunPlant(runtime::Bus* bus, const node::NodeOptions& options, const PlantRun& run);
+int RunPlant(runtime::Joined* bus, const node::NodeOptions& options, const PlantRun& run);
 
 /// The plant role, made anew for each participant a process joins with
 /// (runtime::RunRejoiningRole); the arguments must outlive the maker. A process runs it

@@ -20,11 +20,13 @@ PlantRole::PlantRole(const node::NodeOptions& options, const PlantRun& run)
       steps_(plant::WholeSteps(run.duration_s, run.exchange_step_s)),
       step_ns_(static_cast<std::int64_t>(std::llround(run.exchange_step_s * 1e9))) {}
 
-void PlantRole::Configure(runtime::Bus* bus) {
+void PlantRole::Configure(runtime::Bus* bus, runtime::ProcessContext* process) {
   bus_ = bus;
-  control_ = node::Control::Create(bus, msg::kRolePlant, run_.parameter_hash,
-                                   static_cast<std::uint64_t>(steps_), step_ns_,
-                                   msg::kReadsRoad | msg::kReadsDriver, options_.realtime);
+  process_ = process;
+  control_ = node::Control::Create(
+      bus, process,
+      {msg::kRolePlant, run_.parameter_hash, static_cast<std::uint64_t>(steps_), step_ns_,
+       msg::kReadsRoad | msg::kReadsDriver, options_.realtime});
   control_->Apply(options_);
   state_ = std::make_unique<runtime::Writer<msg::VehicleState>>(bus);
   metrics_ = std::make_unique<runtime::Writer<msg::RunMetrics>>(bus);
@@ -34,8 +36,8 @@ void PlantRole::Configure(runtime::Bus* bus) {
   // comes is another run's on this run id, dropped at the barrier so that its writers are not
   // held up by this plant (docs/protocol.md, "One run per run id").
   const auto started = [c = control_.get()](std::uint64_t /*participant*/) { return c->started(); };
-  road_->AcceptOnly(started);
-  driver_->AcceptOnly(started);
+  road_->AcceptOnly(started, &process->clock());
+  driver_->AcceptOnly(started, &process->clock());
   control_->WhileWaiting([this] {
     road_->Hold();
     driver_->Hold();
@@ -44,7 +46,7 @@ void PlantRole::Configure(runtime::Bus* bus) {
   control_->NeedsWriter([this] { return driver_->matched(); }, "a writer of the driver topic");
   progress_ = std::make_unique<runtime::Writer<msg::Progress>>(bus);
   report_ = std::make_unique<runtime::Writer<msg::PlantReport>>(bus);
-  status_ = node::StatusReporter::Create(bus, msg::kRolePlant, step_ns_);
+  status_ = node::StatusReporter::Create(bus, process, msg::kRolePlant, step_ns_);
   // The integration, checked before anything is announced: a grid that does not fit fails.
   try {
     stepper_ = plant::ExchangeStepper::Create(
@@ -81,11 +83,11 @@ bool PlantRole::Activate(std::string* error) {
     return Barrier(*error, error);
   }
   node::LeadStart(control_.get(), status_.get());
-  loop_start_ = bus_->clock().Now();
+  loop_start_ = process_->clock().Now();
   MakeLoop();
   if (options_.realtime) {
-    deadlines_.emplace(bus_->clock().Now() + std::chrono::nanoseconds(
-                                                 std::llround(run_.realtime.start_delay_s * 1e9)),
+    deadlines_.emplace(process_->clock().Now() + std::chrono::nanoseconds(std::llround(
+                                                     run_.realtime.start_delay_s * 1e9)),
                        step_ns_);
   }
   return true;
@@ -145,12 +147,12 @@ runtime::Role::StepResult PlantRole::Step(const runtime::StepTime& time, std::st
   status_->Measure(j + 1);
   // The state of step j with the inputs of its step (the closed-loop driver answers it with
   // j + 1).
-  const auto publish_start = bus_->clock().Now();
+  const auto publish_start = process_->clock().Now();
   if (publisher_->Publish(j, stepper_->state(), at_k1_, error) != PublishStatus::kOk) {
     loop_log_->Drain();
     return StepResult::kFailed;
   }
-  account_->NotePublish(bus_->clock().Now() - publish_start);
+  account_->NotePublish(process_->clock().Now() - publish_start);
   status_->Tick();  // after the state (the driver waits for it), before the deadline's sleep
   return StepResult::kProgress;
 }
@@ -258,11 +260,12 @@ void PlantRole::MakeLoop() {
   const LoopSettings settings{options_, run_, step_ns_};
   loop_log_ = std::make_unique<LoopLog>(options_.run_id);
   account_ =
-      std::make_unique<PlantAccount>(settings, &bus_->clock(), status_.get(), loop_log_.get());
-  admission_ = std::make_unique<InputAdmission>(
-      settings, bus_, InputReaders{road_.get(), driver_.get()}, status_.get(), loop_log_.get());
-  publisher_ =
-      std::make_unique<StatePublisher>(settings, bus_, StateWriters{state_.get(), progress_.get()});
+      std::make_unique<PlantAccount>(settings, &process_->clock(), status_.get(), loop_log_.get());
+  admission_ = std::make_unique<InputAdmission>(settings, &process_->clock(),
+                                                InputReaders{road_.get(), driver_.get()},
+                                                status_.get(), loop_log_.get());
+  publisher_ = std::make_unique<StatePublisher>(settings, process_,
+                                                StateWriters{state_.get(), progress_.get()});
   status_->SetExtra([this](msg::ProcessStatus* s) {
     account_->FillStatus(admission_->road_counts(), admission_->driver_counts(), s);
   });
@@ -289,7 +292,8 @@ msg::PlantReport PlantRole::Report(std::uint64_t step) const {
 }
 
 void PlantRole::PrintDone() const {
-  const double loop_s = std::chrono::duration<double>(bus_->clock().Now() - loop_start_).count();
+  const double loop_s =
+      std::chrono::duration<double>(process_->clock().Now() - loop_start_).count();
   const PlantAccount& x = *account_;
   if (options_.realtime) {
     std::printf(

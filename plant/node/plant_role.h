@@ -39,7 +39,7 @@ class PlantRole final : public runtime::Role {
  public:
   PlantRole(const node::NodeOptions& options, const PlantRun& run);
 
-  void Configure(runtime::Bus* bus) override;
+  void Configure(runtime::Bus* bus, runtime::ProcessContext* process) override;
   bool Activate(std::string* error) override;
   StepResult Step(const runtime::StepTime& time, std::string* error) override;
   std::optional<runtime::TimePoint> Deadline() const override;
@@ -77,6 +77,7 @@ class PlantRole final : public runtime::Role {
   const long long steps_;
   const std::int64_t step_ns_;
   runtime::Bus* bus_ = nullptr;
+  runtime::ProcessContext* process_ = nullptr;
   std::unique_ptr<node::Control> control_;
   std::unique_ptr<runtime::Writer<msg::VehicleState>> state_;
   std::unique_ptr<runtime::Writer<msg::RunMetrics>> metrics_;

@@ -9,10 +9,10 @@
 
 namespace roadrig::plant_node {
 
-StatePublisher::StatePublisher(const LoopSettings& settings, runtime::Bus* bus,
+StatePublisher::StatePublisher(const LoopSettings& settings, runtime::ProcessContext* process,
                                const StateWriters& writers)
     : settings_(settings),
-      bus_(bus),
+      process_(process),
       writers_(writers),
       final_step_(static_cast<std::uint64_t>(
           plant::WholeSteps(settings.run.duration_s, settings.run.exchange_step_s))),
@@ -34,7 +34,7 @@ PublishStatus StatePublisher::Publish(std::uint64_t step, const plant::StateVect
     // A reader that died holds the history until its participant's lease ends; a vanished
     // input peer is found sooner by its liveliness.
     if (give_up_ && give_up_(step, error)) return PublishStatus::kGaveUp;
-    if (bus_->stop_requested() || writers_.state->matched() == 0) {
+    if (process_->stop_requested() || writers_.state->matched() == 0) {
       *error = "cannot publish the state of step " + std::to_string(step) +
                (writers_.state->matched() == 0 ? ": its readers are gone" : "");
       return PublishStatus::kCannotWrite;

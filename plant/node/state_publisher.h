@@ -15,6 +15,7 @@
 #include "plant/integrator/input_source.h"
 #include "plant/node/plant_loop.h"
 #include "runtime/bus.h"
+#include "runtime/process_context.h"
 
 namespace roadrig::plant_node {
 
@@ -36,8 +37,9 @@ struct StateWriters {
 /// The plant's state publisher (see above); one thread (the loop's) uses it.
 class StatePublisher {
  public:
-  /// `bus`: the stop request. Both must outlive it.
-  StatePublisher(const LoopSettings& settings, runtime::Bus* bus, const StateWriters& writers);
+  /// `process`: the stop request. Both must outlive it.
+  StatePublisher(const LoopSettings& settings, runtime::ProcessContext* process,
+                 const StateWriters& writers);
 
   /// A required monitor: the run fails once fewer than `readers` readers of the state topic
   /// (those matched at the start) are left, checked with the progress (a reader's match ends
@@ -73,7 +75,7 @@ class StatePublisher {
   void PublishProgress(std::uint64_t step);
 
   const LoopSettings settings_;
-  runtime::Bus* bus_;
+  runtime::ProcessContext* process_;
   StateWriters writers_;
   const std::uint64_t final_step_;  // N: the state of the last step
   // Real time: the open-loop producers' window moves on every 8 steps, so that they publish a

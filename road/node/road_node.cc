@@ -5,7 +5,7 @@
 
 namespace roadrig::road_node {
 
-int RunRoad(runtime::Bus* bus, const node::NodeOptions& options, const node::ExchangeGrid& grid,
+int RunRoad(runtime::Joined* bus, const node::NodeOptions& options, const node::ExchangeGrid& grid,
             const std::string& parameter_hash, const RoadProfile& profile) {
   RoadRole role(options, grid, parameter_hash, profile);
   return runtime::RunRole(&role, bus);

@@ -16,7 +16,7 @@ using RoadProfile = std::function<road::WheelRoad(double t_s)>;
 
 /// Runs the road role on `bus` (a process's Fast DDS bus, or an in-memory one in a test) with
 /// `profile`. Exit codes: 0 done, 1 failed.
-int RunRoad(runtime::Bus* bus, const node::NodeOptions& options, const node::ExchangeGrid& grid,
+int RunRoad(runtime::Joined* bus, const node::NodeOptions& options, const node::ExchangeGrid& grid,
             const std::string& parameter_hash, const RoadProfile& profile);
 
 /// The same on the buses of `join`, joining again as a process does (runtime::RunRejoiningRole).

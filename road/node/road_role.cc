@@ -15,16 +15,19 @@ RoadRole::RoadRole(const node::NodeOptions& options, const node::ExchangeGrid& g
       profile_(std::move(profile)),
       identity_(std::move(identity)) {}
 
-void RoadRole::Configure(runtime::Bus* bus) {
+void RoadRole::Configure(runtime::Bus* bus, runtime::ProcessContext* process) {
   bus_ = bus;
-  control_ = node::Control::Create(bus, msg::kRoleRoad, hash_, grid_.steps, grid_.exchange_step_ns,
-                                   msg::kReadsProgress, options_.realtime);
+  process_ = process;
+  control_ = node::Control::Create(bus, process,
+                                   {msg::kRoleRoad, hash_, grid_.steps, grid_.exchange_step_ns,
+                                    msg::kReadsProgress, options_.realtime});
   control_->Apply(options_);
   control_->SetIdentity(identity_.name,
                         identity_.scenario_profile ? msg::kSourceScenario : msg::kSourceExternal);
   writer_ = std::make_unique<runtime::Writer<msg::RoadSample>>(bus);
-  pacer_ = node::Pacer::Create(bus, node::kProducerWindow, options_.realtime, control_.get());
-  status_ = node::StatusReporter::Create(bus, msg::kRoleRoad, grid_.exchange_step_ns);
+  pacer_ =
+      node::Pacer::Create(bus, process, node::kProducerWindow, options_.realtime, control_.get());
+  status_ = node::StatusReporter::Create(bus, process, msg::kRoleRoad, grid_.exchange_step_ns);
 }
 
 bool RoadRole::Activate(std::string* error) {
@@ -51,7 +54,7 @@ runtime::Role::StepResult RoadRole::Step(const runtime::StepTime& time, std::str
       ToRoadSample(profile_(grid_.Time(k_)),
                    msg::MakeHeader(options_.run_id, k_, grid_.exchange_step_ns, msg::kRoleRoad));
   status_->Measure(k_);
-  if (!node::PublishBlocking(*bus_, writer_.get(), s, error)) return StepResult::kFailed;
+  if (!node::PublishBlocking(*process_, writer_.get(), s, error)) return StepResult::kFailed;
   status_->Tick();
   ++k_;
   return StepResult::kProgress;

@@ -24,7 +24,7 @@ class RoadRole final : public runtime::Role {
   RoadRole(const node::NodeOptions& options, const node::ExchangeGrid& grid, std::string hash,
            RoadProfile profile, RoadIdentity identity = {});
 
-  void Configure(runtime::Bus* bus) override;
+  void Configure(runtime::Bus* bus, runtime::ProcessContext* process) override;
   bool Activate(std::string* error) override;
   StepResult Step(const runtime::StepTime& time, std::string* error) override;
   bool PeersThere(std::string* error) override;
@@ -43,6 +43,7 @@ class RoadRole final : public runtime::Role {
   const RoadProfile profile_;
   const RoadIdentity identity_;
   runtime::Bus* bus_ = nullptr;
+  runtime::ProcessContext* process_ = nullptr;
   std::unique_ptr<node::Control> control_;
   std::unique_ptr<runtime::Writer<msg::RoadSample>> writer_;
   std::unique_ptr<node::Pacer> pacer_;

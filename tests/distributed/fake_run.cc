@@ -45,7 +45,7 @@ int main(int argc, char** argv) {
   const auto steps = static_cast<std::uint64_t>(s.exchange_steps());
   const std::int64_t step_ns = std::llround(s.exchange_step_s * 1e9);
   std::string error;
-  std::unique_ptr<runtime::Bus> bus;
+  std::unique_ptr<runtime::Joined> bus;
   std::unique_ptr<node::Control> control;
   std::unique_ptr<runtime::Writer<msg::VehicleState>> state;
   std::unique_ptr<runtime::Writer<msg::RoadSample>> road;
@@ -54,9 +54,10 @@ int main(int argc, char** argv) {
   std::unique_ptr<runtime::Writer<msg::PlantReport>> report;
   try {
     bus = runtime::JoinBus(options, "fake run");
-    control = node::Control::Create(bus.get(), msg::kRolePlant,
-                                    scenario::Sha256Hex(scenario::CanonicalJson(s.resolved)), steps,
-                                    step_ns, 0, false);
+    control = node::Control::Create(
+        bus.get(), bus.get(),
+        {msg::kRolePlant, scenario::Sha256Hex(scenario::CanonicalJson(s.resolved)), steps, step_ns,
+         0, false});
     state = std::make_unique<runtime::Writer<msg::VehicleState>>(bus.get());
     road = std::make_unique<runtime::Writer<msg::RoadSample>>(bus.get());
     driver = std::make_unique<runtime::Writer<msg::DriverCommand>>(bus.get());

@@ -31,13 +31,13 @@ using namespace roadrig;
 // The second writer of "mix": the samples whose step or run id is wrong.
 int Rogue(const node::NodeOptions& options, const node::ExchangeGrid& grid) {
   std::string error;
-  std::unique_ptr<runtime::Bus> bus;
+  std::unique_ptr<runtime::Joined> bus;
   std::unique_ptr<runtime::Writer<msg::RoadSample>> writer;
   std::unique_ptr<node::Pacer> pacer;
   try {
     bus = runtime::JoinBus(options, "roadrig rogue road");
     writer = std::make_unique<runtime::Writer<msg::RoadSample>>(bus.get());
-    pacer = node::Pacer::Create(bus.get(), 0, false);
+    pacer = node::Pacer::Create(bus.get(), bus.get(), 0, false);
   } catch (const runtime::Error& e) {
     log::Error("rogue: {}", e.what());
     return 1;

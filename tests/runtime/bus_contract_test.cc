@@ -76,7 +76,7 @@ struct PeerSpec {
   std::chrono::milliseconds period{10};
 };
 
-int RunPeer(Bus* bus, const PeerSpec& spec) {
+int RunPeer(Joined* bus, const PeerSpec& spec) {
   return WithTopicType(spec.topic, [&](auto* type) {
     using T = std::remove_pointer_t<decltype(type)>;
     Writer<T> writer(bus, spec.strength);
@@ -98,7 +98,7 @@ class BusWorld {
   virtual ~BusWorld() = default;
   // The bus of process `process` in the partition of `run_id`, for the case's body. Its
   // endpoints must go before it; both gone, the process has left in good order.
-  virtual std::unique_ptr<Bus> Join(const std::string& process, const std::string& run_id) = 0;
+  virtual std::unique_ptr<Joined> Join(const std::string& process, const std::string& run_id) = 0;
   // Starts `process`, a process of its own in `run_id` that runs RunPeer (from Run's body).
   virtual void StartPeer(const std::string& process, const std::string& run_id,
                          const PeerSpec& spec) = 0;
@@ -127,13 +127,13 @@ class SimWorldClock final : public Clock {
 // only on an actor's thread, once every actor waits.
 class MemWorld final : public BusWorld {
  public:
-  std::unique_ptr<Bus> Join(const std::string& process, const std::string& run_id) override {
+  std::unique_ptr<Joined> Join(const std::string& process, const std::string& run_id) override {
     return world_.Join(process, run_id);
   }
   void StartPeer(const std::string& process, const std::string& run_id,
                  const PeerSpec& spec) override {
     peer_buses_.push_back(world_.Join(process, run_id));
-    Bus* bus = peer_buses_.back().get();
+    Joined* bus = peer_buses_.back().get();
     running_.insert(process);
     world_.Spawn(process, [bus, spec] { return RunPeer(bus, spec); });
   }
@@ -159,7 +159,7 @@ class MemWorld final : public BusWorld {
  private:
   SimWorld world_;  // outlives the buses
   SimWorldClock clock_{&world_};
-  std::vector<std::unique_ptr<Bus>> peer_buses_;
+  std::vector<std::unique_ptr<Joined>> peer_buses_;
   std::set<std::string> running_;
 };
 
@@ -244,7 +244,7 @@ class DdsWorld final : public BusWorld {
     eprosima::fastrtps::xmlparser::XMLProfileManager::library_settings(settings);
   }
   ~DdsWorld() override { StopPeers(); }
-  std::unique_ptr<Bus> Join(const std::string& process, const std::string& run_id) override {
+  std::unique_ptr<Joined> Join(const std::string& process, const std::string& run_id) override {
     return std::make_unique<DdsBus>(Options(domain_, process, run_id));
   }
   void StartPeer(const std::string& process, const std::string& run_id,
@@ -372,7 +372,8 @@ bool WaitUntil(Clock* clock, Done done, std::chrono::nanoseconds patience = kPat
 }
 
 // What `bus` knows of the participant of `process` in `run_id`.
-std::optional<Participant> Find(Bus* bus, const std::string& process, const std::string& run_id) {
+std::optional<Participant> Find(Joined* bus, const std::string& process,
+                                const std::string& run_id) {
   const std::string name = ParticipantName("roadrig " + process, run_id);
   for (const Participant& p : bus->Participants()) {
     if (p.name == name) return p;
@@ -413,7 +414,7 @@ bool TakeUntilSteady(Reader<msg::DriverCommand>* reader, Clock* clock, std::uint
 // road, state: reliable, KEEP_ALL. A burst within the depth, written before the reader takes
 // any, arrives whole, in order, once.
 template <class T>
-void ExpectBurstInOrder(Bus* from, Bus* to) {
+void ExpectBurstInOrder(Joined* from, Joined* to) {
   SCOPED_TRACE(TopicName(TopicOf<T>::kId));
   constexpr std::uint64_t kBurst = 1000;
   Writer<T> writer(from);

@@ -21,7 +21,9 @@ class Recorder final : public Role {
  public:
   Recorder(std::vector<std::string>* calls, bool finish_ok)
       : calls_(calls), finish_ok_(finish_ok) {}
-  void Configure(Bus* /*bus*/) override { calls_->push_back("Configure"); }
+  void Configure(Bus* /*bus*/, ProcessContext* /*process*/) override {
+    calls_->push_back("Configure");
+  }
   bool Activate(std::string* /*error*/) override {
     calls_->push_back("Activate");
     return true;
@@ -52,7 +54,7 @@ class Recorder final : public Role {
 int RunInWorld(Role* role, const std::function<void(int)>& on_teardown = {},
                const std::function<void(SimWorld*)>& meanwhile = {}) {
   SimWorld world;
-  std::unique_ptr<Bus> bus = world.Join("p", "lifecycle");
+  std::unique_ptr<Joined> bus = world.Join("p", "lifecycle");
   int code = -1;
   world.Hold();  // the clock waits for `meanwhile`
   world.Spawn("p", [&] { return code = RunRole(role, bus.get(), on_teardown); });
@@ -87,7 +89,7 @@ class Paced final : public Role {
  public:
   std::vector<StepTime> times;
   std::optional<TimePoint> start;
-  void Configure(Bus* /*bus*/) override {}
+  void Configure(Bus* /*bus*/, ProcessContext* /*process*/) override {}
   bool Activate(std::string* /*error*/) override { return true; }
   StepResult Step(const StepTime& time, std::string* /*error*/) override {
     if (!start) start = time.now;
@@ -111,7 +113,7 @@ class Paced final : public Role {
 
 TEST(Lifecycle, APacedRoleStepsAtItsDeadlinesAndAnOverrunIsAMiss) {
   SimWorld world;
-  std::unique_ptr<Bus> bus = world.Join("p", "lifecycle");
+  std::unique_ptr<Joined> bus = world.Join("p", "lifecycle");
   Paced role;
   role.clock = &bus->clock();
   int code = -1;
@@ -140,12 +142,12 @@ class Waiting final : public Role {
   explicit Waiting(bool peers_there) : peers_there_(peers_there) {}
   int steps = 0;
   std::string failed;
-  void Configure(Bus* bus) override { bus_ = bus; }
+  void Configure(Bus* /*bus*/, ProcessContext* process) override { process_ = process; }
   bool Activate(std::string* /*error*/) override { return true; }
   StepResult Step(const StepTime& time, std::string* /*error*/) override {
     ++steps;
     EXPECT_EQ(time.period, kWaitSlice);
-    bus_->clock().SleepUntil(time.now + time.period);
+    process_->clock().SleepUntil(time.now + time.period);
     return StepResult::kWaiting;
   }
   bool PeersThere(std::string* error) override {
@@ -162,7 +164,7 @@ class Waiting final : public Role {
 
  private:
   bool peers_there_;
-  Bus* bus_ = nullptr;
+  ProcessContext* process_ = nullptr;
 };
 
 TEST(Lifecycle, AWaitingRoleFailsOnceItsPatienceIsOverNamingWhatItAwaited) {
@@ -188,7 +190,7 @@ TEST(Lifecycle, AStopEndsTheStepsAsTheRoleTellsIt) {
 
 TEST(Lifecycle, AWaitOutsideTheStepsEndsWithItsAttemptTheStopOrItsTimeout) {
   SimWorld world;
-  std::unique_ptr<Bus> bus = world.Join("p", "lifecycle");
+  std::unique_ptr<Joined> bus = world.Join("p", "lifecycle");
   Waited done = Waited::kTimedOut;
   Waited timed_out = Waited::kDone;
   TimePoint timed_out_at;

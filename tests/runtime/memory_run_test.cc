@@ -82,7 +82,7 @@ struct MemoryRun {
 // watch the states and kill or stop a role).
 MemoryRun RunInMemory(const std::string& scenario, const std::string& name, bool realtime,
                       const Faults& faults = {},
-                      const std::function<void(SimWorld*, Bus*)>& during = {},
+                      const std::function<void(SimWorld*, Joined*)>& during = {},
                       const driver_node::DriverSetup& driver_setup = {},
                       const std::string& during_as = "watcher") {
   MemoryRun result;
@@ -122,8 +122,8 @@ MemoryRun RunInMemory(const std::string& scenario, const std::string& name, bool
   auto watcher_bus = during ? world.Join(during_as, "mem", realtime) : nullptr;
   if (!faults.severed.empty()) world.Sever("plant", faults.severed, faults.severed_for_good);
   // A joiner that joins again as a process does: its first bus, then a new one each time.
-  const auto rejoining = [&](std::unique_ptr<Bus>* first, const std::string& process) {
-    return [first, process, &world, realtime]() -> std::unique_ptr<Bus> {
+  const auto rejoining = [&](std::unique_ptr<Joined>* first, const std::string& process) {
+    return [first, process, &world, realtime]() -> std::unique_ptr<Joined> {
       if (*first) return std::move(*first);
       return world.Join(process, "mem", realtime);
     };
@@ -158,7 +158,7 @@ MemoryRun RunInMemory(const std::string& scenario, const std::string& name, bool
 }
 
 // Blocks (an actor) until the state of `step` is published.
-void AwaitState(Bus* bus, std::uint64_t step) {
+void AwaitState(Joined* bus, std::uint64_t step) {
   Reader<msg::VehicleState> states(bus);
   msg::VehicleState s;
   for (;;) {
@@ -202,7 +202,7 @@ TEST(MemoryRun, ASecondPlantOnTheRunIdIsRefusedAndTheRunGoesOnUntouched) {
   std::ostringstream lines;
   log::Init("test", log::Level::kInfo, std::make_shared<spdlog::sinks::ostream_sink_mt>(lines));
   const MemoryRun m =
-      RunInMemory(scenario, "second_plant", false, {}, [&](SimWorld* world, Bus* bus) {
+      RunInMemory(scenario, "second_plant", false, {}, [&](SimWorld* world, Joined* bus) {
         AwaitState(bus, 1000);
         auto own = world->Join("plant2", "mem");
         code = plant_node::RunPlant(own.get(), options, second.run);
@@ -392,7 +392,7 @@ TEST(MemoryRun, ALateRoadInRealTimeIsHeldAndTheCountIsTheSameEveryTime) {
 // A run of `scenario` in which `role` is killed once the plant published the state of step 2000.
 MemoryRun KilledAfterStep2000(const std::string& scenario, const std::string& name,
                               const std::string& role) {
-  return RunInMemory(scenario, name, false, {}, [&](SimWorld* world, Bus* bus) {
+  return RunInMemory(scenario, name, false, {}, [&](SimWorld* world, Joined* bus) {
     AwaitState(bus, 2000);
     world->Kill(role);
   });
@@ -479,7 +479,7 @@ TEST(MemoryRun, AStrongerDriverThatJoinsLateTakesOverWithoutStallingTheRun) {
   node::NodeOptions options;
   options.run_id = "mem";
   const cli::RoleScenario l = cli::LoadRoleScenario(scenario, {}, &options);
-  const auto second = [&](SimWorld* world, Bus* bus) {
+  const auto second = [&](SimWorld* world, Joined* bus) {
     AwaitState(bus, 1000);
     driver_node::DriverRun run = cli::DriverRunOf(l, {20, true});
     run.law = driver_node::ClosedLoop([](const std::array<double, 19>&) { return 0.02; });
@@ -567,7 +567,7 @@ TEST(MemoryRun, TwoDriversTheRecordIsWhatWasIntegrated) {
         Case{"late_stronger", true, 20, true}, Case{"late_weaker", true, 5, true},
         Case{"late_stronger_without_rejoin", true, 20, false},
         Case{"discovered_stronger_ready_later", false, 20, false, 1500ms}}) {
-    const auto second = [&](SimWorld* world, Bus* bus) {
+    const auto second = [&](SimWorld* world, Joined* bus) {
       if (c.late) AwaitState(bus, 1000);
       driver_node::DriverRun run = cli::DriverRunOf(l, {c.strength, true});
       run.law = driver_node::ClosedLoop([](const std::array<double, 19>&) { return 0.02; });
@@ -706,7 +706,7 @@ TEST(MemoryRun, AKilledOptionalMonitorIsAnEventAndTheRunGoesOn) {
   f.overrides = {"monitor=optional"};
   msg::PlantReport report;
   const MemoryRun m =
-      RunInMemory(scenario, "optional_monitor_killed", false, f, [&](SimWorld* world, Bus* bus) {
+      RunInMemory(scenario, "optional_monitor_killed", false, f, [&](SimWorld* world, Joined* bus) {
         // A reader of the states that stays to the end (one that left would be an event too).
         Reader<msg::VehicleState> states(bus);
         msg::VehicleState s;

@@ -144,9 +144,11 @@ TEST(Control, CountsTheReadersOfATopicPerProcessNotPerRole) {
   runtime::DdsBus p(Options("c"));
   runtime::DdsBus d1(Options("c"));
   runtime::DdsBus d2(Options("c"));
-  auto plant = node::Control::Create(&p, msg::kRolePlant, "h", 10, 1000000, 0, false);
-  auto a = node::Control::Create(&d1, msg::kRoleDriver, "h", 10, 1000000, msg::kReadsState, false);
-  auto b = node::Control::Create(&d2, msg::kRoleDriver, "h", 10, 1000000, msg::kReadsState, false);
+  auto plant = node::Control::Create(&p, &p, {msg::kRolePlant, "h", 10, 1000000, 0, false});
+  auto a = node::Control::Create(&d1, &d1,
+                                 {msg::kRoleDriver, "h", 10, 1000000, msg::kReadsState, false});
+  auto b = node::Control::Create(&d2, &d2,
+                                 {msg::kRoleDriver, "h", 10, 1000000, msg::kReadsState, false});
   a->Announce(node::kReady);
   b->Announce(node::kReady);
   const auto deadline = std::chrono::steady_clock::now() + 10s;
@@ -167,9 +169,9 @@ TEST(Control, AReaderOfSomeoneElseDoesNotStandInForAProcessThatSaidItReadsTheTop
   runtime::DdsBus p(Options("id"));
   runtime::DdsBus m(Options("id"));
   runtime::DdsBus other(Options("id"));
-  auto plant = node::Control::Create(&p, msg::kRolePlant, "h", 10, 1000000, 0, false);
+  auto plant = node::Control::Create(&p, &p, {msg::kRolePlant, "h", 10, 1000000, 0, false});
   auto monitor =
-      node::Control::Create(&m, msg::kRoleMonitor, "h", 10, 1000000, msg::kReadsState, false);
+      node::Control::Create(&m, &m, {msg::kRoleMonitor, "h", 10, 1000000, msg::kReadsState, false});
   runtime::Writer<msg::VehicleState> states(&p);
   runtime::Reader<msg::VehicleState> foreign(&other);
   ASSERT_TRUE(states.WaitForReaders(1, 10s));
@@ -194,8 +196,8 @@ TEST(Control, OfTwoPlantsThatBothStartedTheLaterGivesWay) {
   std::string error;
   runtime::DdsBus p1(Options("two"));
   runtime::DdsBus p2(Options("two"));
-  auto first = node::Control::Create(&p1, msg::kRolePlant, "h", 10, 1000000, 0, false);
-  auto second = node::Control::Create(&p2, msg::kRolePlant, "h", 10, 1000000, 0, false);
+  auto first = node::Control::Create(&p1, &p1, {msg::kRolePlant, "h", 10, 1000000, 0, false});
+  auto second = node::Control::Create(&p2, &p2, {msg::kRolePlant, "h", 10, 1000000, 0, false});
   first->Announce(node::kReady);
   first->Announce(node::kStart);
   std::this_thread::sleep_for(5ms);  // a later start, to the clock's resolution
@@ -225,17 +227,19 @@ TEST(Control, AJoinerTakesThePlantsTopicsOnlyFromItsOwnPlant) {
   ours_options.session = 7;
   node::NodeOptions theirs_options;
   theirs_options.session = 8;
-  auto their_plant = node::Control::Create(&theirs, msg::kRolePlant, "h", 10, 1000000, 0, false);
-  auto our_plant = node::Control::Create(&ours, msg::kRolePlant, "h", 10, 1000000, 0, false);
-  auto monitor =
-      node::Control::Create(&joiner, msg::kRoleMonitor, "h", 10, 1000000, msg::kReadsState, false);
+  auto their_plant =
+      node::Control::Create(&theirs, &theirs, {msg::kRolePlant, "h", 10, 1000000, 0, false});
+  auto our_plant =
+      node::Control::Create(&ours, &ours, {msg::kRolePlant, "h", 10, 1000000, 0, false});
+  auto monitor = node::Control::Create(
+      &joiner, &joiner, {msg::kRoleMonitor, "h", 10, 1000000, msg::kReadsState, false});
   their_plant->Apply(theirs_options);
   our_plant->Apply(ours_options);
   monitor->Apply(ours_options);
   runtime::Writer<msg::VehicleState> their_states(&theirs);
   runtime::Writer<msg::VehicleState> our_states(&ours);
   runtime::Reader<msg::VehicleState> states(&joiner);
-  states.AcceptOnly([&](std::uint64_t p) { return monitor->FromOurPlant(p); });
+  states.AcceptOnly([&](std::uint64_t p) { return monitor->FromOurPlant(p); }, &joiner.clock());
   their_plant->Announce(node::kReady);
   our_plant->Announce(node::kReady);
   ASSERT_TRUE(their_states.WaitForReaders(1, 10s) && our_states.WaitForReaders(1, 10s));

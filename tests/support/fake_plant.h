@@ -19,6 +19,7 @@
 #include "runtime/bus.h"
 #include "runtime/header.h"
 #include "runtime/node_common.h"
+#include "runtime/process_context.h"
 #include "runtime/producer.h"
 
 namespace roadrig::testing {
@@ -28,13 +29,13 @@ class FakePlant {
  public:
   /// `reads`: the msg::kReads* bit of `Sample`'s topic; `hash` and `grid` those of the run.
   /// `options` and `grid` outlive the plant.
-  FakePlant(runtime::Bus* bus, const node::NodeOptions& options, const std::string& hash,
+  FakePlant(runtime::Joined* bus, const node::NodeOptions& options, const std::string& hash,
             const node::ExchangeGrid& grid, std::uint32_t reads)
       : bus_(bus),
         options_(options),
         grid_(grid),
-        control_(node::Control::Create(bus, msg::kRolePlant, hash, grid.steps,
-                                       grid.exchange_step_ns, reads, false)),
+        control_(node::Control::Create(
+            bus, bus, {msg::kRolePlant, hash, grid.steps, grid.exchange_step_ns, reads, false})),
         states_(bus),
         progress_(bus),
         samples_(bus) {
@@ -114,7 +115,7 @@ class FakePlant {
   msg::CommonHeader Header(std::uint64_t k) const {
     return msg::MakeHeader(options_.run_id, k, grid_.exchange_step_ns, msg::kRolePlant);
   }
-  runtime::Bus* bus_;
+  runtime::Joined* bus_;
   const node::NodeOptions& options_;
   const node::ExchangeGrid& grid_;
   std::unique_ptr<node::Control> control_;

@@ -68,7 +68,7 @@ using FakePlant = testing::FakePlant<msg::DriverCommand>;
 struct Driven {
   bool ok = false;
 };
-Driven Drive(Role* role, runtime::Bus* bus) { return Driven{runtime::RunRole(role, bus) == 0}; }
+Driven Drive(Role* role, runtime::Joined* bus) { return Driven{runtime::RunRole(role, bus) == 0}; }
 
 // The run's log lines while `body` runs.
 std::string LogOf(const std::function<void()>& body) {

@@ -33,17 +33,17 @@ struct Admitting {
   node::NodeOptions options;
   PlantRun run = RunWithRanges();
   runtime::SimWorld world;
-  std::unique_ptr<runtime::Bus> plant = world.Join("plant", options.run_id);
-  std::unique_ptr<runtime::Bus> road_bus = world.Join("road", options.run_id);
-  std::unique_ptr<runtime::Bus> driver_bus = world.Join("driver", options.run_id);
+  std::unique_ptr<runtime::Joined> plant = world.Join("plant", options.run_id);
+  std::unique_ptr<runtime::Joined> road_bus = world.Join("road", options.run_id);
+  std::unique_ptr<runtime::Joined> driver_bus = world.Join("driver", options.run_id);
   runtime::Reader<msg::RoadSample> road_reader{plant.get()};
   runtime::Reader<msg::DriverCommand> driver_reader{plant.get()};
   runtime::Writer<msg::RoadSample> road{road_bus.get()};
   runtime::Writer<msg::DriverCommand> driver{driver_bus.get()};
   std::unique_ptr<node::StatusReporter> status =
-      node::StatusReporter::Create(plant.get(), msg::kRolePlant, kStepNs);
+      node::StatusReporter::Create(plant.get(), plant.get(), msg::kRolePlant, kStepNs);
   LoopLog log{options.run_id};
-  InputAdmission admission{LoopSettings{options, run, kStepNs}, plant.get(),
+  InputAdmission admission{LoopSettings{options, run, kStepNs}, &plant->clock(),
                            InputReaders{&road_reader, &driver_reader}, status.get(), &log};
 
   void SendRoad(std::uint64_t step, double u_m, const std::string& run_id) {

@@ -24,9 +24,9 @@ struct Accounting {
   node::NodeOptions options;
   PlantRun run;
   runtime::SimWorld world;
-  std::unique_ptr<runtime::Bus> bus = world.Join("plant", options.run_id);
+  std::unique_ptr<runtime::Joined> bus = world.Join("plant", options.run_id);
   std::unique_ptr<node::StatusReporter> status =
-      node::StatusReporter::Create(bus.get(), msg::kRolePlant, kStepNs);
+      node::StatusReporter::Create(bus.get(), bus.get(), msg::kRolePlant, kStepNs);
   LoopLog log{options.run_id};
   PlantAccount account{LoopSettings{options, run, kStepNs}, &bus->clock(), status.get(), &log};
 };

@@ -34,8 +34,8 @@ struct Publishing {
   plant::Model model = testing::MakeModel(testing::PaperParams(), 20.0);
   PlantRun run = OneSecondRun(&model);
   runtime::SimWorld world;
-  std::unique_ptr<runtime::Bus> plant = world.Join("plant", options.run_id);
-  std::unique_ptr<runtime::Bus> monitor = world.Join("monitor", options.run_id);
+  std::unique_ptr<runtime::Joined> plant = world.Join("plant", options.run_id);
+  std::unique_ptr<runtime::Joined> monitor = world.Join("monitor", options.run_id);
   runtime::Writer<msg::VehicleState> state{plant.get()};
   runtime::Writer<msg::Progress> progress{plant.get()};
   std::optional<runtime::Reader<msg::VehicleState>> states{monitor.get()};
