@@ -25,20 +25,25 @@ int main(int argc, char** argv) {
   log::SetRunId(argv[3]);
   const std::string mode = argv[1];
   const int rounds = argc > 5 ? std::atoi(argv[5]) : 5000;
-  std::unique_ptr<transport::Bus> bus;
+  std::unique_ptr<transport::DdsParticipant> bus;
   // ping writes "road" samples and reads "driver" samples; pong the other way round.
-  std::unique_ptr<transport::Writer<msg::RoadSample>> out_road;
-  std::unique_ptr<transport::Reader<msg::RoadSample>> in_road;
-  std::unique_ptr<transport::Writer<msg::DriverCommand>> out_cmd;
-  std::unique_ptr<transport::Reader<msg::DriverCommand>> in_cmd;
+  std::unique_ptr<runtime::Writer<msg::RoadSample>> out_road;
+  std::unique_ptr<runtime::Reader<msg::RoadSample>> in_road;
+  std::unique_ptr<runtime::Writer<msg::DriverCommand>> out_cmd;
+  std::unique_ptr<runtime::Reader<msg::DriverCommand>> in_cmd;
   try {
-    bus = transport::Bus::Create({std::atoi(argv[2]), argv[3], "pingpong", argv[4], mode});
+    bus =
+        transport::DdsParticipant::Create({std::atoi(argv[2]), argv[3], "pingpong", argv[4], mode});
     if (mode == "ping") {
-      out_road = transport::Writer<msg::RoadSample>::Create(bus.get());
-      in_cmd = transport::Reader<msg::DriverCommand>::Create(bus.get());
+      out_road = std::make_unique<runtime::Writer<msg::RoadSample>>(
+          transport::DdsWriter<msg::RoadSample>::Create(bus.get()));
+      in_cmd = std::make_unique<runtime::Reader<msg::DriverCommand>>(
+          transport::DdsReader<msg::DriverCommand>::Create(bus.get()));
     } else if (mode == "pong") {
-      in_road = transport::Reader<msg::RoadSample>::Create(bus.get());
-      out_cmd = transport::Writer<msg::DriverCommand>::Create(bus.get());
+      in_road = std::make_unique<runtime::Reader<msg::RoadSample>>(
+          transport::DdsReader<msg::RoadSample>::Create(bus.get()));
+      out_cmd = std::make_unique<runtime::Writer<msg::DriverCommand>>(
+          transport::DdsWriter<msg::DriverCommand>::Create(bus.get()));
     }
   } catch (const runtime::Error& e) {
     log::Error("{}", e.what());

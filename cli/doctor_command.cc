@@ -103,15 +103,19 @@ int RunDoctor(const DoctorArgs& a) {
     const std::string why = security::Check(a.security, "doctor", "doctor", &o.security);
     if (!why.empty()) throw config::ConfigError("--security", "", why);
   }
-  std::unique_ptr<transport::Bus> bus;
-  std::unique_ptr<transport::Reader<msg::RunControl>> controls;
-  std::unique_ptr<transport::Reader<msg::DoctorProbe>> probes_in;
-  std::unique_ptr<transport::Writer<msg::DoctorProbe>> probes_out;
+  // Its own participant, not a process's bus: the probe is no topic of a run.
+  std::unique_ptr<transport::DdsParticipant> bus;
+  std::unique_ptr<runtime::Reader<msg::RunControl>> controls;
+  std::unique_ptr<runtime::Reader<msg::DoctorProbe>> probes_in;
+  std::unique_ptr<runtime::Writer<msg::DoctorProbe>> probes_out;
   try {
-    bus = transport::Bus::Create(o);
-    controls = transport::Reader<msg::RunControl>::Create(bus.get());
-    probes_in = transport::Reader<msg::DoctorProbe>::Create(bus.get());
-    probes_out = transport::Writer<msg::DoctorProbe>::Create(bus.get());
+    bus = transport::DdsParticipant::Create(o);
+    controls = std::make_unique<runtime::Reader<msg::RunControl>>(
+        transport::DdsReader<msg::RunControl>::Create(bus.get()));
+    probes_in = std::make_unique<runtime::Reader<msg::DoctorProbe>>(
+        transport::DdsReader<msg::DoctorProbe>::Create(bus.get()));
+    probes_out = std::make_unique<runtime::Writer<msg::DoctorProbe>>(
+        transport::DdsWriter<msg::DoctorProbe>::Create(bus.get()));
   } catch (const runtime::Error& e) {
     log::Error("failed: {}", e.what());
     return kExitFailed;
@@ -169,10 +173,9 @@ int RunDoctor(const DoctorArgs& a) {
       }
     }
     msg::RunControl c;
-    std::chrono::nanoseconds latency{0};
-    std::uint64_t writer = 0;
-    while (controls->TryTakeFrom(&c, &latency, &writer)) {
-      Process& process = processes[writer];
+    runtime::SampleInfo info;
+    while (controls->TryTake(&c, &info)) {
+      Process& process = processes[info.writer];
       process.role = c.header().source_id();
       process.run_id = msg::RunId(c.header());
       process.hash = Text(c.parameter_hash_sha256().data(), c.parameter_hash_sha256().size());

@@ -113,6 +113,9 @@ class Writer {
  public:
   explicit Writer(Bus* bus, std::uint32_t ownership_strength = 0)
       : impl_(bus->CreateWriter(TopicOf<T>::kId, WriterOptions{ownership_strength})) {}
+  /// Over a writer of T made outside a bus (a topic that is no topic of a run: `roadrig doctor`'s
+  /// probe).
+  explicit Writer(std::unique_ptr<UntypedWriter> impl) : impl_(std::move(impl)) {}
   bool Write(const T& sample) { return impl_->Write(&sample); }
   int matched() const { return impl_->matched(); }
   bool WaitForReaders(int count, std::chrono::nanoseconds timeout) {
@@ -146,6 +149,8 @@ class Reader {
   static constexpr std::size_t kHoldLimit = 65536;
 
   explicit Reader(Bus* bus) : impl_(bus->CreateReader(TopicOf<T>::kId)) {}
+  /// Over a reader of T made outside a bus (as Writer's).
+  explicit Reader(std::unique_ptr<UntypedReader> impl) : impl_(std::move(impl)) {}
   /// `clock`: what a Take that drops a refused sample measures the rest of its timeout on; it
   /// outlives the reader.
   void AcceptOnly(Accept accept, const Clock* clock) {

@@ -24,10 +24,10 @@ class DdsBus final : public Joined {
   bool stop_requested() const override;
   std::vector<Participant> Participants() const override { return participant_->Participants(); }
   bool secured() const override { return !participant_->options().security.dir.empty(); }
-  transport::Bus& participant() { return *participant_; }
+  transport::DdsParticipant& participant() { return *participant_; }
 
  private:
-  std::unique_ptr<transport::Bus> participant_;
+  std::unique_ptr<transport::DdsParticipant> participant_;
   WallClock clock_;
 };
 

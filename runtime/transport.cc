@@ -243,7 +243,7 @@ int ParticipantIdFor(int domain_id) {
 
 }  // namespace
 
-std::unique_ptr<Bus> Bus::Create(const BusOptions& options) {
+std::unique_ptr<DdsParticipant> DdsParticipant::Create(const BusOptions& options) {
   if (options.domain_id < 0 || options.domain_id > 232) {
     throw runtime::Error("domain id " + std::to_string(options.domain_id) + " is outside 0..232");
   }
@@ -257,7 +257,7 @@ std::unique_ptr<Bus> Bus::Create(const BusOptions& options) {
   if (factory->load_XML_profiles_file(options.qos_file) != ReturnCode_t::RETCODE_OK) {
     throw runtime::Error("cannot load the QoS profiles of " + options.qos_file);
   }
-  std::unique_ptr<Bus> bus(new Bus(options));
+  std::unique_ptr<DdsParticipant> bus(new DdsParticipant(options));
   dds::DomainParticipantQos pqos;
   if (factory->get_participant_qos_from_profile(options.participant_profile, pqos) !=
           ReturnCode_t::RETCODE_OK &&
@@ -399,7 +399,7 @@ std::string DescribeTransports(const BusOptions& options) {
   return text + " (participant ids 0-" + std::to_string(kParticipantIds - 1) + ")";
 }
 
-Bus::~Bus() {
+DdsParticipant::~DdsParticipant() {
   {
     std::lock_guard<std::mutex> lock(keep_mutex_);
     keep_stop_ = true;
@@ -413,13 +413,13 @@ Bus::~Bus() {
   g_ids.erase(participant_id_);
 }
 
-Bus::Bus(BusOptions options) : options_(std::move(options)) {}
+DdsParticipant::DdsParticipant(BusOptions options) : options_(std::move(options)) {}
 
-std::vector<runtime::Participant> Bus::Participants() const {
+std::vector<runtime::Participant> DdsParticipant::Participants() const {
   return listener_->Seen(participant_->guid().guidPrefix);
 }
 
-void Bus::KeepAlive(dds::DataWriter* writer, std::chrono::nanoseconds lease) {
+void DdsParticipant::KeepAlive(dds::DataWriter* writer, std::chrono::nanoseconds lease) {
   std::lock_guard<std::mutex> lock(keep_mutex_);
   kept_.push_back(writer);
   const std::chrono::nanoseconds period = lease / 4;
@@ -428,12 +428,12 @@ void Bus::KeepAlive(dds::DataWriter* writer, std::chrono::nanoseconds lease) {
   keep_wake_.notify_all();
 }
 
-void Bus::Forget(dds::DataWriter* writer) {
+void DdsParticipant::Forget(dds::DataWriter* writer) {
   std::lock_guard<std::mutex> lock(keep_mutex_);
   std::erase(kept_, writer);
 }
 
-void Bus::KeepLoop() {
+void DdsParticipant::KeepLoop() {
   int policy = SCHED_OTHER;
   sched_param param{};
   if (options_.keeper_fifo_priority > 0 &&
@@ -455,7 +455,7 @@ void Bus::KeepLoop() {
   }
 }
 
-dds::Topic* Bus::FindOrCreateTopic(const std::string& name, dds::TopicDataType* type) {
+dds::Topic* DdsParticipant::FindOrCreateTopic(const std::string& name, dds::TopicDataType* type) {
   dds::TypeSupport support(type);  // owns `type`
   if (participant_->find_type(support.get_type_name()).empty() &&
       support.register_type(participant_) != ReturnCode_t::RETCODE_OK) {

@@ -123,7 +123,7 @@ std::string RunPartition(const std::string& run_id);
 class DiscoveryListener;
 
 /// The readers a writer has matched, by participant (its match listener: Fast DDS 2.9 does not
-/// implement DataWriter::get_matched_subscriptions), for Writer::WaitForReaders(Of).
+/// implement DataWriter::get_matched_subscriptions), for DdsWriter::WaitForReaders(Of).
 class WriterMatches final : public eprosima::fastdds::dds::DataWriterListener {
  public:
   void on_publication_matched(
@@ -140,15 +140,15 @@ class WriterMatches final : public eprosima::fastdds::dds::DataWriterListener {
 };
 
 /// One process's participant, publisher and subscriber in the partition of its run.
-class Bus {
+class DdsParticipant {
  public:
   /// Loads the QoS file, creates the participant and the partitioned publisher and subscriber;
   /// never null. Throws runtime::Error naming what failed (an option, the QoS file, the
   /// participant).
-  static std::unique_ptr<Bus> Create(const BusOptions& options);
-  ~Bus();
-  Bus(const Bus&) = delete;
-  Bus& operator=(const Bus&) = delete;
+  static std::unique_ptr<DdsParticipant> Create(const BusOptions& options);
+  ~DdsParticipant();
+  DdsParticipant(const DdsParticipant&) = delete;
+  DdsParticipant& operator=(const DdsParticipant&) = delete;
 
   const BusOptions& options() const { return options_; }
   eprosima::fastdds::dds::DomainParticipant* participant() { return participant_; }
@@ -168,7 +168,7 @@ class Bus {
   std::vector<runtime::Participant> Participants() const;
 
  private:
-  explicit Bus(BusOptions options);
+  explicit DdsParticipant(BusOptions options);
   void KeepLoop();
   eprosima::fastdds::dds::Topic* FindOrCreateTopic(const std::string& name,
                                                    eprosima::fastdds::dds::TopicDataType* type);
@@ -186,88 +186,64 @@ class Bus {
   std::thread keeper_;
 };
 
-/// A typed writer of T on its topic.
+/// The writer of T on its topic: the Fast DDS implementation of runtime::UntypedWriter (typed by
+/// runtime::Writer<T>).
 template <class T>
-class Writer {
+class DdsWriter final : public runtime::UntypedWriter {
  public:
   /// `ownership_strength`: for a topic of exclusive ownership (the driver's), this writer's
   /// strength; ignored otherwise. Never null; throws runtime::Error naming the topic and profile
   /// (and, with DDS Security, the identity whose permissions refuse it).
-  static std::unique_ptr<Writer> Create(Bus* bus, std::uint32_t ownership_strength = 0);
-  ~Writer();
-  /// Publishes; with the lockstep profile a full reader blocks this call (back-pressure).
-  bool Write(const T& sample);
+  static std::unique_ptr<DdsWriter> Create(DdsParticipant* participant,
+                                           std::uint32_t ownership_strength = 0);
+  ~DdsWriter() override;
+  /// Publishes a T; with the lockstep profile a full reader blocks this call (back-pressure).
+  bool Write(const void* sample) override;
   /// Readers matched right now.
-  int matched() const;
+  int matched() const override;
   /// Blocks (on a condition variable the match listener signals, no polling) until at least
   /// `count` readers are matched, or `timeout`.
-  bool WaitForReaders(int count, std::chrono::nanoseconds timeout);
+  bool WaitForReaders(int count, std::chrono::nanoseconds timeout) override;
   /// The same until a reader of each participant in `participants` is matched (a hash of the
   /// participant's GUID prefix, as runtime::SampleInfo::participant gives a writer's).
   bool WaitForReadersOf(const std::vector<std::uint64_t>& participants,
-                        std::chrono::nanoseconds timeout);
+                        std::chrono::nanoseconds timeout) override;
   /// Waits until every matched reader acknowledged what was written (the flush before exit).
-  bool Flush(std::chrono::nanoseconds timeout);
+  bool Flush(std::chrono::nanoseconds timeout) override;
 
  private:
-  Writer() = default;
-  Bus* bus_ = nullptr;
-  std::unique_ptr<WriterMatches> matches_;  // outlives writer_ (deleted in ~Writer)
+  DdsWriter() = default;
+  DdsParticipant* participant_ = nullptr;
+  std::unique_ptr<WriterMatches> matches_;  // outlives writer_ (deleted in ~DdsWriter)
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
 };
 
-/// A typed reader of T with a WaitSet on data arrival and a guard condition to wake it.
+/// The reader of T on its topic, with a WaitSet on data arrival and a guard condition to wake it:
+/// the Fast DDS implementation of runtime::UntypedReader (typed by runtime::Reader<T>).
 template <class T>
-class Reader {
+class DdsReader final : public runtime::UntypedReader {
  public:
-  /// Never null; throws runtime::Error as Writer::Create does.
-  static std::unique_ptr<Reader> Create(Bus* bus);
-  ~Reader();
-  /// Takes the next sample if one is there (never blocks).
-  bool TryTake(T* sample);
-  /// The same, with the sample's publish-to-receive latency (the writer's source timestamp to
-  /// this reader's reception timestamp; both host clocks, so across machines only as good as
-  /// their synchronization).
-  bool TryTake(T* sample, std::chrono::nanoseconds* latency);
-  /// Blocks until a sample is there, Wake() is called, or `timeout` passes. True with a sample.
-  bool Take(T* sample, std::chrono::nanoseconds timeout);
-  /// The same, with the sample's publish-to-receive latency (see TryTake).
-  bool Take(T* sample, std::chrono::nanoseconds timeout, std::chrono::nanoseconds* latency);
-  /// The same, with a hash of the sample's writer (as TakeAll's): which process sent it.
-  bool TakeFrom(T* sample, std::chrono::nanoseconds timeout, std::uint64_t* writer);
-  /// Takes every sample there (at most `max`) in one call, on loan, and hands each with its
-  /// latency, its writer and its writer's participant to `each(const T&,
-  /// std::chrono::nanoseconds, std::uint64_t writer, std::uint64_t participant)` (hashes of the
-  /// writer's instance handle and of its GUID prefix: equal for the samples of one writer, and of
-  /// one process); never
-  /// blocks. The number taken.
-  /// Much cheaper than one take per sample when many are queued (a recorder that catches up).
-  template <class Each>
-  int TakeAll(Each each, int max = 256);
-  /// Latency and writer of the next sample, without blocking (runtime/dds_bus.cc).
-  bool TryTakeFrom(T* sample, std::chrono::nanoseconds* latency, std::uint64_t* writer,
-                   std::uint64_t* participant = nullptr) {
-    return TakeNext(sample, latency, writer, participant);
-  }
-  /// The same, blocking up to `timeout`.
-  bool TakeWithinFrom(T* sample, std::chrono::nanoseconds timeout,
-                      std::chrono::nanoseconds* latency, std::uint64_t* writer,
-                      std::uint64_t* participant = nullptr) {
-    return TakeWithin(sample, timeout, latency, writer, participant);
-  }
+  /// Never null; throws runtime::Error as DdsWriter::Create does.
+  static std::unique_ptr<DdsReader> Create(DdsParticipant* participant);
+  ~DdsReader() override;
+  /// Takes the next T, blocking up to `timeout` (zero: never) until one is there or Wake(); with
+  /// its publish-to-receive latency (the writer's source timestamp to this reader's reception
+  /// timestamp: both host clocks, so across machines only as good as their synchronization), and
+  /// hashes of its writer and its writer's participant.
+  bool Take(void* sample, std::chrono::nanoseconds timeout, runtime::SampleInfo* info) override;
+  /// Takes every sample there (at most `max`) in one call, on loan: much cheaper than one take
+  /// per sample when many are queued (a recorder that catches up). Never blocks.
+  int TakeAll(Each each, void* context, int max) override;
   /// Wakes a thread blocked in Take (from a signal-watching thread, say).
-  void Wake();
-  int matched() const;
+  void Wake() override;
+  int matched() const override;
   /// Writers alive right now (liveliness) and still matched.
-  int alive_writers() const;
+  int alive_writers() const override;
 
  private:
-  Reader() = default;
-  bool TakeNext(T* sample, std::chrono::nanoseconds* latency, std::uint64_t* writer,
-                std::uint64_t* participant = nullptr);
-  bool TakeWithin(T* sample, std::chrono::nanoseconds timeout, std::chrono::nanoseconds* latency,
-                  std::uint64_t* writer, std::uint64_t* participant = nullptr);
-  Bus* bus_ = nullptr;
+  DdsReader() = default;
+  bool TakeNext(T* sample, runtime::SampleInfo* info);
+  DdsParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
   eprosima::fastdds::dds::WaitSet waitset_;
   eprosima::fastdds::dds::GuardCondition wake_;

@@ -16,7 +16,7 @@ inline eprosima::fastrtps::Duration_t ToDuration(std::chrono::nanoseconds d) {
 }
 
 template <class T>
-eprosima::fastdds::dds::Topic* Bus::TopicOf() {
+eprosima::fastdds::dds::Topic* DdsParticipant::TopicOf() {
   using Traits = TopicTraits<T>;
   return FindOrCreateTopic(options_.topic_prefix + "/" + Traits::kName,
                            new typename Traits::PubSubType());
@@ -26,8 +26,8 @@ namespace detail {
 /// Why an endpoint of `topic` could not be created: `what` ("cannot create the writer of
 /// roadrig/state (profile ...)"), and under DDS Security first the identity whose permissions do
 /// not allow `action` ("writing", "reading") on it, the likely cause.
-inline std::string EndpointRefused(const Bus& bus, const std::string& what, const char* action,
-                                   const std::string& topic) {
+inline std::string EndpointRefused(const DdsParticipant& bus, const std::string& what,
+                                   const char* action, const std::string& topic) {
   const BusOptions& o = bus.options();
   if (o.security.dir.empty()) return what;
   return "the permissions of identity '" + o.security.name + "' (" + o.security.dir + "/" +
@@ -37,7 +37,8 @@ inline std::string EndpointRefused(const Bus& bus, const std::string& what, cons
 }  // namespace detail
 
 template <class T>
-std::unique_ptr<Writer<T>> Writer<T>::Create(Bus* bus, std::uint32_t ownership_strength) {
+std::unique_ptr<DdsWriter<T>> DdsWriter<T>::Create(DdsParticipant* bus,
+                                                   std::uint32_t ownership_strength) {
   namespace dds = eprosima::fastdds::dds;
   dds::Topic* topic = bus->TopicOf<T>();
   dds::DataWriterQos qos;
@@ -58,8 +59,8 @@ std::unique_ptr<Writer<T>> Writer<T>::Create(Bus* bus, std::uint32_t ownership_s
     qos.history().kind = dds::KEEP_LAST_HISTORY_QOS;
     qos.history().depth = qos.resource_limits().max_samples_per_instance;
   }
-  std::unique_ptr<Writer> w(new Writer());
-  w->bus_ = bus;
+  std::unique_ptr<DdsWriter> w(new DdsWriter());
+  w->participant_ = bus;
   w->matches_ = std::make_unique<WriterMatches>();
   w->writer_ = bus->publisher()->create_datawriter(topic, qos, w->matches_.get(),
                                                    dds::StatusMask::publication_matched());
@@ -79,35 +80,35 @@ std::unique_ptr<Writer<T>> Writer<T>::Create(Bus* bus, std::uint32_t ownership_s
 }
 
 template <class T>
-Writer<T>::~Writer() {
+DdsWriter<T>::~DdsWriter() {
   if (writer_ == nullptr) return;
-  bus_->Forget(writer_);
-  bus_->publisher()->delete_datawriter(writer_);
+  participant_->Forget(writer_);
+  participant_->publisher()->delete_datawriter(writer_);
 }
 
 template <class T>
-bool Writer<T>::Write(const T& sample) {
-  T copy = sample;  // the DDS API takes a non-const pointer
+bool DdsWriter<T>::Write(const void* sample) {
+  T copy = *static_cast<const T*>(sample);  // the DDS API takes a non-const pointer
   return writer_->write(&copy);
 }
 
 template <class T>
-int Writer<T>::matched() const {
+int DdsWriter<T>::matched() const {
   eprosima::fastdds::dds::PublicationMatchedStatus status;
   writer_->get_publication_matched_status(status);
   return status.current_count;
 }
 
 template <class T>
-bool Writer<T>::WaitForReaders(int count, std::chrono::nanoseconds timeout) {
+bool DdsWriter<T>::WaitForReaders(int count, std::chrono::nanoseconds timeout) {
   const std::size_t n = count < 0 ? 0 : static_cast<std::size_t>(count);
   return matches_->WaitUntil([n](const std::multiset<std::uint64_t>& p) { return p.size() >= n; },
                              std::chrono::steady_clock::now() + timeout);
 }
 
 template <class T>
-bool Writer<T>::WaitForReadersOf(const std::vector<std::uint64_t>& participants,
-                                 std::chrono::nanoseconds timeout) {
+bool DdsWriter<T>::WaitForReadersOf(const std::vector<std::uint64_t>& participants,
+                                    std::chrono::nanoseconds timeout) {
   return matches_->WaitUntil(
       [&participants](const std::multiset<std::uint64_t>& p) {
         return std::all_of(participants.begin(), participants.end(),
@@ -117,13 +118,13 @@ bool Writer<T>::WaitForReadersOf(const std::vector<std::uint64_t>& participants,
 }
 
 template <class T>
-bool Writer<T>::Flush(std::chrono::nanoseconds timeout) {
+bool DdsWriter<T>::Flush(std::chrono::nanoseconds timeout) {
   return writer_->wait_for_acknowledgments(ToDuration(timeout)) ==
          eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
 }
 
 template <class T>
-std::unique_ptr<Reader<T>> Reader<T>::Create(Bus* bus) {
+std::unique_ptr<DdsReader<T>> DdsReader<T>::Create(DdsParticipant* bus) {
   eprosima::fastdds::dds::Topic* topic = bus->TopicOf<T>();
   namespace dds = eprosima::fastdds::dds;
   dds::DataReaderQos qos;
@@ -139,8 +140,8 @@ std::unique_ptr<Reader<T>> Reader<T>::Create(Bus* bus) {
       bus->options().liveliness_lease.count() > 0) {
     qos.liveliness().lease_duration = ToDuration(bus->options().liveliness_lease);
   }
-  std::unique_ptr<Reader> r(new Reader());
-  r->bus_ = bus;
+  std::unique_ptr<DdsReader> r(new DdsReader());
+  r->participant_ = bus;
   r->reader_ = bus->subscriber()->create_datareader(topic, qos);
   if (r->reader_ == nullptr) {
     throw runtime::Error(detail::EndpointRefused(*bus,
@@ -157,11 +158,11 @@ std::unique_ptr<Reader<T>> Reader<T>::Create(Bus* bus) {
 }
 
 template <class T>
-Reader<T>::~Reader() {
+DdsReader<T>::~DdsReader() {
   if (reader_ != nullptr) {
     waitset_.detach_condition(reader_->get_statuscondition());
     waitset_.detach_condition(wake_);
-    bus_->subscriber()->delete_datareader(reader_);
+    participant_->subscriber()->delete_datareader(reader_);
   }
 }
 
@@ -186,36 +187,23 @@ inline std::uint64_t ParticipantHash(const eprosima::fastdds::dds::SampleInfo& i
 }  // namespace detail
 
 template <class T>
-bool Reader<T>::TakeNext(T* sample, std::chrono::nanoseconds* latency, std::uint64_t* writer,
-                         std::uint64_t* participant) {
+bool DdsReader<T>::TakeNext(T* sample, runtime::SampleInfo* out) {
   eprosima::fastdds::dds::SampleInfo info;
   while (reader_->take_next_sample(sample, &info) ==
          eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
     if (!info.valid_data) continue;  // skip disposal and unregistration notices
-    if (latency != nullptr) {
-      *latency = std::chrono::nanoseconds(info.reception_timestamp.to_ns() -
-                                          info.source_timestamp.to_ns());
+    if (out != nullptr) {
+      *out = runtime::SampleInfo{std::chrono::nanoseconds(info.reception_timestamp.to_ns() -
+                                                          info.source_timestamp.to_ns()),
+                                 detail::WriterHash(info), detail::ParticipantHash(info)};
     }
-    if (writer != nullptr) *writer = detail::WriterHash(info);
-    if (participant != nullptr) *participant = detail::ParticipantHash(info);
     return true;
   }
   return false;
 }
 
 template <class T>
-bool Reader<T>::TryTake(T* sample) {
-  return TakeNext(sample, nullptr, nullptr);
-}
-
-template <class T>
-bool Reader<T>::TryTake(T* sample, std::chrono::nanoseconds* latency) {
-  return TakeNext(sample, latency, nullptr);
-}
-
-template <class T>
-template <class Each>
-int Reader<T>::TakeAll(Each each, int max) {
+int DdsReader<T>::TakeAll(Each each, void* context, int max) {
   eprosima::fastdds::dds::LoanableSequence<T> data;
   eprosima::fastdds::dds::SampleInfoSeq infos;
   if (reader_->take(data, infos, max) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
@@ -224,10 +212,11 @@ int Reader<T>::TakeAll(Each each, int max) {
   int taken = 0;
   for (eprosima::fastdds::dds::LoanableCollection::size_type i = 0; i < infos.length(); ++i) {
     if (!infos[i].valid_data) continue;
-    each(data[i],
-         std::chrono::nanoseconds(infos[i].reception_timestamp.to_ns() -
-                                  infos[i].source_timestamp.to_ns()),
-         detail::WriterHash(infos[i]), detail::ParticipantHash(infos[i]));
+    each(&data[i],
+         runtime::SampleInfo{std::chrono::nanoseconds(infos[i].reception_timestamp.to_ns() -
+                                                      infos[i].source_timestamp.to_ns()),
+                             detail::WriterHash(infos[i]), detail::ParticipantHash(infos[i])},
+         context);
     ++taken;
   }
   reader_->return_loan(data, infos);
@@ -235,54 +224,39 @@ int Reader<T>::TakeAll(Each each, int max) {
 }
 
 template <class T>
-bool Reader<T>::Take(T* sample, std::chrono::nanoseconds timeout) {
-  return TakeWithin(sample, timeout, nullptr, nullptr);
-}
-
-template <class T>
-bool Reader<T>::Take(T* sample, std::chrono::nanoseconds timeout,
-                     std::chrono::nanoseconds* latency) {
-  return TakeWithin(sample, timeout, latency, nullptr);
-}
-
-template <class T>
-bool Reader<T>::TakeFrom(T* sample, std::chrono::nanoseconds timeout, std::uint64_t* writer) {
-  return TakeWithin(sample, timeout, nullptr, writer);
-}
-
-template <class T>
-bool Reader<T>::TakeWithin(T* sample, std::chrono::nanoseconds timeout,
-                           std::chrono::nanoseconds* latency, std::uint64_t* writer,
-                           std::uint64_t* participant) {
-  const auto take = [&] { return TakeNext(sample, latency, writer, participant); };
+bool DdsReader<T>::Take(void* untyped, std::chrono::nanoseconds timeout,
+                        runtime::SampleInfo* info) {
+  T* sample = static_cast<T*>(untyped);
+  if (TakeNext(sample, info)) return true;
+  if (timeout <= std::chrono::nanoseconds::zero()) return false;
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   for (;;) {
-    if (take()) return true;
     const auto left = deadline - std::chrono::steady_clock::now();
     if (left <= std::chrono::nanoseconds::zero()) return false;
     eprosima::fastdds::dds::ConditionSeq active;
     waitset_.wait(active, ToDuration(left));
     if (wake_.get_trigger_value()) {
       wake_.set_trigger_value(false);
-      return take();
+      return TakeNext(sample, info);
     }
+    if (TakeNext(sample, info)) return true;
   }
 }
 
 template <class T>
-void Reader<T>::Wake() {
+void DdsReader<T>::Wake() {
   wake_.set_trigger_value(true);
 }
 
 template <class T>
-int Reader<T>::matched() const {
+int DdsReader<T>::matched() const {
   eprosima::fastdds::dds::SubscriptionMatchedStatus status;
   reader_->get_subscription_matched_status(status);
   return status.current_count;
 }
 
 template <class T>
-int Reader<T>::alive_writers() const {
+int DdsReader<T>::alive_writers() const {
   eprosima::fastdds::dds::LivelinessChangedStatus status;
   reader_->get_liveliness_changed_status(status);
   // A writer deleted in good order (its process failed and exited) leaves the match but can

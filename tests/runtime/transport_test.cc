@@ -34,6 +34,16 @@ BusOptions Options(const std::string& run_id) {
   return o;
 }
 
+// The Fast DDS endpoints of `participant`, typed as a role types them.
+template <class T>
+std::unique_ptr<runtime::Writer<T>> WriterOn(DdsParticipant* participant) {
+  return std::make_unique<runtime::Writer<T>>(DdsWriter<T>::Create(participant));
+}
+template <class T>
+std::unique_ptr<runtime::Reader<T>> ReaderOn(DdsParticipant* participant) {
+  return std::make_unique<runtime::Reader<T>>(DdsReader<T>::Create(participant));
+}
+
 msg::RoadSample Sample(std::uint64_t k, const std::string& run) {
   msg::RoadSample s;
   s.header(msg::MakeHeader(run, k, 1000000, msg::kRoleRoad));
@@ -43,10 +53,10 @@ msg::RoadSample Sample(std::uint64_t k, const std::string& run) {
 }
 
 TEST(Transport, SamplesCrossBetweenParticipantsOfOneRun) {
-  auto a = Bus::Create(Options("a"));
-  auto b = Bus::Create(Options("a"));
-  auto writer = Writer<msg::RoadSample>::Create(a.get());
-  auto reader = Reader<msg::RoadSample>::Create(b.get());
+  auto a = DdsParticipant::Create(Options("a"));
+  auto b = DdsParticipant::Create(Options("a"));
+  auto writer = WriterOn<msg::RoadSample>(a.get());
+  auto reader = ReaderOn<msg::RoadSample>(b.get());
   ASSERT_TRUE(writer->WaitForReaders(1, 5s)) << "no reader matched within 5 s";
   for (std::uint64_t k = 0; k < 50; ++k) ASSERT_TRUE(writer->Write(Sample(k, a->options().run_id)));
   for (std::uint64_t k = 0; k < 50; ++k) {
@@ -61,12 +71,12 @@ TEST(Transport, SamplesCrossBetweenParticipantsOfOneRun) {
 }
 
 TEST(Transport, AnotherRunOnTheSameDomainSeesNothing) {
-  auto a = Bus::Create(Options("a"));
-  auto a_peer = Bus::Create(Options("a"));
-  auto other = Bus::Create(Options("other"));
-  auto writer = Writer<msg::RoadSample>::Create(a.get());
-  auto reader = Reader<msg::RoadSample>::Create(a_peer.get());
-  auto stranger = Reader<msg::RoadSample>::Create(other.get());
+  auto a = DdsParticipant::Create(Options("a"));
+  auto a_peer = DdsParticipant::Create(Options("a"));
+  auto other = DdsParticipant::Create(Options("other"));
+  auto writer = WriterOn<msg::RoadSample>(a.get());
+  auto reader = ReaderOn<msg::RoadSample>(a_peer.get());
+  auto stranger = ReaderOn<msg::RoadSample>(other.get());
   ASSERT_TRUE(writer->WaitForReaders(1, 5s));
   for (std::uint64_t k = 0; k < 20; ++k) writer->Write(Sample(k, a->options().run_id));
   msg::RoadSample got;
@@ -77,8 +87,8 @@ TEST(Transport, AnotherRunOnTheSameDomainSeesNothing) {
 }
 
 TEST(Transport, WakeReleasesABlockedTake) {
-  auto bus = Bus::Create(Options("wake"));
-  auto reader = Reader<msg::RoadSample>::Create(bus.get());
+  auto bus = DdsParticipant::Create(Options("wake"));
+  auto reader = ReaderOn<msg::RoadSample>(bus.get());
   const auto start = std::chrono::steady_clock::now();
   std::thread waker([&] {
     std::this_thread::sleep_for(100ms);
@@ -91,13 +101,13 @@ TEST(Transport, WakeReleasesABlockedTake) {
   EXPECT_LT(std::chrono::steady_clock::now() - start, 5s);
 }
 
-TEST(Transport, TakeFromNamesTheWriter) {
-  auto a = Bus::Create(Options("w"));
-  auto b = Bus::Create(Options("w"));
-  auto c = Bus::Create(Options("w"));
-  auto wa = Writer<msg::RoadSample>::Create(a.get());
-  auto wb = Writer<msg::RoadSample>::Create(b.get());
-  auto reader = Reader<msg::RoadSample>::Create(c.get());
+TEST(Transport, ASamplesInfoNamesItsWriter) {
+  auto a = DdsParticipant::Create(Options("w"));
+  auto b = DdsParticipant::Create(Options("w"));
+  auto c = DdsParticipant::Create(Options("w"));
+  auto wa = WriterOn<msg::RoadSample>(a.get());
+  auto wb = WriterOn<msg::RoadSample>(b.get());
+  auto reader = ReaderOn<msg::RoadSample>(c.get());
   ASSERT_TRUE(wa->WaitForReaders(1, 5s) && wb->WaitForReaders(1, 5s));
   for (std::uint64_t k = 0; k < 3; ++k) {
     ASSERT_TRUE(wa->Write(Sample(k, a->options().run_id)));
@@ -106,9 +116,9 @@ TEST(Transport, TakeFromNamesTheWriter) {
   std::set<std::uint64_t> of_a, of_b;
   for (int i = 0; i < 6; ++i) {
     msg::RoadSample got;
-    std::uint64_t writer = 0;
-    ASSERT_TRUE(reader->TakeFrom(&got, 5s, &writer)) << "sample " << i;
-    (got.header().step() < 100 ? of_a : of_b).insert(writer);
+    runtime::SampleInfo info;
+    ASSERT_TRUE(reader->Take(&got, 5s, &info)) << "sample " << i;
+    (got.header().step() < 100 ? of_a : of_b).insert(info.writer);
   }
   // One hash per writer, and the two differ.
   ASSERT_EQ(of_a.size(), 1u);
@@ -119,9 +129,9 @@ TEST(Transport, TakeFromNamesTheWriter) {
 TEST(Transport, TheRealTimeProfileHasNoSharedMemory) {
   BusOptions o = Options("rt");
   o.participant_profile = "roadrig_realtime_participant";
-  auto rt = Bus::Create(o);
-  auto lockstep = Bus::Create(Options("rt"));
-  const auto shm_transports = [](Bus* bus) {
+  auto rt = DdsParticipant::Create(o);
+  auto lockstep = DdsParticipant::Create(Options("rt"));
+  const auto shm_transports = [](DdsParticipant* bus) {
     int n = 0;
     for (const auto& t : bus->participant()->get_qos().transport().user_transports) {
       n += std::dynamic_pointer_cast<eprosima::fastdds::rtps::SharedMemTransportDescriptor>(t) !=
@@ -133,7 +143,7 @@ TEST(Transport, TheRealTimeProfileHasNoSharedMemory) {
   EXPECT_EQ(shm_transports(lockstep.get()), 1);
   // A profile the file lacks: roadrig_participant.
   o.participant_profile = "no_such_profile";
-  auto fallback = Bus::Create(o);
+  auto fallback = DdsParticipant::Create(o);
   EXPECT_EQ(shm_transports(fallback.get()), 1);
 }
 
@@ -269,7 +279,7 @@ TEST(Transport, BadOptionsAreRefused) {
   // The reason of the runtime::Error that Bus::Create throws for `o`.
   const auto refusal = [](const BusOptions& o) -> std::string {
     try {
-      Bus::Create(o);
+      DdsParticipant::Create(o);
     } catch (const runtime::Error& e) {
       return e.what();
     }
