@@ -66,10 +66,10 @@ inline void LeadStart(Control* control, StatusReporter* status) {
   status->Set(kStatusRunning);
 }
 
-/// A joiner: ready, then the plant's start. `running` false leaves the status at ready (a
-/// producer first awaits its readers). False with `error`.
+/// A joiner: ready, then the plant's start; the status stays at ready (the caller says running
+/// once it is: a producer first awaits its readers). False with `error`.
 inline bool JoinStart(const NodeOptions& options, Control* control, StatusReporter* status,
-                      std::string* error, bool running = true) {
+                      std::string* error) {
   // Ready once its readers matched their writers on its own side (Control::NeedsWriter), so
   // that the plant's start finds them taking the first samples.
   if (!control->AwaitWriters(BarrierTimeout(options), error)) return false;
@@ -79,7 +79,6 @@ inline bool JoinStart(const NodeOptions& options, Control* control, StatusReport
       WaitOutcome::kDone) {
     return false;
   }
-  if (running) status->Set(kStatusRunning);
   return true;
 }
 

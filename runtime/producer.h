@@ -159,7 +159,7 @@ bool StartProducing(const NodeOptions& options, Control* control, StatusReporter
   // roadrig's own monitor does not read the input topics (the plant's account covers them).
   control->NeedsWriter([writer] { return writer->matched(); },
                        "the plant's reader of this process's topic");
-  if (!JoinStart(options, control, status, error, /*running=*/false)) return false;
+  if (!JoinStart(options, control, status, error)) return false;
   if (options.monitor_required &&
       control->WaitFor({msg::kRoleMonitor}, kReady, BarrierTimeout(options), error) !=
           WaitOutcome::kDone) {

@@ -67,6 +67,7 @@ bool AnsweringDriver::Activate(std::string* error) {
   if (Joining()) {
     // Ready, the plant's start; the readers are awaited with the writer, at the first answer.
     if (!node::JoinStart(options_, control_.get(), status_.get(), error)) return false;
+    status_->Set(node::kStatusRunning);
     k_ = 0;  // taken up from the first state heard
     return true;
   }

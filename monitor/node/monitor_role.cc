@@ -164,6 +164,7 @@ bool MonitorRole::Activate(std::string* error) {
     plain_failure_ = true;  // nothing recorded: no failure.json
     return false;
   }
+  status_->Set(node::kStatusRunning);
   state_.last_arrival = process_->clock().Now();
   return true;
 }
