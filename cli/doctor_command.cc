@@ -62,11 +62,11 @@ double Quantile(const std::vector<double>& v, double q) {
 
 // A process heard on a control topic, by its control writer.
 struct Process {
-  std::uint32_t role = 0;
+  msg::Role role = msg::kRoleNone;
   std::string run_id;
   std::string hash;
-  std::uint32_t clock = 1;
-  std::uint32_t command = 0;
+  msg::Clock clock = msg::kClockLockstep;
+  msg::Command command = msg::kCommandNone;
 };
 
 // Another doctor, by its id.
@@ -76,15 +76,15 @@ struct Doctor {
   std::vector<double> offset_ms;
 };
 
-const char* CommandName(std::uint32_t c) {
+const char* CommandName(msg::Command c) {
   switch (c) {
-    case 1:
+    case msg::kCommandReady:
       return "ready";
-    case 2:
+    case msg::kCommandStart:
       return "running";
-    case 3:
+    case msg::kCommandEnd:
       return "ended";
-    case 4:
+    case msg::kCommandAbort:
       return "aborted";
     default:
       return "?";
@@ -134,7 +134,7 @@ int RunDoctor(const DoctorArgs& a) {
   while (Clock::now() < end) {
     if (Clock::now() >= next_probe) {
       msg::DoctorProbe p;
-      p.header(msg::MakeHeader("doctor", 0, 0, 0));
+      p.header(msg::MakeHeader("doctor", 0, 0, msg::kRoleNone));
       p.sender(me);
       p.seq(++seq);
       p.t1_ns(WallNs());
@@ -206,7 +206,7 @@ int RunDoctor(const DoctorArgs& a) {
   std::printf("processes (their control messages):\n");
   if (processes.empty()) std::printf("  none\n");
   for (const auto& [writer, p] : processes) {
-    std::printf("  %-7s run %-12s clock %-8s hash %.12s  %s\n", node::RoleName(p.role),
+    std::printf("  %-7s run %-12s clock %-8s hash %.12s  %s\n", msg::RoleName(p.role),
                 p.run_id.c_str(), node::ClockName(p.clock), p.hash.c_str(), CommandName(p.command));
   }
   std::printf("doctors (round trip and clock offset to their hosts):\n");
@@ -245,7 +245,7 @@ int RunDoctor(const DoctorArgs& a) {
   for (const auto& [run, list] : by_run) {
     int plants = 0;
     std::set<std::string> hashes;
-    std::set<std::uint32_t> clocks;
+    std::set<msg::Clock> clocks;
     for (const Process* p : list) {
       plants += p->role == msg::kRolePlant ? 1 : 0;
       hashes.insert(p->hash);

@@ -31,10 +31,11 @@ inline std::chrono::milliseconds BarrierTimeout(const NodeOptions& options) {
 /// The leader's first half: ready, then every role of `roles` ready with our hash. False with
 /// `error`.
 inline bool LeadReady(const NodeOptions& options, Control* control, StatusReporter* status,
-                      std::initializer_list<std::uint32_t> roles, std::string* error) {
-  control->Announce(kReady);
+                      std::initializer_list<msg::Role> roles, std::string* error) {
+  control->Announce(msg::kCommandReady);
   status->Set(kStatusReady);
-  if (control->WaitFor(roles, kReady, BarrierTimeout(options), error) != WaitOutcome::kDone) {
+  if (control->WaitFor(roles, msg::kCommandReady, BarrierTimeout(options), error) !=
+      WaitOutcome::kDone) {
     return false;
   }
   // One run per run id: a plant that holds it is heard before this one starts.
@@ -62,7 +63,7 @@ bool AwaitReaders(const NodeOptions& options, Control* control, runtime::Writer<
 
 /// The leader's second half, once its readers are matched: start, running.
 inline void LeadStart(Control* control, StatusReporter* status) {
-  control->Announce(kStart);
+  control->Announce(msg::kCommandStart);
   status->Set(kStatusRunning);
 }
 
@@ -73,9 +74,9 @@ inline bool JoinStart(const NodeOptions& options, Control* control, StatusReport
   // Ready once its readers matched their writers on its own side (Control::NeedsWriter), so
   // that the plant's start finds them taking the first samples.
   if (!control->AwaitWriters(BarrierTimeout(options), error)) return false;
-  control->Announce(kReady);
+  control->Announce(msg::kCommandReady);
   status->Set(kStatusReady);
-  if (control->WaitFor({msg::kRolePlant}, kStart, BarrierTimeout(options), error) !=
+  if (control->WaitFor({msg::kRolePlant}, msg::kCommandStart, BarrierTimeout(options), error) !=
       WaitOutcome::kDone) {
     return false;
   }

@@ -1,6 +1,6 @@
 #pragma once
 // The common header of every roadrig topic (idl/roadrig.idl): run id, exchange step, simulation
-// time in integer nanoseconds, source role.
+// time in integer nanoseconds, source role; and the names of the roles.
 
 #include <cstdint>
 #include <string>
@@ -15,9 +15,17 @@ inline constexpr std::size_t kMaxRunIdLength = 31;
 /// A header for step k of an exchange grid of `exchange_step_ns`. Simulation time is k times the
 /// step, in integer nanoseconds: never accumulated. `run_id` longer than kMaxRunIdLength is cut.
 CommonHeader MakeHeader(const std::string& run_id, std::uint64_t step,
-                        std::int64_t exchange_step_ns, std::uint32_t source_id);
+                        std::int64_t exchange_step_ns, Role source);
 
 /// The run id of a header.
 std::string RunId(const CommonHeader& header);
+
+/// Whether `role` is one of the four: not kRoleNone, nor a number beyond the enum that a peer's
+/// field may hold (an IDL enum field takes whatever 32 bits arrived).
+constexpr bool IsRole(Role role) { return role >= kRolePlant && role <= kRoleMonitor; }
+
+/// The name of a role in messages and participant names: "plant", "road", "driver", "monitor";
+/// "unknown" for any other number.
+const char* RoleName(Role role);
 
 }  // namespace roadrig::msg

@@ -30,22 +30,24 @@ bool StopRequested() { return g_stop.load(); }
 
 void RequestStop() { g_stop.store(true); }
 
-const char* RoleName(std::uint32_t role) {
-  switch (role) {
-    case msg::kRolePlant:
-      return "plant";
-    case msg::kRoleRoad:
-      return "road";
-    case msg::kRoleDriver:
-      return "driver";
-    case msg::kRoleMonitor:
-      return "monitor";
-    default:
-      return "unknown";
+std::string InvalidControl(const msg::RunControl& m) {
+  const auto number = [](auto value) { return std::to_string(static_cast<std::uint32_t>(value)); };
+  if (!msg::IsRole(m.header().source_id())) {
+    return "RunControl.header.source_id " + number(m.header().source_id()) + " is not a role";
   }
+  if (m.command() < msg::kCommandReady || m.command() > msg::kCommandAbort) {
+    return "RunControl.command " + number(m.command()) + " is not a command";
+  }
+  if (m.clock() > msg::kClockRealtime) {
+    return "RunControl.clock " + number(m.clock()) + " is not a clock";
+  }
+  if (m.inputs_source() > msg::kSourceExternal) {
+    return "RunControl.inputs_source " + number(m.inputs_source()) + " is not a source";
+  }
+  return "";
 }
 
-std::unique_ptr<Control> Control::Create(runtime::Bus* bus, std::uint32_t role,
+std::unique_ptr<Control> Control::Create(runtime::Bus* bus, msg::Role role,
                                          const std::string& parameter_hash,
                                          std::uint64_t exchange_steps,
                                          std::int64_t exchange_step_ns, std::uint32_t reads,
@@ -63,8 +65,9 @@ std::unique_ptr<Control> Control::Create(runtime::Bus* bus, std::uint32_t role,
   c->reader_ = std::make_unique<runtime::Reader<msg::RunControl>>(bus);
   std::random_device random;
   c->instance_ = ((static_cast<std::uint64_t>(random()) << 32) | random()) | 1;
-  c->name_ = std::string("roadrig ") + RoleName(role);
-  c->inputs_source_ = role == msg::kRoleRoad || role == msg::kRoleDriver ? msg::kSourceScenario : 0;
+  c->name_ = std::string("roadrig ") + msg::RoleName(role);
+  c->inputs_source_ = role == msg::kRoleRoad || role == msg::kRoleDriver ? msg::kSourceScenario
+                                                                         : msg::kSourceUnsaid;
   char host[64] = {};
   ::gethostname(host, sizeof host - 1);
   c->host_ = host;
@@ -105,7 +108,7 @@ bool Control::Refuse(const std::string& why, std::string* error) {
   return false;
 }
 
-bool Control::Admitted(std::uint64_t participant, std::uint32_t role) {
+bool Control::Admitted(std::uint64_t participant, msg::Role role) {
   const auto known = [&] {
     for (const auto& [instance, j] : joiners_) {
       if (j.participant == participant && j.role == role &&
@@ -121,11 +124,12 @@ bool Control::Admitted(std::uint64_t participant, std::uint32_t role) {
   return known();
 }
 
-int Control::Discovered(const std::string& role) const {
+int Control::Discovered(msg::Role role) const {
   int n = 0;
   for (const runtime::Participant& p : bus_->Participants()) {
     std::string r, run;
-    n += !p.left && runtime::ParseParticipantName(p.name, &r, &run) && r == role && run == run_id_
+    n += !p.left && runtime::ParseParticipantName(p.name, &r, &run) && r == msg::RoleName(role) &&
+                 run == run_id_
              ? 1
              : 0;
   }
@@ -159,7 +163,7 @@ bool Control::HearDiscoveredDrivers(std::chrono::milliseconds timeout, std::stri
         for (const auto& [instance, s] : joiners_) {
           if (s.role == msg::kRoleDriver) heard.insert(s.participant);
         }
-        return static_cast<int>(heard.size()) >= Discovered("driver");
+        return static_cast<int>(heard.size()) >= Discovered(msg::kRoleDriver);
       },
       timeout, error);
 }
@@ -205,8 +209,8 @@ std::size_t Control::Admit() {
   return admitted_.size();
 }
 
-bool Control::Announce(Command command) {
-  if (command == kStart && role_ == msg::kRolePlant) {
+bool Control::Announce(msg::Command command) {
+  if (command == msg::kCommandStart && role_ == msg::kRolePlant) {
     // From now on the run id is this plant's since its start: of two plants that both started
     // (neither heard the other in time), the later one gives way (FromPlant).
     timespec ts{};
@@ -247,8 +251,8 @@ bool Control::Announce(Command command) {
   // The last words of a process must reach the peers before its participant goes. An abort
   // often follows a dead peer, whose reader stays matched (and never acknowledges) until its
   // participant's lease ends: a short flush there, or the exit would wait the whole timeout.
-  if (command == kEnd) writer_->Flush(std::chrono::seconds(1));
-  if (command == kAbort) writer_->Flush(std::chrono::milliseconds(250));
+  if (command == msg::kCommandEnd) writer_->Flush(std::chrono::seconds(1));
+  if (command == msg::kCommandAbort) writer_->Flush(std::chrono::milliseconds(250));
   return written;
 }
 
@@ -272,9 +276,9 @@ bool Control::FromPlant(const msg::RunControl& m, std::uint64_t from, std::uint6
     // other after a start that raced: discovery on a busy machine has no bound), and never
     // touches the run that keeps it.
     others_.insert(participant);
-    if (m.command() >= kEnd) return true;
-    const bool we_started = last_[role_] >= kStart;
-    const bool they_started = m.command() >= kStart;
+    if (m.command() >= msg::kCommandEnd) return true;
+    const bool we_started = last_[role_] >= msg::kCommandStart;
+    const bool they_started = m.command() >= msg::kCommandStart;
     if (we_started && !they_started) return true;  // it gives way on our start
     const bool earlier = s.since_ns < since_ns_ || (s.since_ns == since_ns_ && from < instance_);
     const bool theirs = they_started && !we_started ? true : earlier;
@@ -288,10 +292,10 @@ bool Control::FromPlant(const msg::RunControl& m, std::uint64_t from, std::uint6
     if (session_ != 0 && s.session != session_) {
       // Another launch's plant. Once it started, it holds the run id: this launch's plant gives
       // way to it (perhaps before this process heard it at all).
-      return m.command() == kStart ? Refuse(InUse(s), error) : true;
+      return m.command() == msg::kCommandStart ? Refuse(InUse(s), error) : true;
     }
-    if (m.command() == kAbort) return true;
-    if (m.command() >= kStart && !Contains(s.admitted, instance_) && !late_ok_) {
+    if (m.command() == msg::kCommandAbort) return true;
+    if (m.command() >= msg::kCommandStart && !Contains(s.admitted, instance_) && !late_ok_) {
       return Refuse(InUse(s) + " (it started the run without this process" +
                         (role_ == msg::kRoleMonitor ? "" : "; --rejoin joins a run under way") +
                         ")",
@@ -306,15 +310,15 @@ bool Control::FromPlant(const msg::RunControl& m, std::uint64_t from, std::uint6
   if (from != bound_) return true;  // another plant on this run id: not ours
   reads_of_[from] = m.reads();
   role_of_[from] = msg::kRolePlant;
-  if (m.command() == kStart && last_[msg::kRolePlant] < kStart &&
+  if (m.command() == msg::kCommandStart && last_[msg::kRolePlant] < msg::kCommandStart &&
       !Contains(s.admitted, instance_) && !late_ok_) {
-    return Refuse(InUse(s) + " (its plant admitted another " + RoleName(role_) +
+    return Refuse(InUse(s) + " (its plant admitted another " + msg::RoleName(role_) +
                       " and started without this one)",
                   error);
   }
   const std::string hash(m.parameter_hash_sha256().data(),
                          strnlen(m.parameter_hash_sha256().data(), 65));
-  const std::uint32_t their_clock = ClockOf(m);
+  const msg::Clock their_clock = ClockOf(m);
   if (hash != hash_ || their_clock != clock_) {
     // The plant judges (it sees every peer's ready) and aborts, which then names both here.
     mismatch_ =
@@ -323,16 +327,17 @@ bool Control::FromPlant(const msg::RunControl& m, std::uint64_t from, std::uint6
             : std::string("the plant runs with --clock ") + ClockName(their_clock) +
                   ", this process with --clock " + ClockName(clock_);
   }
-  if (m.command() == kAbort) {
+  if (m.command() == msg::kCommandAbort) {
     // A plant that gave way to another one on this run id: say which holds it (its messages
     // may still be on their way, on a busy machine too: up to 2 s to hear them, while another
     // plant of this run id is discovered).
     // After the start: one that started before ours (ours gave way to it, FromPlant).
-    const bool before_start = last_[msg::kRolePlant] < kStart;
+    const bool before_start = last_[msg::kRolePlant] < msg::kCommandStart;
     const auto holder = [&]() -> const Sender* {
       for (const auto& [instance, o] : plants_) {
-        if (instance == from || o.command >= kEnd || o.pid == 0) continue;
-        if (before_start || (o.command >= kStart && o.since_ns <= s.since_ns)) return &o;
+        if (instance == from || o.command >= msg::kCommandEnd || o.pid == 0) continue;
+        if (before_start || (o.command >= msg::kCommandStart && o.since_ns <= s.since_ns))
+          return &o;
       }
       return nullptr;
     };
@@ -342,6 +347,7 @@ bool Control::FromPlant(const msg::RunControl& m, std::uint64_t from, std::uint6
     while (holder() == nullptr && bus_->clock().Now() < deadline &&
            PlantsDiscovered() >= (before_start ? 1 : 2)) {
       if (!reader_->Take(&other, std::chrono::milliseconds(50), &info)) continue;
+      if (!Readable(other, info.participant)) continue;
       if (other.header().source_id() != msg::kRolePlant || other.instance() == from) continue;
       Sender& o = plants_[other.instance()];
       o.participant = info.participant;
@@ -356,9 +362,21 @@ bool Control::FromPlant(const msg::RunControl& m, std::uint64_t from, std::uint6
     *error = mismatch_.empty() ? std::string("the plant aborted the run") : mismatch_;
     return false;
   }
-  std::uint32_t& last = last_[msg::kRolePlant];
+  msg::Command& last = last_[msg::kRolePlant];
   last = std::max(last, m.command());
   return true;
+}
+
+bool Control::Readable(const msg::RunControl& m, std::uint64_t participant) {
+  const std::string invalid = InvalidControl(m);
+  if (invalid.empty()) return true;
+  if (unreadable_.insert(participant).second) {
+    log::Warn(
+        "control topic: {}: a message of participant {:016x} ignored (and any more such, "
+        "without a line)",
+        invalid, participant);
+  }
+  return false;
 }
 
 bool Control::Pump(std::chrono::milliseconds timeout, std::string* error) {
@@ -369,7 +387,8 @@ bool Control::Pump(std::chrono::milliseconds timeout, std::string* error) {
     first = false;
     const std::uint64_t sender = m.instance();
     if (sender == instance_) continue;  // our own
-    const std::uint32_t from = m.header().source_id();
+    if (!Readable(m, info.participant)) continue;
+    const msg::Role from = m.header().source_id();
     if (from == msg::kRolePlant) {
       if (!FromPlant(m, sender, info.participant, error)) return false;
       continue;
@@ -379,14 +398,15 @@ bool Control::Pump(std::chrono::milliseconds timeout, std::string* error) {
       others_.insert(info.participant);
       continue;
     }
-    const bool started = role_ == msg::kRolePlant && last_[role_] >= kStart;
+    const bool started = role_ == msg::kRolePlant && last_[role_] >= msg::kCommandStart;
     const std::string their_hash(m.parameter_hash_sha256().data(),
                                  strnlen(m.parameter_hash_sha256().data(), 65));
     if (started && !Contains(admitted_, sender) && !Contains(late_, sender)) {
       // A process that joins the run under way, of its scenario and clock: a driver (by
       // ownership), a monitor, a road in real time (one restarted). Any other is not of this
       // run and is ignored (it refuses itself on our start).
-      const bool joins = their_hash == hash_ && ClockOf(m) == clock_ && m.command() == kReady &&
+      const bool joins = their_hash == hash_ && ClockOf(m) == clock_ &&
+                         m.command() == msg::kCommandReady &&
                          (from == msg::kRoleDriver || from == msg::kRoleMonitor ||
                           (from == msg::kRoleRoad && clock_ == msg::kClockRealtime));
       if (!joins) continue;
@@ -395,7 +415,7 @@ bool Control::Pump(std::chrono::milliseconds timeout, std::string* error) {
     if (role_ != msg::kRolePlant) {
       // The readers a producer awaits: of this run (its plant's admitted, once it started).
       const auto plant = plants_.find(bound_);
-      if (plant != plants_.end() && plant->second.command >= kStart &&
+      if (plant != plants_.end() && plant->second.command >= msg::kCommandStart &&
           !Contains(plant->second.admitted, sender)) {
         // Not of this run (a driver may join late: ownership decides among drivers).
         if (from != msg::kRoleDriver) others_.insert(info.participant);
@@ -406,28 +426,29 @@ bool Control::Pump(std::chrono::milliseconds timeout, std::string* error) {
                            strnlen(m.parameter_hash_sha256().data(), 65));
     // A peer of another clock: its liveliness lease differs, and DDS would match nothing
     // between the two, silently. Refused like another scenario.
-    const std::uint32_t their_clock = ClockOf(m);
+    const msg::Clock their_clock = ClockOf(m);
     if (hash != hash_ || their_clock != clock_) {
       if (role_ != msg::kRolePlant) continue;  // the plant judges
       const std::string mismatch =
           hash != hash_
-              ? std::string("the ") + RoleName(from) +
+              ? std::string("the ") + msg::RoleName(from) +
                     " runs another scenario: its parameter hash " + hash + ", ours " + hash_
-              : std::string("the ") + RoleName(from) + " runs with --clock " +
+              : std::string("the ") + msg::RoleName(from) + " runs with --clock " +
                     ClockName(their_clock) + ", this process with --clock " + ClockName(clock_);
       // The plant refuses the run. First every process heard so far must match its control
       // writer, or the abort could leave with the plant, unread.
       last_[from] = std::max(last_[from], m.command());
       writer_->WaitForReaders(static_cast<int>(last_.size()) - 1, std::chrono::seconds(2));
-      Announce(kAbort);
+      Announce(msg::kCommandAbort);
       *error = mismatch;
       return false;
     }
-    if (m.command() == kAbort) {
-      *error = std::string("the ") + RoleName(from) + " aborted the run";
+    if (m.command() == msg::kCommandAbort) {
+      *error = std::string("the ") + msg::RoleName(from) + " aborted the run";
       return false;
     }
-    if (role_ == msg::kRolePlant && joiners_.count(sender) == 0 && m.command() == kReady) {
+    if (role_ == msg::kRolePlant && joiners_.count(sender) == 0 &&
+        m.command() == msg::kCommandReady) {
       ready_order_.push_back(sender);
     }
     Sender& j = joiners_[sender];
@@ -446,7 +467,7 @@ bool Control::Pump(std::chrono::milliseconds timeout, std::string* error) {
     // A launch's plant waits for its own launch's processes: one started by hand on its run id
     // (a driver of a person, say) takes part, but does not stand in for them at the barrier.
     if (role_ == msg::kRolePlant && session_ != 0 && m.session() != session_) continue;
-    std::uint32_t& last = last_[from];
+    msg::Command& last = last_[from];
     last = std::max(last, m.command());
   }
   return true;
@@ -456,11 +477,11 @@ bool Control::OfThisRun(std::uint64_t sender) const {
   if (role_ == msg::kRolePlant) return admitted_.empty() || Contains(admitted_, sender);
   if (sender == bound_) return true;
   const auto plant = plants_.find(bound_);
-  return plant == plants_.end() || plant->second.command < kStart ||
+  return plant == plants_.end() || plant->second.command < msg::kCommandStart ||
          Contains(plant->second.admitted, sender);
 }
 
-bool Control::Identify(std::uint64_t participant, std::uint32_t role, msg::InputSource* out) const {
+bool Control::Identify(std::uint64_t participant, msg::Role role, msg::InputSource* out) const {
   *out = msg::InputSource();
   out->role(role);
   for (const auto& [instance, j] : joiners_) {
@@ -483,7 +504,7 @@ int Control::Readers(std::uint32_t mask) const {
   return n;
 }
 
-int Control::Readers(std::uint32_t mask, std::uint32_t role) const {
+int Control::Readers(std::uint32_t mask, msg::Role role) const {
   int n = 0;
   for (const auto& [sender, reads] : reads_of_) {
     n += (reads & mask) != 0 && role_of_.at(sender) == role && OfThisRun(sender) ? 1 : 0;
@@ -516,10 +537,11 @@ bool Control::AwaitWriters(std::chrono::milliseconds timeout, std::string* error
     // A plant of another scenario or clock (whose endpoints may never match ours): ready at
     // once, so that the plant judges and names both (Pump).
     if (missing.empty() || !mismatch_.empty()) return true;
-    if (bus_->clock().Now() >= deadline && role_ != msg::kRolePlant && Last(msg::kRolePlant) == 0) {
+    if (bus_->clock().Now() >= deadline && role_ != msg::kRolePlant &&
+        Last(msg::kRolePlant) == msg::kCommandNone) {
       // No plant heard at all: that is what to say, with what was heard.
-      *error = "timed out waiting for plant." +
-               DescribeHeard(bus_->Participants(), bus_->run_id(), {"plant"}, bus_->secured());
+      *error = "timed out waiting for plant." + DescribeHeard(bus_->Participants(), bus_->run_id(),
+                                                              {msg::kRolePlant}, bus_->secured());
       return false;
     }
     if (bus_->clock().Now() >= deadline || bus_->stop_requested()) {
@@ -537,11 +559,11 @@ bool Control::AwaitWriters(std::chrono::milliseconds timeout, std::string* error
 }
 
 // The plant's own start (Announce) or, for a joiner, its plant's: both are last_[plant].
-bool Control::started() const { return Last(msg::kRolePlant) >= kStart; }
+bool Control::started() const { return Last(msg::kRolePlant) >= msg::kCommandStart; }
 
 bool Control::AdmittedAtStart() const {
   const auto plant = plants_.find(bound_);
-  return plant != plants_.end() && plant->second.command >= kStart &&
+  return plant != plants_.end() && plant->second.command >= msg::kCommandStart &&
          Contains(plant->second.admitted, instance_);
 }
 
@@ -550,13 +572,13 @@ bool Control::FromOurPlant(std::uint64_t participant) const {
                                  : others_.count(participant) == 0;
 }
 
-std::uint32_t Control::Last(std::uint32_t role) const {
+msg::Command Control::Last(msg::Role role) const {
   const auto it = last_.find(role);
-  return it == last_.end() ? 0 : it->second;
+  return it == last_.end() ? msg::kCommandNone : it->second;
 }
 
 std::string DescribeHeard(const std::vector<runtime::Participant>& seen, const std::string& run_id,
-                          const std::vector<std::string>& missing, bool secured) {
+                          const std::vector<msg::Role>& missing, bool secured) {
   struct Heard {
     std::string role, run, address;
     bool left, lease_ended;
@@ -592,7 +614,8 @@ std::string DescribeHeard(const std::vector<runtime::Participant>& seen, const s
     text += (i == 0 ? " " : ", ") + heard[i].role + " of run " + heard[i].run + at(heard[i]);
   }
   text += other_programs + ".";
-  for (const std::string& role : missing) {
+  for (const msg::Role missing_role : missing) {
+    const std::string role = msg::RoleName(missing_role);
     const Heard* same = nullptr;
     const Heard* other = nullptr;
     for (const Heard& h : heard) {
@@ -616,26 +639,26 @@ std::string DescribeHeard(const std::vector<runtime::Participant>& seen, const s
   return text;
 }
 
-WaitOutcome Control::WaitFor(std::initializer_list<std::uint32_t> roles, Command command,
+WaitOutcome Control::WaitFor(std::initializer_list<msg::Role> roles, msg::Command command,
                              std::chrono::milliseconds timeout, std::string* error) {
   const auto deadline = bus_->clock().Now() + timeout;
   for (;;) {
     bool all = true;
-    for (const std::uint32_t r : roles) all = all && Last(r) >= command;
+    for (const msg::Role r : roles) all = all && Last(r) >= command;
     if (all) return WaitOutcome::kDone;
     const auto left = deadline - bus_->clock().Now();
     const bool stopped = bus_->stop_requested();
     if (left <= std::chrono::nanoseconds::zero() || stopped) {
       std::string missing;
       std::string waiting;  // heard, but not at `command` yet: it waits for others in turn
-      std::vector<std::string> unheard;
-      for (const std::uint32_t r : roles) {
+      std::vector<msg::Role> unheard;
+      for (const msg::Role r : roles) {
         if (Last(r) >= command) continue;
-        missing += std::string(missing.empty() ? "" : ", ") + RoleName(r);
-        if (Last(r) == 0) {
-          unheard.push_back(RoleName(r));
+        missing += std::string(missing.empty() ? "" : ", ") + msg::RoleName(r);
+        if (Last(r) == msg::kCommandNone) {
+          unheard.push_back(r);
         } else {
-          waiting += std::string(" The ") + RoleName(r) +
+          waiting += std::string(" The ") + msg::RoleName(r) +
                      " is ready but did not start the run: it waits for another process (its "
                      "log names which).";
         }

@@ -66,14 +66,6 @@ inline constexpr std::chrono::seconds kUnheardPlantRejoin{8};
 /// (name, vendor, version, inputs_source) and the plant's report whose samples it integrated.
 inline constexpr int kProtocolVersion = 3;
 
-/// Run-control commands (RunControl::command).
-enum Command : std::uint32_t {
-  kReady = msg::kCommandReady,
-  kStart = msg::kCommandStart,
-  kEnd = msg::kCommandEnd,
-  kAbort = msg::kCommandAbort,
-};
-
 /// How a wait on the control topic ended (Control::WaitFor); all but kDone with the error text.
 enum class WaitOutcome {
   kDone,      ///< every role awaited announced the command
@@ -168,15 +160,18 @@ class VanishWatch {
   std::chrono::steady_clock::time_point lost_at_;
 };
 
-/// The role names of the processes, for messages: "plant", "road", "driver", "monitor".
-const char* RoleName(std::uint32_t role);
+/// Why a peer's control message cannot be read, naming the field that holds no value of its
+/// enum ("RunControl.command 9 is not a command"); empty when the message can be read. A peer
+/// may send any number: an IDL enum field takes whatever 32 bits arrived.
+std::string InvalidControl(const msg::RunControl& m);
 
-/// The clock a control message says its sender runs on (a field left out, 0, is lockstep).
-inline std::uint32_t ClockOf(const msg::RunControl& m) {
+/// The clock a control message says its sender runs on (a field left out, kClockUnset, is
+/// lockstep). For a message that InvalidControl accepted.
+inline msg::Clock ClockOf(const msg::RunControl& m) {
   return m.clock() == msg::kClockRealtime ? msg::kClockRealtime : msg::kClockLockstep;
 }
 /// "realtime" or "lockstep", as --clock names them.
-inline const char* ClockName(std::uint32_t clock) {
+inline const char* ClockName(msg::Clock clock) {
   return clock == msg::kClockRealtime ? "realtime" : "lockstep";
 }
 
@@ -186,21 +181,21 @@ inline const char* ClockName(std::uint32_t clock) {
 /// all); with nothing discovered, what to check. `seen`: Bus::Participants(); `secured`: the
 /// run has DDS Security (Bus::secured: a peer discovered but unheard may be a stalled handshake).
 std::string DescribeHeard(const std::vector<runtime::Participant>& seen, const std::string& run_id,
-                          const std::vector<std::string>& missing, bool secured = false);
+                          const std::vector<msg::Role>& missing, bool secured = false);
 
 /// One process's view of the control topic.
 class Control {
  public:
   /// `reads`: the msg::kReads* bits of the topics this process reads; `realtime`: this process
   /// runs with --clock realtime. Throws runtime::Error.
-  static std::unique_ptr<Control> Create(runtime::Bus* bus, std::uint32_t role,
+  static std::unique_ptr<Control> Create(runtime::Bus* bus, msg::Role role,
                                          const std::string& parameter_hash,
                                          std::uint64_t exchange_steps,
                                          std::int64_t exchange_step_ns, std::uint32_t reads,
                                          bool realtime);
   /// Publishes `command` for this process (the plant's start and end carry the instances it
   /// admitted: Admit).
-  bool Announce(Command command);
+  bool Announce(msg::Command command);
   /// The run-id rules of `options`: its launch's session (NodeOptions::session: a joiner of a
   /// launch belongs to its launch's plant only, and that plant admits no joiner of another
   /// launch), and whether this process may join a run that started without it (a producer with
@@ -219,14 +214,14 @@ class Control {
   /// What this process says it is in its messages (RunControl name, vendor, version,
   /// inputs_source): by default "roadrig ROLE", "roadrig", this build's version, and for a road
   /// or driver its scenario's own inputs (msg::kSourceScenario).
-  void SetIdentity(const std::string& name, std::uint32_t inputs_source) {
+  void SetIdentity(const std::string& name, msg::SourceKind inputs_source) {
     name_ = name;
     inputs_source_ = inputs_source;
   }
   /// The plant: what the process of `participant` (runtime::SampleInfo::participant) said it is
   /// in its ready, as an InputSource of role `role`; false (only the role set) when no message
   /// of it was heard.
-  bool Identify(std::uint64_t participant, std::uint32_t role, msg::InputSource* out) const;
+  bool Identify(std::uint64_t participant, msg::Role role, msg::InputSource* out) const;
   /// The plant, before its start: admits the processes heard ready (one road, the first; every
   /// driver and monitor; none of another launch) and returns how many.
   std::size_t Admit();
@@ -235,7 +230,7 @@ class Control {
   /// admitted at the barrier, or in real time one that joined later; a driver or monitor heard
   /// ready). Reads the control messages that arrived first, so that a process that joined a
   /// moment ago is known.
-  bool Admitted(std::uint64_t participant, std::uint32_t role);
+  bool Admitted(std::uint64_t participant, msg::Role role);
   /// The plant, before it admits: until a control message of every other plant of this run id
   /// that discovery found has arrived (at most `timeout`), so that a plant that holds the run id
   /// is heard, and this one refuses itself (false with error, refused()).
@@ -249,10 +244,11 @@ class Control {
   /// started without this process): exit 2, bad usage, not a failure of the run.
   bool refused() const { return refused_; }
   /// Reads control messages for up to `timeout`; false (with error) when a peer announced a run
-  /// with another parameter hash, or aborted.
+  /// with another parameter hash, or aborted. A message InvalidControl refuses is logged (once
+  /// per participant) and ignored.
   bool Pump(std::chrono::milliseconds timeout, std::string* error);
-  /// The last command heard from `role` (0 when none).
-  std::uint32_t Last(std::uint32_t role) const;
+  /// The last command heard from `role` (kCommandNone when none).
+  msg::Command Last(msg::Role role) const;
   /// This process announced its start (the plant) or heard its plant's (a joiner).
   bool started() const;
   /// A joiner, once started(): its plant's start took this process into the run (it was heard
@@ -284,13 +280,13 @@ class Control {
   bool AwaitWriters(std::chrono::milliseconds timeout, std::string* error);
   /// Waits until every role in `roles` announced `command` (or a later one): kDone, or what
   /// ended the wait with `error` (on a timeout it names the processes that are missing).
-  WaitOutcome WaitFor(std::initializer_list<std::uint32_t> roles, Command command,
+  WaitOutcome WaitFor(std::initializer_list<msg::Role> roles, msg::Command command,
                       std::chrono::milliseconds timeout, std::string* error);
   /// How many processes heard so far read any of the topics in `mask` (each process counted
   /// once, however many share its role; one killed before the start still counts).
   int Readers(std::uint32_t mask) const;
   /// Those of them of role `role`.
-  int Readers(std::uint32_t mask, std::uint32_t role) const;
+  int Readers(std::uint32_t mask, msg::Role role) const;
   /// The participants (runtime::SampleInfo::participant) of the processes Readers(mask) counts:
   /// whose readers a writer of those topics awaits (Writer::WaitForReadersOf), so that a reader
   /// of someone else (another program's, a process of another run) does not stand in for one.
@@ -298,7 +294,7 @@ class Control {
 
  private:
   Control() = default;
-  std::uint32_t role_ = 0;
+  msg::Role role_ = msg::kRoleNone;
   std::string hash_;
   std::uint64_t steps_ = 0;
   std::int64_t step_ns_ = 0;
@@ -306,16 +302,16 @@ class Control {
   runtime::Bus* bus_ = nullptr;
   std::unique_ptr<runtime::Writer<msg::RunControl>> writer_;
   std::unique_ptr<runtime::Reader<msg::RunControl>> reader_;
-  std::map<std::uint32_t, std::uint32_t> last_;
+  std::map<msg::Role, msg::Command> last_;
   std::map<std::uint64_t, std::uint32_t> reads_of_;  // by the sender's control writer
-  std::map<std::uint64_t, std::uint32_t> role_of_;   // likewise
+  std::map<std::uint64_t, msg::Role> role_of_;       // likewise
   std::uint32_t reads_ = 0;
-  std::uint32_t clock_ = msg::kClockLockstep;  // RunControl::clock of this process
-  std::string mismatch_;                       // a plant of another scenario, heard by a peer
+  msg::Clock clock_ = msg::kClockLockstep;  // RunControl::clock of this process
+  std::string mismatch_;                    // a plant of another scenario, heard by a peer
   // One run per run id (docs/protocol.md): who this process is, and the plants it heard.
   struct Sender {
-    std::uint32_t role = 0;
-    std::uint32_t command = 0;
+    msg::Role role = msg::kRoleNone;
+    msg::Command command = msg::kCommandNone;
     std::uint64_t session = 0;
     std::string host;
     std::uint32_t pid = 0;
@@ -323,29 +319,32 @@ class Control {
     std::vector<std::uint64_t> admitted;
     std::uint64_t participant = 0;  // runtime::SampleInfo::participant of its messages
     std::array<char, 32> name{}, vendor{}, version{};  // what it said it is (protocol 3)
-    std::uint32_t inputs_source = 0;
+    msg::SourceKind inputs_source = msg::kSourceUnsaid;
   };
   bool Refuse(const std::string& why, std::string* error);
   // A joiner of a secured run that may join again, before its start: true (rejoin(), with
   // `error`) once its plant has been discovered kUnheardPlantRejoin ago and no plant was heard.
   bool PlantUnheard(std::string* error);
-  // The live participants of `role` ("plant", "driver") and this run id that discovery found
-  // (this process's excluded).
-  int Discovered(const std::string& role) const;
+  // The live participants of `role` and this run id that discovery found (this process's
+  // excluded).
+  int Discovered(msg::Role role) const;
   // Pumps the control topic (holding the readers) until `done` or `timeout`; false (with
   // `error`) as Pump.
   bool PumpUntil(const std::function<bool()>& done, std::chrono::milliseconds timeout,
                  std::string* error);
-  int PlantsDiscovered() const { return Discovered("plant"); }
+  int PlantsDiscovered() const { return Discovered(msg::kRolePlant); }
   // A sender counted among this run's processes (its plant's admitted, once known).
   bool OfThisRun(std::uint64_t sender) const;
   std::string InUse(const Sender& plant) const;
   // A plant message of instance `from`: false with `error` when it ends this process's part.
   bool FromPlant(const msg::RunControl& m, std::uint64_t from, std::uint64_t participant,
                  std::string* error);
+  // Whether `m`, of a writer of `participant`, can be read (InvalidControl); the first refused
+  // message of a participant is logged.
+  bool Readable(const msg::RunControl& m, std::uint64_t participant);
   std::uint64_t instance_ = 0;
   std::string name_;  // SetIdentity
-  std::uint32_t inputs_source_ = 0;
+  msg::SourceKind inputs_source_ = msg::kSourceUnsaid;
   std::uint64_t session_ = 0;
   int domain_ = 0;
   std::string host_;
@@ -370,7 +369,8 @@ class Control {
     std::string topic;
     int at_least = 1;
   };
-  std::vector<Need> needs_;  // NeedsWriter
+  std::vector<Need> needs_;             // NeedsWriter
+  std::set<std::uint64_t> unreadable_;  // participants whose control messages were refused
 };
 
 }  // namespace roadrig::node

@@ -152,7 +152,7 @@ bool StartProducing(const NodeOptions& options, Control* control, StatusReporter
                        "the plant's reader of this process's topic");
   if (!JoinStart(options, control, status, error, /*running=*/false)) return false;
   if (options.monitor_required &&
-      control->WaitFor({msg::kRoleMonitor}, kReady, BarrierTimeout(options), error) !=
+      control->WaitFor({msg::kRoleMonitor}, msg::kCommandReady, BarrierTimeout(options), error) !=
           WaitOutcome::kDone) {
     return false;
   }
@@ -198,8 +198,8 @@ bool PublishBlocking(const runtime::Bus& bus, runtime::Writer<T>* writer, const 
 template <class T>
 bool AwaitEnd(Control* control, runtime::Writer<T>* watched, std::string* error) {
   for (;;) {
-    const WaitOutcome waited =
-        control->WaitFor({msg::kRolePlant}, kEnd, std::chrono::milliseconds(500), error);
+    const WaitOutcome waited = control->WaitFor({msg::kRolePlant}, msg::kCommandEnd,
+                                                std::chrono::milliseconds(500), error);
     if (waited != WaitOutcome::kDone) {
       if (waited != WaitOutcome::kTimedOut) return false;  // stop, abort or a foreign hash
       if (watched->matched() == 0) {

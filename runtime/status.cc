@@ -21,7 +21,7 @@ const char* StatusStateName(std::uint32_t state) {
   }
 }
 
-std::unique_ptr<StatusReporter> StatusReporter::Create(runtime::Bus* bus, std::uint32_t role,
+std::unique_ptr<StatusReporter> StatusReporter::Create(runtime::Bus* bus, msg::Role role,
                                                        std::int64_t exchange_step_ns) {
   std::unique_ptr<StatusReporter> r(new StatusReporter());
   r->clock_ = &bus->clock();

@@ -33,7 +33,7 @@ class StatusReporter {
   /// Makes the writer of the status topic and publishes nothing: a process's first status is
   /// the one its Activate sets (ready, at its start-up barrier), so that Configure announces
   /// nothing. Throws runtime::Error.
-  static std::unique_ptr<StatusReporter> Create(runtime::Bus* bus, std::uint32_t role,
+  static std::unique_ptr<StatusReporter> Create(runtime::Bus* bus, msg::Role role,
                                                 std::int64_t exchange_step_ns);
   /// Publishes `state` now.
   void Set(StatusState state);
@@ -70,7 +70,7 @@ class StatusReporter {
   void Publish();
   const runtime::Clock* clock_ = nullptr;
   std::unique_ptr<runtime::Writer<msg::ProcessStatus>> writer_;
-  std::uint32_t role_ = 0;
+  msg::Role role_ = msg::kRoleNone;
   std::int64_t step_ns_ = 0;
   std::string run_id_;
   StatusState state_ = kStatusConfigured;

@@ -83,7 +83,7 @@ bool AnsweringDriver::HearWhetherUnderWay(std::string* heard) {
   // The plant's start is on the control topic (transient local): heard at once when the run is
   // under way. Meanwhile its states may arrive: held, so that no writer waits for this reader.
   const auto by = bus_->clock().Now() + kHearPlantFor;
-  while (control_->Last(msg::kRolePlant) == 0 && bus_->clock().Now() < by) {
+  while (control_->Last(msg::kRolePlant) == msg::kCommandNone && bus_->clock().Now() < by) {
     states_->Hold();
     if (!control_->Pump(std::chrono::milliseconds(20), heard)) break;
   }
@@ -166,7 +166,7 @@ bool AnsweringDriver::Finish(std::string* error) {
     status_->Set(node::kStatusDone, run_.grid.steps + 1);
     status_->Flush();
     return control_->WaitFor(
-               {msg::kRolePlant}, node::kEnd,
+               {msg::kRolePlant}, msg::kCommandEnd,
                std::chrono::milliseconds(std::llround(options_.peer_timeout_s * 1000)),
                error) == node::WaitOutcome::kDone;
   }

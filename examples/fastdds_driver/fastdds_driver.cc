@@ -40,10 +40,6 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-// The protocol's numbers, as roadrig.idl names them.
-constexpr std::uint32_t kRolePlant = msg::kRolePlant, kRoleDriver = msg::kRoleDriver;
-constexpr std::uint32_t kReady = msg::kCommandReady, kStart = msg::kCommandStart,
-                        kEnd = msg::kCommandEnd, kAbort = msg::kCommandAbort;
 constexpr std::uint32_t kStrength = 10;
 constexpr double kTargetY = 1.0;  // m, to the left
 constexpr double kGainY = 0.02;   // rad per m of lateral error
@@ -63,7 +59,7 @@ msg::CommonHeader Header(const Run& run, std::uint64_t k) {
   h.run_id(id);
   h.step(k);
   h.sim_time_ns(static_cast<std::int64_t>(k) * run.step_ns);
-  h.source_id(kRoleDriver);
+  h.source_id(msg::kRoleDriver);
   return h;
 }
 
@@ -155,7 +151,7 @@ int main(int argc, char** argv) {
   // Ready, repeated every 250 ms until the plant starts the run with this instance admitted.
   msg::RunControl ready;
   ready.header(Header(run, 0));
-  ready.command(kReady);
+  ready.command(msg::kCommandReady);
   std::array<char, 65> h{};
   std::snprintf(h.data(), h.size(), "%s", hash.c_str());
   ready.parameter_hash_sha256(h);
@@ -190,13 +186,13 @@ int main(int argc, char** argv) {
   waitset.attach_condition(states->get_statuscondition());
 
   bool started = false;
-  std::uint32_t ended = 0;
+  msg::Command ended = msg::kCommandNone;
   std::uint64_t answered = 0;  // commands 0 .. answered - 1 sent
   const auto give_up = Clock::now() + std::chrono::seconds(30);
   auto last_ready = Clock::now() - std::chrono::seconds(1);
   auto last_write = Clock::now();
   fdds::ConditionSeq active;
-  while (ended == 0) {
+  while (ended == msg::kCommandNone) {
     if (!started && Clock::now() - last_ready >= std::chrono::milliseconds(250)) {
       control_out->write(&ready);
       last_ready = Clock::now();
@@ -205,8 +201,8 @@ int main(int argc, char** argv) {
     msg::RunControl c;
     fdds::SampleInfo info;
     while (control_in->take_next_sample(&c, &info) == ReturnCode_t::RETCODE_OK) {
-      if (!info.valid_data || c.header().source_id() != kRolePlant) continue;
-      if (c.command() == kStart && !started) {
+      if (!info.valid_data || c.header().source_id() != msg::kRolePlant) continue;
+      if (c.command() == msg::kCommandStart && !started) {
         const auto& admitted = c.admitted();
         started = std::find(admitted.begin(), admitted.end(), instance) != admitted.end();
         if (!started) return Fail("the plant started without this driver");
@@ -216,7 +212,7 @@ int main(int argc, char** argv) {
         answered = 2;
         last_write = Clock::now();
       }
-      if (c.command() == kEnd || c.command() == kAbort) ended = c.command();
+      if (c.command() == msg::kCommandEnd || c.command() == msg::kCommandAbort) ended = c.command();
     }
     msg::VehicleState s;
     while (states->take_next_sample(&s, &info) == ReturnCode_t::RETCODE_OK) {
@@ -240,6 +236,7 @@ int main(int argc, char** argv) {
   participant->delete_contained_entities();
   factory->delete_participant(participant);
   std::printf("fastdds_driver: %s after %" PRIu64 " commands\n",
-              ended == kEnd ? "the plant ended the run" : "the plant aborted the run", answered);
-  return ended == kEnd ? 0 : 1;
+              ended == msg::kCommandEnd ? "the plant ended the run" : "the plant aborted the run",
+              answered);
+  return ended == msg::kCommandEnd ? 0 : 1;
 }

@@ -257,7 +257,7 @@ bool MonitorRole::Finish(std::string* error) {
                     RecordingJson(recording), PlantAccountJson(report))) {
     return FinishFailed("cannot write the summary", error);
   }
-  if (control_->WaitFor({msg::kRolePlant}, node::kEnd, barrier_, error) !=
+  if (control_->WaitFor({msg::kRolePlant}, msg::kCommandEnd, barrier_, error) !=
       node::WaitOutcome::kDone) {
     return FinishFailed(*error, error);
   }

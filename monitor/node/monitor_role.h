@@ -48,7 +48,7 @@ class MonitorRole final : public runtime::Role {
   // ---- status of the peers ----
 
   // The last status heard from each process, by role.
-  using Statuses = std::map<std::uint32_t, msg::ProcessStatus>;
+  using Statuses = std::map<msg::Role, msg::ProcessStatus>;
 
   static void Hear(runtime::Reader<msg::ProcessStatus>* reader, const std::string& run_id,
                    Statuses* heard);

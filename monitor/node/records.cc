@@ -7,6 +7,7 @@
 #include <cstring>
 #include <fstream>
 
+#include "runtime/header.h"
 #include "runtime/node_common.h"
 #include "runtime/refused_kinds.h"
 #include "runtime/status.h"
@@ -21,7 +22,7 @@ double RoundedMicroseconds(double us) {
   return std::strtod(text, nullptr);
 }
 
-const char* EventName(std::uint32_t kind) {
+const char* EventName(msg::EventKind kind) {
   switch (kind) {
     case msg::kEventPeerVanished:
       return "peer_vanished";
@@ -97,7 +98,7 @@ nlohmann::ordered_json PlantAccountJson(const msg::PlantReport& r) {
     nlohmann::ordered_json event;
     event["step"] = e.step();
     event["kind"] = EventName(e.kind());
-    event["peer"] = e.role() == 0 ? "" : node::RoleName(e.role());
+    event["peer"] = e.role() == msg::kRoleNone ? "" : msg::RoleName(e.role());
     event["after_s"] = static_cast<double>(e.wall_ns() - r.event()[0].wall_ns()) * 1e-9;
     events.push_back(std::move(event));
   }
@@ -147,7 +148,7 @@ nlohmann::ordered_json SourceJson(const SourceInfo& s) {
 
 // "scenario" when every process of `role` whose samples were integrated said they are its
 // scenario's own, "external" when none did, "mixed" otherwise (and "none" without any).
-std::string SourceOfRole(const std::vector<SourceInfo>& sources, std::uint32_t role,
+std::string SourceOfRole(const std::vector<SourceInfo>& sources, msg::Role role,
                          const std::vector<std::uint32_t>& used) {
   bool scenario = false, external = false;
   for (const std::uint32_t i : used) {
@@ -219,7 +220,7 @@ nlohmann::ordered_json RecordingJson(const RecordingInfo& r) {
   return out;
 }
 
-nlohmann::ordered_json StatusesJson(const std::map<std::uint32_t, msg::ProcessStatus>& heard) {
+nlohmann::ordered_json StatusesJson(const std::map<msg::Role, msg::ProcessStatus>& heard) {
   nlohmann::ordered_json processes = nlohmann::ordered_json::object();
   for (const auto& [role, s] : heard) {
     nlohmann::ordered_json p;
@@ -236,7 +237,7 @@ nlohmann::ordered_json StatusesJson(const std::map<std::uint32_t, msg::ProcessSt
     p["held_steps"] = s.held_steps();
     p["refused_samples"] = s.bad_samples();
     p["events"] = s.events();
-    processes[node::RoleName(role)] = std::move(p);
+    processes[msg::RoleName(role)] = std::move(p);
   }
   nlohmann::ordered_json out;
   out["processes"] = std::move(processes);

@@ -31,7 +31,7 @@ struct OwnerChange {
 /// A process whose samples the plant integrated, as its ready said (msg::InputSource).
 struct SourceInfo {
   std::string name, vendor, version;
-  std::uint32_t role = 0;
+  msg::Role role = msg::kRoleNone;
   bool scenario = false;  ///< its samples are its scenario's own (msg::kSourceScenario)
 };
 
@@ -72,7 +72,7 @@ std::vector<SourceInfo> SourcesOf(const msg::PlantReport& report);
 double RoundedMicroseconds(double us);
 
 /// The name of a run event kind of the plant's report ("peer_vanished", ...; "unknown").
-const char* EventName(std::uint32_t kind);
+const char* EventName(msg::EventKind kind);
 
 /// p50, p99 and max of a duration (microseconds) and its histogram in the report's bins
 /// (node::kReportBinEdgesUs), keyed by node::ReportBinLabel: "<1", "<2", "<5", ... "<1000000",
@@ -97,7 +97,7 @@ nlohmann::ordered_json OwnersJson(const RecordingInfo& recording);
 nlohmann::ordered_json RecordingJson(const RecordingInfo& recording);
 
 /// status.json: every process's last status, keyed by role name, in the order of the roles.
-nlohmann::ordered_json StatusesJson(const std::map<std::uint32_t, msg::ProcessStatus>& heard);
+nlohmann::ordered_json StatusesJson(const std::map<msg::Role, msg::ProcessStatus>& heard);
 
 /// failure.json: the error, the plant's account when it sent one (null otherwise) and the trace
 /// file written up to the failure (empty when none).

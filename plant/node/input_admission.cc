@@ -26,7 +26,7 @@ InputAdmission::InputAdmission(const LoopSettings& settings, runtime::Bus* bus,
 // Checks a sample and offers it to its gate: refused ones are counted by kind, logged at a
 // limited rate and never integrated (the policy covers their step).
 template <class Sample>
-void InputAdmission::Admit(const Sample& s, const runtime::SampleInfo& info, std::uint32_t role,
+void InputAdmission::Admit(const Sample& s, const runtime::SampleInfo& info, msg::Role role,
                            InputGate<Sample>* gate, std::array<RateLimit, kBadKinds>* limits,
                            node::VanishWatch* watch, const char* topic) {
   const std::uint64_t step = s.header().step();

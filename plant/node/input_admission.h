@@ -51,7 +51,7 @@ class InputAdmission {
 
   /// Whether a sample of `role` from `participant` comes from a process of the run
   /// (node::Control::Admitted); without it, every writer's samples are taken.
-  void AdmitOnly(std::function<bool(std::uint64_t participant, std::uint32_t role)> admitted) {
+  void AdmitOnly(std::function<bool(std::uint64_t participant, msg::Role role)> admitted) {
     admitted_ = std::move(admitted);
   }
 
@@ -87,7 +87,7 @@ class InputAdmission {
 
  private:
   template <class Sample>
-  void Admit(const Sample& s, const runtime::SampleInfo& info, std::uint32_t role,
+  void Admit(const Sample& s, const runtime::SampleInfo& info, msg::Role role,
              InputGate<Sample>* gate, std::array<RateLimit, kBadKinds>* limits,
              node::VanishWatch* watch, const char* topic);
   std::optional<LoopEvent> Watch(int alive, int matched, node::VanishWatch* watch, bool* gone,
@@ -98,7 +98,7 @@ class InputAdmission {
   InputReaders readers_;
   node::StatusReporter* status_;
   LoopLog* log_;
-  std::function<bool(std::uint64_t, std::uint32_t)> admitted_;
+  std::function<bool(std::uint64_t, msg::Role)> admitted_;
   std::uint64_t due_ = 0;  // the step Drain or Await takes samples for
   InputGate<msg::RoadSample> roads_;
   InputGate<msg::DriverCommand> drivers_;

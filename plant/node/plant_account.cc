@@ -133,7 +133,7 @@ void PlantAccount::NoteDriverOwner(std::uint64_t step, std::uint32_t strength,
 // The index in sources_ of the process of `origin` (runtime::SampleInfo::participant) as a
 // `role`, added when new (what it said it is: identify_). kNoSource for none (origin 0: held
 // before any sample) and once the table is full. Rare (a new owner or road), never per step.
-std::uint32_t PlantAccount::SourceIndex(std::uint64_t origin, std::uint32_t role) {
+std::uint32_t PlantAccount::SourceIndex(std::uint64_t origin, msg::Role role) {
   if (origin == 0) return kNoSource;
   for (std::size_t i = 0; i < source_count_; ++i) {
     if (source_origins_[i] == origin && sources_[i].role() == role) {

@@ -35,7 +35,7 @@ class PlantAccount {
   /// What the process of `participant` said it is, for the report's sources
   /// (node::Control::Identify); without it, every source is "unknown".
   void IdentifyWith(
-      std::function<bool(std::uint64_t participant, std::uint32_t role, msg::InputSource*)> f) {
+      std::function<bool(std::uint64_t participant, msg::Role role, msg::InputSource*)> f) {
     identify_ = std::move(f);
   }
 
@@ -69,7 +69,7 @@ class PlantAccount {
 
  private:
   void NoteDriverOwner(std::uint64_t step, std::uint32_t strength, std::uint64_t origin);
-  std::uint32_t SourceIndex(std::uint64_t origin, std::uint32_t role);
+  std::uint32_t SourceIndex(std::uint64_t origin, msg::Role role);
 
   const LoopSettings settings_;
   const runtime::Clock* clock_;
@@ -92,7 +92,7 @@ class PlantAccount {
   std::array<msg::InputSource, 8> sources_{};
   std::array<std::uint64_t, 8> source_origins_{};
   std::size_t source_count_ = 0;
-  std::function<bool(std::uint64_t, std::uint32_t, msg::InputSource*)> identify_;
+  std::function<bool(std::uint64_t, msg::Role, msg::InputSource*)> identify_;
 };
 
 }  // namespace roadrig::plant_node

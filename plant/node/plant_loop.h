@@ -29,9 +29,9 @@ struct LoopSettings {
 
 /// An event of the run that a part of the loop noticed, for the account (PlantAccount::Event).
 struct LoopEvent {
-  std::uint32_t kind = 0;  ///< a msg::kEvent* value
-  std::uint32_t role = 0;  ///< the peer it concerns (a msg::kRole* value; 0: none)
-  const char* what = "";   ///< static text, but for the policy's stop (the run's error)
+  msg::EventKind kind = msg::kEventNone;
+  msg::Role role = msg::kRoleNone;  ///< the peer it concerns (kRoleNone: none)
+  const char* what = "";            ///< static text, but for the policy's stop (the run's error)
 };
 
 /// How the inputs of the step last resolved came to be (InputAdmission::resolution), for the

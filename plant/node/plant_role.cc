@@ -138,7 +138,7 @@ bool PlantRole::Finish(std::string* error) {
   // Done (every state of 0..N published) before the end, so the monitor hears it first.
   status_->Set(node::kStatusDone, n + 1);
   status_->Flush();
-  control_->Announce(node::kEnd);
+  control_->Announce(msg::kCommandEnd);
   return true;
 }
 
@@ -167,7 +167,7 @@ void PlantRole::OnFailure(const std::string& /*error*/) {
     report_->Flush(250ms);
   }
   status_->Set(node::kStatusFailed);
-  control_->Announce(node::kAbort);
+  control_->Announce(msg::kCommandAbort);
 }
 
 void PlantRole::Shutdown() {
@@ -207,13 +207,12 @@ void PlantRole::MakeLoop() {
   if (run_.wait_for_monitor) {
     publisher_->RequireStateReaders(control_->Readers(msg::kReadsState));
   }
-  admission_->AdmitOnly([this](std::uint64_t participant, std::uint32_t role) {
+  admission_->AdmitOnly([this](std::uint64_t participant, msg::Role role) {
     return control_->Admitted(participant, role);
   });
-  account_->IdentifyWith(
-      [this](std::uint64_t participant, std::uint32_t role, msg::InputSource* out) {
-        return control_->Identify(participant, role, out);
-      });
+  account_->IdentifyWith([this](std::uint64_t participant, msg::Role role, msg::InputSource* out) {
+    return control_->Identify(participant, role, out);
+  });
   // Lockstep: a state write held up by a slow reader gives up once an input peer vanished.
   publisher_->GiveUpWhen([this](std::uint64_t step, std::string* error) {
     return admission_->CheckPeers(step, error) != InputStatus::kReady;
@@ -262,7 +261,7 @@ runtime::Role::StepResult PlantRole::Gather(std::uint64_t k, const plant::StateV
   }
   // Resolve: the samples of step k by the input policy, and what they tell the account.
   if (admission_->Resolve(k, error) != InputStatus::kReady) {
-    account_->Event(k, {msg::kEventPolicyStop, 0, error->c_str()});
+    account_->Event(k, {msg::kEventPolicyStop, msg::kRoleNone, error->c_str()});
     return StepResult::kFailed;
   }
   account_->NoteInputs(k, admission_->resolution());

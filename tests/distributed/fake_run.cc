@@ -66,14 +66,14 @@ int main(int argc, char** argv) {
     log::Error("{}", e.what());
     return 1;
   }
-  control->Announce(node::kReady);
-  if (control->WaitFor({msg::kRoleMonitor}, node::kReady, 20s, &error) !=
+  control->Announce(msg::kCommandReady);
+  if (control->WaitFor({msg::kRoleMonitor}, msg::kCommandReady, 20s, &error) !=
           node::WaitOutcome::kDone ||
       control->Admit() == 0 || !state->WaitForReaders(1, 20s)) {
     log::Error("no monitor: {}", error);
     return 1;
   }
-  control->Announce(node::kStart);
+  control->Announce(msg::kCommandStart);
   // The state topic's steps, with the fault of MODE.
   std::vector<std::uint64_t> order;
   for (std::uint64_t k = 0; k <= steps; ++k) {
@@ -101,15 +101,15 @@ int main(int argc, char** argv) {
   metrics->Write(m);
   msg::PlantReport p;  // a lockstep run's account: nothing late, held or refused
   p.header(msg::MakeHeader(options.run_id, steps, step_ns, msg::kRolePlant));
-  p.clock(1);
-  p.on_missing(1);
+  p.clock(msg::kClockLockstep);
+  p.on_missing(msg::kOnMissingHold);
   report->Write(p);
   report->Flush(5s);
   state->Flush(5s);
   road->Flush(5s);
   driver->Flush(5s);
   metrics->Flush(5s);
-  control->Announce(node::kEnd);
+  control->Announce(msg::kCommandEnd);
   control->Pump(500ms, &error);
   return 0;
 }

@@ -45,7 +45,7 @@ TEST(CommonHeader, StepTimeRunIdAndRole) {
   EXPECT_EQ(back.sim_time_ns(), 1234000000);
   // A run id too long for the field is cut, never overflows it.
   const std::string long_id(40, 'x');
-  EXPECT_EQ(msg::RunId(msg::MakeHeader(long_id, 0, 1, 0)), std::string(31, 'x'));
+  EXPECT_EQ(msg::RunId(msg::MakeHeader(long_id, 0, 1, msg::kRoleNone)), std::string(31, 'x'));
 }
 
 TEST(Adapters, StateTopicGivesTheTraceRowOfRoadrigRunBitForBit) {
@@ -55,7 +55,8 @@ TEST(Adapters, StateTopicGivesTheTraceRowOfRoadrigRunBitForBit) {
   const plant::Model model = scenario::MakeModel(s);
   int rows = 0;
   sim::RunScenario(s, model, [&](const plant::StepSample& sample) {
-    const msg::CommonHeader h = msg::MakeHeader("t", static_cast<std::uint64_t>(rows), 10000000, 1);
+    const msg::CommonHeader h =
+        msg::MakeHeader("t", static_cast<std::uint64_t>(rows), 10000000, msg::kRolePlant);
     const msg::VehicleState wire =
         ThroughCdr<msg::VehicleStatePubSubType>(plant_node::ToVehicleState(sample, h));
     const monitor::TraceValues direct = sim::TraceRowValues(sample);

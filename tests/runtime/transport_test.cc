@@ -6,6 +6,7 @@
 
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <gtest/gtest.h>
+#include <spdlog/sinks/ostream_sink.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -13,10 +14,12 @@
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <memory>
 #include <set>
+#include <sstream>
 #include <thread>
 
 #include "runtime/dds_bus.h"
 #include "runtime/header.h"
+#include "runtime/log.h"
 #include "runtime/node_common.h"
 #include "tests/support/test_support.h"
 
@@ -147,15 +150,15 @@ TEST(Control, CountsTheReadersOfATopicPerProcessNotPerRole) {
   auto plant = node::Control::Create(&p, msg::kRolePlant, "h", 10, 1000000, 0, false);
   auto a = node::Control::Create(&d1, msg::kRoleDriver, "h", 10, 1000000, msg::kReadsState, false);
   auto b = node::Control::Create(&d2, msg::kRoleDriver, "h", 10, 1000000, msg::kReadsState, false);
-  a->Announce(node::kReady);
-  b->Announce(node::kReady);
+  a->Announce(msg::kCommandReady);
+  b->Announce(msg::kCommandReady);
   const auto deadline = std::chrono::steady_clock::now() + 10s;
   while (plant->Readers(msg::kReadsState) < 2 && std::chrono::steady_clock::now() < deadline) {
     ASSERT_TRUE(plant->Pump(100ms, &error)) << error;
   }
   EXPECT_EQ(plant->Readers(msg::kReadsState), 2);
   EXPECT_EQ(plant->Readers(msg::kReadsProgress), 0);
-  EXPECT_EQ(plant->Last(msg::kRoleDriver), node::kReady);
+  EXPECT_EQ(plant->Last(msg::kRoleDriver), msg::kCommandReady);
 }
 
 TEST(Control, AReaderOfSomeoneElseDoesNotStandInForAProcessThatSaidItReadsTheTopic) {
@@ -173,7 +176,7 @@ TEST(Control, AReaderOfSomeoneElseDoesNotStandInForAProcessThatSaidItReadsTheTop
   runtime::Writer<msg::VehicleState> states(&p);
   runtime::Reader<msg::VehicleState> foreign(&other);
   ASSERT_TRUE(states.WaitForReaders(1, 10s));
-  monitor->Announce(node::kReady);
+  monitor->Announce(msg::kCommandReady);
   const auto deadline = std::chrono::steady_clock::now() + 10s;
   while (plant->Readers(msg::kReadsState) < 1 && std::chrono::steady_clock::now() < deadline) {
     ASSERT_TRUE(plant->Pump(100ms, &error)) << error;
@@ -187,6 +190,45 @@ TEST(Control, AReaderOfSomeoneElseDoesNotStandInForAProcessThatSaidItReadsTheTop
   EXPECT_EQ(states.matched(), 2);
 }
 
+TEST(Control, AFieldOfAPeerBeyondItsEnumIsNamedAndTheMessageIgnored) {
+  // An enum field arrives as whatever 32 bits were sent. A driver's message of command 9 is no
+  // command: not a ready (nor a later one, as a comparison of numbers would take it), so the
+  // plant does not count the driver; the same writer's next message, a valid one, is read.
+  std::ostringstream lines;
+  log::Init("test", log::Level::kInfo, std::make_shared<spdlog::sinks::ostream_sink_mt>(lines));
+  std::string error;
+  runtime::DdsBus p(Options("enum"));
+  runtime::DdsBus stranger(Options("enum"));
+  auto plant = node::Control::Create(&p, msg::kRolePlant, "h", 10, 1000000, 0, false);
+  runtime::Writer<msg::RunControl> raw(&stranger);
+  ASSERT_TRUE(raw.WaitForReaders(1, 10s));
+  msg::RunControl m;
+  m.header(msg::MakeHeader(p.run_id(), 0, 1000000, msg::kRoleDriver));
+  m.command(static_cast<msg::Command>(9));
+  m.parameter_hash_sha256({'h'});
+  m.reads(msg::kReadsState);
+  m.instance(7);
+  ASSERT_TRUE(raw.Write(m));
+  m.header(msg::MakeHeader(p.run_id(), 0, 1000000, msg::kRoleRoad));
+  m.command(msg::kCommandReady);
+  m.instance(8);
+  ASSERT_TRUE(raw.Write(m));
+  const auto deadline = std::chrono::steady_clock::now() + 10s;
+  while (plant->Last(msg::kRoleRoad) == msg::kCommandNone &&
+         std::chrono::steady_clock::now() < deadline) {
+    ASSERT_TRUE(plant->Pump(100ms, &error)) << error;
+  }
+  log::Flush();
+  log::Init("roadrig", log::Level::kInfo);
+  EXPECT_EQ(plant->Last(msg::kRoleRoad), msg::kCommandReady);
+  EXPECT_EQ(plant->Last(msg::kRoleDriver), msg::kCommandNone);
+  EXPECT_EQ(plant->Readers(msg::kReadsState), 1);  // the road's, not the driver's
+  EXPECT_NE(lines.str().find("control topic: RunControl.command 9 is not a command: a message of "
+                             "participant "),
+            std::string::npos)
+      << lines.str();
+}
+
 TEST(Control, OfTwoPlantsThatBothStartedTheLaterGivesWay) {
   // One run per run id when discovery was late (a busy machine): two plants started, neither
   // having heard the other. As soon as they hear each other, the one that started later refuses
@@ -196,11 +238,11 @@ TEST(Control, OfTwoPlantsThatBothStartedTheLaterGivesWay) {
   runtime::DdsBus p2(Options("two"));
   auto first = node::Control::Create(&p1, msg::kRolePlant, "h", 10, 1000000, 0, false);
   auto second = node::Control::Create(&p2, msg::kRolePlant, "h", 10, 1000000, 0, false);
-  first->Announce(node::kReady);
-  first->Announce(node::kStart);
+  first->Announce(msg::kCommandReady);
+  first->Announce(msg::kCommandStart);
   std::this_thread::sleep_for(5ms);  // a later start, to the clock's resolution
-  second->Announce(node::kReady);
-  second->Announce(node::kStart);
+  second->Announce(msg::kCommandReady);
+  second->Announce(msg::kCommandStart);
   const auto deadline = std::chrono::steady_clock::now() + 10s;
   while (!second->refused() && std::chrono::steady_clock::now() < deadline) {
     second->Pump(100ms, &error);
@@ -236,8 +278,8 @@ TEST(Control, AJoinerTakesThePlantsTopicsOnlyFromItsOwnPlant) {
   runtime::Writer<msg::VehicleState> our_states(&ours);
   runtime::Reader<msg::VehicleState> states(&joiner);
   states.AcceptOnly([&](std::uint64_t p) { return monitor->FromOurPlant(p); });
-  their_plant->Announce(node::kReady);
-  our_plant->Announce(node::kReady);
+  their_plant->Announce(msg::kCommandReady);
+  our_plant->Announce(msg::kCommandReady);
   ASSERT_TRUE(their_states.WaitForReaders(1, 10s) && our_states.WaitForReaders(1, 10s));
   // Both plants heard: the joiner is bound to its launch's.
   const auto deadline = std::chrono::steady_clock::now() + 10s;

@@ -43,9 +43,9 @@ class FakePlant {
 
   /// Ready, `roles` ready, their readers of the state and progress topics matched, start; false
   /// with `error`.
-  bool Start(std::initializer_list<std::uint32_t> roles, std::string* error) {
-    control_->Announce(node::kReady);
-    if (control_->WaitFor(roles, node::kReady, std::chrono::seconds(10), error) !=
+  bool Start(std::initializer_list<msg::Role> roles, std::string* error) {
+    control_->Announce(msg::kCommandReady);
+    if (control_->WaitFor(roles, msg::kCommandReady, std::chrono::seconds(10), error) !=
         node::WaitOutcome::kDone) {
       return false;
     }
@@ -56,15 +56,15 @@ class FakePlant {
                             "the progress topic", error)) {
       return false;
     }
-    control_->Announce(node::kStart);
+    control_->Announce(msg::kCommandStart);
     return true;
   }
   /// From now on every sample taken is checked to be within the producers' window ahead of the
   /// progress published so far (a role paced by it: the road, an open-loop driver).
   void ExpectPaced() { paced_ = true; }
   /// A role that joins under way: until its ready is heard.
-  bool AwaitReady(std::uint32_t role, std::string* error) {
-    return control_->WaitFor({role}, node::kReady, std::chrono::seconds(10), error) ==
+  bool AwaitReady(msg::Role role, std::string* error) {
+    return control_->WaitFor({role}, msg::kCommandReady, std::chrono::seconds(10), error) ==
            node::WaitOutcome::kDone;
   }
   void PublishState(std::uint64_t k, const std::array<double, 19>& x) {
@@ -106,7 +106,7 @@ class FakePlant {
       if (samples_.Take(&s, end - now)) got->push_back(s);
     }
   }
-  void End() { control_->Announce(node::kEnd); }
+  void End() { control_->Announce(msg::kCommandEnd); }
   /// Writers of `Sample`'s topic matched.
   int writers() const { return samples_.matched(); }
 

@@ -18,8 +18,8 @@ using nlohmann::json;
 
 msg::PlantReport SomeReport() {
   msg::PlantReport r;
-  r.clock(2);
-  r.on_missing(1);
+  r.clock(msg::kClockRealtime);
+  r.on_missing(msg::kOnMissingHold);
   r.max_held_steps(40);
   r.road().late(3);
   r.road().held(2);
@@ -46,7 +46,7 @@ msg::PlantReport SomeReport() {
   r.event()[0].wall_ns(1'000'000'000);
   r.event()[1].step(20);
   r.event()[1].kind(msg::kEventPolicyStop);
-  r.event()[1].role(0);
+  r.event()[1].role(msg::kRoleNone);
   r.event()[1].wall_ns(1'250'000'000);
   return r;
 }
@@ -139,7 +139,7 @@ TEST(Records, RoundedMicrosecondsReadsAsPercent3f) {
 }
 
 TEST(Records, StatusesByRoleName) {
-  std::map<std::uint32_t, msg::ProcessStatus> heard;
+  std::map<msg::Role, msg::ProcessStatus> heard;
   heard[msg::kRolePlant].state(4);
   heard[msg::kRolePlant].steps_done(6001);
   heard[msg::kRolePlant].step_compute_p99_us(7.0);

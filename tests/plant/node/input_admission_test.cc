@@ -64,7 +64,7 @@ TEST(PlantInputAdmission, RefusesTheSamplesOfAWriterTheRunDidNotAdmit) {
   // The run admitted its driver only: the road's writer claims the run's id, but its process is
   // not one the plant took into the run (a stray publisher, another run's).
   a.admission.AdmitOnly(
-      [](std::uint64_t /*participant*/, std::uint32_t role) { return role == msg::kRoleDriver; });
+      [](std::uint64_t /*participant*/, msg::Role role) { return role == msg::kRoleDriver; });
   a.SendRoad(0, 0.01, a.options.run_id);
   a.SendDriver(0, 0.02);
   a.admission.Drain(0);

@@ -34,7 +34,7 @@ struct Accounting {
 TEST(PlantAccount, RecordsEachNewOwnerOfTheDriverTopicAndTheProcessItWas) {
   Accounting a;
   // Participant 22 said what it is (node::Control::Identify); the others did not.
-  a.account.IdentifyWith([](std::uint64_t participant, std::uint32_t role, msg::InputSource* out) {
+  a.account.IdentifyWith([](std::uint64_t participant, msg::Role role, msg::InputSource* out) {
     if (participant != 22) return false;
     std::array<char, 32> name{};
     std::memcpy(name.data(), "joystick", 8);
@@ -112,8 +112,8 @@ TEST(PlantAccount, ReportsTheGatesCountsAndTheMissedDeadlines) {
   EXPECT_EQ(report.road().held(), 3u);
   EXPECT_EQ(report.driver().bad()[msg::kBadNan], 1u);
   EXPECT_EQ(report.deadline_misses(), 1u);
-  EXPECT_EQ(report.steps(), 2u);  // the steps paced on a deadline
-  EXPECT_EQ(report.clock(), 1u);  // lockstep options
+  EXPECT_EQ(report.steps(), 2u);                   // the steps paced on a deadline
+  EXPECT_EQ(report.clock(), msg::kClockLockstep);  // lockstep options
   msg::ProcessStatus s;
   a.account.FillStatus(road, driver, &s);
   EXPECT_EQ(s.held_steps(), 3u);
