@@ -124,8 +124,9 @@ int RunDoctor(const DoctorArgs& a) {
   const std::uint64_t me = (static_cast<std::uint64_t>(random()) << 32) | random() | 1;
   char host[64] = {};
   ::gethostname(host, sizeof host - 1);
-  std::map<std::uint64_t, Process> processes;  // by control writer
-  std::map<std::uint64_t, Doctor> doctors;     // by doctor id
+  std::map<std::uint64_t, Process> processes;       // by control writer
+  std::map<std::uint64_t, std::string> unreadable;  // by control writer: why (InvalidControl)
+  std::map<std::uint64_t, Doctor> doctors;          // by doctor id
   using Clock = std::chrono::steady_clock;
   const auto end = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                       std::chrono::duration<double>(a.seconds));
@@ -172,6 +173,10 @@ int RunDoctor(const DoctorArgs& a) {
     std::chrono::nanoseconds latency{0};
     std::uint64_t writer = 0;
     while (controls->TryTakeFrom(&c, &latency, &writer)) {
+      if (std::string why = node::InvalidControl(c); !why.empty()) {
+        unreadable[writer] = "a control message of run " + msg::RunId(c.header()) + ": " + why;
+        continue;
+      }
       Process& process = processes[writer];
       process.role = c.header().source_id();
       process.run_id = msg::RunId(c.header());
@@ -260,6 +265,9 @@ int RunDoctor(const DoctorArgs& a) {
                          std::to_string(hashes.size()) + " parameter hashes)");
     }
     if (clocks.size() > 1) problems.push_back("run " + run + ": lockstep and realtime processes");
+  }
+  for (const auto& [writer, why] : unreadable) {
+    problems.push_back(why + " (another program's, or of another protocol version)");
   }
   // DDS Security: participants Fast DDS refused (docs/security.md).
   for (const runtime::Participant& p : seen) {

@@ -17,11 +17,20 @@
 
 namespace roadrig::monitor_node {
 
-void MonitorRole::Hear(runtime::Reader<msg::ProcessStatus>* reader, const std::string& run_id,
-                       Statuses* heard) {
+void MonitorRole::Hear() {
   msg::ProcessStatus s;
-  while (reader->TryTake(&s)) {
-    if (msg::RunId(s.header()) == run_id) (*heard)[s.header().source_id()] = s;
+  runtime::SampleInfo info;
+  while (statuses_->TryTake(&s, &info)) Keep(s, info.participant);
+}
+
+void MonitorRole::Keep(const msg::ProcessStatus& s, std::uint64_t participant) {
+  if (msg::RunId(s.header()) != options_.run_id) return;
+  const std::string invalid = InvalidStatus(s);
+  if (invalid.empty()) {
+    heard_[s.header().source_id()] = s;
+  } else if (unreadable_.insert(participant).second) {
+    log::Warn("status topic: {}: the statuses of participant {:016x} are dropped", invalid,
+              participant);
   }
 }
 
@@ -195,7 +204,7 @@ runtime::Role::StepResult MonitorRole::Step(std::string* error) {
     // may be heard first on a busy machine): the monitor's own stop is what it says.
     return Failed(bus_->stop_requested() ? "stopped" : control_error, error);
   }
-  Hear(statuses_.get(), options_.run_id, &heard_);
+  Hear();
   const runtime::TimePoint now = bus_->clock().Now();
   view_.Update(now, state_.newest, row_, LatePeers(state_, heard_, now), false);
   // The plant's state writer vanished (node::VanishWatch): the plant died, hung or was cut off.
@@ -231,6 +240,9 @@ bool MonitorRole::Finish(std::string* error) {
     have_report = reports_->Take(&report, std::chrono::milliseconds(100));
   }
   if (!have_report) return FinishFailed("the plant's report did not arrive", error);
+  if (const std::string invalid = InvalidReport(report); !invalid.empty()) {
+    return FinishFailed("plant_report topic: " + invalid, error);
+  }
   // The recording (trace.csv, inputs.csv) comes from the state topic: complete when every
   // state arrived once and in order. The road and driver topics are the plant's account (it
   // reads them; this monitor does not, two deliveries a step fewer): complete when every step
@@ -265,16 +277,14 @@ bool MonitorRole::Finish(std::string* error) {
   // short wait for whatever is still on its way, then the file (what was heard, by role).
   status_->Set(complete ? node::kStatusDone : node::kStatusFailed, state_.stream.samples());
   const auto status_deadline = bus_->clock().Now() + std::chrono::seconds(2);
-  Hear(statuses_.get(), options_.run_id, &heard_);
+  Hear();
   while (bus_->clock().Now() < status_deadline) {
     bool all_ended = heard_.size() >= 4;
     for (const auto& [role, s] : heard_) all_ended = all_ended && s.state() >= node::kStatusDone;
     if (all_ended) break;
     msg::ProcessStatus s;
-    if (statuses_->Take(&s, std::chrono::milliseconds(100)) &&
-        msg::RunId(s.header()) == options_.run_id) {
-      heard_[s.header().source_id()] = s;
-    }
+    runtime::SampleInfo info;
+    if (statuses_->Take(&s, std::chrono::milliseconds(100), &info)) Keep(s, info.participant);
   }
   plain_failure_ = true;  // from here on the files are complete: no failure.json
   const std::string status_path = run_.out_dir + "/status.json";
@@ -303,7 +313,11 @@ void MonitorRole::OnFailure(const std::string& error) {
   // failure.json: the error, and the plant's account when it sent one (it does before an
   // abort: the policy's stop, a vanished peer).
   msg::PlantReport report;
-  const bool have_report = reports_->Take(&report, std::chrono::milliseconds(300));
+  bool have_report = reports_->Take(&report, std::chrono::milliseconds(300));
+  if (const std::string invalid = have_report ? InvalidReport(report) : ""; !invalid.empty()) {
+    log::Warn("plant_report topic: {}: failure.json is written without it", invalid);
+    have_report = false;
+  }
   WriteJsonFile(run_.out_dir + "/failure.json",
                 FailureJson(failure_.empty() ? error : failure_, have_report ? &report : nullptr,
                             files_.trace_name()));

@@ -7,6 +7,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <utility>
 
@@ -50,8 +51,11 @@ class MonitorRole final : public runtime::Role {
   // The last status heard from each process, by role.
   using Statuses = std::map<msg::Role, msg::ProcessStatus>;
 
-  static void Hear(runtime::Reader<msg::ProcessStatus>* reader, const std::string& run_id,
-                   Statuses* heard);
+  // Takes the statuses there into heard_ (Keep).
+  void Hear();
+  // A status of this run is kept by its role; one whose source_id is no role is dropped, the
+  // first of each process named in the log.
+  void Keep(const msg::ProcessStatus& s, std::uint64_t participant);
 
   // ---- one recorded topic ----
 
@@ -144,6 +148,7 @@ class MonitorRole final : public runtime::Role {
   std::unique_ptr<node::StatusReporter> status_;
   std::optional<node::VanishWatch> plant_watch_;
   Statuses heard_;
+  std::set<std::uint64_t> unreadable_;  // participants whose statuses were dropped (Keep)
   Topic state_{"state"};
   monitor::TraceValues row_{};
   bool write_failed_ = false;

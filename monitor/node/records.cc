@@ -66,6 +66,46 @@ nlohmann::ordered_json InputJson(const msg::InputAccount& a) {
   return out;
 }
 
+namespace {
+std::string Number(std::uint32_t value) { return std::to_string(value); }
+}  // namespace
+
+std::string InvalidReport(const msg::PlantReport& r) {
+  if (r.clock() > msg::kClockRealtime) {
+    return "PlantReport.clock " + Number(r.clock()) + " is not a clock";
+  }
+  if (r.on_missing() != msg::kOnMissingHold && r.on_missing() != msg::kOnMissingStop) {
+    return "PlantReport.on_missing " + Number(r.on_missing()) + " is not an input policy";
+  }
+  // Those written: the events and sources the report holds.
+  const std::size_t events = std::min<std::size_t>(r.events(), r.event().size());
+  for (std::size_t i = 0; i < events; ++i) {
+    const msg::RunEvent& e = r.event()[i];
+    const std::string field = "PlantReport.event[" + std::to_string(i) + "]";
+    if (e.kind() < msg::kEventPeerVanished || e.kind() > msg::kEventHoldBegan) {
+      return field + ".kind " + Number(e.kind()) + " is not a run event";
+    }
+    if (e.role() != msg::kRoleNone && !msg::IsRole(e.role())) {
+      return field + ".role " + Number(e.role()) + " is not a role";
+    }
+  }
+  const std::size_t sources = std::min<std::size_t>(r.source_count(), r.sources().size());
+  for (std::size_t i = 0; i < sources; ++i) {
+    const msg::InputSource& s = r.sources()[i];
+    const std::string field = "PlantReport.sources[" + std::to_string(i) + "]";
+    if (!msg::IsRole(s.role())) return field + ".role " + Number(s.role()) + " is not a role";
+    if (s.inputs_source() > msg::kSourceExternal) {
+      return field + ".inputs_source " + Number(s.inputs_source()) + " is not a source";
+    }
+  }
+  return "";
+}
+
+std::string InvalidStatus(const msg::ProcessStatus& s) {
+  if (msg::IsRole(s.header().source_id())) return "";
+  return "ProcessStatus.header.source_id " + Number(s.header().source_id()) + " is not a role";
+}
+
 bool InputTopicsComplete(const msg::PlantReport& report) {
   for (const msg::InputAccount* a : {&report.road(), &report.driver()}) {
     if (a->held() != 0) return false;

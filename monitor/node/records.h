@@ -58,6 +58,14 @@ struct RecordingInfo {
   std::uint64_t last_step = 0;             ///< N: the last stretch ends there
 };
 
+/// Why the plant's report cannot be written, naming the field that holds no value of its enum
+/// ("PlantReport.event[2].role 9 is not a role"); empty when it can. The plant may be another
+/// program's: an IDL enum field takes whatever 32 bits arrived.
+std::string InvalidReport(const msg::PlantReport& report);
+/// Likewise for a process's status: its header.source_id must be a role (status.json keys the
+/// processes by it).
+std::string InvalidStatus(const msg::ProcessStatus& status);
+
 /// Whether the plant integrated, at every step, its own sample of the road and of the driver:
 /// none held (missing, late or refused), none refused (its account, `report`).
 bool InputTopicsComplete(const msg::PlantReport& report);

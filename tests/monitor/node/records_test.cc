@@ -112,6 +112,40 @@ TEST(Records, PlantAccountHasTheReportsValues) {
 // The road and driver topics complete: every step integrated its own sample of each, from the
 // plant's account. A hold or a refusal of either makes them incomplete; duplicates and late
 // arrivals after a hold do not count on their own (a hand-over of drivers sends both).
+TEST(Records, AReportFieldBeyondItsEnumIsNamedNotWritten) {
+  // The plant may be another program's: an enum field holds whatever 32 bits it sent.
+  EXPECT_EQ(InvalidReport(SomeReport()), "");
+  msg::PlantReport r = SomeReport();
+  r.clock(static_cast<msg::Clock>(7));
+  EXPECT_EQ(InvalidReport(r), "PlantReport.clock 7 is not a clock");
+  r = SomeReport();
+  r.on_missing(msg::kOnMissingUnset);
+  EXPECT_EQ(InvalidReport(r), "PlantReport.on_missing 0 is not an input policy");
+  r = SomeReport();
+  r.event()[1].role(static_cast<msg::Role>(9));
+  EXPECT_EQ(InvalidReport(r), "PlantReport.event[1].role 9 is not a role");
+  r.events(1);  // only the events the report holds are read
+  EXPECT_EQ(InvalidReport(r), "");
+  r = SomeReport();
+  r.event()[0].kind(msg::kEventNone);
+  EXPECT_EQ(InvalidReport(r), "PlantReport.event[0].kind 0 is not a run event");
+  r = SomeReport();
+  r.source_count(1);
+  r.sources()[0].role(msg::kRoleRoad);
+  r.sources()[0].inputs_source(static_cast<msg::SourceKind>(3));
+  EXPECT_EQ(InvalidReport(r), "PlantReport.sources[0].inputs_source 3 is not a source");
+  r.sources()[0].role(msg::kRoleNone);
+  EXPECT_EQ(InvalidReport(r), "PlantReport.sources[0].role 0 is not a role");
+}
+
+TEST(Records, AStatusOfNoRoleIsNamed) {
+  msg::ProcessStatus s;
+  s.header().source_id(msg::kRoleMonitor);
+  EXPECT_EQ(InvalidStatus(s), "");
+  s.header().source_id(static_cast<msg::Role>(5));
+  EXPECT_EQ(InvalidStatus(s), "ProcessStatus.header.source_id 5 is not a role");
+}
+
 TEST(Records, InputTopicsCompleteFromThePlantsAccount) {
   msg::PlantReport clean;
   clean.road().duplicates(3);
