@@ -191,15 +191,13 @@ int RunDoctor(const DoctorArgs& a) {
   std::map<std::string, std::vector<std::string>> hosts;
   int others = 0;
   for (const runtime::Participant& p : seen) {
-    std::string role, run;
     if (p.refused) continue;  // under problems
-    const bool ours = runtime::ParseParticipantName(p.name, &role, &run);
-    if (!ours) ++others;
+    if (!p.roadrig) ++others;
     const std::string version =
         p.version.rfind(runtime::kVersionPrefix, 0) == 0 ? " (" + p.version + ")" : "";
     hosts[p.address.empty() ? "(this machine, shared memory)" : p.address].push_back(
-        ours ? role + " run " + run + version + (p.left ? " (left)" : "")
-             : "another program's participant");
+        p.roadrig ? p.process + " run " + p.run_id + version + (p.left ? " (left)" : "")
+                  : "another program's participant");
   }
   std::printf("hosts (%zu participants discovered):\n", seen.size());
   if (hosts.empty()) std::printf("  none\n");
@@ -283,9 +281,9 @@ int RunDoctor(const DoctorArgs& a) {
   const std::string own = std::string(runtime::kVersionPrefix) + ROADRIG_VERSION;
   std::map<std::string, std::set<std::string>> versions;  // version -> "role of run R"
   for (const runtime::Participant& p : seen) {
-    std::string role, run;
-    if (p.left || !runtime::ParseParticipantName(p.name, &role, &run)) continue;
-    versions[p.version.empty() ? "(none announced)" : p.version].insert(role + " of run " + run);
+    if (p.left || !p.roadrig) continue;
+    versions[p.version.empty() ? "(none announced)" : p.version].insert(p.process + " of run " +
+                                                                        p.run_id);
   }
   for (const auto& [version, who] : versions) {
     if (version == own) continue;
@@ -295,12 +293,11 @@ int RunDoctor(const DoctorArgs& a) {
                        "; every machine of a rig needs the same build (docs/lab.md)");
   }
   for (const runtime::Participant& p : seen) {
-    // "roadrig ROLE run RUN" whose run sent no control message here: its topics do not match.
-    std::string role, run;
-    if (p.left || !runtime::ParseParticipantName(p.name, &role, &run)) continue;
-    if (role == "doctor" || role == "launch" || by_run.count(run) != 0) continue;
+    // A role of a run that sent no control message here: its topics do not match. A process
+    // of the project of no role (a doctor) sends none.
+    if (p.left || p.role == msg::kRoleNone || by_run.count(p.run_id) != 0) continue;
     problems.push_back(
-        "the " + role + " of run " + run + (p.address.empty() ? "" : " at " + p.address) +
+        "the " + p.process + " of run " + p.run_id + (p.address.empty() ? "" : " at " + p.address) +
         " was discovered but none of its control messages arrived: another QoS file or "
         "version, it is still starting, or it runs with DDS Security" +
         (a.security.empty() ? " (give this doctor --security DIR)"

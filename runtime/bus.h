@@ -26,6 +26,7 @@
 
 #include "idl/roadrig.h"
 #include "runtime/clock.h"
+#include "runtime/header.h"
 #include "runtime/topics.h"
 
 namespace roadrig::runtime {
@@ -95,11 +96,22 @@ struct WriterOptions {
 };
 
 /// Another participant this process discovered on its domain, whatever its run (for the
-/// diagnosis of a start that found nobody: node::DescribeHeard).
+/// diagnosis of a start that found nobody: node::DescribeHeard). What its name tells of a process
+/// of the project is read once, where the bus learns of it (ParticipantNamed).
 struct Participant {
   /// "roadrig plant run t1" for a process of the project (ParticipantName), or
   /// another program's participant name.
   std::string name;
+  /// A process of the project: a participant named "roadrig WHAT run RUN".
+  bool roadrig = false;
+  /// What a process of the project is, as its name says, for messages: "plant", "doctor";
+  /// empty for another program's participant.
+  std::string process;
+  /// Its role in its run: kRoleNone for another program's participant and for a process of the
+  /// project that takes none (roadrig doctor).
+  msg::Role role = msg::kRoleNone;
+  /// The run it is of (its --run-id; "*" for roadrig doctor); empty for another program's.
+  std::string run_id;
   /// Its first unicast IPv4 address, or "" when it announced none (shared memory only).
   std::string address;
   /// Every unicast IPv4 address it announced (a host with several interfaces).
@@ -124,16 +136,22 @@ inline std::string ParticipantName(const std::string& base, const std::string& r
   return base + " run " + run_id;
 }
 
-/// The role and run id in a participant name of the project ("roadrig ROLE run RUN"); false
-/// for another program's participant.
-inline bool ParseParticipantName(const std::string& name, std::string* role, std::string* run) {
+/// A participant discovered under `name`, with what the name tells of a process of the project
+/// ("roadrig ROLE run RUN": Participant::roadrig, process, role, run_id); for another program's
+/// participant the name alone. The buses make every Participant with it.
+inline Participant ParticipantNamed(std::string name) {
   static constexpr char kPrefix[] = "roadrig ";
   constexpr std::size_t kPrefixSize = sizeof kPrefix - 1;
+  Participant p;
   const std::size_t at = name.find(" run ");
-  if (name.rfind(kPrefix, 0) != 0 || at == std::string::npos || at < kPrefixSize) return false;
-  *role = name.substr(kPrefixSize, at - kPrefixSize);
-  *run = name.substr(at + 5);
-  return true;
+  if (name.rfind(kPrefix, 0) == 0 && at != std::string::npos && at >= kPrefixSize) {
+    p.roadrig = true;
+    p.process = name.substr(kPrefixSize, at - kPrefixSize);
+    p.role = msg::RoleNamed(p.process);
+    p.run_id = name.substr(at + 5);
+  }
+  p.name = std::move(name);
+  return p;
 }
 
 /// One process's view of the bus of its run: endpoints in the run's partition, the process's

@@ -37,4 +37,11 @@ const char* RoleName(Role role) {
   }
 }
 
+Role RoleNamed(const std::string& name) {
+  for (const Role role : {kRolePlant, kRoleRoad, kRoleDriver, kRoleMonitor}) {
+    if (name == RoleName(role)) return role;
+  }
+  return kRoleNone;
+}
+
 }  // namespace roadrig::msg

@@ -28,4 +28,7 @@ constexpr bool IsRole(Role role) { return role >= kRolePlant && role <= kRoleMon
 /// "unknown" for any other number.
 const char* RoleName(Role role);
 
+/// The role RoleName calls `name`; kRoleNone for any other name.
+Role RoleNamed(const std::string& name);
+
 }  // namespace roadrig::msg

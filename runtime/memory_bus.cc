@@ -400,13 +400,11 @@ class MemBus final : public Bus {
       if (p.get() == proc_) continue;
       const bool lease_ended =
           p->killed && world_->now - p->killed_at >= world_->settings.participant_lease;
-      out.push_back({ParticipantName("roadrig " + p->name, p->run_id),
-                     "",
-                     {},
-                     lease_ended || (p->closed && !p->killed),
-                     lease_ended,
-                     false,
-                     ""});
+      // Named as a process's participant over Fast DDS ("roadrig plant run t1"), and read the same.
+      Participant seen = ParticipantNamed(ParticipantName("roadrig " + p->name, p->run_id));
+      seen.left = lease_ended || (p->closed && !p->killed);
+      seen.lease_ended = lease_ended;
+      out.push_back(std::move(seen));
     }
     return out;
   }

@@ -127,11 +127,7 @@ bool Control::Admitted(std::uint64_t participant, msg::Role role) {
 int Control::Discovered(msg::Role role) const {
   int n = 0;
   for (const runtime::Participant& p : bus_->Participants()) {
-    std::string r, run;
-    n += !p.left && runtime::ParseParticipantName(p.name, &r, &run) && r == msg::RoleName(role) &&
-                 run == run_id_
-             ? 1
-             : 0;
+    n += !p.left && p.role == role && p.run_id == run_id_ ? 1 : 0;
   }
   return n;
 }
@@ -579,16 +575,12 @@ msg::Command Control::Last(msg::Role role) const {
 
 std::string DescribeHeard(const std::vector<runtime::Participant>& seen, const std::string& run_id,
                           const std::vector<msg::Role>& missing, bool secured) {
-  struct Heard {
-    std::string role, run, address;
-    bool left, lease_ended;
-  };
+  using Heard = runtime::Participant;
   std::vector<Heard> heard;
   int others = 0;
   for (const runtime::Participant& p : seen) {
-    Heard h{"", "", p.address, p.left, p.lease_ended};
-    if (runtime::ParseParticipantName(p.name, &h.role, &h.run)) {
-      heard.push_back(h);
+    if (p.roadrig) {
+      heard.push_back(p);
     } else {
       ++others;
     }
@@ -611,7 +603,7 @@ std::string DescribeHeard(const std::vector<runtime::Participant>& seen, const s
   }
   std::string text = " Discovered:";
   for (std::size_t i = 0; i < heard.size(); ++i) {
-    text += (i == 0 ? " " : ", ") + heard[i].role + " of run " + heard[i].run + at(heard[i]);
+    text += (i == 0 ? " " : ", ") + heard[i].process + " of run " + heard[i].run_id + at(heard[i]);
   }
   text += other_programs + ".";
   for (const msg::Role missing_role : missing) {
@@ -619,8 +611,8 @@ std::string DescribeHeard(const std::vector<runtime::Participant>& seen, const s
     const Heard* same = nullptr;
     const Heard* other = nullptr;
     for (const Heard& h : heard) {
-      if (h.role != role) continue;
-      (h.run == run_id ? same : other) = &h;
+      if (h.role != missing_role) continue;
+      (h.run_id == run_id ? same : other) = &h;
     }
     if (same != nullptr) {
       text += " The " + role + " of run " + run_id + " was discovered" + at(*same) +
@@ -630,7 +622,7 @@ std::string DescribeHeard(const std::vector<runtime::Participant>& seen, const s
                          "starting the processes of the run again ends it: docs/security.md)."
                        : ".");
     } else if (other != nullptr) {
-      text += " A " + role + " of run " + other->run + " was discovered" + at(*other) +
+      text += " A " + role + " of run " + other->run_id + " was discovered" + at(*other) +
               ": started with another --run-id (this one is " + run_id + ")?";
     } else {
       text += " No " + role + " was discovered: not started, or its host is not among the peers.";

@@ -54,9 +54,8 @@ class DiscoveryListener : public dds::DomainParticipantListener {
       if (it == seen_.end() && dropped && secured_) {
         // With DDS Security discovery reports a participant once it is authenticated; one
         // dropped before is named too (the barrier's timeout says what it heard).
-        runtime::Participant p;
-        p.name = data.m_participantName.to_string();
-        it = seen_.emplace(key, std::move(p)).first;
+        it =
+            seen_.emplace(key, runtime::ParticipantNamed(data.m_participantName.to_string())).first;
       }
       if (it == seen_.end()) return;
       it->second.left = true;
@@ -70,8 +69,7 @@ class DiscoveryListener : public dds::DomainParticipantListener {
       }
       return;
     }
-    runtime::Participant p;
-    p.name = data.m_participantName.to_string();
+    runtime::Participant p = runtime::ParticipantNamed(data.m_participantName.to_string());
     const auto& user = data.m_userData.data_vec();
     p.version.assign(user.begin(), std::find(user.begin(), user.end(), 0));
     for (const auto* list : {&data.metatraffic_locators.unicast, &data.default_locators.unicast}) {
@@ -100,8 +98,7 @@ class DiscoveryListener : public dds::DomainParticipantListener {
         "authority's, an expired or a tampered certificate, or permissions that do not match)",
         guid.str());
     std::lock_guard<std::mutex> lock(mutex_);
-    runtime::Participant p;
-    p.name = "participant " + guid.str();
+    runtime::Participant p = runtime::ParticipantNamed("participant " + guid.str());
     p.refused = true;
     p.left = true;
     Key key = KeyOf(info.guid.guidPrefix);

@@ -626,6 +626,17 @@ TEST_P(BusContract, ABusOfAnotherRunHearsNothingOfThisRunsWriter) {
     ASSERT_TRUE(writer.WaitForReaders(1, kPatience));
     ASSERT_TRUE(WaitUntil(clock, [&] { return Find(stranger.get(), "road", run).has_value(); }))
         << "the stranger never discovered the road's process";
+    // Discovery tells what the process is and of which run (what a barrier's timeout names).
+    const Participant seen = *Find(stranger.get(), "road", run);
+    EXPECT_TRUE(seen.roadrig);
+    EXPECT_EQ(seen.role, msg::kRoleRoad);
+    EXPECT_EQ(seen.process, "road");
+    EXPECT_EQ(seen.run_id, run);
+    ASSERT_TRUE(WaitUntil(clock, [&] { return Find(road.get(), "stranger", other).has_value(); }));
+    const Participant no_role = *Find(road.get(), "stranger", other);
+    EXPECT_TRUE(no_role.roadrig);
+    EXPECT_EQ(no_role.role, msg::kRoleNone);
+    EXPECT_EQ(no_role.run_id, other);
     for (std::uint64_t k = 0; k < 20; ++k) {
       ASSERT_TRUE(writer.Write(MakeSample<msg::RoadSample>(run, k)));
     }

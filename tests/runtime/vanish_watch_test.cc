@@ -1,5 +1,5 @@
 // node::VanishWatch, the rule by which a peer counts as vanished, on a clock the test moves, and
-// the participant names the diagnosis reads (runtime::ParseParticipantName).
+// what the diagnosis reads of a participant's name (runtime::ParticipantNamed).
 
 #include <gtest/gtest.h>
 
@@ -93,13 +93,27 @@ TEST(VanishWatch, AlivenessAgainEndsTheLapse) {
 }
 
 TEST(ParticipantName, RoundTripsRoleAndRunAndRefusesOtherPrograms) {
-  std::string role, run;
-  ASSERT_TRUE(runtime::ParseParticipantName(runtime::ParticipantName("roadrig plant", "lab1"),
-                                            &role, &run));
-  EXPECT_EQ(role, "plant");
-  EXPECT_EQ(run, "lab1");
-  EXPECT_FALSE(runtime::ParseParticipantName("RTI Admin Console", &role, &run));
-  EXPECT_FALSE(runtime::ParseParticipantName("roadrig", &role, &run));
+  const runtime::Participant plant =
+      runtime::ParticipantNamed(runtime::ParticipantName("roadrig plant", "lab1"));
+  EXPECT_TRUE(plant.roadrig);
+  EXPECT_EQ(plant.process, "plant");
+  EXPECT_EQ(plant.role, msg::kRolePlant);
+  EXPECT_EQ(plant.run_id, "lab1");
+  EXPECT_EQ(plant.name, "roadrig plant run lab1");
+  // A process of the project that takes no role in a run.
+  const runtime::Participant doctor =
+      runtime::ParticipantNamed(runtime::ParticipantName("roadrig doctor", "*"));
+  EXPECT_TRUE(doctor.roadrig);
+  EXPECT_EQ(doctor.process, "doctor");
+  EXPECT_EQ(doctor.role, msg::kRoleNone);
+  EXPECT_EQ(doctor.run_id, "*");
+  for (const char* other : {"RTI Admin Console", "roadrig", "roadrig run x"}) {
+    const runtime::Participant p = runtime::ParticipantNamed(other);
+    EXPECT_FALSE(p.roadrig) << other;
+    EXPECT_EQ(p.role, msg::kRoleNone) << other;
+    EXPECT_EQ(p.run_id, "") << other;
+    EXPECT_EQ(p.name, other);
+  }
 }
 
 }  // namespace
