@@ -48,6 +48,44 @@ TEST(CommonHeader, StepTimeRunIdAndRole) {
   EXPECT_EQ(msg::RunId(msg::MakeHeader(long_id, 0, 1, msg::kRoleNone)), std::string(31, 'x'));
 }
 
+// The enums of the IDL keep the numbers of the unsigned long constants they replaced (protocol
+// 3): their first enumerator is the 0 of a field left out.
+static_assert(msg::kRoleNone == 0 && msg::kRolePlant == 1 && msg::kRoleRoad == 2 &&
+              msg::kRoleDriver == 3 && msg::kRoleMonitor == 4);
+static_assert(msg::kCommandNone == 0 && msg::kCommandReady == 1 && msg::kCommandStart == 2 &&
+              msg::kCommandEnd == 3 && msg::kCommandAbort == 4);
+static_assert(msg::kClockUnset == 0 && msg::kClockLockstep == 1 && msg::kClockRealtime == 2);
+static_assert(msg::kOnMissingUnset == 0 && msg::kOnMissingHold == 1 && msg::kOnMissingStop == 2);
+static_assert(msg::kSourceUnsaid == 0 && msg::kSourceScenario == 1 && msg::kSourceExternal == 2);
+static_assert(msg::kEventNone == 0 && msg::kEventPeerVanished == 1 &&
+              msg::kEventPeerRejoined == 2 && msg::kEventPolicyStop == 3 &&
+              msg::kEventHoldBegan == 4);
+
+TEST(TopicTypes, AnEnumIsFourBytesOfItsNumberWhereTheUnsignedLongWas) {
+  msg::RunControl m;
+  m.header(msg::MakeHeader("r", 0, 1, msg::kRoleMonitor));
+  m.command(msg::kCommandAbort);
+  m.clock(msg::kClockRealtime);
+  msg::RunControlPubSubType type;
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(type.m_typeSize);
+  ASSERT_TRUE(type.serialize(&m, &payload));
+  // Little-endian XCDR1 after the 4 bytes of encapsulation: CommonHeader.source_id at 48 (run id
+  // 32, step and time 8 each), RunControl.command at 52, clock at 148 (the hash's 65 bytes, the
+  // steps aligned to 8 at 128 and the step's length, reads at 144).
+  const auto at = [&](std::size_t offset) {
+    std::uint32_t v = 0;
+    std::memcpy(&v, payload.data + 4 + offset, sizeof v);
+    return v;
+  };
+  EXPECT_EQ(at(48), 4u);
+  EXPECT_EQ(at(52), 4u);
+  EXPECT_EQ(at(148), 2u);
+  // A number beyond the enum crosses as it is: its reader must check it (node::InvalidControl).
+  m.command(static_cast<msg::Command>(9));
+  const msg::RunControl back = ThroughCdr<msg::RunControlPubSubType>(m);
+  EXPECT_EQ(static_cast<std::uint32_t>(back.command()), 9u);
+}
+
 TEST(Adapters, StateTopicGivesTheTraceRowOfRoadrigRunBitForBit) {
   // Every output row of the pit run (wheel loads, slip angles and all) through the state topic.
   const scenario::Scenario s =

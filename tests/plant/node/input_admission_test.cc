@@ -86,7 +86,7 @@ TEST(PlantInputAdmission, RefusesTheSamplesOfAWriterTheRunDidNotAdmit) {
 
 TEST(PlantInputAdmission, IntegratesTheSamplesOfAdmittedWriters) {
   Admitting a;
-  a.admission.AdmitOnly([](std::uint64_t /*participant*/, std::uint32_t /*role*/) { return true; });
+  a.admission.AdmitOnly([](std::uint64_t /*participant*/, msg::Role /*role*/) { return true; });
   a.SendRoad(0, 0.01, a.options.run_id);
   a.SendDriver(0, 0.02);
   a.admission.Drain(0);
