@@ -62,11 +62,11 @@ double Quantile(const std::vector<double>& v, double q) {
 
 // A process heard on a control topic, by its control writer.
 struct Process {
-  std::uint32_t role = 0;
+  msg::Role role = msg::kRoleNone;
   std::string run_id;
   std::string hash;
-  std::uint32_t clock = 1;
-  std::uint32_t command = 0;
+  msg::Clock clock = msg::kClockLockstep;
+  msg::Command command = msg::kCommandNone;
 };
 
 // Another doctor, by its id.
@@ -76,15 +76,15 @@ struct Doctor {
   std::vector<double> offset_ms;
 };
 
-const char* CommandName(std::uint32_t c) {
+const char* CommandName(msg::Command c) {
   switch (c) {
-    case 1:
+    case msg::kCommandReady:
       return "ready";
-    case 2:
+    case msg::kCommandStart:
       return "running";
-    case 3:
+    case msg::kCommandEnd:
       return "ended";
-    case 4:
+    case msg::kCommandAbort:
       return "aborted";
     default:
       return "?";
@@ -128,8 +128,9 @@ int RunDoctor(const DoctorArgs& a) {
   const std::uint64_t me = (static_cast<std::uint64_t>(random()) << 32) | random() | 1;
   char host[64] = {};
   ::gethostname(host, sizeof host - 1);
-  std::map<std::uint64_t, Process> processes;  // by control writer
-  std::map<std::uint64_t, Doctor> doctors;     // by doctor id
+  std::map<std::uint64_t, Process> processes;       // by control writer
+  std::map<std::uint64_t, std::string> unreadable;  // by control writer: why (InvalidControl)
+  std::map<std::uint64_t, Doctor> doctors;          // by doctor id
   using Clock = std::chrono::steady_clock;
   const auto end = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                       std::chrono::duration<double>(a.seconds));
@@ -138,7 +139,7 @@ int RunDoctor(const DoctorArgs& a) {
   while (Clock::now() < end) {
     if (Clock::now() >= next_probe) {
       msg::DoctorProbe p;
-      p.header(msg::MakeHeader("doctor", 0, 0, 0));
+      p.header(msg::MakeHeader("doctor", 0, 0, msg::kRoleNone));
       p.sender(me);
       p.seq(++seq);
       p.t1_ns(WallNs());
@@ -175,6 +176,10 @@ int RunDoctor(const DoctorArgs& a) {
     msg::RunControl c;
     runtime::SampleInfo info;
     while (controls->TryTake(&c, &info)) {
+      if (std::string why = node::InvalidControl(c); !why.empty()) {
+        unreadable[info.writer] = "a control message of run " + msg::RunId(c.header()) + ": " + why;
+        continue;
+      }
       Process& process = processes[info.writer];
       process.role = c.header().source_id();
       process.run_id = msg::RunId(c.header());
@@ -189,15 +194,13 @@ int RunDoctor(const DoctorArgs& a) {
   std::map<std::string, std::vector<std::string>> hosts;
   int others = 0;
   for (const runtime::Participant& p : seen) {
-    std::string role, run;
     if (p.refused) continue;  // under problems
-    const bool ours = runtime::ParseParticipantName(p.name, &role, &run);
-    if (!ours) ++others;
+    if (!p.roadrig) ++others;
     const std::string version =
         p.version.rfind(runtime::kVersionPrefix, 0) == 0 ? " (" + p.version + ")" : "";
     hosts[p.address.empty() ? "(this machine, shared memory)" : p.address].push_back(
-        ours ? role + " run " + run + version + (p.left ? " (left)" : "")
-             : "another program's participant");
+        p.roadrig ? p.process + " run " + p.run_id + version + (p.left ? " (left)" : "")
+                  : "another program's participant");
   }
   std::printf("hosts (%zu participants discovered):\n", seen.size());
   if (hosts.empty()) std::printf("  none\n");
@@ -209,7 +212,7 @@ int RunDoctor(const DoctorArgs& a) {
   std::printf("processes (their control messages):\n");
   if (processes.empty()) std::printf("  none\n");
   for (const auto& [writer, p] : processes) {
-    std::printf("  %-7s run %-12s clock %-8s hash %.12s  %s\n", node::RoleName(p.role),
+    std::printf("  %-7s run %-12s clock %-8s hash %.12s  %s\n", msg::RoleName(p.role),
                 p.run_id.c_str(), node::ClockName(p.clock), p.hash.c_str(), CommandName(p.command));
   }
   std::printf("doctors (round trip and clock offset to their hosts):\n");
@@ -248,7 +251,7 @@ int RunDoctor(const DoctorArgs& a) {
   for (const auto& [run, list] : by_run) {
     int plants = 0;
     std::set<std::string> hashes;
-    std::set<std::uint32_t> clocks;
+    std::set<msg::Clock> clocks;
     for (const Process* p : list) {
       plants += p->role == msg::kRolePlant ? 1 : 0;
       hashes.insert(p->hash);
@@ -264,6 +267,9 @@ int RunDoctor(const DoctorArgs& a) {
     }
     if (clocks.size() > 1) problems.push_back("run " + run + ": lockstep and realtime processes");
   }
+  for (const auto& [writer, why] : unreadable) {
+    problems.push_back(why + " (another program's, or of another protocol version)");
+  }
   // DDS Security: participants Fast DDS refused (docs/security.md).
   for (const runtime::Participant& p : seen) {
     if (p.refused) {
@@ -278,9 +284,9 @@ int RunDoctor(const DoctorArgs& a) {
   const std::string own = std::string(runtime::kVersionPrefix) + ROADRIG_VERSION;
   std::map<std::string, std::set<std::string>> versions;  // version -> "role of run R"
   for (const runtime::Participant& p : seen) {
-    std::string role, run;
-    if (p.left || !runtime::ParseParticipantName(p.name, &role, &run)) continue;
-    versions[p.version.empty() ? "(none announced)" : p.version].insert(role + " of run " + run);
+    if (p.left || !p.roadrig) continue;
+    versions[p.version.empty() ? "(none announced)" : p.version].insert(p.process + " of run " +
+                                                                        p.run_id);
   }
   for (const auto& [version, who] : versions) {
     if (version == own) continue;
@@ -290,12 +296,11 @@ int RunDoctor(const DoctorArgs& a) {
                        "; every machine of a rig needs the same build (docs/lab.md)");
   }
   for (const runtime::Participant& p : seen) {
-    // "roadrig ROLE run RUN" whose run sent no control message here: its topics do not match.
-    std::string role, run;
-    if (p.left || !runtime::ParseParticipantName(p.name, &role, &run)) continue;
-    if (role == "doctor" || role == "launch" || by_run.count(run) != 0) continue;
+    // A role of a run that sent no control message here: its topics do not match. A process
+    // of the project of no role (a doctor) sends none.
+    if (p.left || p.role == msg::kRoleNone || by_run.count(p.run_id) != 0) continue;
     problems.push_back(
-        "the " + role + " of run " + run + (p.address.empty() ? "" : " at " + p.address) +
+        "the " + p.process + " of run " + p.run_id + (p.address.empty() ? "" : " at " + p.address) +
         " was discovered but none of its control messages arrived: another QoS file or "
         "version, it is still starting, or it runs with DDS Security" +
         (a.security.empty() ? " (give this doctor --security DIR)"

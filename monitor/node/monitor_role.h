@@ -7,6 +7,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <utility>
 
@@ -52,10 +53,13 @@ class MonitorRole final : public runtime::Role {
   // ---- status of the peers ----
 
   // The last status heard from each process, by role.
-  using Statuses = std::map<std::uint32_t, msg::ProcessStatus>;
+  using Statuses = std::map<msg::Role, msg::ProcessStatus>;
 
-  static void Hear(runtime::Reader<msg::ProcessStatus>* reader, const std::string& run_id,
-                   Statuses* heard);
+  // Takes the statuses there into heard_ (Keep).
+  void Hear();
+  // A status of this run is kept by its role; one whose source_id is no role is dropped, the
+  // first of each process named in the log.
+  void Keep(const msg::ProcessStatus& s, std::uint64_t participant);
 
   // ---- one recorded topic ----
 
@@ -149,6 +153,7 @@ class MonitorRole final : public runtime::Role {
   std::unique_ptr<node::StatusReporter> status_;
   std::optional<node::VanishWatch> plant_watch_;
   Statuses heard_;
+  std::set<std::uint64_t> unreadable_;  // participants whose statuses were dropped (Keep)
   Topic state_{"state"};
   monitor::TraceValues row_{};
   bool write_failed_ = false;

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <fstream>
 
+#include "runtime/header.h"
 #include "runtime/node_common.h"
 #include "runtime/refused_kinds.h"
 #include "runtime/status.h"
@@ -21,7 +22,7 @@ double RoundedMicroseconds(double us) {
   return std::strtod(text, nullptr);
 }
 
-const char* EventName(std::uint32_t kind) {
+const char* EventName(msg::EventKind kind) {
   switch (kind) {
     case msg::kEventPeerVanished:
       return "peer_vanished";
@@ -65,6 +66,46 @@ nlohmann::ordered_json InputJson(const msg::InputAccount& a) {
   return out;
 }
 
+namespace {
+std::string Number(std::uint32_t value) { return std::to_string(value); }
+}  // namespace
+
+std::string InvalidReport(const msg::PlantReport& r) {
+  if (r.clock() > msg::kClockRealtime) {
+    return "PlantReport.clock " + Number(r.clock()) + " is not a clock";
+  }
+  if (r.on_missing() != msg::kOnMissingHold && r.on_missing() != msg::kOnMissingStop) {
+    return "PlantReport.on_missing " + Number(r.on_missing()) + " is not an input policy";
+  }
+  // Those written: the events and sources the report holds.
+  const std::size_t events = std::min<std::size_t>(r.events(), r.event().size());
+  for (std::size_t i = 0; i < events; ++i) {
+    const msg::RunEvent& e = r.event()[i];
+    const std::string field = "PlantReport.event[" + std::to_string(i) + "]";
+    if (e.kind() < msg::kEventPeerVanished || e.kind() > msg::kEventHoldBegan) {
+      return field + ".kind " + Number(e.kind()) + " is not a run event";
+    }
+    if (e.role() != msg::kRoleNone && !msg::IsRole(e.role())) {
+      return field + ".role " + Number(e.role()) + " is not a role";
+    }
+  }
+  const std::size_t sources = std::min<std::size_t>(r.source_count(), r.sources().size());
+  for (std::size_t i = 0; i < sources; ++i) {
+    const msg::InputSource& s = r.sources()[i];
+    const std::string field = "PlantReport.sources[" + std::to_string(i) + "]";
+    if (!msg::IsRole(s.role())) return field + ".role " + Number(s.role()) + " is not a role";
+    if (s.inputs_source() > msg::kSourceExternal) {
+      return field + ".inputs_source " + Number(s.inputs_source()) + " is not a source";
+    }
+  }
+  return "";
+}
+
+std::string InvalidStatus(const msg::ProcessStatus& s) {
+  if (msg::IsRole(s.header().source_id())) return "";
+  return "ProcessStatus.header.source_id " + Number(s.header().source_id()) + " is not a role";
+}
+
 bool InputTopicsComplete(const msg::PlantReport& report) {
   for (const msg::InputAccount* a : {&report.road(), &report.driver()}) {
     if (a->held() != 0) return false;
@@ -97,7 +138,7 @@ nlohmann::ordered_json PlantAccountJson(const msg::PlantReport& r) {
     nlohmann::ordered_json event;
     event["step"] = e.step();
     event["kind"] = EventName(e.kind());
-    event["peer"] = e.role() == 0 ? "" : node::RoleName(e.role());
+    event["peer"] = e.role() == msg::kRoleNone ? "" : msg::RoleName(e.role());
     event["after_s"] = static_cast<double>(e.wall_ns() - r.event()[0].wall_ns()) * 1e-9;
     events.push_back(std::move(event));
   }
@@ -147,7 +188,7 @@ nlohmann::ordered_json SourceJson(const SourceInfo& s) {
 
 // "scenario" when every process of `role` whose samples were integrated said they are its
 // scenario's own, "external" when none did, "mixed" otherwise (and "none" without any).
-std::string SourceOfRole(const std::vector<SourceInfo>& sources, std::uint32_t role,
+std::string SourceOfRole(const std::vector<SourceInfo>& sources, msg::Role role,
                          const std::vector<std::uint32_t>& used) {
   bool scenario = false, external = false;
   for (const std::uint32_t i : used) {
@@ -219,7 +260,7 @@ nlohmann::ordered_json RecordingJson(const RecordingInfo& r) {
   return out;
 }
 
-nlohmann::ordered_json StatusesJson(const std::map<std::uint32_t, msg::ProcessStatus>& heard) {
+nlohmann::ordered_json StatusesJson(const std::map<msg::Role, msg::ProcessStatus>& heard) {
   nlohmann::ordered_json processes = nlohmann::ordered_json::object();
   for (const auto& [role, s] : heard) {
     nlohmann::ordered_json p;
@@ -236,7 +277,7 @@ nlohmann::ordered_json StatusesJson(const std::map<std::uint32_t, msg::ProcessSt
     p["held_steps"] = s.held_steps();
     p["refused_samples"] = s.bad_samples();
     p["events"] = s.events();
-    processes[node::RoleName(role)] = std::move(p);
+    processes[msg::RoleName(role)] = std::move(p);
   }
   nlohmann::ordered_json out;
   out["processes"] = std::move(processes);

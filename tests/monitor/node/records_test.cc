@@ -18,8 +18,8 @@ using nlohmann::json;
 
 msg::PlantReport SomeReport() {
   msg::PlantReport r;
-  r.clock(2);
-  r.on_missing(1);
+  r.clock(msg::kClockRealtime);
+  r.on_missing(msg::kOnMissingHold);
   r.max_held_steps(40);
   r.road().late(3);
   r.road().held(2);
@@ -46,7 +46,7 @@ msg::PlantReport SomeReport() {
   r.event()[0].wall_ns(1'000'000'000);
   r.event()[1].step(20);
   r.event()[1].kind(msg::kEventPolicyStop);
-  r.event()[1].role(0);
+  r.event()[1].role(msg::kRoleNone);
   r.event()[1].wall_ns(1'250'000'000);
   return r;
 }
@@ -112,6 +112,40 @@ TEST(Records, PlantAccountHasTheReportsValues) {
 // The road and driver topics complete: every step integrated its own sample of each, from the
 // plant's account. A hold or a refusal of either makes them incomplete; duplicates and late
 // arrivals after a hold do not count on their own (a hand-over of drivers sends both).
+TEST(Records, AReportFieldBeyondItsEnumIsNamedNotWritten) {
+  // The plant may be another program's: an enum field holds whatever 32 bits it sent.
+  EXPECT_EQ(InvalidReport(SomeReport()), "");
+  msg::PlantReport r = SomeReport();
+  r.clock(static_cast<msg::Clock>(7));
+  EXPECT_EQ(InvalidReport(r), "PlantReport.clock 7 is not a clock");
+  r = SomeReport();
+  r.on_missing(msg::kOnMissingUnset);
+  EXPECT_EQ(InvalidReport(r), "PlantReport.on_missing 0 is not an input policy");
+  r = SomeReport();
+  r.event()[1].role(static_cast<msg::Role>(9));
+  EXPECT_EQ(InvalidReport(r), "PlantReport.event[1].role 9 is not a role");
+  r.events(1);  // only the events the report holds are read
+  EXPECT_EQ(InvalidReport(r), "");
+  r = SomeReport();
+  r.event()[0].kind(msg::kEventNone);
+  EXPECT_EQ(InvalidReport(r), "PlantReport.event[0].kind 0 is not a run event");
+  r = SomeReport();
+  r.source_count(1);
+  r.sources()[0].role(msg::kRoleRoad);
+  r.sources()[0].inputs_source(static_cast<msg::SourceKind>(3));
+  EXPECT_EQ(InvalidReport(r), "PlantReport.sources[0].inputs_source 3 is not a source");
+  r.sources()[0].role(msg::kRoleNone);
+  EXPECT_EQ(InvalidReport(r), "PlantReport.sources[0].role 0 is not a role");
+}
+
+TEST(Records, AStatusOfNoRoleIsNamed) {
+  msg::ProcessStatus s;
+  s.header().source_id(msg::kRoleMonitor);
+  EXPECT_EQ(InvalidStatus(s), "");
+  s.header().source_id(static_cast<msg::Role>(5));
+  EXPECT_EQ(InvalidStatus(s), "ProcessStatus.header.source_id 5 is not a role");
+}
+
 TEST(Records, InputTopicsCompleteFromThePlantsAccount) {
   msg::PlantReport clean;
   clean.road().duplicates(3);
@@ -139,7 +173,7 @@ TEST(Records, RoundedMicrosecondsReadsAsPercent3f) {
 }
 
 TEST(Records, StatusesByRoleName) {
-  std::map<std::uint32_t, msg::ProcessStatus> heard;
+  std::map<msg::Role, msg::ProcessStatus> heard;
   heard[msg::kRolePlant].state(4);
   heard[msg::kRolePlant].steps_done(6001);
   heard[msg::kRolePlant].step_compute_p99_us(7.0);
