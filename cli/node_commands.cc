@@ -30,6 +30,7 @@
 #include "plant/node/plant_process.h"
 #include "road/node/road_process.h"
 #include "runtime/bus.h"
+#include "runtime/control.h"
 #include "runtime/launch.h"
 #include "runtime/log.h"
 #include "runtime/security.h"

@@ -16,11 +16,11 @@ add_library(roadrig_log STATIC log.cc)
 target_include_directories(roadrig_log PUBLIC ${ROADRIG_SOURCE_ROOT})
 target_link_libraries(roadrig_log PUBLIC spdlog::spdlog fmt::fmt)
 
-add_library(roadrig_runtime STATIC clock.cc node_common.cc status.cc launch.cc
-  lifecycle.cc scheduling.cc)
+add_library(roadrig_runtime STATIC clock.cc node_common.cc control.cc plant_admission.cc
+  joiner_binding.cc status.cc launch.cc lifecycle.cc scheduling.cc)
 target_include_directories(roadrig_runtime PUBLIC ${ROADRIG_SOURCE_ROOT})
 # Announced in every run-control message (RunControl.version).
-set_source_files_properties(node_common.cc PROPERTIES COMPILE_DEFINITIONS
+set_source_files_properties(control.cc PROPERTIES COMPILE_DEFINITIONS
   ROADRIG_VERSION="${PROJECT_VERSION}+${ROADRIG_GIT_VERSION}")
 target_link_libraries(roadrig_runtime PUBLIC roadrig_msg roadrig_log)
 

@@ -18,6 +18,7 @@
 #include <initializer_list>
 #include <string>
 
+#include "runtime/control.h"
 #include "runtime/node_common.h"
 #include "runtime/status.h"
 
@@ -39,12 +40,12 @@ inline bool LeadReady(const NodeOptions& options, Control* control, StatusReport
     return false;
   }
   // One run per run id: a plant that holds it is heard before this one starts.
-  if (!control->HearOtherPlants(std::chrono::seconds(2), error)) return false;
+  if (!control->admission().HearOtherPlants(std::chrono::seconds(2), error)) return false;
   // Every driver of the run id that discovery found, ready too (at most 2 s more).
-  if (!control->HearDiscoveredDrivers(std::chrono::seconds(2), error)) return false;
+  if (!control->admission().HearDiscoveredDrivers(std::chrono::seconds(2), error)) return false;
   // Its readers matched the producers' writers on its own side (Control::NeedsWriter).
   if (!control->AwaitWriters(BarrierTimeout(options), error)) return false;
-  control->Admit();  // who is part of the run: its start names them
+  control->admission().Admit();  // who is part of the run: its start names them
   return true;
 }
 

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "runtime/barrier.h"
+#include "runtime/control.h"
 #include "runtime/lifecycle.h"
 #include "runtime/log.h"
 #include "runtime/node_common.h"
@@ -48,7 +49,9 @@ class Pacer {
     p->progress_ = std::make_unique<runtime::Reader<msg::Progress>>(bus);
     if (control != nullptr) {
       p->progress_->AcceptOnly(
-          [control](std::uint64_t participant) { return control->FromOurPlant(participant); },
+          [control](std::uint64_t participant) {
+            return control->binding().FromOurPlant(participant);
+          },
           &process->clock());
       control->WhileWaiting([reader = p->progress_.get()] { reader->Hold(); });
     }

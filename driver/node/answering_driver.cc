@@ -34,8 +34,9 @@ void AnsweringDriver::Configure(runtime::Bus* bus, runtime::ProcessContext* proc
   // Every reader exists before this process reports ready (the plant waits for them).
   states_ = std::make_unique<runtime::Reader<msg::VehicleState>>(bus);
   // Only its plant's states (docs/protocol.md, "One run per run id"), held at the barrier.
-  states_->AcceptOnly([c = control_.get()](std::uint64_t p) { return c->FromOurPlant(p); },
-                      &process->clock());
+  states_->AcceptOnly(
+      [c = control_.get()](std::uint64_t p) { return c->binding().FromOurPlant(p); },
+      &process->clock());
   control_->WhileWaiting([r = states_.get()] { r->Hold(); });
   control_->NeedsWriter([r = states_.get()] { return r->matched(); },
                         "a writer of the state topic");

@@ -153,7 +153,7 @@ void MonitorRole::Configure(runtime::Bus* bus, runtime::ProcessContext* process)
   // the inputs of none known to be another run's; every reader held while at the barrier, so
   // that another run on this run id is never held up by this one.
   node::Control* c = control_.get();
-  const auto ours = [c](std::uint64_t p) { return c->FromOurPlant(p); };
+  const auto ours = [c](std::uint64_t p) { return c->binding().FromOurPlant(p); };
   states_->AcceptOnly(ours, &process->clock());
   metrics_->AcceptOnly(ours, &process->clock());
   reports_->AcceptOnly(ours, &process->clock());

@@ -20,6 +20,7 @@
 #include "monitor/recording/trace_file.h"
 #include "runtime/bus.h"
 #include "runtime/clock.h"
+#include "runtime/control.h"
 #include "runtime/histogram.h"
 #include "runtime/lifecycle.h"
 #include "runtime/node_common.h"

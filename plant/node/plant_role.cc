@@ -273,10 +273,10 @@ void PlantRole::MakeLoop() {
     publisher_->RequireStateReaders(control_->Readers(msg::kReadsState));
   }
   admission_->AdmitOnly([this](std::uint64_t participant, msg::Role role) {
-    return control_->Admitted(participant, role);
+    return control_->admission().Admitted(participant, role);
   });
   account_->IdentifyWith([this](std::uint64_t participant, msg::Role role, msg::InputSource* out) {
-    return control_->Identify(participant, role, out);
+    return control_->admission().Identify(participant, role, out);
   });
   // Lockstep: a state write held up by a slow reader gives up once an input peer vanished.
   publisher_->GiveUpWhen([this](std::uint64_t step, std::string* error) {

@@ -18,6 +18,7 @@
 #include "plant/node/state_publisher.h"
 #include "runtime/bus.h"
 #include "runtime/clock.h"
+#include "runtime/control.h"
 #include "runtime/lifecycle.h"
 #include "runtime/node_common.h"
 #include "runtime/status.h"

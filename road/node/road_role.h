@@ -8,6 +8,7 @@
 
 #include "road/node/road_node.h"
 #include "runtime/bus.h"
+#include "runtime/control.h"
 #include "runtime/lifecycle.h"
 #include "runtime/node_common.h"
 #include "runtime/producer.h"

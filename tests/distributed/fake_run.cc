@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "runtime/control.h"
 #include "runtime/header.h"
 #include "runtime/log.h"
 #include "runtime/node_common.h"
@@ -70,7 +71,7 @@ int main(int argc, char** argv) {
   control->Announce(msg::kCommandReady);
   if (control->WaitFor({msg::kRoleMonitor}, msg::kCommandReady, 20s, &error) !=
           node::WaitOutcome::kDone ||
-      control->Admit() == 0 || !state->WaitForReaders(1, 20s)) {
+      control->admission().Admit() == 0 || !state->WaitForReaders(1, 20s)) {
     log::Error("no monitor: {}", error);
     return 1;
   }

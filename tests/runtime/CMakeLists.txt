@@ -37,6 +37,8 @@ add_test(NAME KnownFastDdsRace.LibfastrtpsBindsToTheRoadrigBinarysAssertFail
          COMMAND sh -c "LD_BIND_NOW=1 LD_DEBUG=bindings \"$1\" --version 2>&1 >/dev/null | grep -q 'libfastrtps[^ ]* .* to [^ ]*roadrig .*__assert_fail'" sh
                  $<TARGET_FILE:roadrig>)
 roadrig_test(runtime_lifecycle_test lifecycle_test.cc)
+roadrig_test(runtime_control_test control_test.cc)
+target_link_libraries(runtime_control_test PRIVATE roadrig_memory_bus)
 target_link_libraries(runtime_lifecycle_test PRIVATE roadrig_memory_bus)
 # The seam holds at compile and link time: the runtime without Fast DDS, the in-memory bus, the
 # four roles and the in-memory run of them read no Fast DDS header (ninja's record of what the

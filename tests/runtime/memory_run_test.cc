@@ -17,6 +17,7 @@
 #include <string>
 
 #include "cli/roles.h"
+#include "runtime/control.h"
 #include "runtime/log.h"
 #include "runtime/memory_bus.h"
 

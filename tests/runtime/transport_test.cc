@@ -17,6 +17,7 @@
 #include <sstream>
 #include <thread>
 
+#include "runtime/control.h"
 #include "runtime/dds_bus.h"
 #include "runtime/header.h"
 #include "runtime/log.h"
@@ -291,13 +292,14 @@ TEST(Control, AJoinerTakesThePlantsTopicsOnlyFromItsOwnPlant) {
   runtime::Writer<msg::VehicleState> their_states(&theirs);
   runtime::Writer<msg::VehicleState> our_states(&ours);
   runtime::Reader<msg::VehicleState> states(&joiner);
-  states.AcceptOnly([&](std::uint64_t p) { return monitor->FromOurPlant(p); }, &joiner.clock());
+  states.AcceptOnly([&](std::uint64_t p) { return monitor->binding().FromOurPlant(p); },
+                    &joiner.clock());
   their_plant->Announce(msg::kCommandReady);
   our_plant->Announce(msg::kCommandReady);
   ASSERT_TRUE(their_states.WaitForReaders(1, 10s) && our_states.WaitForReaders(1, 10s));
   // Both plants heard: the joiner is bound to its launch's.
   const auto deadline = std::chrono::steady_clock::now() + 10s;
-  while (monitor->FromOurPlant(0) && std::chrono::steady_clock::now() < deadline) {
+  while (monitor->binding().FromOurPlant(0) && std::chrono::steady_clock::now() < deadline) {
     ASSERT_TRUE(monitor->Pump(100ms, &error)) << error;
   }
   for (std::uint64_t k = 0; k < 5; ++k) {

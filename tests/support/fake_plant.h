@@ -17,6 +17,7 @@
 
 #include "runtime/barrier.h"
 #include "runtime/bus.h"
+#include "runtime/control.h"
 #include "runtime/header.h"
 #include "runtime/node_common.h"
 #include "runtime/process_context.h"
@@ -50,7 +51,7 @@ class FakePlant {
         node::WaitOutcome::kDone) {
       return false;
     }
-    control_->Admit();
+    control_->admission().Admit();
     if (!node::AwaitReaders(options_, control_.get(), &states_, msg::kReadsState, "the state topic",
                             error) ||
         !node::AwaitReaders(options_, control_.get(), &progress_, msg::kReadsProgress,
