@@ -8,6 +8,7 @@
 #include <string>
 
 #include "cli/commands.h"
+#include "config/whole_file.h"
 #include "runtime/log.h"
 #include "sim/check.h"
 
@@ -35,11 +36,9 @@ int ReportCheck(const sim::CheckResult& result, const std::string& junit) {
     }
   }
   if (!junit.empty()) {
-    std::ofstream out(junit);
-    out << scenario::JunitXml(result.suite, result.outcomes);
-    out.close();
-    if (!out) {
-      log::Error("failed: cannot write {}", junit);
+    if (std::string why;
+        !config::WriteWholeFile(junit, scenario::JunitXml(result.suite, result.outcomes), &why)) {
+      log::Error("failed: {}", why);
       return kExitFailed;
     }
   }

@@ -15,6 +15,7 @@
 
 #include "cli/commands.h"
 #include "cli/data_files.h"
+#include "config/whole_file.h"
 #include "report/gnuplot.h"
 #include "report/paper_claims.h"
 #include "report/paper_report.h"
@@ -36,10 +37,12 @@ struct ReportArgs {
   int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 };
 
+// Whole or not at all (config::WriteWholeFile); the reason of a failure is logged.
 bool WriteText(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  return static_cast<bool>(out);
+  std::string why;
+  if (config::WriteWholeFile(path, text, &why)) return true;
+  log::Error("{}", why);
+  return false;
 }
 
 double SecondsSince(std::chrono::steady_clock::time_point start) {

@@ -5,7 +5,9 @@
 #include <fstream>
 
 #include "config/config_error.h"
+#include "config/whole_file.h"
 #include "plant/node/adapters.h"
+#include "runtime/log.h"
 #include "sim/closed_loop.h"
 #include "sim/run.h"
 
@@ -88,9 +90,15 @@ monitor_node::MonitorRun MonitorRunOf(const RoleScenario& l, const std::string& 
   run.summary = [scenario = l.scenario, out_dir](const msg::RunMetrics& m, const std::string& sha,
                                                  const nlohmann::ordered_json& recording,
                                                  const nlohmann::ordered_json& plant) {
-    std::ofstream summary(out_dir + "/summary.json");
-    summary << sim::SummaryJson(scenario, plant_node::FromRunMetrics(m), sha, &recording, &plant);
-    return static_cast<bool>(summary);
+    std::string why;
+    if (config::WriteWholeFile(
+            out_dir + "/summary.json",
+            sim::SummaryJson(scenario, plant_node::FromRunMetrics(m), sha, &recording, &plant),
+            &why)) {
+      return true;
+    }
+    log::Error("{}", why);
+    return false;
   };
   return run;
 }

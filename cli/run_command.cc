@@ -12,6 +12,7 @@
 
 #include "cli/commands.h"
 #include "cli/progress.h"
+#include "config/whole_file.h"
 #include "monitor/recording/inputs_file.h"
 #include "monitor/recording/trace_file.h"
 #include "runtime/log.h"
@@ -91,13 +92,11 @@ int RunScenarioCommand(const RunArgs& args) {
     return kExitFailed;
   }
   const std::string summary_path = out + "/summary.json";
-  {
-    std::ofstream summary(summary_path);
-    summary << sim::SummaryJson(scenario, result.metrics, scenario::Sha256OfFile(trace_path));
-    if (!summary) {
-      log::Error("failed: cannot write {}", summary_path);
-      return kExitFailed;
-    }
+  if (std::string why; !config::WriteWholeFile(
+          summary_path,
+          sim::SummaryJson(scenario, result.metrics, scenario::Sha256OfFile(trace_path)), &why)) {
+    log::Error("failed: {}", why);
+    return kExitFailed;
   }
   if (!args.quiet) {
     std::printf("%s: %.6g s at %.6g m/s, %s inputs, %.4g s wall (%.0fx real time)\n",

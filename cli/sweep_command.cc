@@ -14,6 +14,7 @@
 #include "config/config_error.h"
 #include "config/json_file.h"
 #include "config/text_file.h"
+#include "config/whole_file.h"
 #include "monitor/core/csv_format.h"
 #include "runtime/log.h"
 #include "sim/run.h"
@@ -35,10 +36,12 @@ struct SweepArgs {
   std::string merge_out;
 };
 
+// Whole or not at all (config::WriteWholeFile); the reason of a failure is logged.
 bool WriteFile(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  return static_cast<bool>(out);
+  std::string why;
+  if (config::WriteWholeFile(path, text, &why)) return true;
+  log::Error("{}", why);
+  return false;
 }
 
 std::string ReadFile(const std::string& path) {

@@ -8,6 +8,7 @@ function(roadrig_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
+add_subdirectory(config)
 add_subdirectory(runtime)
 add_subdirectory(plant)
 add_subdirectory(road)

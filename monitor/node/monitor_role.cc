@@ -300,10 +300,7 @@ bool MonitorRole::Finish(std::string* error) {
   });
   plain_failure_ = true;  // from here on the files are complete: no failure.json
   const std::string status_path = run_.out_dir + "/status.json";
-  if (!WriteJsonFile(status_path, StatusesJson(heard_))) {
-    *error = "cannot write " + status_path;
-    return false;
-  }
+  if (!WriteJsonFile(status_path, StatusesJson(heard_), error)) return false;
   if (!complete) {
     const monitor::StepStream& st = state_.stream;
     *error = "the recording is incomplete: state: " + std::to_string(st.missing()) +
@@ -330,9 +327,13 @@ void MonitorRole::OnFailure(const std::string& error) {
     log::Warn("plant_report topic: {}: failure.json is written without it", invalid);
     have_report = false;
   }
-  WriteJsonFile(run_.out_dir + "/failure.json",
-                FailureJson(failure_.empty() ? error : failure_, have_report ? &report : nullptr,
-                            files_.trace_name()));
+  std::string write_error;
+  if (!WriteJsonFile(run_.out_dir + "/failure.json",
+                     FailureJson(failure_.empty() ? error : failure_,
+                                 have_report ? &report : nullptr, files_.trace_name()),
+                     &write_error)) {
+    log::Error("{}", write_error);
+  }
 }
 
 void MonitorRole::Shutdown() {

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <fstream>
 
+#include "config/whole_file.h"
 #include "runtime/header.h"
 #include "runtime/node_common.h"
 #include "runtime/refused_kinds.h"
@@ -297,11 +298,9 @@ std::string JsonText(const nlohmann::ordered_json& value) {
   return value.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
 }
 
-bool WriteJsonFile(const std::string& path, const nlohmann::ordered_json& value) {
-  std::ofstream out(path, std::ios::binary);
-  out << JsonText(value);
-  out.close();
-  return static_cast<bool>(out);
+bool WriteJsonFile(const std::string& path, const nlohmann::ordered_json& value,
+                   std::string* error) {
+  return config::WriteWholeFile(path, JsonText(value), error);
 }
 
 }  // namespace roadrig::monitor_node

@@ -116,7 +116,9 @@ nlohmann::ordered_json FailureJson(const std::string& error, const msg::PlantRep
 /// replaced by U+FFFD, so the text is always valid JSON.
 std::string JsonText(const nlohmann::ordered_json& value);
 
-/// Writes JsonText(value) to `path`; false when the file cannot be written.
-bool WriteJsonFile(const std::string& path, const nlohmann::ordered_json& value);
+/// Writes JsonText(value) to `path`, whole or not at all (config::WriteWholeFile); false with
+/// `error` naming the file and why.
+bool WriteJsonFile(const std::string& path, const nlohmann::ordered_json& value,
+                   std::string* error);
 
 }  // namespace roadrig::monitor_node

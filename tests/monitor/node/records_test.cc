@@ -293,13 +293,15 @@ TEST(Records, TheDriversOwnersAreThePlantsAndSayWhenCutShort) {
 TEST(Records, WriteJsonFile) {
   const std::string path =
       (std::filesystem::temp_directory_path() / "roadrig_records_test.json").string();
-  ASSERT_TRUE(WriteJsonFile(path, {{"a", 1}}));
+  std::string error;
+  ASSERT_TRUE(WriteJsonFile(path, {{"a", 1}}, &error)) << error;
   std::ifstream in(path);
   std::stringstream text;
   text << in.rdbuf();
   EXPECT_EQ(text.str(), "{\n  \"a\": 1\n}\n");
   std::filesystem::remove(path);
-  EXPECT_FALSE(WriteJsonFile("/nonexistent-dir/x.json", {{"a", 1}}));
+  EXPECT_FALSE(WriteJsonFile("/nonexistent-dir/x.json", {{"a", 1}}, &error));
+  EXPECT_EQ(error, "cannot write /nonexistent-dir/x.json: No such file or directory");
 }
 
 }  // namespace

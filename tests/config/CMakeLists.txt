@@ -1,0 +1,2 @@
+roadrig_test(config_whole_file_test whole_file_test.cc)
+target_link_libraries(config_whole_file_test PRIVATE roadrig_config)
