@@ -22,6 +22,7 @@
 #include "cli/data_files.h"
 #include "cli/roles.h"
 #include "config/config_error.h"
+#include "config/folder_lock.h"
 #include "driver/core/path_follower.h"
 #include "driver/node/driver_process.h"
 #include "driver/node/human_sources.h"
@@ -180,8 +181,9 @@ int Driver(NodeArgs* a) {
 
 int Monitor(NodeArgs* a) {
   const RoleScenario l = Load(a, "monitor");
-  monitor_node::MonitorRun run =
-      MonitorRunOf(l, a->out.empty() ? "results/" + l.scenario.name : a->out);
+  const std::string out = a->out.empty() ? "results/" + l.scenario.name : a->out;
+  monitor_node::MonitorRun run = MonitorRunOf(l, out);
+  const config::FolderLock held = config::FolderLock::Take(out);  // a launch's, handed down
   run.quiet = a->quiet;
   run.view_fd = a->view_fd;
   return monitor_node::RunMonitorNode(a->options, run);
@@ -208,6 +210,9 @@ int Launch(NodeArgs* a) {
   sim::CheckExpectOptions(l.scenario, a->expect, a->junit);
   const std::string out = a->out.empty() ? "results/" + l.scenario.name : a->out;
   fs::create_directories(out + "/logs");
+  // The folder is this launch's from now on; its monitor takes the lock over.
+  config::FolderLock held = config::FolderLock::Take(out);
+  held.HandToChildren();
   const std::string exe = fs::read_symlink("/proc/self/exe").string();
   std::vector<std::string> common = {a->scenario};
   for (const std::string& s : a->overrides) {

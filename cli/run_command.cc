@@ -12,6 +12,7 @@
 
 #include "cli/commands.h"
 #include "cli/progress.h"
+#include "config/folder_lock.h"
 #include "config/whole_file.h"
 #include "monitor/recording/inputs_file.h"
 #include "monitor/recording/trace_file.h"
@@ -41,6 +42,7 @@ int RunScenarioCommand(const RunArgs& args) {
   const plant::Model model = scenario::MakeModel(scenario);
   const std::string out = args.out.empty() ? "results/" + scenario.name : args.out;
   std::filesystem::create_directories(out);
+  const config::FolderLock held = config::FolderLock::Take(out);  // before its first row
   const std::string trace_path = out + "/trace.csv";
   monitor::TraceWriter trace;
   std::string error;

@@ -1,2 +1,4 @@
 roadrig_test(config_whole_file_test whole_file_test.cc)
 target_link_libraries(config_whole_file_test PRIVATE roadrig_config)
+roadrig_test(config_folder_lock_test folder_lock_test.cc)
+target_link_libraries(config_folder_lock_test PRIVATE roadrig_config)

@@ -487,6 +487,33 @@ PY
     rows=$(wc -l < "$WORK/dist/trace.csv")
     head -n "$rows" "$WORK/inproc/trace.csv" | cmp - "$WORK/dist/trace.csv" \
       || fail "the interrupted trace is not a prefix of the full one" ;;
+  one_folder)
+    # A second run into the --out of a launch under way (another launch, a roadrig run, a monitor
+    # started by hand) is refused at once, exit 2, naming the launch that holds the folder; the
+    # launch's files stay its own run's, byte for byte roadrig run's.
+    LONG=(--set duration_s=60)
+    "$BIN" run "$SCENARIO" "${LONG[@]}" --out "$WORK/inproc" --quiet > /dev/null
+    "$BIN" launch "$SCENARIO" "${LONG[@]}" --out "$WORK/dist" --domain "$DOMAIN" --run-id "$RUN" \
+      --quiet > "$WORK/launch.log" 2>&1 &
+    pids+=($!)
+    for i in $(seq 1 200); do
+      [ -f "$WORK/dist/trace.csv" ] && [ "$(wc -l < "$WORK/dist/trace.csv")" -gt 10 ] && break
+      sleep 0.05
+    done
+    OTHER="$SRC/scenarios/paper/pit.yaml"
+    for second in "launch $OTHER --domain $DOMAIN --run-id ${RUN}b" "run $OTHER" \
+                  "monitor $OTHER --domain $DOMAIN --run-id ${RUN}b --qos $QOS"; do
+      code=0
+      # shellcheck disable=SC2086
+      "$BIN" $second --out "$WORK/dist" --quiet > "$WORK/second.log" 2>&1 || code=$?
+      [ "$code" = 2 ] || fail "a second run ($second) into a held folder exited $code: $(cat "$WORK/second.log")"
+      grep -q "dist: is in use by another run: pid ${pids[0]}, roadrig launch" "$WORK/second.log" \
+        || fail "the refusal does not name the launch: $(cat "$WORK/second.log")"
+    done
+    kill -0 "${pids[0]}" 2>/dev/null || fail "the launch ended before the second runs were tried"
+    wait "${pids[0]}" || fail "the launch failed: $(cat "$WORK/launch.log")"
+    pids=()
+    same "$WORK/inproc" "$WORK/dist" ;;
   monitor_restart|monitor_kill_restart)
     # The monitor stopped (SIGTERM; or SIGKILLed) mid-run and started again: the new one records
     # from where it joined, as a late joiner does, and the run goes on without it in between (60 s
