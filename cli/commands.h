@@ -14,6 +14,17 @@ inline constexpr int kExitDone = 0;
 inline constexpr int kExitFailed = 1;
 inline constexpr int kExitUsage = 2;
 
+/// Checks of option values, refused at parsing (exit 2), naming the option and the rule.
+/// A finite number in [min, max] (CLI::Range lets NaN through); `min_open`: min itself refused.
+CLI::Validator FiniteIn(double min, double max, bool min_open = false);
+/// A run id: 1 to 31 characters (the partition and CommonHeader.run_id), none a space or a
+/// control character.
+CLI::Validator RunIdCheck();
+/// An IPv4 address in dotted decimal ("10.0.0.2").
+CLI::Validator Ipv4Check();
+/// A value that is not empty (`--out ""`).
+CLI::Validator NonEmpty();
+
 /// The action of the subcommand that was chosen on the command line.
 class CommandRegistry {
  public:

@@ -136,7 +136,9 @@ void RegisterDescribeCommand(CLI::App& app, CommandRegistry* registry) {
   sub->add_option("scenario", a->scenario, "scenario file (YAML)")->required();
   sub->add_option("--set", a->overrides, "override a key of the scenario: KEY=VALUE")->take_all();
   sub->add_option("--prefix", a->prefix, "topic name prefix")->capture_default_str();
-  sub->add_option("--run-id", a->run_id, "run id, for the partition shown")->capture_default_str();
+  sub->add_option("--run-id", a->run_id, "run id, for the partition shown")
+      ->check(RunIdCheck())
+      ->capture_default_str();
   sub->add_flag("--json", a->json, "the same as one JSON object");
   registry->Add(sub, [a] { return Describe(a.get()); });
 }

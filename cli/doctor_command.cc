@@ -332,7 +332,8 @@ void RegisterDoctorCommand(CLI::App& app, CommandRegistry* registry) {
   sub->add_option("--peers", a->peers,
                   "the IPv4 addresses of the rig's hosts, ADDR[,ADDR...], as the roles get them; "
                   "each must answer")
-      ->delimiter(',');
+      ->delimiter(',')
+      ->check(Ipv4Check());
   sub->add_option("--discovery-server", a->discovery_servers,
                   "Fast DDS discovery servers, IPV4:PORT[,IPV4:PORT...], as the roles get them")
       ->delimiter(',');
@@ -341,7 +342,7 @@ void RegisterDoctorCommand(CLI::App& app, CommandRegistry* registry) {
                   "DDS Security: the lab's folder (its identity 'doctor'); a secured lab is "
                   "invisible without it");
   sub->add_option("--seconds", a->seconds, "how long to listen")
-      ->check(CLI::Range(0.5, 60.0))
+      ->check(FiniteIn(0.5, 60.0))
       ->capture_default_str();
   registry->Add(sub, [a] { return RunDoctor(*a); });
 }

@@ -23,6 +23,7 @@
 #include "cli/roles.h"
 #include "config/config_error.h"
 #include "config/folder_lock.h"
+#include "config/text_file.h"
 #include "driver/core/path_follower.h"
 #include "driver/node/driver_process.h"
 #include "driver/node/human_sources.h"
@@ -79,6 +80,7 @@ void AddNodeOptions(CLI::App* sub, NodeArgs* a) {
   sub->add_option("--run-id", a->options.run_id,
                   "run id: the DDS partition of the run, held by one plant at a time (launch: "
                   "one that is free when none is given)")
+      ->check(RunIdCheck())
       ->each([a](const std::string&) { a->run_id_given = true; })
       ->capture_default_str();
   // Given by roadrig launch to its processes: they belong to its plant only.
@@ -89,16 +91,19 @@ void AddNodeOptions(CLI::App* sub, NodeArgs* a) {
                   "unicast discovery across machines: the IPv4 addresses of the rig's hosts, "
                   "ADDR[,ADDR...] (every participant id at each; in place of the QoS file's "
                   "transports and peers)")
-      ->delimiter(',');
+      ->delimiter(',')
+      ->check(Ipv4Check());
   sub->add_option("--discovery-server", a->options.discovery_servers,
                   "Fast DDS discovery servers for larger labs, IPV4:PORT[,IPV4:PORT...] (the "
                   "i-th is server id i, as `fastdds discovery -i i`); excludes --peers")
       ->delimiter(',');
   sub->add_option("--barrier-timeout-s", a->options.barrier_timeout_s,
                   "how long to wait for the peers at start")
+      ->check(FiniteIn(0.0, 86400.0, /*min_open=*/true))
       ->capture_default_str();
   sub->add_option("--peer-timeout-s", a->options.peer_timeout_s,
                   "how long a step may wait for a peer's sample")
+      ->check(FiniteIn(0.0, 86400.0, /*min_open=*/true))
       ->capture_default_str();
   sub->add_option("--security", a->security,
                   "DDS Security: the lab's security folder (roadrig security init DIR); only "
@@ -123,7 +128,12 @@ void AddNodeOptions(CLI::App* sub, NodeArgs* a) {
 // driver, monitor; "" for launch, whose processes check their own) for --security.
 RoleScenario Load(NodeArgs* a, const std::string& role) {
   log::SetRunId(a->options.run_id);
-  if (a->options.qos_file.empty()) a->options.qos_file = DefaultQosFile();
+  if (a->options.qos_file.empty()) {
+    a->options.qos_file = DefaultQosFile();
+  } else {
+    // A QoS file that is not there is bad usage (exit 2), named before anything starts.
+    config::CheckReadableFile(a->options.qos_file, config::kJsonFileLimit, "a QoS profile file");
+  }
   a->options.realtime = a->clock == "realtime";
   if (a->security.empty() && !a->identity.empty()) {
     throw config::ConfigError("--identity", "", "needs --security DIR");
@@ -305,7 +315,8 @@ void RegisterNodeCommands(CLI::App& app, CommandRegistry* registry) {
     CLI::App* sub = app.add_subcommand(role.name, role.help);
     AddNodeOptions(sub, args.get());
     if (std::string(role.name) == "monitor" || std::string(role.name) == "launch") {
-      sub->add_option("--out", args->out, "output folder (default results/NAME)");
+      sub->add_option("--out", args->out, "output folder (default results/NAME)")
+          ->check(NonEmpty());
       sub->add_flag("--quiet", args->quiet, "no live view of the run");
     }
     if (std::string(role.name) == "launch") AddExpectOptions(sub, &args->expect, &args->junit);

@@ -199,7 +199,8 @@ void RegisterPlotCommand(CLI::App& app, CommandRegistry* registry) {
   CLI::App* sub = app.add_subcommand(
       "plot", "Draw the figures of a run's trace.csv against time (PNG and SVG, with gnuplot)");
   sub->add_option("dir", args->dir, "run folder holding trace.csv (and summary.json)")->required();
-  sub->add_option("--out", args->out, "folder of the figures (default DIR/plots)");
+  sub->add_option("--out", args->out, "folder of the figures (default DIR/plots)")
+      ->check(NonEmpty());
   sub->add_option("--scenario", args->scenario,
                   "the run's scenario file, for the speed V when DIR/summary.json cannot give it");
   registry->Add(sub, [args] { return Plot(*args); });

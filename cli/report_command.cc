@@ -156,7 +156,8 @@ void RegisterReportCommand(CLI::App& app, CommandRegistry* registry) {
   sub->add_option("name", args->name, "the report: paper (docs/model.md 12.2 and 11.7)")
       ->required()
       ->check(CLI::IsMember({"paper"}));
-  sub->add_option("--out", args->out, "output folder (default results/report_paper)");
+  sub->add_option("--out", args->out, "output folder (default results/report_paper)")
+      ->check(NonEmpty());
   sub->add_option("--jobs", args->jobs, "threads for the sweep")->capture_default_str();
   sub->add_option("--claims", args->claims,
                   "the paper's claims to judge (default report/paper_claims.yaml)");

@@ -120,7 +120,7 @@ void RegisterRunCommand(CLI::App& app, CommandRegistry* registry) {
   auto args = std::make_shared<RunArgs>();
   CLI::App* sub = app.add_subcommand("run", "Run one scenario in process");
   sub->add_option("scenario", args->scenario, "scenario file (YAML)")->required();
-  sub->add_option("--out", args->out, "output folder (default results/NAME)");
+  sub->add_option("--out", args->out, "output folder (default results/NAME)")->check(NonEmpty());
   sub->add_option("--set", args->overrides, "override a key of the resolved scenario: KEY=VALUE")
       ->take_all();
   sub->add_option("--inputs", args->inputs, "sampled (exchange contract) or analytic")

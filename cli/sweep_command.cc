@@ -213,11 +213,12 @@ void RegisterSweepCommand(CLI::App& app, CommandRegistry* registry) {
   sub->add_option("--jobs", args->jobs, "threads")->capture_default_str();
   sub->add_option("--shard", args->shard, "run every N-th case from the I-th: I/N")
       ->capture_default_str();
-  sub->add_option("--out", args->out, "output folder (default results/sweep_NAME)");
+  sub->add_option("--out", args->out, "output folder (default results/sweep_NAME)")
+      ->check(NonEmpty());
   sub->add_option("--set", args->overrides, "override a key of every case: KEY=VALUE")->take_all();
   CLI::App* merge = sub->add_subcommand("merge", "Join the results of shards into one table");
   merge->add_option("dirs", args->merge_dirs, "shard output folders")->required();
-  merge->add_option("--out", args->merge_out, "output folder")->required();
+  merge->add_option("--out", args->merge_out, "output folder")->required()->check(NonEmpty());
   registry->Add(merge, [args] { return MergeSweep(*args); });
   registry->Add(sub, [args] { return RunSweep(*args); });
 }

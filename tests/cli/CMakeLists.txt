@@ -62,3 +62,21 @@ add_test(NAME cli.expectations_pass_and_fail
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_cli.sh ${ROADRIG_BIN} ${ROADRIG_SOURCE_ROOT}
                  ${CMAKE_CURRENT_BINARY_DIR}/check 163)
 set_tests_properties(cli.expectations_pass_and_fail PROPERTIES TIMEOUT 300)
+# Usage errors exit 2 before anything starts, naming the option and the rule.
+set(STEP_YAML ${ROADRIG_SOURCE_ROOT}/scenarios/paper/step.yaml)
+foreach(bad
+    "nan_barrier_timeout|launch|${STEP_YAML}|--barrier-timeout-s|nan|--barrier-timeout-s: not a finite number: nan"
+    "zero_peer_timeout|launch|${STEP_YAML}|--peer-timeout-s|0|--peer-timeout-s: value 0 not in range"
+    "doctor_nan_seconds|doctor|--seconds|nan|--seconds: not a finite number: nan"
+    "long_run_id|launch|${STEP_YAML}|--run-id|abcdefghijabcdefghijabcdefghijXY|--run-id: a run id is 1 to 31 characters"
+    "bad_peer_address|plant|${STEP_YAML}|--peers|999.1.1.1|--peers: '999.1.1.1' is not an IPv4 address"
+    "missing_qos|plant|${STEP_YAML}|--qos|/nonexistent/qos.xml|/nonexistent/qos.xml: no such file")
+  string(REPLACE "|" ";" fields "${bad}")
+  list(GET fields 0 name)
+  list(POP_BACK fields message)
+  list(REMOVE_AT fields 0)
+  string(REPLACE ";" "|" args "${fields}")
+  add_test(NAME cli.usage_${name}_exits_2
+           COMMAND ${CMAKE_COMMAND} -DBIN=${ROADRIG_BIN} -DEXPECT_CODE=2 "-DEXPECT_ERR=${message}"
+                   "-DARGS=${args}" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+endforeach()

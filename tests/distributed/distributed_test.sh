@@ -897,6 +897,8 @@ PY
     done
     "$BIN" plant "$SCENARIO" --domain "$DOMAIN" --run-id x --peers 10.0.0.300 > "$WORK/bad.log" 2>&1 \
       && fail "a mistyped peer was accepted"
+    [ "$("$BIN" plant "$SCENARIO" --peers 10.0.0.300 > /dev/null 2>&1; echo $?)" = 2 ] \
+      || fail "a mistyped peer is not bad usage (exit 2)"
     grep -q "'10.0.0.300' is not an IPv4 address" "$WORK/bad.log" || fail "the bad peer is not named: $(cat "$WORK/bad.log")" ;;
   *) fail "unknown mode $MODE" ;;
 esac
