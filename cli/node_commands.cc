@@ -222,6 +222,7 @@ int Launch(NodeArgs* a) {
   fs::create_directories(out + "/logs");
   // The folder is this launch's from now on; its monitor takes the lock over.
   config::FolderLock held = config::FolderLock::Take(out);
+  config::RemoveEarlierVerdicts(out);
   held.HandToChildren();
   const std::string exe = fs::read_symlink("/proc/self/exe").string();
   std::vector<std::string> common = {a->scenario};

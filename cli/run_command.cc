@@ -14,9 +14,11 @@
 #include "cli/progress.h"
 #include "config/folder_lock.h"
 #include "config/whole_file.h"
+#include "monitor/node/records.h"
 #include "monitor/recording/inputs_file.h"
 #include "monitor/recording/trace_file.h"
 #include "runtime/log.h"
+#include "runtime/node_common.h"
 #include "scenario/scenario.h"
 #include "sim/run.h"
 
@@ -34,6 +36,28 @@ struct RunArgs {
   std::string junit;   // --junit FILE
 };
 
+// Thrown out of the simulation's row callback once SIGINT or SIGTERM arrived: not an error, the
+// way out of the integration between two rows (no solver call is under way then).
+struct Stopped {};
+
+// A run stopped by a signal: its rows so far closed whole, failure.json saying so, exit 1.
+int StoppedRun(const std::string& out, monitor::TraceWriter* trace, monitor::InputsWriter* inputs) {
+  std::string error;
+  const std::string trace_path = out + "/trace.csv";
+  if (!trace->Close(&error) || !inputs->Close(&error)) {
+    log::Error("failed: stopped, and {}", error);
+    return kExitFailed;
+  }
+  std::string why;
+  if (!monitor_node::WriteJsonFile(out + "/failure.json",
+                                   monitor_node::FailureJson("stopped", nullptr, "trace.csv"),
+                                   &why)) {
+    log::Error("{}", why);
+  }
+  log::Error("failed: stopped; the trace up to here is in {}", trace_path);
+  return kExitFailed;
+}
+
 int RunScenarioCommand(const RunArgs& args) {
   std::vector<std::string> overrides = args.overrides;
   if (!args.inputs.empty()) overrides.push_back("inputs=" + args.inputs);  // the flag wins
@@ -43,6 +67,7 @@ int RunScenarioCommand(const RunArgs& args) {
   const std::string out = args.out.empty() ? "results/" + scenario.name : args.out;
   std::filesystem::create_directories(out);
   const config::FolderLock held = config::FolderLock::Take(out);  // before its first row
+  config::RemoveEarlierVerdicts(out);
   const std::string trace_path = out + "/trace.csv";
   monitor::TraceWriter trace;
   std::string error;
@@ -60,6 +85,8 @@ int RunScenarioCommand(const RunArgs& args) {
   }
   if (!sampled) std::filesystem::remove(inputs_path);  // not one of an earlier run
   Progress progress(scenario.duration_s, !args.quiet && ::isatty(STDERR_FILENO) == 1);
+  // SIGINT and SIGTERM stop the run between two rows (Stopped, below), as they stop a launch.
+  node::InstallStopHandlers();
   const auto start = std::chrono::steady_clock::now();
   bool write_ok = true;
   plant::SimulationResult result;
@@ -67,6 +94,7 @@ int RunScenarioCommand(const RunArgs& args) {
     result = sim::RunScenario(
         scenario, model,
         [&](const plant::StepSample& s) {
+          if (node::StopRequested()) throw Stopped{};
           write_ok = trace.Write(sim::TraceRowValues(s)) && write_ok;
           progress.Update(s.t_s);
         },
@@ -80,6 +108,9 @@ int RunScenarioCommand(const RunArgs& args) {
     log::Error("failed: {}: {} (the trace up to there is in {})", args.scenario, e.what(),
                trace_path);
     return kExitFailed;
+  } catch (const Stopped&) {
+    progress.Finish();
+    return StoppedRun(out, &trace, &inputs);
   }
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -95,6 +95,12 @@ FolderLock FolderLock::Take(const std::string& dir) {
                         "; give this run its own --out (one run per results folder)");
 }
 
+void RemoveEarlierVerdicts(const std::string& dir) {
+  for (const char* name : {"summary.json", "status.json", "failure.json"}) {
+    ::unlink((dir + "/" + name).c_str());  // none there: nothing to remove
+  }
+}
+
 FolderLock::~FolderLock() {
   if (fd_ >= 0) ::close(fd_);
 }

@@ -36,4 +36,9 @@ class FolderLock {
   int fd_ = -1;
 };
 
+/// Removes the summary.json, status.json and failure.json of an earlier run from `dir`, which
+/// this process holds: a run's files are its own, and a rerun that fails or is stopped must not
+/// leave the last run's verdict beside its own trace.
+void RemoveEarlierVerdicts(const std::string& dir);
+
 }  // namespace roadrig::config

@@ -68,6 +68,8 @@ distributed_test(monitor_restarted 202 monitor_restart ${SC}/paper/step.yaml)
 distributed_test(launch_interrupted 203 interrupt ${SC}/paper/step.yaml)
 # One run per results folder: a second run into a launch's --out is refused, naming it.
 distributed_test(one_folder_per_run 167 one_folder ${SC}/paper/step.yaml)
+# roadrig run stopped by a signal: whole rows, failure.json, no earlier verdict beside them.
+distributed_test(run_interrupted 168 run_interrupt ${SC}/paper/step.yaml)
 # Unicast discovery (the lab profile, --peers).
 distributed_test(lab_peers 219 peers ${SC}/paper/pit.yaml)
 distributed_test(nan_road_refused 204 nan_road ${SC}/paper/step.yaml)

@@ -514,6 +514,35 @@ PY
     wait "${pids[0]}" || fail "the launch failed: $(cat "$WORK/launch.log")"
     pids=()
     same "$WORK/inproc" "$WORK/dist" ;;
+  run_interrupt)
+    # `roadrig run` into the folder of an earlier run, stopped by SIGINT and by SIGTERM mid-run:
+    # exit 1, whole rows that are a prefix of the full trace, a failure.json that says it was
+    # stopped, and no summary.json of the earlier run beside the new trace.
+    LONG=(--set duration_s=20000)
+    "$BIN" run "$SCENARIO" --out "$WORK/full" --quiet > /dev/null
+    for sig in INT TERM; do
+      "$BIN" run "$SCENARIO" --out "$WORK/again" --quiet > /dev/null  # the earlier run
+      [ -f "$WORK/again/summary.json" ] || fail "the earlier run wrote no summary"
+      "$BIN" run "$SCENARIO" "${LONG[@]}" --out "$WORK/again" --quiet > "$WORK/run.log" 2>&1 &
+      pids+=($!)
+      wait_rows "$WORK/again/trace.csv" 2000 60 || fail "the rerun did not start"
+      kill -"$sig" "${pids[0]}"
+      code=0
+      wait "${pids[0]}" || code=$?
+      pids=()
+      [ "$code" = 1 ] || fail "roadrig run stopped by SIG$sig exited $code, not 1: $(cat "$WORK/run.log")"
+      grep -q "failed: stopped; the trace up to here is in" "$WORK/run.log" \
+        || fail "the stop was not said: $(cat "$WORK/run.log")"
+      [ -f "$WORK/again/summary.json" ] && fail "the earlier run's summary.json is still there"
+      python3 -c 'import json,sys; assert json.load(open(sys.argv[1]))["error"] == "stopped"' \
+        "$WORK/again/failure.json" || fail "failure.json does not say stopped"
+      rows=$(wc -l < "$WORK/again/trace.csv")
+      [ "$rows" -le "$(wc -l < "$WORK/full/trace.csv")" ] || rows=$(wc -l < "$WORK/full/trace.csv")
+      head -n "$rows" "$WORK/full/trace.csv" | cmp - <(head -n "$rows" "$WORK/again/trace.csv") \
+        || fail "the stopped trace is not a prefix of the full one"
+      [ "$(tail -c 1 "$WORK/again/trace.csv" | od -An -c | tr -d ' ')" = '\n' ] \
+        || fail "the stopped trace ends in a torn row"
+    done ;;
   monitor_restart|monitor_kill_restart)
     # The monitor stopped (SIGTERM; or SIGKILLed) mid-run and started again: the new one records
     # from where it joined, as a late joiner does, and the run goes on without it in between (60 s
