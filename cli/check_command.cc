@@ -73,7 +73,10 @@ void RegisterCheckCommand(CLI::App& app, CommandRegistry* registry) {
       "value; exit 1 when one fails");
   sub->add_option("dir", a->dir, "the recording's folder (summary.json, trace.csv)")->required();
   AddExpectOptions(sub, &a->expect, &a->junit);
-  registry->Add(sub, [a] { return ReportCheck(sim::CheckRecording(a->dir, a->expect), a->junit); });
+  registry->Add(sub, [a] {
+    sim::CheckOutputPaths(a->dir, a->junit);
+    return ReportCheck(sim::CheckRecording(a->dir, a->expect), a->junit);
+  });
 }
 
 }  // namespace roadrig::cli

@@ -219,6 +219,7 @@ int Launch(NodeArgs* a) {
   const RoleScenario l = Load(a, "");  // refuse a bad scenario before starting anything
   sim::CheckExpectOptions(l.scenario, a->expect, a->junit);
   const std::string out = a->out.empty() ? "results/" + l.scenario.name : a->out;
+  sim::CheckOutputPaths(out, a->junit);
   fs::create_directories(out + "/logs");
   // The folder is this launch's from now on; its monitor takes the lock over.
   config::FolderLock held = config::FolderLock::Take(out);

@@ -63,8 +63,9 @@ int RunScenarioCommand(const RunArgs& args) {
   if (!args.inputs.empty()) overrides.push_back("inputs=" + args.inputs);  // the flag wins
   const scenario::Scenario scenario = scenario::LoadScenario(args.scenario, overrides);
   sim::CheckExpectOptions(scenario, args.expect, args.junit);  // refused before the run
-  const plant::Model model = scenario::MakeModel(scenario);
   const std::string out = args.out.empty() ? "results/" + scenario.name : args.out;
+  sim::CheckOutputPaths(out, args.junit);
+  const plant::Model model = scenario::MakeModel(scenario);
   std::filesystem::create_directories(out);
   const config::FolderLock held = config::FolderLock::Take(out);  // before its first row
   config::RemoveEarlierVerdicts(out);

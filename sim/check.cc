@@ -1,10 +1,17 @@
 #include "sim/check.h"
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <optional>
+#include <system_error>
 
 #include "config/config_error.h"
 #include "config/json_file.h"
@@ -84,6 +91,47 @@ scenario::Expectations LoadExpectFile(const std::string& expect_file, bool has_t
 }
 
 }  // namespace
+
+void CheckOutputPaths(const std::string& out, const std::string& junit) {
+  namespace fs = std::filesystem;
+  std::error_code e;
+  if (fs::exists(out, e) && !fs::is_directory(out, e)) {
+    throw ConfigError("--out " + out, "", "is a file, not a folder");
+  }
+  if (junit.empty()) return;
+  const fs::path folder = fs::weakly_canonical(fs::absolute(out), e);
+  const fs::path file = fs::weakly_canonical(fs::absolute(junit), e);
+  const std::string name = file.filename().string();
+  const bool in_folder = file.parent_path() == folder;
+  const bool own = in_folder && (name == "trace.csv" || name == "inputs.csv" ||
+                                 name == "summary.json" || name == "status.json" ||
+                                 name == "failure.json" || name.rfind("trace.from", 0) == 0 ||
+                                 name.rfind("inputs.from", 0) == 0 || name == "logs");
+  const bool in_logs = file.parent_path() == folder / "logs";
+  if (own || in_logs || file == folder) {
+    throw ConfigError("--junit " + junit, "",
+                      "is the run's own file (in " + out +
+                          "): give the JUnit file a name of its "
+                          "own");
+  }
+  if (fs::is_directory(file, e)) throw ConfigError("--junit " + junit, "", "is a folder");
+  // Writable before the run, not found out after it: its folder (the run's own is made by it).
+  const fs::path parent = file.parent_path();
+  if (!in_folder && !fs::is_directory(parent, e)) {
+    throw ConfigError("--junit " + junit, "", "its folder " + parent.string() + " is not there");
+  }
+  if (in_folder && !fs::exists(parent, e)) return;  // made by the run, and written by it
+  // A file made and removed beside it: what write permission alone does not tell (root, a
+  // read-only or special file system).
+  const std::string probe = (parent / (".junit-probe-" + std::to_string(::getpid()))).string();
+  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
+  if (fd < 0) {
+    throw ConfigError("--junit " + junit, "",
+                      "cannot be written: " + std::string(std::strerror(errno)));
+  }
+  ::close(fd);
+  ::unlink(probe.c_str());
+}
 
 void CheckExpectOptions(const scenario::Scenario& s, const std::string& expect_file,
                         const std::string& junit) {

@@ -29,6 +29,12 @@ struct CheckResult {
 /// expect file, no expectation at all, a trace.csv that cannot be read.
 CheckResult CheckRecording(const std::string& dir, const std::string& expect_file);
 
+/// Before a run into `out` (`roadrig run`, `roadrig launch`) or a check of it (`roadrig check`):
+/// `out` a folder (or not there yet), and a `junit` file (when asked for) that is none of the
+/// run's own files (trace, inputs, summary, status, failure, logs) and can be written. Throws
+/// config::ConfigError naming the option.
+void CheckOutputPaths(const std::string& out, const std::string& junit);
+
 /// Before a run (`roadrig run`, `roadrig launch`) of `scenario`: `expect_file` readable and
 /// valid, and something to judge when `junit` is asked for. Throws config::ConfigError.
 void CheckExpectOptions(const scenario::Scenario& scenario, const std::string& expect_file,

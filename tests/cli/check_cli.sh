@@ -78,6 +78,20 @@ grep -q "nothing to judge: .*step.yaml has no expect block" out.log || fail "not
 [ -e nojudge/trace.csv ] && fail "--junit without expectations ran"
 [ "$(code_of "$BIN" run "$STEP" --out nojudge --quiet --expect typo.yaml)" = 2 ] || fail "a broken --expect ran"
 [ -e nojudge/trace.csv ] && fail "a broken --expect ran"
+# --junit onto the run's own files, or where it cannot be written: refused before the run.
+good_summary=$(cat good/summary.json)
+[ "$(code_of "$BIN" run "$DLC" --set "$GOOD" --out good --quiet --junit good/summary.json)" = 2 ] \
+  || fail "--junit onto the run's summary.json ran"
+grep -q "junit good/summary.json: is the run's own file" out.log || fail "not said: $(cat out.log)"
+[ "$(cat good/summary.json)" = "$good_summary" ] || fail "the refused run touched good/summary.json"
+[ "$(code_of "$BIN" check good --junit good/trace.csv)" = 2 ] || fail "check --junit onto trace.csv"
+[ "$(code_of "$BIN" run "$DLC" --set "$GOOD" --out unwritable --quiet --junit /proc/junit.xml)" = 2 ] \
+  || fail "an unwritable --junit ran"
+grep -q "junit /proc/junit.xml: cannot be written" out.log || fail "not said: $(cat out.log)"
+[ -e unwritable/trace.csv ] && fail "an unwritable --junit ran"
+touch a_file
+[ "$(code_of "$BIN" run "$STEP" --out a_file --quiet)" = 2 ] || fail "--out onto a file ran"
+grep -q "out a_file: is a file, not a folder" out.log || fail "not said: $(cat out.log)"
 # A trace changed after the run: the recording is not complete.
 cp -r good changed
 echo >> changed/trace.csv  # one byte more
