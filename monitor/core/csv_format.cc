@@ -28,6 +28,13 @@ bool ParseCsvNumber(const std::string& cell, double* value, std::string* why) {
     *why = "not a number";
     return false;
   }
+  // Decimal notation only: strtod also reads hexadecimal ("0x10" as 16, "0x1p4").
+  const std::size_t digits = cell[0] == '+' || cell[0] == '-' ? 1 : 0;
+  if (cell.size() > digits + 1 && cell[digits] == '0' &&
+      (cell[digits + 1] == 'x' || cell[digits + 1] == 'X')) {
+    *why = "not a decimal number";
+    return false;
+  }
   errno = 0;
   char* end = nullptr;
   const double v = std::strtod(cell.c_str(), &end);

@@ -338,7 +338,7 @@ TEST(BadScenario, AnOverrideWithADuplicatedKeyIsRefused) {
 
 TEST(BadScenario, CsvCellsMustBeWholeNumbers) {
   // Refused, not read as their leading number: "2 garbage here", "0.5abc", "2.5.3e9", an extra
-  // field, a NUL byte. Named with line, column and text.
+  // field, a NUL byte; nor as hexadecimal ("0x10"). Named with line, column and text.
   const std::string pid = std::to_string(::getpid());
   const std::string steer =
       "steering:\n  type: trace\n  file: steer_" + pid + ".csv\n  angle_unit: deg\n";
@@ -349,6 +349,8 @@ TEST(BadScenario, CsvCellsMustBeWholeNumbers) {
       {std::string("2\0", 2), "is not a number"},
       {"nan", "'nan' is not a finite number"},
       {"1e999", "'1e999' is out of range"},
+      {"0x10", "'0x10' is not a decimal number"},  // strtod would read 16
+      {"-0X1p4", "'-0X1p4' is not a decimal number"},
       {"2,7", "has 3 columns, not 2"},
   };
   for (const auto& [cell, said] : cases) {
