@@ -79,9 +79,18 @@ SweepFile LoadSweep(const std::string& path) {
   if (!fs::exists(path)) throw ConfigError(path, "", "no such file");
   const YAML::Node root = config::LoadYamlFile(path);
   if (!root.IsMap()) throw ConfigError(path, "", "expected a mapping");
-  CheckKeys(root, {"name", "description", "scenarios", "set", "sweeps"}, path, "");
+  CheckKeys(root, {"name", "description", "scenarios", "set", "sweeps", "allow_large_run"}, path,
+            "");
   SweepFile s;
   s.file = path;
+  if (root["allow_large_run"]) {
+    if (!root["allow_large_run"].IsScalar() ||
+        (root["allow_large_run"].as<std::string>() != "true" &&
+         root["allow_large_run"].as<std::string>() != "false")) {
+      throw ConfigError(path, "allow_large_run", "expected true or false");
+    }
+    s.allow_large_run = root["allow_large_run"].as<std::string>() == "true";
+  }
   s.name = root["name"] ? root["name"].as<std::string>() : fs::path(path).stem().string();
   if (!root["scenarios"]) throw ConfigError(path, "scenarios", "missing key");
   s.scenarios = ScenarioList(root["scenarios"], path, "scenarios");
@@ -129,6 +138,24 @@ std::vector<SweepCase> EnumerateCases(const SweepFile& sweep,
         scenario_order.push_back(f);
       }
     }
+  }
+  // How many cases, counted before one is made (saturating: a product past 2^64 is "too many").
+  std::uint64_t count = 0;
+  for (const SweepSpec& spec : sweep.sweeps) {
+    std::uint64_t product = spec.scenarios.empty() ? sweep.scenarios.size() : spec.scenarios.size();
+    const auto times = [&product](std::uint64_t n) {
+      product = n != 0 && product > UINT64_MAX / n ? UINT64_MAX : product * n;
+    };
+    if (!spec.together.empty()) times(spec.together.front().values.size());
+    for (const SweepFactor& g : spec.grid) times(g.values.size());
+    count = count > UINT64_MAX - product ? UINT64_MAX : count + product;
+  }
+  if (count > kMaxSweepCases && !sweep.allow_large_run) {
+    throw ConfigError(
+        sweep.file, "sweeps",
+        (count == UINT64_MAX ? std::string("more than 2^64") : std::to_string(count)) +
+            " cases, more than the limit of " + std::to_string(kMaxSweepCases) +
+            "; allow_large_run: true in the sweep file to run them");
   }
   for (const std::string& file : scenario_order) {
     for (const SweepSpec& spec : sweep.sweeps) {

@@ -3,6 +3,7 @@
 // one scenario with a set of overrides. Cases run on threads and are written in case order, so the
 // results are the same bytes for any number of jobs; shards split the cases across machines.
 
+#include <cstdint>
 #include <map>
 #include <string>
 #include <thread>
@@ -11,6 +12,10 @@
 #include "plant/core/metrics.h"
 
 namespace roadrig::sim {
+
+/// A sweep of more cases than this is refused before one is made, unless the sweep file says
+/// `allow_large_run: true` (a grid of 10^9 cases is a typo, not a study).
+inline constexpr std::uint64_t kMaxSweepCases = 100000;
 
 /// One factor: a scenario key and the values it takes.
 struct SweepFactor {
@@ -30,6 +35,8 @@ struct SweepSpec {
 struct SweepFile {
   std::string file;
   std::string name;
+  /// `allow_large_run: true`: more than kMaxSweepCases cases are meant (EnumerateCases).
+  bool allow_large_run = false;
   std::vector<std::string> scenarios;  ///< paths, resolved against the sweep file
   std::vector<std::string> overrides;  ///< applied to every case before its own
   std::vector<SweepSpec> sweeps;

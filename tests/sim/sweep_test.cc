@@ -271,5 +271,38 @@ TEST(Sweep, BadSweepFilesAreNamed) {
   std::filesystem::remove(file);
 }
 
+TEST(Sweep, AGridOfTooManyCasesIsRefusedBeforeOneIsMade) {
+  const std::string dir = testing::SourcePath("build-test-scenarios");
+  std::filesystem::create_directories(dir);
+  const std::string step = testing::SourcePath("scenarios/paper/step.yaml");
+  std::string values;
+  for (int i = 1; i <= 100; ++i) values += (i == 1 ? "" : ", ") + std::to_string(1000 * i);
+  const std::string grid = "    grid: {vehicle.kf_n_per_m: [" + values +
+                           "], vehicle.kr_n_per_m: [" + values + "], vehicle.cf_n_s_per_m: [" +
+                           values + "]}\n";
+  const std::string file = dir + "/hugesweep_" + std::to_string(::getpid()) + ".yaml";
+  for (const bool allowed : {false, true}) {
+    {
+      std::ofstream out(file);
+      out << "name: x\nscenarios: [" << step << "]\n"
+          << (allowed ? "allow_large_run: true\n" : "") << "sweeps:\n  - name: a\n"
+          << grid;
+    }
+    const SweepFile sweep = LoadSweep(file);
+    EXPECT_EQ(sweep.allow_large_run, allowed);
+    if (allowed) continue;  // 10^6 cases: not made here
+    try {
+      EnumerateCases(sweep);
+      ADD_FAILURE() << "a sweep of 10^6 cases was enumerated";
+    } catch (const config::ConfigError& e) {
+      EXPECT_EQ(e.key(), "sweeps");
+      EXPECT_EQ(e.reason(),
+                "1000000 cases, more than the limit of 100000; allow_large_run: true in the "
+                "sweep file to run them");
+    }
+  }
+  std::filesystem::remove(file);
+}
+
 }  // namespace
 }  // namespace roadrig::sim
