@@ -19,10 +19,16 @@ CLI::Validator FiniteIn(double min, double max, bool min_open) {
         std::size_t used = 0;
         try {
           v = std::stod(text, &used);
+        } catch (const std::out_of_range&) {
+          return "out of range: " + text;
         } catch (const std::exception&) {
           return "not a number: " + text;
         }
-        if (used != text.size() || !std::isfinite(v)) return "not a finite number: " + text;
+        if (used != text.size() || text.find_first_of("xX") != std::string::npos ||
+            std::isspace(static_cast<unsigned char>(text[0])) != 0) {
+          return "not a decimal number: " + text;  // stod reads "0x10" and " 5" too
+        }
+        if (!std::isfinite(v)) return "not a finite number: " + text;
         if (v < min || v > max || (min_open && v == min)) {
           return "value " + text + " not in range " + range;
         }
@@ -41,6 +47,10 @@ CLI::Validator RunIdCheck() {
         for (const char c : id) {
           if (static_cast<unsigned char>(c) <= ' ' || c == 0x7f) {
             return "a run id has no space or control character: '" + id + "'";
+          }
+          // The run id is a DDS partition, which matches as a pattern: "*" would join every run.
+          if (c == '*' || c == '?' || c == '[' || c == ']' || c == '\\') {
+            return "a run id has none of * ? [ ] \\ (a DDS partition pattern): '" + id + "'";
           }
         }
         return "";

@@ -17,8 +17,8 @@ inline constexpr int kExitUsage = 2;
 /// Checks of option values, refused at parsing (exit 2), naming the option and the rule.
 /// A finite number in [min, max] (CLI::Range lets NaN through); `min_open`: min itself refused.
 CLI::Validator FiniteIn(double min, double max, bool min_open = false);
-/// A run id: 1 to 31 characters (the partition and CommonHeader.run_id), none a space or a
-/// control character.
+/// A run id: 1 to 31 characters (the partition and CommonHeader.run_id), none a space, a
+/// control character or a character of a partition pattern (* ? [ ] \).
 CLI::Validator RunIdCheck();
 /// An IPv4 address in dotted decimal ("10.0.0.2").
 CLI::Validator Ipv4Check();

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -113,6 +114,9 @@ int RunScenarioCommand(const RunArgs& args) {
     progress.Finish();
     return StoppedRun(out, &trace, &inputs);
   }
+  // From here on a signal ends the process at once again, as before the run.
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   progress.Finish();

@@ -68,9 +68,15 @@ int Inherited(const struct stat& dir) {
     return -1;
   }
   // The same open file: the lock is this process's already, and taking it again succeeds. A
-  // descriptor of its own (the same open file, so the same lock) that this lock may close.
+  // descriptor of its own (the same open file, so the same lock) that this lock may close; the
+  // one handed down is closed, and not handed on further.
   if (::flock(static_cast<int>(fd), LOCK_EX | LOCK_NB) != 0) return -1;
-  return ::fcntl(static_cast<int>(fd), F_DUPFD_CLOEXEC, 0);
+  const int own = ::fcntl(static_cast<int>(fd), F_DUPFD_CLOEXEC, 0);
+  if (own >= 0) {
+    ::close(static_cast<int>(fd));
+    ::unsetenv(kFolderLockFd);
+  }
+  return own;
 }
 
 }  // namespace
@@ -89,7 +95,7 @@ FolderLock FolderLock::Take(const std::string& dir) {
     throw ConfigError("--out " + dir, "", std::string("cannot be locked: ") + std::strerror(e));
   }
   const long holder = LockHolder(st);
-  throw ConfigError("--out", dir,
+  throw ConfigError("--out " + dir, "",
                     "is in use by another run" +
                         (holder > 0 ? ": " + Describe(holder) : std::string()) +
                         "; give this run its own --out (one run per results folder)");

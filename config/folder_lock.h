@@ -11,14 +11,15 @@
 namespace roadrig::config {
 
 /// The environment variable through which a launch hands the descriptor of its lock to the
-/// processes it starts: the monitor it starts into the folder takes it as its own.
+/// processes it starts (each inherits it; the monitor it starts into the folder takes it as its
+/// own, so the folder is held until the last of them has gone).
 inline constexpr const char* kFolderLockFd = "ROADRIG_OUT_LOCK_FD";
 
 /// This process's hold on a results folder.
 class FolderLock {
  public:
   /// Takes `dir` (it exists) for this process. Throws ConfigError naming the folder and the
-  /// process that holds it ("--out: results/step: is in use by another run: pid 4321, roadrig
+  /// process that holds it ("--out results/step: is in use by another run: pid 4321, roadrig
   /// launch scenarios/paper/step.yaml; give this run its own --out ..."), or why it cannot be
   /// locked.
   /// A descriptor named by kFolderLockFd that holds this same folder is taken over as it is.

@@ -97,9 +97,6 @@ class Control {
   msg::Command Last(msg::Role role) const;
   /// This process announced its start (the plant) or heard its plant's (a joiner).
   bool started() const;
-  /// Whether `participant` is known to be a process of another run on this run id (another
-  /// plant, a process of another launch, one this run's plant did not admit).
-  bool OfAnotherRun(std::uint64_t participant) const { return others_.count(participant) != 0; }
   /// `hold` runs between the control messages while this process waits at the barrier, until
   /// its start (Reader::Hold of its readers: another run's writers on this run id must not wait
   /// for them). The readers must live until the start.

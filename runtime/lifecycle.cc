@@ -56,7 +56,6 @@ bool RunSteps(Role* role, ProcessContext* process, std::string* error) {
     return true;
   };
   for (;;) {
-    if (stopped()) return false;  // before every step, not only while waiting
     StepTime time;
     if (const std::optional<TimePoint> deadline = role->Deadline()) {
       time.missed = clock.Now() > *deadline;
@@ -66,19 +65,17 @@ bool RunSteps(Role* role, ProcessContext* process, std::string* error) {
     } else {
       time.now = clock.Now();
     }
-    switch (role->Step(time, error)) {
-      case Role::StepResult::kDone:
-        return true;
-      case Role::StepResult::kFailed:
-        return false;
-      case Role::StepResult::kProgress:
-        progress = clock.Now();
-        continue;
-      case Role::StepResult::kWaiting:
-        break;
+    const Role::StepResult r = role->Step(time, error);
+    if (r == Role::StepResult::kDone) return true;  // done before a stop that came after it
+    if (r == Role::StepResult::kFailed) return false;
+    // Between every two steps, not only while waiting; and before the peers: the peers of a
+    // process asked to stop are likely stopping too.
+    if (stopped()) return false;
+    if (r == Role::StepResult::kProgress) {
+      progress = clock.Now();
+      continue;
     }
-    // A stop first: the peers of a process asked to stop are likely stopping too.
-    if (stopped() || !role->PeersThere(error)) return false;
+    if (!role->PeersThere(error)) return false;
     const double patience_s = role->patience_s();
     if (clock.Now() - progress > std::chrono::duration<double>(patience_s)) {
       *error =

@@ -100,7 +100,7 @@ Waited WaitWithin(ProcessContext& process, std::chrono::nanoseconds timeout,
                   const std::function<bool(std::chrono::nanoseconds slice)>& attempt);
 
 /// Configure, Activate, Step until done, Finish, AfterEnd, and Shutdown on every path. Between
-/// the steps: a paced role's sleep to its deadline, the stop request before every step, and after
+/// the steps: a paced role's sleep to its deadline, the stop request between every two, and after
 /// a step that waited, the role's peers and its patience. Exit codes:
 /// 0 done, 1 failed, 2 refused (Role::Refused: another run holds the run id). `on_teardown`, when
 /// given, is called with that code once the outcome is final: before AfterEnd, or before Shutdown

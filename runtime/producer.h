@@ -84,14 +84,19 @@ class Pacer {
                  std::string* error);
   /// What Allow found.
   enum class Pace {
-    kAllowed,  ///< step j may be published
-    kHeard,    ///< the plant's progress came, not yet far enough
-    kWaiting,  ///< nothing came within the period
+    kAllowed,   ///< step j may be published
+    kHeard,     ///< the plant's progress came, not yet far enough
+    kWaiting,   ///< nothing came within the period
+    kVanished,  ///< the plant vanished (PlantThere), with the error
   };
-  /// Whether step j may be published; if not, blocks up to `period` for the plant's progress.
-  Pace Allow(std::uint64_t j, std::chrono::nanoseconds period) {
+  /// Whether step j may be published; if not, unless the plant vanished (PlantThere, before
+  /// every take), blocks up to `period` for its progress.
+  template <class W>
+  Pace Allow(std::uint64_t j, std::chrono::nanoseconds period, runtime::Writer<W>* watched,
+             std::string* error) {
     Drain();
     if (Allows(j)) return Pace::kAllowed;
+    if (!PlantThere(watched, error)) return Pace::kVanished;
     msg::Progress s;
     if (!progress_->Take(&s, period)) return Pace::kWaiting;
     Note(s);

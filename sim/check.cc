@@ -99,8 +99,14 @@ void CheckOutputPaths(const std::string& out, const std::string& junit) {
     throw ConfigError("--out " + out, "", "is a file, not a folder");
   }
   if (junit.empty()) return;
-  const fs::path folder = fs::weakly_canonical(fs::absolute(out), e);
-  const fs::path file = fs::weakly_canonical(fs::absolute(junit), e);
+  // Both as the file system resolves them (links, "..": one file, two names), or as written.
+  const auto resolved = [](const std::string& path) {
+    std::error_code failed;
+    const fs::path p = fs::weakly_canonical(fs::absolute(path), failed);
+    return failed ? fs::absolute(path).lexically_normal() : p;
+  };
+  const fs::path folder = resolved(out);
+  const fs::path file = resolved(junit);
   const std::string name = file.filename().string();
   const bool in_folder = file.parent_path() == folder;
   const bool own = in_folder && (name == "trace.csv" || name == "inputs.csv" ||

@@ -142,7 +142,8 @@ std::vector<SweepCase> EnumerateCases(const SweepFile& sweep,
   // How many cases, counted before one is made (saturating: a product past 2^64 is "too many").
   std::uint64_t count = 0;
   for (const SweepSpec& spec : sweep.sweeps) {
-    std::uint64_t product = spec.scenarios.empty() ? sweep.scenarios.size() : spec.scenarios.size();
+    const std::vector<std::string>& own = spec.scenarios.empty() ? sweep.scenarios : spec.scenarios;
+    std::uint64_t product = std::set<std::string>(own.begin(), own.end()).size();  // each once
     const auto times = [&product](std::uint64_t n) {
       product = n != 0 && product > UINT64_MAX / n ? UINT64_MAX : product * n;
     };
@@ -150,6 +151,7 @@ std::vector<SweepCase> EnumerateCases(const SweepFile& sweep,
     for (const SweepFactor& g : spec.grid) times(g.values.size());
     count = count > UINT64_MAX - product ? UINT64_MAX : count + product;
   }
+  std::set<std::string> ids;  // of the cases made so far
   if (count > kMaxSweepCases && !sweep.allow_large_run) {
     throw ConfigError(
         sweep.file, "sweeps",
@@ -193,11 +195,9 @@ std::vector<SweepCase> EnumerateCases(const SweepFile& sweep,
         c.scenario = scenario::LoadScenario(file, c.overrides).name;  // validates the case
         c.index = static_cast<int>(cases.size());
         c.id = c.scenario + "-" + spec.name + "-" + std::to_string(flat + 1);
-        for (const SweepCase& other : cases) {
-          if (other.id == c.id) {
-            throw ConfigError(sweep.file, "scenarios",
-                              "two cases would be named " + c.id + ": scenario names must differ");
-          }
+        if (!ids.insert(c.id).second) {
+          throw ConfigError(sweep.file, "scenarios",
+                            "two cases would be named " + c.id + ": scenario names must differ");
         }
         cases.push_back(std::move(c));
       }

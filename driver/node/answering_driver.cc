@@ -113,6 +113,9 @@ runtime::Role::StepResult AnsweringDriver::Step(const runtime::StepTime& time, s
     return StepResult::kWaiting;
   }
   plant_watch_->Heard();  // a state proves the plant alive
+  // The watch sees its writer's matches on every take, so that it knows the writer was there
+  // when the writer leaves (VanishWatch: a writer that left has vanished at once).
+  plant_watch_->Vanished(states_->alive_writers(), states_->matched());
   const std::uint64_t s = x.header().step();
   if (k_ == 0 && (options_.rejoin || late_)) {
     k_ = s;

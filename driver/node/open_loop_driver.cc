@@ -10,7 +10,6 @@ OpenLoopDriver::OpenLoopDriver(const node::NodeOptions& options, const DriverRun
     : options_(options), run_(run), profile_(std::get<OpenLoop>(run.law)) {}
 
 void OpenLoopDriver::Configure(runtime::Bus* bus, runtime::ProcessContext* process) {
-  bus_ = bus;
   process_ = process;
   control_ = MakeDriverControl(bus, process, options_, run_, msg::kReadsProgress);
   writer_ = MakeCommandWriter(bus, run_);
@@ -31,9 +30,11 @@ runtime::Role::StepResult OpenLoopDriver::Step(const runtime::StepTime& time, st
     pacer_.reset();  // all published: stop reading the progress topic
     return StepResult::kDone;
   }
-  switch (pacer_->Allow(k_, time.period)) {
+  switch (pacer_->Allow(k_, time.period, writer_.get(), error)) {
     case node::Pacer::Pace::kAllowed:
       break;
+    case node::Pacer::Pace::kVanished:
+      return StepResult::kFailed;
     case node::Pacer::Pace::kHeard:
       return StepResult::kProgress;
     case node::Pacer::Pace::kWaiting:

@@ -38,7 +38,6 @@ class OpenLoopDriver final : public runtime::Role {
   const node::NodeOptions options_;  // a copy: the maker's options die with its call
   const DriverRun& run_;
   const OpenLoop& profile_;
-  runtime::Bus* bus_ = nullptr;
   runtime::ProcessContext* process_ = nullptr;
   std::unique_ptr<node::Control> control_;
   std::unique_ptr<runtime::Writer<msg::DriverCommand>> writer_;

@@ -138,7 +138,6 @@ MonitorRole::MonitorRole(const node::NodeOptions& options, const MonitorRun& run
       barrier_(std::llround(options.barrier_timeout_s * 1000)) {}
 
 void MonitorRole::Configure(runtime::Bus* bus, runtime::ProcessContext* process) {
-  bus_ = bus;
   process_ = process;
   control_ = node::Control::Create(
       bus, process,

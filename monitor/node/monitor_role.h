@@ -144,7 +144,6 @@ class MonitorRole final : public runtime::Role {
   LiveView view_;
   const std::chrono::duration<double> timeout_;
   const std::chrono::milliseconds barrier_;
-  runtime::Bus* bus_ = nullptr;
   runtime::ProcessContext* process_ = nullptr;
   std::unique_ptr<node::Control> control_;
   std::unique_ptr<runtime::Reader<msg::VehicleState>> states_;

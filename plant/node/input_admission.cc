@@ -102,12 +102,16 @@ void InputAdmission::Drain(std::uint64_t step) {
     Admit(d, info, msg::kRoleDriver, &drivers_, &driver_limits_, &driver_watch_, "driver");
 }
 
-InputStatus InputAdmission::TakeFor(std::uint64_t step, std::chrono::nanoseconds period) {
+InputStatus InputAdmission::TakeFor(std::uint64_t step, std::chrono::nanoseconds period,
+                                    std::string* error) {
   due_ = step;
   // Take only what the step needs: samples beyond it stay in the DDS history, whose bounded size
   // is what holds the producers back (back-pressure).
   const bool have_road = roads_.Decided(step);
   if (have_road && drivers_.Decided(step)) return InputStatus::kReady;
+  // Before every take: a peer whose writer left has vanished at once (VanishWatch), which only a
+  // watch that saw it matched can tell.
+  if (CheckPeers(step, error) != InputStatus::kReady) return InputStatus::kPeerVanished;
   // Block on whichever is missing (a WaitSet inside Take); the samples of a writer arrive in
   // order, so what is taken is never beyond the step.
   runtime::SampleInfo info;

@@ -60,10 +60,11 @@ class InputAdmission {
   /// At most 1024 of each topic, so that a peer flooding a topic cannot stretch one step's work
   /// without bound (what is left waits for the next step).
   void Drain(std::uint64_t step);
-  /// Lockstep: kReady once the road and driver samples of `step` are there or refused; else
-  /// blocks up to `period` for the one missing: kTook with a sample, kWaiting without. The
-  /// waiting between (the stop, the peers, the timeout) is runtime::RunRole's.
-  InputStatus TakeFor(std::uint64_t step, std::chrono::nanoseconds period);
+  /// Lockstep: kReady once the road and driver samples of `step` are there or refused; else,
+  /// unless a peer vanished (kPeerVanished with `error`: CheckPeers, before every take), blocks up
+  /// to `period` for the one missing: kTook with a sample, kWaiting without. The waiting between
+  /// (the stop, the timeout) is runtime::RunRole's.
+  InputStatus TakeFor(std::uint64_t step, std::chrono::nanoseconds period, std::string* error);
   /// What TakeFor still waits for: "road sample for step 12" (the road's first).
   std::string Awaited(std::uint64_t step) const;
 

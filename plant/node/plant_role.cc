@@ -21,7 +21,6 @@ PlantRole::PlantRole(const node::NodeOptions& options, const PlantRun& run)
       step_ns_(static_cast<std::int64_t>(std::llround(run.exchange_step_s * 1e9))) {}
 
 void PlantRole::Configure(runtime::Bus* bus, runtime::ProcessContext* process) {
-  bus_ = bus;
   process_ = process;
   control_ = node::Control::Create(
       bus, process,
@@ -114,11 +113,14 @@ runtime::Role::StepResult PlantRole::Step(const runtime::StepTime& time, std::st
     if (const std::optional<LoopEvent> e = admission_->WatchRoad()) account_->Event(j, *e);
     if (const std::optional<LoopEvent> e = admission_->WatchDriver()) account_->Event(j, *e);
   } else {
-    switch (admission_->TakeFor(j, time.period)) {
+    switch (admission_->TakeFor(j, time.period, error)) {
       case InputStatus::kReady:
         break;
       case InputStatus::kTook:
         return StepResult::kProgress;
+      case InputStatus::kPeerVanished:
+        loop_log_->Drain();  // the loop's lines before the failure's
+        return StepResult::kFailed;
       default:
         return StepResult::kWaiting;
     }
@@ -133,7 +135,6 @@ runtime::Role::StepResult PlantRole::Step(const runtime::StepTime& time, std::st
   at_k_ = at_k1_;
   at_k1_ = admission_->sample();
   status_->BeginStep();
-  ++due_;
   if (j >= 1) {
     if (stepper_->Advance(at_k_, at_k1_) != plant::StepStatus::kOk) {
       *error = stepper_->error();
@@ -141,8 +142,12 @@ runtime::Role::StepResult PlantRole::Step(const runtime::StepTime& time, std::st
     }
     k_ = static_cast<long long>(j);
   }
-  if (j == static_cast<std::uint64_t>(steps_)) return StepResult::kProgress;  // N: Finish's
+  if (j == static_cast<std::uint64_t>(steps_)) {  // the state of N is Finish's
+    due_ = j + 1;
+    return StepResult::kProgress;
+  }
   if ((k_ & (kHearEvery - 1)) == 0 && !HearOthers(error)) return StepResult::kFailed;
+  due_ = j + 1;  // from here on the step of the next inputs (the account's step on a failure)
   // The integration since the inputs is this process's compute time of a step.
   status_->Measure(j + 1);
   // The state of step j with the inputs of its step (the closed-loop driver answers it with
@@ -167,6 +172,11 @@ bool PlantRole::PeersThere(std::string* error) {
 
 std::string PlantRole::Awaited() const { return admission_->Awaited(due_); }
 
+std::string PlantRole::Failure(const std::string& what) {
+  loop_log_->Drain();  // the loop's lines before the failure's
+  return what;
+}
+
 bool PlantRole::Finish(std::string* error) {
   loop_log_->Drain();  // the loop's lines before the end's
   const plant::SimulationResult result = stepper_->Finish();
@@ -176,7 +186,7 @@ bool PlantRole::Finish(std::string* error) {
   }
   const auto n = static_cast<std::uint64_t>(steps_);
   status_->EndStep(n);  // the last step's integration
-  // The inputs of step N: the samples the last Gather resolved.
+  // The inputs of step N: the samples the last step resolved.
   if (publisher_->PublishFinal(n, result.final_state, admission_->sample(), error) !=
       PublishStatus::kOk) {
     return false;

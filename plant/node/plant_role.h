@@ -46,6 +46,7 @@ class PlantRole final : public runtime::Role {
   std::optional<runtime::TimePoint> Deadline() const override;
   bool PeersThere(std::string* error) override;
   std::string Awaited() const override;
+  std::string Failure(const std::string& what) override;
   double patience_s() const override { return options_.peer_timeout_s; }
   bool Finish(std::string* error) override;
   void AfterEnd() override;
@@ -77,7 +78,6 @@ class PlantRole final : public runtime::Role {
   const PlantRun& run_;
   const long long steps_;
   const std::int64_t step_ns_;
-  runtime::Bus* bus_ = nullptr;
   runtime::ProcessContext* process_ = nullptr;
   std::unique_ptr<node::Control> control_;
   std::unique_ptr<runtime::Writer<msg::VehicleState>> state_;

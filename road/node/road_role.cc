@@ -16,7 +16,6 @@ RoadRole::RoadRole(const node::NodeOptions& options, const node::ExchangeGrid& g
       identity_(std::move(identity)) {}
 
 void RoadRole::Configure(runtime::Bus* bus, runtime::ProcessContext* process) {
-  bus_ = bus;
   process_ = process;
   control_ = node::Control::Create(bus, process,
                                    {msg::kRoleRoad, hash_, grid_.steps, grid_.exchange_step_ns,
@@ -41,9 +40,11 @@ runtime::Role::StepResult RoadRole::Step(const runtime::StepTime& time, std::str
     pacer_.reset();  // all published: stop reading the progress topic
     return StepResult::kDone;
   }
-  switch (pacer_->Allow(k_, time.period)) {
+  switch (pacer_->Allow(k_, time.period, writer_.get(), error)) {
     case node::Pacer::Pace::kAllowed:
       break;
+    case node::Pacer::Pace::kVanished:
+      return StepResult::kFailed;
     case node::Pacer::Pace::kHeard:
       return StepResult::kProgress;
     case node::Pacer::Pace::kWaiting:

@@ -43,7 +43,6 @@ class RoadRole final : public runtime::Role {
   const std::string hash_;
   const RoadProfile profile_;
   const RoadIdentity identity_;
-  runtime::Bus* bus_ = nullptr;
   runtime::ProcessContext* process_ = nullptr;
   std::unique_ptr<node::Control> control_;
   std::unique_ptr<runtime::Writer<msg::RoadSample>> writer_;

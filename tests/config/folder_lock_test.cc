@@ -5,11 +5,11 @@
 #include "config/folder_lock.h"
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
-#include <optional>
 #include <string>
 
 #include "config/config_error.h"
@@ -42,7 +42,7 @@ TEST(FolderLock, AHeldFolderIsRefusedNamingItsHolderAndFreeOnceItIsGone) {
   {
     const FolderLock held = FolderLock::Take(dir.string());
     const std::string why = Refusal(dir);
-    EXPECT_NE(why.find("--out: " + dir.string() + ": is in use by another run: pid " +
+    EXPECT_NE(why.find("--out " + dir.string() + ": is in use by another run: pid " +
                        std::to_string(::getpid()) + ", config_folder_lock_test"),
               std::string::npos)
         << why;
@@ -56,12 +56,20 @@ TEST(FolderLock, ALockHandedDownForTheSameFolderIsTakenOver) {
   const fs::path other = Folder("other");
   FolderLock launch = FolderLock::Take(dir.string());
   launch.HandToChildren();
-  EXPECT_EQ(Refusal(dir), "");  // what its monitor does: the same lock, taken over
-  // For another folder the descriptor handed down is no lock: that one is taken anew.
-  std::optional<FolderLock> elsewhere;
-  EXPECT_NO_THROW(elsewhere.emplace(FolderLock::Take(other.string())));
+  // What a launch's monitor does, in a child: the same lock, taken over; for another folder the
+  // descriptor handed down is no lock, and that one is taken anew.
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    const bool same = Refusal(dir).empty();
+    const bool elsewhere = Refusal(other).empty();
+    ::_exit(same && elsewhere ? 0 : 1);
+  }
+  int status = 0;
+  ASSERT_EQ(::waitpid(child, &status, 0), child);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
   ::unsetenv(kFolderLockFd);
-  EXPECT_NE(Refusal(dir), "");  // without it, refused
+  EXPECT_NE(Refusal(dir), "");  // the launch holds it still; without the hand-down, refused
   fs::remove_all(dir);
   fs::remove_all(other);
 }

@@ -57,18 +57,25 @@ TEST(ControlSides, ThePlantAdmitsOneRoadEveryDriverAndNoneOfAnotherLaunchWhoRefu
     plant.control->Announce(msg::kCommandStart);
     return 0;
   });
-  const auto joiner = [&](Process* p, const std::string& name, std::chrono::milliseconds after) {
-    world.Spawn(name, [&, p, name, after] {
-      world.SleepUntil(world.Now() + after);
-      p->control->Announce(msg::kCommandReady);
+  // The first road, the driver and the stranger ready before any actor runs (the order the
+  // plant hears is what it admits by); the second road 50 ms later.
+  road.control->Announce(msg::kCommandReady);
+  driver.control->Announce(msg::kCommandReady);
+  stranger.control->Announce(msg::kCommandReady);
+  const auto joiner = [&](Process* p, const std::string& name, bool late) {
+    world.Spawn(name, [&, p, name, late] {
+      if (late) {
+        world.SleepUntil(world.Now() + 50ms);
+        p->control->Announce(msg::kCommandReady);
+      }
       outcome[name] = p->control->WaitFor({msg::kRolePlant}, msg::kCommandStart, 5s, &errors[name]);
       return 0;
     });
   };
-  joiner(&road, "road", 0ms);
-  joiner(&second_road, "second_road", 50ms);
-  joiner(&driver, "driver", 0ms);
-  joiner(&stranger, "stranger", 0ms);
+  joiner(&road, "road", false);
+  joiner(&second_road, "second_road", true);
+  joiner(&driver, "driver", false);
+  joiner(&stranger, "stranger", false);
   world.Release();
   world.JoinAll();
   EXPECT_EQ(admitted, 2u);  // the first road and the driver of its launch

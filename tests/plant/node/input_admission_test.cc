@@ -121,18 +121,19 @@ TEST(PlantInputAdmission, LockstepTakesBothSamplesOfAStepAndNamesTheOneAwaited) 
   a.SendDriver(0, 0.02);
   std::vector<InputStatus> got;
   std::vector<std::string> awaited;
+  std::string error;
   runtime::TimePoint waited_until;
   const runtime::TimePoint start = a.world.Now();
   // An actor of the simulated clock: it moves on while the admission waits.
   a.world.Spawn("plant", [&] {
     awaited.push_back(a.admission.Awaited(0));
-    got.push_back(a.admission.TakeFor(0, std::chrono::seconds(1)));  // no road sample
+    got.push_back(a.admission.TakeFor(0, std::chrono::seconds(1), &error));  // no road sample
     waited_until = a.world.Now();
     a.SendRoad(0, 0.01, a.options.run_id);
-    got.push_back(a.admission.TakeFor(0, std::chrono::seconds(1)));  // the road's
+    got.push_back(a.admission.TakeFor(0, std::chrono::seconds(1), &error));  // the road's
     awaited.push_back(a.admission.Awaited(0));
-    got.push_back(a.admission.TakeFor(0, std::chrono::seconds(1)));  // the driver's
-    got.push_back(a.admission.TakeFor(0, std::chrono::seconds(1)));
+    got.push_back(a.admission.TakeFor(0, std::chrono::seconds(1), &error));  // the driver's
+    got.push_back(a.admission.TakeFor(0, std::chrono::seconds(1), &error));
     return 0;
   });
   a.world.JoinAll();
@@ -142,7 +143,6 @@ TEST(PlantInputAdmission, LockstepTakesBothSamplesOfAStepAndNamesTheOneAwaited) 
   EXPECT_EQ(awaited,
             (std::vector<std::string>{"road sample for step 0", "driver sample for step 0"}));
   EXPECT_EQ(waited_until - start, std::chrono::seconds(1));  // the period, no more
-  std::string error;
   ASSERT_EQ(a.admission.Resolve(0, &error), InputStatus::kReady) << error;
   EXPECT_EQ(a.admission.sample().u_m[0], 0.01);
   EXPECT_EQ(a.admission.driver_counts().BadTotal(), 0u);
