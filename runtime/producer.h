@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "runtime/barrier.h"
@@ -82,28 +83,25 @@ class Pacer {
   /// plant's progress (said in the log). False with `error`.
   bool FirstStep(const NodeOptions& options, std::uint64_t last_step, std::uint64_t* first,
                  std::string* error);
-  /// What Allow found.
-  enum class Pace {
-    kAllowed,   ///< step j may be published
-    kHeard,     ///< the plant's progress came, not yet far enough
-    kWaiting,   ///< nothing came within the period
-    kVanished,  ///< the plant vanished (PlantThere), with the error
-  };
-  /// Whether step j may be published; if not, unless the plant vanished (PlantThere, before
-  /// every take), blocks up to `period` for its progress.
+  /// The pacing of a producer's step j: nothing when step j may be published; else, unless the
+  /// plant vanished (kFailed with `error`: PlantThere, before every take), a wait of up to
+  /// `period` for its progress, and what the step returns: kProgress when progress came (not yet
+  /// far enough), kWaiting when none did.
   template <class W>
-  Pace Allow(std::uint64_t j, std::chrono::nanoseconds period, runtime::Writer<W>* watched,
-             std::string* error) {
+  std::optional<runtime::Role::StepResult> Wait(std::uint64_t j, std::chrono::nanoseconds period,
+                                                runtime::Writer<W>* watched, std::string* error) {
+    using StepResult = runtime::Role::StepResult;
     Drain();
-    if (Allows(j)) return Pace::kAllowed;
-    if (!PlantThere(watched, error)) return Pace::kVanished;
+    if (Allows(j)) return std::nullopt;
+    if (!PlantThere(watched, error)) return StepResult::kFailed;
     msg::Progress s;
-    if (!progress_->Take(&s, period)) return Pace::kWaiting;
+    if (!progress_->Take(&s, period)) return StepResult::kWaiting;
     Note(s);
     Drain();
-    return Allows(j) ? Pace::kAllowed : Pace::kHeard;
+    if (Allows(j)) return std::nullopt;
+    return StepResult::kProgress;
   }
-  /// While Allow waits: false with `error` once the plant vanished: its reader of `watched` (a
+  /// While Wait waits: false with `error` once the plant vanished: its reader of `watched` (a
   /// writer of this process) left with its participant, or its progress writer vanished
   /// (node::VanishWatch).
   template <class W>
@@ -118,7 +116,7 @@ class Pacer {
     }
     return true;
   }
-  /// What Allow waits for at step j, for the timeout's message (runtime::Role::Awaited).
+  /// What Wait waits for at step j, for the timeout's message (runtime::Role::Awaited).
   static std::string Awaited(std::uint64_t j) {
     return "progress of the plant for step " + std::to_string(j);
   }

@@ -30,16 +30,7 @@ runtime::Role::StepResult OpenLoopDriver::Step(const runtime::StepTime& time, st
     pacer_.reset();  // all published: stop reading the progress topic
     return StepResult::kDone;
   }
-  switch (pacer_->Allow(k_, time.period, writer_.get(), error)) {
-    case node::Pacer::Pace::kAllowed:
-      break;
-    case node::Pacer::Pace::kVanished:
-      return StepResult::kFailed;
-    case node::Pacer::Pace::kHeard:
-      return StepResult::kProgress;
-    case node::Pacer::Pace::kWaiting:
-      return StepResult::kWaiting;
-  }
+  if (const auto wait = pacer_->Wait(k_, time.period, writer_.get(), error)) return *wait;
   status_->BeginStep();
   const double delta = profile_(run_.grid.Time(k_));
   status_->Measure(k_);

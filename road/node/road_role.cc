@@ -40,16 +40,7 @@ runtime::Role::StepResult RoadRole::Step(const runtime::StepTime& time, std::str
     pacer_.reset();  // all published: stop reading the progress topic
     return StepResult::kDone;
   }
-  switch (pacer_->Allow(k_, time.period, writer_.get(), error)) {
-    case node::Pacer::Pace::kAllowed:
-      break;
-    case node::Pacer::Pace::kVanished:
-      return StepResult::kFailed;
-    case node::Pacer::Pace::kHeard:
-      return StepResult::kProgress;
-    case node::Pacer::Pace::kWaiting:
-      return StepResult::kWaiting;
-  }
+  if (const auto wait = pacer_->Wait(k_, time.period, writer_.get(), error)) return *wait;
   status_->BeginStep();
   const msg::RoadSample s =
       ToRoadSample(profile_(grid_.Time(k_)),
