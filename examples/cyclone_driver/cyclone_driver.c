@@ -40,6 +40,28 @@ static const char* g_run_id;
 static int64_t g_step_ns;
 static FILE* g_log;
 
+/* Until `writer` has matched a reader (at most `timeout`): a volatile writer's samples reach only
+ * the readers it has matched on its own side, which can come after the plant's side matched it
+ * (and its start) on a busy machine. Blocks on a waitset. 1 once matched. */
+static int await_reader(dds_entity_t participant, dds_entity_t writer, dds_duration_t timeout) {
+  dds_set_status_mask(writer, DDS_PUBLICATION_MATCHED_STATUS);
+  const dds_entity_t ws = dds_create_waitset(participant);
+  dds_waitset_attach(ws, writer, 0);
+  const dds_time_t until = dds_time() + timeout;
+  int matched = 0;
+  for (;;) {
+    dds_publication_matched_status_t st;
+    if (dds_get_publication_matched_status(writer, &st) == DDS_RETCODE_OK && st.current_count > 0) {
+      matched = 1;
+      break;
+    }
+    if (dds_time() >= until) break;
+    dds_waitset_wait_until(ws, NULL, 0, until);
+  }
+  dds_delete(ws);
+  return matched;
+}
+
 static void header(roadrig_msg_CommonHeader* h, uint64_t k) {
   memset(h, 0, sizeof *h);
   snprintf(h->run_id, sizeof h->run_id, "%s", g_run_id);
@@ -179,6 +201,10 @@ int main(int argc, char** argv) {
           for (int a = 0; a < 16; ++a) started |= c->admitted[a] == g_instance;
           if (!started) {
             fprintf(stderr, "cyclone_driver: the plant started without this driver\n");
+            return 1;
+          }
+          if (!await_reader(participant, commands, DDS_SECS(10))) {
+            fprintf(stderr, "cyclone_driver: no reader of the driver topic matched within 10 s\n");
             return 1;
           }
           /* The commands of steps 0 and 1, for x_0, before any state comes. */
